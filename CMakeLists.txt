@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(cagecheck VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact verification of object closure (caging) by disc robots")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(CAGECHECK_IS_TOP_LEVEL ON)
+else()
+  set(CAGECHECK_IS_TOP_LEVEL OFF)
+endif()
+
+option(CAGECHECK_BUILD_TESTS "Build the Catch2 test suite" ${CAGECHECK_IS_TOP_LEVEL})
+option(CAGECHECK_BUILD_TOOLS "Build the cagecheck CLI and benchmarks" ${CAGECHECK_IS_TOP_LEVEL})
+
+find_program(CAGECHECK_CCACHE ccache)
+if(CAGECHECK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CAGECHECK_CCACHE})
+endif()
+
+# CGAL's own CMake would otherwise force a build type; we leave it to the caller.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(lib)
+if(CAGECHECK_BUILD_TOOLS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(tools)
+endif()
+if(CAGECHECK_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,7 @@
+# The same square with only two robots: it slides away between them.
+name: square between two robots
+object:
+  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+robots:
+  - {center: [2.2, 0], radius: 0.5}
+  - {center: [-2.2, 0], radius: 0.5}

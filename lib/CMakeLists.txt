@@ -1,0 +1,26 @@
+add_library(cagecheck
+  src/rational.cpp
+  src/ring_geometry.cpp
+  src/scene_parse.cpp
+  src/rotation.cpp
+  src/disc_polygon.cpp
+  src/penetration.cpp
+  # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
+  src/convex_pieces.cpp
+  src/cover_arrangement.cpp
+  src/cobstacle.cpp
+  src/free_slice.cpp
+  src/report.cpp
+)
+add_library(cagecheck::cagecheck ALIAS cagecheck)
+target_include_directories(cagecheck PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_features(cagecheck PUBLIC cxx_std_20)
+target_compile_definitions(cagecheck PRIVATE CGAL_USE_GMPXX=1)
+target_compile_options(cagecheck PRIVATE -Wall -Wextra)
+find_library(CAGECHECK_GMPXX gmpxx REQUIRED)
+find_library(CAGECHECK_GMP gmp REQUIRED)
+find_library(CAGECHECK_MPFR mpfr REQUIRED)
+target_link_libraries(cagecheck
+  PUBLIC ${CAGECHECK_GMPXX} ${CAGECHECK_GMP}
+  PRIVATE CGAL::CGAL ${CAGECHECK_MPFR} yaml-cpp nlohmann_json::nlohmann_json)

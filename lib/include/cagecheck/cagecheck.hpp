@@ -1,0 +1,10 @@
+// Umbrella header of the cagecheck library.
+#pragma once
+
+#include <cagecheck/disc_polygon.hpp>
+#include <cagecheck/rational.hpp>
+#include <cagecheck/report.hpp>
+#include <cagecheck/rotation.hpp>
+#include <cagecheck/scene.hpp>
+#include <cagecheck/scene_io.hpp>
+#include <cagecheck/slice.hpp>

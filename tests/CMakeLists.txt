@@ -1,0 +1,18 @@
+include(Catch)
+add_executable(cagecheck_tests
+  main_test.cpp
+  rational_test.cpp
+  scene_io_test.cpp
+  geometry_primitives_test.cpp
+  slice_test.cpp
+)
+target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(cagecheck_tests PRIVATE CAGECHECK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(cagecheck_tests PRIVATE cagecheck::cagecheck Catch2::Catch2)
+catch_discover_tests(cagecheck_tests)
+
+if(TARGET cagecheck_cli)
+  add_test(NAME cli_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
+endif()

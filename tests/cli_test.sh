@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# End-to-end checks of the cagecheck CLI: every scene in data/ slices, every malformed scene in
+# data/invalid/ gives its documented message and exit code 2 and leaves no output file.
+# Usage: cli_test.sh CAGECHECK_BINARY DATA_DIR
+set -uo pipefail
+cli=$1
+data=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# Every valid scene: text and JSON reports, exit 0.
+while IFS= read -r scene; do
+  if "$cli" slice "$scene" --theta 0 > "$work/out.txt" 2> "$work/err.txt" &&
+     grep -q "component        bounded:" "$work/out.txt"; then ok; else bad "slice $scene: $(cat "$work/err.txt")"; fi
+  if "$cli" slice "$scene" --theta 17.5 --json -o "$work/out.json" 2> "$work/err.txt" &&
+     grep -q '"command": "slice"' "$work/out.json"; then ok; else bad "slice --json $scene: $(cat "$work/err.txt")"; fi
+  rm -f "$work/out.json"
+done < <(find "$data" -path "$data/invalid" -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
+
+# Every malformed scene: the expected message, exit code 2, no output file.
+for scene in "$data"/invalid/*.yaml "$data"/invalid/*.json; do
+  if [[ $scene == *.json ]]; then expect=$(cat "$scene.expect"); else expect=$(head -n 1 "$scene" | sed 's/^# expect: //'); fi
+  for command in check slice; do
+    "$cli" $command "$scene" $([ $command = slice ] && echo "-o $work/partial.json") > /dev/null 2> "$work/err.txt"
+    code=$?
+    if [ $code -ne 2 ]; then bad "$command $scene: exit code $code, expected 2"; continue; fi
+    if ! grep -qF -- "$expect" "$work/err.txt"; then bad "$command $scene: message '$(cat "$work/err.txt")' lacks '$expect'"; continue; fi
+    if [ -e "$work/partial.json" ]; then bad "$command $scene: left an output file"; rm -f "$work/partial.json"; continue; fi
+    ok
+  done
+done
+
+# Usage errors: exit code 64.
+"$cli" slice > /dev/null 2>&1; code=$?
+if [ $code -eq 64 ]; then ok; else bad "missing scene argument: exit code $code, expected 64"; fi
+"$cli" slice "$data/examples/square-four-robots.yaml" --theta abc > /dev/null 2>&1; code=$?
+if [ $code -eq 64 ]; then ok; else bad "bad --theta: exit code $code, expected 64"; fi
+"$cli" frobnicate > /dev/null 2>&1; code=$?
+if [ $code -eq 64 ]; then ok; else bad "unknown command: exit code $code, expected 64"; fi
+# A missing file is invalid input (exit 2) with its name in the message.
+"$cli" slice "$work/nope.yaml" 2> "$work/err.txt" > /dev/null; code=$?
+if [ $code -eq 2 ] && grep -q "nope.yaml:1:1: cannot open the file" "$work/err.txt"; then ok; else bad "missing file: exit $code"; fi
+
+echo "cli: $passed passed, $failed failed"
+[ $failed -eq 0 ]

@@ -1,0 +1,80 @@
+#include <cagecheck/disc_polygon.hpp>
+#include <cagecheck/rotation.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace cagecheck;
+
+TEST_CASE("rotations are exact and their angles are bounded rigorously", "[rotation]") {
+  for (double degrees : {0.0, 1e-3, 1.0, 30.0, 45.0, 89.999, 90.0, 135.0, 179.9, 180.0, -30.0,
+                         -179.5, 270.0, 359.0}) {
+    for (double tolerance : {1e-3, 1e-6, 1e-9, 1e-12}) {
+      const double radians = degrees * M_PI / 180.0;
+      INFO(degrees << " deg, tolerance " << tolerance);
+      const ExactRotation r = rotation_near(radians, tolerance);
+      CHECK(r.cos * r.cos + r.sin * r.sin == 1);
+      CHECK(r.angle_lower <= r.angle_upper);
+      CHECK(angle_error_bound(r, radians) <= tolerance);
+      // The double estimate of the angle agrees with the bounds.
+      const double estimate = std::atan2(to_double(r.sin), to_double(r.cos));
+      const double wrapped = std::remainder(estimate - r.angle_estimate(), 2 * M_PI);
+      CHECK(std::abs(wrapped) < 1e-9);
+    }
+  }
+}
+
+TEST_CASE("quarter turns are exact", "[rotation]") {
+  const ExactRotation r = rotation_near(M_PI / 2, 1e-9);
+  CHECK(r.cos == 0);
+  CHECK(r.sin == 1);
+  const ExactRotation h = rotation_near(-M_PI, 1e-9);
+  CHECK(h.cos == -1);
+  CHECK(h.sin == 0);
+}
+
+TEST_CASE("looser tolerances give smaller denominators", "[rotation]") {
+  const ExactRotation coarse = rotation_near(0.3, 1e-2);
+  const ExactRotation fine = rotation_near(0.3, 1e-10);
+  CHECK(coarse.cos.get_den() < fine.cos.get_den());
+}
+
+TEST_CASE("inscribed disc polygons have their corners on the circle", "[disc]") {
+  const Rational r(3, 7);
+  for (int m : {4, 7, 32, 100}) {
+    const Ring p = disc_polygon(r, m, DiscBound::Inscribed);
+    REQUIRE(p.size() == static_cast<std::size_t>(m));
+    for (const Point2& v : p) CHECK(v.x * v.x + v.y * v.y == r * r);
+  }
+}
+
+TEST_CASE("circumscribed disc polygons have every edge tangent to the circle", "[disc]") {
+  const Rational r(5, 2);
+  for (int m : {4, 9, 32, 64}) {
+    const Ring p = disc_polygon(r, m, DiscBound::Circumscribed);
+    REQUIRE(p.size() == static_cast<std::size_t>(m));
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Point2& a = p[i];
+      const Point2& b = p[(i + 1) % p.size()];
+      // Squared distance from the origin to the edge's line is r^2: (a x b)^2 = r^2 |b - a|^2.
+      const Rational cross = a.x * b.y - a.y * b.x;
+      const Rational dx = b.x - a.x;
+      const Rational dy = b.y - a.y;
+      CHECK(cross * cross == r * r * (dx * dx + dy * dy));
+      CHECK(cross > 0);  // counter-clockwise, origin on the left: the disc is inside
+    }
+  }
+}
+
+TEST_CASE("disc polygons are convex and counter-clockwise", "[disc]") {
+  for (DiscBound bound : {DiscBound::Inscribed, DiscBound::Circumscribed}) {
+    const Ring p = disc_polygon(Rational(1), 16, bound);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Point2& a = p[i];
+      const Point2& b = p[(i + 1) % p.size()];
+      const Point2& c = p[(i + 2) % p.size()];
+      CHECK((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);
+    }
+  }
+}
