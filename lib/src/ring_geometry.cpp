@@ -1,6 +1,7 @@
 #include "ring_geometry.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 
 namespace cagecheck::geom {
@@ -19,6 +20,47 @@ bool on_collinear_segment(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 }  // namespace
+
+std::optional<std::pair<int, int>> first_touching_edges(
+    const Ring& a, const Ring& b, const std::function<bool(int, int)>& skip) {
+  // Edges of both rings sorted by their smallest x; each edge is tested only against the edges
+  // that start (in x) before it ends, in both directions between the rings.
+  struct Edge {
+    const Ring* ring;
+    int index;
+    Rational x_min, x_max;
+  };
+  std::vector<Edge> edges;
+  auto add = [&edges](const Ring& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Point2& p = r[i];
+      const Point2& q = r[(i + 1) % r.size()];
+      edges.push_back(Edge{&r, static_cast<int>(i), std::min(p.x, q.x), std::max(p.x, q.x)});
+    }
+  };
+  add(a);
+  const bool same = &a == &b;
+  if (!same) add(b);
+  std::sort(edges.begin(), edges.end(), [](const Edge& u, const Edge& v) { return u.x_min < v.x_min; });
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const Edge& e = edges[k];
+    for (std::size_t l = k + 1; l < edges.size() && edges[l].x_min <= e.x_max; ++l) {
+      const Edge& f = edges[l];
+      if (!same && e.ring == f.ring) continue;
+      const Edge& from_a = (same || e.ring == &a) ? e : f;
+      const Edge& from_b = (&from_a == &e) ? f : e;
+      if (skip(from_a.index, from_b.index)) continue;
+      const Ring& ra = *from_a.ring;
+      const Ring& rb = *from_b.ring;
+      const std::size_t i = static_cast<std::size_t>(from_a.index);
+      const std::size_t j = static_cast<std::size_t>(from_b.index);
+      if (segments_intersect(ra[i], ra[(i + 1) % ra.size()], rb[j], rb[(j + 1) % rb.size()])) {
+        return std::make_pair(from_a.index, from_b.index);
+      }
+    }
+  }
+  return std::nullopt;
+}
 
 int orientation(const Point2& a, const Point2& b, const Point2& c) { return sign(cross(a, b, c)); }
 
@@ -130,28 +172,18 @@ std::optional<RingDefect> ring_defect(const Ring& ring) {
       if (dot < 0) return RingDefect{Kind::SelfIntersection, i, (i + 1) % n};
     }
   }
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
-      if (segments_intersect(ring[i], ring[(i + 1) % n], ring[j], ring[(j + 1) % n])) {
-        return RingDefect{Kind::SelfIntersection, i, j};
-      }
-    }
-  }
+  // Non-adjacent edges: only pairs whose x-ranges overlap can touch (sweep over sorted edges).
+  const auto pair = first_touching_edges(ring, ring, [n](int i, int j) {
+    return i == j || (i + 1) % n == j || (j + 1) % n == i;
+  });
+  if (pair) return RingDefect{Kind::SelfIntersection, std::min(pair->first, pair->second), std::max(pair->first, pair->second)};
   // A simple polygon that is not degenerate has nonzero area; keep the check as a guard.
   if (twice_signed_area(ring) == 0) return RingDefect{Kind::ZeroArea, -1, -1};
   return std::nullopt;
 }
 
 std::optional<std::pair<int, int>> rings_touch(const Ring& a, const Ring& b) {
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      if (segments_intersect(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) {
-        return std::make_pair(static_cast<int>(i), static_cast<int>(j));
-      }
-    }
-  }
-  return std::nullopt;
+  return first_touching_edges(a, b, [](int, int) { return false; });
 }
 
 Ring oriented(const Ring& ring, bool ccw) {

@@ -5,6 +5,7 @@
 
 #include <cagecheck/scene.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -45,6 +46,12 @@ Ring without_repeated_vertices(const Ring& ring);
 /// nonzero area: at least 3 vertices, no edge touching a non-adjacent edge, no adjacent edges
 /// folding back over each other. Edge i joins vertex i to vertex i+1.
 std::optional<RingDefect> ring_defect(const Ring& ring);
+
+/// The first pair (edge of a, edge of b) of closed edges that share a point, skipping the pairs
+/// for which `skip(i, j)` holds; `a` and `b` may be the same ring. Edge i joins vertex i to i+1.
+/// Sorted by x so that only edges with overlapping x-ranges are compared.
+std::optional<std::pair<int, int>> first_touching_edges(const Ring& a, const Ring& b,
+                                                        const std::function<bool(int, int)>& skip);
 
 /// Some edge of `a` touches some edge of `b`: returns the pair of edge indices.
 std::optional<std::pair<int, int>> rings_touch(const Ring& a, const Ring& b);

@@ -28,7 +28,13 @@ SceneError::SceneError(std::string file, int line, int column, std::string eleme
 
 namespace {
 
+// Size limits (docs/scene-format.md): beyond them a scene is refused up front rather than left
+// to run for hours.
 constexpr std::size_t kMaxFileBytes = 64u << 20;
+constexpr std::size_t kMaxRingVertices = 100000;
+constexpr std::size_t kMaxRobots = 100000;
+constexpr std::size_t kMaxObstacles = 10000;
+constexpr std::size_t kMaxHoles = 10000;
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -175,6 +181,9 @@ class SceneReader {
 
   RingText ring(const YAML::Node& node, const std::string& path) const {
     if (!node.IsSequence()) fail(node.Mark(), path, "expected a list of vertices [[x, y], ...], found " + kind_of(node));
+    if (node.size() > kMaxRingVertices) {
+      fail(node.Mark(), path, "more than " + std::to_string(kMaxRingVertices) + " vertices (" + std::to_string(node.size()) + ")");
+    }
     RingText out;
     out.mark = node.Mark();
     out.path = path;
@@ -227,6 +236,7 @@ class SceneReader {
     if (keys.count("holes")) {
       const YAML::Node holes = node["holes"];
       if (!holes.IsSequence()) fail(holes.Mark(), "object.holes", "expected a list of rings, found " + kind_of(holes));
+      if (holes.size() > kMaxHoles) fail(holes.Mark(), "object.holes", "more than " + std::to_string(kMaxHoles) + " holes");
       std::vector<RingText> texts;
       for (std::size_t i = 0; i < holes.size(); ++i) {
         texts.push_back(ring(holes[i], "object.holes[" + std::to_string(i) + "]"));
@@ -260,6 +270,7 @@ class SceneReader {
   void read_robots(const YAML::Node& node, Scene& scene) const {
     if (node.IsNull()) return;
     if (!node.IsSequence()) fail(node.Mark(), "robots", "expected a list of robots, found " + kind_of(node));
+    if (node.size() > kMaxRobots) fail(node.Mark(), "robots", "more than " + std::to_string(kMaxRobots) + " robots");
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string path = "robots[" + std::to_string(i) + "]";
       const YAML::Node r = node[i];
@@ -276,6 +287,7 @@ class SceneReader {
   void read_obstacles(const YAML::Node& node, Scene& scene) const {
     if (node.IsNull()) return;
     if (!node.IsSequence()) fail(node.Mark(), "obstacles", "expected a list of obstacles, found " + kind_of(node));
+    if (node.size() > kMaxObstacles) fail(node.Mark(), "obstacles", "more than " + std::to_string(kMaxObstacles) + " obstacles");
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string path = "obstacles[" + std::to_string(i) + "]";
       const YAML::Node o = node[i];
