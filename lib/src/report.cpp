@@ -28,22 +28,12 @@ struct Interval {
   std::optional<Rational> upper;  // empty: infinite or unknown
 };
 
-Interval area_bounds(const SliceReport& r) {
+// The inner bound's value is a lower bound (0 when its start is not free), the outer bound's an
+// upper bound (empty when unbounded).
+Interval bounds_of(const SliceReport& r, std::optional<Rational> FreeComponent::*measure) {
   const FreeComponent& in = r.inner.component;
-  const FreeComponent& out = r.outer.component;
-  Interval i;
-  i.lower = in.start_free ? in.area : std::optional<Rational>(Rational(0));
-  i.upper = out.area;
-  return i;
-}
-
-Interval distance_squared_bounds(const SliceReport& r) {
-  const FreeComponent& in = r.inner.component;
-  const FreeComponent& out = r.outer.component;
-  Interval i;
-  i.lower = in.start_free ? in.farthest_squared : std::optional<Rational>(Rational(0));
-  i.upper = out.farthest_squared;
-  return i;
+  return Interval{in.start_free ? in.*measure : std::optional<Rational>(Rational(0)),
+                  r.outer.component.*measure};
 }
 
 json optional_number(const std::optional<Rational>& v, bool take_root) {
@@ -84,8 +74,8 @@ std::string bound_text(const std::optional<Rational>& v, bool take_root) {
 }  // namespace
 
 std::string slice_report_json(const SliceReport& r) {
-  const Interval area = area_bounds(r);
-  const Interval dist = distance_squared_bounds(r);
+  const Interval area = bounds_of(r, &FreeComponent::area);
+  const Interval dist = bounds_of(r, &FreeComponent::farthest_squared);
   json penetrates = json::array();
   for (const Penetration& p : r.penetrations) penetrates.push_back(p.element);
   json doc{
@@ -134,8 +124,8 @@ std::string slice_report_text(const SliceReport& r) {
   s << "  threshold        " << (r.threshold ? to_string(*r.threshold) : std::string("inf"))
     << ", reached: " << word(r.reaches_threshold) << "\n";
   if (!r.penetrating()) {
-    const Interval area = area_bounds(r);
-    const Interval dist = distance_squared_bounds(r);
+    const Interval area = bounds_of(r, &FreeComponent::area);
+    const Interval dist = bounds_of(r, &FreeComponent::farthest_squared);
     s << "  area             in [" << bound_text(area.lower, false) << ", " << bound_text(area.upper, false) << "]\n";
     s << "  farthest reach   in [" << bound_text(dist.lower, true) << ", " << bound_text(dist.upper, true) << "]"
       << (r.outer.component.isolated_point ? " (the start is an isolated free point)" : "") << "\n";
