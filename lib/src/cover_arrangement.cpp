@@ -1,4 +1,5 @@
-// CGAL-heavy unit: segment arrangement with curve data, cover counts, free cells, union-find.
+// CGAL-heavy unit: segment arrangement with curve data, cover counts per layer, free cells,
+// union-find components, point location.
 #include "cover_arrangement.hpp"
 
 #include <CGAL/Arr_curve_data_traits_2.h>
@@ -7,6 +8,8 @@
 #include <CGAL/Arr_walk_along_line_point_location.h>
 #include <CGAL/Arrangement_2.h>
 
+#include <array>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
@@ -14,35 +17,58 @@
 namespace cagecheck::detail {
 namespace {
 
-// Side counts relative to the curve directed from its lexicographically smaller endpoint, so
-// that overlapping pieces of different curves can simply be added when the sweep merges them.
+constexpr int kLayers = 2;
+
+// Side counts per layer, relative to the curve directed from its lexicographically smaller
+// endpoint, so that overlapping pieces of different curves can simply be added when the sweep
+// merges them.
 struct Sides {
-  int left = 0;
-  int right = 0;
+  std::array<int, kLayers> left{};
+  std::array<int, kLayers> right{};
   friend bool operator==(const Sides&, const Sides&) = default;
 };
 
 struct MergeSides {
-  Sides operator()(const Sides& a, const Sides& b) const { return {a.left + b.left, a.right + b.right}; }
+  Sides operator()(const Sides& a, const Sides& b) const {
+    Sides s;
+    for (int l = 0; l < kLayers; ++l) {
+      s.left[l] = a.left[l] + b.left[l];
+      s.right[l] = a.right[l] + b.right[l];
+    }
+    return s;
+  }
 };
 
 using BaseTraits = CGAL::Arr_segment_traits_2<Kernel>;
 using Traits = CGAL::Arr_curve_data_traits_2<BaseTraits, Sides, MergeSides>;
-using Dcel = CGAL::Arr_extended_dcel<Traits, int, int, int>;  // vertex, halfedge, face index
+using Dcel = CGAL::Arr_extended_dcel<Traits, int, int, int>;  // vertex, edge, face index
 using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
 using PointLocation = CGAL::Arr_walk_along_line_point_location<Arrangement>;
+using FaceH = Arrangement::Face_const_handle;
+using HalfedgeH = Arrangement::Halfedge_const_handle;
+using VertexH = Arrangement::Vertex_const_handle;
 
 class UnionFind {
  public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t x) {
+  explicit UnionFind(std::size_t n = 0) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  std::size_t find(std::size_t x) const {
     while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
     return x;
   }
   void join(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
 
  private:
-  std::vector<std::size_t> parent_;
+  mutable std::vector<std::size_t> parent_;
+};
+
+// One layer's labels: cover count per face, free flag per edge, dense component ids.
+struct Layer {
+  std::vector<int> face_count;
+  std::vector<char> edge_free;
+  std::vector<char> vertex_on_free_edge;
+  UnionFind cells;
+  std::vector<long> component_of_root;  // dense id per union-find root, -1 if not free
+  std::size_t component_count = 0;
 };
 
 }  // namespace
@@ -65,27 +91,23 @@ std::vector<BoundarySegment> translated(const std::vector<BoundarySegment>& segm
 
 struct CoverArrangement::Impl {
   Arrangement arrangement;
-  std::vector<int> face_count;      // regions containing each face
-  std::vector<char> edge_free;      // per edge index
-  std::vector<Arrangement::Halfedge_const_handle> edge_handle;  // lexicographic direction
-  std::vector<Arrangement::Face_const_handle> face_handle;
-  std::vector<Arrangement::Vertex_const_handle> vertex_handle;
-  std::size_t free_component_count = 0;
-  mutable UnionFind cells{0};  // faces, then edges, then vertices
+  std::vector<HalfedgeH> edge_handle;  // directed lexicographically
+  std::vector<FaceH> face_handle;
+  std::vector<VertexH> vertex_handle;
+  std::array<Layer, kLayers> layers;
+  int layer_count = 1;
 
-  std::size_t face_node(Arrangement::Face_const_handle f) const { return static_cast<std::size_t>(f->data()); }
-  std::size_t edge_node(Arrangement::Halfedge_const_handle h) const { return face_handle.size() + static_cast<std::size_t>(h->data()); }
-  std::size_t vertex_node(Arrangement::Vertex_const_handle v) const {
+  std::size_t face_node(FaceH f) const { return static_cast<std::size_t>(f->data()); }
+  std::size_t edge_index(HalfedgeH h) const { return static_cast<std::size_t>(h->data()); }
+  std::size_t edge_node(HalfedgeH h) const { return face_handle.size() + edge_index(h); }
+  std::size_t vertex_node(VertexH v) const {
     return face_handle.size() + edge_handle.size() + static_cast<std::size_t>(v->data());
   }
+  std::size_t node_count() const { return face_handle.size() + edge_handle.size() + vertex_handle.size(); }
 
   // Faces on the left and right of the edge directed lexicographically.
-  static Arrangement::Face_const_handle lex_left(Arrangement::Halfedge_const_handle h) {
-    return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->face() : h->twin()->face();
-  }
-  static Arrangement::Face_const_handle lex_right(Arrangement::Halfedge_const_handle h) {
-    return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->twin()->face() : h->face();
-  }
+  static FaceH lex_left(HalfedgeH h) { return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->face() : h->twin()->face(); }
+  static FaceH lex_right(HalfedgeH h) { return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->twin()->face() : h->face(); }
 
   void index_cells() {
     int i = 0;
@@ -111,21 +133,21 @@ struct CoverArrangement::Impl {
   // Cover counts by a breadth-first walk from the unbounded face (count 0): crossing an edge
   // from its lexicographic left to its right removes the regions whose interior is on the left
   // and adds those on the right.
-  void count_cover() {
-    face_count.assign(face_handle.size(), -1);
-    std::queue<Arrangement::Face_const_handle> queue;
-    const Arrangement::Face_const_handle unbounded = arrangement.unbounded_face();
-    face_count[face_node(unbounded)] = 0;
+  void count_cover(int l) {
+    std::vector<int>& count = layers[l].face_count;
+    count.assign(face_handle.size(), -1);
+    std::queue<FaceH> queue;
+    const FaceH unbounded = arrangement.unbounded_face();
+    count[face_node(unbounded)] = 0;
     queue.push(unbounded);
-    auto visit_ccb = [&](Arrangement::Halfedge_const_handle first, int count) {
+    auto visit_ccb = [&](HalfedgeH first, int c) {
       auto h = first;
       do {
         const Sides& s = h->curve().data();
         const bool on_left = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
-        // count(h->face()) - count(twin face) = left - right if h->face() is the lex-left face.
-        const int neighbour = on_left ? count - (s.left - s.right) : count - (s.right - s.left);
+        const int neighbour = on_left ? c - (s.left[l] - s.right[l]) : c - (s.right[l] - s.left[l]);
         const auto g = h->twin()->face();
-        int& slot = face_count[face_node(g)];
+        int& slot = count[face_node(g)];
         if (slot < 0) {
           slot = neighbour;
           queue.push(g);
@@ -138,67 +160,103 @@ struct CoverArrangement::Impl {
     while (!queue.empty()) {
       const auto f = queue.front();
       queue.pop();
-      const int count = face_count[face_node(f)];
-      for (auto c = f->outer_ccbs_begin(); c != f->outer_ccbs_end(); ++c) visit_ccb(*c, count);
-      for (auto c = f->inner_ccbs_begin(); c != f->inner_ccbs_end(); ++c) visit_ccb(*c, count);
+      const int c = count[face_node(f)];
+      for (auto it = f->outer_ccbs_begin(); it != f->outer_ccbs_end(); ++it) visit_ccb(*it, c);
+      for (auto it = f->inner_ccbs_begin(); it != f->inner_ccbs_end(); ++it) visit_ccb(*it, c);
     }
-    for (int c : face_count) {
+    for (int c : count) {
       if (c < 0) throw std::logic_error("cover arrangement: a face was not reached");
     }
   }
 
   // An edge is free iff no region contains it in its interior: the regions covering its left
   // face are exactly those bounded by it on the left (DESIGN.md section 3, touching is free).
-  void label_edges_and_connect() {
-    edge_free.assign(edge_handle.size(), 0);
-    cells = UnionFind(face_handle.size() + edge_handle.size() + vertex_handle.size());
+  // A free face's boundary is free and a free edge's endpoints are free, so the free cells of
+  // positive dimension are joined along these incidences.
+  void label_and_connect(int l) {
+    Layer& layer = layers[l];
+    layer.edge_free.assign(edge_handle.size(), 0);
+    layer.vertex_on_free_edge.assign(vertex_handle.size(), 0);
+    layer.cells = UnionFind(node_count());
     for (std::size_t i = 0; i < edge_handle.size(); ++i) {
       const auto h = edge_handle[i];
       const Sides& s = h->curve().data();
-      const int left = face_count[face_node(lex_left(h))];
-      const int right = face_count[face_node(lex_right(h))];
-      if (left < s.left || right < s.right || left - s.left != right - s.right) {
+      const int left = layer.face_count[face_node(lex_left(h))];
+      const int right = layer.face_count[face_node(lex_right(h))];
+      if (left < s.left[l] || right < s.right[l] || left - s.left[l] != right - s.right[l]) {
         throw std::logic_error("cover arrangement: edge labels disagree with face counts");
       }
-      if (left != s.left) continue;
-      edge_free[i] = 1;
+      if (left != s.left[l]) continue;
+      layer.edge_free[i] = 1;
+      layer.vertex_on_free_edge[static_cast<std::size_t>(h->source()->data())] = 1;
+      layer.vertex_on_free_edge[static_cast<std::size_t>(h->target()->data())] = 1;
       const std::size_t node = edge_node(h);
-      cells.join(node, vertex_node(h->source()));
-      cells.join(node, vertex_node(h->target()));
-      if (left == 0) cells.join(node, face_node(lex_left(h)));
-      if (right == 0) cells.join(node, face_node(lex_right(h)));
+      layer.cells.join(node, vertex_node(h->source()));
+      layer.cells.join(node, vertex_node(h->target()));
+      if (left == 0) layer.cells.join(node, face_node(lex_left(h)));
+      if (right == 0) layer.cells.join(node, face_node(lex_right(h)));
     }
-    std::vector<char> root_seen(face_handle.size() + edge_handle.size() + vertex_handle.size(), 0);
+    layer.component_of_root.assign(node_count(), -1);
     auto note = [&](std::size_t node) {
-      const std::size_t r = cells.find(node);
-      if (!root_seen[r]) {
-        root_seen[r] = 1;
-        ++free_component_count;
-      }
+      const std::size_t r = layer.cells.find(node);
+      if (layer.component_of_root[r] < 0) layer.component_of_root[r] = static_cast<long>(layer.component_count++);
     };
+    // Number the unbounded component first so that its id is stable (0).
+    note(face_node(arrangement.unbounded_face()));
     for (std::size_t f = 0; f < face_handle.size(); ++f) {
-      if (face_count[f] == 0) note(f);
+      if (layer.face_count[f] == 0) note(f);
     }
     for (std::size_t e = 0; e < edge_handle.size(); ++e) {
-      if (edge_free[e]) note(face_handle.size() + e);
+      if (layer.edge_free[e]) note(face_handle.size() + e);
     }
+  }
+
+  std::optional<std::size_t> component_of_node(int l, std::size_t node) const {
+    const long id = layers[l].component_of_root[layers[l].cells.find(node)];
+    if (id < 0) return std::nullopt;
+    return static_cast<std::size_t>(id);
+  }
+
+  // The free cell (of positive dimension or a vertex on a free edge) holding p, in layer l.
+  std::optional<std::size_t> node_at(int l, const KPoint& p) const {
+    PointLocation locator(arrangement);
+    const auto located = locator.locate(p);
+    const Layer& layer = layers[l];
+    if (const auto* f = boost::get<FaceH>(&located)) {
+      if (layer.face_count[face_node(*f)] == 0) return face_node(*f);
+    } else if (const auto* h = boost::get<HalfedgeH>(&located)) {
+      if (layer.edge_free[edge_index(*h)]) return edge_node(*h);
+    } else if (const auto* v = boost::get<VertexH>(&located)) {
+      if (layer.vertex_on_free_edge[static_cast<std::size_t>((*v)->data())]) return vertex_node(*v);
+    }
+    return std::nullopt;
   }
 };
 
-CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& segments)
+CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0,
+                                   const std::vector<BoundarySegment>& layer1)
     : impl_(std::make_unique<Impl>()) {
+  impl_->layer_count = layer1.empty() ? 1 : 2;
   std::vector<Traits::Curve_2> curves;
-  curves.reserve(segments.size());
-  for (const BoundarySegment& s : segments) {
-    const CGAL::Comparison_result order = CGAL::compare_xy(s.source, s.target);
-    if (order == CGAL::EQUAL) continue;
-    const Sides sides = order == CGAL::SMALLER ? Sides{s.left, s.right} : Sides{s.right, s.left};
-    curves.emplace_back(BaseTraits::Curve_2(s.source, s.target), sides);
-  }
+  curves.reserve(layer0.size() + layer1.size());
+  auto add = [&curves](const std::vector<BoundarySegment>& segments, int l) {
+    for (const BoundarySegment& s : segments) {
+      const CGAL::Comparison_result order = CGAL::compare_xy(s.source, s.target);
+      if (order == CGAL::EQUAL) continue;
+      Sides sides;
+      sides.left[l] = order == CGAL::SMALLER ? s.left : s.right;
+      sides.right[l] = order == CGAL::SMALLER ? s.right : s.left;
+      curves.emplace_back(BaseTraits::Curve_2(s.source, s.target), sides);
+    }
+  };
+  add(layer0, 0);
+  add(layer1, 1);
   CGAL::insert(impl_->arrangement, curves.begin(), curves.end());
   impl_->index_cells();
-  impl_->count_cover();
-  impl_->label_edges_and_connect();
+  for (int l = 0; l < impl_->layer_count; ++l) {
+    impl_->count_cover(l);
+    impl_->label_and_connect(l);
+  }
 }
 
 CoverArrangement::~CoverArrangement() = default;
@@ -206,12 +264,14 @@ CoverArrangement::CoverArrangement(CoverArrangement&&) noexcept = default;
 CoverArrangement& CoverArrangement::operator=(CoverArrangement&&) noexcept = default;
 
 std::vector<BoundarySegment> CoverArrangement::union_boundary() const {
+  const Impl& m = *impl_;
+  const Layer& layer = m.layers[0];
   std::vector<BoundarySegment> out;
-  for (std::size_t i = 0; i < impl_->edge_handle.size(); ++i) {
-    if (!impl_->edge_free[i]) continue;
-    const auto h = impl_->edge_handle[i];
-    const bool left_covered = impl_->face_count[impl_->face_node(Impl::lex_left(h))] > 0;
-    const bool right_covered = impl_->face_count[impl_->face_node(Impl::lex_right(h))] > 0;
+  for (std::size_t i = 0; i < m.edge_handle.size(); ++i) {
+    if (!layer.edge_free[i]) continue;
+    const auto h = m.edge_handle[i];
+    const bool left_covered = layer.face_count[m.face_node(Impl::lex_left(h))] > 0;
+    const bool right_covered = layer.face_count[m.face_node(Impl::lex_right(h))] > 0;
     if (!left_covered && !right_covered) continue;
     out.push_back(BoundarySegment{h->source()->point(), h->target()->point(), left_covered ? 1 : 0,
                                   right_covered ? 1 : 0});
@@ -219,85 +279,115 @@ std::vector<BoundarySegment> CoverArrangement::union_boundary() const {
   return out;
 }
 
-FreeComponent CoverArrangement::component_of(const KPoint& start, bool start_free_exactly,
-                                             const std::optional<FT>& threshold_squared) const {
+std::size_t CoverArrangement::component_count() const { return impl_->layers[0].component_count; }
+std::size_t CoverArrangement::component_count_layer1() const {
+  return impl_->layer_count > 1 ? impl_->layers[1].component_count : 0;
+}
+
+std::size_t CoverArrangement::unbounded_component() const {
+  return *impl_->component_of_node(0, impl_->face_node(impl_->arrangement.unbounded_face()));
+}
+
+std::vector<ComponentSummary> CoverArrangement::components(const KPoint& centre) const {
   const Impl& m = *impl_;
-  FreeComponent out;
-  PointLocation locator(m.arrangement);
-  const auto located = locator.locate(start);
-  std::optional<std::size_t> node;
-  if (const auto* f = boost::get<Arrangement::Face_const_handle>(&located)) {
-    if (m.face_count[m.face_node(*f)] == 0) node = m.face_node(*f);
-  } else if (const auto* h = boost::get<Arrangement::Halfedge_const_handle>(&located)) {
-    const std::size_t e = static_cast<std::size_t>((*h)->data());
-    if (m.edge_free[e]) node = m.edge_node(*h);
-  } else if (const auto* v = boost::get<Arrangement::Vertex_const_handle>(&located)) {
-    // A vertex is in a free component iff some incident edge is free (a free face's boundary is
-    // free); otherwise it is free only as an isolated point, which the exact test decides.
-    auto h = (*v)->incident_halfedges();
-    const auto first = h;
-    if (!(*v)->is_isolated()) {
-      do {
-        if (m.edge_free[static_cast<std::size_t>(h->data())]) node = m.vertex_node(*v);
-        ++h;
-      } while (h != first && !node);
-    }
-  }
-  if (!node) {
-    // The start is covered here, or free only as a point all of whose surroundings are covered
-    // (a pinch that the union boundary does not keep): in both cases no motion is possible.
-    if (start_free_exactly) {
-      out.start_free = true;
-      out.bounded = true;
-      out.isolated_point = true;
-      out.area = Rational(0);
-      out.farthest_squared = Rational(0);
-    }
-    return out;
-  }
-  out.start_free = true;
-  const std::size_t root = m.cells.find(*node);
-  if (m.cells.find(m.face_node(m.arrangement.unbounded_face())) == root) {
-    out.bounded = false;
-    out.reaches_threshold = true;
-    return out;
-  }
-  out.bounded = true;
-  FT area = 0;
+  const Layer& layer = m.layers[0];
+  std::vector<ComponentSummary> out(layer.component_count);
+  std::vector<char> seen_vertex(out.size(), 0);
+  out[unbounded_component()].unbounded = true;
   for (std::size_t f = 0; f < m.face_handle.size(); ++f) {
-    if (m.face_count[f] != 0 || m.cells.find(f) != root) continue;
+    if (layer.face_count[f] != 0) continue;
+    const std::size_t c = *m.component_of_node(0, f);
+    if (out[c].unbounded) continue;
     // Every boundary cycle is traversed with the face on its left: outer counter-clockwise,
     // holes clockwise, so the shoelace sum over all of them is the face's area.
-    auto add_ccb = [&](Arrangement::Halfedge_const_handle first) {
+    FT twice_area = 0;
+    auto add_ccb = [&](HalfedgeH first) {
       auto h = first;
       do {
         const KPoint& p = h->source()->point();
         const KPoint& q = h->target()->point();
-        area += p.x() * q.y() - q.x() * p.y();
+        twice_area += p.x() * q.y() - q.x() * p.y();
         h = h->next();
       } while (h != first);
     };
     const auto face = m.face_handle[f];
-    for (auto c = face->outer_ccbs_begin(); c != face->outer_ccbs_end(); ++c) add_ccb(*c);
-    for (auto c = face->inner_ccbs_begin(); c != face->inner_ccbs_end(); ++c) add_ccb(*c);
+    for (auto it = face->outer_ccbs_begin(); it != face->outer_ccbs_end(); ++it) add_ccb(*it);
+    for (auto it = face->inner_ccbs_begin(); it != face->inner_ccbs_end(); ++it) add_ccb(*it);
+    out[c].area += twice_area / 2;
   }
-  FT farthest = 0;
-  bool any_vertex = false;
   for (std::size_t v = 0; v < m.vertex_handle.size(); ++v) {
-    if (m.cells.find(m.face_handle.size() + m.edge_handle.size() + v) != root) continue;
-    const FT d = CGAL::squared_distance(m.vertex_handle[v]->point(), start);
-    if (!any_vertex || d > farthest) farthest = d;
-    any_vertex = true;
+    if (!layer.vertex_on_free_edge[v]) continue;
+    const std::size_t c = *m.component_of_node(0, m.vertex_node(m.vertex_handle[v]));
+    if (out[c].unbounded) continue;
+    const FT d = CGAL::squared_distance(m.vertex_handle[v]->point(), centre);
+    if (!seen_vertex[c] || d > out[c].farthest_squared) out[c].farthest_squared = d;
+    seen_vertex[c] = 1;
   }
-  out.area = to_rational(area / 2);
-  out.farthest_squared = to_rational(farthest);
-  out.reaches_threshold = threshold_squared && farthest > *threshold_squared;
+  return out;
+}
+
+std::optional<std::size_t> CoverArrangement::component_at(const KPoint& p) const {
+  const auto node = impl_->node_at(0, p);
+  if (!node) return std::nullopt;
+  return impl_->component_of_node(0, *node);
+}
+
+std::vector<SharedPoint> CoverArrangement::shared_points() const {
+  const Impl& m = *impl_;
+  if (m.layer_count < 2) throw std::logic_error("shared_points needs two layers");
+  std::vector<SharedPoint> out;
+  std::map<std::pair<std::size_t, std::size_t>, bool> seen;
+  // A vertex on a free edge of each layer is free in both; every nonempty intersection of two
+  // bounded closed components contains such a vertex (a vertex of the overlay of their
+  // boundaries), so one per pair of components suffices.
+  for (std::size_t v = 0; v < m.vertex_handle.size(); ++v) {
+    if (!m.layers[0].vertex_on_free_edge[v] || !m.layers[1].vertex_on_free_edge[v]) continue;
+    const std::size_t node = m.vertex_node(m.vertex_handle[v]);
+    const std::size_t c0 = *m.component_of_node(0, node);
+    const std::size_t c1 = *m.component_of_node(1, node);
+    if (seen.emplace(std::make_pair(c0, c1), true).second) {
+      out.push_back(SharedPoint{c0, c1, m.vertex_handle[v]->point()});
+    }
+  }
+  // The unbounded components always meet beyond the last vertex.
+  const std::size_t u = m.face_node(m.arrangement.unbounded_face());
+  const std::size_t u0 = *m.component_of_node(0, u);
+  const std::size_t u1 = *m.component_of_node(1, u);
+  if (!seen.count({u0, u1})) {
+    FT x = 0;
+    FT y = 0;
+    bool any = false;
+    for (const auto& v : m.vertex_handle) {
+      if (!any || v->point().x() > x) {
+        x = v->point().x();
+        y = v->point().y();
+      }
+      any = true;
+    }
+    out.push_back(SharedPoint{u0, u1, KPoint(x + 1, y)});
+  }
+  return out;
+}
+
+std::vector<ArrangementEdge> CoverArrangement::edges_of_layer0() const {
+  std::vector<ArrangementEdge> out;
+  out.reserve(impl_->edge_handle.size());
+  for (std::size_t i = 0; i < impl_->edge_handle.size(); ++i) {
+    const auto h = impl_->edge_handle[i];
+    out.push_back(ArrangementEdge{h->source()->point(), h->target()->point(), impl_->layers[0].edge_free[i] != 0});
+  }
+  return out;
+}
+
+std::vector<KPoint> CoverArrangement::vertex_points() const {
+  std::vector<KPoint> out;
+  out.reserve(impl_->vertex_handle.size());
+  for (const auto& v : impl_->vertex_handle) out.push_back(v->point());
   return out;
 }
 
 std::size_t CoverArrangement::vertices() const { return impl_->arrangement.number_of_vertices(); }
 std::size_t CoverArrangement::edges() const { return impl_->arrangement.number_of_edges(); }
 std::size_t CoverArrangement::faces() const { return impl_->arrangement.number_of_faces(); }
-std::size_t CoverArrangement::free_components() const { return impl_->free_component_count; }
 
 }  // namespace cagecheck::detail

@@ -2,12 +2,15 @@
 // cells and their connectivity (DESIGN.md section 3). Touching is free: an edge or vertex lying
 // on region boundaries but inside none is free even when every face around it is covered, and
 // connectivity follows it.
+//
+// An arrangement has one or two layers: each segment belongs to one layer, and cover counts,
+// free cells and components are kept per layer. Two layers in one sweep give the overlay of two
+// free sets, and so the points they share (used to join the slices of neighbouring arcs,
+// DESIGN.md section 4).
 #pragma once
 
 #include "cgal_kernel.hpp"
 #include "convex_pieces.hpp"
-
-#include <cagecheck/slice.hpp>
 
 #include <memory>
 #include <optional>
@@ -32,30 +35,67 @@ void append_piece_boundary(const ConvexPiece& piece, std::vector<BoundarySegment
 std::vector<BoundarySegment> translated(const std::vector<BoundarySegment>& segments,
                                         const KVector& by);
 
+/// Summary of one free component (components of positive dimension: free faces and edges).
+struct ComponentSummary {
+  bool unbounded = false;
+  FT area = 0;              ///< exact area (bounded components only)
+  FT farthest_squared = 0;  ///< largest squared distance from the centre to a vertex (bounded)
+};
+
+/// A point shared by a component of layer 0 and a component of layer 1.
+struct SharedPoint {
+  std::size_t component0;
+  std::size_t component1;
+  KPoint point;
+};
+
+/// A cell of the arrangement (for decompositions of a component into convex pieces).
+struct ArrangementEdge {
+  KPoint source;
+  KPoint target;
+  bool free = false;
+};
+
 class CoverArrangement {
  public:
-  /// Builds the arrangement of the segments (one sweep) and labels every cell. Throws
-  /// std::logic_error if the labels are inconsistent (the input is not a set of region boundaries).
-  explicit CoverArrangement(const std::vector<BoundarySegment>& segments);
+  /// Builds the arrangement of the segments of both layers in one sweep and labels every cell.
+  /// Throws std::logic_error if the labels are inconsistent (the input is not a set of region
+  /// boundaries).
+  explicit CoverArrangement(const std::vector<BoundarySegment>& layer0,
+                            const std::vector<BoundarySegment>& layer1 = {});
   ~CoverArrangement();
   CoverArrangement(CoverArrangement&&) noexcept;
   CoverArrangement& operator=(CoverArrangement&&) noexcept;
 
-  /// The boundary of the union of the regions, slits included, as segments with left/right in
-  /// {0, 1}: the union treated as one open region.
+  /// The boundary of the union of layer 0's regions, slits included, as segments with left/right
+  /// in {0, 1}: the union treated as one open region.
   std::vector<BoundarySegment> union_boundary() const;
 
-  /// The free component of `start`. `start_free_exactly` is the exact answer to "is the start
-  /// outside every region's interior", used when the start is an isolated free point.
-  /// `threshold_squared`: escape distance squared; empty for infinity.
-  FreeComponent component_of(const KPoint& start, bool start_free_exactly,
-                             const std::optional<FT>& threshold_squared) const;
+  /// Number of components of layer 0's free set that contain a free face or a free edge; they
+  /// are numbered 0 .. count-1.
+  std::size_t component_count() const;
+  /// The component holding the unbounded face (layer 0).
+  std::size_t unbounded_component() const;
+  /// Summaries of layer 0's components, distances measured from `centre`.
+  std::vector<ComponentSummary> components(const KPoint& centre) const;
+  /// The layer-0 component that contains `p`; empty when `p` is covered or an isolated free
+  /// point (a vertex with no free edge).
+  std::optional<std::size_t> component_at(const KPoint& p) const;
+
+  /// Points free in both layers, at least one for each pair of intersecting components (layer
+  /// 0's numbering, then layer 1's). Components are closed sets; any two that intersect share a
+  /// vertex of the overlay, or are both unbounded (then a point beyond every vertex is given).
+  std::vector<SharedPoint> shared_points() const;
+  /// Number of components of layer 1 (numbering used by shared_points).
+  std::size_t component_count_layer1() const;
+
+  /// Every edge with its layer-0 free flag, and every vertex point (for a triangulation).
+  std::vector<ArrangementEdge> edges_of_layer0() const;
+  std::vector<KPoint> vertex_points() const;
 
   std::size_t vertices() const;
   std::size_t edges() const;
   std::size_t faces() const;
-  /// Components of the free set that contain a free face or a free edge.
-  std::size_t free_components() const;
 
  private:
   struct Impl;

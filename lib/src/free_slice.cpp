@@ -25,6 +25,36 @@ struct SliceGeometry {
   bool start_free_exactly = false;
 };
 
+// The start's component in one bound. `start_free_exactly` lets an isolated free start (a vertex
+// with no free edge) count as the component {start}; it is false for the inner bound, whose
+// free set must stay inside the exact one on its own evidence.
+FreeComponent start_component(const CoverArrangement& arrangement, const KPoint& start,
+                              bool start_free_exactly, const std::optional<FT>& threshold_squared) {
+  FreeComponent out;
+  const auto id = arrangement.component_at(start);
+  if (!id) {
+    if (start_free_exactly) {
+      out.start_free = true;
+      out.bounded = true;
+      out.isolated_point = true;
+      out.area = Rational(0);
+      out.farthest_squared = Rational(0);
+    }
+    return out;
+  }
+  out.start_free = true;
+  const ComponentSummary c = arrangement.components(start)[*id];
+  out.bounded = !c.unbounded;
+  if (c.unbounded) {
+    out.reaches_threshold = true;
+    return out;
+  }
+  out.area = to_rational(c.area);
+  out.farthest_squared = to_rational(c.farthest_squared);
+  out.reaches_threshold = threshold_squared && c.farthest_squared > *threshold_squared;
+  return out;
+}
+
 SliceBound compute_bound(const SliceGeometry& g, DiscBound disc, int disc_vertices) {
   std::vector<BoundarySegment> segments = g.obstacle_segments;
   // One shape per radius, translated to each centre (DESIGN.md section 3).
@@ -47,12 +77,13 @@ SliceBound compute_bound(const SliceGeometry& g, DiscBound disc, int disc_vertic
   bound.disc_vertices = disc_vertices;
   // The inner bound's start is free only if the arrangement says so: an exactly touching start
   // is covered by a circumscribed polygon, and the inner set must stay inside the exact one.
-  bound.component = arrangement.component_of(
-      g.start, disc == DiscBound::Inscribed && g.start_free_exactly, g.threshold_squared);
+  bound.component = start_component(arrangement, g.start,
+                                    disc == DiscBound::Inscribed && g.start_free_exactly,
+                                    g.threshold_squared);
   bound.arrangement_vertices = arrangement.vertices();
   bound.arrangement_edges = arrangement.edges();
   bound.arrangement_faces = arrangement.faces();
-  bound.free_components = arrangement.free_components();
+  bound.free_components = arrangement.component_count();
   return bound;
 }
 
