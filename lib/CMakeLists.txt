@@ -5,10 +5,12 @@ add_library(cagecheck
   src/rotation.cpp
   src/disc_polygon.cpp
   src/penetration.cpp
+  src/exact_bounds.cpp
   # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
   src/convex_pieces.cpp
   src/cover_arrangement.cpp
   src/cobstacle.cpp
+  src/slice_builder.cpp
   src/free_slice.cpp
   src/report.cpp
 )

@@ -2,8 +2,8 @@
 // orientation, bounded from outside (inscribed disc polygons) and inside (circumscribed).
 #include <cagecheck/slice.hpp>
 
-#include "cobstacle.hpp"
 #include "penetration.hpp"
+#include "slice_builder.hpp"
 
 #include <chrono>
 #include <map>
@@ -14,16 +14,6 @@ namespace {
 using namespace detail;
 
 Knowledge known(bool yes, bool no) { return yes ? Knowledge::Yes : (no ? Knowledge::No : Knowledge::Unknown); }
-
-// Everything about the slice that does not depend on the disc polygons.
-struct SliceGeometry {
-  const Scene& scene;
-  std::vector<ConvexPiece> reflected_body;
-  std::vector<BoundarySegment> obstacle_segments;
-  KPoint start;
-  std::optional<FT> threshold_squared;
-  bool start_free_exactly = false;
-};
 
 // The start's component in one bound. `start_free_exactly` lets an isolated free start (a vertex
 // with no free edge) count as the component {start}; it is false for the inner bound, whose
@@ -55,31 +45,19 @@ FreeComponent start_component(const CoverArrangement& arrangement, const KPoint&
   return out;
 }
 
-SliceBound compute_bound(const SliceGeometry& g, DiscBound disc, int disc_vertices) {
-  std::vector<BoundarySegment> segments = g.obstacle_segments;
-  // One shape per radius, translated to each centre (DESIGN.md section 3).
-  std::map<Rational, std::vector<BoundarySegment>> shape_of_radius;
-  for (const Robot& robot : g.scene.robots) {
-    auto it = shape_of_radius.find(robot.radius);
-    if (it == shape_of_radius.end()) {
-      it = shape_of_radius
-               .emplace(robot.radius, robot_shape_boundary(
-                                          g.reflected_body,
-                                          disc_polygon(robot.radius, disc_vertices, disc)))
-               .first;
-    }
-    const auto moved = translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN);
-    segments.insert(segments.end(), moved.begin(), moved.end());
-  }
-  const CoverArrangement arrangement(segments);
+SliceBound compute_bound(const SliceBuilder& builder, const ExactRotation& rotation,
+                         const KPoint& start, bool start_free_exactly,
+                         const std::optional<FT>& threshold_squared, DiscBound disc,
+                         int disc_vertices) {
+  const CoverArrangement arrangement(builder.segments(rotation, SliceModel{disc, 0, disc_vertices}));
   SliceBound bound;
   bound.disc = disc;
   bound.disc_vertices = disc_vertices;
   // The inner bound's start is free only if the arrangement says so: an exactly touching start
   // is covered by a circumscribed polygon, and the inner set must stay inside the exact one.
-  bound.component = start_component(arrangement, g.start,
-                                    disc == DiscBound::Inscribed && g.start_free_exactly,
-                                    g.threshold_squared);
+  bound.component = start_component(arrangement, start,
+                                    disc == DiscBound::Inscribed && start_free_exactly,
+                                    threshold_squared);
   bound.arrangement_vertices = arrangement.vertices();
   bound.arrangement_edges = arrangement.edges();
   bound.arrangement_faces = arrangement.faces();
@@ -99,31 +77,18 @@ SliceReport compute_slice(const Scene& scene, const ExactRotation& rotation,
   report.reference = scene.reference;
   report.threshold = scene.threshold;
 
-  // Body frame: the reference point at the origin.
-  PolygonWithHoles body = scene.object;
-  auto shift = [&](Ring& ring) {
-    for (Point2& p : ring) p = Point2{p.x - scene.reference.x, p.y - scene.reference.y};
-  };
-  shift(body.outer);
-  for (Ring& hole : body.holes) shift(hole);
-  const std::vector<Ring> body_triangles = triangulate(body);
-  std::vector<std::vector<Ring>> obstacle_triangles;
-  for (const Obstacle& o : scene.obstacles) obstacle_triangles.push_back(triangulate({o.vertices, {}}));
-
-  report.penetrations =
-      penetrations_at(scene, body_triangles, obstacle_triangles, rotation, scene.reference);
-
-  SliceGeometry g{scene, reflected_rotated(body_triangles, rotation), {}, to_kernel(scene.reference),
-                  std::nullopt, !report.penetrating()};
-  if (scene.threshold) g.threshold_squared = to_ft(*scene.threshold * *scene.threshold);
-  for (const auto& triangles : obstacle_triangles) {
-    const auto boundary = obstacle_shape_boundary(triangles, g.reflected_body);
-    g.obstacle_segments.insert(g.obstacle_segments.end(), boundary.begin(), boundary.end());
-  }
+  const SliceBuilder builder(scene);
+  report.penetrations = penetrations_at(scene, builder.body_triangles(), builder.obstacle_triangles(),
+                                        rotation, scene.reference);
+  const KPoint start = to_kernel(scene.reference);
+  std::optional<FT> threshold_squared;
+  if (scene.threshold) threshold_squared = to_ft(*scene.threshold * *scene.threshold);
 
   for (int m = std::max(4, options.disc_vertices);; m *= 2) {
-    report.outer = compute_bound(g, DiscBound::Inscribed, m);
-    report.inner = compute_bound(g, DiscBound::Circumscribed, m);
+    report.outer = compute_bound(builder, rotation, start, !report.penetrating(), threshold_squared,
+                                 DiscBound::Inscribed, m);
+    report.inner = compute_bound(builder, rotation, start, !report.penetrating(), threshold_squared,
+                                 DiscBound::Circumscribed, m);
     const FreeComponent& out = report.outer.component;
     const FreeComponent& in = report.inner.component;
     // inner component (inside the exact one) unbounded => exact unbounded; outer component

@@ -1,0 +1,107 @@
+#include "slice_builder.hpp"
+
+#include "cobstacle.hpp"
+#include "exact_bounds.hpp"
+
+#include <map>
+
+namespace cagecheck::detail {
+namespace {
+
+// Triangle t (counter-clockwise) with each edge line moved inward by at least `epsilon`: a
+// subset of t eroded by the epsilon-disc. Empty when the offset lines no longer enclose a
+// triangle. Each edge normal's length is bounded above by a rational, so the moved line is at
+// least epsilon inside (moving farther only shrinks the result, which keeps it a subset).
+std::optional<Ring> eroded_triangle(const Ring& t, const Rational& epsilon) {
+  if (epsilon == 0) return t;
+  // Line i through t[i], t[i+1]: a_i x + b_i y <= c_i describes the interior side.
+  struct Line { Rational a, b, c; };
+  std::array<Line, 3> lines;
+  for (int i = 0; i < 3; ++i) {
+    const Point2& p = t[i];
+    const Point2& q = t[(i + 1) % 3];
+    // Interior on the left of p -> q: outward normal (dy, -dx).
+    const Rational a = q.y - p.y;
+    const Rational b = p.x - q.x;
+    const Rational c = a * p.x + b * p.y;
+    lines[i] = Line{a, b, c - epsilon * sqrt_upper(a * a + b * b)};
+  }
+  Ring out;
+  for (int i = 0; i < 3; ++i) {
+    // Vertex i of the result: lines i-1 and i.
+    const Line& l1 = lines[(i + 2) % 3];
+    const Line& l2 = lines[i];
+    const Rational det = l1.a * l2.b - l1.b * l2.a;
+    if (det == 0) return std::nullopt;
+    out.push_back(Point2{(l1.c * l2.b - l1.b * l2.c) / det, (l1.a * l2.c - l1.c * l2.a) / det});
+  }
+  // The moved lines enclose a triangle iff it keeps the original orientation.
+  const Rational twice_area = (out[1].x - out[0].x) * (out[2].y - out[0].y) -
+                              (out[1].y - out[0].y) * (out[2].x - out[0].x);
+  if (twice_area <= 0) return std::nullopt;
+  return out;
+}
+
+}  // namespace
+
+SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
+  PolygonWithHoles body = scene.object;
+  auto shift = [&](Ring& ring) {
+    for (Point2& p : ring) p = Point2{p.x - scene.reference.x, p.y - scene.reference.y};
+  };
+  shift(body.outer);
+  for (Ring& hole : body.holes) shift(hole);
+  body_triangles_ = triangulate(body);
+  for (const Obstacle& o : scene.obstacles) obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
+  Rational max_squared = 0;
+  for (const Point2& p : body.outer) max_squared = std::max(max_squared, Rational(p.x * p.x + p.y * p.y));
+  rho_ = sqrt_upper(max_squared);
+}
+
+std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation,
+                                                    const SliceModel& model) const {
+  const std::vector<ConvexPiece> reflected = reflected_rotated(body_triangles_, rotation);
+  const bool outer = model.disc == DiscBound::Inscribed;
+  std::vector<BoundarySegment> out;
+  // Obstacles: eroded (outer) or dilated (inner) by epsilon, then summed with -R A.
+  const int dilation_vertices = std::max(8, model.disc_vertices / 2);
+  for (const auto& triangles : obstacle_triangles_) {
+    std::vector<Ring> modelled;
+    for (const Ring& t : triangles) {
+      if (outer) {
+        if (auto e = eroded_triangle(t, model.epsilon)) modelled.push_back(*e);
+      } else {
+        modelled.push_back(t);
+      }
+    }
+    if (modelled.empty()) continue;
+    std::vector<BoundarySegment> boundary;
+    if (!outer && model.epsilon > 0) {
+      const ConvexPiece grow = to_kernel(disc_polygon(model.epsilon, dilation_vertices, DiscBound::Circumscribed));
+      std::vector<ConvexPiece> grown;
+      for (const ConvexPiece& s : reflected) grown.push_back(convex_sum(s, grow));
+      boundary = obstacle_shape_boundary(modelled, grown);
+    } else {
+      boundary = obstacle_shape_boundary(modelled, reflected);
+    }
+    out.insert(out.end(), boundary.begin(), boundary.end());
+  }
+  // Robots: one shape per modelled radius, translated to each centre (DESIGN.md section 3).
+  std::map<Rational, std::vector<BoundarySegment>> shape_of_radius;
+  for (const Robot& robot : scene_.robots) {
+    const Rational radius = outer ? Rational(robot.radius - model.epsilon) : Rational(robot.radius + model.epsilon);
+    if (radius <= 0) continue;  // shrunk away: no constraint in the outer set
+    auto it = shape_of_radius.find(radius);
+    if (it == shape_of_radius.end()) {
+      it = shape_of_radius
+               .emplace(radius, robot_shape_boundary(
+                                    reflected, disc_polygon(radius, model.disc_vertices, model.disc)))
+               .first;
+    }
+    const auto moved = translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN);
+    out.insert(out.end(), moved.begin(), moved.end());
+  }
+  return out;
+}
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,47 @@
+// The boundary segments of one slice's C-obstacles, for a fixed exact rotation and a model of
+// the robots and obstacles (DESIGN.md sections 3 and 4). Shared by `slice` and `verify`.
+#pragma once
+
+#include "cover_arrangement.hpp"
+
+#include <cagecheck/disc_polygon.hpp>
+#include <cagecheck/rotation.hpp>
+#include <cagecheck/scene.hpp>
+
+#include <vector>
+
+namespace cagecheck::detail {
+
+/// How robots and obstacles are modelled in a slice that must hold for every orientation of an
+/// arc around the sample (DESIGN.md section 4, Lemma: points move at most epsilon):
+/// - outer (Inscribed): robots of radius r - epsilon as inscribed polygons (dropped when
+///   r <= epsilon), obstacles eroded by epsilon: a free set containing F(theta);
+/// - inner (Circumscribed): robots of radius r + epsilon as circumscribed polygons, obstacles
+///   dilated by a circumscribed epsilon-polygon: a free set inside F(theta).
+/// epsilon = 0 gives the two bounds of the exact slice at the sample.
+struct SliceModel {
+  DiscBound disc = DiscBound::Inscribed;
+  Rational epsilon{0};
+  int disc_vertices = 32;
+};
+
+class SliceBuilder {
+ public:
+  explicit SliceBuilder(const Scene& scene);
+
+  /// All C-obstacle boundary segments of the slice at `rotation` under `model`.
+  std::vector<BoundarySegment> segments(const ExactRotation& rotation, const SliceModel& model) const;
+
+  const std::vector<Ring>& body_triangles() const { return body_triangles_; }
+  const std::vector<std::vector<Ring>>& obstacle_triangles() const { return obstacle_triangles_; }
+  /// A rational upper bound on the object's radius about its reference point (rho, section 4).
+  const Rational& rho() const { return rho_; }
+
+ private:
+  const Scene& scene_;
+  std::vector<Ring> body_triangles_;  // object in its body frame, reference at the origin
+  std::vector<std::vector<Ring>> obstacle_triangles_;
+  Rational rho_;
+};
+
+}  // namespace cagecheck::detail
