@@ -6,13 +6,20 @@ add_library(cagecheck
   src/disc_polygon.cpp
   src/penetration.cpp
   src/exact_bounds.cpp
+  src/tiling_check.cpp
+  src/witness_validator.cpp
   # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
   src/convex_pieces.cpp
   src/cover_arrangement.cpp
   src/cobstacle.cpp
   src/slice_builder.cpp
   src/free_slice.cpp
+  src/escape_path.cpp
+  src/certified_verifier.cpp
+  src/sampled_verifier.cpp
+  src/verify.cpp
   src/report.cpp
+  src/verify_report.cpp
 )
 add_library(cagecheck::cagecheck ALIAS cagecheck)
 target_include_directories(cagecheck PUBLIC

@@ -1,6 +1,6 @@
 # Wang & Kumar, Fig. 11 (stage V): the four robots after the search, in object closure.
-# The paper gives no coordinates. The stage IV formation moved in to distance 2.0: every slice
-# sampled every 5 degrees is bounded, while the star still turns freely inside the formation.
+# The paper gives no coordinates. The stage IV formation moved in to distance 1.9: caged (proven
+# by `cagecheck verify`), while the star still turns a full circle inside the formation.
 name: paper fig. 11, four robots in object closure (stage V)
 object:
   vertices:
@@ -17,7 +17,7 @@ object:
     - [0.584, -0.812]
     - [0.565, -0.255]
 robots:
-  - {center: [1.984, 0.25], radius: 0.6}
-  - {center: [-0.25, 1.984], radius: 0.6}
-  - {center: [-1.984, -0.25], radius: 0.6}
-  - {center: [0.25, -1.984], radius: 0.6}
+  - {center: [1.885, 0.238], radius: 0.6}
+  - {center: [-0.238, 1.885], radius: 0.6}
+  - {center: [-1.885, -0.238], radius: 0.6}
+  - {center: [0.238, -1.885], radius: 0.6}

@@ -2,7 +2,7 @@
 # The paper gives no coordinates. Same six-lobed star as in fig10-twenty-robots.yaml; four robots
 # of radius 0.6 at distance 2.1 from its centre, clear of it at every orientation. At theta = 0
 # the lobes block the gaps (the slice is bounded); turned by 5 to 25 degrees the slices are
-# unbounded: the robots must search (spin) for a closed formation.
+# unbounded, and the star escapes (`cagecheck verify`): the robots must search for closure.
 name: paper fig. 11, four robots trapping the current orientation only (stage IV)
 object:
   vertices:

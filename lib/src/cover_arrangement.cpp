@@ -326,6 +326,23 @@ std::vector<ComponentSummary> CoverArrangement::components(const KPoint& centre)
   return out;
 }
 
+KPoint CoverArrangement::farthest_vertex(std::size_t component, const KPoint& centre) const {
+  const Impl& m = *impl_;
+  std::optional<KPoint> best;
+  FT best_d = 0;
+  for (std::size_t v = 0; v < m.vertex_handle.size(); ++v) {
+    if (!m.layers[0].vertex_on_free_edge[v]) continue;
+    if (*m.component_of_node(0, m.vertex_node(m.vertex_handle[v])) != component) continue;
+    const FT d = CGAL::squared_distance(m.vertex_handle[v]->point(), centre);
+    if (!best || d > best_d) {
+      best = m.vertex_handle[v]->point();
+      best_d = d;
+    }
+  }
+  if (!best) throw std::logic_error("farthest_vertex: component without vertices");
+  return *best;
+}
+
 std::optional<std::size_t> CoverArrangement::component_at(const KPoint& p) const {
   const auto node = impl_->node_at(0, p);
   if (!node) return std::nullopt;

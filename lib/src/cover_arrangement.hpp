@@ -78,6 +78,8 @@ class CoverArrangement {
   std::size_t unbounded_component() const;
   /// Summaries of layer 0's components, distances measured from `centre`.
   std::vector<ComponentSummary> components(const KPoint& centre) const;
+  /// A vertex of layer-0 component `component` farthest from `centre` (bounded components).
+  KPoint farthest_vertex(std::size_t component, const KPoint& centre) const;
   /// The layer-0 component that contains `p`; empty when `p` is covered or an isolated free
   /// point (a vertex with no free edge).
   std::optional<std::size_t> component_at(const KPoint& p) const;

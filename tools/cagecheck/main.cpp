@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 
 namespace {
@@ -56,6 +58,74 @@ int run_slice(const SliceArgs& args) {
   return kExitOk;
 }
 
+struct VerifyArgs {
+  std::string scene;
+  bool json = false;
+  std::string threshold;
+  std::string mode = "certified";
+  cagecheck::VerifyOptions options;
+  std::string witness;
+  std::string output;
+};
+
+int run_verify(VerifyArgs args) {
+  if (!args.threshold.empty()) {
+    const cagecheck::ParsedNumber t = cagecheck::parse_exact_number(args.threshold);
+    if (t.non_finite && (args.threshold == "inf" || args.threshold == ".inf")) {
+      args.options.threshold_infinite = true;
+    } else if (!t.value || *t.value <= 0) {
+      std::cerr << "cagecheck verify: --threshold: expected a positive number or inf\n";
+      return kExitUsage;
+    } else {
+      args.options.threshold = *t.value;
+    }
+  }
+  args.options.mode = args.mode == "sampled" ? cagecheck::VerifyMode::Sampled : cagecheck::VerifyMode::Certified;
+  const cagecheck::Scene scene = cagecheck::load_scene_file(args.scene);
+  const cagecheck::VerifyReport report = cagecheck::verify(scene, args.options);
+  if (!args.witness.empty()) {
+    if (report.witness) {
+      cagecheck::cli::write_file_atomically(args.witness, cagecheck::witness_json(*report.witness));
+    } else {
+      std::cerr << "cagecheck verify: no witness to write (verdict " << cagecheck::verdict_name(report.verdict) << ")\n";
+    }
+  }
+  emit(args.json ? cagecheck::verify_report_json(report)
+                 : "scene            " + scene.source + "\n" + cagecheck::verify_report_text(report),
+       args.output);
+  return cagecheck::verdict_exit_code(report.verdict);
+}
+
+int run_validate(const std::string& scene_path, const std::string& witness_path, const std::string& threshold) {
+  const cagecheck::Scene scene = cagecheck::load_scene_file(scene_path);
+  std::ifstream in(witness_path);
+  if (!in) {
+    std::cerr << "error: " << witness_path << ": cannot open the file\n";
+    return kExitInvalidInput;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  cagecheck::EscapeWitness witness;
+  try {
+    witness = cagecheck::witness_from_json(text.str());
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << witness_path << ": " << e.what() << "\n";
+    return kExitInvalidInput;
+  }
+  std::optional<cagecheck::Rational> d = scene.threshold;
+  if (!threshold.empty()) {
+    const cagecheck::ParsedNumber t = cagecheck::parse_exact_number(threshold);
+    if (t.non_finite) d.reset(); else if (t.value) d = *t.value;
+  }
+  const cagecheck::WitnessCheck check = cagecheck::validate_witness(scene, witness, d);
+  if (check.valid) {
+    std::cout << "valid: the witness is a collision-free escape (" << witness.poses.size() << " poses)\n";
+    return kExitOk;
+  }
+  std::cout << "rejected: " << check.problem << "\n";
+  return 1;
+}
+
 int run_check(const std::string& path) {
   const cagecheck::Scene scene = cagecheck::load_scene_file(path);
   std::cout << path << ": valid scene: object with " << scene.object.outer.size() << " vertices and "
@@ -93,6 +163,42 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(4, 1 << 16));
   slice_cmd->add_option("-o,--output", slice.output, "Write the report to this file instead of stdout");
 
+  VerifyArgs verify;
+  CLI::App* verify_cmd = app.add_subcommand(
+      "verify", "Is the object caged? Certified over every orientation (DESIGN.md section 4)");
+  verify_cmd->add_option("scene", verify.scene, "Scene file (YAML or JSON)")->required();
+  verify_cmd->add_flag("--json", verify.json, "Print the report as JSON");
+  verify_cmd->add_option("--threshold", verify.threshold, "Escape distance d (overrides the scene's; inf for infinity)");
+  verify_cmd->add_option("--mode", verify.mode, "certified (proofs) or sampled (the paper's Prop. 2 at samples)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"certified", "sampled"}));
+  verify_cmd->add_option("--slices", verify.options.slices, "Sampled mode: number of sample orientations")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
+  verify_cmd->add_option("--initial-arcs", verify.options.initial_arcs, "Certified mode: arcs of the first partition")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1 << 20));
+  verify_cmd->add_option("--max-arcs", verify.options.max_arcs, "Certified mode: refinement stops at this many arcs")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1 << 22));
+  verify_cmd->add_option("--time-limit", verify.options.time_limit, "Seconds before answering undecided")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  verify_cmd->add_option("--disc-vertices", verify.options.disc_vertices, "Corners of the first disc polygons")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1 << 16));
+  verify_cmd->add_option("--max-disc-vertices", verify.options.max_disc_vertices, "Disc polygons are refined up to this")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1 << 16));
+  verify_cmd->add_option("--witness", verify.witness, "Write the escape witness (exact) to this file");
+  verify_cmd->add_option("-o,--output", verify.output, "Write the report to this file instead of stdout");
+
+  std::string validate_scene, validate_witness, validate_threshold;
+  CLI::App* validate_cmd = app.add_subcommand("validate", "Check an escape witness file with the independent validator");
+  validate_cmd->add_option("scene", validate_scene, "Scene file")->required();
+  validate_cmd->add_option("witness", validate_witness, "Witness file written by verify --witness")->required();
+  validate_cmd->add_option("--threshold", validate_threshold, "Escape distance d (overrides the scene's; inf for infinity)");
+
   std::string check_path;
   CLI::App* check_cmd = app.add_subcommand("check", "Read and validate a scene file");
   check_cmd->add_option("scene", check_path, "Scene file (YAML or JSON)")->required();
@@ -107,6 +213,8 @@ int main(int argc, char** argv) {
   try {
     if (*slice_cmd) return run_slice(slice);
     if (*check_cmd) return run_check(check_path);
+    if (*verify_cmd) return run_verify(verify);
+    if (*validate_cmd) return run_validate(validate_scene, validate_witness, validate_threshold);
   } catch (const cagecheck::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitInvalidInput;

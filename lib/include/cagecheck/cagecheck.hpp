@@ -8,3 +8,5 @@
 #include <cagecheck/scene.hpp>
 #include <cagecheck/scene_io.hpp>
 #include <cagecheck/slice.hpp>
+#include <cagecheck/verify.hpp>
+#include <cagecheck/witness.hpp>

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cagecheck/slice.hpp>
+#include <cagecheck/verify.hpp>
+#include <cagecheck/witness.hpp>
 
 #include <string>
 
@@ -12,5 +14,17 @@ std::string slice_report_json(const SliceReport& report);
 
 /// The slice report as text for people.
 std::string slice_report_text(const SliceReport& report);
+
+/// The verify report as a JSON document (keys documented in docs/cli.md: a contract).
+std::string verify_report_json(const VerifyReport& report);
+
+/// The verify report as text for people.
+std::string verify_report_text(const VerifyReport& report);
+
+/// An escape witness as JSON with exact coordinates and rotations (the `--witness` file).
+std::string witness_json(const EscapeWitness& witness);
+
+/// Reads a witness written by witness_json. Throws std::runtime_error naming what is wrong.
+EscapeWitness witness_from_json(const std::string& text);
 
 }  // namespace cagecheck

@@ -1,0 +1,75 @@
+// Object closure over every orientation: `cagecheck verify` (DESIGN.md sections 1 and 4).
+#pragma once
+
+#include <cagecheck/scene.hpp>
+#include <cagecheck/slice.hpp>
+#include <cagecheck/witness.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cagecheck {
+
+/// The answer (DESIGN.md section 1). Exit codes of the CLI: caged 0, escapes 1, invalid 2,
+/// undecided 3, immobilized 4.
+enum class Verdict { Caged, Escapes, Invalid, Undecided, Immobilized };
+
+/// `certified` proves its answers for every orientation; `sampled` is the paper's Proposition 2
+/// taken literally (slices every 360/K degrees) and proves nothing between samples.
+enum class VerifyMode { Certified, Sampled };
+
+/// Options of `verify`; each maps to one CLI flag (docs/cli.md).
+struct VerifyOptions {
+  VerifyMode mode = VerifyMode::Certified;
+  std::optional<Rational> threshold;  ///< overrides the scene's threshold when set
+  bool threshold_infinite = false;    ///< overrides the scene's threshold with infinity
+  int slices = 360;                   ///< sampled mode: number of sample orientations K
+  int initial_arcs = 32;              ///< certified mode: arcs of the first partition
+  int max_arcs = 4096;                ///< certified mode: refinement stops here
+  double time_limit = 60.0;           ///< seconds; then `undecided`
+  int disc_vertices = 32;             ///< corners of the first disc polygons
+  int max_disc_vertices = 256;        ///< the disc polygons are refined up to this many corners
+};
+
+/// What `verify` found, with its evidence.
+struct VerifyReport {
+  Verdict verdict = Verdict::Undecided;
+  VerifyMode mode = VerifyMode::Certified;
+  Point2 reference;
+  std::optional<Rational> threshold;  ///< the threshold used; empty for infinity
+  std::size_t arcs = 0;               ///< arcs (certified) or sample slices (sampled) used
+  int disc_vertices = 0;              ///< corners of the disc polygons used last
+  double seconds = 0.0;
+  std::string reason;  ///< why undecided or invalid; what sampled mode does not prove
+
+  std::vector<Penetration> penetrations;  ///< invalid: what the object overlaps at its pose
+
+  // caged / immobilized: reachable orientations (radians relative to the file's pose, rigorous
+  // outer bounds) and how far the reference point can move (lower and upper bounds).
+  bool full_turn = false;
+  double orientation_min = 0.0;
+  double orientation_max = 0.0;
+  double max_displacement_lower = 0.0;
+  double max_displacement_upper = 0.0;
+
+  /// escapes: the validated escape path.
+  std::optional<EscapeWitness> witness;
+
+  /// undecided: the width of the finest arc (radians) and its epsilon bound, a measure of how
+  /// close to critical the scene is (proofs still disagree at this resolution).
+  double finest_arc = 0.0;
+  double finest_epsilon = 0.0;
+};
+
+/// Decides object closure for the scene. Never throws for a valid scene except on internal
+/// errors (std::logic_error).
+VerifyReport verify(const Scene& scene, const VerifyOptions& options = {});
+
+/// Lower-case name of a verdict: "caged", "escapes", "invalid", "undecided", "immobilized".
+const char* verdict_name(Verdict verdict);
+
+/// The CLI exit code of a verdict.
+int verdict_exit_code(Verdict verdict);
+
+}  // namespace cagecheck

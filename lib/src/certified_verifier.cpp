@@ -1,0 +1,430 @@
+#include "certified_verifier.hpp"
+
+#include "cover_arrangement.hpp"
+#include "escape_path.hpp"
+#include "exact_bounds.hpp"
+#include "slice_builder.hpp"
+
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+#include <memory>
+#include <queue>
+#include <set>
+
+namespace cagecheck::detail {
+namespace {
+
+// An upper bound of 2 pi: arcs cover [0, kTwoPiUp], which covers the circle.
+const double kTwoPiUp = std::nextafter(2 * M_PI, std::numeric_limits<double>::infinity());
+// Relative and absolute slack added to the planner's epsilon so that the validator's own,
+// tighter computation from the same angles never exceeds it.
+const Rational kRhoSlack(1000000001, 1000000000);
+constexpr double kAngleSlack = 1e-12;
+
+enum Model { kOuter = 0, kInner = 1 };
+
+// One slice under one model, with its components' summaries measured from the start.
+struct SliceData {
+  explicit SliceData(std::vector<BoundarySegment> segments) : arrangement(std::move(segments)) {}
+  CoverArrangement arrangement;
+  std::vector<BoundarySegment> boundary;
+  std::vector<ComponentSummary> components;
+  std::vector<char> escaping;
+};
+
+// An arc [lo, hi] with its exact sample, or the start slice (lo = hi = 0, epsilon 0).
+struct ArcRecord {
+  double lo = 0;
+  double hi = 0;
+  ExactRotation sample;
+  Rational epsilon{0};
+  int disc_vertices = 0;
+  std::array<std::unique_ptr<SliceData>, 2> slice;
+};
+
+struct Link {
+  std::size_t from_component;
+  std::size_t to_component;
+  KPoint point;
+};
+
+struct Node {
+  std::size_t record;
+  std::size_t component;
+};
+
+struct Search {
+  std::vector<Node> nodes;
+  std::vector<long> parent;
+  std::vector<KPoint> via;     // point shared with the parent (the start: p0)
+  long escaping_node = -1;     // first node found that is unbounded or reaches the threshold
+  bool start_found = false;
+};
+
+class Engine {
+ public:
+  Engine(const Scene& scene, const VerifyOptions& options, const std::optional<Rational>& threshold,
+         std::chrono::steady_clock::time_point started)
+      : scene_(scene), options_(options), threshold_(threshold), started_(started), builder_(scene),
+        p0_(to_kernel(scene.reference)), disc_vertices_(std::max(8, options.disc_vertices)) {
+    if (threshold_) threshold_squared_ = to_ft(*threshold_ * *threshold_);
+    rho_planner_ = builder_.rho() * kRhoSlack;
+    for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
+    records_.emplace_back();  // the start slice: theta = 0 exactly, epsilon = 0
+    const int n = std::max(4, options.initial_arcs);
+    for (int k = 0; k < n; ++k) add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n);
+  }
+
+  VerifyReport run() {
+    VerifyReport report;
+    report.mode = VerifyMode::Certified;
+    report.reference = scene_.reference;
+    report.threshold = threshold_;
+    try {
+      for (;;) {
+        report.arcs = order_.size();
+        report.disc_vertices = disc_vertices_;
+        index_positions();
+        const Search outer = search(kOuter, false);
+        if (!outer.start_found) {
+          report.verdict = Verdict::Undecided;
+          report.reason = "the start is an isolated free point in every slice around theta = 0";
+          return report;
+        }
+        if (outer.escaping_node < 0) return caged(outer, report);
+        const Search inner = search(kInner, true);
+        if (inner.escaping_node >= 0) return escapes(inner, report);
+        const std::set<std::size_t> reached = records_of(outer);
+        const std::string limit = refine(reached);
+        if (!limit.empty()) {
+          report.verdict = Verdict::Undecided;
+          report.reason = limit;
+          if (!inner.start_found) {
+            report.reason += "; the object touches a robot or obstacle at its pose, so the inner "
+                             "bound cannot start there and no escape can be proven";
+          }
+          finest(report);
+          return report;
+        }
+      }
+    } catch (const TimeLimitReached&) {
+      report.verdict = Verdict::Undecided;
+      report.reason = "time limit of " + std::to_string(options_.time_limit) + " s reached";
+      report.arcs = order_.size();
+      finest(report);
+      return report;
+    }
+  }
+
+ private:
+  const Scene& scene_;
+  VerifyOptions options_;
+  std::optional<Rational> threshold_;
+  std::optional<FT> threshold_squared_;
+  std::chrono::steady_clock::time_point started_;
+  SliceBuilder builder_;
+  KPoint p0_;
+  Rational rho_planner_;
+  double max_radius_ = 0;
+  int disc_vertices_;
+  std::deque<ArcRecord> records_;      // records_[0] is the start slice
+  std::vector<std::size_t> order_;     // current arcs, by angle
+  std::map<std::size_t, std::size_t> position_;
+  std::map<std::tuple<std::size_t, std::size_t, int>, std::vector<Link>> links_;
+
+  void check_time() const {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (elapsed > options_.time_limit) throw TimeLimitReached{};
+  }
+
+  // A new arc: its sample is the exact rotation nearest the middle within a quarter of its
+  // width (so inside it), and epsilon >= rho * delta bounds how far any body point moves between
+  // the sample and any angle of the arc (DESIGN.md section 4, Lemma).
+  std::size_t add_arc(double lo, double hi) {
+    ArcRecord r;
+    r.lo = lo;
+    r.hi = hi;
+    const double width = hi - lo;
+    r.sample = rotation_near(lo + 0.5 * width, std::clamp(0.25 * width, 1e-15, 0.1));
+    double delta = std::max(hi - r.sample.angle_lower, r.sample.angle_upper - lo);
+    delta = std::nextafter(delta + kAngleSlack, std::numeric_limits<double>::infinity());
+    r.epsilon = rho_planner_ * Rational(delta);
+    records_.push_back(std::move(r));
+    order_.push_back(records_.size() - 1);
+    std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return records_[a].lo < records_[b].lo; });
+    return records_.size() - 1;
+  }
+
+  void index_positions() {
+    position_.clear();
+    for (std::size_t i = 0; i < order_.size(); ++i) position_[order_[i]] = i;
+  }
+
+  const SliceData& slice(std::size_t record, int model) {
+    ArcRecord& r = records_[record];
+    if (r.disc_vertices != disc_vertices_) {
+      r.slice[0].reset();
+      r.slice[1].reset();
+      r.disc_vertices = disc_vertices_;
+    }
+    if (!r.slice[model]) {
+      check_time();
+      const SliceModel m{model == kOuter ? DiscBound::Inscribed : DiscBound::Circumscribed, r.epsilon, disc_vertices_};
+      auto data = std::make_unique<SliceData>(builder_.segments(r.sample, m));
+      data->boundary = data->arrangement.union_boundary();
+      data->components = data->arrangement.components(p0_);
+      for (const ComponentSummary& c : data->components) {
+        data->escaping.push_back(c.unbounded || (threshold_squared_ && c.farthest_squared > *threshold_squared_));
+      }
+      r.slice[model] = std::move(data);
+    }
+    return *r.slice[model];
+  }
+
+  // Points shared by components of two neighbouring slices (one sweep of both boundaries).
+  const std::vector<Link>& links(std::size_t a, std::size_t b, int model) {
+    const auto key = std::make_tuple(a, b, model);
+    if (auto it = links_.find(key); it != links_.end()) return it->second;
+    const SliceData& sa = slice(a, model);
+    const SliceData& sb = slice(b, model);
+    check_time();
+    const CoverArrangement both(sa.boundary, sb.boundary);
+    std::vector<Link> out;
+    std::map<std::size_t, std::optional<std::size_t>> map_a, map_b;
+    std::set<std::pair<std::size_t, std::size_t>> seen;
+    for (const SharedPoint& sp : both.shared_points()) {
+      auto ca = map_a.find(sp.component0);
+      if (ca == map_a.end()) ca = map_a.emplace(sp.component0, sa.arrangement.component_at(sp.point)).first;
+      auto cb = map_b.find(sp.component1);
+      if (cb == map_b.end()) cb = map_b.emplace(sp.component1, sb.arrangement.component_at(sp.point)).first;
+      if (!ca->second || !cb->second) continue;
+      if (seen.insert({*ca->second, *cb->second}).second) out.push_back(Link{*ca->second, *cb->second, sp.point});
+    }
+    return links_.emplace(key, std::move(out)).first->second;
+  }
+
+  std::vector<std::size_t> neighbours(std::size_t record) const {
+    const std::size_t n = order_.size();
+    if (record == 0) return {order_.front(), order_.back()};
+    const std::size_t p = position_.at(record);
+    std::vector<std::size_t> out{order_[(p + n - 1) % n], order_[(p + 1) % n]};
+    if (p == 0 || p + 1 == n) out.push_back(0);
+    return out;
+  }
+
+  // Breadth-first search of the component graph of one model from the start's component.
+  Search search(int model, bool stop_at_escape) {
+    Search s;
+    std::map<std::pair<std::size_t, std::size_t>, long> id;
+    auto visit = [&](std::size_t record, std::size_t component, long parent, const KPoint& via) {
+      if (id.count({record, component})) return;
+      id[{record, component}] = static_cast<long>(s.nodes.size());
+      s.nodes.push_back(Node{record, component});
+      s.parent.push_back(parent);
+      s.via.push_back(via);
+      if (s.escaping_node < 0 && slice(record, model).escaping[component]) s.escaping_node = static_cast<long>(s.nodes.size()) - 1;
+    };
+    if (const auto c = slice(0, model).arrangement.component_at(p0_)) {
+      visit(0, *c, -1, p0_);
+    } else if (model == kOuter) {
+      // An isolated free start (a grasp at theta = 0): any motion starts by turning, inside the
+      // arcs that hold theta = 0.
+      for (std::size_t r : {order_.front(), order_.back()}) {
+        if (const auto c2 = slice(r, model).arrangement.component_at(p0_)) visit(r, *c2, -1, p0_);
+      }
+    }
+    s.start_found = !s.nodes.empty();
+    for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+      if (stop_at_escape && s.escaping_node >= 0) break;
+      const Node n = s.nodes[i];
+      for (std::size_t other : neighbours(n.record)) {
+        const bool forward = n.record < other;
+        const auto& ls = forward ? links(n.record, other, model) : links(other, n.record, model);
+        for (const Link& l : ls) {
+          const std::size_t mine = forward ? l.from_component : l.to_component;
+          const std::size_t theirs = forward ? l.to_component : l.from_component;
+          if (mine == n.component) visit(other, theirs, static_cast<long>(i), l.point);
+        }
+      }
+    }
+    return s;
+  }
+
+  std::set<std::size_t> records_of(const Search& s) const {
+    std::set<std::size_t> out;
+    for (const Node& n : s.nodes) {
+      if (n.record != 0) out.insert(n.record);
+    }
+    return out;
+  }
+
+  // Splits the arcs the outer graph reaches (the motion, if any, happens there) and refines the
+  // disc polygons when their error would dominate epsilon. Returns the limit that stopped it.
+  std::string refine(const std::set<std::size_t>& reached) {
+    if (order_.size() + reached.size() > static_cast<std::size_t>(options_.max_arcs)) {
+      return "arc limit of " + std::to_string(options_.max_arcs) + " reached";
+    }
+    double widest_split = 0;
+    for (std::size_t r : reached) widest_split = std::max(widest_split, records_[r].hi - records_[r].lo);
+    if (widest_split < 1e-9) return "orientation resolution limit (arcs of 1e-9 rad) reached";
+    for (std::size_t r : reached) {
+      const double lo = records_[r].lo;
+      const double hi = records_[r].hi;
+      order_.erase(std::find(order_.begin(), order_.end(), r));
+      const double mid = lo + 0.5 * (hi - lo);
+      add_arc(lo, mid);
+      add_arc(mid, hi);
+    }
+    // Disc polygon error r (1 - cos(pi/m)) against the new arcs' epsilon ~ rho * width / 2.
+    const double polygon_error = max_radius_ * (1 - std::cos(M_PI / disc_vertices_));
+    const double eps_estimate = to_double(builder_.rho()) * 0.25 * widest_split;
+    if (polygon_error > eps_estimate && disc_vertices_ * 2 <= options_.max_disc_vertices) {
+      disc_vertices_ *= 2;
+      links_.clear();
+    }
+    return {};
+  }
+
+  void finest(VerifyReport& report) const {
+    double width = std::numeric_limits<double>::infinity();
+    Rational eps = 0;
+    for (std::size_t r : order_) {
+      if (records_[r].hi - records_[r].lo < width) {
+        width = records_[r].hi - records_[r].lo;
+        eps = records_[r].epsilon;
+      }
+    }
+    report.finest_arc = width;
+    report.finest_epsilon = to_double(eps);
+  }
+
+  // Caged: no outer component reached is unbounded or reaches the threshold. The arcs reached
+  // bound the orientations, the components the displacement; the inner graph gives lower bounds.
+  VerifyReport caged(const Search& outer, VerifyReport report) {
+    const std::set<std::size_t> reached = records_of(outer);
+    report.verdict = Verdict::Caged;
+    report.full_turn = reached.size() == order_.size();
+    if (!report.full_turn) {
+      // The reached arcs form one cyclic run holding the first and last arcs.
+      const std::size_t n = order_.size();
+      std::size_t e = 0;
+      while (e + 1 < n && reached.count(order_[e + 1])) ++e;
+      std::size_t b = n - 1;
+      while (b > 0 && reached.count(order_[b - 1])) --b;
+      report.orientation_max = records_[order_[e]].hi;
+      report.orientation_min = std::nextafter(records_[order_[b]].lo - kTwoPiUp, -std::numeric_limits<double>::infinity());
+    } else {
+      report.orientation_min = -M_PI;
+      report.orientation_max = M_PI;
+    }
+    FT far = 0;
+    for (const Node& n : outer.nodes) far = std::max(far, slice(n.record, kOuter).components[n.component].farthest_squared);
+    report.max_displacement_upper = upward(sqrt_upper(to_rational(far)));
+    const Search inner = search(kInner, false);
+    FT near = 0;
+    for (const Node& n : inner.nodes) near = std::max(near, slice(n.record, kInner).components[n.component].farthest_squared);
+    report.max_displacement_lower = to_double(sqrt_lower(to_rational(near)));
+    if (report.max_displacement_lower > 0) {
+      report.max_displacement_lower = std::nextafter(report.max_displacement_lower, 0.0);
+    }
+    const bool isolated = !slice(0, kOuter).arrangement.component_at(p0_);
+    if (isolated) report.verdict = Verdict::Immobilized;
+    return report;
+  }
+
+  static double upward(const Rational& x) {
+    const double d = to_double(x);
+    return Rational(d) >= x ? d : std::nextafter(d, std::numeric_limits<double>::infinity());
+  }
+
+  // Radius, about the start, beyond which nothing is met: every arrangement vertex, robot and
+  // obstacle is nearer; the validator's M + rho is below it.
+  FT far_distance(const SliceData& s) const {
+    Rational reach = builder_.rho() + 1;
+    for (const Robot& r : scene_.robots) {
+      const Rational dx = r.center.x - scene_.reference.x, dy = r.center.y - scene_.reference.y;
+      reach = std::max(reach, Rational(sqrt_upper(dx * dx + dy * dy) + r.radius + builder_.rho() + 1));
+    }
+    for (const Obstacle& o : scene_.obstacles) {
+      for (const Point2& p : o.vertices) {
+        const Rational dx = p.x - scene_.reference.x, dy = p.y - scene_.reference.y;
+        reach = std::max(reach, Rational(sqrt_upper(dx * dx + dy * dy) + builder_.rho() + 1));
+      }
+    }
+    if (threshold_) reach = std::max(reach, Rational(*threshold_ + 1));
+    FT out = to_ft(reach);
+    for (const KPoint& v : s.arrangement.vertex_points()) {
+      out = std::max({out, CGAL::abs(v.x() - p0_.x()) + 1, CGAL::abs(v.y() - p0_.y()) + 1});
+    }
+    return out;
+  }
+
+  // The escape witness along the inner graph's path, validated before it is reported.
+  VerifyReport escapes(const Search& inner, VerifyReport report) {
+    std::vector<long> chain;
+    for (long n = inner.escaping_node; n >= 0; n = inner.parent[static_cast<std::size_t>(n)]) chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    EscapeWitness w;
+    w.poses.push_back(WitnessPose{scene_.reference, identity_rotation(), 0.0});
+    KPoint at = p0_;
+    double theta = 0;
+    auto estimate = [&](std::size_t record) { return record == 0 ? 0.0 : records_[record].sample.angle_estimate(); };
+    auto translate = [&](std::size_t record, std::size_t component, const KPoint& to, const FT& half) {
+      const auto waypoints = path_in_component(slice(record, kInner).arrangement, component, at, to, p0_, half);
+      if (!waypoints) throw std::logic_error("no path inside an inner component");
+      for (std::size_t i = 1; i < waypoints->size(); ++i) {
+        w.poses.push_back(WitnessPose{to_point((*waypoints)[i]), records_[record].sample, theta});
+        w.splits.push_back(std::nan(""));
+      }
+      at = to;
+    };
+    for (std::size_t j = 0; j < chain.size(); ++j) {
+      const Node n = inner.nodes[static_cast<std::size_t>(chain[j])];
+      if (j > 0) {
+        const Node prev = inner.nodes[static_cast<std::size_t>(chain[j - 1])];
+        const KPoint q = inner.via[static_cast<std::size_t>(chain[j])];
+        translate(prev.record, prev.component, q, far_distance(slice(prev.record, kInner)) + 2);
+        // Turn in place at q; the arcs share the boundary angle where the bound switches.
+        double boundary = 0;
+        if (prev.record != 0 && n.record != 0) {
+          const ArcRecord& a = records_[prev.record];
+          const ArcRecord& b = records_[n.record];
+          boundary = a.hi == b.lo ? a.hi : (b.hi == a.lo ? b.hi : kTwoPiUp);
+        }
+        const double split = theta + std::remainder(boundary - estimate(prev.record), 2 * M_PI);
+        theta += std::remainder(estimate(n.record) - estimate(prev.record), 2 * M_PI);
+        w.poses.push_back(WitnessPose{to_point(q), records_[n.record].sample, theta});
+        w.splits.push_back(split);
+      }
+    }
+    const Node last = inner.nodes[static_cast<std::size_t>(inner.escaping_node)];
+    const SliceData& final_slice = slice(last.record, kInner);
+    const FT far = far_distance(final_slice);
+    const bool unbounded = final_slice.components[last.component].unbounded;
+    const KPoint target = unbounded ? KPoint(p0_.x() + far, p0_.y())
+                                    : final_slice.arrangement.farthest_vertex(last.component, p0_);
+    translate(last.record, last.component, target, far + 2);
+    const WitnessCheck check = validate_witness(scene_, w, threshold_);
+    if (!check.valid) {
+      report.verdict = Verdict::Undecided;
+      report.reason = "internal error: the escape witness failed validation (" + check.problem +
+                      "); please report this scene";
+      return report;
+    }
+    report.verdict = Verdict::Escapes;
+    report.witness = std::move(w);
+    return report;
+  }
+};
+
+}  // namespace
+
+VerifyReport verify_certified(const Scene& scene, const VerifyOptions& options,
+                              const std::optional<Rational>& threshold,
+                              std::chrono::steady_clock::time_point started) {
+  return Engine(scene, options, threshold, started).run();
+}
+
+}  // namespace cagecheck::detail
