@@ -25,7 +25,7 @@ add_library(cagecheck::cagecheck ALIAS cagecheck)
 target_include_directories(cagecheck PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(cagecheck PUBLIC cxx_std_20)
-target_compile_definitions(cagecheck PRIVATE CGAL_USE_GMPXX=1)
+target_compile_definitions(cagecheck PRIVATE CGAL_USE_GMPXX=1 CGAL_HAS_NO_THREADS=1)
 target_compile_options(cagecheck PRIVATE -Wall -Wextra)
 find_library(CAGECHECK_GMPXX gmpxx REQUIRED)
 find_library(CAGECHECK_GMP gmp REQUIRED)

@@ -6,5 +6,6 @@ bash tools/setup.sh
 build_dir=${CAGECHECK_BUILD_DIR:-build}
 scene=${1:-data/paper/fig10-twenty-robots.yaml}
 echo
-echo "\$ cagecheck slice $scene --theta 0"
-"$build_dir/tools/cagecheck" slice "$scene" --theta 0
+echo "\$ cagecheck verify $scene"
+# verify exits 0 caged, 1 escapes, 3 undecided, 4 immobilized: all are answers, not failures.
+"$build_dir/tools/cagecheck" verify "$scene" || [ $? -ne 2 ] && [ $? -lt 64 ]

@@ -38,6 +38,7 @@ struct SliceData {
 struct ArcRecord {
   double lo = 0;
   double hi = 0;
+  int level = 0;  // arcs of one level share their width and epsilon, hence their robot shapes
   ExactRotation sample;
   Rational epsilon{0};
   int disc_vertices = 0;
@@ -74,7 +75,7 @@ class Engine {
     for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
     records_.emplace_back();  // the start slice: theta = 0 exactly, epsilon = 0
     const int n = std::max(4, options.initial_arcs);
-    for (int k = 0; k < n; ++k) add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n);
+    for (int k = 0; k < n; ++k) add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n, 0);
   }
 
   VerifyReport run() {
@@ -96,8 +97,7 @@ class Engine {
         if (outer.escaping_node < 0) return caged(outer, report);
         const Search inner = search(kInner, true);
         if (inner.escaping_node >= 0) return escapes(inner, report);
-        const std::set<std::size_t> reached = records_of(outer);
-        const std::string limit = refine(reached);
+        const std::string limit = refine(arcs_to_split(outer));
         if (!limit.empty()) {
           report.verdict = Verdict::Undecided;
           report.reason = limit;
@@ -139,18 +139,24 @@ class Engine {
     if (elapsed > options_.time_limit) throw TimeLimitReached{};
   }
 
-  // A new arc: its sample is the exact rotation nearest the middle within a quarter of its
-  // width (so inside it), and epsilon >= rho * delta bounds how far any body point moves between
+  // A new arc: its sample is the exact rotation with the smallest denominator within 1/64 of its
+  // width from the middle (so inside it, and delta stays near half the width), and epsilon >= rho * delta bounds how far any body point moves between
   // the sample and any angle of the arc (DESIGN.md section 4, Lemma).
-  std::size_t add_arc(double lo, double hi) {
+  // Epsilon is taken from a bound on delta common to the level, (1/2 + 1/64) of its nominal
+  // width with slack, so that all arcs of a level model their robots with the same radii; the
+  // arc's own delta is checked against it and used instead if larger.
+  std::size_t add_arc(double lo, double hi, int level) {
     ArcRecord r;
     r.lo = lo;
     r.hi = hi;
+    r.level = level;
     const double width = hi - lo;
-    r.sample = rotation_near(lo + 0.5 * width, std::clamp(0.25 * width, 1e-15, 0.1));
+    r.sample = rotation_near(lo + 0.5 * width, std::clamp(width / 64, 1e-15, 0.1));
+    const double nominal = kTwoPiUp / std::max(4, options_.initial_arcs) / std::ldexp(1.0, level);
+    const double level_delta = (0.5 + 1.0 / 64) * nominal * (1 + 1e-9) + kAngleSlack;
     double delta = std::max(hi - r.sample.angle_lower, r.sample.angle_upper - lo);
     delta = std::nextafter(delta + kAngleSlack, std::numeric_limits<double>::infinity());
-    r.epsilon = rho_planner_ * Rational(delta);
+    r.epsilon = rho_planner_ * Rational(std::max(delta, level_delta));
     records_.push_back(std::move(r));
     order_.push_back(records_.size() - 1);
     std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return records_[a].lo < records_[b].lo; });
@@ -252,6 +258,24 @@ class Engine {
     return s;
   }
 
+  // Where neither proof holds, the arcs that matter are those whose reached outer components
+  // escape, with their neighbours (a passage to them may be what the inner graph lacks).
+  std::set<std::size_t> arcs_to_split(const Search& outer) {
+    std::set<std::size_t> out;
+    for (const Node& n : outer.nodes) {
+      if (!slice(n.record, kOuter).escaping[n.component]) continue;
+      const std::vector<std::size_t> around = n.record == 0 ? neighbours(0) : std::vector<std::size_t>{n.record};
+      for (std::size_t r : around) {
+        out.insert(r);
+        for (std::size_t m : neighbours(r)) {
+          if (m != 0) out.insert(m);
+        }
+      }
+    }
+    out.erase(0);
+    return out;
+  }
+
   std::set<std::size_t> records_of(const Search& s) const {
     std::set<std::size_t> out;
     for (const Node& n : s.nodes) {
@@ -272,10 +296,11 @@ class Engine {
     for (std::size_t r : reached) {
       const double lo = records_[r].lo;
       const double hi = records_[r].hi;
+      const int level = records_[r].level + 1;
       order_.erase(std::find(order_.begin(), order_.end(), r));
       const double mid = lo + 0.5 * (hi - lo);
-      add_arc(lo, mid);
-      add_arc(mid, hi);
+      add_arc(lo, mid, level);
+      add_arc(mid, hi, level);
     }
     // Disc polygon error r (1 - cos(pi/m)) against the new arcs' epsilon ~ rho * width / 2.
     const double polygon_error = max_radius_ * (1 - std::cos(M_PI / disc_vertices_));

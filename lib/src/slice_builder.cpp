@@ -86,17 +86,33 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     }
     out.insert(out.end(), boundary.begin(), boundary.end());
   }
-  // Robots: one shape per modelled radius, translated to each centre (DESIGN.md section 3).
-  std::map<Rational, std::vector<BoundarySegment>> shape_of_radius;
+  // Robots: one shape per modelled radius, rotated exactly and translated to each centre
+  // (DESIGN.md section 3).
+  const FT c = to_ft(rotation.cos);
+  const FT sn = to_ft(rotation.sin);
+  const bool identity = rotation.cos == 1 && rotation.sin == 0;
+  auto turn = [&](const KPoint& p) { return KPoint(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()); };
+  std::map<Rational, std::vector<BoundarySegment>> rotated_shape;
   for (const Robot& robot : scene_.robots) {
     const Rational radius = outer ? Rational(robot.radius - model.epsilon) : Rational(robot.radius + model.epsilon);
     if (radius <= 0) continue;  // shrunk away: no constraint in the outer set
-    auto it = shape_of_radius.find(radius);
-    if (it == shape_of_radius.end()) {
-      it = shape_of_radius
-               .emplace(radius, robot_shape_boundary(
-                                    reflected, disc_polygon(radius, model.disc_vertices, model.disc)))
-               .first;
+    auto it = rotated_shape.find(radius);
+    if (it == rotated_shape.end()) {
+      const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
+      auto cached = shapes_.find(key);
+      if (cached == shapes_.end()) {
+        cached = shapes_.emplace(key, robot_shape_boundary(reflected_rotated(body_triangles_, identity_rotation()),
+                                                           disc_polygon(radius, model.disc_vertices, model.disc)))
+                     .first;
+      }
+      std::vector<BoundarySegment> turned = cached->second;
+      if (!identity) {
+        for (BoundarySegment& seg : turned) {
+          seg.source = turn(seg.source);
+          seg.target = turn(seg.target);
+        }
+      }
+      it = rotated_shape.emplace(radius, std::move(turned)).first;
     }
     const auto moved = translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN);
     out.insert(out.end(), moved.begin(), moved.end());

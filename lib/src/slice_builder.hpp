@@ -8,6 +8,8 @@
 #include <cagecheck/rotation.hpp>
 #include <cagecheck/scene.hpp>
 
+#include <map>
+#include <tuple>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -42,6 +44,10 @@ class SliceBuilder {
   std::vector<Ring> body_triangles_;  // object in its body frame, reference at the origin
   std::vector<std::vector<Ring>> obstacle_triangles_;
   Rational rho_;
+  // Robot shapes -A + P at theta = 0, by (radius, disc bound, corners). A shape at rotation R is
+  // R applied to it: R(-A + P) = -RA + RP, and RP is still inscribed (circumscribed) in the disc
+  // (CGAL-NOTES: "rotating a precomputed sum ... keeps an inscribed polygon inscribed").
+  mutable std::map<std::tuple<Rational, int, int>, std::vector<BoundarySegment>> shapes_;
 };
 
 }  // namespace cagecheck::detail
