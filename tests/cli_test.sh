@@ -34,6 +34,22 @@ for scene in "$data"/invalid/*.yaml "$data"/invalid/*.json; do
   done
 done
 
+# Every scene that names its expected verdict gets it from `verify` (exit code and JSON).
+codes="caged:0 escapes:1 invalid:2 undecided:3 immobilized:4"
+while IFS= read -r scene; do
+  expected=$(grep -E '^ *"?expected_verdict"?:' "$scene" | head -n 1 | sed -E 's/.*: *"?([a-z]+)"?,?/\1/')
+  [ -n "$expected" ] || continue
+  want=$(for c in $codes; do [ "${c%%:*}" = "$expected" ] && echo "${c##*:}"; done)
+  "$cli" verify "$scene" --json -o "$work/verify.json" --witness "$work/witness.json" 2> "$work/err.txt"
+  code=$?
+  if [ "$code" = "$want" ] && grep -q "\"verdict\": \"$expected\"" "$work/verify.json"; then ok; else bad "verify $scene: exit $code, expected $want ($expected)"; fi
+  if [ "$expected" = escapes ]; then
+    # The witness file passes the validator on its own.
+    if "$cli" validate "$scene" "$work/witness.json" > /dev/null; then ok; else bad "validate $scene: witness rejected"; fi
+  fi
+  rm -f "$work/verify.json" "$work/witness.json"
+done < <(find "$data" -path "$data/invalid" -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
+
 # Usage errors: exit code 64.
 "$cli" slice > /dev/null 2>&1; code=$?
 if [ $code -eq 64 ]; then ok; else bad "missing scene argument: exit code $code, expected 64"; fi

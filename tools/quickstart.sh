@@ -7,5 +7,10 @@ build_dir=${CAGECHECK_BUILD_DIR:-build}
 scene=${1:-data/paper/fig10-twenty-robots.yaml}
 echo
 echo "\$ cagecheck verify $scene"
-# verify exits 0 caged, 1 escapes, 3 undecided, 4 immobilized: all are answers, not failures.
-"$build_dir/tools/cagecheck" verify "$scene" || [ $? -ne 2 ] && [ $? -lt 64 ]
+set +e
+"$build_dir/tools/cagecheck" verify "$scene"
+code=$?
+set -e
+# Exit codes 0 caged, 1 escapes, 3 undecided, 4 immobilized are answers; 2 (invalid input) and
+# 64 or more (usage, internal error) are failures.
+if [ $code -eq 2 ] || [ $code -ge 64 ]; then exit $code; fi

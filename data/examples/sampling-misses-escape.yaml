@@ -3,6 +3,7 @@
 # it closed; it is not: `cagecheck verify` finds and validates an escape that turns and slips
 # between two robots at orientations between the samples (sampled mode at 360 slices sees it).
 name: star that escapes between 5-degree samples
+expected_verdict: escapes
 object:
   vertices:
     - [0.995, 0.1]

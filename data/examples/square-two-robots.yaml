@@ -1,5 +1,6 @@
 # The same square with only two robots: it slides away between them.
 name: square between two robots
+expected_verdict: escapes
 object:
   vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]
 robots:

@@ -2,6 +2,7 @@
 # The paper gives no coordinates; this is the formation at the end of the approach, robots
 # evenly spaced on a ring of radius 1.45 around a six-lobed star (outer radius 1, inner 0.62).
 name: paper fig. 10, twenty robots around a star-shaped object
+expected_verdict: caged
 object:
   vertices:
     - [0.995, 0.1]

@@ -2,6 +2,7 @@
 # The paper gives no coordinates. The stage IV formation moved in to distance 1.9: caged (proven
 # by `cagecheck verify`), while the star still turns a full circle inside the formation.
 name: paper fig. 11, four robots in object closure (stage V)
+expected_verdict: caged
 object:
   vertices:
     - [0.995, 0.1]

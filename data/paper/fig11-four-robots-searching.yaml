@@ -4,6 +4,7 @@
 # the lobes block the gaps (the slice is bounded); turned by 5 to 25 degrees the slices are
 # unbounded, and the star escapes (`cagecheck verify`): the robots must search for closure.
 name: paper fig. 11, four robots trapping the current orientation only (stage IV)
+expected_verdict: escapes
 object:
   vertices:
     - [0.995, 0.1]

@@ -94,7 +94,7 @@ class Engine {
           report.reason = "the start is an isolated free point in every slice around theta = 0";
           return report;
         }
-        if (outer.escaping_node < 0) return caged(outer, report);
+        if (outer.escaping_node < 0) return caged(tightened(outer), report);
         const Search inner = search(kInner, true);
         if (inner.escaping_node >= 0) return escapes(inner, report);
         const std::string limit = refine(arcs_to_split(outer));
@@ -330,6 +330,8 @@ class Engine {
   VerifyReport caged(const Search& outer, VerifyReport report) {
     const std::set<std::size_t> reached = records_of(outer);
     report.verdict = Verdict::Caged;
+    report.arcs = order_.size();
+    report.disc_vertices = disc_vertices_;
     report.full_turn = reached.size() == order_.size();
     if (!report.full_turn) {
       // The reached arcs form one cyclic run holding the first and last arcs.
@@ -357,6 +359,33 @@ class Engine {
     const bool isolated = !slice(0, kOuter).arrangement.component_at(p0_);
     if (isolated) report.verdict = Verdict::Immobilized;
     return report;
+  }
+
+  // A rotation-bounded cage's orientation range is only as fine as its extreme arcs: split the
+  // arcs at both ends of the reached run (and the unreached arcs beyond them) a few times. Finer
+  // arcs have smaller epsilon, so their outer sets shrink and the closure proof still holds.
+  Search tightened(Search outer) {
+    for (int round = 0; round < 6; ++round) {
+      const std::set<std::size_t> reached = records_of(outer);
+      if (reached.size() == order_.size()) break;
+      const std::size_t n = order_.size();
+      std::set<std::size_t> ends;
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool in = reached.count(order_[i]) > 0;
+        const bool next_in = reached.count(order_[(i + 1) % n]) > 0;
+        if (in != next_in) {
+          ends.insert(order_[i]);
+          ends.insert(order_[(i + 1) % n]);
+        }
+      }
+      if (order_.size() + ends.size() > static_cast<std::size_t>(options_.max_arcs)) break;
+      if (!refine(ends).empty()) break;
+      index_positions();
+      Search again = search(kOuter, false);
+      if (again.escaping_node >= 0 || !again.start_found) break;  // cannot happen; keep the proof
+      outer = std::move(again);
+    }
+    return outer;
   }
 
   static double upward(const Rational& x) {

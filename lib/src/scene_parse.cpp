@@ -91,7 +91,7 @@ class SceneReader {
     if (root.IsNull()) fail(root.Mark(), "", "the scene is empty: expected a mapping with 'object' and 'robots'");
     if (!root.IsMap()) fail(root.Mark(), "", "the scene must be a mapping, found " + kind_of(root));
     const auto keys = check_keys(root, "", {"version", "name", "description", "object", "robots",
-                                            "obstacles", "threshold"});
+                                            "obstacles", "threshold", "expected_verdict"});
     Scene scene;
     scene.source = file_;
     if (keys.count("version")) {
@@ -101,6 +101,14 @@ class SceneReader {
     }
     if (keys.count("name")) scene.name = text(root["name"], "name");
     if (keys.count("description")) (void)text(root["description"], "description");
+    if (keys.count("expected_verdict")) {
+      const YAML::Node v = root["expected_verdict"];
+      scene.expected_verdict = text(v, "expected_verdict");
+      const std::vector<std::string> verdicts{"caged", "escapes", "invalid", "undecided", "immobilized"};
+      if (std::find(verdicts.begin(), verdicts.end(), scene.expected_verdict) == verdicts.end()) {
+        fail(v.Mark(), "expected_verdict", "expected one of caged, escapes, invalid, undecided, immobilized, found '" + scene.expected_verdict + "'");
+      }
+    }
     if (!keys.count("object")) fail(root.Mark(), "", "missing required key 'object'");
     read_object(root["object"], scene);
     if (!keys.count("robots")) fail(root.Mark(), "", "missing required key 'robots' (write 'robots: []' for a scene with obstacles only)");

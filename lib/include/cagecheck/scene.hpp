@@ -45,6 +45,8 @@ struct Scene {
   std::vector<Obstacle> obstacles;
   std::optional<Rational> threshold;  ///< escape distance d; empty means infinity
   std::string name;                   ///< optional label from the file
+  /// Optional: the verdict `cagecheck verify` must give (regression scenes); empty if absent.
+  std::string expected_verdict;
   std::string source;                 ///< where the scene came from (file path), for messages
 };
 

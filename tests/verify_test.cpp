@@ -1,0 +1,237 @@
+// verify: each verdict on hand-checked scenes, threshold semantics, rotation, witnesses and the
+// validator, certified against sampled (issue 3, item 7).
+#include <cagecheck/report.hpp>
+#include <cagecheck/scene_io.hpp>
+#include <cagecheck/verify.hpp>
+#include <cagecheck/witness.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace cagecheck;
+
+namespace {
+
+Scene data_scene(const std::string& relative) {
+  return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + relative);
+}
+
+VerifyReport run(const Scene& scene, std::optional<Rational> threshold = std::nullopt,
+                 VerifyMode mode = VerifyMode::Certified) {
+  VerifyOptions options;
+  options.mode = mode;
+  options.threshold = threshold;
+  options.time_limit = 300;
+  return verify(scene, options);
+}
+
+double distance_from_start(const Scene& scene, const WitnessPose& pose) {
+  return std::hypot(to_double(pose.position.x - scene.reference.x), to_double(pose.position.y - scene.reference.y));
+}
+
+}  // namespace
+
+TEST_CASE("annulus around a robot: caged for thresholds above sqrt(1/2)", "[verify][threshold]") {
+  // One robot of radius 1/2 in the 2x2 hole of a 4x4 annulus: the reference point can move
+  // exactly sqrt(1/2) at every orientation (the hole turns about the robot's centre).
+  const Scene scene = data_scene("examples/annulus-robot-in-hole.yaml");
+  const VerifyReport far = run(scene, Rational(1));
+  REQUIRE(far.verdict == Verdict::Caged);
+  CHECK(far.full_turn);
+  CHECK(far.max_displacement_lower <= std::sqrt(0.5));
+  CHECK(far.max_displacement_upper >= std::sqrt(0.5));
+  CHECK(far.max_displacement_upper <= 1.0);
+  // With no threshold the object is caged too (it cannot reach infinity).
+  CHECK(run(scene).verdict == Verdict::Caged);
+}
+
+TEST_CASE("annulus around a robot: escapes below sqrt(1/2)", "[verify][threshold][witness]") {
+  const Scene scene = data_scene("examples/annulus-robot-in-hole.yaml");
+  const VerifyReport r = run(scene, Rational(7, 10));
+  REQUIRE(r.verdict == Verdict::Escapes);
+  REQUIRE(r.witness);
+  CHECK(distance_from_start(scene, r.witness->poses.back()) > 0.7);
+  CHECK(validate_witness(scene, *r.witness, Rational(7, 10)).valid);
+  // The same path does not reach a threshold of 0.71 (its end is at most sqrt(1/2) away).
+  CHECK_FALSE(validate_witness(scene, *r.witness, Rational(71, 100)).valid);
+}
+
+TEST_CASE("annulus around a robot: caged at 0.75, close above sqrt(1/2)", "[verify][threshold][slow]") {
+  const VerifyReport r = run(data_scene("examples/annulus-robot-in-hole.yaml"), Rational(3, 4));
+  REQUIRE(r.verdict == Verdict::Caged);
+  CHECK(r.max_displacement_upper <= 0.75);
+}
+
+TEST_CASE("two robots: the square escapes along a validated witness", "[verify][witness]") {
+  const Scene scene = data_scene("examples/square-two-robots.yaml");
+  const VerifyReport r = run(scene);
+  REQUIRE(r.verdict == Verdict::Escapes);
+  REQUIRE(r.witness);
+  const EscapeWitness& w = *r.witness;
+  CHECK(w.poses.front().position == scene.reference);
+  CHECK(w.poses.front().theta == 0.0);
+  CHECK(validate_witness(scene, w, std::nullopt).valid);
+  // JSON round trip keeps the witness exact.
+  const EscapeWitness back = witness_from_json(witness_json(w));
+  REQUIRE(back.poses.size() == w.poses.size());
+  CHECK(validate_witness(scene, back, std::nullopt).valid);
+}
+
+TEST_CASE("the validator rejects tampered witnesses", "[witness][validator]") {
+  const Scene scene = data_scene("examples/square-two-robots.yaml");
+  const VerifyReport r = run(scene);
+  REQUIRE(r.witness);
+  const EscapeWitness good = *r.witness;
+  REQUIRE(good.poses.size() >= 3);
+
+  SECTION("a pose nudged into a robot") {
+    EscapeWitness w = good;
+    const std::size_t mid = w.poses.size() / 2;
+    // Put the reference point on the first robot's centre: the object covers it there.
+    w.poses[mid].position = scene.robots[0].center;
+    const WitnessCheck c = validate_witness(scene, w, std::nullopt);
+    CHECK_FALSE(c.valid);
+    CHECK(c.problem.find("leg") != std::string::npos);
+  }
+  SECTION("a path that stops short") {
+    EscapeWitness w = good;
+    w.poses.resize(2);
+    w.splits.resize(1);
+    CHECK_FALSE(validate_witness(scene, w, std::nullopt).valid);
+  }
+  SECTION("a path that does not start at the file's pose") {
+    EscapeWitness w = good;
+    w.poses.front().position.x += 1;
+    CHECK_FALSE(validate_witness(scene, w, std::nullopt).valid);
+  }
+  SECTION("a leg that translates and turns at once") {
+    EscapeWitness w = good;
+    w.poses[1].rotation = rotation_near(0.5, 1e-6);
+    w.poses[1].theta = w.poses[1].rotation.angle_estimate();
+    CHECK_FALSE(validate_witness(scene, w, std::nullopt).valid);
+  }
+  SECTION("a rotation that is not exact") {
+    EscapeWitness w = good;
+    w.poses[1].rotation.cos = Rational(1, 2);
+    w.poses[1].rotation.sin = Rational(1, 2);
+    CHECK_FALSE(validate_witness(scene, w, std::nullopt).valid);
+  }
+}
+
+TEST_CASE("the validator refuses a turn in place that sweeps through a robot", "[witness][validator]") {
+  // A bar of length 4 with a robot just above one end: turning by 90 degrees in place hits it.
+  const Scene scene = parse_scene(R"(object: {vertices: [[-2,-0.1],[2,-0.1],[2,0.1],[-2,0.1]]}
+robots:
+  - {center: [1.5, 0.7], radius: 0.5}
+)", "bar.yaml");
+  EscapeWitness w;
+  w.poses.push_back(WitnessPose{scene.reference, identity_rotation(), 0.0});
+  const ExactRotation quarter = rotation_near(M_PI / 2, 1e-9);
+  w.poses.push_back(WitnessPose{scene.reference, quarter, M_PI / 2});
+  w.splits.push_back(M_PI / 4);
+  w.poses.push_back(WitnessPose{Point2{scene.reference.x + 100, scene.reference.y}, quarter, M_PI / 2});
+  w.splits.push_back(std::nan(""));
+  const WitnessCheck c = validate_witness(scene, w, std::nullopt);
+  CHECK_FALSE(c.valid);
+  CHECK(c.problem.find("turning in place") != std::string::npos);
+}
+
+TEST_CASE("a robot penetrating the object at its pose makes the scene invalid", "[verify]") {
+  const Scene scene = parse_scene(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+robots:
+  - {center: [1.2, 0], radius: 0.5}
+)", "p.yaml");
+  const VerifyReport r = run(scene);
+  CHECK(r.verdict == Verdict::Invalid);
+  REQUIRE(r.penetrations.size() == 1);
+  CHECK(r.penetrations[0].element == "robots[0]");
+  CHECK(verdict_exit_code(r.verdict) == 2);
+}
+
+TEST_CASE("a cage in which the object spins freely", "[verify][rotation]") {
+  const VerifyReport r = run(data_scene("paper/fig10-twenty-robots.yaml"));
+  REQUIRE(r.verdict == Verdict::Caged);
+  CHECK(r.full_turn);
+}
+
+TEST_CASE("a cage that bounds the rotation", "[verify][rotation]") {
+  const VerifyReport r = run(data_scene("examples/bar-rotation-bounded.yaml"));
+  REQUIRE(r.verdict == Verdict::Caged);
+  CHECK_FALSE(r.full_turn);
+  CHECK(r.orientation_min < 0);
+  CHECK(r.orientation_max > 0);
+  CHECK(r.orientation_max < 0.2);  // a few degrees, as the robots allow
+  CHECK(r.orientation_min > -0.2);
+}
+
+TEST_CASE("a long object that escapes only by rotating first", "[verify][rotation][witness]") {
+  const Scene scene = data_scene("examples/bar-must-rotate-to-escape.yaml");
+  const VerifyReport r = run(scene);
+  REQUIRE(r.verdict == Verdict::Escapes);
+  REQUIRE(r.witness);
+  // It has to turn well away from lying flat before it gets out.
+  double largest_turn = 0;
+  for (const WitnessPose& p : r.witness->poses) largest_turn = std::max(largest_turn, std::abs(p.theta));
+  CHECK(largest_turn > 0.5);
+  CHECK(validate_witness(scene, *r.witness, std::nullopt).valid);
+}
+
+TEST_CASE("obstacles alone cage, and the witness respects them", "[verify][obstacles]") {
+  // The square moves in [-1, 1]^2 at theta = 0 inside the box: farther than 1 is possible.
+  const Scene scene = data_scene("examples/box-of-obstacles.json");
+  CHECK(run(scene).verdict == Verdict::Caged);  // the file's threshold is 2
+  const VerifyReport r = run(scene, Rational(1));
+  REQUIRE(r.verdict == Verdict::Escapes);
+  CHECK(validate_witness(scene, *r.witness, Rational(1)).valid);
+}
+
+TEST_CASE("certified and sampled modes agree on clear cases", "[verify][sampled]") {
+  const Scene caged = data_scene("paper/fig10-twenty-robots.yaml");
+  CHECK(run(caged, std::nullopt, VerifyMode::Sampled).verdict == Verdict::Caged);
+  const Scene open = data_scene("examples/square-two-robots.yaml");
+  CHECK(run(open, std::nullopt, VerifyMode::Sampled).verdict == Verdict::Escapes);
+  CHECK(run(open).verdict == Verdict::Escapes);
+}
+
+TEST_CASE("sampled mode misses an escape between its samples that certified mode proves", "[verify][sampled]") {
+  const Scene scene = data_scene("examples/sampling-misses-escape.yaml");
+  VerifyOptions sampled;
+  sampled.mode = VerifyMode::Sampled;
+  sampled.slices = 72;
+  CHECK(verify(scene, sampled).verdict == Verdict::Caged);
+  const VerifyReport certified = run(scene);
+  REQUIRE(certified.verdict == Verdict::Escapes);
+  CHECK(validate_witness(scene, *certified.witness, std::nullopt).valid);
+}
+
+TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {
+  const Scene scene = data_scene("examples/annulus-robot-in-hole.yaml");
+  VerifyOptions few;
+  few.threshold = Rational(3, 4);
+  few.max_arcs = 40;
+  const VerifyReport r = verify(scene, few);
+  CHECK(r.verdict == Verdict::Undecided);
+  CHECK(r.reason.find("arc limit") != std::string::npos);
+  CHECK(r.finest_arc > 0);
+  VerifyOptions hurried;
+  hurried.threshold = Rational(3, 4);
+  hurried.time_limit = 0;
+  const VerifyReport t = verify(scene, hurried);
+  CHECK(t.verdict == Verdict::Undecided);
+  CHECK(t.reason.find("time limit") != std::string::npos);
+}
+
+TEST_CASE("the JSON report carries the contract keys", "[verify][report]") {
+  const Scene scene = data_scene("examples/square-two-robots.yaml");
+  const std::string json = verify_report_json(run(scene));
+  for (const char* key : {"\"verdict\": \"escapes\"", "\"reference\"", "\"arcs\"", "\"seconds\"", "\"witness\""}) {
+    INFO(key);
+    CHECK(json.find(key) != std::string::npos);
+  }
+  const std::string caged = verify_report_json(run(data_scene("paper/fig10-twenty-robots.yaml")));
+  for (const char* key : {"\"orientations\"", "\"full_turn\"", "\"max_displacement\"", "\"lower\"", "\"upper\""}) {
+    INFO(key);
+    CHECK(caged.find(key) != std::string::npos);
+  }
+}
