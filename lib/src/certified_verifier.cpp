@@ -298,9 +298,19 @@ class Engine {
       const double hi = records_[r].hi;
       const int level = records_[r].level + 1;
       order_.erase(std::find(order_.begin(), order_.end(), r));
+      // The split arc is gone: free its slices (and, below, the links that name it).
+      records_[r].slice[0].reset();
+      records_[r].slice[1].reset();
       const double mid = lo + 0.5 * (hi - lo);
       add_arc(lo, mid, level);
       add_arc(mid, hi, level);
+    }
+    for (auto it = links_.begin(); it != links_.end();) {
+      if (reached.count(std::get<0>(it->first)) || reached.count(std::get<1>(it->first))) {
+        it = links_.erase(it);
+      } else {
+        ++it;
+      }
     }
     // Disc polygon error r (1 - cos(pi/m)) against the new arcs' epsilon ~ rho * width / 2.
     const double polygon_error = max_radius_ * (1 - std::cos(M_PI / disc_vertices_));

@@ -233,10 +233,20 @@ struct CoverArrangement::Impl {
   }
 };
 
+CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0)
+    : impl_(std::make_unique<Impl>()) {
+  build(layer0, {}, 1);
+}
+
 CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0,
                                    const std::vector<BoundarySegment>& layer1)
     : impl_(std::make_unique<Impl>()) {
-  impl_->layer_count = layer1.empty() ? 1 : 2;
+  build(layer0, layer1, 2);
+}
+
+void CoverArrangement::build(const std::vector<BoundarySegment>& layer0,
+                             const std::vector<BoundarySegment>& layer1, int layers) {
+  impl_->layer_count = layers;
   std::vector<Traits::Curve_2> curves;
   curves.reserve(layer0.size() + layer1.size());
   auto add = [&curves](const std::vector<BoundarySegment>& segments, int l) {

@@ -61,8 +61,10 @@ class CoverArrangement {
   /// Builds the arrangement of the segments of both layers in one sweep and labels every cell.
   /// Throws std::logic_error if the labels are inconsistent (the input is not a set of region
   /// boundaries).
-  explicit CoverArrangement(const std::vector<BoundarySegment>& layer0,
-                            const std::vector<BoundarySegment>& layer1 = {});
+  explicit CoverArrangement(const std::vector<BoundarySegment>& layer0);
+  /// Two layers (either may be empty: a slice with nothing in it).
+  CoverArrangement(const std::vector<BoundarySegment>& layer0,
+                   const std::vector<BoundarySegment>& layer1);
   ~CoverArrangement();
   CoverArrangement(CoverArrangement&&) noexcept;
   CoverArrangement& operator=(CoverArrangement&&) noexcept;
@@ -102,6 +104,8 @@ class CoverArrangement {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  void build(const std::vector<BoundarySegment>& layer0, const std::vector<BoundarySegment>& layer1,
+             int layers);
 };
 
 }  // namespace cagecheck::detail
