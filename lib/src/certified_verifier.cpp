@@ -425,6 +425,31 @@ class Engine {
     return out;
   }
 
+  // Runs of translations at one rotation, shortened greedily: from each waypoint, straight to the
+  // farthest later waypoint of the run that the validator's translation test accepts (exact,
+  // against the real robots and obstacles). The whole witness is validated afterwards anyway.
+  static EscapeWitness shortened(const EscapeWitness& w, const WitnessValidator& validator) {
+    EscapeWitness out;
+    out.poses.push_back(w.poses.front());
+    std::size_t i = 0;
+    while (i + 1 < w.poses.size()) {
+      if (std::isfinite(w.splits[i])) {  // a turn in place: keep it
+        out.poses.push_back(w.poses[i + 1]);
+        out.splits.push_back(w.splits[i]);
+        ++i;
+        continue;
+      }
+      std::size_t end = i + 1;  // the run of translation legs i .. end-1
+      while (end + 1 < w.poses.size() && !std::isfinite(w.splits[end])) ++end;
+      std::size_t j = end;
+      while (j > i + 1 && !validator.translation_clear(w.poses[i].rotation, w.poses[i].position, w.poses[j].position)) --j;
+      out.poses.push_back(w.poses[j]);
+      out.splits.push_back(w.splits[i]);
+      i = j;
+    }
+    return out;
+  }
+
   // The escape witness along the inner graph's path, validated before it is reported.
   VerifyReport escapes(const Search& inner, VerifyReport report) {
     std::vector<long> chain;
@@ -470,7 +495,9 @@ class Engine {
     const KPoint target = unbounded ? KPoint(p0_.x() + far, p0_.y())
                                     : final_slice.arrangement.farthest_vertex(last.component, p0_);
     translate(last.record, last.component, target, far + 2);
-    const WitnessCheck check = validate_witness(scene_, w, threshold_);
+    const WitnessValidator validator(scene_, threshold_);
+    w = shortened(w, validator);
+    const WitnessCheck check = validator.check(w);
     if (!check.valid) {
       report.verdict = Verdict::Undecided;
       report.reason = "internal error: the escape witness failed validation (" + check.problem +

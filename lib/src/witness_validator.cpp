@@ -119,9 +119,10 @@ Rational angle_distance_upper(double phi, const Big& lo, const Big& hi) {
   return q;
 }
 
-class Validator {
- public:
-  Validator(const Scene& scene, const std::optional<Rational>& threshold)
+}  // namespace
+
+struct WitnessValidator::Impl {
+  Impl(const Scene& scene, const std::optional<Rational>& threshold)
       : scene_(scene), threshold_(threshold) {
     PolygonWithHoles body = scene.object;
     auto shift = [&](Ring& ring) {
@@ -161,7 +162,6 @@ class Validator {
     return check_end(w.poses.back());
   }
 
- private:
   const Scene& scene_;
   std::optional<Rational> threshold_;
   std::vector<Ring> body_;
@@ -277,11 +277,20 @@ class Validator {
   }
 };
 
-}  // namespace
+WitnessValidator::WitnessValidator(const Scene& scene, const std::optional<Rational>& threshold)
+    : impl_(std::make_unique<Impl>(scene, threshold)) {}
+WitnessValidator::~WitnessValidator() = default;
+
+WitnessCheck WitnessValidator::check(const EscapeWitness& witness) const { return impl_->check(witness); }
+
+bool WitnessValidator::translation_clear(const ExactRotation& rotation, const Point2& from,
+                                         const Point2& to) const {
+  return impl_->problem_.empty() && impl_->check_translation(rotation, from, to).empty();
+}
 
 WitnessCheck validate_witness(const Scene& scene, const EscapeWitness& witness,
                               const std::optional<Rational>& threshold) {
-  return Validator(scene, threshold).check(witness);
+  return WitnessValidator(scene, threshold).check(witness);
 }
 
 }  // namespace cagecheck

@@ -4,6 +4,7 @@
 #include <cagecheck/rotation.hpp>
 #include <cagecheck/scene.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,5 +50,24 @@ struct WitnessCheck {
 /// `threshold`: empty for infinity.
 WitnessCheck validate_witness(const Scene& scene, const EscapeWitness& witness,
                               const std::optional<Rational>& threshold);
+
+/// The same validator, kept for several checks of one scene (it triangulates and checks the
+/// triangulation once).
+class WitnessValidator {
+ public:
+  WitnessValidator(const Scene& scene, const std::optional<Rational>& threshold);
+  ~WitnessValidator();
+  WitnessValidator(const WitnessValidator&) = delete;
+  WitnessValidator& operator=(const WitnessValidator&) = delete;
+
+  WitnessCheck check(const EscapeWitness& witness) const;
+  /// The object translating at `rotation` from `from` to `to` stays clear of every robot and
+  /// obstacle (touching allowed): the test of one translation leg.
+  bool translation_clear(const ExactRotation& rotation, const Point2& from, const Point2& to) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace cagecheck
