@@ -192,6 +192,16 @@ Ring oriented(const Ring& ring, bool ccw) {
   return Ring(ring.rbegin(), ring.rend());
 }
 
+PolygonWithHoles body_frame(const Scene& scene) {
+  PolygonWithHoles body = scene.object;
+  auto shift = [&](Ring& ring) {
+    for (Point2& p : ring) p = Point2{p.x - scene.reference.x, p.y - scene.reference.y};
+  };
+  shift(body.outer);
+  for (Ring& hole : body.holes) shift(hole);
+  return body;
+}
+
 Point2 area_centroid(const PolygonWithHoles& polygon) {
   // Sum of signed triangle moments; holes are clockwise, so they subtract themselves.
   Rational twice_area = 0;

@@ -59,6 +59,9 @@ std::optional<std::pair<int, int>> rings_touch(const Ring& a, const Ring& b);
 /// The ring reversed if needed so that it is counter-clockwise (ccw = true) or clockwise.
 Ring oriented(const Ring& ring, bool ccw);
 
+/// The scene's object in its body frame: every vertex minus the reference point.
+PolygonWithHoles body_frame(const Scene& scene);
+
 /// Area centroid of a polygon with holes (holes subtracted). Precondition: nonzero area.
 Point2 area_centroid(const PolygonWithHoles& polygon);
 

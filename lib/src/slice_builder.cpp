@@ -2,6 +2,7 @@
 
 #include "cobstacle.hpp"
 #include "exact_bounds.hpp"
+#include "ring_geometry.hpp"
 
 #include <map>
 
@@ -45,12 +46,7 @@ std::optional<Ring> eroded_triangle(const Ring& t, const Rational& epsilon) {
 }  // namespace
 
 SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
-  PolygonWithHoles body = scene.object;
-  auto shift = [&](Ring& ring) {
-    for (Point2& p : ring) p = Point2{p.x - scene.reference.x, p.y - scene.reference.y};
-  };
-  shift(body.outer);
-  for (Ring& hole : body.holes) shift(hole);
+  const PolygonWithHoles body = geom::body_frame(scene);
   body_triangles_ = triangulate(body);
   for (const Obstacle& o : scene.obstacles) obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
   Rational max_squared = 0;

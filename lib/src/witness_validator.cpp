@@ -124,12 +124,7 @@ Rational angle_distance_upper(double phi, const Big& lo, const Big& hi) {
 struct WitnessValidator::Impl {
   Impl(const Scene& scene, const std::optional<Rational>& threshold)
       : scene_(scene), threshold_(threshold) {
-    PolygonWithHoles body = scene.object;
-    auto shift = [&](Ring& ring) {
-      for (Point2& p : ring) p = Point2{p.x - scene.reference.x, p.y - scene.reference.y};
-    };
-    shift(body.outer);
-    for (Ring& h : body.holes) shift(h);
+    const PolygonWithHoles body = geom::body_frame(scene);
     body_ = detail::triangulate(body);
     problem_ = detail::tiling_problem(body, body_);
     if (!problem_.empty()) problem_ = "the object's triangulation is wrong: " + problem_;
