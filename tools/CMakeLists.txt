@@ -2,4 +2,11 @@ add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp)
 set_target_properties(cagecheck_cli PROPERTIES OUTPUT_NAME cagecheck)
 target_compile_options(cagecheck_cli PRIVATE -Wall -Wextra)
 target_link_libraries(cagecheck_cli PRIVATE cagecheck::cagecheck CLI11::CLI11)
+
+# Arrangements allocate and free many small objects; jemalloc makes verify about 20% faster
+# (measured on the hexagon scenes, docs/benchmarks.md). The library itself does not depend on it.
+find_library(CAGECHECK_JEMALLOC NAMES jemalloc)
+if(CAGECHECK_JEMALLOC)
+  target_link_libraries(cagecheck_cli PRIVATE ${CAGECHECK_JEMALLOC})
+endif()
 add_subdirectory(bench)

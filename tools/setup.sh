@@ -9,7 +9,7 @@ build_dir=${CAGECHECK_BUILD_DIR:-build}
 packages=(
   cmake make g++ ccache
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libjemalloc-dev
   catch2 librapidcheck-dev
 )
 
