@@ -24,6 +24,7 @@ trap 'rm -f "$tmp"' EXIT
   "$build_dir/tools/bench/verify_bench" --data data "$@"
   echo
   "$build_dir/tools/bench/decisiveness_bench" "$@"
+  cat tools/bench/notes.md
 } > "$tmp"
 mv "$tmp" "$out"
 trap - EXIT
