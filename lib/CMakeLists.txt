@@ -7,6 +7,7 @@ add_library(cagecheck
   src/penetration.cpp
   src/exact_bounds.cpp
   src/tiling_check.cpp
+  src/immobility.cpp
   src/witness_validator.cpp
   # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
   src/convex_pieces.cpp

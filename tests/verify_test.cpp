@@ -236,11 +236,40 @@ TEST_CASE("the JSON report carries the contract keys", "[verify][report]") {
   }
 }
 
-TEST_CASE("four touching robots immobilize a square", "[verify][immobilized]") {
-  const VerifyReport r = run(data_scene("examples/square-immobilized.yaml"));
+TEST_CASE("six touching robots in form closure immobilize a square", "[verify][immobilized]") {
+  const VerifyReport r = run(data_scene("examples/square-form-closure.yaml"));
   CHECK(r.verdict == Verdict::Immobilized);
   CHECK(verdict_exit_code(r.verdict) == 4);
-  CHECK(r.max_displacement_lower == 0.0);
+  CHECK(r.max_displacement_upper == 0.0);
+}
+
+TEST_CASE("an object that cannot translate but may turn is not called immobilized", "[verify][immobilized]") {
+  // Four robots at the side midpoints hold the square only to second order: caged, not proven
+  // immobilized.
+  const VerifyReport held = run(data_scene("examples/square-four-touching.yaml"));
+  CHECK(held.verdict == Verdict::Caged);
+  CHECK(held.reason.find("cannot translate") != std::string::npos);
+  // A disc of radius 1 filling the 2x2 hole of an annulus: no translation at all, but the annulus
+  // spins about it freely. Caged with a full turn; calling it immobilized would be wrong.
+  const Scene spinning = parse_scene(R"(object:
+  vertices: [[-2,-2],[2,-2],[2,2],[-2,2]]
+  holes: [[[-1,-1],[1,-1],[1,1],[-1,1]]]
+robots:
+  - {center: [0, 0], radius: 1}
+)", "spin.yaml");
+  const VerifyReport spins = run(spinning);
+  CHECK(spins.verdict == Verdict::Caged);
+  CHECK(spins.full_turn);
+  // A pinwheel of four contacts whose moments all have one sign lets the square turn one way:
+  // no first-order immobility.
+  const Scene pinwheel = parse_scene(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+robots:
+  - {center: [1.5, 0.5], radius: 0.5}
+  - {center: [-0.5, 1.5], radius: 0.5}
+  - {center: [-1.5, -0.5], radius: 0.5}
+  - {center: [0.5, -1.5], radius: 0.5}
+)", "pinwheel.yaml");
+  CHECK(run(pinwheel).verdict != Verdict::Immobilized);
 }
 
 namespace {

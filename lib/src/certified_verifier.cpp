@@ -366,8 +366,13 @@ class Engine {
     if (report.max_displacement_lower > 0) {
       report.max_displacement_lower = std::nextafter(report.max_displacement_lower, 0.0);
     }
-    const bool isolated = !slice(0, kOuter).arrangement.component_at(p0_);
-    if (isolated) report.verdict = Verdict::Immobilized;
+    // An isolated start at theta = 0 means the object cannot translate there; it may still turn
+    // (a disc in a square hole spins), so it is not called immobilized: only the first-order
+    // test in verify() proves that.
+    if (!slice(0, kOuter).arrangement.component_at(p0_)) {
+      report.reason = "at its pose the object cannot translate (the start is an isolated point of the "
+                      "theta = 0 slice); the orientations it can reach are bounded as reported";
+    }
     return report;
   }
 

@@ -2,6 +2,7 @@
 #include <cagecheck/verify.hpp>
 
 #include "certified_verifier.hpp"
+#include "immobility.hpp"
 #include "penetration.hpp"
 #include "sampled_verifier.hpp"
 #include "slice_builder.hpp"
@@ -50,6 +51,10 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     report.reason = "the object penetrates";
     for (const Penetration& p : report.penetrations) report.reason += " " + p.element;
     report.reason += " at its pose";
+  } else if (detail::first_order_immobilized(scene)) {
+    // The touching robots hold the object to first order: no motion at all, so no escape.
+    report.verdict = Verdict::Immobilized;
+    report.reason = "the touching robots immobilize the object to first order (form closure)";
   } else if (options.mode == VerifyMode::Certified) {
     report = detail::verify_certified(scene, options, threshold, started);
   } else {
