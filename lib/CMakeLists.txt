@@ -19,8 +19,10 @@ add_library(cagecheck
   src/certified_verifier.cpp
   src/sampled_verifier.cpp
   src/verify.cpp
+  src/decentralized.cpp
   src/report.cpp
   src/verify_report.cpp
+  src/decentral_report.cpp
 )
 add_library(cagecheck::cagecheck ALIAS cagecheck)
 target_include_directories(cagecheck PUBLIC

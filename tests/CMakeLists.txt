@@ -6,6 +6,7 @@ add_executable(cagecheck_tests
   geometry_primitives_test.cpp
   slice_test.cpp
   verify_test.cpp
+  decentralized_test.cpp
 )
 target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(cagecheck_tests PRIVATE CAGECHECK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

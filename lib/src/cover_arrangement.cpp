@@ -359,6 +359,28 @@ std::optional<std::size_t> CoverArrangement::component_at(const KPoint& p) const
   return impl_->component_of_node(0, *node);
 }
 
+bool CoverArrangement::in_covered_closure(const KPoint& p) const {
+  const Impl& m = *impl_;
+  const Layer& layer = m.layers[0];
+  PointLocation locator(m.arrangement);
+  const auto located = locator.locate(p);
+  if (const auto* f = boost::get<FaceH>(&located)) return layer.face_count[m.face_node(*f)] > 0;
+  if (const auto* h = boost::get<HalfedgeH>(&located)) {
+    return !layer.edge_free[m.edge_index(*h)] || layer.face_count[m.face_node((*h)->face())] > 0 ||
+           layer.face_count[m.face_node((*h)->twin()->face())] > 0;
+  }
+  if (const auto* v = boost::get<VertexH>(&located)) {
+    if ((*v)->is_isolated()) return layer.face_count[m.face_node((*v)->face())] > 0;
+    auto h = (*v)->incident_halfedges();
+    const auto first = h;
+    do {
+      if (layer.face_count[m.face_node(h->face())] > 0) return true;
+      ++h;
+    } while (h != first);
+  }
+  return false;
+}
+
 std::vector<SharedPoint> CoverArrangement::shared_points() const {
   const Impl& m = *impl_;
   if (m.layer_count < 2) throw std::logic_error("shared_points needs two layers");

@@ -86,6 +86,10 @@ class CoverArrangement {
   /// point (a vertex with no free edge).
   std::optional<std::size_t> component_at(const KPoint& p) const;
 
+  /// `p` lies in the closure of layer 0's covered region (a covered face, or an edge or vertex
+  /// bounding one, or a covered edge).
+  bool in_covered_closure(const KPoint& p) const;
+
   /// Points free in both layers, at least one for each pair of intersecting components (layer
   /// 0's numbering, then layer 1's). Components are closed sets; any two that intersect share a
   /// vertex of the overlay, or are both unbounded (then a point beyond every vertex is given).

@@ -199,6 +199,21 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("witness", validate_witness, "Witness file written by verify --witness")->required();
   validate_cmd->add_option("--threshold", validate_threshold, "Escape distance d (overrides the scene's; inf for infinity)");
 
+  std::string decentral_scene, decentral_variant = "sampled", decentral_output;
+  bool decentral_json = false;
+  cagecheck::DecentralOptions decentral_options;
+  CLI::App* decentral_cmd = app.add_subcommand(
+      "decentral", "The paper's decentralized neighbour-pair test (DESIGN.md section 5; not a proof)");
+  decentral_cmd->add_option("scene", decentral_scene, "Scene file (YAML or JSON)")->required();
+  decentral_cmd->add_option("--variant", decentral_variant, "sampled (every --dtheta) or min-width (gap rule)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"sampled", "min-width"}));
+  decentral_cmd->add_option("--dtheta", decentral_options.dtheta_degrees, "Sample spacing in degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 90.0));
+  decentral_cmd->add_flag("--json", decentral_json, "Print the report as JSON");
+  decentral_cmd->add_option("-o,--output", decentral_output, "Write the report to this file instead of stdout");
+
   std::string check_path;
   CLI::App* check_cmd = app.add_subcommand("check", "Read and validate a scene file");
   check_cmd->add_option("scene", check_path, "Scene file (YAML or JSON)")->required();
@@ -213,6 +228,16 @@ int main(int argc, char** argv) {
   try {
     if (*slice_cmd) return run_slice(slice);
     if (*check_cmd) return run_check(check_path);
+    if (*decentral_cmd) {
+      decentral_options.variant = decentral_variant == "min-width" ? cagecheck::DecentralVariant::MinWidth
+                                                                   : cagecheck::DecentralVariant::Sampled;
+      const cagecheck::Scene scene = cagecheck::load_scene_file(decentral_scene);
+      const cagecheck::DecentralReport report = cagecheck::decentralized_test(scene, decentral_options);
+      emit(decentral_json ? cagecheck::decentral_report_json(report)
+                          : "scene               " + scene.source + "\n" + cagecheck::decentral_report_text(report),
+           decentral_output);
+      return report.closed ? kExitOk : 1;
+    }
     if (*verify_cmd) return run_verify(verify);
     if (*validate_cmd) return run_validate(validate_scene, validate_witness, validate_threshold);
   } catch (const cagecheck::SceneError& e) {

@@ -1,6 +1,7 @@
 // Umbrella header of the cagecheck library.
 #pragma once
 
+#include <cagecheck/decentralized.hpp>
 #include <cagecheck/disc_polygon.hpp>
 #include <cagecheck/rational.hpp>
 #include <cagecheck/report.hpp>

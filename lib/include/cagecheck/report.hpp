@@ -1,6 +1,7 @@
 // Reports for people (text) and programs (JSON) (docs/cli.md).
 #pragma once
 
+#include <cagecheck/decentralized.hpp>
 #include <cagecheck/slice.hpp>
 #include <cagecheck/verify.hpp>
 #include <cagecheck/witness.hpp>
@@ -20,6 +21,10 @@ std::string verify_report_json(const VerifyReport& report);
 
 /// The verify report as text for people.
 std::string verify_report_text(const VerifyReport& report);
+
+/// The decentralized test's report as JSON (docs/cli.md) and as text.
+std::string decentral_report_json(const DecentralReport& report);
+std::string decentral_report_text(const DecentralReport& report);
 
 /// An escape witness as JSON with exact coordinates and rotations (the `--witness` file).
 std::string witness_json(const EscapeWitness& witness);

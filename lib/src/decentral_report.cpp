@@ -1,0 +1,53 @@
+// Reports of the decentralized test (docs/cli.md).
+#include <cagecheck/report.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace cagecheck {
+
+std::string decentral_report_json(const DecentralReport& r) {
+  nlohmann::json robots = nlohmann::json::array();
+  for (const RobotResult& x : r.robots) {
+    nlohmann::json open = nlohmann::json::array();
+    for (double a : x.pair.open_orientations) open.push_back(a);
+    robots.push_back({{"robot", x.robot},
+                      {"clear_of_object", x.clear_of_object},
+                      {"successor", x.pair.successor},
+                      {"pair_closed", x.pair.closed},
+                      {"open_orientations", open}});
+  }
+  const nlohmann::json doc{
+      {"verdict", r.closed ? "closed" : "open"},
+      {"variant", r.variant == DecentralVariant::Sampled ? "sampled" : "min-width"},
+      {"dtheta_degrees", r.variant == DecentralVariant::Sampled ? nlohmann::json(r.dtheta_degrees) : nlohmann::json(nullptr)},
+      {"min_width", r.min_width},
+      {"polar_order", r.polar_order},
+      {"robots", robots},
+      {"seconds", r.seconds}};
+  return doc.dump(2) + "\n";
+}
+
+std::string decentral_report_text(const DecentralReport& r) {
+  std::ostringstream s;
+  s << "decentralized test  " << (r.closed ? "closed" : "open") << " ("
+    << (r.variant == DecentralVariant::Sampled ? "sampled every " + std::to_string(r.dtheta_degrees) + " deg"
+                                                : std::string("min-width gap rule"))
+    << "; not a proof: compare with verify)\n";
+  s << "  min width w      " << r.min_width << "\n";
+  for (const RobotResult& x : r.robots) {
+    s << "  robots[" << x.robot << "]  (A) " << (x.clear_of_object ? "clear" : "PENETRATED") << ", pair with robots["
+      << x.pair.successor << "] " << (x.pair.closed ? "closed" : "open");
+    if (!x.pair.open_orientations.empty()) {
+      s << " at " << x.pair.open_orientations.size() << " sample(s), first "
+        << x.pair.open_orientations.front() * 180 / M_PI << " deg";
+    }
+    s << "\n";
+  }
+  s << "  time             " << r.seconds << " s\n";
+  return s.str();
+}
+
+}  // namespace cagecheck
