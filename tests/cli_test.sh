@@ -19,6 +19,10 @@ while IFS= read -r scene; do
   if "$cli" slice "$scene" --theta 17.5 --json -o "$work/out.json" 2> "$work/err.txt" &&
      grep -q '"command": "slice"' "$work/out.json"; then ok; else bad "slice --json $scene: $(cat "$work/err.txt")"; fi
   rm -f "$work/out.json"
+  "$cli" decentral "$scene" --json -o "$work/out.json" 2> "$work/err.txt"; code=$?
+  if { [ $code -eq 0 ] && grep -q '"verdict": "closed"' "$work/out.json"; } ||
+     { [ $code -eq 1 ] && grep -q '"verdict": "open"' "$work/out.json"; }; then ok; else bad "decentral $scene: exit $code $(cat "$work/err.txt")"; fi
+  rm -f "$work/out.json"
 done < <(find "$data" -path "$data/invalid" -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
 
 # Every malformed scene: the expected message, exit code 2, no output file.
