@@ -20,6 +20,7 @@ add_library(cagecheck
   src/sampled_verifier.cpp
   src/verify.cpp
   src/decentralized.cpp
+  src/generate.cpp
   src/report.cpp
   src/verify_report.cpp
   src/decentral_report.cpp

@@ -7,6 +7,7 @@ add_executable(cagecheck_tests
   slice_test.cpp
   verify_test.cpp
   decentralized_test.cpp
+  generate_test.cpp
 )
 target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(cagecheck_tests PRIVATE CAGECHECK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <iostream>
@@ -214,6 +216,18 @@ int main(int argc, char** argv) {
   decentral_cmd->add_flag("--json", decentral_json, "Print the report as JSON");
   decentral_cmd->add_option("-o,--output", decentral_output, "Write the report to this file instead of stdout");
 
+  std::string generate_family, generate_out;
+  std::uint64_t generate_seed = 1, generate_count = 10;
+  CLI::App* generate_cmd = app.add_subcommand("generate", "Write seeded, reproducible scenes of a family (docs/generator.md)");
+  std::vector<std::string> family_names = cagecheck::generator_families();
+  family_names.push_back("all");
+  generate_cmd->add_option("--family", generate_family, "ring, star, nonconvex, holed, mixed, obstacles, or all")
+      ->required()
+      ->check(CLI::IsMember(family_names));
+  generate_cmd->add_option("--seed", generate_seed, "Random seed")->capture_default_str();
+  generate_cmd->add_option("--count", generate_count, "Number of scenes")->capture_default_str()->check(CLI::Range(1, 10000000));
+  generate_cmd->add_option("--out", generate_out, "Directory for the scene files (created if missing)")->required();
+
   std::string check_path;
   CLI::App* check_cmd = app.add_subcommand("check", "Read and validate a scene file");
   check_cmd->add_option("scene", check_path, "Scene file (YAML or JSON)")->required();
@@ -228,6 +242,20 @@ int main(int argc, char** argv) {
   try {
     if (*slice_cmd) return run_slice(slice);
     if (*check_cmd) return run_check(check_path);
+    if (*generate_cmd) {
+      std::filesystem::create_directories(generate_out);
+      const auto& families = cagecheck::generator_families();
+      for (std::uint64_t i = 0; i < generate_count; ++i) {
+        const std::string family = generate_family == "all" ? families[i % families.size()] : generate_family;
+        char name[64];
+        std::snprintf(name, sizeof name, "%s-%llu-%05llu.yaml", family.c_str(),
+                      static_cast<unsigned long long>(generate_seed), static_cast<unsigned long long>(i));
+        cagecheck::cli::write_file_atomically((std::filesystem::path(generate_out) / name).string(),
+                                              cagecheck::scene_to_yaml(cagecheck::generate_scene(family, generate_seed, i)));
+      }
+      std::cout << "wrote " << generate_count << " scene(s) to " << generate_out << "\n";
+      return kExitOk;
+    }
     if (*decentral_cmd) {
       decentral_options.variant = decentral_variant == "min-width" ? cagecheck::DecentralVariant::MinWidth
                                                                    : cagecheck::DecentralVariant::Sampled;

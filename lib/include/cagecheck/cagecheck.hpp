@@ -3,6 +3,7 @@
 
 #include <cagecheck/decentralized.hpp>
 #include <cagecheck/disc_polygon.hpp>
+#include <cagecheck/generate.hpp>
 #include <cagecheck/rational.hpp>
 #include <cagecheck/report.hpp>
 #include <cagecheck/rotation.hpp>
