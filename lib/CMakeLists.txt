@@ -21,6 +21,7 @@ add_library(cagecheck
   src/verify.cpp
   src/decentralized.cpp
   src/generate.cpp
+  src/crosscheck.cpp
   src/report.cpp
   src/verify_report.cpp
   src/decentral_report.cpp

@@ -54,6 +54,14 @@ while IFS= read -r scene; do
   rm -f "$work/verify.json" "$work/witness.json"
 done < <(find "$data" -path "$data/invalid" -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
 
+# crosscheck: the kept counterexamples, and the same counts with one and two worker processes.
+if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --save-disagreements "$work/dis" > "$work/cross.txt" 2>&1 &&
+   grep -q "false closures: 1 of 1 escaping scenes; missed closures: 1 of 1 caged scenes" "$work/cross.txt" &&
+   { [ -f "$work/dis/false-closure-00000.yaml" ] || [ -f "$work/dis/false-closure-00001.yaml" ]; }; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
+"$cli" crosscheck --generate all --seed 3 --count 6 --jobs 1 > "$work/one.txt" 2>&1
+"$cli" crosscheck --generate all --seed 3 --count 6 --jobs 2 > "$work/two.txt" 2>&1
+if [ -s "$work/one.txt" ] && diff -q <(head -n 3 "$work/one.txt") <(head -n 3 "$work/two.txt") > /dev/null; then ok; else bad "crosscheck --jobs 1 and 2 differ"; fi
+
 # Usage errors: exit code 64.
 "$cli" slice > /dev/null 2>&1; code=$?
 if [ $code -eq 64 ]; then ok; else bad "missing scene argument: exit code $code, expected 64"; fi

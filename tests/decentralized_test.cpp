@@ -1,4 +1,5 @@
 // The paper's decentralized test (issue 4, first part): hand-checked neighbour pairs and teams.
+#include <cagecheck/crosscheck.hpp>
 #include <cagecheck/decentralized.hpp>
 #include <cagecheck/scene_io.hpp>
 
@@ -79,4 +80,22 @@ TEST_CASE("a false closure of the sampled test: closed at every degree, yet the 
   const Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/examples/sampling-misses-escape.yaml");
   CHECK(decentralized_test(scene).closed);
   CHECK_FALSE(decentralized_test(scene, DecentralOptions{DecentralVariant::MinWidth, 1.0}).closed);
+}
+
+TEST_CASE("cross-check counts the kept counterexamples right", "[crosscheck]") {
+  CrosscheckOptions options;
+  options.verify.time_limit = 120;
+  const std::string dir = std::string(CAGECHECK_DATA_DIR) + "/crosscheck/";
+  const CrosscheckRecord false_closure = crosscheck_scene(load_scene_file(dir + "false-closure-nonconvex-seed1-26.yaml"), options);
+  CHECK(false_closure.false_closure());
+  CHECK_FALSE(false_closure.missed_closure());
+  const CrosscheckRecord missed = crosscheck_scene(load_scene_file(dir + "missed-closure-holed-seed1-21.yaml"), options);
+  CHECK(missed.missed_closure());
+  ConfusionMatrix m;
+  m.add(false_closure);
+  m.add(missed);
+  CHECK(m.count[0][1] == 1);  // decentralized closed, exact escapes
+  CHECK(m.count[1][0] == 1);  // decentralized open, exact caged
+  CHECK(m.total() == 2);
+  CHECK(m.text().find("false closures: 1 of 1") != std::string::npos);
 }

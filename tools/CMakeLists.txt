@@ -1,7 +1,7 @@
-add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp)
+add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp cagecheck/batch.cpp)
 set_target_properties(cagecheck_cli PROPERTIES OUTPUT_NAME cagecheck)
 target_compile_options(cagecheck_cli PRIVATE -Wall -Wextra)
-target_link_libraries(cagecheck_cli PRIVATE cagecheck::cagecheck CLI11::CLI11)
+target_link_libraries(cagecheck_cli PRIVATE cagecheck::cagecheck CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # Arrangements allocate and free many small objects; jemalloc makes verify about 20% faster
 # (measured on the hexagon scenes, docs/benchmarks.md). The library itself does not depend on it.

@@ -2,7 +2,11 @@
 // exit codes (docs/cli.md). It holds no geometry.
 #include <cagecheck/cagecheck.hpp>
 
+#include "batch.hpp"
 #include "output_file.hpp"
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -128,6 +132,109 @@ int run_validate(const std::string& scene_path, const std::string& witness_path,
   return 1;
 }
 
+struct CrosscheckArgs {
+  std::vector<std::string> scenes;
+  std::string generate;
+  std::uint64_t seed = 1;
+  std::uint64_t count = 100;
+  int jobs = 0;
+  std::string save_dir;
+  bool json = false;
+  std::string variant = "sampled";
+  cagecheck::CrosscheckOptions options;
+};
+
+cagecheck::Verdict verdict_from_name(const std::string& name) {
+  for (cagecheck::Verdict v : {cagecheck::Verdict::Caged, cagecheck::Verdict::Escapes, cagecheck::Verdict::Invalid,
+                               cagecheck::Verdict::Undecided, cagecheck::Verdict::Immobilized}) {
+    if (name == cagecheck::verdict_name(v)) return v;
+  }
+  return cagecheck::Verdict::Undecided;
+}
+
+int run_crosscheck(CrosscheckArgs args) {
+  if (args.scenes.empty() == args.generate.empty()) {
+    std::cerr << "cagecheck crosscheck: give scene files or --generate FAMILY, not both\n";
+    return kExitUsage;
+  }
+  args.options.decentral.variant =
+      args.variant == "min-width" ? cagecheck::DecentralVariant::MinWidth : cagecheck::DecentralVariant::Sampled;
+  if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+  if (!args.save_dir.empty()) std::filesystem::create_directories(args.save_dir);
+  const std::size_t count = args.generate.empty() ? args.scenes.size() : static_cast<std::size_t>(args.count);
+  const auto& families = cagecheck::generator_families();
+  auto work = [&](std::size_t i) -> std::string {
+    nlohmann::json line{{"index", i}};
+    try {
+      const std::string family = args.generate == "all" ? families[i % families.size()] : args.generate;
+      const cagecheck::Scene scene = args.generate.empty() ? cagecheck::load_scene_file(args.scenes[i])
+                                                           : cagecheck::generate_scene(family, args.seed, i);
+      const cagecheck::CrosscheckRecord r = cagecheck::crosscheck_scene(scene, args.options);
+      line["name"] = args.generate.empty() ? args.scenes[i] : r.name;
+      line["decentral"] = r.decentral_closed ? "closed" : "open";
+      line["exact"] = cagecheck::verdict_name(r.exact.verdict);
+      line["seconds"] = r.exact.seconds;
+      const char* kind = r.false_closure() ? "false-closure" : r.missed_closure() ? "missed-closure" : nullptr;
+      line["disagreement"] = kind ? nlohmann::json(kind) : nlohmann::json(nullptr);
+      if (kind && !args.save_dir.empty()) {
+        cagecheck::Scene saved = scene;
+        saved.expected_verdict = cagecheck::verdict_name(r.exact.verdict);
+        char base[64];
+        std::snprintf(base, sizeof base, "%s-%05zu", kind, i);
+        const std::filesystem::path dir(args.save_dir);
+        std::string text = "# ";
+        text += kind;
+        text += ": decentralized test ";
+        text += r.decentral_closed ? "closed" : "open";
+        text += ", exact verdict ";
+        text += cagecheck::verdict_name(r.exact.verdict);
+        text += " (cagecheck crosscheck)\n";
+        text += cagecheck::scene_to_yaml(saved);
+        cagecheck::cli::write_file_atomically((dir / (std::string(base) + ".yaml")).string(), text);
+        if (r.exact.witness) {
+          cagecheck::cli::write_file_atomically((dir / (std::string(base) + ".witness.json")).string(),
+                                                cagecheck::witness_json(*r.exact.witness));
+        }
+        line["saved"] = (dir / (std::string(base) + ".yaml")).string();
+      }
+    } catch (const std::exception& e) {
+      line["error"] = e.what();
+    }
+    return line.dump();
+  };
+  cagecheck::ConfusionMatrix matrix;
+  std::vector<std::string> disagreements;
+  std::size_t errors = 0;
+  const std::size_t done = cagecheck::cli::run_batch(count, args.jobs, work, [&](std::size_t, const std::string& text) {
+    if (args.json) std::cout << text << "\n" << std::flush;
+    const nlohmann::json line = nlohmann::json::parse(text);
+    if (line.contains("error")) {
+      ++errors;
+      if (!args.json) std::cerr << "error: " << line["error"].get<std::string>() << "\n";
+      return;
+    }
+    cagecheck::CrosscheckRecord r;
+    r.decentral_closed = line["decentral"] == "closed";
+    r.exact.verdict = verdict_from_name(line["exact"].get<std::string>());
+    matrix.add(r);
+    if (!line["disagreement"].is_null()) {
+      disagreements.push_back(line["disagreement"].get<std::string>() + ": " + line["name"].get<std::string>());
+    }
+  });
+  if (args.json) {
+    nlohmann::json summary{{"summary", {{"scenes", count}, {"finished", done}, {"errors", errors},
+                                        {"decentral_closed", {{"caged", matrix.count[0][0]}, {"escapes", matrix.count[0][1]}, {"undecided", matrix.count[0][2]}}},
+                                        {"decentral_open", {{"caged", matrix.count[1][0]}, {"escapes", matrix.count[1][1]}, {"undecided", matrix.count[1][2]}}}}}};
+    std::cout << summary.dump() << "\n";
+  } else {
+    std::cout << matrix.text();
+    if (errors) std::cout << errors << " scene(s) could not be read\n";
+    for (const std::string& d : disagreements) std::cout << "  " << d << "\n";
+  }
+  if (done < count) std::cerr << "interrupted: " << done << " of " << count << " scenes finished\n";
+  return kExitOk;
+}
+
 int run_check(const std::string& path) {
   const cagecheck::Scene scene = cagecheck::load_scene_file(path);
   std::cout << path << ": valid scene: object with " << scene.object.outer.size() << " vertices and "
@@ -228,6 +335,25 @@ int main(int argc, char** argv) {
   generate_cmd->add_option("--count", generate_count, "Number of scenes")->capture_default_str()->check(CLI::Range(1, 10000000));
   generate_cmd->add_option("--out", generate_out, "Directory for the scene files (created if missing)")->required();
 
+  CrosscheckArgs cross;
+  CLI::App* cross_cmd = app.add_subcommand("crosscheck", "The decentralized test against verify, over many scenes");
+  cross_cmd->add_option("scenes", cross.scenes, "Scene files");
+  cross_cmd->add_option("--generate", cross.generate, "Generate scenes of this family instead (or all)")
+      ->check(CLI::IsMember(family_names));
+  cross_cmd->add_option("--seed", cross.seed, "Seed for --generate")->capture_default_str();
+  cross_cmd->add_option("--count", cross.count, "Number of scenes for --generate")->capture_default_str();
+  cross_cmd->add_option("--jobs", cross.jobs, "Worker processes (default: all cores)");
+  cross_cmd->add_option("--save-disagreements", cross.save_dir, "Write every disagreement here as a scene file");
+  cross_cmd->add_flag("--json", cross.json, "JSON lines: one per scene, then a summary");
+  cross_cmd->add_option("--variant", cross.variant, "Decentralized variant: sampled or min-width")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"sampled", "min-width"}));
+  cross_cmd->add_option("--dtheta", cross.options.decentral.dtheta_degrees, "Decentralized sample spacing (degrees)")
+      ->capture_default_str();
+  cross.options.verify.time_limit = 20;
+  cross_cmd->add_option("--time-limit", cross.options.verify.time_limit, "verify's time limit per scene (seconds)")
+      ->capture_default_str();
+
   std::string check_path;
   CLI::App* check_cmd = app.add_subcommand("check", "Read and validate a scene file");
   check_cmd->add_option("scene", check_path, "Scene file (YAML or JSON)")->required();
@@ -242,6 +368,7 @@ int main(int argc, char** argv) {
   try {
     if (*slice_cmd) return run_slice(slice);
     if (*check_cmd) return run_check(check_path);
+    if (*cross_cmd) return run_crosscheck(cross);
     if (*generate_cmd) {
       std::filesystem::create_directories(generate_out);
       const auto& families = cagecheck::generator_families();

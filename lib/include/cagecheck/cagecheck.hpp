@@ -1,6 +1,7 @@
 // Umbrella header of the cagecheck library.
 #pragma once
 
+#include <cagecheck/crosscheck.hpp>
 #include <cagecheck/decentralized.hpp>
 #include <cagecheck/disc_polygon.hpp>
 #include <cagecheck/generate.hpp>
