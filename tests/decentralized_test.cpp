@@ -99,3 +99,15 @@ TEST_CASE("cross-check counts the kept counterexamples right", "[crosscheck]") {
   CHECK(m.total() == 2);
   CHECK(m.text().find("false closures: 1 of 1") != std::string::npos);
 }
+
+TEST_CASE("a disagreement shrinks to the robots that matter", "[crosscheck][shrink]") {
+  Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/crosscheck/missed-closure-holed-seed1-21.yaml");
+  const std::size_t kept = scene.robots.size();
+  // Robots far away change neither verdict: shrinking removes them again.
+  for (int k = 0; k < 3; ++k) scene.robots.push_back(Robot{Point2{Rational(10 + 3 * k), Rational(-7)}, Rational(1, 2)});
+  CrosscheckOptions options;
+  options.verify.time_limit = 60;
+  const Scene small = shrink_disagreement(scene, options);
+  CHECK(small.robots.size() <= kept);
+  CHECK(crosscheck_scene(small, options).missed_closure());
+}

@@ -1,5 +1,8 @@
 #include <cagecheck/crosscheck.hpp>
 
+#include "ring_geometry.hpp"
+
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -14,12 +17,63 @@ CrosscheckRecord crosscheck_scene(const Scene& scene, const CrosscheckOptions& o
 }
 
 namespace {
+
+enum class Disagreement { None, FalseClosure, MissedClosure };
+
+Disagreement kind_of(const CrosscheckRecord& r) {
+  if (r.false_closure()) return Disagreement::FalseClosure;
+  if (r.missed_closure()) return Disagreement::MissedClosure;
+  return Disagreement::None;
+}
+
 int column(Verdict v) {
   if (v == Verdict::Caged || v == Verdict::Immobilized) return 0;
   if (v == Verdict::Escapes) return 1;
   return 2;
 }
 }  // namespace
+
+Scene shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks) {
+  const Disagreement wanted = kind_of(crosscheck_scene(scene, options));
+  if (wanted == Disagreement::None) return scene;
+  Scene best = scene;
+  int checks = 0;
+  auto still = [&](const Scene& candidate) {
+    ++checks;
+    return kind_of(crosscheck_scene(candidate, options)) == wanted;
+  };
+  bool progress = true;
+  while (progress && checks < max_checks) {
+    progress = false;
+    for (std::size_t i = 0; i < best.robots.size() && checks < max_checks;) {
+      Scene candidate = best;
+      candidate.robots.erase(candidate.robots.begin() + static_cast<long>(i));
+      if (candidate.robots.size() >= 2 && still(candidate)) {
+        best = std::move(candidate);
+        progress = true;
+      } else {
+        ++i;
+      }
+    }
+    for (std::size_t i = 0; i < best.object.outer.size() && best.object.outer.size() > 3 && checks < max_checks;) {
+      Scene candidate = best;
+      candidate.object.outer.erase(candidate.object.outer.begin() + static_cast<long>(i));
+      bool valid = !geom::ring_defect(candidate.object.outer);
+      for (const Ring& h : candidate.object.holes) {
+        valid = valid && !geom::rings_touch(h, candidate.object.outer) &&
+                geom::side_of_ring(h.front(), candidate.object.outer) == geom::Side::Inside;
+      }
+      if (valid && still(candidate)) {
+        best = std::move(candidate);
+        progress = true;
+      } else {
+        ++i;
+      }
+    }
+  }
+  best.name = scene.name.empty() ? "shrunk" : scene.name + " (shrunk)";
+  return best;
+}
 
 void ConfusionMatrix::add(const CrosscheckRecord& r) { ++count[r.decentral_closed ? 0 : 1][static_cast<std::size_t>(column(r.exact.verdict))]; }
 

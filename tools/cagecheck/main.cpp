@@ -141,6 +141,7 @@ struct CrosscheckArgs {
   std::string save_dir;
   bool json = false;
   std::string variant = "sampled";
+  bool shrink = true;
   cagecheck::CrosscheckOptions options;
 };
 
@@ -177,8 +178,10 @@ int run_crosscheck(CrosscheckArgs args) {
       const char* kind = r.false_closure() ? "false-closure" : r.missed_closure() ? "missed-closure" : nullptr;
       line["disagreement"] = kind ? nlohmann::json(kind) : nlohmann::json(nullptr);
       if (kind && !args.save_dir.empty()) {
-        cagecheck::Scene saved = scene;
-        saved.expected_verdict = cagecheck::verdict_name(r.exact.verdict);
+        // Saved shrunk to the fewest robots and object vertices that still disagree.
+        cagecheck::Scene saved = args.shrink ? cagecheck::shrink_disagreement(scene, args.options) : scene;
+        const cagecheck::CrosscheckRecord small = args.shrink ? cagecheck::crosscheck_scene(saved, args.options) : r;
+        saved.expected_verdict = cagecheck::verdict_name(small.exact.verdict);
         char base[64];
         std::snprintf(base, sizeof base, "%s-%05zu", kind, i);
         const std::filesystem::path dir(args.save_dir);
@@ -191,10 +194,12 @@ int run_crosscheck(CrosscheckArgs args) {
         text += " (cagecheck crosscheck)\n";
         text += cagecheck::scene_to_yaml(saved);
         cagecheck::cli::write_file_atomically((dir / (std::string(base) + ".yaml")).string(), text);
-        if (r.exact.witness) {
+        if (small.exact.witness) {
           cagecheck::cli::write_file_atomically((dir / (std::string(base) + ".witness.json")).string(),
-                                                cagecheck::witness_json(*r.exact.witness));
+                                                cagecheck::witness_json(*small.exact.witness));
         }
+        line["saved_robots"] = saved.robots.size();
+        line["saved_vertices"] = saved.object.outer.size();
         line["saved"] = (dir / (std::string(base) + ".yaml")).string();
       }
     } catch (const std::exception& e) {
@@ -345,6 +350,7 @@ int main(int argc, char** argv) {
   cross_cmd->add_option("--jobs", cross.jobs, "Worker processes (default: all cores)");
   cross_cmd->add_option("--save-disagreements", cross.save_dir, "Write every disagreement here as a scene file");
   cross_cmd->add_flag("--json", cross.json, "JSON lines: one per scene, then a summary");
+  cross_cmd->add_flag("!--no-shrink", cross.shrink, "Save disagreements as found, not shrunk");
   cross_cmd->add_option("--variant", cross.variant, "Decentralized variant: sampled or min-width")
       ->capture_default_str()
       ->check(CLI::IsMember({"sampled", "min-width"}));

@@ -28,6 +28,13 @@ struct CrosscheckRecord {
 
 CrosscheckRecord crosscheck_scene(const Scene& scene, const CrosscheckOptions& options);
 
+/// A disagreement made small: robots, then object vertices, are removed one at a time (greedily,
+/// first to last, repeated until nothing more can go) as long as the scene still disagrees the
+/// same way (false closure stays false closure, missed stays missed; exact verdicts recomputed by
+/// verify each time). Removing a vertex is tried only where the polygon stays simple with nonzero
+/// area. `max_checks` bounds the work. Returns the input when it does not disagree.
+Scene shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks = 200);
+
 /// Counts: rows decentralized closed / open, columns exact caged (and immobilized) / escapes /
 /// undecided (and invalid).
 struct ConfusionMatrix {
