@@ -107,7 +107,8 @@ TEST_CASE("a disagreement shrinks to the robots that matter", "[crosscheck][shri
   for (int k = 0; k < 3; ++k) scene.robots.push_back(Robot{Point2{Rational(10 + 3 * k), Rational(-7)}, Rational(1, 2)});
   CrosscheckOptions options;
   options.verify.time_limit = 60;
-  const Scene small = shrink_disagreement(scene, options);
-  CHECK(small.robots.size() <= kept);
-  CHECK(crosscheck_scene(small, options).missed_closure());
+  const ShrunkDisagreement small = shrink_disagreement(scene, options);
+  CHECK(small.scene.robots.size() <= kept);
+  CHECK(small.record.missed_closure());
+  CHECK(crosscheck_scene(small.scene, options).missed_closure());
 }

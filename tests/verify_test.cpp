@@ -1,5 +1,6 @@
 // verify: each verdict on hand-checked scenes, threshold semantics, rotation, witnesses and the
 // validator, certified against sampled (issue 3, item 7).
+#include <cagecheck/generate.hpp>
 #include <cagecheck/report.hpp>
 #include <cagecheck/scene_io.hpp>
 #include <cagecheck/verify.hpp>
@@ -272,33 +273,13 @@ robots:
   CHECK(run(pinwheel).verdict != Verdict::Immobilized);
 }
 
-namespace {
-
-// Regular hexagon (circumradius 1, width sqrt 3) in a ring of n robots of radius 1/2 whose gaps
-// are `ratio` times the width (issue 3, item 6; the full sweep is tools/bench/decisiveness_bench).
-Scene hexagon_in_ring(int n, double ratio) {
-  auto exact6 = [](double v) { return *parse_exact_number(std::to_string(std::round(v * 1e6) / 1e6)).value; };
-  Scene s;
-  for (int k = 0; k < 6; ++k) s.object.outer.push_back(Point2{exact6(std::cos(M_PI / 3 * k)), exact6(std::sin(M_PI / 3 * k))});
-  s.reference = Point2{0, 0};
-  s.reference_given = true;
-  const double ring = std::max((ratio * std::sqrt(3.0) + 1.0) / (2 * std::sin(M_PI / n)), 1.51);
-  for (int k = 0; k < n; ++k) {
-    const double a = 2 * M_PI * k / n + 0.05;
-    s.robots.push_back(Robot{Point2{exact6(ring * std::cos(a)), exact6(ring * std::sin(a))}, Rational(1, 2)});
-  }
-  return s;
-}
-
-}  // namespace
-
 TEST_CASE("a hexagon 1% narrower than the gaps escapes, 1% wider is caged", "[verify][decisive][slow]") {
   for (int n : {3, 6}) {
     INFO("n = " << n);
-    const Scene open = hexagon_in_ring(n, 1.01);
+    const Scene open = hexagon_ring_scene(n, 1.01);
     const VerifyReport out = run(open);
     CHECK(out.verdict == Verdict::Escapes);
     if (out.witness) CHECK(validate_witness(open, *out.witness, std::nullopt).valid);
-    CHECK(run(hexagon_in_ring(n, 0.99)).verdict == Verdict::Caged);
+    CHECK(run(hexagon_ring_scene(n, 0.99)).verdict == Verdict::Caged);
   }
 }

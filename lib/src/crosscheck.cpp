@@ -33,14 +33,18 @@ int column(Verdict v) {
 }
 }  // namespace
 
-Scene shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks) {
-  const Disagreement wanted = kind_of(crosscheck_scene(scene, options));
-  if (wanted == Disagreement::None) return scene;
+ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks) {
+  CrosscheckRecord best_record = crosscheck_scene(scene, options);
+  const Disagreement wanted = kind_of(best_record);
+  if (wanted == Disagreement::None) return {scene, best_record};
   Scene best = scene;
   int checks = 0;
   auto still = [&](const Scene& candidate) {
     ++checks;
-    return kind_of(crosscheck_scene(candidate, options)) == wanted;
+    CrosscheckRecord r = crosscheck_scene(candidate, options);
+    if (kind_of(r) != wanted) return false;
+    best_record = std::move(r);
+    return true;
   };
   bool progress = true;
   while (progress && checks < max_checks) {
@@ -72,7 +76,8 @@ Scene shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, 
     }
   }
   best.name = scene.name.empty() ? "shrunk" : scene.name + " (shrunk)";
-  return best;
+  best_record.name = best.name;
+  return {best, best_record};
 }
 
 void ConfusionMatrix::add(const CrosscheckRecord& r) { ++count[r.decentral_closed ? 0 : 1][static_cast<std::size_t>(column(r.exact.verdict))]; }

@@ -236,6 +236,25 @@ Scene generate_scene(const std::string& family, std::uint64_t seed, std::uint64_
   throw std::logic_error("generate_scene: could not place the robots clear of the object");
 }
 
+Scene hexagon_ring_scene(int robots, double gap_ratio) {
+  auto exact6 = [](double v) {
+    Rational r(mpz_class(std::to_string(std::llround(v * 1e6))), mpz_class(1000000));
+    r.canonicalize();
+    return r;
+  };
+  Scene s;
+  for (int k = 0; k < 6; ++k) s.object.outer.push_back(Point2{exact6(std::cos(M_PI / 3 * k)), exact6(std::sin(M_PI / 3 * k))});
+  s.reference = Point2{0, 0};
+  s.reference_given = true;
+  const double ring = std::max((gap_ratio * std::sqrt(3.0) + 1.0) / (2 * std::sin(M_PI / robots)), 1.51);
+  for (int k = 0; k < robots; ++k) {
+    const double a = 2 * M_PI * k / robots + 0.05;
+    s.robots.push_back(Robot{Point2{exact6(ring * std::cos(a)), exact6(ring * std::sin(a))}, Rational(1, 2)});
+  }
+  s.name = "hexagon in " + std::to_string(robots) + " robots, gap/width " + std::to_string(gap_ratio);
+  return s;
+}
+
 namespace {
 
 // Exact text of a rational: a decimal when its expansion is finite, else "p/q" (quoted).

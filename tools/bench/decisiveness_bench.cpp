@@ -16,25 +16,6 @@ namespace {
 
 using namespace cagecheck;
 
-Rational exact6(double v) { return *parse_exact_number(std::to_string(std::round(v * 1e6) / 1e6)).value; }
-
-// Hexagon of circumradius 1 (width sqrt 3) at the origin; n robots of radius 1/2 on a ring whose
-// neighbouring gaps are `ratio` times the width (the ring is never closer than 1.51, so the
-// hexagon turns freely inside).
-Scene hexagon_scene(int n, double ratio) {
-  Scene s;
-  for (int k = 0; k < 6; ++k) s.object.outer.push_back(Point2{exact6(std::cos(M_PI / 3 * k)), exact6(std::sin(M_PI / 3 * k))});
-  s.reference = Point2{0, 0};
-  s.reference_given = true;
-  const double width = std::sqrt(3.0);
-  const double ring = std::max((ratio * width + 1.0) / (2 * std::sin(M_PI / n)), 1.51);
-  for (int k = 0; k < n; ++k) {
-    const double a = 2 * M_PI * k / n + 0.05;
-    s.robots.push_back(Robot{Point2{exact6(ring * std::cos(a)), exact6(ring * std::sin(a))}, Rational(1, 2)});
-  }
-  return s;
-}
-
 std::string fmt(double v, int digits = 2) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -63,8 +44,8 @@ int main(int argc, char** argv) {
   for (int n : ns) {
     VerifyOptions o;
     o.time_limit = time_limit;
-    const VerifyReport in = verify(hexagon_scene(n, 0.99), o);
-    const VerifyReport out = verify(hexagon_scene(n, 1.01), o);
+    const VerifyReport in = verify(hexagon_ring_scene(n, 0.99), o);
+    const VerifyReport out = verify(hexagon_ring_scene(n, 1.01), o);
     wrong += (in.verdict == Verdict::Escapes) + (out.verdict == Verdict::Caged);
     std::cout << "| " << n << " | " << verdict_name(in.verdict) << " | " << in.arcs << " | " << fmt(in.seconds) << " | "
               << verdict_name(out.verdict) << " | " << out.arcs << " | " << fmt(out.seconds) << " |\n";
@@ -80,7 +61,7 @@ int main(int argc, char** argv) {
       for (double ratio : {1 - margin, 1 + margin}) {
         VerifyOptions o;
         o.time_limit = time_limit;
-        const VerifyReport r = verify(hexagon_scene(n, ratio), o);
+        const VerifyReport r = verify(hexagon_ring_scene(n, ratio), o);
         std::cout << "| " << n << " | " << fmt(ratio, 3) << " | " << verdict_name(r.verdict) << " | " << r.arcs << " | "
                   << r.disc_vertices << " | " << fmt(r.seconds) << " |\n";
         std::cerr << "n = " << n << " ratio " << ratio << ": " << verdict_name(r.verdict) << "\n";

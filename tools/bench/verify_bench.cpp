@@ -74,16 +74,6 @@ Row measure(const std::string& name, const Scene& scene, double time_limit) {
   return row;
 }
 
-void print_rows(const std::vector<Row>& rows) {
-  std::cout << "| scene | robots | vertices | certified verdict | arcs | certified s | sampled (360) verdict | sampled s | certified / sampled |\n";
-  std::cout << "|---|---|---|---|---|---|---|---|---|\n";
-  for (const Row& r : rows) {
-    std::cout << "| " << r.name << " | " << r.certified.arcs << " | " << verdict_name(r.certified.verdict)
-              << " | " << fmt(r.certified.seconds) << " | " << verdict_name(r.sampled.verdict) << " | "
-              << fmt(r.sampled.seconds) << " | " << fmt(r.certified.seconds / std::max(1e-9, r.sampled.seconds), 2) << " |\n";
-  }
-}
-
 // Least-squares slope of log(time) against log(size).
 double growth(const std::vector<double>& size, const std::vector<double>& seconds) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -156,6 +146,5 @@ int main(int argc, char** argv) {
     std::cout << "| " << a << " | " << r.arcs << " | " << fmt(r.seconds) << " |\n";
   }
   std::cout << "\nFitted exponent against arcs: " << fmt(growth(arcs_n, arcs_t), 2) << "\n";
-  (void)print_rows;
   return 0;
 }

@@ -179,8 +179,10 @@ int run_crosscheck(CrosscheckArgs args) {
       line["disagreement"] = kind ? nlohmann::json(kind) : nlohmann::json(nullptr);
       if (kind && !args.save_dir.empty()) {
         // Saved shrunk to the fewest robots and object vertices that still disagree.
-        cagecheck::Scene saved = args.shrink ? cagecheck::shrink_disagreement(scene, args.options) : scene;
-        const cagecheck::CrosscheckRecord small = args.shrink ? cagecheck::crosscheck_scene(saved, args.options) : r;
+        const cagecheck::ShrunkDisagreement shrunk =
+            args.shrink ? cagecheck::shrink_disagreement(scene, args.options) : cagecheck::ShrunkDisagreement{scene, r};
+        cagecheck::Scene saved = shrunk.scene;
+        const cagecheck::CrosscheckRecord& small = shrunk.record;
         saved.expected_verdict = cagecheck::verdict_name(small.exact.verdict);
         char base[64];
         std::snprintf(base, sizeof base, "%s-%05zu", kind, i);

@@ -33,7 +33,11 @@ CrosscheckRecord crosscheck_scene(const Scene& scene, const CrosscheckOptions& o
 /// same way (false closure stays false closure, missed stays missed; exact verdicts recomputed by
 /// verify each time). Removing a vertex is tried only where the polygon stays simple with nonzero
 /// area. `max_checks` bounds the work. Returns the input when it does not disagree.
-Scene shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks = 200);
+struct ShrunkDisagreement {
+  Scene scene;
+  CrosscheckRecord record;  ///< both answers for `scene` (from the last accepted check)
+};
+ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks = 200);
 
 /// Counts: rows decentralized closed / open, columns exact caged (and immobilized) / escapes /
 /// undecided (and invalid).

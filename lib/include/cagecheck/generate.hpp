@@ -21,6 +21,12 @@ const std::vector<std::string>& generator_families();
 /// unknown family.
 Scene generate_scene(const std::string& family, std::uint64_t seed, std::uint64_t index);
 
+/// The decisiveness scene of issue 3: a regular hexagon of circumradius 1 (width sqrt 3) at the
+/// origin inside n equally spaced robots of radius 1/2, the gap between neighbours `gap_ratio`
+/// times the width (the ring never closer than 1.51, so the hexagon turns freely). Caged below 1,
+/// escapes above. Coordinates rounded to 6 decimals.
+Scene hexagon_ring_scene(int robots, double gap_ratio);
+
 /// The scene as YAML in format v1, numbers written exactly (decimals when finite, else "p/q"), so
 /// that reading it back gives the same scene.
 std::string scene_to_yaml(const Scene& scene);
