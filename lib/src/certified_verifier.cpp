@@ -88,6 +88,12 @@ class Engine {
         report.arcs = order_.size();
         report.disc_vertices = disc_vertices_;
         index_positions();
+        // The inner graph first, stopping at the first escaping component: most escapes need
+        // no turn, and then the start slice alone proves them (one slice instead of all arcs).
+        // Without an escape it costs no more than the outer search it precedes, whose escaping
+        // components would have sent us to the inner graph anyway.
+        const Search inner = search(kInner, true);
+        if (inner.escaping_node >= 0) return escapes(inner, report);
         const Search outer = search(kOuter, false);
         if (!outer.start_found) {
           report.verdict = Verdict::Undecided;
@@ -95,8 +101,6 @@ class Engine {
           return report;
         }
         if (outer.escaping_node < 0) return caged(tightened(outer), report);
-        const Search inner = search(kInner, true);
-        if (inner.escaping_node >= 0) return escapes(inner, report);
         const std::string limit = refine(arcs_to_split(outer));
         if (!limit.empty()) {
           report.verdict = Verdict::Undecided;

@@ -137,6 +137,7 @@ struct CrosscheckArgs {
   std::string generate;
   std::uint64_t seed = 1;
   std::uint64_t count = 100;
+  std::uint64_t first = 0;
   int jobs = 0;
   std::string save_dir;
   bool json = false;
@@ -164,7 +165,10 @@ int run_crosscheck(CrosscheckArgs args) {
   if (!args.save_dir.empty()) std::filesystem::create_directories(args.save_dir);
   const std::size_t count = args.generate.empty() ? args.scenes.size() : static_cast<std::size_t>(args.count);
   const auto& families = cagecheck::generator_families();
-  auto work = [&](std::size_t i) -> std::string {
+  auto work = [&](std::size_t k) -> std::string {
+    // Generated scene numbers start at --first, so that a long run can be split into chunks
+    // (across machines or sittings) whose union is exactly the run of the whole range.
+    const std::size_t i = args.generate.empty() ? k : static_cast<std::size_t>(args.first) + k;
     nlohmann::json line{{"index", i}};
     try {
       const std::string family = args.generate == "all" ? families[i % families.size()] : args.generate;
@@ -175,6 +179,8 @@ int run_crosscheck(CrosscheckArgs args) {
       line["decentral"] = r.decentral_closed ? "closed" : "open";
       line["exact"] = cagecheck::verdict_name(r.exact.verdict);
       line["seconds"] = r.exact.seconds;
+      line["arcs"] = r.exact.arcs;
+      if (r.exact.verdict == cagecheck::Verdict::Undecided) line["reason"] = r.exact.reason;
       const char* kind = r.false_closure() ? "false-closure" : r.missed_closure() ? "missed-closure" : nullptr;
       line["disagreement"] = kind ? nlohmann::json(kind) : nlohmann::json(nullptr);
       if (kind && !args.save_dir.empty()) {
@@ -229,7 +235,8 @@ int run_crosscheck(CrosscheckArgs args) {
     }
   });
   if (args.json) {
-    nlohmann::json summary{{"summary", {{"scenes", count}, {"finished", done}, {"errors", errors},
+    nlohmann::json summary{{"summary", {{"scenes", count}, {"first", args.generate.empty() ? 0 : args.first},
+                                        {"finished", done}, {"errors", errors},
                                         {"decentral_closed", {{"caged", matrix.count[0][0]}, {"escapes", matrix.count[0][1]}, {"undecided", matrix.count[0][2]}}},
                                         {"decentral_open", {{"caged", matrix.count[1][0]}, {"escapes", matrix.count[1][1]}, {"undecided", matrix.count[1][2]}}}}}};
     std::cout << summary.dump() << "\n";
@@ -349,6 +356,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(family_names));
   cross_cmd->add_option("--seed", cross.seed, "Seed for --generate")->capture_default_str();
   cross_cmd->add_option("--count", cross.count, "Number of scenes for --generate")->capture_default_str();
+  cross_cmd->add_option("--first", cross.first, "Number of the first generated scene (to split a run)")
+      ->capture_default_str();
   cross_cmd->add_option("--jobs", cross.jobs, "Worker processes (default: all cores)");
   cross_cmd->add_option("--save-disagreements", cross.save_dir, "Write every disagreement here as a scene file");
   cross_cmd->add_flag("--json", cross.json, "JSON lines: one per scene, then a summary");
@@ -361,6 +370,10 @@ int main(int argc, char** argv) {
   cross.options.verify.time_limit = 20;
   cross_cmd->add_option("--time-limit", cross.options.verify.time_limit, "verify's time limit per scene (seconds)")
       ->capture_default_str();
+  cross_cmd->add_option("--max-arcs", cross.options.verify.max_arcs,
+                        "verify's arc limit per scene (a limit that does not depend on the machine's speed)")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 4194304));
 
   std::string check_path;
   CLI::App* check_cmd = app.add_subcommand("check", "Read and validate a scene file");
