@@ -1,6 +1,7 @@
 // The paper's decentralized test (issue 4, first part): hand-checked neighbour pairs and teams.
 #include <cagecheck/crosscheck.hpp>
 #include <cagecheck/decentralized.hpp>
+#include <cagecheck/generate.hpp>
 #include <cagecheck/scene_io.hpp>
 
 #include <catch2/catch.hpp>
@@ -111,4 +112,29 @@ TEST_CASE("a disagreement shrinks to the robots that matter", "[crosscheck][shri
   CHECK(small.scene.robots.size() <= kept);
   CHECK(small.record.missed_closure());
   CHECK(crosscheck_scene(small.scene, options).missed_closure());
+}
+
+TEST_CASE("the interval filter decides every sample as rationals alone do", "[decentral][filter]") {
+  // The filter only skips the rational computation where certified enclosures are clear, so
+  // every robot's open orientations must come out identical, on every family (holed and
+  // non-convex objects put pairs inside A + (-A), where crossing parity decides).
+  DecentralOptions filtered{DecentralVariant::Sampled, 1.0};
+  DecentralOptions rational_only = filtered;
+  rational_only.interval_filter = false;
+  for (const std::string& family : generator_families()) {
+    for (std::uint64_t i = 0; i < 12; ++i) {
+      const Scene scene = generate_scene(family, 5, i);
+      INFO(family << " #" << i);
+      const DecentralReport a = decentralized_test(scene, filtered);
+      const DecentralReport b = decentralized_test(scene, rational_only);
+      CHECK(a.closed == b.closed);
+      REQUIRE(a.robots.size() == b.robots.size());
+      for (std::size_t k = 0; k < a.robots.size(); ++k) {
+        CHECK(a.robots[k].clear_of_object == b.robots[k].clear_of_object);
+        CHECK(a.robots[k].pair.open_orientations == b.robots[k].pair.open_orientations);
+      }
+    }
+  }
+  // Ties (a pair exactly at the critical distance) go to the rational fallback: the first test
+  // of this file, which runs with the filter on.
 }

@@ -6,6 +6,7 @@
 
 #include "convex_pieces.hpp"
 #include "cover_arrangement.hpp"
+#include "interval_filter.hpp"
 #include "ring_geometry.hpp"
 
 #include <cagecheck/rotation.hpp>
@@ -24,6 +25,29 @@ struct NeighbourPairTest::Impl {
   std::vector<std::pair<Point2, Point2>> boundary;      // its boundary, exact
   Rational min_width_squared;                           // w^2: squared distance 0 -> boundary
   std::vector<ExactRotation> samples;
+  std::vector<std::pair<detail::Interval, detail::Interval>> sample_intervals;  // cos, sin
+  detail::IntervalRegion region;  // the boundary of A + (-A), for the filter
+
+  // Whether the pair is closed at sample k: u = R^T d within reach of A + (-A). The filter
+  // decides when its enclosures are clear: a boundary point nearer than the reach proves it
+  // closed (the closure of the set is nearer still); a boundary farther than the reach leaves
+  // inside (closed) or outside (open), told by crossing parity. Otherwise rationals decide.
+  bool closed_at(std::size_t k, const Point2& d, const detail::IntervalPoint& di, const Rational& reach_squared,
+                 const detail::Interval& reach_squared_i) const {
+    const ExactRotation& r = samples[k];
+    if (options.interval_filter) {
+      const auto& [c, s] = sample_intervals[k];
+      const detail::IntervalPoint u{c * di.x + s * di.y, c * di.y - s * di.x};
+      const detail::Interval distance = detail::squared_distance_to_boundary(u, region);
+      if (CGAL::certainly(distance < reach_squared_i)) return true;
+      if (CGAL::certainly(distance > reach_squared_i)) {
+        if (const std::optional<bool> covered = detail::covered_by_parity(u, region)) return *covered;
+      }
+    }
+    // R^T d, exact: R is orthogonal and rational.
+    const Point2 u{r.cos * d.x + r.sin * d.y, -r.sin * d.x + r.cos * d.y};
+    return squared_distance_to_difference(u) < reach_squared;
+  }
 
   Rational squared_distance_to_difference(const Point2& u) const {
     if (difference->in_covered_closure(detail::to_kernel(u))) return Rational(0);
@@ -62,7 +86,13 @@ NeighbourPairTest::NeighbourPairTest(const Scene& scene, const DecentralOptions&
   const detail::CoverArrangement pieces(segments);
   const auto outline = pieces.union_boundary();
   m.difference = std::make_unique<detail::CoverArrangement>(outline);
-  for (const auto& s : outline) m.boundary.emplace_back(detail::to_point(s.source), detail::to_point(s.target));
+  for (const auto& s : outline) {
+    m.boundary.emplace_back(detail::to_point(s.source), detail::to_point(s.target));
+    const std::pair<detail::IntervalPoint, detail::IntervalPoint> edge{detail::to_interval(m.boundary.back().first),
+                                                                        detail::to_interval(m.boundary.back().second)};
+    m.region.edges.push_back(edge);
+    if (s.left != s.right) m.region.separating.push_back(edge);
+  }
   m.min_width_squared = -1;
   for (const auto& [a, b] : m.boundary) {
     const Rational d = geom::squared_distance_to_segment(Point2{0, 0}, a, b);
@@ -73,6 +103,7 @@ NeighbourPairTest::NeighbourPairTest(const Scene& scene, const DecentralOptions&
     const int count = std::max(1, static_cast<int>(std::floor(2 * M_PI / step + 1e-9)));
     m.samples.push_back(identity_rotation());
     for (int k = 1; k < count; ++k) m.samples.push_back(rotation_near(k * step, 1e-9));
+    for (const ExactRotation& r : m.samples) m.sample_intervals.emplace_back(detail::to_interval(r.cos), detail::to_interval(r.sin));
   }
 }
 
@@ -105,12 +136,13 @@ RobotResult NeighbourPairTest::evaluate(const RobotView& view) const {
     out.pair.closed = m.within_gap_rule(d, reach);
     return out;
   }
-  for (const ExactRotation& r : m.samples) {
-    // R^T d, exact: R is orthogonal and rational.
-    const Point2 u{r.cos * d.x + r.sin * d.y, -r.sin * d.x + r.cos * d.y};
-    if (m.squared_distance_to_difference(u) >= reach * reach) {
+  const Rational reach_squared = reach * reach;
+  const detail::Interval reach_squared_i = detail::to_interval(reach_squared);
+  const detail::IntervalPoint di = detail::to_interval(d);
+  for (std::size_t k = 0; k < m.samples.size(); ++k) {
+    if (!m.closed_at(k, d, di, reach_squared, reach_squared_i)) {
       out.pair.closed = false;
-      out.pair.open_orientations.push_back(r.angle_estimate());
+      out.pair.open_orientations.push_back(m.samples[k].angle_estimate());
     }
   }
   return out;

@@ -20,6 +20,10 @@ enum class DecentralVariant { Sampled, MinWidth };
 struct DecentralOptions {
   DecentralVariant variant = DecentralVariant::Sampled;
   double dtheta_degrees = 1.0;  ///< sampled variant: spacing of the sample orientations
+  /// Sampled variant: decide clear samples with certified interval arithmetic first and the
+  /// rest with rationals. The answers are the same either way (exact decisions); false decides
+  /// every sample with rationals alone, slower, to check the filter against.
+  bool interval_filter = true;
 };
 
 /// What one robot sees (the paper's assumptions 2 and 3): the number of robots, the object's
