@@ -20,6 +20,7 @@ add_library(cagecheck
   src/sampled_verifier.cpp
   src/verify.cpp
   src/decentralized.cpp
+  src/turn_plan.cpp
   src/interval_filter.cpp
   src/generate.cpp
   src/crosscheck.cpp

@@ -179,6 +179,10 @@ TEST_CASE("a long object that escapes only by rotating first", "[verify][rotatio
   for (const WitnessPose& p : r.witness->poses) largest_turn = std::max(largest_turn, std::abs(p.theta));
   CHECK(largest_turn > 0.5);
   CHECK(validate_witness(scene, *r.witness, std::nullopt).valid);
+  // The bar can turn in place at its start: the turn-then-slide plan proves the escape before
+  // any arc graph is built.
+  CHECK(r.arcs == 0);
+  CHECK(r.reason.find("turns in place") != std::string::npos);
 }
 
 TEST_CASE("obstacles alone cage, and the witness respects them", "[verify][obstacles]") {
@@ -207,6 +211,10 @@ TEST_CASE("sampled mode misses an escape between its samples that certified mode
   const VerifyReport certified = run(scene);
   REQUIRE(certified.verdict == Verdict::Escapes);
   CHECK(validate_witness(scene, *certified.witness, std::nullopt).valid);
+  // No straight passage between two robots is seen at any reachable orientation, so the
+  // turn-then-slide plan does not apply: the proof comes from the refined arc graph.
+  CHECK(certified.arcs > 32);
+  CHECK(certified.reason.empty());
 }
 
 TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {

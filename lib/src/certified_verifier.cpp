@@ -4,6 +4,7 @@
 #include "escape_path.hpp"
 #include "exact_bounds.hpp"
 #include "slice_builder.hpp"
+#include "turn_plan.hpp"
 
 #include <cmath>
 #include <deque>
@@ -75,6 +76,7 @@ class Engine {
     for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
     records_.emplace_back();  // the start slice: theta = 0 exactly, epsilon = 0
     const int n = std::max(4, options.initial_arcs);
+    initial_arc_count_ = static_cast<std::size_t>(n);
     for (int k = 0; k < n; ++k) add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n, 0);
   }
 
@@ -88,6 +90,14 @@ class Engine {
         report.arcs = order_.size();
         report.disc_vertices = disc_vertices_;
         index_positions();
+        if (order_.size() == initial_arc_count_) {
+          if (auto w = turn_then_slide()) {
+            report.arcs = 0;  // no arc graph was needed
+            report.reason = "found without the arc graph: the object turns in place at its start, then slides "
+                            "out at one exact orientation";
+            return escaped(std::move(*w), report);
+          }
+        }
         // The inner graph first, stopping at the first escaping component: most escapes need
         // no turn, and then the start slice alone proves them (one slice instead of all arcs).
         // Without an escape it costs no more than the outer search it precedes, whose escaping
@@ -133,10 +143,12 @@ class Engine {
   Rational rho_planner_;
   double max_radius_ = 0;
   int disc_vertices_;
+  std::size_t initial_arc_count_ = 0;
   std::deque<ArcRecord> records_;      // records_[0] is the start slice
   std::vector<std::size_t> order_;     // current arcs, by angle
   std::map<std::size_t, std::size_t> position_;
   std::map<std::tuple<std::size_t, std::size_t, int>, std::vector<Link>> links_;
+  std::unique_ptr<WitnessValidator> validator_;  // built on first use, kept for every witness
 
   void check_time() const {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -414,7 +426,7 @@ class Engine {
 
   // Radius, about the start, beyond which nothing is met: every arrangement vertex, robot and
   // obstacle is nearer; the validator's M + rho is below it.
-  FT far_distance(const SliceData& s) const {
+  FT far_distance(const CoverArrangement& arrangement) const {
     Rational reach = builder_.rho() + 1;
     for (const Robot& r : scene_.robots) {
       const Rational dx = r.center.x - scene_.reference.x, dy = r.center.y - scene_.reference.y;
@@ -428,7 +440,7 @@ class Engine {
     }
     if (threshold_) reach = std::max(reach, Rational(*threshold_ + 1));
     FT out = to_ft(reach);
-    for (const KPoint& v : s.arrangement.vertex_points()) {
+    for (const KPoint& v : arrangement.vertex_points()) {
       out = std::max({out, CGAL::abs(v.x() - p0_.x()) + 1, CGAL::abs(v.y() - p0_.y()) + 1});
     }
     return out;
@@ -483,7 +495,7 @@ class Engine {
       if (j > 0) {
         const Node prev = inner.nodes[static_cast<std::size_t>(chain[j - 1])];
         const KPoint q = inner.via[static_cast<std::size_t>(chain[j])];
-        translate(prev.record, prev.component, q, far_distance(slice(prev.record, kInner)) + 2);
+        translate(prev.record, prev.component, q, far_distance(slice(prev.record, kInner).arrangement) + 2);
         // Turn in place at q; the arcs share the boundary angle where the bound switches.
         double boundary = 0;
         if (prev.record != 0 && n.record != 0) {
@@ -499,12 +511,12 @@ class Engine {
     }
     const Node last = inner.nodes[static_cast<std::size_t>(inner.escaping_node)];
     const SliceData& final_slice = slice(last.record, kInner);
-    const FT far = far_distance(final_slice);
+    const FT far = far_distance(final_slice.arrangement);
     const bool unbounded = final_slice.components[last.component].unbounded;
     const KPoint target = unbounded ? KPoint(p0_.x() + far, p0_.y())
                                     : final_slice.arrangement.farthest_vertex(last.component, p0_);
     translate(last.record, last.component, target, far + 2);
-    const WitnessValidator validator(scene_, threshold_);
+    const WitnessValidator& validator = witness_validator();
     w = shortened(w, validator);
     const WitnessCheck check = validator.check(w);
     if (!check.valid) {
@@ -513,9 +525,59 @@ class Engine {
                       "); please report this scene";
       return report;
     }
+    return escaped(std::move(w), report);
+  }
+
+  VerifyReport escaped(EscapeWitness w, VerifyReport report) const {
     report.verdict = Verdict::Escapes;
     report.witness = std::move(w);
     return report;
+  }
+
+  const WitnessValidator& witness_validator() {
+    if (!validator_) validator_ = std::make_unique<WitnessValidator>(scene_, threshold_);
+    return *validator_;
+  }
+
+  // The simplest escapes that need a turn, tried before any arc graph: turn in place at the
+  // start to one orientation, then slide out in the exact slice there (one slice per plan instead
+  // of every arc refined until the inner graph connects). The plan is floating point; the
+  // witness is validated exactly (DESIGN.md section 4: any validated witness proves an escape),
+  // and a plan that fails costs only its slice. Skipped when the start slice already escapes.
+  std::optional<EscapeWitness> turn_then_slide() {
+    if (const auto c = slice(0, kInner).arrangement.component_at(p0_); !c || slice(0, kInner).escaping[*c]) return std::nullopt;
+    for (const TurnPlan& plan : plan_turns(scene_, 3)) {
+      check_time();
+      const ExactRotation target = rotation_near(plan.angles.back(), 1e-6);
+      const CoverArrangement arrangement(builder_.segments(target, SliceModel{DiscBound::Circumscribed, Rational(0), disc_vertices_}));
+      const auto component = arrangement.component_at(p0_);
+      if (!component) continue;
+      const ComponentSummary summary = arrangement.components(p0_)[*component];
+      if (!summary.unbounded && !(threshold_squared_ && summary.farthest_squared > *threshold_squared_)) continue;
+      EscapeWitness w;
+      w.poses.push_back(WitnessPose{scene_.reference, identity_rotation(), 0.0});
+      double previous = 0;
+      for (std::size_t k = 1; k < plan.angles.size(); ++k) {
+        const ExactRotation r = k + 1 == plan.angles.size() ? target : rotation_near(plan.angles[k], 1e-6);
+        // The label is the exact angle's estimate, unwrapped to the planned turn.
+        const double estimate = r.angle_estimate();
+        const double label = estimate + 2 * M_PI * std::round((plan.angles[k] - estimate) / (2 * M_PI));
+        w.splits.push_back(0.5 * (previous + label));
+        w.poses.push_back(WitnessPose{scene_.reference, r, label});
+        previous = label;
+      }
+      const FT far = far_distance(arrangement);
+      const KPoint goal = summary.unbounded ? KPoint(p0_.x() + far, p0_.y()) : arrangement.farthest_vertex(*component, p0_);
+      const auto waypoints = path_in_component(arrangement, *component, p0_, goal, p0_, far + 2);
+      if (!waypoints) continue;
+      for (std::size_t i = 1; i < waypoints->size(); ++i) {
+        w.poses.push_back(WitnessPose{to_point((*waypoints)[i]), target, previous});
+        w.splits.push_back(std::nan(""));
+      }
+      w = shortened(w, witness_validator());
+      if (witness_validator().check(w).valid) return w;
+    }
+    return std::nullopt;
   }
 };
 
