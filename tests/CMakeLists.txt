@@ -8,10 +8,15 @@ add_executable(cagecheck_tests
   verify_test.cpp
   decentralized_test.cpp
   generate_test.cpp
+  property_test.cpp
+  slice_area_test.cpp
 )
 target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(cagecheck_tests PRIVATE CAGECHECK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-target_link_libraries(cagecheck_tests PRIVATE cagecheck::cagecheck Catch2::Catch2)
+target_link_libraries(cagecheck_tests PRIVATE cagecheck::cagecheck Catch2::Catch2 rapidcheck CGAL::CGAL)
+# slice_area_test.cpp instantiates CGAL itself: the library's CGAL configuration, or the two
+# would disagree on what CGAL::Epeck is (one definition rule).
+target_compile_definitions(cagecheck_tests PRIVATE CGAL_USE_GMPXX=1 CGAL_HAS_NO_THREADS=1)
 catch_discover_tests(cagecheck_tests)
 
 if(TARGET cagecheck_cli)

@@ -1,0 +1,81 @@
+// RapidCheck properties over generated scenes (docs/testing.md). Each property runs a bounded
+// number of cases in the normal suite and prints its seed; CAGECHECK_PROPERTY_SCALE multiplies
+// the counts (100 for a long run, 0.5 under sanitizers), RC_PARAMS="seed=..." repeats a run.
+#pragma once
+
+#include <cagecheck/generate.hpp>
+#include <cagecheck/scene.hpp>
+
+#include <rapidcheck.h>
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace cagecheck {
+
+// Shown by RapidCheck for a counterexample: the scene as a file that reproduces it.
+inline void showValue(const Scene& scene, std::ostream& os) { os << "\n" << scene_to_yaml(scene); }
+
+}  // namespace cagecheck
+
+namespace cagecheck::testing {
+
+inline double property_scale() {
+  const char* text = std::getenv("CAGECHECK_PROPERTY_SCALE");
+  const double scale = text ? std::atof(text) : 1.0;
+  return scale > 0 ? scale : 1.0;
+}
+
+/// Checks `testable` on `cases` cases (times the scale, at least one) as a Catch2 section. The
+/// seed is RC_PARAMS's when given, else RapidCheck's random one, mixed with the description so
+/// that properties draw different scenes; it is printed either way, and the same RC_PARAMS seed
+/// repeats the whole run.
+template <typename Testable>
+void property(const std::string& description, int cases, Testable&& testable) {
+  SECTION(description) {
+    rc::detail::TestParams params = rc::detail::configuration().testParams;
+    const std::uint64_t base = params.seed;
+    params.seed = base ^ std::hash<std::string>{}(description);
+    params.maxSuccess = std::max(1, static_cast<int>(cases * property_scale()));
+    std::cout << "property \"" << description << "\": " << params.maxSuccess << " cases (RC_PARAMS=\"seed="
+              << base << "\" repeats them)" << std::endl;
+    const rc::detail::TestResult result = rc::detail::checkProperty(
+        rc::detail::toProperty(std::forward<Testable>(testable)), rc::detail::TestMetadata{description, description},
+        params);
+    std::ostringstream message;
+    rc::detail::printResultMessage(result, message);
+    std::cout << "  " << message.str() << std::endl;
+    INFO(message.str());
+    CHECK(result.template is<rc::detail::SuccessResult>());
+  }
+}
+
+/// Generated scenes of every family (docs/generator.md), shrinking by removing robots one at a
+/// time, so that a counterexample comes out with the fewest robots that still fail.
+inline rc::Gen<Scene> generated_scenes() {
+  return rc::Gen<Scene>([](const rc::Random& random, int) {
+    rc::Random r = random;
+    const auto& families = generator_families();
+    const std::uint64_t family = r.next() % families.size();
+    const std::uint64_t index = r.next() % 1000000;
+    Scene scene = generate_scene(families[family], 77, index);
+    return rc::shrinkable::shrinkRecur(std::move(scene), [](const Scene& s) {
+      std::vector<Scene> fewer;
+      for (std::size_t i = 0; s.robots.size() > 1 && i < s.robots.size(); ++i) {
+        Scene t = s;
+        t.robots.erase(t.robots.begin() + static_cast<long>(i));
+        t.name += " without robot " + std::to_string(i);
+        fewer.push_back(std::move(t));
+      }
+      return rc::seq::fromContainer(std::move(fewer));
+    });
+  });
+}
+
+}  // namespace cagecheck::testing

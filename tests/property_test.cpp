@@ -1,0 +1,191 @@
+// Properties a wrong verdict would break (issue 5, docs/testing.md): invariance under exact rigid
+// motions, scaling, robot order and polygon orientation; monotonicity in the robots; soundness
+// cross-checks between verify, its witnesses, the independent validator and the slice.
+#include "property_support.hpp"
+
+#include <cagecheck/generate.hpp>
+#include <cagecheck/scene_io.hpp>
+#include <cagecheck/slice.hpp>
+#include <cagecheck/verify.hpp>
+#include <cagecheck/witness.hpp>
+
+#include <algorithm>
+#include <random>
+
+using namespace cagecheck;
+using cagecheck::testing::generated_scenes;
+using cagecheck::testing::property;
+
+namespace {
+
+// Bounded work per case: a near-critical scene ends undecided (no claim) instead of taking long.
+// The arc limit, not the clock, bounds it, so a case gives the same answer on any machine.
+// A witness that fails validation is reported as undecided with an internal-error reason; no
+// property may meet one (an undecided verdict alone claims nothing, that one reveals a bug).
+VerifyReport check(const Scene& scene) {
+  VerifyOptions options;
+  options.max_arcs = 256;
+  options.time_limit = 120;
+  VerifyReport r = verify(scene, options);
+  RC_ASSERT(r.reason.find("internal error") == std::string::npos);
+  return r;
+}
+
+bool decided(Verdict v) { return v == Verdict::Caged || v == Verdict::Escapes || v == Verdict::Immobilized; }
+bool held(Verdict v) { return v == Verdict::Caged || v == Verdict::Immobilized; }
+
+Point2 moved(const Point2& p, const Rational& c, const Rational& s, const Point2& t) {
+  return Point2{c * p.x - s * p.y + t.x, s * p.x + c * p.y + t.y};
+}
+
+// The whole scene under the exact rotation ((m^2 - n^2), 2mn) / (m^2 + n^2) and a translation.
+Scene rigidly_moved(Scene scene, int m, int n, const Point2& t) {
+  const Rational d = m * m + n * n;
+  const Rational c = Rational(m * m - n * n) / d, s = Rational(2 * m * n) / d;
+  for (Point2& p : scene.object.outer) p = moved(p, c, s, t);
+  for (Ring& h : scene.object.holes) {
+    for (Point2& p : h) p = moved(p, c, s, t);
+  }
+  scene.reference = moved(scene.reference, c, s, t);
+  for (Robot& r : scene.robots) r.center = moved(r.center, c, s, t);
+  for (Obstacle& o : scene.obstacles) {
+    for (Point2& p : o.vertices) p = moved(p, c, s, t);
+  }
+  return scene;
+}
+
+Scene scaled(Scene scene, const Rational& k) {
+  auto scale = [&](Point2& p) { p = Point2{p.x * k, p.y * k}; };
+  for (Point2& p : scene.object.outer) scale(p);
+  for (Ring& h : scene.object.holes) std::for_each(h.begin(), h.end(), scale);
+  scale(scene.reference);
+  for (Robot& r : scene.robots) {
+    scale(r.center);
+    r.radius *= k;
+  }
+  for (Obstacle& o : scene.obstacles) std::for_each(o.vertices.begin(), o.vertices.end(), scale);
+  if (scene.threshold) *scene.threshold *= k;
+  return scene;
+}
+
+// Robots shuffled and every polygon's vertex order reversed, written to text and read back: the
+// reader must restore the orientation.
+Scene reordered(Scene scene, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::shuffle(scene.robots.begin(), scene.robots.end(), random);
+  std::reverse(scene.object.outer.begin(), scene.object.outer.end());
+  for (Ring& h : scene.object.holes) std::reverse(h.begin(), h.end());
+  for (Obstacle& o : scene.obstacles) std::reverse(o.vertices.begin(), o.vertices.end());
+  scene.reference_given = true;
+  return parse_scene(scene_to_yaml(scene), "reordered.yaml");
+}
+
+// A point strictly inside the object, in world coordinates at the file's pose, relative to the
+// reference: just inside the middle of the outer ring's first edge (counter-clockwise: the
+// interior is on the left).
+Point2 interior_offset(const Scene& scene) {
+  const Point2& a = scene.object.outer[0];
+  const Point2& b = scene.object.outer[1];
+  const Rational inward = Rational(1, 1000);
+  return Point2{(a.x + b.x) / 2 - inward * (b.y - a.y) - scene.reference.x,
+                (a.y + b.y) / 2 + inward * (b.x - a.x) - scene.reference.y};
+}
+
+}  // namespace
+
+TEST_CASE("properties: invariance", "[property][invariance]") {
+  property("an exact rigid motion leaves the verdict unchanged", 6, [] {
+    const Scene scene = *generated_scenes();
+    const int m = *rc::gen::inRange(1, 9);
+    const int n = *rc::gen::inRange(0, m);
+    const Point2 t{Rational(*rc::gen::inRange(-40, 41), 8), Rational(*rc::gen::inRange(-40, 41), 8)};
+    const Verdict before = check(scene).verdict;
+    const Verdict after = check(rigidly_moved(scene, m, n, t)).verdict;
+    RC_CLASSIFY(before == Verdict::Caged, "caged");
+    if (decided(before) && decided(after)) RC_ASSERT(before == after);
+  });
+  property("a uniform rational scaling leaves the verdict unchanged", 6, [] {
+    const Scene scene = *generated_scenes();
+    const Rational k(*rc::gen::inRange(1, 40), *rc::gen::inRange(1, 12));
+    const Verdict before = check(scene).verdict;
+    const Verdict after = check(scaled(scene, k)).verdict;
+    RC_CLASSIFY(before == Verdict::Caged, "caged");
+    if (decided(before) && decided(after)) RC_ASSERT(before == after);
+  });
+  property("robot order and polygon orientation change nothing", 6, [] {
+    const Scene scene = *generated_scenes();
+    const Scene other = reordered(scene, *rc::gen::arbitrary<std::uint64_t>());
+    const Verdict before = check(scene).verdict;
+    const Verdict after = check(other).verdict;
+    RC_CLASSIFY(before == Verdict::Caged, "caged");
+    if (decided(before) && decided(after)) RC_ASSERT(before == after);
+  });
+}
+
+TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") {
+  property("adding a robot never frees a caged object", 6, [] {
+    const Scene scene = *generated_scenes();
+    Scene more = scene;
+    const double angle = *rc::gen::inRange(0, 360) * M_PI / 180;
+    const double distance = *rc::gen::inRange(100, 450) / 100.0;  // mostly outside the object
+    more.robots.push_back(Robot{Point2{scene.reference.x + Rational(std::round(100 * distance * std::cos(angle)) / 100),
+                                       scene.reference.y + Rational(std::round(100 * distance * std::sin(angle)) / 100)},
+                                Rational(*rc::gen::inRange(5, 60), 100)});
+    const Verdict before = check(scene).verdict;
+    const Verdict after = check(more).verdict;  // invalid when the new robot overlaps the object
+    RC_CLASSIFY(after == Verdict::Invalid, "new robot overlaps");
+    if (held(before)) RC_ASSERT(after != Verdict::Escapes);
+  });
+  property("growing a robot never frees a caged object", 6, [] {
+    const Scene scene = *generated_scenes();
+    Scene grown = scene;
+    const std::size_t i = *rc::gen::inRange<std::size_t>(0, scene.robots.size());
+    grown.robots[i].radius += Rational(*rc::gen::inRange(1, 30), 100);
+    const Verdict before = check(scene).verdict;
+    const Verdict after = check(grown).verdict;
+    RC_CLASSIFY(after == Verdict::Invalid, "grown robot overlaps");
+    if (held(before)) RC_ASSERT(after != Verdict::Escapes);
+  });
+  property("removing a robot never cages an escaping object", 6, [] {
+    const Scene scene = *generated_scenes();
+    RC_PRE(scene.robots.size() >= 2);
+    Scene fewer = scene;
+    fewer.robots.erase(fewer.robots.begin() + static_cast<long>(*rc::gen::inRange<std::size_t>(0, scene.robots.size())));
+    const Verdict before = check(scene).verdict;
+    const Verdict after = check(fewer).verdict;
+    if (before == Verdict::Escapes) RC_ASSERT(!held(after));
+  });
+}
+
+TEST_CASE("properties: soundness cross-checks", "[property][soundness]") {
+  property("every escape witness passes the validator, and fails it when nudged into a robot", 8, [] {
+    const Scene scene = *generated_scenes();
+    const VerifyReport r = check(scene);
+    RC_PRE(r.verdict == Verdict::Escapes);
+    RC_ASSERT(r.witness.has_value());
+    RC_ASSERT(validate_witness(scene, *r.witness, scene.threshold).valid);
+    // Put a robot's centre just inside the object at the last pose: that pose collides.
+    EscapeWitness bad = *r.witness;
+    WitnessPose& last = bad.poses.back();
+    const Point2 a = interior_offset(scene);
+    const Rational& c = last.rotation.cos;
+    const Rational& s = last.rotation.sin;
+    const Point2& centre = scene.robots[*rc::gen::inRange<std::size_t>(0, scene.robots.size())].center;
+    last.position = Point2{centre.x - (c * a.x - s * a.y), centre.y - (s * a.x + c * a.y)};
+    RC_ASSERT(!validate_witness(scene, bad, scene.threshold).valid);
+  });
+  property("a cage bounds the displacement, and a threshold beyond the bound keeps it", 8, [] {
+    const Scene scene = *generated_scenes();
+    const VerifyReport r = check(scene);
+    RC_PRE(r.verdict == Verdict::Caged);
+    RC_ASSERT(r.max_displacement_lower <= r.max_displacement_upper);
+    RC_ASSERT(r.orientation_min <= 0.0);
+    RC_ASSERT(r.orientation_max >= 0.0);
+    Scene with_threshold = scene;
+    with_threshold.threshold = Rational(r.max_displacement_upper) + Rational(1, 100);
+    RC_ASSERT(check(with_threshold).verdict != Verdict::Escapes);
+    // And the slice at the file's pose cannot be unbounded: the object does not even translate out.
+    const SliceReport start = compute_slice(scene, identity_rotation());
+    RC_ASSERT(start.bounded != Knowledge::No);
+  });
+}
