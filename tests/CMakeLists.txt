@@ -23,4 +23,10 @@ if(TARGET cagecheck_cli)
   add_test(NAME cli_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
+  add_test(NAME regression_corpus
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
+  add_test(NAME determinism
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
 endif()

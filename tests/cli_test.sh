@@ -38,29 +38,13 @@ for scene in "$data"/invalid/*.yaml "$data"/invalid/*.json; do
   done
 done
 
-# Every scene that names its expected verdict gets it from `verify` (exit code and JSON).
-codes="caged:0 escapes:1 invalid:2 undecided:3 immobilized:4"
-while IFS= read -r scene; do
-  expected=$(grep -E '^ *"?expected_verdict"?:' "$scene" | head -n 1 | sed -E 's/.*: *"?([a-z]+)"?,?/\1/')
-  [ -n "$expected" ] || continue
-  want=$(for c in $codes; do [ "${c%%:*}" = "$expected" ] && echo "${c##*:}"; done)
-  "$cli" verify "$scene" --json -o "$work/verify.json" --witness "$work/witness.json" 2> "$work/err.txt"
-  code=$?
-  if [ "$code" = "$want" ] && grep -q "\"verdict\": \"$expected\"" "$work/verify.json"; then ok; else bad "verify $scene: exit $code, expected $want ($expected)"; fi
-  if [ "$expected" = escapes ]; then
-    # The witness file passes the validator on its own.
-    if "$cli" validate "$scene" "$work/witness.json" > /dev/null; then ok; else bad "validate $scene: witness rejected"; fi
-  fi
-  rm -f "$work/verify.json" "$work/witness.json"
-done < <(find "$data" -path "$data/invalid" -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
+# Verdicts of the scenes that name one: tests/regression_test.sh (ctest: regression_corpus).
 
-# crosscheck: the kept counterexamples, and the same counts with one and two worker processes.
+# crosscheck: the kept counterexamples.
 if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --save-disagreements "$work/dis" > "$work/cross.txt" 2>&1 &&
    grep -q "false closures: 1 of 1 escaping scenes; missed closures: 1 of 1 caged scenes" "$work/cross.txt" &&
    { [ -f "$work/dis/false-closure-00000.yaml" ] || [ -f "$work/dis/false-closure-00001.yaml" ]; }; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
-"$cli" crosscheck --generate all --seed 3 --count 6 --jobs 1 > "$work/one.txt" 2>&1
-"$cli" crosscheck --generate all --seed 3 --count 6 --jobs 2 > "$work/two.txt" 2>&1
-if [ -s "$work/one.txt" ] && diff -q <(head -n 3 "$work/one.txt") <(head -n 3 "$work/two.txt") > /dev/null; then ok; else bad "crosscheck --jobs 1 and 2 differ"; fi
+# The same results whatever --jobs: tests/determinism_test.sh.
 
 # Usage errors: exit code 64.
 "$cli" slice > /dev/null 2>&1; code=$?

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Determinism (issue 5): the same input gives byte-identical JSON, timing fields aside, across
+# runs and across --jobs values.
+# Usage: determinism_test.sh CAGECHECK_BINARY DATA_DIR
+set -uo pipefail
+cli=$1
+data=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failed=0
+untimed() { sed -E 's/"seconds": ?[0-9.e+-]+,?//g' "$1"; }
+same() {  # same LABEL FILE1 FILE2
+  if [ -s "$2" ] && cmp -s <(untimed "$2") <(untimed "$3"); then echo "ok: $1"; else echo "FAIL: $1 differs"; failed=$((failed + 1)); fi
+}
+for scene in "$data/paper/fig11-four-robots-searching.yaml" "$data/examples/bar-rotation-bounded.yaml" \
+             "$data/examples/bar-must-rotate-to-escape.yaml" "$data/crosscheck/missed-closure-holed-seed1-21.yaml"; do
+  for run in 1 2; do
+    "$cli" verify "$scene" --json -o "$work/verify$run.json" --witness "$work/witness$run.json" 2> /dev/null
+    "$cli" slice "$scene" --theta 33 --json -o "$work/slice$run.json"
+    "$cli" decentral "$scene" --json -o "$work/decentral$run.json"
+  done
+  same "verify $scene" "$work/verify1.json" "$work/verify2.json"
+  [ -f "$work/witness1.json" ] && same "witness $scene" "$work/witness1.json" "$work/witness2.json"
+  same "slice $scene" "$work/slice1.json" "$work/slice2.json"
+  same "decentral $scene" "$work/decentral1.json" "$work/decentral2.json"
+  rm -f "$work"/*.json
+done
+# A batch: the same JSON lines whatever the number of workers (lines come in finishing order,
+# so they are compared sorted; the summary is the last line either way).
+for jobs in 1 2 3; do
+  "$cli" crosscheck --generate all --seed 11 --count 8 --jobs $jobs --json > "$work/cross$jobs.jsonl" 2> /dev/null
+  sort "$work/cross$jobs.jsonl" > "$work/sorted$jobs.jsonl"
+done
+same "crosscheck --jobs 1 vs 2" "$work/sorted1.jsonl" "$work/sorted2.jsonl"
+same "crosscheck --jobs 1 vs 3" "$work/sorted1.jsonl" "$work/sorted3.jsonl"
+[ "$(wc -l < "$work/cross1.jsonl")" -eq 9 ] || { echo "FAIL: crosscheck gave $(wc -l < "$work/cross1.jsonl") lines, expected 9"; failed=$((failed + 1)); }
+[ $failed -eq 0 ]
