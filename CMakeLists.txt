@@ -15,6 +15,18 @@ endif()
 
 option(CAGECHECK_BUILD_TESTS "Build the Catch2 test suite" ${CAGECHECK_IS_TOP_LEVEL})
 option(CAGECHECK_BUILD_TOOLS "Build the cagecheck CLI and benchmarks" ${CAGECHECK_IS_TOP_LEVEL})
+option(CAGECHECK_BUILD_BENCH "Build the benchmark programs (tools/bench)" ${CAGECHECK_BUILD_TOOLS})
+option(CAGECHECK_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(CAGECHECK_SANITIZE)
+  # Every undefined behaviour stops the test that meets it; frame pointers for readable reports.
+  # Not the vptr check: CGAL 5.5's arrangement iterators cast DCEL records to their derived type
+  # (Arrangement_2_iterators.h:293), which it reports on every arrangement, outside our code.
+  # GCC 12's -Wmaybe-uninitialized misfires on std::function under the sanitizers.
+  set(sanitizers -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all)
+  add_compile_options(${sanitizers} -fno-omit-frame-pointer -Wno-maybe-uninitialized)
+  add_link_options(${sanitizers})
+endif()
 
 find_program(CAGECHECK_CCACHE ccache)
 if(CAGECHECK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

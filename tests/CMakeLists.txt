@@ -17,7 +17,12 @@ target_link_libraries(cagecheck_tests PRIVATE cagecheck::cagecheck Catch2::Catch
 # slice_area_test.cpp instantiates CGAL itself: the library's CGAL configuration, or the two
 # would disagree on what CGAL::Epeck is (one definition rule).
 target_compile_definitions(cagecheck_tests PRIVATE CGAL_USE_GMPXX=1 CGAL_HAS_NO_THREADS=1)
-catch_discover_tests(cagecheck_tests)
+# One ctest entry per test case, except those tagged [slow] (bigger inputs on code paths the
+# others cover too), which run together as one entry labelled `slow`: the sanitizer run
+# (tools/sanitize.sh) leaves that label out.
+catch_discover_tests(cagecheck_tests TEST_SPEC "~[slow]")
+add_test(NAME slow_unit_tests COMMAND cagecheck_tests "[slow]")
+set_tests_properties(slow_unit_tests PROPERTIES LABELS slow)
 
 if(TARGET cagecheck_cli)
   add_test(NAME cli_end_to_end
@@ -29,4 +34,5 @@ if(TARGET cagecheck_cli)
   add_test(NAME determinism
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
+  set_tests_properties(regression_corpus determinism PROPERTIES LABELS slow)
 endif()

@@ -41,7 +41,8 @@ done
 # Verdicts of the scenes that name one: tests/regression_test.sh (ctest: regression_corpus).
 
 # crosscheck: the kept counterexamples.
-if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --save-disagreements "$work/dis" > "$work/cross.txt" 2>&1 &&
+# Saved as found (--no-shrink): shrinking is tested in decentralized_test.cpp, and takes long here.
+if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --no-shrink --save-disagreements "$work/dis" > "$work/cross.txt" 2>&1 &&
    grep -q "false closures: 1 of 1 escaping scenes; missed closures: 1 of 1 caged scenes" "$work/cross.txt" &&
    { [ -f "$work/dis/false-closure-00000.yaml" ] || [ -f "$work/dis/false-closure-00001.yaml" ]; }; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
 # The same results whatever --jobs: tests/determinism_test.sh.

@@ -16,7 +16,8 @@ while IFS= read -r scene; do
   expected=$(grep -E '^ *"?expected_verdict"?:' "$scene" | head -n 1 | sed -E 's/.*: *"?([a-z]+)"?,?/\1/')
   [ -n "$expected" ] || continue
   want=$(for c in $codes; do [ "${c%%:*}" = "$expected" ] && echo "${c##*:}"; done)
-  "$cli" verify "$scene" --json -o "$work/verify.json" --witness "$work/witness.json" 2> "$work/err.txt"
+  # No time limit to speak of: the verdict must not depend on how fast the machine is.
+  "$cli" verify "$scene" --time-limit 3600 --json -o "$work/verify.json" --witness "$work/witness.json" 2> "$work/err.txt"
   code=$?
   if [ "$code" = "$want" ] && grep -q "\"verdict\": \"$expected\"" "$work/verify.json"; then
     passed=$((passed + 1))

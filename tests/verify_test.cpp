@@ -202,7 +202,7 @@ TEST_CASE("certified and sampled modes agree on clear cases", "[verify][sampled]
   CHECK(run(open).verdict == Verdict::Escapes);
 }
 
-TEST_CASE("sampled mode misses an escape between its samples that certified mode proves", "[verify][sampled]") {
+TEST_CASE("sampled mode misses an escape between its samples that certified mode proves", "[verify][sampled][slow]") {
   const Scene scene = data_scene("examples/sampling-misses-escape.yaml");
   VerifyOptions sampled;
   sampled.mode = VerifyMode::Sampled;

@@ -5,8 +5,11 @@ target_link_libraries(cagecheck_cli PRIVATE cagecheck::cagecheck CLI11::CLI11 nl
 
 # Arrangements allocate and free many small objects; jemalloc makes verify about 20% faster
 # (measured on the hexagon scenes, docs/benchmarks.md). The library itself does not depend on it.
+# Not under the sanitizers: AddressSanitizer must own malloc.
 find_library(CAGECHECK_JEMALLOC NAMES jemalloc)
-if(CAGECHECK_JEMALLOC)
+if(CAGECHECK_JEMALLOC AND NOT CAGECHECK_SANITIZE)
   target_link_libraries(cagecheck_cli PRIVATE ${CAGECHECK_JEMALLOC})
 endif()
-add_subdirectory(bench)
+if(CAGECHECK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -11,6 +11,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libjemalloc-dev
   catch2 librapidcheck-dev
+  clang libclang-rt-14-dev  # the fuzzer (libFuzzer) of tools/fuzz.sh
 )
 
 missing=()
