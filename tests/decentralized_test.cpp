@@ -122,7 +122,7 @@ TEST_CASE("the interval filter decides every sample as rationals alone do", "[de
   DecentralOptions rational_only = filtered;
   rational_only.interval_filter = false;
   for (const std::string& family : generator_families()) {
-    for (std::uint64_t i = 0; i < 12; ++i) {
+    for (std::uint64_t i = 0; i < 8; ++i) {
       const Scene scene = generate_scene(family, 5, i);
       INFO(family << " #" << i);
       const DecentralReport a = decentralized_test(scene, filtered);

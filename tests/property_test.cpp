@@ -10,6 +10,7 @@
 #include <cagecheck/witness.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 
 using namespace cagecheck;
@@ -22,9 +23,11 @@ namespace {
 // The arc limit, not the clock, bounds it, so a case gives the same answer on any machine.
 // A witness that fails validation is reported as undecided with an internal-error reason; no
 // property may meet one (an undecided verdict alone claims nothing, that one reveals a bug).
+// CAGECHECK_PROPERTY_MAX_ARCS lowers the arc limit where verify runs slowly (the sanitizer run).
 VerifyReport check(const Scene& scene) {
   VerifyOptions options;
-  options.max_arcs = 256;
+  const char* arcs = std::getenv("CAGECHECK_PROPERTY_MAX_ARCS");
+  options.max_arcs = arcs ? std::max(4, std::atoi(arcs)) : 256;
   options.time_limit = 120;
   VerifyReport r = verify(scene, options);
   RC_ASSERT(r.reason.find("internal error") == std::string::npos);

@@ -196,7 +196,11 @@ TEST_CASE("obstacles alone cage, and the witness respects them", "[verify][obsta
 
 TEST_CASE("certified and sampled modes agree on clear cases", "[verify][sampled]") {
   const Scene caged = data_scene("paper/fig10-twenty-robots.yaml");
-  CHECK(run(caged, std::nullopt, VerifyMode::Sampled).verdict == Verdict::Caged);
+  VerifyOptions every_5_degrees;
+  every_5_degrees.mode = VerifyMode::Sampled;
+  every_5_degrees.slices = 72;
+  CHECK(verify(caged, every_5_degrees).verdict == Verdict::Caged);
+  CHECK(run(caged).verdict == Verdict::Caged);
   const Scene open = data_scene("examples/square-two-robots.yaml");
   CHECK(run(open, std::nullopt, VerifyMode::Sampled).verdict == Verdict::Escapes);
   CHECK(run(open).verdict == Verdict::Escapes);
@@ -215,6 +219,20 @@ TEST_CASE("sampled mode misses an escape between its samples that certified mode
   // turn-then-slide plan does not apply: the proof comes from the refined arc graph.
   CHECK(certified.arcs > 32);
   CHECK(certified.reason.empty());
+}
+
+TEST_CASE("sampled mode may call a certified cage an escape: its links are not motions", "[verify][sampled]") {
+  // The bar's rotation is bounded well below 90 degrees (certified elsewhere in this file), but
+  // with 4 samples its slice at 90 degrees overlaps the start's component and is unbounded:
+  // sampled mode links them and answers escapes. Why "certified caged implies no sampled escape"
+  // is not a property (docs/testing.md).
+  const Scene scene = data_scene("examples/bar-rotation-bounded.yaml");
+  VerifyOptions sampled;
+  sampled.mode = VerifyMode::Sampled;
+  sampled.slices = 4;
+  CHECK(verify(scene, sampled).verdict == Verdict::Escapes);
+  sampled.slices = 36;
+  CHECK(verify(scene, sampled).verdict == Verdict::Caged);
 }
 
 TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {

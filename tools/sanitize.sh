@@ -12,8 +12,10 @@ if [ ! -f "$dir/CMakeCache.txt" ]; then
     -DCAGECHECK_SANITIZE=ON -DCAGECHECK_BUILD_BENCH=OFF > /dev/null
 fi
 cmake --build "$dir" -j2
-# Half the property cases: the instrumented build is slower, the normal run does the full count.
+# Half the property cases, and verify calls in them stopped at 64 arcs: the instrumented build
+# is about ten times slower; the Release run does the full counts.
 export CAGECHECK_PROPERTY_SCALE=${CAGECHECK_PROPERTY_SCALE:-0.5}
+export CAGECHECK_PROPERTY_MAX_ARCS=${CAGECHECK_PROPERTY_MAX_ARCS:-64}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 ctest --test-dir "$dir" --output-on-failure -j2 --label-exclude slow
