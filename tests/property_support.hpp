@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cagecheck/generate.hpp>
+#include <cagecheck/rotation.hpp>
 #include <cagecheck/scene.hpp>
 
 #include <rapidcheck.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -54,6 +56,17 @@ void property(const std::string& description, int cases, Testable&& testable) {
     INFO(message.str());
     CHECK(result.template is<rc::detail::SuccessResult>());
   }
+}
+
+/// Exact rotations ((m^2 - n^2), 2mn) / (m^2 + n^2) from Pythagorean triples, 0 <= n < m < 9:
+/// angles from 0 to just under 90 degrees with small denominators.
+inline ExactRotation pythagorean_rotation() {
+  const int m = *rc::gen::inRange(1, 9);
+  const int n = *rc::gen::inRange(0, m);
+  const Rational d = m * m + n * n;
+  const Rational c = Rational(m * m - n * n) / d, s = Rational(2 * m * n) / d;
+  const double angle = std::atan2(to_double(s), to_double(c));  // for display only
+  return ExactRotation{c, s, angle, angle};
 }
 
 /// Generated scenes of every family (docs/generator.md), shrinking by removing robots one at a

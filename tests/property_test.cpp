@@ -41,10 +41,10 @@ Point2 moved(const Point2& p, const Rational& c, const Rational& s, const Point2
   return Point2{c * p.x - s * p.y + t.x, s * p.x + c * p.y + t.y};
 }
 
-// The whole scene under the exact rotation ((m^2 - n^2), 2mn) / (m^2 + n^2) and a translation.
-Scene rigidly_moved(Scene scene, int m, int n, const Point2& t) {
-  const Rational d = m * m + n * n;
-  const Rational c = Rational(m * m - n * n) / d, s = Rational(2 * m * n) / d;
+// The whole scene under an exact rotation and a translation.
+Scene rigidly_moved(Scene scene, const ExactRotation& r, const Point2& t) {
+  const Rational& c = r.cos;
+  const Rational& s = r.sin;
   for (Point2& p : scene.object.outer) p = moved(p, c, s, t);
   for (Ring& h : scene.object.holes) {
     for (Point2& p : h) p = moved(p, c, s, t);
@@ -99,11 +99,10 @@ Point2 interior_offset(const Scene& scene) {
 TEST_CASE("properties: invariance", "[property][invariance]") {
   property("an exact rigid motion leaves the verdict unchanged", 6, [] {
     const Scene scene = *generated_scenes();
-    const int m = *rc::gen::inRange(1, 9);
-    const int n = *rc::gen::inRange(0, m);
+    const ExactRotation r = cagecheck::testing::pythagorean_rotation();
     const Point2 t{Rational(*rc::gen::inRange(-40, 41), 8), Rational(*rc::gen::inRange(-40, 41), 8)};
     const Verdict before = check(scene).verdict;
-    const Verdict after = check(rigidly_moved(scene, m, n, t)).verdict;
+    const Verdict after = check(rigidly_moved(scene, r, t)).verdict;
     RC_CLASSIFY(before == Verdict::Caged, "caged");
     if (decided(before) && decided(after)) RC_ASSERT(before == after);
   });

@@ -123,12 +123,7 @@ std::optional<Rational> independent_free_area(const Scene& scene, const ExactRot
 TEST_CASE("properties: the slice's free area equals an independent Boolean computation", "[property][area]") {
   property("free area at an exact orientation, both disc bounds", 20, [] {
     const Scene scene = *generated_scenes();
-    const int m = *rc::gen::inRange(1, 9);
-    const int n = *rc::gen::inRange(0, m);
-    const Rational d = m * m + n * n;
-    const Rational c = Rational(m * m - n * n) / d, s = Rational(2 * m * n) / d;
-    const double angle = std::atan2(to_double(s), to_double(c));  // for display only
-    const ExactRotation r{c, s, angle, angle};
+    const ExactRotation r = cagecheck::testing::pythagorean_rotation();
     SliceOptions options;
     options.max_disc_vertices = 32;  // one model each: the polygons the comparison rebuilds
     const SliceReport slice = compute_slice(scene, r, options);
