@@ -155,7 +155,10 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans) {
     path.push_back(0);
     double angle = 0, here = m.clearance(0);
     double next_sample = kSample;
-    while (angle < M_PI + kDegree && here > 0) {
+    // At most kMaxSteps turn legs each way: a tight turn needs many tiny steps, each costing a
+    // clearance evaluation here and a leg for the validator; such a scene is left to the arcs.
+    constexpr std::size_t kMaxSteps = 2000;
+    while (angle < M_PI + kDegree && here > 0 && path.size() <= kMaxSteps) {
       double step = std::min(0.05, 1.6 * here / m.rho);
       double there = m.clearance(sign * (angle + step));
       for (int tries = 0; tries < 4 && 1.6 * there / m.rho < step; ++tries) {
