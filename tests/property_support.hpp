@@ -38,10 +38,13 @@ inline double property_scale() {
 /// seed is RC_PARAMS's when given, else RapidCheck's random one, mixed with the description so
 /// that properties draw different scenes; it is printed either way, and the same RC_PARAMS seed
 /// repeats the whole run.
+/// `discard_ratio`: how many discarded cases (RC_PRE) per success it may take before giving up,
+/// for properties about scenes that are rare among the generated ones (cages).
 template <typename Testable>
-void property(const std::string& description, int cases, Testable&& testable) {
+void property(const std::string& description, int cases, Testable&& testable, int discard_ratio = 10) {
   SECTION(description) {
     rc::detail::TestParams params = rc::detail::configuration().testParams;
+    params.maxDiscardRatio = discard_ratio;
     const std::uint64_t base = params.seed;
     params.seed = base ^ std::hash<std::string>{}(description);
     params.maxSuccess = std::max(1, static_cast<int>(cases * property_scale()));

@@ -189,5 +189,5 @@ TEST_CASE("properties: soundness cross-checks", "[property][soundness]") {
     // And the slice at the file's pose cannot be unbounded: the object does not even translate out.
     const SliceReport start = compute_slice(scene, identity_rotation());
     RC_ASSERT(start.bounded != Knowledge::No);
-  });
+  }, 100);  // cages are one scene in eight, fewer at a low arc limit (the sanitizer run)
 }
