@@ -27,6 +27,11 @@ add_library(cagecheck
   src/report.cpp
   src/verify_report.cpp
   src/decentral_report.cpp
+  src/slice_drawing.cpp
+  src/svg_canvas.cpp
+  src/picture_panels.cpp
+  src/render_svg.cpp
+  src/html_report.cpp
 )
 add_library(cagecheck::cagecheck ALIAS cagecheck)
 target_include_directories(cagecheck PUBLIC

@@ -1,4 +1,5 @@
-add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp cagecheck/batch.cpp)
+add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp cagecheck/batch.cpp
+  cagecheck/picture_commands.cpp)
 set_target_properties(cagecheck_cli PROPERTIES OUTPUT_NAME cagecheck)
 target_compile_options(cagecheck_cli PRIVATE -Wall -Wextra)
 target_link_libraries(cagecheck_cli PRIVATE cagecheck::cagecheck CLI11::CLI11 nlohmann_json::nlohmann_json)

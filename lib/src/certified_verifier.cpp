@@ -103,7 +103,10 @@ class Engine {
         // Without an escape it costs no more than the outer search it precedes, whose escaping
         // components would have sent us to the inner graph anyway.
         const Search inner = search(kInner, true);
-        if (inner.escaping_node >= 0) return escapes(inner, report);
+        if (inner.escaping_node >= 0) {
+          report.arc_spans = spans({});
+          return escapes(inner, report);
+        }
         const Search outer = search(kOuter, false);
         if (!outer.start_found) {
           report.verdict = Verdict::Undecided;
@@ -120,6 +123,7 @@ class Engine {
                              "bound cannot start there and no escape can be proven";
           }
           finest(report);
+          report.arc_spans = spans({});
           return report;
         }
       }
@@ -128,6 +132,7 @@ class Engine {
       report.reason = "time limit of " + std::to_string(options_.time_limit) + " s reached";
       report.arcs = order_.size();
       finest(report);
+      report.arc_spans = spans({});
       return report;
     }
   }
@@ -338,6 +343,15 @@ class Engine {
     return {};
   }
 
+  std::vector<ArcSpan> spans(const std::set<std::size_t>& reached) const {
+    std::vector<ArcSpan> out;
+    out.reserve(order_.size());
+    for (std::size_t r : order_) {
+      out.push_back(ArcSpan{records_[r].lo, records_[r].hi, records_[r].sample, reached.count(r) > 0});
+    }
+    return out;
+  }
+
   void finest(VerifyReport& report) const {
     double width = std::numeric_limits<double>::infinity();
     Rational eps = 0;
@@ -359,6 +373,7 @@ class Engine {
     report.arcs = order_.size();
     report.disc_vertices = disc_vertices_;
     report.full_turn = reached.size() == order_.size();
+    report.arc_spans = spans(reached);
     if (!report.full_turn) {
       // The reached arcs form one cyclic run holding the first and last arcs.
       const std::size_t n = order_.size();

@@ -435,6 +435,46 @@ std::vector<KPoint> CoverArrangement::vertex_points() const {
   return out;
 }
 
+std::vector<ArrangementFace> CoverArrangement::faces_of_layer0() const {
+  const Impl& m = *impl_;
+  const Layer& layer = m.layers[0];
+  std::vector<ArrangementFace> out;
+  out.reserve(m.face_handle.size());
+  auto cycle = [](HalfedgeH first) {
+    std::vector<KPoint> points;
+    auto h = first;
+    do {
+      points.push_back(h->source()->point());
+      h = h->next();
+    } while (h != first);
+    return points;
+  };
+  for (std::size_t f = 0; f < m.face_handle.size(); ++f) {
+    const auto face = m.face_handle[f];
+    ArrangementFace drawn;
+    drawn.covered = layer.face_count[f] > 0;
+    drawn.unbounded = face->is_unbounded();
+    if (!drawn.covered) drawn.component = m.component_of_node(0, f);
+    for (auto it = face->outer_ccbs_begin(); it != face->outer_ccbs_end(); ++it) drawn.cycles.push_back(cycle(*it));
+    for (auto it = face->inner_ccbs_begin(); it != face->inner_ccbs_end(); ++it) drawn.cycles.push_back(cycle(*it));
+    out.push_back(std::move(drawn));
+  }
+  return out;
+}
+
+std::vector<FreeSlit> CoverArrangement::free_slits_of_layer0() const {
+  const Impl& m = *impl_;
+  const Layer& layer = m.layers[0];
+  std::vector<FreeSlit> out;
+  for (std::size_t i = 0; i < m.edge_handle.size(); ++i) {
+    if (!layer.edge_free[i]) continue;
+    const auto h = m.edge_handle[i];
+    if (layer.face_count[m.face_node(h->face())] == 0 || layer.face_count[m.face_node(h->twin()->face())] == 0) continue;
+    out.push_back(FreeSlit{h->source()->point(), h->target()->point(), *m.component_of_node(0, m.edge_node(h))});
+  }
+  return out;
+}
+
 std::size_t CoverArrangement::vertices() const { return impl_->arrangement.number_of_vertices(); }
 std::size_t CoverArrangement::edges() const { return impl_->arrangement.number_of_edges(); }
 std::size_t CoverArrangement::faces() const { return impl_->arrangement.number_of_faces(); }

@@ -56,6 +56,24 @@ struct ArrangementEdge {
   bool free = false;
 };
 
+/// A face of the arrangement with its layer-0 label, for drawing: its boundary cycles, each
+/// traversed with the face on its left (outer boundary counter-clockwise, holes clockwise; the
+/// unbounded face has holes only).
+struct ArrangementFace {
+  std::vector<std::vector<KPoint>> cycles;
+  bool covered = false;
+  bool unbounded = false;
+  std::optional<std::size_t> component;  ///< layer-0 component of a free face
+};
+
+/// A free edge of layer 0 with covered faces on both sides: a slit (touching contact) that a
+/// drawing of faces alone would not show.
+struct FreeSlit {
+  KPoint source;
+  KPoint target;
+  std::size_t component = 0;
+};
+
 class CoverArrangement {
  public:
   /// Builds the arrangement of the segments of both layers in one sweep and labels every cell.
@@ -100,6 +118,9 @@ class CoverArrangement {
   /// Every edge with its layer-0 free flag, and every vertex point (for a triangulation).
   std::vector<ArrangementEdge> edges_of_layer0() const;
   std::vector<KPoint> vertex_points() const;
+  /// Every face with its boundary and layer-0 label, and every free slit (for pictures).
+  std::vector<ArrangementFace> faces_of_layer0() const;
+  std::vector<FreeSlit> free_slits_of_layer0() const;
 
   std::size_t vertices() const;
   std::size_t edges() const;

@@ -4,6 +4,7 @@
 
 #include "batch.hpp"
 #include "output_file.hpp"
+#include "picture_commands.hpp"
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -140,6 +141,7 @@ struct CrosscheckArgs {
   std::uint64_t first = 0;
   int jobs = 0;
   std::string save_dir;
+  std::string render_dir;
   bool json = false;
   std::string variant = "sampled";
   bool shrink = true;
@@ -163,6 +165,7 @@ int run_crosscheck(CrosscheckArgs args) {
       args.variant == "min-width" ? cagecheck::DecentralVariant::MinWidth : cagecheck::DecentralVariant::Sampled;
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   if (!args.save_dir.empty()) std::filesystem::create_directories(args.save_dir);
+  if (!args.render_dir.empty()) std::filesystem::create_directories(args.render_dir);
   const std::size_t count = args.generate.empty() ? args.scenes.size() : static_cast<std::size_t>(args.count);
   const auto& families = cagecheck::generator_families();
   auto work = [&](std::size_t k) -> std::string {
@@ -183,8 +186,8 @@ int run_crosscheck(CrosscheckArgs args) {
       if (r.exact.verdict == cagecheck::Verdict::Undecided) line["reason"] = r.exact.reason;
       const char* kind = r.false_closure() ? "false-closure" : r.missed_closure() ? "missed-closure" : nullptr;
       line["disagreement"] = kind ? nlohmann::json(kind) : nlohmann::json(nullptr);
-      if (kind && !args.save_dir.empty()) {
-        // Saved shrunk to the fewest robots and object vertices that still disagree.
+      if (kind && (!args.save_dir.empty() || !args.render_dir.empty())) {
+        // Saved (and drawn) shrunk to the fewest robots and object vertices that still disagree.
         const cagecheck::ShrunkDisagreement shrunk =
             args.shrink ? cagecheck::shrink_disagreement(scene, args.options) : cagecheck::ShrunkDisagreement{scene, r};
         cagecheck::Scene saved = shrunk.scene;
@@ -192,23 +195,31 @@ int run_crosscheck(CrosscheckArgs args) {
         saved.expected_verdict = cagecheck::verdict_name(small.exact.verdict);
         char base[64];
         std::snprintf(base, sizeof base, "%s-%05zu", kind, i);
-        const std::filesystem::path dir(args.save_dir);
-        std::string text = "# ";
-        text += kind;
-        text += ": decentralized test ";
-        text += r.decentral_closed ? "closed" : "open";
-        text += ", exact verdict ";
-        text += cagecheck::verdict_name(r.exact.verdict);
-        text += " (cagecheck crosscheck)\n";
-        text += cagecheck::scene_to_yaml(saved);
-        cagecheck::cli::write_file_atomically((dir / (std::string(base) + ".yaml")).string(), text);
-        if (small.exact.witness) {
-          cagecheck::cli::write_file_atomically((dir / (std::string(base) + ".witness.json")).string(),
-                                                cagecheck::witness_json(*small.exact.witness));
-        }
+        const std::string verdicts = std::string("decentralized test ") + (r.decentral_closed ? "closed" : "open") +
+                                     ", exact verdict " + cagecheck::verdict_name(r.exact.verdict);
         line["saved_robots"] = saved.robots.size();
         line["saved_vertices"] = saved.object.outer.size();
-        line["saved"] = (dir / (std::string(base) + ".yaml")).string();
+        if (!args.save_dir.empty()) {
+          const std::filesystem::path dir(args.save_dir);
+          const std::string text = std::string("# ") + kind + ": " + verdicts + " (cagecheck crosscheck)\n" +
+                                   cagecheck::scene_to_yaml(saved);
+          cagecheck::cli::write_file_atomically((dir / (std::string(base) + ".yaml")).string(), text);
+          if (small.exact.witness) {
+            cagecheck::cli::write_file_atomically((dir / (std::string(base) + ".witness.json")).string(),
+                                                  cagecheck::witness_json(*small.exact.witness));
+          }
+          line["saved"] = (dir / (std::string(base) + ".yaml")).string();
+        }
+        if (!args.render_dir.empty()) {
+          cagecheck::PictureOptions picture;
+          picture.caption = {std::string(kind) + ": " + verdicts,
+                             "shrunk to " + std::to_string(saved.robots.size()) + " robots and " +
+                                 std::to_string(saved.object.outer.size()) + " object vertices; shown at the start pose"};
+          if (small.exact.witness) picture.witness = *small.exact.witness;
+          const std::string file = (std::filesystem::path(args.render_dir) / (std::string(base) + ".svg")).string();
+          cagecheck::cli::write_file_atomically(file, cagecheck::render_svg(saved, cagecheck::identity_rotation(), picture));
+          line["rendered"] = file;
+        }
       }
     } catch (const std::exception& e) {
       line["error"] = e.what();
@@ -360,6 +371,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cross_cmd->add_option("--jobs", cross.jobs, "Worker processes (default: all cores)");
   cross_cmd->add_option("--save-disagreements", cross.save_dir, "Write every disagreement here as a scene file");
+  cross_cmd->add_option("--render", cross.render_dir, "Draw every disagreement here as an SVG picture");
   cross_cmd->add_flag("--json", cross.json, "JSON lines: one per scene, then a summary");
   cross_cmd->add_flag("!--no-shrink", cross.shrink, "Save disagreements as found, not shrunk");
   cross_cmd->add_option("--variant", cross.variant, "Decentralized variant: sampled or min-width")
@@ -375,6 +387,48 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(4, 4194304));
 
+  cagecheck::cli::RenderArgs render;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "Draw the world beside the slice at one orientation as SVG (docs/rendering.md)");
+  render_cmd->add_option("scene", render.scene, "Scene file (YAML or JSON)")->required();
+  render_cmd->add_option("--theta", render.theta, "Orientation in degrees relative to the file's pose (exact text)")
+      ->capture_default_str();
+  render_cmd->add_option("--angle-tolerance", render.angle_tolerance,
+                         "Largest distance in radians between the requested and the exact rotation")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-15, 0.1));
+  render_cmd->add_option("--disc-vertices", render.options.disc_vertices, "Corners of the robots' inscribed polygons")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 4096));
+  render_cmd->add_option("--size", render.options.panel_pixels, "Width of each panel in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(100.0, 4000.0));
+  render_cmd->add_option("-o,--output", render.output, "The SVG file to write")->required();
+
+  cagecheck::cli::ReportArgs report;
+  CLI::App* report_cmd = app.add_subcommand(
+      "report", "Verify, run the decentralized test, and write one self-contained HTML page (docs/rendering.md)");
+  report_cmd->add_option("scene", report.scene, "Scene file (YAML or JSON)")->required();
+  report_cmd->add_option("--max-slices", report.options.max_slices, "Slider positions at most (arcs are subsampled)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 2000));
+  report_cmd->add_option("--disc-vertices", report.options.disc_vertices, "Corners of the robots' inscribed polygons")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 4096));
+  report_cmd->add_option("--max-arcs", report.verify.max_arcs, "verify: refinement stops at this many arcs")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1 << 22));
+  report_cmd->add_option("--time-limit", report.verify.time_limit, "verify: seconds before answering undecided")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  report_cmd->add_option("--variant", report.variant, "Decentralized variant: sampled or min-width")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"sampled", "min-width"}));
+  report_cmd->add_option("--dtheta", report.decentral.dtheta_degrees, "Decentralized sample spacing (degrees)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 90.0));
+  report_cmd->add_option("-o,--output", report.output, "The HTML file to write")->required();
+
   std::string check_path;
   CLI::App* check_cmd = app.add_subcommand("check", "Read and validate a scene file");
   check_cmd->add_option("scene", check_path, "Scene file (YAML or JSON)")->required();
@@ -389,6 +443,8 @@ int main(int argc, char** argv) {
   try {
     if (*slice_cmd) return run_slice(slice);
     if (*check_cmd) return run_check(check_path);
+    if (*render_cmd) return cagecheck::cli::run_render(render);
+    if (*report_cmd) return cagecheck::cli::run_report(report);
     if (*cross_cmd) return run_crosscheck(cross);
     if (*generate_cmd) {
       std::filesystem::create_directories(generate_out);

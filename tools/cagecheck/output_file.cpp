@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace cagecheck::cli {
@@ -18,6 +19,11 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   std::string pattern = (dir / hidden_name).string();
   const int fd = mkstemp(pattern.data());
   if (fd < 0) throw std::runtime_error(path + ": cannot create the output file: " + std::strerror(errno));
+  // mkstemp creates the file for its owner only; give it the permissions any new file gets
+  // (0666 less the umask), so that reports and pictures can be shared like other outputs.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   std::size_t written = 0;
   while (written < content.size()) {
     const ssize_t n = ::write(fd, content.data() + written, content.size() - written);

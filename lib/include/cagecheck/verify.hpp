@@ -1,6 +1,7 @@
 // Object closure over every orientation: `cagecheck verify` (DESIGN.md sections 1 and 4).
 #pragma once
 
+#include <cagecheck/rotation.hpp>
 #include <cagecheck/scene.hpp>
 #include <cagecheck/slice.hpp>
 #include <cagecheck/witness.hpp>
@@ -32,6 +33,15 @@ struct VerifyOptions {
   int max_disc_vertices = 256;        ///< the disc polygons are refined up to this many corners
 };
 
+/// One arc of the certified mode's final partition of the circle (radians, relative to the file's
+/// pose, in [0, 2 pi]): its sample is `sample`, an exact rotation with an angle near the middle.
+struct ArcSpan {
+  double lo = 0.0;
+  double hi = 0.0;
+  ExactRotation sample;
+  bool reached = false;  ///< caged: the start's component in the outer graph reaches this arc
+};
+
 /// What `verify` found, with its evidence.
 struct VerifyReport {
   Verdict verdict = Verdict::Undecided;
@@ -60,6 +70,9 @@ struct VerifyReport {
   /// close to critical the scene is (proofs still disagree at this resolution).
   double finest_arc = 0.0;
   double finest_epsilon = 0.0;
+
+  /// Certified mode, when an arc graph was built: the final arcs by angle (for pictures).
+  std::vector<ArcSpan> arc_spans;
 };
 
 /// Decides object closure for the scene. Never throws for a valid scene except on internal
