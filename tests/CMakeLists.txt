@@ -10,6 +10,7 @@ add_executable(cagecheck_tests
   generate_test.cpp
   property_test.cpp
   slice_area_test.cpp
+  render_test.cpp
 )
 target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(cagecheck_tests PRIVATE CAGECHECK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -34,5 +35,14 @@ if(TARGET cagecheck_cli)
   add_test(NAME determinism
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
-  set_tests_properties(regression_corpus determinism PROPERTIES LABELS slow)
+  add_test(NAME render_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
+  # Skipped (exit 77) with a message when Chromium or ChromeDriver is missing.
+  add_test(NAME browser_report
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
+  set_tests_properties(browser_report PROPERTIES SKIP_RETURN_CODE 77)
+  # Pictures repeat paths the [render] unit tests cover, on inputs much slower under sanitizers.
+  set_tests_properties(regression_corpus determinism render_end_to_end PROPERTIES LABELS slow)
 endif()

@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libjemalloc-dev
   catch2 librapidcheck-dev
   clang libclang-rt-14-dev  # the fuzzer (libFuzzer) of tools/fuzz.sh
+  python3 chromium chromium-driver  # the picture tests and the browser test of `report`
 )
 
 missing=()

@@ -106,7 +106,7 @@ std::string world_fixed_svg(const SvgPanel& panel, const WorldGeometry& world) {
   }
   for (std::size_t i = 0; i < world.robots.size(); ++i) {
     const auto& [c, r] = world.robots[i];
-    out += panel.circle(c, r, std::string("fill=\"") + kRobotFill +
+    out += panel.circle(c, r, std::string("class=\"robot\" fill=\"") + kRobotFill +
                                   "\" fill-opacity=\"0.8\" stroke=\"#1f3f73\" stroke-width=\"1\"") ;
     if (world.robots.size() <= 40) {
       const DrawPoint p = panel.pixel(c);

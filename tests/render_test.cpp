@@ -1,0 +1,143 @@
+// Pictures (issue 6): the slice drawn is the slice computed, and the SVG and HTML say what they
+// show. Areas are compared in doubles against the exact areas of the slice report: drawings are
+// doubles, the report is exact.
+#include <cagecheck/decentralized.hpp>
+#include <cagecheck/render.hpp>
+#include <cagecheck/scene_io.hpp>
+#include <cagecheck/slice_drawing.hpp>
+#include <cagecheck/verify.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace cagecheck;
+
+namespace {
+
+Scene scene_from(const std::string& text) { return parse_scene(text, "test.yaml"); }
+
+// The same square in four robots as slice_test.cpp: free square [-0.7, 0.7]^2 at theta = 0,
+// area 49/25, farthest corner at distance 0.7 sqrt 2.
+const char* kSquareInFour = R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+robots:
+  - {center: [2.2, 0], radius: 0.5}
+  - {center: [0, 2.2], radius: 0.5}
+  - {center: [-2.2, 0], radius: 0.5}
+  - {center: [0, -2.2], radius: 0.5}
+)";
+
+const char* kSquareBetweenTwo = R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+robots:
+  - {center: [2.2, 0], radius: 0.5}
+  - {center: [-2.2, 0], radius: 0.5}
+)";
+
+double face_area(const DrawFace& face) {
+  double twice = 0;
+  for (const DrawCycle& c : face) {
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const DrawPoint& a = c[i];
+      const DrawPoint& b = c[(i + 1) % c.size()];
+      twice += a.x * b.y - b.x * a.y;
+    }
+  }
+  return twice / 2;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("the drawn start component is the slice's: same area, same farthest point", "[render]") {
+  const Scene scene = scene_from(kSquareInFour);
+  const SliceDrawing d = draw_slice(scene, identity_rotation(), 32);
+  CHECK_FALSE(d.start_unbounded);
+  REQUIRE(d.start_faces.size() == 1);
+  CHECK(face_area(d.start_faces[0]) == Approx(49.0 / 25));
+  REQUIRE(d.farthest);
+  CHECK(std::hypot(d.farthest->x, d.farthest->y) == Approx(0.7 * std::sqrt(2.0)));
+  CHECK(d.report.bounded == Knowledge::Yes);
+  CHECK_FALSE(d.covered_faces.empty());
+  CHECK_FALSE(d.boundary.empty());
+}
+
+TEST_CASE("a drawn start component agrees with the exact area at a turned orientation", "[render]") {
+  const Scene scene = scene_from(kSquareInFour);
+  const ExactRotation r = rotation_near(0.3, 1e-9);
+  const SliceDrawing d = draw_slice(scene, r, 48);
+  REQUIRE(d.report.outer.component.area);
+  double drawn = 0;
+  for (const DrawFace& f : d.start_faces) drawn += face_area(f);
+  // Same arrangement, so the same area up to double rounding of the vertices.
+  CHECK(drawn == Approx(to_double(*d.report.outer.component.area)).epsilon(1e-9));
+}
+
+TEST_CASE("an escaping slice is drawn unbounded, without a farthest point", "[render]") {
+  const SliceDrawing d = draw_slice(scene_from(kSquareBetweenTwo), identity_rotation(), 32);
+  CHECK(d.start_unbounded);
+  CHECK_FALSE(d.unbounded_holes.empty());
+  CHECK_FALSE(d.farthest);
+  CHECK(d.report.bounded == Knowledge::No);
+}
+
+TEST_CASE("a penetrating pose has no start component and says what it overlaps", "[render]") {
+  const Scene scene = scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+robots:
+  - {center: [1.2, 0], radius: 0.5}
+)");
+  const SliceDrawing d = draw_slice(scene, identity_rotation(), 16);
+  CHECK(d.start_faces.empty());
+  CHECK_FALSE(d.start_unbounded);
+  const std::string svg = render_svg(scene, identity_rotation());
+  CHECK(svg.find("overlaps robots[0]") != std::string::npos);
+}
+
+TEST_CASE("the SVG draws every robot, a scale bar per panel, a legend and the threshold", "[render]") {
+  Scene scene = scene_from(kSquareInFour);
+  scene.threshold = Rational(1);
+  const std::string svg = render_svg(scene, identity_rotation());
+  CHECK(svg.rfind("<?xml", 0) == 0);
+  CHECK(count(svg, "class=\"robot\"") == 4);
+  CHECK(count(svg, "class=\"scale-bar\"") == 2);
+  CHECK(count(svg, "class=\"legend\"") == 1);
+  CHECK(count(svg, "stroke-dasharray=\"6 4\"") == 1);  // the threshold circle
+  CHECK(svg.find("start component: bounded; beyond d: stays within") != std::string::npos);
+}
+
+TEST_CASE("the HTML report is self-contained and holds one slice per slider stop", "[render]") {
+  const Scene scene = load_scene_file(CAGECHECK_DATA_DIR "/paper/fig11-four-robots-closed.yaml");
+  const VerifyReport v = verify(scene);
+  REQUIRE(v.verdict == Verdict::Caged);
+  REQUIRE(v.arc_spans.size() == static_cast<std::size_t>(v.arcs));
+  HtmlReportOptions options;
+  options.max_slices = 9;
+  const std::string html = html_report(scene, v, decentralized_test(scene), options);
+  CHECK(count(html, "class=\"slice-view\"") == 9);  // theta = 0 and 8 arcs
+  CHECK(html.find("id=\"verdict\" class=\"verdict caged\">caged<") != std::string::npos);
+  CHECK(html.find("id=\"theta-slider\" min=\"0\" max=\"8\"") != std::string::npos);
+  CHECK(count(html, "class=\"cage-evidence\"") == 1);
+  CHECK(html.find("id=\"play\"") == std::string::npos);  // no witness to play
+  CHECK(count(html, "<rect class=\"pair\"") == 4);       // one strip per neighbour pair
+  // Nothing is fetched: no external script, style sheet, image or font.
+  CHECK(html.find("src=") == std::string::npos);
+  CHECK(html.find("<link") == std::string::npos);
+  CHECK(html.find("url(http") == std::string::npos);
+  CHECK(count(html, "http") == count(html, "http://www.w3.org/2000/svg"));
+}
+
+TEST_CASE("an escape's report carries the witness to animate", "[render]") {
+  const Scene scene = scene_from(kSquareBetweenTwo);
+  const VerifyReport v = verify(scene);
+  REQUIRE(v.verdict == Verdict::Escapes);
+  REQUIRE(v.witness);
+  const std::string html = html_report(scene, v, decentralized_test(scene));
+  CHECK(html.find("id=\"play\"") != std::string::npos);
+  CHECK(html.find("\"witness\":[[") != std::string::npos);
+  CHECK(count(html, "class=\"witness-path\"") == 1);
+}
