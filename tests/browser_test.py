@@ -43,7 +43,7 @@ class WebDriver:
             return json.loads(response.read())["value"]
 
     def start(self, chromium):
-        args = ["--headless", "--no-sandbox", "--disable-gpu", "--window-size=1100,1400"]
+        args = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1100,1400"]
         caps = {"capabilities": {"alwaysMatch": {"browserName": "chrome",
                                                  "goog:chromeOptions": {"binary": chromium, "args": args}}}}
         self.session = self.call("POST", "/session", caps)["sessionId"]

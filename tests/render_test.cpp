@@ -16,7 +16,9 @@ using namespace cagecheck;
 
 namespace {
 
-Scene scene_from(const std::string& text) { return parse_scene(text, "test.yaml"); }
+Scene scene_from(const std::string& text) {
+  return parse_scene(text, "test.yaml");
+}
 
 // The same square in four robots as slice_test.cpp: free square [-0.7, 0.7]^2 at theta = 0,
 // area 49/25, farthest corner at distance 0.7 sqrt 2.
@@ -67,7 +69,8 @@ TEST_CASE("the drawn start component is the slice's: same area, same farthest po
   CHECK_FALSE(d.boundary.empty());
 }
 
-TEST_CASE("a drawn start component agrees with the exact area at a turned orientation", "[render]") {
+TEST_CASE("a drawn start component agrees with the exact area at a turned orientation",
+          "[render]") {
   const Scene scene = scene_from(kSquareInFour);
   const ExactRotation r = rotation_near(0.3, 1e-9);
   const SliceDrawing d = draw_slice(scene, r, 48);
@@ -98,7 +101,8 @@ robots:
   CHECK(svg.find("overlaps robots[0]") != std::string::npos);
 }
 
-TEST_CASE("the SVG draws every robot, a scale bar per panel, a legend and the threshold", "[render]") {
+TEST_CASE("the SVG draws every robot, a scale bar per panel, a legend and the threshold",
+          "[render]") {
   Scene scene = scene_from(kSquareInFour);
   scene.threshold = Rational(1);
   const std::string svg = render_svg(scene, identity_rotation());

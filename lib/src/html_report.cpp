@@ -49,14 +49,18 @@ std::vector<SliderStop> slider_stops(const VerifyReport& v, int max_slices) {
     for (std::size_t k = 0; k < count; ++k) {
       const ArcSpan& a = v.arc_spans[k * n / count];
       std::string label = "sample of arc [" + degrees(a.lo) + ", " + degrees(a.hi) + "]";
-      if (v.verdict == Verdict::Caged) label += a.reached ? ", reached from the start" : ", not reached from the start";
+      if (v.verdict == Verdict::Caged)
+        label += a.reached ? ", reached from the start" : ", not reached from the start";
       stops.push_back({a.sample, label});
     }
-    if (count < n) stops.front().label += " (" + std::to_string(count) + " of " + std::to_string(n) + " arcs shown)";
+    if (count < n)
+      stops.front().label +=
+          " (" + std::to_string(count) + " of " + std::to_string(n) + " arcs shown)";
   } else {
     for (std::size_t k = 1; k <= wanted; ++k) {
-      stops.push_back({rotation_near(2 * M_PI * static_cast<double>(k) / static_cast<double>(wanted + 1), 1e-6),
-                       "evenly spaced orientation (no arc graph was needed)"});
+      stops.push_back(
+          {rotation_near(2 * M_PI * static_cast<double>(k) / static_cast<double>(wanted + 1), 1e-6),
+           "evenly spaced orientation (no arc graph was needed)"});
     }
   }
   return stops;
@@ -64,41 +68,51 @@ std::vector<SliderStop> slider_stops(const VerifyReport& v, int max_slices) {
 
 std::string facts_table(const Scene& scene, const VerifyReport& v) {
   std::vector<std::pair<std::string, std::string>> rows;
-  rows.push_back({"mode", v.mode == VerifyMode::Certified ? "certified (proof over every orientation)"
-                                                          : "sampled (the paper's Prop. 2 at samples; proves nothing between them)"});
+  rows.push_back(
+      {"mode", v.mode == VerifyMode::Certified
+                   ? "certified (proof over every orientation)"
+                   : "sampled (the paper's Prop. 2 at samples; proves nothing between them)"});
   rows.push_back({"threshold d", v.threshold ? number(to_double(*v.threshold)) : "infinity"});
   rows.push_back({"robots", std::to_string(scene.robots.size())});
   rows.push_back({"arcs", std::to_string(v.arcs)});
   rows.push_back({"seconds", number(v.seconds)});
   if (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized) {
     rows.push_back({"orientations reached", v.full_turn ? "every orientation (full turn)"
-                                                        : "within [" + degrees(v.orientation_min) + ", " +
-                                                              degrees(v.orientation_max) + "] (rigorous outer bound)"});
-    rows.push_back({"largest displacement", "between " + number(v.max_displacement_lower) + " and " +
-                                                number(v.max_displacement_upper)});
+                                                        : "within [" + degrees(v.orientation_min) +
+                                                              ", " + degrees(v.orientation_max) +
+                                                              "] (rigorous outer bound)"});
+    rows.push_back({"largest displacement", "between " + number(v.max_displacement_lower) +
+                                                " and " + number(v.max_displacement_upper)});
   }
   if (v.verdict == Verdict::Escapes && v.witness) {
-    rows.push_back({"escape witness", std::to_string(v.witness->poses.size()) + " poses, checked by the independent validator"});
+    rows.push_back({"escape witness", std::to_string(v.witness->poses.size()) +
+                                          " poses, checked by the independent validator"});
   }
   if (v.verdict == Verdict::Undecided) rows.push_back({"finest arc", degrees(v.finest_arc)});
   if (!v.reason.empty()) rows.push_back({"note", v.reason});
   std::string out = "<table class=\"facts\">\n";
-  for (const auto& [k, value] : rows) out += "<tr><th>" + xml_escaped(k) + "</th><td>" + xml_escaped(value) + "</td></tr>\n";
+  for (const auto& [k, value] : rows)
+    out += "<tr><th>" + xml_escaped(k) + "</th><td>" + xml_escaped(value) + "</td></tr>\n";
   return out + "</table>\n";
 }
 
 // Caged: the displacement bounds as circles about the start, and the reachable orientations as
 // ghosts of the object at both ends of the range.
-std::string cage_evidence_svg(const SvgPanel& panel, const WorldGeometry& world, const VerifyReport& v) {
+std::string cage_evidence_svg(const SvgPanel& panel, const WorldGeometry& world,
+                              const VerifyReport& v) {
   std::string out = "<g class=\"cage-evidence\">";
-  out += panel.circle(world.reference, v.max_displacement_upper, "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1.5\"");
+  out += panel.circle(world.reference, v.max_displacement_upper,
+                      "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1.5\"");
   if (v.max_displacement_lower > 0) {
-    out += panel.circle(world.reference, v.max_displacement_lower,
-                        "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
+    out += panel.circle(
+        world.reference, v.max_displacement_lower,
+        "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
   }
   if (!v.full_turn) {
     for (double t : {v.orientation_min, v.orientation_max}) {
-      out += "<g opacity=\"0.35\">" + object_svg(panel, world, object_transform(panel, world, world.reference, t), "") + "</g>";
+      out += "<g opacity=\"0.35\">" +
+             object_svg(panel, world, object_transform(panel, world, world.reference, t), "") +
+             "</g>";
     }
   }
   return out + "</g>\n";
@@ -110,32 +124,36 @@ std::string strip_chart(const DecentralReport& d) {
   const double label_width = 110, chart_width = 720, row = 16;
   const double height = row * static_cast<double>(d.robots.size()) + 30;
   std::string out = "<svg id=\"strip-chart\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                    svg_number(label_width + chart_width + 20) + "\" height=\"" + svg_number(height) +
-                    "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+                    svg_number(label_width + chart_width + 20) + "\" height=\"" +
+                    svg_number(height) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
   const double step = d.variant == DecentralVariant::Sampled ? d.dtheta_degrees : 360.0;
   for (std::size_t i = 0; i < d.robots.size(); ++i) {
     const RobotResult& r = d.robots[i];
     const double y = row * static_cast<double>(i);
-    std::string label = "r" + std::to_string(r.pair.robot) + " \xE2\x80\x93 r" + std::to_string(r.pair.successor);
+    std::string label =
+        "r" + std::to_string(r.pair.robot) + " \xE2\x80\x93 r" + std::to_string(r.pair.successor);
     if (!r.clear_of_object) label += " (A) fails";
     out += "<text x=\"0\" y=\"" + svg_number(y + 11) + "\">" + label + "</text>";
     const bool all_open = d.variant == DecentralVariant::MinWidth && !r.pair.closed;
-    out += "<rect class=\"pair\" data-closed=\"" + std::string(r.pair.closed ? "1" : "0") + "\" x=\"" +
-           svg_number(label_width) + "\" y=\"" + svg_number(y + 2) + "\" width=\"" + svg_number(chart_width) +
-           "\" height=\"" + svg_number(row - 4) + "\" fill=\"" + (all_open ? "#e05555" : "#7cc47c") + "\"/>";
+    out += "<rect class=\"pair\" data-closed=\"" + std::string(r.pair.closed ? "1" : "0") +
+           "\" x=\"" + svg_number(label_width) + "\" y=\"" + svg_number(y + 2) + "\" width=\"" +
+           svg_number(chart_width) + "\" height=\"" + svg_number(row - 4) + "\" fill=\"" +
+           (all_open ? "#e05555" : "#7cc47c") + "\"/>";
     for (double t : r.pair.open_orientations) {
       double deg = std::fmod(t * 180 / M_PI, 360.0);
       if (deg < 0) deg += 360;
-      out += "<rect x=\"" + svg_number(label_width + (deg - step / 2) / 360 * chart_width) + "\" y=\"" +
-             svg_number(y + 2) + "\" width=\"" + svg_number(std::max(1.0, step / 360 * chart_width)) +
-             "\" height=\"" + svg_number(row - 4) + "\" fill=\"#e05555\"/>";
+      out += "<rect x=\"" + svg_number(label_width + (deg - step / 2) / 360 * chart_width) +
+             "\" y=\"" + svg_number(y + 2) + "\" width=\"" +
+             svg_number(std::max(1.0, step / 360 * chart_width)) + "\" height=\"" +
+             svg_number(row - 4) + "\" fill=\"#e05555\"/>";
     }
     out += "\n";
   }
   const double axis = row * static_cast<double>(d.robots.size()) + 14;
   for (int deg = 0; deg <= 360; deg += 45) {
-    out += "<text x=\"" + svg_number(label_width + deg / 360.0 * chart_width) + "\" y=\"" + svg_number(axis) +
-           "\" text-anchor=\"middle\">" + std::to_string(deg) + "\xC2\xB0</text>";
+    out += "<text x=\"" + svg_number(label_width + deg / 360.0 * chart_width) + "\" y=\"" +
+           svg_number(axis) + "\" text-anchor=\"middle\">" + std::to_string(deg) +
+           "\xC2\xB0</text>";
   }
   return out + "\n</svg>\n";
 }
@@ -258,7 +276,8 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
   const std::vector<SliderStop> stops = slider_stops(v, options.max_slices);
   std::vector<SliceDrawing> slices;
   slices.reserve(stops.size());
-  for (const SliderStop& s : stops) slices.push_back(draw_slice(scene, s.rotation, options.disc_vertices));
+  for (const SliderStop& s : stops)
+    slices.push_back(draw_slice(scene, s.rotation, options.disc_vertices));
   std::vector<const SliceDrawing*> all;
   for (const SliceDrawing& s : slices) all.push_back(&s);
 
@@ -268,12 +287,15 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
   bool threshold_shown = false;
   const SvgPanel slice_panel(slice_box(all, scene, threshold_shown), kMargin, kMargin, kSide);
   const double panel_size = kSide + 2 * kMargin;
-  const std::string svg_open = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(panel_size) +
-                               "\" height=\"" + svg_number(panel_size) + "\" font-family=\"sans-serif\"";
+  const std::string svg_open = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+                               svg_number(panel_size) + "\" height=\"" + svg_number(panel_size) +
+                               "\" font-family=\"sans-serif\"";
 
-  std::string world_svg = svg_open + " id=\"world\">\n<defs>" + world_panel.clip_definition("world-clip") +
-                          "</defs>\n<g clip-path=\"url(#world-clip)\">\n" + world_fixed_svg(world_panel, world);
-  if (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized) world_svg += cage_evidence_svg(world_panel, world, v);
+  std::string world_svg =
+      svg_open + " id=\"world\">\n<defs>" + world_panel.clip_definition("world-clip") +
+      "</defs>\n<g clip-path=\"url(#world-clip)\">\n" + world_fixed_svg(world_panel, world);
+  if (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized)
+    world_svg += cage_evidence_svg(world_panel, world, v);
   if (witness) world_svg += witness_path_svg(world_panel, *witness);
   world_svg += object_svg(world_panel, world, "", "object");
   world_svg += "</g>\n" + world_panel.frame() + world_panel.scale_bar() + "</svg>\n";
@@ -282,10 +304,14 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
                            slice_panel.clip_definition("slice-clip") + "</defs>\n";
   json stop_data = json::array();
   for (std::size_t k = 0; k < slices.size(); ++k) {
-    slices_svg += "<g class=\"slice-view\" id=\"slice-" + std::to_string(k) + "\"" + (k == 0 ? "" : " style=\"display:none\"") +
-                  ">\n" + slice_svg(slice_panel, slices[k], scene, threshold_shown, "slice-clip") + "</g>\n";
+    slices_svg += "<g class=\"slice-view\" id=\"slice-" + std::to_string(k) + "\"" +
+                  (k == 0 ? "" : " style=\"display:none\"") + ">\n" +
+                  slice_svg(slice_panel, slices[k], scene, threshold_shown, "slice-clip") +
+                  "</g>\n";
     const double theta = stops[k].rotation.angle_estimate();
-    stop_data.push_back({{"theta", theta}, {"degrees", theta * 180 / M_PI}, {"label", stops[k].label},
+    stop_data.push_back({{"theta", theta},
+                         {"degrees", theta * 180 / M_PI},
+                         {"label", stops[k].label},
                          {"summary", slice_summary(slices[k])}});
   }
   slices_svg += slice_panel.frame() + slice_panel.scale_bar() + "</svg>\n";
@@ -293,42 +319,70 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
   json data{{"stops", stop_data},
             {"animation_ms", 6000},
             {"world",
-             {{"left", kMargin}, {"top", kMargin}, {"scale", world_panel.pixels(1.0)}, {"xmin", world_panel.box().xmin},
-              {"ymax", world_panel.box().ymax}, {"ref", {world.reference.x, world.reference.y}}, {"rho", world.rho}}}};
+             {{"left", kMargin},
+              {"top", kMargin},
+              {"scale", world_panel.pixels(1.0)},
+              {"xmin", world_panel.box().xmin},
+              {"ymax", world_panel.box().ymax},
+              {"ref", {world.reference.x, world.reference.y}},
+              {"rho", world.rho}}}};
   if (witness) {
     json poses = json::array();
-    for (const WitnessPose& p : witness->poses) poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
+    for (const WitnessPose& p : witness->poses)
+      poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
     data["witness"] = poses;
   }
 
-  const std::string title = options.scene_label.empty() ? (scene.name.empty() ? scene.source : scene.name) : options.scene_label;
+  const std::string title = options.scene_label.empty()
+                                ? (scene.name.empty() ? scene.source : scene.name)
+                                : options.scene_label;
   const std::string verdict = verdict_name(v.verdict);
-  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>cagecheck: " +
-                     xml_escaped(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>cagecheck: " +
+      xml_escaped(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
   html += "<h1>" + xml_escaped(title) + "</h1>\n";
-  html += "<p>Verdict: <span id=\"verdict\" class=\"verdict " + verdict + "\">" + verdict + "</span></p>\n";
+  html += "<p>Verdict: <span id=\"verdict\" class=\"verdict " + verdict + "\">" + verdict +
+          "</span></p>\n";
   html += facts_table(scene, v);
-  html += "<div class=\"views\">\n<figure>" + world_svg + "<figcaption>World: robots (numbered), obstacles, the object";
+  html += "<div class=\"views\">\n<figure>" + world_svg +
+          "<figcaption>World: robots (numbered), obstacles, the object";
   if (witness) html += "; dashed red: the reference point's escape path";
   if (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized) {
-    html += "; green circles: upper (solid) and lower (dashed) bounds on how far the reference point can move";
+    html +=
+        "; green circles: upper (solid) and lower (dashed) bounds on how far the reference point "
+        "can move";
     if (!v.full_turn) html += "; faint: the object at both ends of its reachable orientations";
   }
-  html += ".</figcaption></figure>\n<figure>" + slices_svg +
-          "<figcaption>Slice of the reference point's free space at the slider's orientation; robots as inscribed " +
-          std::to_string(options.disc_vertices) + "-gons. Green: proven bounded within d; red: proven "
-          "unbounded or reaching past d; yellow: not decided at this resolution; grey: C-obstacles; "
-          "dashed purple: threshold circle.</figcaption></figure>\n</div>\n";
-  html += "<div class=\"controls\"><label for=\"theta-slider\">orientation</label> <input type=\"range\" id=\"theta-slider\" min=\"0\" max=\"" +
-          std::to_string(slices.size() - 1) + "\" value=\"0\" step=\"1\"><br><span id=\"slice-label\"></span><br><span id=\"slice-summary\"></span></div>\n";
+  html +=
+      ".</figcaption></figure>\n<figure>" + slices_svg +
+      "<figcaption>Slice of the reference point's free space at the slider's orientation; robots "
+      "as inscribed " +
+      std::to_string(options.disc_vertices) +
+      "-gons. Green: proven bounded within d; red: proven "
+      "unbounded or reaching past d; yellow: not decided at this resolution; grey: C-obstacles; "
+      "dashed purple: threshold circle.</figcaption></figure>\n</div>\n";
+  html +=
+      "<div class=\"controls\"><label for=\"theta-slider\">orientation</label> <input "
+      "type=\"range\" id=\"theta-slider\" min=\"0\" max=\"" +
+      std::to_string(slices.size() - 1) +
+      "\" value=\"0\" step=\"1\"><br><span id=\"slice-label\"></span><br><span "
+      "id=\"slice-summary\"></span></div>\n";
   if (witness) {
-    html += "<div class=\"controls\"><button id=\"play\" type=\"button\">Play</button> <input type=\"range\" id=\"witness-time\" "
-            "min=\"0\" max=\"1000\" value=\"0\"> <span id=\"witness-label\">escape witness</span></div>\n";
+    html +=
+        "<div class=\"controls\"><button id=\"play\" type=\"button\">Play</button> <input "
+        "type=\"range\" id=\"witness-time\" "
+        "min=\"0\" max=\"1000\" value=\"0\"> <span id=\"witness-label\">escape "
+        "witness</span></div>\n";
   }
-  html += "<h2>Decentralized test (the paper's section 5)</h2>\n<p id=\"decentral-verdict\">Team verdict: <b>" +
-          std::string(d.closed ? "closed" : "open") + "</b> (" +
-          (d.variant == DecentralVariant::Sampled ? "sampled every " + number(d.dtheta_degrees) + "\xC2\xB0" : std::string("min-width rule")) +
-          "). Each row is a neighbour pair in polar order; red marks the orientations where the pair's C-obstacles do not meet.</p>\n";
+  html +=
+      "<h2>Decentralized test (the paper's section 5)</h2>\n<p id=\"decentral-verdict\">Team "
+      "verdict: <b>" +
+      std::string(d.closed ? "closed" : "open") + "</b> (" +
+      (d.variant == DecentralVariant::Sampled
+           ? "sampled every " + number(d.dtheta_degrees) + "\xC2\xB0"
+           : std::string("min-width rule")) +
+      "). Each row is a neighbour pair in polar order; red marks the orientations where the pair's "
+      "C-obstacles do not meet.</p>\n";
   html += strip_chart(d);
   html += "<script type=\"application/json\" id=\"report-data\">" + data.dump() + "</script>\n";
   html += std::string("<script>") + kScript + "</script>\n</body>\n</html>\n";

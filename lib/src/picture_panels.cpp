@@ -19,7 +19,9 @@ constexpr const char* kUnknownFill = "#f2e38c";   // this resolution proves neit
 constexpr const char* kThresholdStroke = "#8a3fb5";
 constexpr const char* kWitnessStroke = "#c0392b";
 
-DrawPoint drawn(const Point2& p) { return DrawPoint{to_double(p.x), to_double(p.y)}; }
+DrawPoint drawn(const Point2& p) {
+  return DrawPoint{to_double(p.x), to_double(p.y)};
+}
 
 DrawCycle drawn(const Ring& ring) {
   DrawCycle c;
@@ -42,7 +44,8 @@ WorldGeometry world_geometry(const Scene& scene) {
   for (const Ring& h : scene.object.holes) w.object.push_back(drawn(h));
   w.reference = drawn(scene.reference);
   for (const Point2& p : scene.object.outer) {
-    w.rho = std::max(w.rho, std::hypot(to_double(p.x) - w.reference.x, to_double(p.y) - w.reference.y));
+    w.rho =
+        std::max(w.rho, std::hypot(to_double(p.x) - w.reference.x, to_double(p.y) - w.reference.y));
   }
   for (const Robot& r : scene.robots) w.robots.push_back({drawn(r.center), to_double(r.radius)});
   for (const Obstacle& o : scene.obstacles) w.obstacles.push_back(drawn(o.vertices));
@@ -62,7 +65,8 @@ DrawBox world_box(const WorldGeometry& world, const EscapeWitness* witness) {
   return box.squared(0.05);
 }
 
-DrawBox slice_box(const std::vector<const SliceDrawing*>& slices, const Scene& scene, bool& threshold_shown) {
+DrawBox slice_box(const std::vector<const SliceDrawing*>& slices, const Scene& scene,
+                  bool& threshold_shown) {
   DrawBox box;
   const DrawPoint start = drawn(scene.reference);
   box.add(start);
@@ -81,7 +85,8 @@ DrawBox slice_box(const std::vector<const SliceDrawing*>& slices, const Scene& s
   threshold_shown = false;
   if (scene.threshold) {
     const double d = to_double(*scene.threshold);
-    const double reach = std::max({box.xmax - start.x, start.x - box.xmin, box.ymax - start.y, start.y - box.ymin});
+    const double reach =
+        std::max({box.xmax - start.x, start.x - box.xmin, box.ymax - start.y, start.y - box.ymin});
     if (d <= 1.5 * reach || box.empty()) {
       box.add_disc(start, d);
       threshold_shown = true;
@@ -90,8 +95,8 @@ DrawBox slice_box(const std::vector<const SliceDrawing*>& slices, const Scene& s
   return box.squared(0.05);
 }
 
-std::string object_transform(const SvgPanel& panel, const WorldGeometry& world, const DrawPoint& position,
-                             double theta) {
+std::string object_transform(const SvgPanel& panel, const WorldGeometry& world,
+                             const DrawPoint& position, double theta) {
   const DrawPoint ref = panel.pixel(world.reference);
   const DrawPoint at = panel.pixel(position);
   // y points down in pixels, so a counter-clockwise world turn is a negative SVG angle.
@@ -102,23 +107,26 @@ std::string object_transform(const SvgPanel& panel, const WorldGeometry& world, 
 std::string world_fixed_svg(const SvgPanel& panel, const WorldGeometry& world) {
   std::string out;
   for (const DrawCycle& o : world.obstacles) {
-    out += "<path d=\"" + panel.path_data({o}) + "\" fill=\"" + kObstacleFill + "\" stroke=\"#333\" stroke-width=\"1\"/>\n";
+    out += "<path d=\"" + panel.path_data({o}) + "\" fill=\"" + kObstacleFill +
+           "\" stroke=\"#333\" stroke-width=\"1\"/>\n";
   }
   for (std::size_t i = 0; i < world.robots.size(); ++i) {
     const auto& [c, r] = world.robots[i];
-    out += panel.circle(c, r, std::string("class=\"robot\" fill=\"") + kRobotFill +
-                                  "\" fill-opacity=\"0.8\" stroke=\"#1f3f73\" stroke-width=\"1\"") ;
+    out += panel.circle(c, r,
+                        std::string("class=\"robot\" fill=\"") + kRobotFill +
+                            "\" fill-opacity=\"0.8\" stroke=\"#1f3f73\" stroke-width=\"1\"");
     if (world.robots.size() <= 40) {
       const DrawPoint p = panel.pixel(c);
       out += "<text x=\"" + svg_number(p.x) + "\" y=\"" + svg_number(p.y + 4) +
-             "\" font-size=\"10\" text-anchor=\"middle\" fill=\"#fff\">" + std::to_string(i) + "</text>\n";
+             "\" font-size=\"10\" text-anchor=\"middle\" fill=\"#fff\">" + std::to_string(i) +
+             "</text>\n";
     }
   }
   return out;
 }
 
-std::string object_svg(const SvgPanel& panel, const WorldGeometry& world, const std::string& transform,
-                       const std::string& id) {
+std::string object_svg(const SvgPanel& panel, const WorldGeometry& world,
+                       const std::string& transform, const std::string& id) {
   std::string out = "<g";
   if (!id.empty()) out += " id=\"" + id + "\"";
   if (!transform.empty()) out += " transform=\"" + transform + "\"";
@@ -135,25 +143,29 @@ std::string witness_path_svg(const SvgPanel& panel, const EscapeWitness& witness
     const DrawPoint p = panel.pixel(drawn(pose.position));
     points += svg_number(p.x) + "," + svg_number(p.y) + " ";
   }
-  return std::string("<polyline class=\"witness-path\" points=\"") + points + "\" fill=\"none\" stroke=\"" +
-         kWitnessStroke + "\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/>\n";
+  return std::string("<polyline class=\"witness-path\" points=\"") + points +
+         "\" fill=\"none\" stroke=\"" + kWitnessStroke +
+         "\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/>\n";
 }
 
-std::string slice_svg(const SvgPanel& panel, const SliceDrawing& slice, const Scene& scene, bool threshold_shown,
-                      const std::string& clip_id) {
+std::string slice_svg(const SvgPanel& panel, const SliceDrawing& slice, const Scene& scene,
+                      bool threshold_shown, const std::string& clip_id) {
   std::string out = "<g clip-path=\"url(#" + clip_id + ")\">\n";
   const std::string fill = start_fill(slice);
   if (slice.start_unbounded) {
-    out += "<path class=\"start-component\" d=\"" + panel.outside_path_data(slice.unbounded_holes) + "\" fill=\"" +
-           fill + "\" fill-rule=\"evenodd\"/>\n";
+    out += "<path class=\"start-component\" d=\"" + panel.outside_path_data(slice.unbounded_holes) +
+           "\" fill=\"" + fill + "\" fill-rule=\"evenodd\"/>\n";
   }
   for (const DrawFace& f : slice.start_faces) {
-    out += "<path class=\"start-component\" d=\"" + panel.path_data(f) + "\" fill=\"" + fill + "\" fill-rule=\"evenodd\"/>\n";
+    out += "<path class=\"start-component\" d=\"" + panel.path_data(f) + "\" fill=\"" + fill +
+           "\" fill-rule=\"evenodd\"/>\n";
   }
   std::string covered;
   for (const DrawFace& f : slice.covered_faces) covered += panel.path_data(f);
-  out += "<path class=\"c-obstacles\" d=\"" + covered + "\" fill=\"" + kCoveredFill + "\" fill-rule=\"evenodd\"/>\n";
-  out += "<path d=\"" + panel.segments_data(slice.boundary) + "\" fill=\"none\" stroke=\"#555\" stroke-width=\"0.8\"/>\n";
+  out += "<path class=\"c-obstacles\" d=\"" + covered + "\" fill=\"" + kCoveredFill +
+         "\" fill-rule=\"evenodd\"/>\n";
+  out += "<path d=\"" + panel.segments_data(slice.boundary) +
+         "\" fill=\"none\" stroke=\"#555\" stroke-width=\"0.8\"/>\n";
   if (!slice.start_slits.empty()) {
     out += "<path class=\"start-slits\" d=\"" + panel.segments_data(slice.start_slits) +
            "\" fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"2\"/>\n";
@@ -161,12 +173,14 @@ std::string slice_svg(const SvgPanel& panel, const SliceDrawing& slice, const Sc
   const DrawPoint start{to_double(scene.reference.x), to_double(scene.reference.y)};
   if (threshold_shown && scene.threshold) {
     out += panel.circle(start, to_double(*scene.threshold),
-                        std::string("fill=\"none\" stroke=\"") + kThresholdStroke + "\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"");
+                        std::string("fill=\"none\" stroke=\"") + kThresholdStroke +
+                            "\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"");
   }
   if (slice.farthest) {
     const DrawPoint a = panel.pixel(start);
     const DrawPoint b = panel.pixel(*slice.farthest);
-    out += "<path d=\"M" + svg_number(a.x) + " " + svg_number(a.y) + "L" + svg_number(b.x) + " " + svg_number(b.y) +
+    out += "<path d=\"M" + svg_number(a.x) + " " + svg_number(a.y) + "L" + svg_number(b.x) + " " +
+           svg_number(b.y) +
            "\" stroke=\"#1e7b1e\" stroke-width=\"1\" stroke-dasharray=\"3 2\"/>\n";
     out += panel.circle(*slice.farthest, panel.box().width() / 150, "fill=\"#1e7b1e\"");
   }
@@ -183,7 +197,8 @@ std::string slice_summary(const SliceDrawing& slice) {
     return s + " at this orientation";
   }
   auto word = [](Knowledge k, const char* yes, const char* no) {
-    return std::string(k == Knowledge::Yes ? yes : (k == Knowledge::No ? no : "unknown at this resolution"));
+    return std::string(
+        k == Knowledge::Yes ? yes : (k == Knowledge::No ? no : "unknown at this resolution"));
   };
   std::string s = "start component: " + word(r.bounded, "bounded", "unbounded");
   if (r.threshold) s += "; beyond d: " + word(r.reaches_threshold, "reaches", "stays within");
@@ -191,7 +206,8 @@ std::string slice_summary(const SliceDrawing& slice) {
     const double dx = slice.farthest->x - to_double(r.reference.x);
     const double dy = slice.farthest->y - to_double(r.reference.y);
     char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "; farthest drawn point %.4g from start", std::hypot(dx, dy));
+    std::snprintf(buffer, sizeof buffer, "; farthest drawn point %.4g from start",
+                  std::hypot(dx, dy));
     s += buffer;
   }
   return s;
@@ -222,13 +238,15 @@ std::string legend_svg(double left, double top, double width, double& height) {
     const double x = left + (i % 2) * column;
     const double y = top + (i / 2) * 18;
     if (item.line) {
-      out += "<path d=\"M" + svg_number(x) + " " + svg_number(y + 6) + "h14\" stroke=\"" + item.fill +
-             "\" stroke-width=\"2\" stroke-dasharray=\"4 2\"/>";
+      out += "<path d=\"M" + svg_number(x) + " " + svg_number(y + 6) + "h14\" stroke=\"" +
+             item.fill + "\" stroke-width=\"2\" stroke-dasharray=\"4 2\"/>";
     } else {
-      out += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"14\" height=\"12\" fill=\"" +
-             item.fill + "\" stroke=\"#555\" stroke-width=\"0.5\"/>";
+      out += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) +
+             "\" width=\"14\" height=\"12\" fill=\"" + item.fill +
+             "\" stroke=\"#555\" stroke-width=\"0.5\"/>";
     }
-    out += "<text x=\"" + svg_number(x + 20) + "\" y=\"" + svg_number(y + 10) + "\">" + item.label + "</text>\n";
+    out += "<text x=\"" + svg_number(x + 20) + "\" y=\"" + svg_number(y + 10) + "\">" + item.label +
+           "</text>\n";
     ++i;
   }
   out += "</g>\n";

@@ -29,26 +29,27 @@ WorldGeometry world_geometry(const Scene& scene);
 DrawBox world_box(const WorldGeometry& world, const EscapeWitness* witness);
 /// A square box holding the slice's C-obstacles, its start component and the threshold circle
 /// unless that is much larger than the rest (then it is left out and `threshold_shown` false).
-DrawBox slice_box(const std::vector<const SliceDrawing*>& slices, const Scene& scene, bool& threshold_shown);
+DrawBox slice_box(const std::vector<const SliceDrawing*>& slices, const Scene& scene,
+                  bool& threshold_shown);
 
 /// SVG `transform` placing the object (drawn at the file's pose) with its reference point at
 /// `position` turned by `theta` radians.
-std::string object_transform(const SvgPanel& panel, const WorldGeometry& world, const DrawPoint& position,
-                             double theta);
+std::string object_transform(const SvgPanel& panel, const WorldGeometry& world,
+                             const DrawPoint& position, double theta);
 
 /// Robots, obstacles and the reference point's start (no object).
 std::string world_fixed_svg(const SvgPanel& panel, const WorldGeometry& world);
 /// The object's path element, with the given transform (may be empty) and id (may be empty).
-std::string object_svg(const SvgPanel& panel, const WorldGeometry& world, const std::string& transform,
-                       const std::string& id);
+std::string object_svg(const SvgPanel& panel, const WorldGeometry& world,
+                       const std::string& transform, const std::string& id);
 /// The witness's reference-point path as a polyline.
 std::string witness_path_svg(const SvgPanel& panel, const EscapeWitness& witness);
 
 /// The slice's C-obstacles, start component (coloured by what the exact slice proves), slits,
 /// farthest point, threshold circle and start, clipped to the panel (`clip_id` defined by the
 /// caller with SvgPanel::clip_definition).
-std::string slice_svg(const SvgPanel& panel, const SliceDrawing& slice, const Scene& scene, bool threshold_shown,
-                      const std::string& clip_id);
+std::string slice_svg(const SvgPanel& panel, const SliceDrawing& slice, const Scene& scene,
+                      bool threshold_shown, const std::string& clip_id);
 /// One line saying what the slice proves, e.g. "bounded, stays within d" (for captions).
 std::string slice_summary(const SliceDrawing& slice);
 

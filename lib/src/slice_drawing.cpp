@@ -12,7 +12,9 @@ namespace {
 
 using namespace detail;
 
-DrawPoint drawn(const KPoint& p) { return DrawPoint{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+DrawPoint drawn(const KPoint& p) {
+  return DrawPoint{CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+}
 
 DrawFace drawn(const std::vector<std::vector<KPoint>>& cycles) {
   DrawFace face;
@@ -28,7 +30,8 @@ DrawFace drawn(const std::vector<std::vector<KPoint>>& cycles) {
 }  // namespace
 
 SliceDrawing draw_slice(const Scene& scene, const ExactRotation& rotation, int disc_vertices) {
-  if (disc_vertices < 4) throw std::invalid_argument("draw_slice: disc_vertices must be at least 4");
+  if (disc_vertices < 4)
+    throw std::invalid_argument("draw_slice: disc_vertices must be at least 4");
   SliceDrawing out;
   out.disc_vertices = disc_vertices;
   // The exact knowledge at this rotation, at the same polygon resolution (no refinement: the
@@ -58,11 +61,13 @@ SliceDrawing draw_slice(const Scene& scene, const ExactRotation& rotation, int d
   }
   if (start_free) {
     for (const FreeSlit& slit : arrangement.free_slits_of_layer0()) {
-      if (slit.component == start_id) out.start_slits.push_back({drawn(slit.source), drawn(slit.target)});
+      if (slit.component == start_id)
+        out.start_slits.push_back({drawn(slit.source), drawn(slit.target)});
     }
     if (!out.start_unbounded) out.farthest = drawn(arrangement.farthest_vertex(start_id, start));
   }
-  for (const BoundarySegment& s : arrangement.union_boundary()) out.boundary.push_back({drawn(s.source), drawn(s.target)});
+  for (const BoundarySegment& s : arrangement.union_boundary())
+    out.boundary.push_back({drawn(s.source), drawn(s.target)});
   return out;
 }
 

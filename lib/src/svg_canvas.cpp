@@ -41,12 +41,23 @@ std::string xml_escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -66,7 +77,11 @@ void put(std::string& d, char command, const DrawPoint& p) {
 }  // namespace
 
 SvgPanel::SvgPanel(const DrawBox& box, double left, double top, double side)
-    : box_(box), left_(left), top_(top), side_(side), scale_(side / std::max(box.width(), 1e-300)) {}
+    : box_(box),
+      left_(left),
+      top_(top),
+      side_(side),
+      scale_(side / std::max(box.width(), 1e-300)) {}
 
 DrawPoint SvgPanel::pixel(const DrawPoint& p) const {
   return DrawPoint{left_ + (p.x - box_.xmin) * scale_, top_ + (box_.ymax - p.y) * scale_};
@@ -102,7 +117,8 @@ std::string SvgPanel::segments_data(const std::vector<DrawSegment>& segments) co
   return d;
 }
 
-std::string SvgPanel::circle(const DrawPoint& centre, double radius, const std::string& attributes) const {
+std::string SvgPanel::circle(const DrawPoint& centre, double radius,
+                             const std::string& attributes) const {
   const DrawPoint c = pixel(centre);
   return "<circle cx=\"" + svg_number(c.x) + "\" cy=\"" + svg_number(c.y) + "\" r=\"" +
          svg_number(pixels(radius)) + "\" " + attributes + "/>\n";
@@ -119,13 +135,15 @@ std::string SvgPanel::cross(const DrawPoint& at, double size, const std::string&
 }
 
 std::string SvgPanel::clip_definition(const std::string& id) const {
-  return "<clipPath id=\"" + id + "\"><rect x=\"" + svg_number(left_) + "\" y=\"" + svg_number(top_) +
-         "\" width=\"" + svg_number(side_) + "\" height=\"" + svg_number(side_) + "\"/></clipPath>\n";
+  return "<clipPath id=\"" + id + "\"><rect x=\"" + svg_number(left_) + "\" y=\"" +
+         svg_number(top_) + "\" width=\"" + svg_number(side_) + "\" height=\"" + svg_number(side_) +
+         "\"/></clipPath>\n";
 }
 
 std::string SvgPanel::frame() const {
-  return "<rect x=\"" + svg_number(left_) + "\" y=\"" + svg_number(top_) + "\" width=\"" + svg_number(side_) +
-         "\" height=\"" + svg_number(side_) + "\" fill=\"none\" stroke=\"#888\" stroke-width=\"1\"/>\n";
+  return "<rect x=\"" + svg_number(left_) + "\" y=\"" + svg_number(top_) + "\" width=\"" +
+         svg_number(side_) + "\" height=\"" + svg_number(side_) +
+         "\" fill=\"none\" stroke=\"#888\" stroke-width=\"1\"/>\n";
 }
 
 std::string SvgPanel::scale_bar() const {
@@ -140,9 +158,10 @@ std::string SvgPanel::scale_bar() const {
   const double x1 = x0 + pixels(length);
   char label[64];
   std::snprintf(label, sizeof label, "%g", length);
-  return "<g class=\"scale-bar\"><path d=\"M" + svg_number(x0) + " " + svg_number(y0 - 4) + "V" + svg_number(y0) +
-         "H" + svg_number(x1) + "V" + svg_number(y0 - 4) + "\" fill=\"none\" stroke=\"#222\" stroke-width=\"1.5\"/>" +
-         "<text x=\"" + svg_number(0.5 * (x0 + x1)) + "\" y=\"" + svg_number(y0 - 7) +
+  return "<g class=\"scale-bar\"><path d=\"M" + svg_number(x0) + " " + svg_number(y0 - 4) + "V" +
+         svg_number(y0) + "H" + svg_number(x1) + "V" + svg_number(y0 - 4) +
+         "\" fill=\"none\" stroke=\"#222\" stroke-width=\"1.5\"/>" + "<text x=\"" +
+         svg_number(0.5 * (x0 + x1)) + "\" y=\"" + svg_number(y0 - 7) +
          "\" font-size=\"11\" text-anchor=\"middle\" fill=\"#222\">" + label + "</text></g>\n";
 }
 

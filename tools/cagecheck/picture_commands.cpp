@@ -29,10 +29,12 @@ int run_render(const RenderArgs& args) {
 
 int run_report(ReportArgs args) {
   const Scene scene = load_scene_file(args.scene);
-  args.decentral.variant = args.variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
+  args.decentral.variant =
+      args.variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
   const VerifyReport verdict = verify(scene, args.verify);
   const DecentralReport decentral = decentralized_test(scene, args.decentral);
-  if (args.options.scene_label.empty()) args.options.scene_label = std::filesystem::path(args.scene).filename().string();
+  if (args.options.scene_label.empty())
+    args.options.scene_label = std::filesystem::path(args.scene).filename().string();
   write_file_atomically(args.output, html_report(scene, verdict, decentral, args.options));
   std::cerr << "wrote " << args.output << " (verdict " << verdict_name(verdict.verdict) << ")\n";
   return verdict_exit_code(verdict.verdict);

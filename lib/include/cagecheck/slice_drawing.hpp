@@ -35,8 +35,9 @@ struct SliceDrawing {
   /// `unbounded_holes` are that face's holes (the outlines of the C-obstacle clusters).
   bool start_unbounded = false;
   std::vector<DrawCycle> unbounded_holes;
-  std::vector<DrawSegment> start_slits;  ///< free edges of the start's component between C-obstacles
-  std::vector<DrawSegment> boundary;     ///< boundary of the union of the C-obstacles
+  std::vector<DrawSegment>
+      start_slits;                    ///< free edges of the start's component between C-obstacles
+  std::vector<DrawSegment> boundary;  ///< boundary of the union of the C-obstacles
   /// A vertex of the start's component farthest from the start (bounded components).
   std::optional<DrawPoint> farthest;
   SliceReport report;  ///< the exact slice at this rotation (its Knowledge fields are proofs)
