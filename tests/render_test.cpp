@@ -9,10 +9,13 @@
 
 #include <catch2/catch.hpp>
 
+#include "hand_checked_scenes.hpp"
+
 #include <cmath>
 #include <string>
 
 using namespace cagecheck;
+using cagecheck::test::kSquareInFour;
 
 namespace {
 
@@ -20,15 +23,8 @@ Scene scene_from(const std::string& text) {
   return parse_scene(text, "test.yaml");
 }
 
-// The same square in four robots as slice_test.cpp: free square [-0.7, 0.7]^2 at theta = 0,
-// area 49/25, farthest corner at distance 0.7 sqrt 2.
-const char* kSquareInFour = R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
-robots:
-  - {center: [2.2, 0], radius: 0.5}
-  - {center: [0, 2.2], radius: 0.5}
-  - {center: [-2.2, 0], radius: 0.5}
-  - {center: [0, -2.2], radius: 0.5}
-)";
+// kSquareInFour (hand_checked_scenes.hpp): free square [-0.7, 0.7]^2 at theta = 0, area 49/25,
+// farthest corner at distance 0.7 sqrt 2.
 
 const char* kSquareBetweenTwo = R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
 robots:

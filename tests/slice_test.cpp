@@ -4,7 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "hand_checked_scenes.hpp"
+
 using namespace cagecheck;
+using cagecheck::test::kSquareInFour;
 
 namespace {
 
@@ -12,18 +15,6 @@ Scene scene_from(const std::string& text) { return parse_scene(text, "test.yaml"
 
 SliceReport slice_at_zero(const Scene& scene) { return compute_slice(scene, identity_rotation()); }
 
-// Square of side 2 at the origin; robots of radius 1/2 at distance 2.2 on the axes. At theta = 0
-// each robot blocks |x| or |y| beyond 2.2 - 1 - 0.5 = 0.7, and the corners of the rounded
-// C-obstacles stay clear of the free square [-0.7, 0.7]^2: area 1.96 = 49/25, farthest point a
-// corner at squared distance 2 * 0.49 = 49/50. The disc polygons have exact corners (or
-// tangents) on the axes, so both bounds find the same exact numbers.
-const char* kSquareInFour = R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
-robots:
-  - {center: [2.2, 0], radius: 0.5}
-  - {center: [0, 2.2], radius: 0.5}
-  - {center: [-2.2, 0], radius: 0.5}
-  - {center: [0, -2.2], radius: 0.5}
-)";
 
 // A 4x4 square annulus with a 2x2 hole and a robot of radius 1/2 at the centre of the hole: the
 // robot can sit anywhere in the hole shrunk by 1/2, so the reference point moves in
