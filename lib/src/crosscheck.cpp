@@ -34,14 +34,25 @@ int column(Verdict v) {
 }  // namespace
 
 ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks) {
-  CrosscheckRecord best_record = crosscheck_scene(scene, options);
+  return shrink_disagreement(scene, crosscheck_scene(scene, options), options, max_checks);
+}
+
+ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecord& record,
+                                       const CrosscheckOptions& options, int max_checks) {
+  CrosscheckRecord best_record = record;
   const Disagreement wanted = kind_of(best_record);
   if (wanted == Disagreement::None) return {scene, best_record};
   Scene best = scene;
   int checks = 0;
   auto still = [&](const Scene& candidate) {
     ++checks;
-    CrosscheckRecord r = crosscheck_scene(candidate, options);
+    // The decentralized test first: it is cheap, and when its answer changed the candidate no
+    // longer disagrees the same way, whatever verify would say (most removals end here).
+    CrosscheckRecord r;
+    r.name = candidate.name.empty() ? candidate.source : candidate.name;
+    r.decentral_closed = decentralized_test(candidate, options.decentral).closed;
+    if (r.decentral_closed != (wanted == Disagreement::FalseClosure)) return false;
+    r.exact = verify(candidate, options.verify);
     if (kind_of(r) != wanted) return false;
     best_record = std::move(r);
     return true;

@@ -9,3 +9,28 @@ if(CAGECHECK_JEMALLOC)
   target_link_libraries(verify_bench PRIVATE ${CAGECHECK_JEMALLOC})
   target_link_libraries(decisiveness_bench PRIVATE ${CAGECHECK_JEMALLOC})
 endif()
+
+# The baselines of issue 7: OMPL's RRT-Connect (Debian libompl-dev) and a grid flood fill, with a
+# floating-point collision test of their own (checked against the exact one by
+# tests/pose_checker_test.cpp).
+add_library(cagecheck_baselines STATIC pose_checker.cpp grid_baseline.cpp baseline_scenes.cpp)
+target_compile_options(cagecheck_baselines PRIVATE -Wall -Wextra)
+target_include_directories(cagecheck_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cagecheck_baselines PUBLIC cagecheck::cagecheck)
+# OMPL by its library and headers: omplConfig.cmake of Debian 12 lists Boost libraries
+# (filesystem, serialization) whose -dev packages libompl-dev does not pull in, and we use none
+# of them directly (libompl.so brings its own runtime dependencies).
+find_library(CAGECHECK_OMPL ompl)
+find_path(CAGECHECK_OMPL_INCLUDE ompl/geometric/SimpleSetup.h PATH_SUFFIXES ompl-1.5 ompl)
+find_path(CAGECHECK_EIGEN_INCLUDE Eigen/Core PATH_SUFFIXES eigen3)
+if(CAGECHECK_OMPL AND CAGECHECK_OMPL_INCLUDE AND CAGECHECK_EIGEN_INCLUDE)
+  add_executable(baselines_bench baselines_bench.cpp rrt_baseline.cpp)
+  target_compile_options(baselines_bench PRIVATE -Wall -Wextra)
+  target_include_directories(baselines_bench SYSTEM PRIVATE ${CAGECHECK_OMPL_INCLUDE} ${CAGECHECK_EIGEN_INCLUDE})
+  target_link_libraries(baselines_bench PRIVATE cagecheck_baselines CLI11::CLI11 ${CAGECHECK_OMPL})
+  if(CAGECHECK_JEMALLOC)
+    target_link_libraries(baselines_bench PRIVATE ${CAGECHECK_JEMALLOC})
+  endif()
+else()
+  message(STATUS "OMPL not found (Debian: libompl-dev): the RRT-Connect baseline is not built")
+endif()

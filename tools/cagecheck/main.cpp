@@ -189,7 +189,7 @@ int run_crosscheck(CrosscheckArgs args) {
       if (kind && (!args.save_dir.empty() || !args.render_dir.empty())) {
         // Saved (and drawn) shrunk to the fewest robots and object vertices that still disagree.
         const cagecheck::ShrunkDisagreement shrunk =
-            args.shrink ? cagecheck::shrink_disagreement(scene, args.options) : cagecheck::ShrunkDisagreement{scene, r};
+            args.shrink ? cagecheck::shrink_disagreement(scene, r, args.options) : cagecheck::ShrunkDisagreement{scene, r};
         cagecheck::Scene saved = shrunk.scene;
         const cagecheck::CrosscheckRecord& small = shrunk.record;
         saved.expected_verdict = cagecheck::verdict_name(small.exact.verdict);

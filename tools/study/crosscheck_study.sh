@@ -7,6 +7,9 @@
 #
 #   bash tools/study/crosscheck_study.sh OUT_DIR [FAMILY...]
 #
+# To stop at the next chunk boundary (keeping every finished chunk), create OUT_DIR/stop; the
+# next run removes it and resumes.
+#
 # Writes OUT_DIR/FAMILY-FIRST.jsonl (one line per scene, then a summary) and saves every
 # disagreement, shrunk, in OUT_DIR/disagreements/FAMILY/. Needs the build (tools/setup.sh).
 set -euo pipefail
@@ -19,10 +22,15 @@ families=("$@")
 per_family=${PER_FAMILY:-10000}
 chunk=${CHUNK:-1000}
 mkdir -p "$out"
+rm -f "$out/stop"
 for family in "${families[@]}"; do
   for ((first = 0; first < per_family; first += chunk)); do
     file="$out/$family-$first.jsonl"
     if [ -f "$file" ] && tail -n 1 "$file" | grep -q "\"finished\":$chunk,"; then continue; fi
+    if [ -e "$out/stop" ]; then
+      echo "$(date -u +%FT%TZ) stopped before $family scenes $first.. ($out/stop)" >&2
+      exit 0
+    fi
     echo "$(date -u +%FT%TZ) $family scenes $first..$((first + chunk - 1))" >&2
     "$cagecheck" crosscheck --generate "$family" --seed 1 --first "$first" --count "$chunk" --jobs "${JOBS:-2}" \
       --max-arcs 1024 --time-limit 300 --json --save-disagreements "$out/disagreements/$family" \

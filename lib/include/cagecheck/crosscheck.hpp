@@ -38,6 +38,9 @@ struct ShrunkDisagreement {
   CrosscheckRecord record;  ///< both answers for `scene` (from the last accepted check)
 };
 ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks = 200);
+/// The same, for a scene whose record (crosscheck_scene with the same options) is known.
+ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecord& record,
+                                       const CrosscheckOptions& options, int max_checks = 200);
 
 /// Counts: rows decentralized closed / open, columns exact caged (and immobilized) / escapes /
 /// undecided (and invalid).

@@ -1,0 +1,44 @@
+#include "baseline_scenes.hpp"
+
+#include <cagecheck/generate.hpp>
+#include <cagecheck/scene_io.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace cagecheck::bench {
+
+Scene narrow_passage(double margin) {
+  // Slot half-width h = (1 + margin) / 2 (robot diameter 1), written with 6 decimals, exactly.
+  char h[32];
+  std::snprintf(h, sizeof h, "%.6f", (1 + margin) / 2);
+  const std::string H(h);
+  const std::string text = "object:\n  vertices: [[-2,-2],[2,-2],[2,-" + H + "],[1.5,-" + H +
+                           "],[1.5,-1.5],[-1.5,-1.5],[-1.5,1.5],[1.5,1.5],[1.5," + H + "],[2," + H +
+                           "],[2,2],[-2,2]]\n  reference: [0, 0]\nrobots:\n  - {center: [0, 0], radius: 0.5}\n";
+  char name[64];
+  std::snprintf(name, sizeof name, "narrow passage, slot %.0f%% wider than the robot", margin * 100);
+  Scene s = parse_scene(text, name);
+  s.name = name;
+  return s;
+}
+
+std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_scenes) {
+  std::vector<NamedScene> out;
+  for (const char* f : {"paper/fig10-twenty-robots.yaml", "paper/fig11-four-robots-searching.yaml",
+                        "paper/fig11-four-robots-closed.yaml", "examples/bar-rotation-bounded.yaml",
+                        "examples/bar-must-rotate-to-escape.yaml"}) {
+    out.push_back({f, load_scene_file(data_dir + "/" + f)});
+  }
+  for (double m : {0.2, 0.05, 0.01}) {
+    Scene s = narrow_passage(m);
+    out.push_back({s.name, s});
+  }
+  for (int i = 0; i < star_scenes; ++i) {
+    Scene s = generate_scene("star", 1, static_cast<std::uint64_t>(i));
+    out.push_back({"star seed 1 #" + std::to_string(i), s});
+  }
+  return out;
+}
+
+}  // namespace cagecheck::bench

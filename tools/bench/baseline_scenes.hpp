@@ -1,0 +1,27 @@
+// The scenes of the baseline comparison (issue 7, item 2): the paper's scenarios, rings around
+// star-shaped objects (the generator's `star` family), narrow-passage escapes and a
+// rotation-limited cage.
+#pragma once
+
+#include <cagecheck/scene.hpp>
+
+#include <string>
+#include <vector>
+
+namespace cagecheck::bench {
+
+struct NamedScene {
+  std::string name;
+  Scene scene;
+};
+
+/// A C-shaped object (a 4 x 4 square with a 3 x 3 cavity) around one robot of radius 1/2 at the
+/// cavity's centre, with a slot in its right wall `1 + margin` robot diameters wide: the object
+/// escapes only by sliding so that the robot passes through the slot, a passage `margin`
+/// diameters wider than the robot.
+Scene narrow_passage(double margin);
+
+/// The comparison's scenes; `data_dir` holds data/paper and data/examples.
+std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_scenes);
+
+}  // namespace cagecheck::bench
