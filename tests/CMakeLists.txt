@@ -12,6 +12,11 @@ add_executable(cagecheck_tests
   slice_area_test.cpp
   render_test.cpp
 )
+# The baselines' collision test (tools/bench) is checked against the exact one when it is built.
+if(TARGET cagecheck_baselines)
+  target_sources(cagecheck_tests PRIVATE pose_checker_test.cpp)
+  target_link_libraries(cagecheck_tests PRIVATE cagecheck_baselines)
+endif()
 target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(cagecheck_tests PRIVATE CAGECHECK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(cagecheck_tests PRIVATE cagecheck::cagecheck Catch2::Catch2 rapidcheck CGAL::CGAL)
