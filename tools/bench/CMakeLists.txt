@@ -1,14 +1,4 @@
 # Benchmarks: built by default, run on demand (tools/bench/run_benchmarks.sh).
-add_executable(verify_bench verify_bench.cpp)
-target_compile_options(verify_bench PRIVATE -Wall -Wextra)
-target_link_libraries(verify_bench PRIVATE cagecheck::cagecheck CLI11::CLI11)
-add_executable(decisiveness_bench decisiveness_bench.cpp)
-target_compile_options(decisiveness_bench PRIVATE -Wall -Wextra)
-target_link_libraries(decisiveness_bench PRIVATE cagecheck::cagecheck CLI11::CLI11)
-if(CAGECHECK_JEMALLOC)
-  target_link_libraries(verify_bench PRIVATE ${CAGECHECK_JEMALLOC})
-  target_link_libraries(decisiveness_bench PRIVATE ${CAGECHECK_JEMALLOC})
-endif()
 
 # The baselines of issue 7: OMPL's RRT-Connect (Debian libompl-dev) and a grid flood fill, with a
 # floating-point collision test of their own (checked against the exact one by
@@ -17,6 +7,17 @@ add_library(cagecheck_baselines STATIC pose_checker.cpp grid_baseline.cpp baseli
 target_compile_options(cagecheck_baselines PRIVATE -Wall -Wextra)
 target_include_directories(cagecheck_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cagecheck_baselines PUBLIC cagecheck::cagecheck)
+add_executable(verify_bench verify_bench.cpp)
+target_compile_options(verify_bench PRIVATE -Wall -Wextra)
+target_link_libraries(verify_bench PRIVATE cagecheck_baselines CLI11::CLI11)
+add_executable(decisiveness_bench decisiveness_bench.cpp)
+target_compile_options(decisiveness_bench PRIVATE -Wall -Wextra)
+target_link_libraries(decisiveness_bench PRIVATE cagecheck::cagecheck CLI11::CLI11)
+if(CAGECHECK_JEMALLOC)
+  target_link_libraries(verify_bench PRIVATE ${CAGECHECK_JEMALLOC})
+  target_link_libraries(decisiveness_bench PRIVATE ${CAGECHECK_JEMALLOC})
+endif()
+
 # OMPL by its library and headers: omplConfig.cmake of Debian 12 lists Boost libraries
 # (filesystem, serialization) whose -dev packages libompl-dev does not pull in, and we use none
 # of them directly (libompl.so brings its own runtime dependencies).
@@ -33,4 +34,10 @@ if(CAGECHECK_OMPL AND CAGECHECK_OMPL_INCLUDE AND CAGECHECK_EIGEN_INCLUDE)
   endif()
 else()
   message(STATUS "OMPL not found (Debian: libompl-dev): the RRT-Connect baseline is not built")
+endif()
+add_executable(scaling_bench scaling_bench.cpp)
+target_compile_options(scaling_bench PRIVATE -Wall -Wextra)
+target_link_libraries(scaling_bench PRIVATE cagecheck_baselines CLI11::CLI11)
+if(CAGECHECK_JEMALLOC)
+  target_link_libraries(scaling_bench PRIVATE ${CAGECHECK_JEMALLOC})
 endif()

@@ -3,10 +3,43 @@
 #include <cagecheck/generate.hpp>
 #include <cagecheck/scene_io.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace cagecheck::bench {
+namespace {
+
+// A decimal with 4 places, read exactly: the scenes are what their text says.
+Rational exact4(double v) { return *parse_exact_number(std::to_string(std::round(v * 1e4) / 1e4)).value; }
+
+Ring star(int vertices) {
+  Ring ring;
+  for (int k = 0; k < vertices; ++k) {
+    const double a = 2 * M_PI * k / vertices;
+    const double r = 1.0 + 0.3 * std::cos(5 * a);
+    ring.push_back(Point2{exact4(r * std::cos(a)), exact4(r * std::sin(a))});
+  }
+  return ring;
+}
+
+}  // namespace
+
+Scene ring_scene(int robots, int vertices) {
+  Scene s;
+  s.object.outer = star(vertices);
+  s.reference = Point2{0, 0};
+  s.reference_given = true;
+  const double half_chord = std::sin(M_PI / robots);
+  double radius = (2 * 1.35 * half_chord - 0.8) / (2 - 2 * half_chord);
+  radius = std::max(radius, 0.1);
+  const double ring = 1.35 + radius;
+  for (int k = 0; k < robots; ++k) {
+    const double a = 2 * M_PI * k / robots + 0.05;
+    s.robots.push_back(Robot{Point2{exact4(ring * std::cos(a)), exact4(ring * std::sin(a))}, exact4(radius)});
+  }
+  return s;
+}
 
 Scene narrow_passage(double margin) {
   // Slot half-width h = (1 + margin) / 2 (robot diameter 1), written with 6 decimals, exactly.

@@ -21,6 +21,12 @@ struct NamedScene {
 /// diameters wider than the robot.
 Scene narrow_passage(double margin);
 
+/// A star-shaped object, radius 1 + 0.3 cos(5 a) sampled at `vertices` angles (4 decimals,
+/// exact), inside `robots` equal robots evenly spaced on a ring clear of it at every orientation,
+/// the gaps between neighbours narrower than the star (about 0.8, or the robots overlap): a cage
+/// whose size is set by two numbers (the scaling benchmarks).
+Scene ring_scene(int robots, int vertices);
+
 /// The comparison's scenes; `data_dir` holds data/paper and data/examples.
 std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_scenes);
 

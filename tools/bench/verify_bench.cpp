@@ -3,6 +3,8 @@
 // same run, and how the cost grows with robots, vertices and arcs. Prints Markdown tables; run
 // through tools/bench/run_benchmarks.sh, which writes docs/benchmarks.md. Not a test: nothing
 // here fails on timing.
+#include "baseline_scenes.hpp"
+
 #include <cagecheck/cagecheck.hpp>
 
 #include <CLI/CLI.hpp>
@@ -17,38 +19,7 @@
 namespace {
 
 using namespace cagecheck;
-
-// A decimal with 4 places, read exactly: the scenes are what their text says.
-Rational exact4(double v) { return *parse_exact_number(std::to_string(std::round(v * 1e4) / 1e4)).value; }
-
-// A star-shaped object: radius 1 + 0.3 cos(5 a) sampled at `vertices` angles.
-Ring star(int vertices) {
-  Ring ring;
-  for (int k = 0; k < vertices; ++k) {
-    const double a = 2 * M_PI * k / vertices;
-    const double r = 1.0 + 0.3 * std::cos(5 * a);
-    ring.push_back(Point2{exact4(r * std::cos(a)), exact4(r * std::sin(a))});
-  }
-  return ring;
-}
-
-// n equal robots evenly spaced on a ring about the star, clear of it at every orientation, the
-// gaps between neighbours narrower than the star (about 0.8, or the robots overlap).
-Scene ring_scene(int robots, int vertices) {
-  Scene s;
-  s.object.outer = star(vertices);
-  s.reference = Point2{0, 0};
-  s.reference_given = true;
-  const double half_chord = std::sin(M_PI / robots);
-  double radius = (2 * 1.35 * half_chord - 0.8) / (2 - 2 * half_chord);
-  radius = std::max(radius, 0.1);
-  const double ring = 1.35 + radius;
-  for (int k = 0; k < robots; ++k) {
-    const double a = 2 * M_PI * k / robots + 0.05;
-    s.robots.push_back(Robot{Point2{exact4(ring * std::cos(a)), exact4(ring * std::sin(a))}, exact4(radius)});
-  }
-  return s;
-}
+using cagecheck::bench::ring_scene;
 
 struct Row {
   std::string name;

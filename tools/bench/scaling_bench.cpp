@@ -1,0 +1,190 @@
+// Scaling of certified `verify` (issue 7, item 1): time and peak memory against robots (4 to
+// 128), object vertices (8 to 512) and arcs, with the fitted growth exponent of each, and log-log
+// plots (SVG). Each measurement runs in a child process of its own, so that its peak resident
+// memory (getrusage of the child) is its own. Not a test: nothing here fails on timing.
+#include "baseline_scenes.hpp"
+
+#include <cagecheck/verify.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace cagecheck;
+
+struct Measurement {
+  double size = 0;
+  std::string verdict;
+  std::size_t arcs = 0;
+  double seconds = 0;
+  double peak_mib = 0;
+};
+
+// verify in a child process: the verdict, arcs and seconds come back through a pipe, the peak
+// memory from wait4.
+Measurement measure(const Scene& scene, const VerifyOptions& options, double size) {
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("pipe failed");
+  const pid_t child = fork();
+  if (child == 0) {
+    close(fd[0]);
+    const VerifyReport r = verify(scene, options);
+    char line[256];
+    const int n = std::snprintf(line, sizeof line, "%s %zu %.9f", verdict_name(r.verdict), r.arcs, r.seconds);
+    if (write(fd[1], line, static_cast<std::size_t>(n)) != n) _exit(1);
+    _exit(0);
+  }
+  close(fd[1]);
+  char buffer[256] = {};
+  std::size_t got = 0;
+  for (ssize_t k; (k = read(fd[0], buffer + got, sizeof buffer - 1 - got)) > 0;) got += static_cast<std::size_t>(k);
+  close(fd[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(child, &status, 0, &usage);
+  Measurement m;
+  m.size = size;
+  char verdict[32] = {};
+  std::sscanf(buffer, "%31s %zu %lf", verdict, &m.arcs, &m.seconds);
+  m.verdict = verdict;
+  m.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  return m;
+}
+
+// Least-squares slope of log(y) against log(x).
+double slope(const std::vector<Measurement>& ms, bool memory) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(ms.size());
+  for (const Measurement& m : ms) {
+    const double x = std::log(m.size), y = std::log(memory ? m.peak_mib : m.seconds);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+std::string fmt(double v, int digits = 3) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+// A log-log plot of seconds against size, with the n log n reference line through the first point.
+void plot(const std::vector<Measurement>& ms, const std::string& xlabel, const std::string& file) {
+  const double w = 420, h = 300, left = 60, bottom = 40, top = 20, right = 20;
+  double xmin = 1e300, xmax = 0, ymin = 1e300, ymax = 0;
+  for (const Measurement& m : ms) {
+    xmin = std::min(xmin, m.size);
+    xmax = std::max(xmax, m.size);
+    ymin = std::min(ymin, m.seconds);
+    ymax = std::max(ymax, m.seconds);
+  }
+  const double lx0 = std::log10(xmin), lx1 = std::log10(xmax);
+  const double ly0 = std::floor(std::log10(std::max(ymin, 1e-4))), ly1 = std::ceil(std::log10(std::max(ymax, 1e-4)) + 1e-9);
+  auto X = [&](double x) { return left + (std::log10(x) - lx0) / std::max(lx1 - lx0, 1e-9) * (w - left - right); };
+  auto Y = [&](double y) { return h - bottom - (std::log10(std::max(y, 1e-4)) - ly0) / std::max(ly1 - ly0, 1e-9) * (h - top - bottom); };
+  std::ofstream out(file);
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
+      << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
+  out << "<path d=\"M" << left << " " << top << "V" << h - bottom << "H" << w - right << "\" fill=\"none\" stroke=\"#333\"/>\n";
+  for (double e = ly0; e <= ly1 + 1e-9; e += 1) {
+    const double y = Y(std::pow(10, e));
+    out << "<text x=\"" << left - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">" << std::pow(10, e) << " s</text>"
+        << "<path d=\"M" << left << " " << y << "H" << w - right << "\" stroke=\"#ddd\"/>\n";
+  }
+  for (const Measurement& m : ms) {
+    out << "<text x=\"" << X(m.size) << "\" y=\"" << h - bottom + 14 << "\" text-anchor=\"middle\">" << m.size << "</text>\n";
+  }
+  out << "<text x=\"" << (left + w - right) / 2 << "\" y=\"" << h - 8 << "\" text-anchor=\"middle\">" << xlabel << " (log scale)</text>\n";
+  // n log n through the first point, for comparison.
+  std::string ref, pts;
+  const Measurement& f = ms.front();
+  for (const Measurement& m : ms) {
+    const double y = f.seconds * (m.size * std::log(m.size)) / (f.size * std::log(f.size));
+    ref += (ref.empty() ? "M" : "L") + fmt(X(m.size), 1) + " " + fmt(Y(y), 1);
+    pts += (pts.empty() ? "M" : "L") + fmt(X(m.size), 1) + " " + fmt(Y(m.seconds), 1);
+  }
+  out << "<path d=\"" << ref << "\" fill=\"none\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
+  out << "<path d=\"" << pts << "\" fill=\"none\" stroke=\"#2a62b8\" stroke-width=\"2\"/>\n";
+  for (const Measurement& m : ms) out << "<circle cx=\"" << X(m.size) << "\" cy=\"" << Y(m.seconds) << "\" r=\"3\" fill=\"#2a62b8\"/>\n";
+  out << "<text x=\"" << left + 8 << "\" y=\"" << top + 10 << "\" fill=\"#2a62b8\">certified verify</text>"
+      << "<text x=\"" << left + 8 << "\" y=\"" << top + 24 << "\" fill=\"#777\">n log n through the first point</text>\n</svg>\n";
+}
+
+void table(const std::string& title, const std::string& column, const std::vector<Measurement>& ms) {
+  std::cout << "| " << column << " | verdict | arcs | seconds | peak MiB |\n|---|---|---|---|---|\n";
+  for (const Measurement& m : ms) {
+    std::cout << "| " << m.size << " | " << m.verdict << " | " << m.arcs << " | " << fmt(m.seconds) << " | "
+              << fmt(m.peak_mib, 1) << " |\n";
+  }
+  std::cout << "\nFitted exponent (" << title << "): time " << fmt(slope(ms, false), 2) << ", peak memory "
+            << fmt(slope(ms, true), 2) << "\n\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"scaling of certified verify: prints Markdown tables, writes SVG plots"};
+  std::string plots;
+  bool quick = false;
+  double time_limit = 300;
+  app.add_option("--plots", plots, "Directory for the SVG plots (none when empty)");
+  app.add_option("--time-limit", time_limit, "verify's time limit per measurement")->capture_default_str();
+  app.add_flag("--quick", quick, "Small sizes only");
+  CLI11_PARSE(app, argc, argv);
+  VerifyOptions options;
+  options.time_limit = time_limit;
+
+  std::vector<int> robots{4, 8, 16, 32, 64, 128}, vertices{8, 16, 32, 64, 128, 256, 512}, arcs{32, 64, 128, 256, 512};
+  if (quick) {
+    robots = {4, 8, 16};
+    vertices = {8, 16, 32};
+    arcs = {32, 64};
+  }
+  std::vector<Measurement> by_robots, by_vertices, by_arcs;
+  for (int n : robots) {
+    by_robots.push_back(measure(bench::ring_scene(n, 16), options, n));
+    std::cerr << "robots " << n << ": " << by_robots.back().seconds << " s\n";
+  }
+  for (int v : vertices) {
+    by_vertices.push_back(measure(bench::ring_scene(8, v), options, v));
+    std::cerr << "vertices " << v << ": " << by_vertices.back().seconds << " s\n";
+  }
+  for (int a : arcs) {
+    VerifyOptions o = options;
+    o.initial_arcs = a;
+    by_arcs.push_back(measure(bench::ring_scene(8, 16), o, a));
+    std::cerr << "arcs " << a << ": " << by_arcs.back().seconds << " s\n";
+  }
+  std::cout << "### Scaling\n\nRings of equal robots around a star-shaped object (`ring_scene` in "
+            << "`tools/bench/baseline_scenes.cpp`), certified verify with default options; each measurement in its "
+            << "own process (peak resident memory of that process, jemalloc).\n\n";
+  std::cout << "Robots, around a 16-vertex star:\n\n";
+  table("robots", "robots", by_robots);
+  std::cout << "Object vertices, 8 robots:\n\n";
+  table("vertices", "vertices", by_vertices);
+  std::cout << "Arcs (initial partition forced), 8 robots around a 16-vertex star:\n\n";
+  table("arcs", "initial arcs", by_arcs);
+  if (!plots.empty()) {
+    plot(by_robots, "robots", plots + "/scaling-robots.svg");
+    plot(by_vertices, "object vertices", plots + "/scaling-vertices.svg");
+    plot(by_arcs, "initial arcs", plots + "/scaling-arcs.svg");
+    std::cout << "![time against robots](images/scaling-robots.svg) ![time against vertices](images/scaling-vertices.svg) "
+                 "![time against arcs](images/scaling-arcs.svg)\n\n";
+  }
+  return 0;
+}
