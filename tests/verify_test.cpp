@@ -312,3 +312,21 @@ TEST_CASE("a hexagon 1% narrower than the gaps escapes, 1% wider is caged", "[ve
     CHECK(run(hexagon_ring_scene(n, 0.99)).verdict == Verdict::Caged);
   }
 }
+
+TEST_CASE("the validator decides contact exactly: touching passes, 1e-13 closer does not", "[witness][validator]") {
+  // The square [-1,1]^2 slides 100 units along +x under a robot (or over an obstacle's edge)
+  // whose distance to the top edge is exactly r (touching: free) or 1e-13 less (a collision).
+  // The validator's floating-point box cull must leave both to the exact test.
+  auto slide = [](const std::string& extra) {
+    const Scene scene = parse_scene("object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}\n" + extra, "contact.yaml");
+    EscapeWitness w;
+    w.poses.push_back(WitnessPose{scene.reference, identity_rotation(), 0.0});
+    w.poses.push_back(WitnessPose{Point2{Rational(100), Rational(0)}, identity_rotation(), 0.0});
+    w.splits.push_back(std::nan(""));
+    return validate_witness(scene, w, Rational(50)).valid;
+  };
+  CHECK(slide("robots: [{center: [3, 1.5], radius: 0.5}]\n"));
+  CHECK_FALSE(slide("robots: [{center: [3, 1.4999999999999], radius: 0.5}]\n"));
+  CHECK(slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: [[3,1],[5,1],[5,2],[3,2]]}]\n"));
+  CHECK_FALSE(slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: [[3,0.9999999999999],[5,0.9999999999999],[5,2],[3,2]]}]\n"));
+}
