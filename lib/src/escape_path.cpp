@@ -55,6 +55,54 @@ std::optional<std::vector<KPoint>> path_in_component(const CoverArrangement& arr
   const VertexH start = cdt.insert(from);
   const VertexH goal = cdt.insert(to);
 
+  // Triangles joined across unconstrained edges lie in one face of the arrangement (every
+  // arrangement edge is a constraint, and triangulation edges cross no constraint), so one point
+  // location per such region answers for all its triangles and for the unconstrained edges
+  // between them; only constrained edges and vertices are located one by one.
+  std::map<const void*, int> region_of;  // finite face -> region
+  std::vector<FaceH> region_face;        // a face of each region
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (region_of.count(&*f)) continue;
+    const int r = static_cast<int>(region_face.size());
+    region_face.push_back(f);
+    std::vector<FaceH> stack{f};
+    region_of.emplace(&*f, r);
+    while (!stack.empty()) {
+      const FaceH g = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        const FaceH h = g->neighbor(i);
+        if (cdt.is_infinite(h) || cdt.is_constrained(std::make_pair(g, i)) || region_of.count(&*h)) continue;
+        region_of.emplace(&*h, r);
+        stack.push_back(h);
+      }
+    }
+  }
+  std::vector<signed char> region_free(region_face.size(), -1);
+  auto in_component = [&](const KPoint& p) {
+    const auto at = arrangement.component_at(p);
+    return at && *at == component;
+  };
+  auto face_free = [&](const FaceH& f) {
+    const int r = region_of.at(&*f);
+    if (region_free[static_cast<std::size_t>(r)] < 0) {
+      region_free[static_cast<std::size_t>(r)] = in_component(representative(Cell{2, {}, {}, region_face[static_cast<std::size_t>(r)]}));
+    }
+    return region_free[static_cast<std::size_t>(r)] == 1;
+  };
+  auto cell_free = [&](const Cell& c) {
+    if (c.kind == 2) return face_free(c.face);
+    if (c.kind == 1) {
+      FaceH g;
+      int i = 0;
+      if (cdt.is_edge(c.a, c.b, g, i) && !cdt.is_constrained(std::make_pair(g, i))) {
+        const FaceH side = cdt.is_infinite(g) ? g->neighbor(i) : g;
+        if (!cdt.is_infinite(side)) return face_free(side);
+      }
+    }
+    return in_component(representative(c));
+  };
+
   std::map<CellKey, int> id;
   std::vector<Cell> cells;
   std::vector<int> parent;
@@ -66,8 +114,7 @@ std::optional<std::vector<KPoint>> path_in_component(const CoverArrangement& arr
     id.emplace(k, n);
     cells.push_back(c);
     parent.push_back(from_id);
-    const auto at = arrangement.component_at(representative(c));
-    is_free.push_back(at && *at == component);
+    is_free.push_back(cell_free(c));
     return n;
   };
 
