@@ -141,3 +141,9 @@ TEST_CASE("an escape's report carries the witness to animate", "[render]") {
   CHECK(html.find("\"witness\":[[") != std::string::npos);
   CHECK(count(html, "class=\"witness-path\"") == 1);
 }
+
+TEST_CASE("a start component too small to see gets a magnified inset", "[render]") {
+  const Scene bar = load_scene_file(CAGECHECK_DATA_DIR "/examples/bar-rotation-bounded.yaml");
+  CHECK(count(render_svg(bar, identity_rotation()), "class=\"inset\"") == 1);  // 0.28 wide in ~10
+  CHECK(count(render_svg(scene_from(kSquareInFour), identity_rotation()), "class=\"inset\"") == 0);
+}

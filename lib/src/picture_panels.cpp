@@ -95,6 +95,22 @@ DrawBox slice_box(const std::vector<const SliceDrawing*>& slices, const Scene& s
   return box.squared(0.05);
 }
 
+DrawBox start_component_box(const SliceDrawing& slice, const Scene& scene) {
+  DrawBox box;
+  if (slice.start_unbounded) return box;
+  box.add(drawn(scene.reference));
+  for (const DrawFace& f : slice.start_faces) {
+    for (const DrawCycle& c : f) {
+      for (const DrawPoint& p : c) box.add(p);
+    }
+  }
+  for (const DrawSegment& s : slice.start_slits) {
+    box.add(s.first);
+    box.add(s.second);
+  }
+  return box;
+}
+
 std::string object_transform(const SvgPanel& panel, const WorldGeometry& world,
                              const DrawPoint& position, double theta) {
   const DrawPoint ref = panel.pixel(world.reference);

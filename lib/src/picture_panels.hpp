@@ -32,6 +32,10 @@ DrawBox world_box(const WorldGeometry& world, const EscapeWitness* witness);
 DrawBox slice_box(const std::vector<const SliceDrawing*>& slices, const Scene& scene,
                   bool& threshold_shown);
 
+/// A square box about the start's bounded free component (faces, slits and the start); empty
+/// when the component is unbounded.
+DrawBox start_component_box(const SliceDrawing& slice, const Scene& scene);
+
 /// SVG `transform` placing the object (drawn at the file's pose) with its reference point at
 /// `position` turned by `theta` radians.
 std::string object_transform(const SvgPanel& panel, const WorldGeometry& world,
