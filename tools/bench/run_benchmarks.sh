@@ -35,31 +35,7 @@ trap 'rm -f "$tmp"' EXIT
   echo
   mkdir -p docs/images
   "$build_dir/tools/bench/scaling_bench" --plots docs/images "$@"
-  # Batch throughput: the same generated scenes through crosscheck on 1 and on 2 workers.
-  count=40
-  [ "${1:-}" = "--quick" ] && count=10
-  seconds() {
-    local start end
-    start=$(date +%s.%N)
-    "$build_dir/tools/cagecheck" crosscheck --generate star --seed 1 --count "$count" --jobs "$1" --max-arcs 1024 \
-      --time-limit 300 > /dev/null
-    end=$(date +%s.%N)
-    awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }'
-  }
-  one=$(seconds 1)
-  two=$(seconds 2)
-  echo "### Batch throughput"
-  echo
-  echo "\`cagecheck crosscheck --generate star --seed 1 --count $count --max-arcs 1024\` (decentralized test and"
-  echo "certified verify per scene), wall-clock seconds of the whole run:"
-  echo
-  echo "| workers | seconds | scenes per second |"
-  echo "|---|---|---|"
-  awk -v n="$count" -v t="$one" 'BEGIN { printf "| 1 | %.2f | %.2f |\n", t, n / t }'
-  awk -v n="$count" -v t="$two" 'BEGIN { printf "| 2 | %.2f | %.2f |\n", t, n / t }'
-  echo
-  awk -v a="$one" -v b="$two" 'BEGIN { printf "Speed-up on 2 cores: %.2fx (target: at least 1.8x).\n", a / b }'
-  echo
+  bash tools/bench/batch_bench.sh "$build_dir" "$@"
   cat tools/bench/notes.md
 } > "$tmp"
 mv "$tmp" "$out"

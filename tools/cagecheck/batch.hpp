@@ -9,7 +9,7 @@
 namespace cagecheck::cli {
 
 /// Runs `work(i)` for every i in [0, count) on `jobs` worker processes (jobs <= 1: in this
-/// process), item i on worker i mod jobs. Each result line (no newline inside) reaches
+/// process), each next item to the first worker that is free. Each result line (no newline inside) reaches
 /// `on_result(i, line)` in this process as soon as it is done. Shows a progress line with rate and
 /// ETA on stderr when it is a terminal. On Ctrl-C the workers stop and the results so far are
 /// kept. Returns the number of items finished.
