@@ -21,7 +21,7 @@ trap 'rm -f "$tmp"' EXIT
   echo "needed); sampled mode 360 slices with 64-corner inscribed polygons. Scenes: the paper's"
   echo "scenarios from \`data/paper/\` and rings of equal robots around a star-shaped object"
   echo "(radius 1 + 0.3 cos 5a, clear of the robots at every orientation; see"
-  echo "\`tools/bench/verify_bench.cpp\`)."
+  echo "\`tools/bench/baseline_scenes.cpp\`)."
   echo
   "$build_dir/tools/bench/verify_bench" --data data "$@"
   echo
