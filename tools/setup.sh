@@ -13,6 +13,7 @@ packages=(
   catch2 librapidcheck-dev
   clang libclang-rt-14-dev  # the fuzzer (libFuzzer) of tools/fuzz.sh
   python3 chromium chromium-driver  # the picture tests and the browser test of `report`
+  libompl-dev                       # the RRT-Connect baseline of tools/bench (docs/benchmarks.md)
 )
 
 missing=()
