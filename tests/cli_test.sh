@@ -42,9 +42,12 @@ done
 
 # crosscheck: the kept counterexamples.
 # Saved as found (--no-shrink): shrinking is tested in decentralized_test.cpp, and takes long here.
+# Each file's name says which way it disagrees; every one must still disagree that way.
+false_count=$(ls "$data"/crosscheck/false-closure-*.yaml | wc -l)
+missed_count=$(ls "$data"/crosscheck/missed-closure-*.yaml | wc -l)
 if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --no-shrink --save-disagreements "$work/dis" > "$work/cross.txt" 2>&1 &&
-   grep -q "false closures: 1 of 1 escaping scenes; missed closures: 1 of 1 caged scenes" "$work/cross.txt" &&
-   { [ -f "$work/dis/false-closure-00000.yaml" ] || [ -f "$work/dis/false-closure-00001.yaml" ]; }; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
+   grep -q "false closures: $false_count of $false_count escaping scenes; missed closures: $missed_count of $missed_count caged scenes" "$work/cross.txt" &&
+   [ "$(ls "$work"/dis/false-closure-*.yaml | wc -l)" -eq "$false_count" ]; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
 # The same results whatever --jobs: tests/determinism_test.sh.
 
 # Usage errors: exit code 64.
