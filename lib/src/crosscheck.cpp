@@ -4,16 +4,30 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace cagecheck {
 
-CrosscheckRecord crosscheck_scene(const Scene& scene, const CrosscheckOptions& options) {
+namespace {
+
+// One scene's record. With `decentral_must_say`, the decentralized test (cheap) runs first and,
+// when its answer differs, verify (expensive) is skipped and nothing is returned: the shrinking
+// below asks this of each candidate, most of which fail right there.
+std::optional<CrosscheckRecord> record_of(const Scene& scene, const CrosscheckOptions& options,
+                                          std::optional<bool> decentral_must_say) {
   CrosscheckRecord r;
   r.name = scene.name.empty() ? scene.source : scene.name;
   r.decentral_closed = decentralized_test(scene, options.decentral).closed;
+  if (decentral_must_say && r.decentral_closed != *decentral_must_say) return std::nullopt;
   r.exact = verify(scene, options.verify);
   return r;
+}
+
+}  // namespace
+
+CrosscheckRecord crosscheck_scene(const Scene& scene, const CrosscheckOptions& options) {
+  return *record_of(scene, options, std::nullopt);
 }
 
 namespace {
@@ -46,15 +60,9 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecor
   int checks = 0;
   auto still = [&](const Scene& candidate) {
     ++checks;
-    // The decentralized test first: it is cheap, and when its answer changed the candidate no
-    // longer disagrees the same way, whatever verify would say (most removals end here).
-    CrosscheckRecord r;
-    r.name = candidate.name.empty() ? candidate.source : candidate.name;
-    r.decentral_closed = decentralized_test(candidate, options.decentral).closed;
-    if (r.decentral_closed != (wanted == Disagreement::FalseClosure)) return false;
-    r.exact = verify(candidate, options.verify);
-    if (kind_of(r) != wanted) return false;
-    best_record = std::move(r);
+    std::optional<CrosscheckRecord> r = record_of(candidate, options, wanted == Disagreement::FalseClosure);
+    if (!r || kind_of(*r) != wanted) return false;
+    best_record = std::move(*r);
     return true;
   };
   bool progress = true;

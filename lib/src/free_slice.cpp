@@ -2,6 +2,7 @@
 // orientation, bounded from outside (inscribed disc polygons) and inside (circumscribed).
 #include <cagecheck/slice.hpp>
 
+#include "free_slice.hpp"
 #include "penetration.hpp"
 #include "slice_builder.hpp"
 
@@ -48,8 +49,8 @@ FreeComponent start_component(const CoverArrangement& arrangement, const KPoint&
 SliceBound compute_bound(const SliceBuilder& builder, const ExactRotation& rotation,
                          const KPoint& start, bool start_free_exactly,
                          const std::optional<FT>& threshold_squared, DiscBound disc,
-                         int disc_vertices) {
-  const CoverArrangement arrangement(builder.segments(rotation, SliceModel{disc, 0, disc_vertices}));
+                         int disc_vertices, std::optional<CoverArrangement>* keep) {
+  CoverArrangement arrangement(builder.segments(rotation, SliceModel{disc, 0, disc_vertices}));
   SliceBound bound;
   bound.disc = disc;
   bound.disc_vertices = disc_vertices;
@@ -62,13 +63,14 @@ SliceBound compute_bound(const SliceBuilder& builder, const ExactRotation& rotat
   bound.arrangement_edges = arrangement.edges();
   bound.arrangement_faces = arrangement.faces();
   bound.free_components = arrangement.component_count();
+  if (keep) keep->emplace(std::move(arrangement));
   return bound;
 }
 
-}  // namespace
-
-SliceReport compute_slice(const Scene& scene, const ExactRotation& rotation,
-                          const SliceOptions& options) {
+// The refinement loop of compute_slice; `keep_outer`, when given, receives the last outer
+// arrangement.
+SliceReport slice_report(const Scene& scene, const ExactRotation& rotation, const SliceOptions& options,
+                         std::optional<CoverArrangement>* keep_outer) {
   const auto started = std::chrono::steady_clock::now();
   SliceReport report;
   report.rotation = rotation;
@@ -86,9 +88,9 @@ SliceReport compute_slice(const Scene& scene, const ExactRotation& rotation,
 
   for (int m = std::max(4, options.disc_vertices);; m *= 2) {
     report.outer = compute_bound(builder, rotation, start, !report.penetrating(), threshold_squared,
-                                 DiscBound::Inscribed, m);
+                                 DiscBound::Inscribed, m, keep_outer);
     report.inner = compute_bound(builder, rotation, start, !report.penetrating(), threshold_squared,
-                                 DiscBound::Circumscribed, m);
+                                 DiscBound::Circumscribed, m, nullptr);
     const FreeComponent& out = report.outer.component;
     const FreeComponent& in = report.inner.component;
     // inner component (inside the exact one) unbounded => exact unbounded; outer component
@@ -109,6 +111,24 @@ SliceReport compute_slice(const Scene& scene, const ExactRotation& rotation,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }
+
+}  // namespace
+
+SliceReport compute_slice(const Scene& scene, const ExactRotation& rotation,
+                          const SliceOptions& options) {
+  return slice_report(scene, rotation, options, nullptr);
+}
+
+namespace detail {
+
+SliceWithArrangement compute_slice_keeping_outer(const Scene& scene, const ExactRotation& rotation,
+                                                 const SliceOptions& options) {
+  std::optional<CoverArrangement> outer;
+  SliceReport report = slice_report(scene, rotation, options, &outer);
+  return SliceWithArrangement{std::move(report), std::move(*outer)};
+}
+
+}  // namespace detail
 
 SliceReport compute_slice_near(const Scene& scene, double radians, double tolerance,
                                const SliceOptions& options) {

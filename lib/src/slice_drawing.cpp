@@ -3,7 +3,7 @@
 // decisions, and nothing here feeds back into a verdict).
 #include <cagecheck/slice_drawing.hpp>
 
-#include "slice_builder.hpp"
+#include "free_slice.hpp"
 
 #include <stdexcept>
 
@@ -36,11 +36,11 @@ SliceDrawing draw_slice(const Scene& scene, const ExactRotation& rotation, int d
   out.disc_vertices = disc_vertices;
   // The exact knowledge at this rotation, at the same polygon resolution (no refinement: the
   // picture shows this resolution and the labels say what it proves).
-  out.report = compute_slice(scene, rotation, SliceOptions{disc_vertices, disc_vertices});
-
-  const SliceBuilder builder(scene);
-  const CoverArrangement arrangement(
-      builder.segments(rotation, SliceModel{DiscBound::Inscribed, 0, disc_vertices}));
+  // The outer bound's arrangement is the one drawn: kept from the slice computation, not rebuilt.
+  SliceWithArrangement slice =
+      compute_slice_keeping_outer(scene, rotation, SliceOptions{disc_vertices, disc_vertices});
+  out.report = std::move(slice.report);
+  const CoverArrangement& arrangement = slice.outer;
   const KPoint start = to_kernel(scene.reference);
   const std::optional<std::size_t> located =
       out.report.penetrating() ? std::nullopt : arrangement.component_at(start);
