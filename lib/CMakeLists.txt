@@ -21,6 +21,8 @@ add_library(cagecheck
   src/verify.cpp
   src/decentralized.cpp
   src/turn_plan.cpp
+  src/float_model.cpp
+  src/straight_slide.cpp
   src/interval_filter.cpp
   src/generate.cpp
   src/crosscheck.cpp

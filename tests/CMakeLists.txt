@@ -11,6 +11,7 @@ add_executable(cagecheck_tests
   property_test.cpp
   slice_area_test.cpp
   render_test.cpp
+  filtered_predicates_test.cpp
 )
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.
 if(TARGET cagecheck_baselines)

@@ -82,9 +82,39 @@ TEST_CASE("two robots: the square escapes along a validated witness", "[verify][
   CHECK(validate_witness(scene, back, std::nullopt).valid);
 }
 
+TEST_CASE("a straight slide decides simple escapes without any slice, as the slices do", "[verify][witness]") {
+  const Scene two = data_scene("examples/square-two-robots.yaml");
+  const VerifyReport quick = run(two);
+  REQUIRE(quick.verdict == Verdict::Escapes);
+  CHECK(quick.arcs == 0);
+  CHECK(quick.reason.find("slides straight out") != std::string::npos);
+  REQUIRE(quick.witness);
+  CHECK(quick.witness->poses.size() == 2);
+  CHECK(validate_witness(two, *quick.witness, std::nullopt).valid);
+  VerifyOptions slices_only;
+  slices_only.straight_slides = false;
+  const VerifyReport slow = verify(two, slices_only);
+  CHECK(slow.verdict == Verdict::Escapes);
+  CHECK(slow.reason.find("slides straight out") == std::string::npos);
+  // Where no straight way out exists, the shortcut changes nothing: a cage stays a cage, and an
+  // escape that needs a turn is still found by the turn in place.
+  for (const char* file : {"paper/fig11-four-robots-closed.yaml", "examples/bar-must-rotate-to-escape.yaml",
+                           "examples/annulus-robot-in-hole.yaml"}) {
+    const Scene s = data_scene(file);
+    INFO(file);
+    const VerifyReport with = run(s);
+    const VerifyReport without = verify(s, slices_only);
+    CHECK(with.verdict == without.verdict);
+    CHECK(with.reason.find("slides straight out") == std::string::npos);
+  }
+}
+
 TEST_CASE("the validator rejects tampered witnesses", "[witness][validator]") {
   const Scene scene = data_scene("examples/square-two-robots.yaml");
-  const VerifyReport r = run(scene);
+  // The slice search's witness (several legs); the straight slide would give a single leg.
+  VerifyOptions slices_only;
+  slices_only.straight_slides = false;
+  const VerifyReport r = verify(scene, slices_only);
   REQUIRE(r.witness);
   const EscapeWitness good = *r.witness;
   REQUIRE(good.poses.size() >= 3);

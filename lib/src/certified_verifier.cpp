@@ -4,6 +4,7 @@
 #include "escape_path.hpp"
 #include "exact_bounds.hpp"
 #include "slice_builder.hpp"
+#include "straight_slide.hpp"
 #include "turn_plan.hpp"
 
 #include <cmath>
@@ -75,9 +76,6 @@ class Engine {
     rho_planner_ = builder_.rho() * kRhoSlack;
     for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
     records_.emplace_back();  // the start slice: theta = 0 exactly, epsilon = 0
-    const int n = std::max(4, options.initial_arcs);
-    initial_arc_count_ = static_cast<std::size_t>(n);
-    for (int k = 0; k < n; ++k) add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n, 0);
   }
 
   VerifyReport run() {
@@ -86,11 +84,21 @@ class Engine {
     report.reference = scene_.reference;
     report.threshold = threshold_;
     try {
+      if (auto w = straight_slide()) {
+        report.disc_vertices = disc_vertices_;
+        report.reason = "found without any slice: the object slides straight out at its start orientation";
+        return escaped(std::move(*w), report);
+      }
+      // The first partition, made only now: its exact sample rotations cost more than a
+      // straight slide.
+      const int n = std::max(4, options_.initial_arcs);
+      const std::size_t initial_arc_count = static_cast<std::size_t>(n);
+      for (int k = 0; k < n; ++k) add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n, 0);
       for (;;) {
         report.arcs = order_.size();
         report.disc_vertices = disc_vertices_;
         index_positions();
-        if (order_.size() == initial_arc_count_) {
+        if (order_.size() == initial_arc_count) {
           if (auto w = turn_then_slide()) {
             report.arcs = 0;  // no arc graph was needed
             report.reason = "found without the arc graph: the object turns in place at its start, then slides "
@@ -148,7 +156,6 @@ class Engine {
   Rational rho_planner_;
   double max_radius_ = 0;
   int disc_vertices_;
-  std::size_t initial_arc_count_ = 0;
   std::deque<ArcRecord> records_;      // records_[0] is the start slice
   std::vector<std::size_t> order_;     // current arcs, by angle
   std::map<std::size_t, std::size_t> position_;
@@ -441,7 +448,9 @@ class Engine {
 
   // Radius, about the start, beyond which nothing is met: every arrangement vertex, robot and
   // obstacle is nearer; the validator's M + rho is below it.
-  FT far_distance(const CoverArrangement& arrangement) const {
+  // Radius, about the start, beyond which no robot or obstacle is met even by the object
+  // (reach > M + rho), and beyond the threshold: a pose this far out ends an escape witness.
+  Rational escape_reach() const {
     Rational reach = builder_.rho() + 1;
     for (const Robot& r : scene_.robots) {
       const Rational dx = r.center.x - scene_.reference.x, dy = r.center.y - scene_.reference.y;
@@ -454,7 +463,13 @@ class Engine {
       }
     }
     if (threshold_) reach = std::max(reach, Rational(*threshold_ + 1));
-    FT out = to_ft(reach);
+    return reach;
+  }
+
+  // The escape reach, and beyond every vertex of the arrangement (the slice's path planner
+  // works inside a box of this half-width).
+  FT far_distance(const CoverArrangement& arrangement) const {
+    FT out = to_ft(escape_reach());
     for (const KPoint& v : arrangement.vertex_points()) {
       out = std::max({out, CGAL::abs(v.x() - p0_.x()) + 1, CGAL::abs(v.y() - p0_.y()) + 1});
     }
@@ -552,6 +567,30 @@ class Engine {
   const WitnessValidator& witness_validator() {
     if (!validator_) validator_ = std::make_unique<WitnessValidator>(scene_, threshold_);
     return *validator_;
+  }
+
+  // The simplest escapes of all, tried before any slice: a straight slide at the start
+  // orientation, along a direction planned in floating point and validated exactly (the witness
+  // is one translation leg to beyond the escape reach). For caged scenes this costs the plan and
+  // at most kSlidePlans translation tests.
+  std::optional<EscapeWitness> straight_slide() {
+    if (!options_.straight_slides) return std::nullopt;
+    constexpr int kSlidePlans = 4;
+    const Rational reach = escape_reach();
+    for (const SlidePlan& plan : plan_slides(scene_, to_double(reach), kSlidePlans)) {
+      check_time();
+      // Scaled by the larger coordinate, the exact direction is at least 1 long: the end is at
+      // least `reach` from the start.
+      const Rational ux(plan.x), uy(plan.y);
+      const Rational scale = std::max(abs(ux), abs(uy));
+      const Point2 end{scene_.reference.x + reach * ux / scale, scene_.reference.y + reach * uy / scale};
+      EscapeWitness w;
+      w.poses.push_back(WitnessPose{scene_.reference, identity_rotation(), 0.0});
+      w.poses.push_back(WitnessPose{end, identity_rotation(), 0.0});
+      w.splits.push_back(std::nan(""));
+      if (witness_validator().check(w).valid) return w;
+    }
+    return std::nullopt;
   }
 
   // The simplest escapes that need a turn, tried before any arc graph: turn in place at the

@@ -1,5 +1,6 @@
 #include "penetration.hpp"
 
+#include "certified_box.hpp"
 #include "ring_geometry.hpp"
 
 namespace cagecheck::detail {
@@ -58,12 +59,18 @@ std::vector<Penetration> penetrations_at(const Scene& scene, const std::vector<R
                                          const std::vector<std::vector<Ring>>& obstacle_triangles,
                                          const ExactRotation& rotation, const Point2& position) {
   const std::vector<Ring> object = placed(body_triangles, rotation, position);
+  std::vector<CertifiedBox> boxes;
+  for (const Ring& t : object) boxes.push_back(box_of(t));
   std::vector<Penetration> out;
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const Robot& robot = scene.robots[i];
     const Rational r2 = robot.radius * robot.radius;
-    for (const Ring& t : object) {
-      if (squared_distance_to_triangle(robot.center, t) < r2) {
+    const CertifiedBox centre = box_of(robot.center, robot.center);
+    const double radius = upper(robot.radius);
+    for (std::size_t k = 0; k < object.size(); ++k) {
+      // Boxes apart by more than the radius: this triangle is clear of the robot (no exact test).
+      if (apart(boxes[k], centre, radius)) continue;
+      if (squared_distance_to_triangle(robot.center, object[k]) < r2) {
         out.push_back(Penetration{"robots[" + std::to_string(i) + "]"});
         break;
       }

@@ -1,6 +1,7 @@
 #include "ring_geometry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 
@@ -62,7 +63,25 @@ std::optional<std::pair<int, int>> first_touching_edges(
   return std::nullopt;
 }
 
-int orientation(const Point2& a, const Point2& b, const Point2& c) { return sign(cross(a, b, c)); }
+// A floating-point filter before the exact sign (the sign is the same, only found sooner). With
+// u = 2^-52 (mpq_get_d truncates: relative error below u) and S the largest |coordinate|, each
+// difference errs by at most about 3 u S, each product by 14.1 u S^2 and the determinant by
+// 32.2 u S^2 including every rounding; beyond 40 u S^2 its sign is the exact one. S is kept in
+// [1e-140, 1e140] so that nothing overflows and underflow (absolute 1e-323) stays far below
+// the bound; outside, and whenever the determinant is within the bound, the exact rationals
+// decide.
+int orientation(const Point2& a, const Point2& b, const Point2& c) {
+  const double ax = to_double(a.x), ay = to_double(a.y), bx = to_double(b.x), by = to_double(b.y);
+  const double cx = to_double(c.x), cy = to_double(c.y);
+  const double s = std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by), std::fabs(cx), std::fabs(cy)});
+  if (s >= 1e-140 && s <= 1e140) {
+    const double det = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    const double bound = 40 * 0x1p-52 * s * s;
+    if (det > bound) return 1;
+    if (det < -bound) return -1;
+  }
+  return sign(cross(a, b, c));
+}
 
 Rational twice_signed_area(const Ring& ring) {
   Rational sum = 0;

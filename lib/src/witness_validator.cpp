@@ -3,6 +3,7 @@
 // with the planner nothing but the scene and the triangulation, which it checks itself.
 #include <cagecheck/witness.hpp>
 
+#include "certified_box.hpp"
 #include "convex_pieces.hpp"
 #include "exact_bounds.hpp"
 #include "penetration.hpp"
@@ -17,7 +18,11 @@
 namespace cagecheck {
 namespace {
 
+using detail::apart;
+using detail::box_of;
+using detail::CertifiedBox;
 using detail::convex_interiors_overlap;
+using detail::upper;
 using detail::squared_distance_to_triangle;
 using geom::orientation;
 using geom::segments_intersect;
@@ -119,54 +124,6 @@ Rational angle_distance_upper(double phi, const Big& lo, const Big& hi) {
   return q;
 }
 
-// A cheap cull before the exact tests: axis-parallel boxes in doubles that contain the exact
-// sets they stand for. mpq_get_d errs by less than 2^-52 relative; every bound is widened by
-// 1e-12 relative (and 1e-300 absolute), and a gap must exceed the clearance by 1e-9 relative
-// to count, margins many orders above the rounding of the few operations involved. So "boxes
-// apart" proves that the exact sets are farther apart than the clearance along x or y, hence in
-// distance: the cull only skips exact tests whose answer is "clear", it never accepts a motion
-// the exact tests would reject.
-struct Box {
-  double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300;
-  void add(const Point2& p) {
-    const double x = to_double(p.x), y = to_double(p.y);
-    xlo = std::min(xlo, x);
-    ylo = std::min(ylo, y);
-    xhi = std::max(xhi, x);
-    yhi = std::max(yhi, y);
-  }
-  Box widened() const {
-    auto down = [](double v) { return v - std::fabs(v) * 1e-12 - 1e-300; };
-    auto up = [](double v) { return v + std::fabs(v) * 1e-12 + 1e-300; };
-    return Box{down(xlo), down(ylo), up(xhi), up(yhi)};
-  }
-};
-
-Box box_of(const Ring& ring) {
-  Box b;
-  for (const Point2& p : ring) b.add(p);
-  return b.widened();
-}
-
-Box box_of(const Point2& a, const Point2& b) {
-  Box box;
-  box.add(a);
-  box.add(b);
-  return box.widened();
-}
-
-// The exact sets inside `a` and `b` are farther apart than `clearance` (>= 0).
-bool apart(const Box& a, const Box& b, double clearance) {
-  auto beyond = [clearance](double lo, double hi) {
-    const double gap = lo - hi;
-    return gap > clearance + 1e-9 * (1 + std::fabs(lo) + std::fabs(hi) + clearance);
-  };
-  return beyond(a.xlo, b.xhi) || beyond(b.xlo, a.xhi) || beyond(a.ylo, b.yhi) || beyond(b.ylo, a.yhi);
-}
-
-// An upper bound on a nonnegative rational, for clearances (the cull must not under-estimate
-// them).
-double upper(const Rational& v) { return to_double(v) * (1 + 1e-12) + 1e-300; }
 
 }  // namespace
 
@@ -212,7 +169,7 @@ struct WitnessValidator::Impl {
   std::optional<Rational> threshold_;
   std::vector<Ring> body_;
   std::vector<std::vector<Ring>> obstacles_;
-  std::vector<std::vector<Box>> obstacle_boxes_;  // of obstacles_, for the cull
+  std::vector<std::vector<CertifiedBox>> obstacle_boxes_;  // of obstacles_, for the cull
   Rational rho_;
   std::string problem_;
 
@@ -233,7 +190,7 @@ struct WitnessValidator::Impl {
 
   std::string check_translation(const ExactRotation& r, const Point2& from, const Point2& to) const {
     const std::vector<Ring> object = detail::placed(body_, r, from);
-    std::vector<Box> boxes;
+    std::vector<CertifiedBox> boxes;
     for (const Ring& t : object) boxes.push_back(box_of(t));
     const Point2 v{to.x - from.x, to.y - from.y};
     for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
@@ -241,7 +198,7 @@ struct WitnessValidator::Impl {
       // The object swept along v meets the disc iff the disc's centre swept along -v meets the
       // object: distance from the segment [c - v, c] to the placed object.
       const Point2 back{robot.center.x - v.x, robot.center.y - v.y};
-      const Box path = box_of(back, robot.center);
+      const CertifiedBox path = box_of(back, robot.center);
       const double radius = upper(robot.radius);
       for (std::size_t k = 0; k < object.size(); ++k) {
         if (apart(boxes[k], path, radius)) continue;
@@ -255,7 +212,7 @@ struct WitnessValidator::Impl {
         std::vector<Point2> corners(t.begin(), t.end());
         for (const Point2& p : t) corners.push_back(Point2{p.x + v.x, p.y + v.y});
         const Ring swept = convex_hull(corners);
-        const Box swept_box = box_of(swept);
+        const CertifiedBox swept_box = box_of(swept);
         for (std::size_t k = 0; k < obstacles_[j].size(); ++k) {
           if (apart(swept_box, obstacle_boxes_[j][k], 0)) continue;
           if (convex_interiors_overlap(swept, obstacles_[j][k])) {
@@ -270,12 +227,12 @@ struct WitnessValidator::Impl {
   // Clearance at rotation r: robots >= r_i + eps, obstacles >= eps (eps = 0: no overlap).
   std::string check_clearance(const ExactRotation& r, const Point2& at, const Rational& eps) const {
     const std::vector<Ring> object = detail::placed(body_, r, at);
-    std::vector<Box> boxes;
+    std::vector<CertifiedBox> boxes;
     for (const Ring& t : object) boxes.push_back(box_of(t));
     for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
       const Robot& robot = scene_.robots[i];
       const Rational need = (robot.radius + eps) * (robot.radius + eps);
-      const Box centre = box_of(robot.center, robot.center);
+      const CertifiedBox centre = box_of(robot.center, robot.center);
       const double clearance = upper(robot.radius + eps);
       for (std::size_t k = 0; k < object.size(); ++k) {
         if (apart(boxes[k], centre, clearance)) continue;

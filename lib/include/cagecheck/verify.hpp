@@ -31,6 +31,10 @@ struct VerifyOptions {
   double time_limit = 60.0;           ///< seconds; then `undecided`
   int disc_vertices = 32;             ///< corners of the first disc polygons
   int max_disc_vertices = 256;        ///< the disc polygons are refined up to this many corners
+  /// certified mode: first try to slide the object straight out at its start orientation (a
+  /// floating-point plan, validated exactly like every witness). Off: the slices alone decide,
+  /// as before this shortcut existed (for measuring it and for testing the slice search).
+  bool straight_slides = true;
 };
 
 /// One arc of the certified mode's final partition of the circle (radians, relative to the file's

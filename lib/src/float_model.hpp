@@ -1,0 +1,50 @@
+// The scene about the object's start in doubles, for the planners that propose escape
+// witnesses (turn_plan, straight_slide). Only plans come from here: every witness is validated
+// exactly before it counts (DESIGN.md section 2: doubles never decide a verdict).
+#pragma once
+
+#include <cagecheck/scene.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace cagecheck::detail {
+
+struct Vec {
+  double x = 0, y = 0;
+};
+inline Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec operator*(double s, Vec a) { return {s * a.x, s * a.y}; }
+inline double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Vec a, Vec b) { return a.x * b.y - a.y * b.x; }
+inline Vec rotated(Vec v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
+double distance_to_segment(Vec p, Vec a, Vec b);
+/// Distance between the closed segments [a, b] and [c, d] (0 when they meet).
+double segment_distance(Vec a, Vec b, Vec c, Vec d);
+bool inside_ring(Vec p, const std::vector<Vec>& ring);
+
+/// The object in its body frame (about the reference point), robots and obstacles relative to
+/// the start.
+struct FloatModel {
+  std::vector<std::vector<Vec>> rings;  // outer first, then holes
+  std::vector<Vec> centres;
+  std::vector<double> radii;
+  std::vector<std::vector<Vec>> obstacles;  // relative to the start
+  double rho = 0;
+
+  bool inside_object(Vec p) const;
+  /// Distance from p to the object (-1 inside it).
+  double distance_to_object(Vec p) const;
+  /// Clearance of the object turned by `angle` at the start: distance to the nearest robot
+  /// surface or obstacle (negative when they overlap).
+  double clearance(double angle) const;
+};
+
+FloatModel float_model_of(const Scene& scene);
+
+}  // namespace cagecheck::detail
