@@ -575,18 +575,29 @@ class Engine {
   // at most kSlidePlans translation tests.
   std::optional<EscapeWitness> straight_slide() {
     if (!options_.straight_slides) return std::nullopt;
+    EscapeWitness start;
+    start.poses.push_back(WitnessPose{scene_.reference, identity_rotation(), 0.0});
+    return slid_out(start);
+  }
+
+  // `prefix` (ending at the start position, at some exact rotation) followed by one straight
+  // slide at that rotation to beyond the escape reach, if a planned direction validates.
+  std::optional<EscapeWitness> slid_out(const EscapeWitness& prefix) {
     constexpr int kSlidePlans = 4;
     const Rational reach = escape_reach();
-    for (const SlidePlan& plan : plan_slides(scene_, to_double(reach), kSlidePlans)) {
+    const WitnessPose& last = prefix.poses.back();
+    for (const SlidePlan& plan : plan_slides(scene_, last.rotation.angle_estimate(), to_double(reach), kSlidePlans)) {
       check_time();
       // Scaled by the larger coordinate, the exact direction is at least 1 long: the end is at
       // least `reach` from the start.
       const Rational ux(plan.x), uy(plan.y);
       const Rational scale = std::max(abs(ux), abs(uy));
       const Point2 end{scene_.reference.x + reach * ux / scale, scene_.reference.y + reach * uy / scale};
-      EscapeWitness w;
-      w.poses.push_back(WitnessPose{scene_.reference, identity_rotation(), 0.0});
-      w.poses.push_back(WitnessPose{end, identity_rotation(), 0.0});
+      // The slide's own leg first (the cheap part; the turn before it is the same for every
+      // direction), then the whole witness.
+      if (!witness_validator().translation_clear(last.rotation, last.position, end)) continue;
+      EscapeWitness w = prefix;
+      w.poses.push_back(WitnessPose{end, last.rotation, last.theta});
       w.splits.push_back(std::nan(""));
       if (witness_validator().check(w).valid) return w;
     }
@@ -599,27 +610,25 @@ class Engine {
   // witness is validated exactly (DESIGN.md section 4: any validated witness proves an escape),
   // and a plan that fails costs only its slice. Skipped when the start slice already escapes.
   std::optional<EscapeWitness> turn_then_slide() {
+    const std::vector<TurnPlan> plans = plan_turns(scene_, 3);
+    // Straight slides after each turn first: no slice at all.
+    if (options_.straight_slides) {
+      for (const TurnPlan& plan : plans) {
+        check_time();
+        if (auto slid = slid_out(turn_in_place(plan))) return slid;
+      }
+    }
     if (const auto c = slice(0, kInner).arrangement.component_at(p0_); !c || slice(0, kInner).escaping[*c]) return std::nullopt;
-    for (const TurnPlan& plan : plan_turns(scene_, 3)) {
+    for (const TurnPlan& plan : plans) {
       check_time();
-      const ExactRotation target = rotation_near(plan.angles.back(), 1e-6);
+      EscapeWitness w = turn_in_place(plan);
+      const ExactRotation target = w.poses.back().rotation;
+      const double previous = w.poses.back().theta;
       const CoverArrangement arrangement(builder_.segments(target, SliceModel{DiscBound::Circumscribed, Rational(0), disc_vertices_}));
       const auto component = arrangement.component_at(p0_);
       if (!component) continue;
       const ComponentSummary summary = arrangement.components(p0_)[*component];
       if (!summary.unbounded && !(threshold_squared_ && summary.farthest_squared > *threshold_squared_)) continue;
-      EscapeWitness w;
-      w.poses.push_back(WitnessPose{scene_.reference, identity_rotation(), 0.0});
-      double previous = 0;
-      for (std::size_t k = 1; k < plan.angles.size(); ++k) {
-        const ExactRotation r = k + 1 == plan.angles.size() ? target : rotation_near(plan.angles[k], 1e-6);
-        // The label is the exact angle's estimate, unwrapped to the planned turn.
-        const double estimate = r.angle_estimate();
-        const double label = estimate + 2 * M_PI * std::round((plan.angles[k] - estimate) / (2 * M_PI));
-        w.splits.push_back(0.5 * (previous + label));
-        w.poses.push_back(WitnessPose{scene_.reference, r, label});
-        previous = label;
-      }
       const FT far = far_distance(arrangement);
       const KPoint goal = summary.unbounded ? KPoint(p0_.x() + far, p0_.y()) : arrangement.farthest_vertex(*component, p0_);
       const auto waypoints = path_in_component(arrangement, *component, p0_, goal, p0_, far + 2);
@@ -632,6 +641,23 @@ class Engine {
       if (witness_validator().check(w).valid) return w;
     }
     return std::nullopt;
+  }
+
+  // The plan's turn in place at the start as witness legs between exact rotations.
+  EscapeWitness turn_in_place(const TurnPlan& plan) const {
+    EscapeWitness w;
+    w.poses.push_back(WitnessPose{scene_.reference, identity_rotation(), 0.0});
+    double previous = 0;
+    for (std::size_t k = 1; k < plan.angles.size(); ++k) {
+      const ExactRotation r = rotation_near(plan.angles[k], 1e-6);
+      // The label is the exact angle's estimate, unwrapped to the planned turn.
+      const double estimate = r.angle_estimate();
+      const double label = estimate + 2 * M_PI * std::round((plan.angles[k] - estimate) / (2 * M_PI));
+      w.splits.push_back(0.5 * (previous + label));
+      w.poses.push_back(WitnessPose{scene_.reference, r, label});
+      previous = label;
+    }
+    return w;
   }
 };
 

@@ -80,13 +80,20 @@ std::vector<double> candidate_angles(const FloatModel& m) {
 
 }  // namespace
 
-std::vector<SlidePlan> plan_slides(const Scene& scene, double length, int max_plans) {
-  const FloatModel m = float_model_of(scene);
+std::vector<SlidePlan> plan_slides(const Scene& scene, double angle, double length, int max_plans) {
+  // Everything in the turned object's body frame: robots and obstacles turned back by `angle`,
+  // and each direction found turned forward again.
+  FloatModel m = float_model_of(scene);
+  for (Vec& c : m.centres) c = rotated(c, -angle);
+  for (auto& o : m.obstacles) {
+    for (Vec& v : o) v = rotated(v, -angle);
+  }
   std::vector<SlidePlan> plans;
   for (const double a : candidate_angles(m)) {
     const Vec u{std::cos(a), std::sin(a)};
     const double c = sweep_clearance(m, u, length, 0.0);
-    if (c > 0) plans.push_back(SlidePlan{u.x, u.y, c});
+    const Vec world = rotated(u, angle);
+    if (c > 0) plans.push_back(SlidePlan{world.x, world.y, c});
   }
   std::sort(plans.begin(), plans.end(), [](const SlidePlan& a, const SlidePlan& b) { return a.clearance > b.clearance; });
   if (plans.size() > static_cast<std::size_t>(max_plans)) plans.resize(static_cast<std::size_t>(max_plans));

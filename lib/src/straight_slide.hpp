@@ -15,10 +15,11 @@ struct SlidePlan {
   double clearance = 0;    ///< floating-point distance the swept object keeps from everything
 };
 
-/// Up to `max_plans` directions along which the object, translated by `length` at its start
-/// orientation, seems to keep clear of every robot and obstacle, widest clearance first. The
+/// Up to `max_plans` directions along which the object, turned by `angle` (radians) at its start
+/// and translated by `length`, seems to keep clear of every robot and obstacle, widest clearance
+/// first. The
 /// directions tried: evenly spaced ones, the object's edge directions (a slot's walls are
 /// parallel to its way out) and the middles of the angular gaps between neighbouring robots.
-std::vector<SlidePlan> plan_slides(const Scene& scene, double length, int max_plans);
+std::vector<SlidePlan> plan_slides(const Scene& scene, double angle, double length, int max_plans);
 
 }  // namespace cagecheck::detail

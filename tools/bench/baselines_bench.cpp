@@ -44,6 +44,8 @@ struct Grid {
 struct Row {
   std::string name;
   VerifyReport exact;
+  double verify_seconds = 0;         // median over the runs
+  double no_slide_seconds = 0;       // median over the runs, straight slides off (before them)
   std::vector<RrtResult> rrt;
   std::vector<GridResult> grid;
   bool narrow = false;
@@ -97,11 +99,22 @@ int main(int argc, char** argv) {
     row.narrow = ns.name.rfind("narrow passage", 0) == 0;
     VerifyOptions options;
     options.time_limit = 60;
-    row.exact = verify(ns.scene, options);
+    // Verify runs as often as RRT-Connect and is reported by its median too (its first run in
+    // a process pays for cold caches); with the straight slide and without it, side by side.
+    std::vector<double> with, without;
+    VerifyOptions before = options;
+    before.straight_slides = false;
+    for (int r = 1; r <= runs; ++r) {
+      row.exact = verify(ns.scene, options);
+      with.push_back(row.exact.seconds);
+      without.push_back(verify(ns.scene, before).seconds);
+    }
+    row.verify_seconds = median(with);
+    row.no_slide_seconds = median(without);
     const PoseChecker checker(ns.scene);
     for (int r = 1; r <= runs; ++r) row.rrt.push_back(rrt_connect_escape(checker, budget, static_cast<std::uint32_t>(r)));
     for (const Grid& g : grid_sizes) row.grid.push_back(grid_flood_fill(checker, g.xy, g.theta));
-    std::cerr << ns.name << ": " << verdict_name(row.exact.verdict) << " " << fmt(row.exact.seconds) << " s; RRT-Connect "
+    std::cerr << ns.name << ": " << verdict_name(row.exact.verdict) << " " << fmt(row.verify_seconds) << " s; RRT-Connect "
               << row.rrt_found_seconds().size() << "/" << runs << "\n";
     rows.push_back(std::move(row));
   }
@@ -111,17 +124,20 @@ int main(int argc, char** argv) {
             << "polygon-against-discs test of `tools/bench/pose_checker.cpp`, motions checked every 0.5% of the "
             << "space's extent, goal: the reference point beyond the escape radius (the threshold, or M + rho). "
             << runs << " runs per scene (seeds 1.." << runs << "), budget " << fmt(budget, 0) << " s each; time to "
-            << "the first path, median over the runs that found one.\n\n"
-            << "| scene | verify | verify s | RRT-Connect found | RRT-Connect median s | RRT / verify |\n|---|---|---|---|---|---|\n";
+            << "the first path, median over the runs that found one. Verify runs as often, reported by its median; "
+            << "beside it, in the same run, verify without its straight-slide shortcut (as before it existed).\n\n"
+            << "| scene | verify | verify s | without straight slide s | RRT-Connect found | RRT-Connect median s | RRT / verify |\n"
+            << "|---|---|---|---|---|---|---|\n";
   std::vector<double> ratios, narrow_ratios;
   for (const Row& r : rows) {
     if (r.exact.verdict != Verdict::Escapes) continue;
     const auto found = r.rrt_found_seconds();
     const double m = median(found);
-    const double ratio = found.empty() ? 0 : m / std::max(r.exact.seconds, 1e-6);
+    const double ratio = found.empty() ? 0 : m / std::max(r.verify_seconds, 1e-6);
     if (!found.empty()) (r.narrow ? narrow_ratios : ratios).push_back(ratio);
-    std::cout << "| " << r.name << " | escapes | " << fmt(r.exact.seconds) << " | " << found.size() << "/" << r.rrt.size()
-              << " | " << (found.empty() ? "none within " + fmt(budget, 0) + " s" : fmt(m)) << " | "
+    std::cout << "| " << r.name << " | escapes | " << fmt(r.verify_seconds, 4) << " | " << fmt(r.no_slide_seconds, 4) << " | "
+              << found.size() << "/" << r.rrt.size()
+              << " | " << (found.empty() ? "none within " + fmt(budget, 0) + " s" : fmt(m, 4)) << " | "
               << (found.empty() ? "-" : fmt(ratio, 1)) << " |\n";
   }
   std::vector<double> all = ratios;
@@ -130,13 +146,15 @@ int main(int argc, char** argv) {
             << ", all escapable scenes " << (all.empty() ? std::string("-") : fmt(median(all), 1)) << " (targets: at least 10 and at least 1).\n\n";
 
   std::cout << "### Certified verify against RRT-Connect on caged scenes\n\n"
-            << "| scene | verify | verify s | verify / RRT budget | RRT-Connect found |\n|---|---|---|---|---|\n";
+            << "| scene | verify | verify s | without straight slide s | verify / RRT budget | RRT-Connect found |\n"
+            << "|---|---|---|---|---|---|\n";
   double worst_share = 0;
   for (const Row& r : rows) {
     if (r.exact.verdict != Verdict::Caged && r.exact.verdict != Verdict::Immobilized) continue;
-    const double share = r.exact.seconds / budget;
+    const double share = r.verify_seconds / budget;
     worst_share = std::max(worst_share, share);
-    std::cout << "| " << r.name << " | " << verdict_name(r.exact.verdict) << " | " << fmt(r.exact.seconds) << " | "
+    std::cout << "| " << r.name << " | " << verdict_name(r.exact.verdict) << " | " << fmt(r.verify_seconds) << " | "
+              << fmt(r.no_slide_seconds) << " | "
               << fmt(100 * share, 2) << "% | " << r.rrt_found_seconds().size() << "/" << r.rrt.size() << " (any found path "
               << "would be a false escape) |\n";
   }
