@@ -23,6 +23,9 @@ add_library(cagecheck
   src/turn_plan.cpp
   src/float_model.cpp
   src/straight_slide.cpp
+  src/potential_fields.cpp
+  src/simulate.cpp
+  src/trajectory_io.cpp
   src/interval_filter.cpp
   src/generate.cpp
   src/crosscheck.cpp

@@ -12,6 +12,7 @@ add_executable(cagecheck_tests
   slice_area_test.cpp
   render_test.cpp
   filtered_predicates_test.cpp
+  simulate_test.cpp
 )
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.
 if(TARGET cagecheck_baselines)
@@ -40,6 +41,9 @@ if(TARGET cagecheck_cli)
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME determinism
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
+  add_test(NAME simulation_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME render_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh $<TARGET_FILE:cagecheck_cli>

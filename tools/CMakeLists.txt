@@ -1,5 +1,5 @@
 add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp cagecheck/batch.cpp
-  cagecheck/picture_commands.cpp)
+  cagecheck/picture_commands.cpp cagecheck/progress_line.cpp cagecheck/sim_commands.cpp)
 set_target_properties(cagecheck_cli PROPERTIES OUTPUT_NAME cagecheck)
 target_compile_options(cagecheck_cli PRIVATE -Wall -Wextra)
 target_link_libraries(cagecheck_cli PRIVATE cagecheck::cagecheck CLI11::CLI11 nlohmann_json::nlohmann_json)

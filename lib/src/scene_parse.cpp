@@ -3,6 +3,7 @@
 #include <cagecheck/scene_io.hpp>
 
 #include "ring_geometry.hpp"
+#include "scene_node.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -308,6 +309,14 @@ class SceneReader {
 };
 
 }  // namespace
+
+Scene detail::scene_from_node(const YAML::Node& node, const std::string& source) {
+  try {
+    return SceneReader(source).read(node);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source, e.mark.line + 1, e.mark.column + 1, "", "unreadable scene: " + e.msg);
+  }
+}
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
   YAML::Node root;

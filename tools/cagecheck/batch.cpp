@@ -1,5 +1,7 @@
 #include "batch.hpp"
 
+#include "progress_line.hpp"
+
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -18,31 +20,6 @@ namespace {
 volatile sig_atomic_t interrupted = 0;
 void on_interrupt(int) { interrupted = 1; }
 
-class Progress {
- public:
-  explicit Progress(std::size_t total) : total_(total), shown_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
-  void update(std::size_t done) const {
-    if (!shown_) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
-    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0;
-    const int width = 30;
-    const int filled = total_ ? static_cast<int>(width * done / total_) : width;
-    std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu  %.2f scenes/s  ETA %dm%02ds ", filled,
-                 "==============================", width - filled, "", done, total_, rate,
-                 static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
-    std::fflush(stderr);
-  }
-  void finish() const {
-    if (shown_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::size_t total_;
-  bool shown_;
-  std::chrono::steady_clock::time_point start_;
-};
-
 }  // namespace
 
 std::size_t run_batch(std::size_t count, int jobs, const std::function<std::string(std::size_t)>& work,
@@ -52,7 +29,7 @@ std::size_t run_batch(std::size_t count, int jobs, const std::function<std::stri
   action.sa_handler = on_interrupt;
   struct sigaction previous {};
   sigaction(SIGINT, &action, &previous);
-  const Progress progress(count);
+  const ProgressLine progress(count, "scenes");
   std::size_t done = 0;
   if (jobs <= 1) {
     for (std::size_t i = 0; i < count && !interrupted; ++i) {

@@ -5,6 +5,7 @@
 #include "batch.hpp"
 #include "output_file.hpp"
 #include "picture_commands.hpp"
+#include "sim_commands.hpp"
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -390,7 +391,9 @@ int main(int argc, char** argv) {
   cagecheck::cli::RenderArgs render;
   CLI::App* render_cmd = app.add_subcommand(
       "render", "Draw the world beside the slice at one orientation as SVG (docs/rendering.md)");
-  render_cmd->add_option("scene", render.scene, "Scene file (YAML or JSON)")->required();
+  render_cmd->add_option("scene", render.scene, "Scene file (YAML or JSON), or a trajectory with --frame")->required();
+  render_cmd->add_option("--frame", render.frame, "Draw this frame of a trajectory file (from simulate)")
+      ->check(CLI::Range(0, 100000000));
   render_cmd->add_option("--theta", render.theta, "Orientation in degrees relative to the file's pose (exact text)")
       ->capture_default_str();
   render_cmd->add_option("--angle-tolerance", render.angle_tolerance,
@@ -429,6 +432,68 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.01, 90.0));
   report_cmd->add_option("-o,--output", report.output, "The HTML file to write")->required();
 
+  cagecheck::cli::SimulateArgs sim;
+  CLI::App* sim_cmd = app.add_subcommand(
+      "simulate", "Run the paper's controllers from a scene and write a trajectory (docs/simulation.md)");
+  sim_cmd->add_option("scene", sim.scene, "Start scene (YAML or JSON)")->required();
+  sim_cmd->add_option("--goal", sim.goal, "Transport the caged object's reference point to X,Y");
+  sim_cmd->add_option("--steps", sim.options.steps, "Steps of the simulation at most")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10000000));
+  sim_cmd->add_option("--dt", sim.options.dt, "Time step")->capture_default_str()->check(CLI::Range(1e-6, 10.0));
+  sim_cmd->add_option("--closure", sim.closure, "The test that sets k_spin: exact (verify) or decentral")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "decentral"}));
+  sim_cmd->add_option("--variant", sim.variant, "Decentralized variant for --closure decentral")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"sampled", "min-width"}));
+  sim_cmd->add_option("--test-every", sim.options.test_every, "Closure test and recorded frame every N steps")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  sim_cmd->add_option("--scatter", sim.scatter, "Place this many robots at random left of the object instead")
+      ->check(CLI::Range(1, 10000));
+  sim_cmd->add_option("--radius", sim.scatter_radius, "Radius of scattered robots")->capture_default_str()->check(CLI::Range(1e-6, 1e6));
+  sim_cmd->add_option("--seed", sim.seed, "Seed of --scatter")->capture_default_str();
+  sim_cmd->add_option("--k", sim.options.controller.k, "Exponent k of eqs. 4 and 5")->capture_default_str()->check(CLI::Range(1, 8));
+  sim_cmd->add_option("--standoff", sim.options.controller.standoff, "p_d: this far beyond a robot's radius from the object")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  sim_cmd->add_option("--sensor-range", sim.options.controller.sensor_range, "L_sen of eq. 5 (0: P_d)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e9));
+  sim_cmd->add_option("--gain", sim.options.controller.gain, "Multiplies eqs. 4 and 5 (their time scale)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-9, 1e9));
+  sim_cmd->add_option("--beta-spin", sim.options.controller.beta_spin, "|beta_spin| of eq. 6")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  sim_cmd->add_option("--max-speed", sim.options.controller.max_speed, "Speed limit of every robot")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-9, 1e6));
+  sim_cmd->add_option("--transport-speed", sim.options.controller.transport_speed, "The formation's speed to the goal")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  sim.options.verify.time_limit = 30;
+  sim_cmd->add_option("--time-limit", sim.options.verify.time_limit, "verify's time limit per closure test (exact)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  sim_cmd->add_option("-o,--output", sim.output, "The trajectory file to write")->required();
+
+  cagecheck::cli::VerifyTrajectoryArgs vtraj;
+  CLI::App* vtraj_cmd = app.add_subcommand(
+      "verify-trajectory", "Verify closure at every frame of a trajectory; report where it is lost (docs/simulation.md)");
+  vtraj_cmd->add_option("trajectory", vtraj.trajectory, "Trajectory file written by simulate")->required();
+  vtraj_cmd->add_option("--jobs", vtraj.jobs, "Worker processes (default: all cores)");
+  vtraj.verify.time_limit = 60;
+  vtraj_cmd->add_option("--time-limit", vtraj.verify.time_limit, "verify's time limit per frame (seconds)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  vtraj_cmd->add_option("--max-arcs", vtraj.verify.max_arcs, "verify's arc limit per frame")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1 << 22));
+  vtraj_cmd->add_flag("--json", vtraj.json, "Print the result as JSON");
+  vtraj_cmd->add_option("-o,--output", vtraj.output, "Write the result to this file instead of stdout");
+
   std::string check_path;
   CLI::App* check_cmd = app.add_subcommand("check", "Read and validate a scene file");
   check_cmd->add_option("scene", check_path, "Scene file (YAML or JSON)")->required();
@@ -446,6 +511,8 @@ int main(int argc, char** argv) {
     if (*render_cmd) return cagecheck::cli::run_render(render);
     if (*report_cmd) return cagecheck::cli::run_report(report);
     if (*cross_cmd) return run_crosscheck(cross);
+    if (*sim_cmd) return cagecheck::cli::run_simulate(sim);
+    if (*vtraj_cmd) return cagecheck::cli::run_verify_trajectory(vtraj);
     if (*generate_cmd) {
       std::filesystem::create_directories(generate_out);
       const auto& families = cagecheck::generator_families();

@@ -3,6 +3,7 @@
 #include "output_file.hpp"
 
 #include <cagecheck/scene_io.hpp>
+#include <cagecheck/simulate.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -16,7 +17,17 @@ int run_render(const RenderArgs& args) {
     std::cerr << "cagecheck render: --theta: " << theta.problem << "\n";
     return 64;
   }
-  const Scene scene = load_scene_file(args.scene);
+  Scene scene;
+  if (args.frame >= 0) {
+    const Trajectory t = load_trajectory_file(args.scene);
+    if (static_cast<std::size_t>(args.frame) >= t.frames.size()) {
+      std::cerr << "cagecheck render: --frame " << args.frame << ": " << args.scene << " has " << t.frames.size() << " frames\n";
+      return 64;
+    }
+    scene = t.frames[static_cast<std::size_t>(args.frame)].scene;
+  } else {
+    scene = load_scene_file(args.scene);
+  }
   // The picture's rotation is exact (the slice drawn is the exact one at that rotation); the
   // requested angle is only an aim, as for `slice`.
   const double radians = std::remainder(to_double(*theta.value), 360.0) * M_PI / 180.0;

@@ -11,6 +11,7 @@ namespace cagecheck::cli {
 
 struct RenderArgs {
   std::string scene;
+  int frame = -1;  ///< >= 0: `scene` is a trajectory file, draw this frame
   std::string theta = "0";
   double angle_tolerance = 1e-9;
   PictureOptions options;

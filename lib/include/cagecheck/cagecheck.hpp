@@ -11,6 +11,7 @@
 #include <cagecheck/rotation.hpp>
 #include <cagecheck/scene.hpp>
 #include <cagecheck/scene_io.hpp>
+#include <cagecheck/simulate.hpp>
 #include <cagecheck/slice.hpp>
 #include <cagecheck/slice_drawing.hpp>
 #include <cagecheck/verify.hpp>

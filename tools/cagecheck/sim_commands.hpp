@@ -1,0 +1,36 @@
+// `cagecheck simulate` and `cagecheck verify-trajectory` (docs/cli.md, docs/simulation.md).
+#pragma once
+
+#include <cagecheck/simulate.hpp>
+
+#include <string>
+
+namespace cagecheck::cli {
+
+struct SimulateArgs {
+  std::string scene;
+  std::string goal;  ///< "X,Y", empty: no transport
+  std::string closure = "exact";
+  std::string variant = "sampled";
+  int scatter = 0;
+  double scatter_radius = 0.15;
+  std::uint64_t seed = 1;
+  SimOptions options;
+  std::string output;
+};
+
+struct VerifyTrajectoryArgs {
+  std::string trajectory;
+  int jobs = 0;
+  VerifyOptions verify;
+  bool json = false;
+  std::string output;
+};
+
+/// Returns the exit code: 0, 2 for a scene the controllers cannot use, 64 for bad arguments.
+int run_simulate(SimulateArgs args);
+/// Returns 0 when closure is proven at some frame and holds at every later frame, 1 when it is
+/// lost after being proven, 3 when it is never proven (docs/cli.md).
+int run_verify_trajectory(VerifyTrajectoryArgs args);
+
+}  // namespace cagecheck::cli

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# The paper's two experiments (Wang & Kumar, section 6, Figs. 10 and 11), simulated and verified
+# frame by frame, each with the exact closure test and with the decentralized one driving k_spin.
+# Writes the trajectories and verification tables to OUT (default build/sim) and pictures of
+# chosen frames to docs/images/ (docs/simulation.md says which).
+# Usage: tools/sim/paper_experiments.sh [CAGECHECK] [OUT]
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
+cli=${1:-build/tools/cagecheck}
+out=${2:-build/sim}
+mkdir -p "$out" docs/images
+object=data/sim/star-object.yaml
+
+run() {  # name, then simulate options
+  local name=$1
+  shift
+  echo "== $name: cagecheck simulate $object $* -o $out/$name.traj"
+  "$cli" simulate "$object" "$@" -o "$out/$name.traj"
+  # verify-trajectory exits 1 when closure is lost and 3 when never proven: both are results here.
+  "$cli" verify-trajectory "$out/$name.traj" -o "$out/$name.txt" || true
+  "$cli" verify-trajectory "$out/$name.traj" --json -o "$out/$name.json" || true
+  grep -E "^closure|^the controller" "$out/$name.txt"
+}
+
+# Fig. 10: twenty robots from random positions on the left; the paper reports closure during the
+# approach, without spinning. Gain 50: with radius-0.15 robots the fields (degree 2 in length at
+# k = 1) are otherwise too weak to spread the robots around the object within the run.
+fig10="--scatter 20 --radius 0.15 --seed 1 --gain 50 --steps 6000 --test-every 50 --goal 4,0"
+run fig10-exact $fig10 --closure exact
+run fig10-decentral $fig10 --closure decentral
+# Fig. 11: four robots of radius 0.6; the paper reports closure only after searching by spinning,
+# then transport.
+fig11="--scatter 4 --radius 0.6 --seed 1 --steps 8000 --test-every 20 --goal 4,0"
+run fig11-exact $fig11 --closure exact
+run fig11-decentral $fig11 --closure decentral
+
+# Pictures: the frame where closure is first proven, and the last frame, of the exact runs.
+for name in fig10-exact fig11-exact; do
+  first=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['first_caged_frame'])" "$out/$name.json")
+  last=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['frames'] - 1)" "$out/$name.json")
+  [ "$first" != None ] && "$cli" render "$out/$name.traj" --frame "$first" -o "docs/images/sim-$name-first-caged.svg"
+  "$cli" render "$out/$name.traj" --frame "$last" -o "docs/images/sim-$name-last.svg"
+done
+# The decentralized Fig. 11 run: its first frame said closed (k_spin off), drawn with what verify says.
+first_closed=$(python3 -c "
+import json,sys
+j=json.load(open(sys.argv[1]))
+print(next((f['frame'] for f in j['per_frame'] if f['phase'] in ('closed','transport','arrived')), 'None'))" "$out/fig11-decentral.json")
+[ "$first_closed" != None ] && "$cli" render "$out/fig11-decentral.traj" --frame "$first_closed" -o docs/images/sim-fig11-decentral-first-closed.svg
+echo "done: $out"
