@@ -64,3 +64,11 @@ TEST_CASE("the families differ as documented", "[generate]") {
   CHECK(radii.size() > 1);
   CHECK_THROWS_AS(generate_scene("spiral", 1, 0), std::invalid_argument);
 }
+
+TEST_CASE("scene_to_yaml writes names with quotes and backslashes that read back", "[generate]") {
+  Scene s = generate_scene("ring", 1, 0);
+  s.name = R"(a "quoted" name \ with a backslash, step 3 (t = 0.30))";
+  const Scene back = parse_scene(scene_to_yaml(s), "round trip");
+  CHECK(back.name == s.name);
+  CHECK(back.robots.size() == s.robots.size());
+}

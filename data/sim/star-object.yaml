@@ -1,7 +1,7 @@
 # The object of the paper's Fig. 10 and 11 experiments alone: the simulator scatters the robots
 # (cagecheck simulate --scatter N --seed S; docs/simulation.md). The same six-lobed star as
 # data/paper/, star-shaped about its centroid (its reference point).
-name: star-shaped object of the paper's experiments, no robots yet
+name: the star of the paper's experiments
 expected_verdict: escapes
 object:
   vertices:

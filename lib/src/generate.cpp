@@ -308,7 +308,15 @@ std::string ring_text(const Ring& r) {
 std::string scene_to_yaml(const Scene& scene) {
   std::ostringstream out;
   out << "version: 1\n";
-  if (!scene.name.empty()) out << "name: \"" << scene.name << "\"\n";
+  if (!scene.name.empty()) {
+    // Double-quoted YAML: backslashes and quotes escaped, so any name reads back as written.
+    out << "name: \"";
+    for (const char c : scene.name) {
+      if (c == '"' || c == '\\') out << '\\';
+      out << c;
+    }
+    out << "\"\n";
+  }
   if (!scene.expected_verdict.empty()) out << "expected_verdict: " << scene.expected_verdict << "\n";
   out << "object:\n  vertices: " << ring_text(scene.object.outer) << "\n";
   if (!scene.object.holes.empty()) {

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 
@@ -343,6 +344,10 @@ class Simulation {
     }
     frame.phase = phase_;
     frame.spinning = spinning_;
+    // Named for pictures and messages: which run, which moment.
+    char when[96];
+    std::snprintf(when, sizeof when, "step %d (t = %.2f), %s", step, frame.time, phase_name(phase_));
+    frame.scene.name = (start_.name.empty() ? std::string("simulation") : start_.name) + ", " + when;
     return frame;
   }
 

@@ -3,7 +3,7 @@
 # frame by frame, each with the exact closure test and with the decentralized one driving k_spin.
 # Writes the trajectories and verification tables to OUT (default build/sim) and pictures of
 # chosen frames to docs/images/ (docs/simulation.md says which).
-# Usage: tools/sim/paper_experiments.sh [CAGECHECK] [OUT]
+# Usage: tools/sim/paper_experiments.sh [CAGECHECK] [OUT]   (ONLY="fig11-exact ..." runs those alone)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 cli=${1:-build/tools/cagecheck}
@@ -14,6 +14,7 @@ object=data/sim/star-object.yaml
 run() {  # name, then simulate options
   local name=$1
   shift
+  if [ -n "${ONLY:-}" ] && [[ " $ONLY " != *" $name "* ]]; then return; fi
   echo "== $name: cagecheck simulate $object $* -o $out/$name.traj"
   "$cli" simulate "$object" "$@" -o "$out/$name.traj"
   # verify-trajectory exits 1 when closure is lost and 3 when never proven: both are results here.
@@ -29,13 +30,17 @@ fig10="--scatter 20 --radius 0.15 --seed 1 --gain 50 --steps 6000 --test-every 5
 run fig10-exact $fig10 --closure exact
 run fig10-decentral $fig10 --closure decentral
 # Fig. 11: four robots of radius 0.6; the paper reports closure only after searching by spinning,
-# then transport.
-fig11="--scatter 4 --radius 0.6 --seed 1 --steps 8000 --test-every 20 --goal 4,0"
+# then transport. L_sen = 1.5 P_d (robots across the object see and attract each other): they
+# settle where the object is trapped only at its current orientation, as in the paper's stage IV.
+fig11="--scatter 4 --radius 0.6 --seed 1 --steps 8000 --test-every 20 --goal 4,0 --sensor-range 3.94"
 run fig11-exact $fig11 --closure exact
 run fig11-decentral $fig11 --closure decentral
+# The same with the default L_sen = P_d: the robots spread further and close the cage on approach.
+run fig11-near-exact --scatter 4 --radius 0.6 --seed 1 --steps 8000 --test-every 20 --goal 4,0 --closure exact
 
 # Pictures: the frame where closure is first proven, and the last frame, of the exact runs.
 for name in fig10-exact fig11-exact; do
+  [ -e "$out/$name.json" ] || continue
   first=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['first_caged_frame'])" "$out/$name.json")
   last=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['frames'] - 1)" "$out/$name.json")
   [ "$first" != None ] && "$cli" render "$out/$name.traj" --frame "$first" -o "docs/images/sim-$name-first-caged.svg"
