@@ -28,7 +28,7 @@ j = json.load(open(sys.argv[1])); code = int(sys.argv[2])
 assert j["frames"] == 7 and len(j["per_frame"]) == 7
 assert all(f["verdict"] in ("caged", "escapes", "undecided", "immobilized") for f in j["per_frame"])
 first = j["first_caged_frame"]
-assert code == (3 if first is None else (0 if not j["lost_frames"] else 1))
+assert code == (1 if j["lost_frames"] else (3 if first is None or j["unproven_frames"] else 0))
 # The first frame (robots scattered far left) escapes.
 assert j["per_frame"][0]["verdict"] == "escapes"
 PY

@@ -167,7 +167,9 @@ std::string trajectory_to_yaml(const Trajectory& t) {
       << ", transport_speed: " << number(c.transport_speed) << ", gain: " << number(c.gain) << "}\n";
   for (std::size_t k = 0; k < t.frames.size(); ++k) {
     const SimFrame& f = t.frames[k];
-    out << "---\nframe: " << k << "\nstep: " << f.step << "\ntime: " << number(f.time) << "\nphase: " << phase_name(f.phase)
+    char time[32];
+    std::snprintf(time, sizeof time, "%.12g", f.time);  // step * dt, without its rounding noise
+    out << "---\nframe: " << k << "\nstep: " << f.step << "\ntime: " << time << "\nphase: " << phase_name(f.phase)
         << "\n";
     out << "spinning: [";
     bool first = true;

@@ -101,17 +101,20 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
     return 130;
   }
 
+  // After the first proven cage, a frame that escapes has lost closure (proven); one that is
+  // undecided has not been shown to keep it (unproven).
   std::optional<std::size_t> first_caged;
-  std::vector<std::size_t> lost, claimed_not_proven;
+  std::vector<std::size_t> lost, unproven, claimed_not_proven;
   for (std::size_t k = 0; k < t.frames.size(); ++k) {
-    const bool proven = caged(results[k]["verdict"].get<std::string>());
+    const std::string verdict = results[k]["verdict"].get<std::string>();
+    const bool proven = caged(verdict);
     const SimPhase phase = t.frames[k].phase;
     const bool controller_closed = phase == SimPhase::Closed || phase == SimPhase::Transport || phase == SimPhase::Arrived;
     if (proven && !first_caged) first_caged = k;
-    if (!proven && first_caged) lost.push_back(k);
+    if (!proven && first_caged) (verdict == "escapes" || verdict == "invalid" ? lost : unproven).push_back(k);
     if (!proven && controller_closed) claimed_not_proven.push_back(k);
   }
-  const int code = !first_caged ? 3 : (lost.empty() ? 0 : 1);
+  const int code = !lost.empty() ? 1 : (!first_caged || !unproven.empty() ? 3 : 0);
 
   std::ostringstream out;
   if (args.json) {
@@ -119,6 +122,7 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
                      {"frames", t.frames.size()},
                      {"first_caged_frame", first_caged ? nlohmann::json(*first_caged) : nlohmann::json(nullptr)},
                      {"lost_frames", lost},
+                     {"unproven_frames", unproven},
                      {"claimed_not_proven_frames", claimed_not_proven},
                      {"holds", code == 0}};
     nlohmann::json frames = nlohmann::json::array();
@@ -149,14 +153,16 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
     } else {
       out << "closure never proven\n";
     }
-    if (first_caged && lost.empty()) out << "closure holds at every later frame\n";
-    for (std::size_t k : lost) {
-      const nlohmann::json& r = results[k];
-      out << "closure lost at frame " << k << " (step " << t.frames[k].step << ", phase " << phase_name(t.frames[k].phase)
-          << "): " << r["verdict"].get<std::string>();
-      if (r.contains("escape")) out << ", " << r["escape"].get<std::string>();
-      if (r.contains("reason")) out << " (" << r["reason"].get<std::string>() << ")";
-      out << "\n";
+    if (first_caged && lost.empty() && unproven.empty()) out << "closure holds at every later frame\n";
+    for (const auto* list : {&lost, &unproven}) {
+      for (std::size_t k : *list) {
+        const nlohmann::json& r = results[k];
+        out << (list == &lost ? "closure lost at frame " : "closure not proven at frame ") << k << " (step "
+            << t.frames[k].step << ", phase " << phase_name(t.frames[k].phase) << "): " << r["verdict"].get<std::string>();
+        if (r.contains("escape")) out << ", " << r["escape"].get<std::string>();
+        if (r.contains("reason")) out << " (" << r["reason"].get<std::string>() << ")";
+        out << "\n";
+      }
     }
     if (!claimed_not_proven.empty()) {
       out << "the controller's test said closed but verify did not prove it at " << claimed_not_proven.size()

@@ -29,8 +29,8 @@ struct VerifyTrajectoryArgs {
 
 /// Returns the exit code: 0, 2 for a scene the controllers cannot use, 64 for bad arguments.
 int run_simulate(SimulateArgs args);
-/// Returns 0 when closure is proven at some frame and holds at every later frame, 1 when it is
-/// lost after being proven, 3 when it is never proven (docs/cli.md).
+/// Returns 0 when closure is proven at some frame and at every later frame, 1 when a later frame
+/// escapes (closure lost), 3 when it is never proven or a later frame is undecided (docs/cli.md).
 int run_verify_trajectory(VerifyTrajectoryArgs args);
 
 }  // namespace cagecheck::cli

@@ -17,9 +17,8 @@ run() {  # name, then simulate options
   if [ -n "${ONLY:-}" ] && [[ " $ONLY " != *" $name "* ]]; then return; fi
   echo "== $name: cagecheck simulate $object $* -o $out/$name.traj"
   "$cli" simulate "$object" "$@" -o "$out/$name.traj"
-  # verify-trajectory exits 1 when closure is lost and 3 when never proven: both are results here.
+  # verify-trajectory exits 1 when closure is lost and 3 when it is not proven: results here.
   "$cli" verify-trajectory "$out/$name.traj" -o "$out/$name.txt" || true
-  "$cli" verify-trajectory "$out/$name.traj" --json -o "$out/$name.json" || true
   grep -E "^closure|^the controller" "$out/$name.txt"
 }
 
@@ -38,18 +37,20 @@ run fig11-decentral $fig11 --closure decentral
 # The same with the default L_sen = P_d: the robots spread further and close the cage on approach.
 run fig11-near-exact --scatter 4 --radius 0.6 --seed 1 --steps 8000 --test-every 20 --goal 4,0 --closure exact
 
-# Pictures: the frame where closure is first proven, and the last frame, of the exact runs.
+# Pictures: the frame where closure is first proven, and the last frame, of the exact runs; the
+# first frame of the decentralized Fig. 11 run where its test said closed (k_spin off).
+frame_of() {  # file, pattern whose 6th word is the frame
+  grep -m1 "$2" "$1" | awk '{print $6}'
+}
 for name in fig10-exact fig11-exact; do
-  [ -e "$out/$name.json" ] || continue
-  first=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['first_caged_frame'])" "$out/$name.json")
-  last=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['frames'] - 1)" "$out/$name.json")
-  [ "$first" != None ] && "$cli" render "$out/$name.traj" --frame "$first" -o "docs/images/sim-$name-first-caged.svg"
+  [ -e "$out/$name.txt" ] || continue
+  first=$(frame_of "$out/$name.txt" "^closure first proven at frame")
+  last=$(awk '/^ *[0-9]+ +[0-9]+ /{n=$1} END{print n}' "$out/$name.txt")
+  [ -n "$first" ] && "$cli" render "$out/$name.traj" --frame "$first" -o "docs/images/sim-$name-first-caged.svg"
   "$cli" render "$out/$name.traj" --frame "$last" -o "docs/images/sim-$name-last.svg"
 done
-# The decentralized Fig. 11 run: its first frame said closed (k_spin off), drawn with what verify says.
-first_closed=$(python3 -c "
-import json,sys
-j=json.load(open(sys.argv[1]))
-print(next((f['frame'] for f in j['per_frame'] if f['phase'] in ('closed','transport','arrived')), 'None'))" "$out/fig11-decentral.json")
-[ "$first_closed" != None ] && "$cli" render "$out/fig11-decentral.traj" --frame "$first_closed" -o docs/images/sim-fig11-decentral-first-closed.svg
+if [ -e "$out/fig11-decentral.txt" ]; then
+  first_closed=$(awk '/^ *[0-9]+ +[0-9]+ / && ($4 == "closed" || $4 == "transport") {print $1; exit}' "$out/fig11-decentral.txt")
+  [ -n "$first_closed" ] && "$cli" render "$out/fig11-decentral.traj" --frame "$first_closed" -o docs/images/sim-fig11-decentral-first-closed.svg
+fi
 echo "done: $out"
