@@ -204,10 +204,10 @@ TEST_CASE("four robots from the left search, close the cage, and carry the objec
   o.goal = Vec2{4, 0};
   o.scatter = Scatter{4, 0.6, 1};
   o.controller.sensor_range = 3.94;  // 1.5 P_d: the robots settle on one side first (docs/simulation.md)
-  // An arc limit keeps the test quick and independent of the machine's speed: near-critical
-  // tests end undecided (not closed) sooner.
+  // An arc limit keeps the test quick and, with no time limit to speak of, independent of the
+  // machine's speed and load: near-critical tests end undecided (not closed) sooner.
   o.verify.max_arcs = 256;
-  o.verify.time_limit = 120;
+  o.verify.time_limit = 1e6;
   const Trajectory t = simulate(star_alone(), o);
   bool searched = false, closed = false;
   for (const SimFrame& f : t.frames) {

@@ -74,7 +74,7 @@ TEST_CASE("two robots: the square escapes along a validated witness", "[verify][
   CHECK(w.poses.front().theta == 0.0);
   CHECK(validate_witness(scene, w, std::nullopt).valid);
   // The square slides out between the two robots without turning; the proof found in the start
-  // slice (the inner graph is searched from there first) is a witness that never turns.
+  // slice (its inner component is searched first) is a witness that never turns.
   for (const WitnessPose& p : w.poses) CHECK(p.theta == 0.0);
   // JSON round trip keeps the witness exact.
   const EscapeWitness back = witness_from_json(witness_json(w));

@@ -106,15 +106,14 @@ class Engine {
             return escaped(std::move(*w), report);
           }
         }
-        // The inner graph first, stopping at the first escaping component: most escapes need
-        // no turn, and then the start slice alone proves them (one slice instead of all arcs).
-        // Without an escape it costs no more than the outer search it precedes, whose escaping
-        // components would have sent us to the inner graph anyway.
-        const Search inner = search(kInner, true);
-        if (inner.escaping_node >= 0) {
+        // An escape within the start slice needs no other slice: its inner component first.
+        if (const auto c = slice(0, kInner).arrangement.component_at(p0_); c && slice(0, kInner).escaping[*c]) {
+          const Search inner = search(kInner, true);
           report.arc_spans = spans({});
           return escapes(inner, report);
         }
+        // Then the outer graph, which alone proves a cage; the inner graph (the other half of the
+        // arrangements) only when the outer one does not.
         const Search outer = search(kOuter, false);
         if (!outer.start_found) {
           report.verdict = Verdict::Undecided;
@@ -122,6 +121,11 @@ class Engine {
           return report;
         }
         if (outer.escaping_node < 0) return caged(tightened(outer), report);
+        const Search inner = search(kInner, true);
+        if (inner.escaping_node >= 0) {
+          report.arc_spans = spans({});
+          return escapes(inner, report);
+        }
         const std::string limit = refine(arcs_to_split(outer));
         if (!limit.empty()) {
           report.verdict = Verdict::Undecided;
@@ -397,9 +401,11 @@ class Engine {
     FT far = 0;
     for (const Node& n : outer.nodes) far = std::max(far, slice(n.record, kOuter).components[n.component].farthest_squared);
     report.max_displacement_upper = upward(sqrt_upper(to_rational(far)));
-    const Search inner = search(kInner, false);
+    // The lower bound from the start slice's inner component alone (every point of it is reached
+    // by translating at theta = 0): searching the whole inner graph would cost as much again as
+    // the proof.
     FT near = 0;
-    for (const Node& n : inner.nodes) near = std::max(near, slice(n.record, kInner).components[n.component].farthest_squared);
+    if (const auto c = slice(0, kInner).arrangement.component_at(p0_)) near = slice(0, kInner).components[*c].farthest_squared;
     report.max_displacement_lower = to_double(sqrt_lower(to_rational(near)));
     if (report.max_displacement_lower > 0) {
       report.max_displacement_lower = std::nextafter(report.max_displacement_lower, 0.0);
