@@ -452,8 +452,6 @@ class Engine {
     return Rational(d) >= x ? d : std::nextafter(d, std::numeric_limits<double>::infinity());
   }
 
-  // Radius, about the start, beyond which nothing is met: every arrangement vertex, robot and
-  // obstacle is nearer; the validator's M + rho is below it.
   // Radius, about the start, beyond which no robot or obstacle is met even by the object
   // (reach > M + rho), and beyond the threshold: a pose this far out ends an escape witness.
   Rational escape_reach() const {

@@ -18,6 +18,13 @@ double distance_to_segment(Vec p, Vec a, Vec b) {
   return std::hypot(q.x - t * d.x, q.y - t * d.y);
 }
 
+Vec closest_on_segment(Vec p, Vec a, Vec b) {
+  const Vec d = b - a, q = p - a;
+  const double len2 = dot(d, d);
+  const double t = len2 > 0 ? std::clamp(dot(q, d) / len2, 0.0, 1.0) : 0.0;
+  return a + t * d;
+}
+
 double segment_distance(Vec a, Vec b, Vec c, Vec d) {
   const double abc = cross(b - a, c - a), abd = cross(b - a, d - a);
   const double cda = cross(d - c, a - c), cdb = cross(d - c, b - c);

@@ -1,29 +1,22 @@
 // The scene about the object's start in doubles, for the planners that propose escape
-// witnesses (turn_plan, straight_slide). Only plans come from here: every witness is validated
+// witnesses (turn_plan, straight_slide), and the few floating-point predicates they and the
+// simulation (potential_fields, simulate) share. Only plans come from here: every witness is validated
 // exactly before it counts (DESIGN.md section 2: doubles never decide a verdict).
 #pragma once
 
 #include <cagecheck/scene.hpp>
+#include <cagecheck/vec2.hpp>
 
 #include <cmath>
 #include <vector>
 
 namespace cagecheck::detail {
 
-struct Vec {
-  double x = 0, y = 0;
-};
-inline Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y}; }
-inline Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y}; }
-inline Vec operator*(double s, Vec a) { return {s * a.x, s * a.y}; }
-inline double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
-inline double cross(Vec a, Vec b) { return a.x * b.y - a.y * b.x; }
-inline Vec rotated(Vec v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
-}
+using Vec = Vec2;
 
 double distance_to_segment(Vec p, Vec a, Vec b);
+/// The point of the closed segment [a, b] nearest p.
+Vec closest_on_segment(Vec p, Vec a, Vec b);
 /// Distance between the closed segments [a, b] and [c, d] (0 when they meet).
 double segment_distance(Vec a, Vec b, Vec c, Vec d);
 bool inside_ring(Vec p, const std::vector<Vec>& ring);

@@ -1,30 +1,11 @@
 #include <cagecheck/potential_fields.hpp>
 
+#include "float_model.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace cagecheck {
-namespace {
-
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a, q = p - a;
-  const double len2 = d.x * d.x + d.y * d.y;
-  const double t = len2 > 0 ? std::clamp((q.x * d.x + q.y * d.y) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(q.x - t * d.x, q.y - t * d.y);
-}
-
-bool inside(Vec2 p, const std::vector<Vec2>& ring) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Vec2 a = ring[j], b = ring[i];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
-  }
-  return in;
-}
-
-}  // namespace
-
-double norm(Vec2 v) { return std::hypot(v.x, v.y); }
 
 Vec2 approach_force(Vec2 p, Vec2 p_d, int k) {
   const Vec2 d = p - p_d;
@@ -64,8 +45,8 @@ StandoffCurve::StandoffCurve(const std::vector<Vec2>& outer, double offset) : ou
 
 double StandoffCurve::signed_distance(Vec2 p) const {
   double d = HUGE_VAL;
-  for (std::size_t i = 0; i < outer_.size(); ++i) d = std::min(d, distance_to_segment(p, outer_[i], outer_[(i + 1) % outer_.size()]));
-  return inside(p, outer_) ? -d : d;
+  for (std::size_t i = 0; i < outer_.size(); ++i) d = std::min(d, detail::distance_to_segment(p, outer_[i], outer_[(i + 1) % outer_.size()]));
+  return detail::inside_ring(p, outer_) ? -d : d;
 }
 
 Vec2 StandoffCurve::at(double bearing) const {

@@ -6,6 +6,7 @@
 // state is kept on a 1e-6 grid, so each recorded frame is exactly the state simulated.
 #include <cagecheck/simulate.hpp>
 
+#include "float_model.hpp"
 #include "ring_geometry.hpp"
 
 #include <algorithm>
@@ -38,16 +39,14 @@ struct Nearest {
 };
 
 Nearest nearest_on(const std::vector<Vec2>& ring, Vec2 p) {
-  Nearest out{{}, HUGE_VAL, false};
+  Nearest out{{}, HUGE_VAL, detail::inside_ring(p, ring)};
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Vec2 a = ring[j], b = ring[i];
-    const Vec2 d = b - a, q = p - a;
-    const double len2 = d.x * d.x + d.y * d.y;
-    const double t = len2 > 0 ? std::clamp((q.x * d.x + q.y * d.y) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 c = a + t * d;
+    const Vec2 c = detail::closest_on_segment(p, ring[j], ring[i]);
     const double dist = norm(p - c);
-    if (dist < out.distance) out = {c, dist, out.inside};
-    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) out.inside = !out.inside;
+    if (dist < out.distance) {
+      out.point = c;
+      out.distance = dist;
+    }
   }
   return out;
 }

@@ -4,19 +4,12 @@
 #pragma once
 
 #include <cagecheck/scene.hpp>
+#include <cagecheck/vec2.hpp>
 
 #include <vector>
 
 namespace cagecheck {
 
-struct Vec2 {
-  double x = 0;
-  double y = 0;
-};
-inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
-inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
-inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
-double norm(Vec2 v);
 
 /// Eq. (4), the approach field: beta_obj = -|p - p_d|^(2k-1) (p - p_d), pulling the robot at `p`
 /// to its desired point `p_d` on the object's standoff curve. k >= 1.
