@@ -1,6 +1,7 @@
 // White-box tests of the floating-point filters in front of exact predicates: the filtered
 // answer must be the exact one, including where plain doubles get it wrong.
 #include "../lib/src/certified_box.hpp"
+#include "../lib/src/quick_double.hpp"
 #include "../lib/src/ring_geometry.hpp"
 
 #include <catch2/catch.hpp>
@@ -17,6 +18,17 @@ int exact_orientation(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 Point2 point(double x, double y) { return Point2{Rational(x), Rational(y)}; }
+
+// A rational with an odd denominator of up to `digits` digits near `value`: its double is never
+// exact, unlike the dyadic rationals that doubles convert to.
+Rational odd_near(double value, std::mt19937_64& random, int digits) {
+  mpz_class den;
+  mpz_ui_pow_ui(den.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+  den += static_cast<unsigned long>(random() % 1000) * 2 + 1;  // 10^digits + odd: odd
+  Rational q(mpz_class(Rational(value) * Rational(den)), den);
+  q.canonicalize();
+  return q;
+}
 
 Rational tiny() {  // 10^-400, below any double
   mpz_class big;
@@ -84,4 +96,86 @@ TEST_CASE("certified boxes are apart only when the exact sets are", "[geometry][
   CHECK(detail::apart(detail::box_of(a, b), detail::box_of(p, p), 0.3));
   CHECK_FALSE(detail::apart(detail::box_of(a, b), detail::box_of(p, p), detail::upper(third)));
   CHECK_FALSE(detail::apart(detail::box_of(a, b), detail::box_of(p, p), 0.34));
+}
+
+TEST_CASE("quick_double errs by less than 3 * 2^-52 relative", "[geometry][filter]") {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (const double scale : {1e-300, 1e-150, 1e-3, 1.0, 1e20, 1e150, 1e300}) {
+    for (const int digits : {1, 15, 40, 400}) {
+      for (int k = 0; k < 50; ++k) {
+        const Rational q = odd_near(scale * unit(random), random, digits);
+        const double d = detail::quick_double(q);
+        REQUIRE(std::isfinite(d));
+        const Rational error = abs(Rational(d) - q);
+        INFO("scale " << scale << ", " << digits << " digits");
+        REQUIRE(error <= Rational(3) * Rational(std::ldexp(1.0, -52)) * abs(q) + Rational(std::ldexp(1.0, -1074)));
+      }
+    }
+  }
+}
+
+TEST_CASE("filtered orientation is exact on odd denominators and repeated points", "[geometry][filter]") {
+  std::mt19937_64 random(20261214);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (const double scale : {1e-100, 1e-3, 1.0, 1e8, 1e100}) {
+    for (int k = 0; k < 200; ++k) {
+      const Point2 a{odd_near(scale * unit(random), random, 20), odd_near(scale * unit(random), random, 20)};
+      const Point2 b{odd_near(scale * unit(random), random, 25), odd_near(scale * unit(random), random, 25)};
+      const Rational t = odd_near(unit(random), random, 12);
+      const Point2 on{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};  // exactly on the line
+      // One part in 10^30 off the line: far below what the converted doubles can resolve.
+      const Point2 off{on.x + abs(b.y - a.y) / Rational(mpz_class("1000000000000000000000000000000")), on.y};
+      for (const Point2& c : {on, off, a, b}) {
+        INFO("scale " << scale);
+        REQUIRE(geom::orientation(a, b, c) == exact_orientation(a, b, c));
+        REQUIRE(geom::orientation(c, a, b) == exact_orientation(c, a, b));
+      }
+      REQUIRE(geom::orientation(a, a, b) == 0);
+    }
+  }
+}
+
+TEST_CASE("beyond_line culls only triangles farther than the clearance from the segment", "[geometry][filter]") {
+  std::mt19937_64 random(99);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int culled = 0, kept = 0;
+  for (const double scale : {1e-6, 1.0, 1e6}) {
+    for (int k = 0; k < 400; ++k) {
+      const Point2 p{odd_near(scale * unit(random), random, 18), odd_near(scale * unit(random), random, 18)};
+      const Point2 q{odd_near(scale * unit(random), random, 18), odd_near(scale * unit(random), random, 18)};
+      Ring triangle;
+      for (int i = 0; i < 3; ++i) {
+        triangle.push_back(Point2{odd_near(scale * unit(random), random, 18), odd_near(scale * unit(random), random, 18)});
+      }
+      // The clearance is the exact distance from the line to the nearest corner, or a hair
+      // below or above it: the cull must keep every triangle whose corner is within it.
+      const Rational dx = q.x - p.x, dy = q.y - p.y;
+      Rational nearest = -1;
+      bool same_side = true;
+      int side = 0;
+      for (const Point2& w : triangle) {
+        const Rational det = dx * (w.y - p.y) - dy * (w.x - p.x);
+        const Rational d2 = det * det / (dx * dx + dy * dy);
+        if (nearest < 0 || d2 < nearest) nearest = d2;
+        const int s = sgn(det);
+        if (side == 0) side = s;
+        same_side = same_side && s == side && s != 0;
+      }
+      const double distance = std::sqrt(to_double(nearest));
+      for (const double clearance : {distance * (1 - 1e-6), std::nextafter(distance, 0.0), distance, distance * (1 + 1e-15),
+                                     distance * 0.5}) {
+        const bool cull = detail::beyond_line(p, q, triangle, clearance);
+        if (cull) {
+          ++culled;
+          REQUIRE(same_side);
+          REQUIRE(Rational(clearance) * Rational(clearance) < nearest);
+        } else {
+          ++kept;
+        }
+      }
+    }
+  }
+  CHECK(culled > 500);  // the cull does cull where the margin is clear
+  CHECK(kept > 500);    // and keeps the near-critical clearances
 }

@@ -1,5 +1,6 @@
 #include "immobility.hpp"
 
+#include "certified_box.hpp"
 #include "ring_geometry.hpp"
 
 #include <array>
@@ -57,11 +58,22 @@ bool first_order_immobilized(const Scene& scene) {
       if (geom::rings_touch(*r, o.vertices)) return false;
     }
   }
+  // Certified boxes skip the exact distance of edges that are clearly farther than the radius
+  // (certified_box.hpp: the cull never skips a touching edge).
+  std::vector<std::vector<CertifiedBox>> edge_boxes;
+  for (const Ring* ring : rings) {
+    edge_boxes.emplace_back();
+    for (std::size_t e = 0; e < ring->size(); ++e) edge_boxes.back().push_back(box_of((*ring)[e], (*ring)[(e + 1) % ring->size()]));
+  }
   std::vector<Row> rows;
   for (const Robot& robot : scene.robots) {
     const Rational r2 = robot.radius * robot.radius;
-    for (const Ring* ring : rings) {
+    const CertifiedBox centre = box_of(robot.center, robot.center);
+    const double radius = upper(robot.radius);
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      const Ring* ring = rings[k];
       for (std::size_t e = 0; e < ring->size(); ++e) {
+        if (apart(edge_boxes[k][e], centre, radius)) continue;
         const Point2& a = (*ring)[e];
         const Point2& b = (*ring)[(e + 1) % ring->size()];
         if (geom::squared_distance_to_segment(robot.center, a, b) != r2) continue;

@@ -1,5 +1,7 @@
 #include "ring_geometry.hpp"
 
+#include "quick_double.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -64,19 +66,24 @@ std::optional<std::pair<int, int>> first_touching_edges(
 }
 
 // A floating-point filter before the exact sign (the sign is the same, only found sooner). With
-// u = 2^-52 (mpq_get_d truncates: relative error below u) and S the largest |coordinate|, each
-// difference errs by at most about 3 u S, each product by 14.1 u S^2 and the determinant by
-// 32.2 u S^2 including every rounding; beyond 40 u S^2 its sign is the exact one. S is kept in
-// [1e-140, 1e140] so that nothing overflows and underflow (absolute 1e-323) stays far below
-// the bound; outside, and whenever the determinant is within the bound, the exact rationals
-// decide.
+// u = 2^-52, every coordinate converted with relative error below 3 u (detail::quick_double) and
+// S the largest |coordinate|, each difference errs by at most 7 u S (2 * 3 u S converting, u S
+// rounding), each product of two differences (each at most 2 S) by 30 u S^2 and the determinant
+// by 64 u S^2 including every rounding; beyond 80 u S^2 its sign is the exact one. S is kept in
+// [1e-140, 1e140] so that nothing overflows and underflow (absolute 1e-308) stays far below the
+// bound; outside, and whenever the determinant is within the bound, the exact rationals decide.
 int orientation(const Point2& a, const Point2& b, const Point2& c) {
-  const double ax = to_double(a.x), ay = to_double(a.y), bx = to_double(b.x), by = to_double(b.y);
-  const double cx = to_double(c.x), cy = to_double(c.y);
+  // Repeated points (edges that share an end, common in the tiling and crossing tests) are the
+  // one degenerate case the filter cannot decide; comparing them costs far less than the exact
+  // determinant.
+  if (a == b || b == c || a == c) return 0;
+  using detail::quick_double;
+  const double ax = quick_double(a.x), ay = quick_double(a.y), bx = quick_double(b.x), by = quick_double(b.y);
+  const double cx = quick_double(c.x), cy = quick_double(c.y);
   const double s = std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by), std::fabs(cx), std::fabs(cy)});
   if (s >= 1e-140 && s <= 1e140) {
     const double det = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-    const double bound = 40 * 0x1p-52 * s * s;
+    const double bound = 80 * 0x1p-52 * s * s;
     if (det > bound) return 1;
     if (det < -bound) return -1;
   }

@@ -201,7 +201,7 @@ struct WitnessValidator::Impl {
       const CertifiedBox path = box_of(back, robot.center);
       const double radius = upper(robot.radius);
       for (std::size_t k = 0; k < object.size(); ++k) {
-        if (apart(boxes[k], path, radius)) continue;
+        if (apart(boxes[k], path, radius) || detail::beyond_line(back, robot.center, object[k], radius)) continue;
         if (segment_triangle_squared(back, robot.center, object[k]) < robot.radius * robot.radius) {
           return "the translation brings the object into robots[" + std::to_string(i) + "]";
         }
