@@ -9,23 +9,41 @@
 namespace cagecheck::detail {
 namespace {
 
-// How much wider than the object, along their chord, the widest gap between angularly
-// neighbouring robots is at `angle` (positive: the object may pass between them).
-double best_gap(const FloatModel& m, double angle, const std::vector<std::size_t>& order) {
-  double best = -HUGE_VAL;
+// A chord between angularly neighbouring robots: its direction and how much of it the two discs
+// leave free.
+struct Chord {
+  Vec direction;  // unit
+  double free_length;
+};
+
+std::vector<Chord> neighbour_chords(const FloatModel& m, const std::vector<std::size_t>& order) {
+  std::vector<Chord> chords;
   const std::size_t n = order.size();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = order[k], j = order[(k + 1) % n];
     const Vec d = m.centres[j] - m.centres[i];
     const double len = std::hypot(d.x, d.y);
     if (len == 0) continue;
-    const Vec u = rotated(Vec{d.x / len, d.y / len}, -angle);
+    chords.push_back(Chord{Vec{d.x / len, d.y / len}, len - m.radii[i] - m.radii[j]});
+  }
+  return chords;
+}
+
+// How much wider than the object, along their chord, the widest gap between angularly
+// neighbouring robots is at `angle` (positive: the object may pass between them). The chord is
+// turned by -angle into the object's frame instead of turning the object (one sine and cosine
+// per angle: they dominated the profile when taken per chord).
+double best_gap(const FloatModel& m, double angle, const std::vector<Chord>& chords) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  double best = -HUGE_VAL;
+  for (const Chord& chord : chords) {
+    const Vec u{c * chord.direction.x + s * chord.direction.y, -s * chord.direction.x + c * chord.direction.y};
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (const Vec& v : m.rings[0]) {
       lo = std::min(lo, dot(u, v));
       hi = std::max(hi, dot(u, v));
     }
-    best = std::max(best, len - m.radii[i] - m.radii[j] - (hi - lo));
+    best = std::max(best, chord.free_length - (hi - lo));
   }
   return best;
 }
@@ -40,6 +58,7 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans) {
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return std::atan2(m.centres[a].y, m.centres[a].x) < std::atan2(m.centres[b].y, m.centres[b].x);
   });
+  const std::vector<Chord> chords = neighbour_chords(m, order);
   // Turn each way until the clearance runs out (or a full turn), with steps the validator's turn
   // test accepts: it needs clearance >= rho * (half the step) at both ends; plan for 0.8 of that.
   constexpr double kDegree = M_PI / 180;
@@ -72,7 +91,7 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans) {
       here = there;
       path.push_back(sign * angle);
       while (next_sample <= angle) {
-        const double gap = best_gap(m, sign * next_sample, order);
+        const double gap = best_gap(m, sign * next_sample, chords);
         if (gap > 0) candidates.push_back(Candidate{gap, way, sign * next_sample});
         next_sample += kSample;
       }

@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <optional>
 
 namespace cagecheck {
 namespace {
@@ -158,8 +160,9 @@ struct WitnessValidator::Impl {
     for (const WitnessPose& p : w.poses) {
       if (p.rotation.cos * p.rotation.cos + p.rotation.sin * p.rotation.sin != 1) return fail("a pose's rotation is not exact");
     }
+    PoseMemo memo(w.poses.size());
     for (std::size_t i = 0; i + 1 < w.poses.size(); ++i) {
-      const std::string problem = check_leg(w.poses[i], w.poses[i + 1], w.splits[i]);
+      const std::string problem = check_leg(w, i, memo);
       if (!problem.empty()) return fail("leg " + std::to_string(i) + ": " + problem);
     }
     return check_end(w.poses.back());
@@ -175,7 +178,45 @@ struct WitnessValidator::Impl {
 
   static WitnessCheck fail(std::string why) { return WitnessCheck{false, std::move(why)}; }
 
-  std::string check_leg(const WitnessPose& a, const WitnessPose& b, double split) const {
+  // What a pose costs to establish (the placed object, the enclosure of its angle) is worked out
+  // once per pose: consecutive rotation legs of a turn share their poses.
+  struct PlacedObject {
+    std::vector<Ring> triangles;
+    std::vector<CertifiedBox> boxes;
+  };
+  struct AngleEnclosure {
+    Big lo, hi;
+    bool matches = false;
+  };
+  struct PoseMemo {
+    explicit PoseMemo(std::size_t poses) : placed(poses), angles(poses) {}
+    std::vector<std::optional<PlacedObject>> placed;
+    std::vector<std::unique_ptr<AngleEnclosure>> angles;
+  };
+
+  const PlacedObject& placed_at(const WitnessPose& pose, std::size_t index, PoseMemo& memo) const {
+    std::optional<PlacedObject>& slot = memo.placed[index];
+    if (!slot) {
+      slot.emplace();
+      slot->triangles = detail::placed(body_, pose.rotation, pose.position);
+      for (const Ring& t : slot->triangles) slot->boxes.push_back(box_of(t));
+    }
+    return *slot;
+  }
+
+  const AngleEnclosure& angle_of(const WitnessPose& pose, std::size_t index, PoseMemo& memo) const {
+    std::unique_ptr<AngleEnclosure>& slot = memo.angles[index];
+    if (!slot) {
+      slot = std::make_unique<AngleEnclosure>();
+      slot->matches = angle_interval(pose.rotation, pose.theta, slot->lo, slot->hi);
+    }
+    return *slot;
+  }
+
+  std::string check_leg(const EscapeWitness& w, std::size_t i, PoseMemo& memo) const {
+    const WitnessPose& a = w.poses[i];
+    const WitnessPose& b = w.poses[i + 1];
+    const double split = w.splits[i];
     const bool same_rotation = a.rotation.cos == b.rotation.cos && a.rotation.sin == b.rotation.sin;
     const bool same_place = a.position == b.position;
     if (same_rotation) {
@@ -185,7 +226,7 @@ struct WitnessValidator::Impl {
     }
     if (!same_place) return "the leg both translates and rotates";
     if (!std::isfinite(split)) return "a rotation leg has no split angle";
-    return check_rotation(a, b, split);
+    return check_rotation(w, i, memo);
   }
 
   std::string check_translation(const ExactRotation& r, const Point2& from, const Point2& to) const {
@@ -225,10 +266,9 @@ struct WitnessValidator::Impl {
   }
 
   // Clearance at rotation r: robots >= r_i + eps, obstacles >= eps (eps = 0: no overlap).
-  std::string check_clearance(const ExactRotation& r, const Point2& at, const Rational& eps) const {
-    const std::vector<Ring> object = detail::placed(body_, r, at);
-    std::vector<CertifiedBox> boxes;
-    for (const Ring& t : object) boxes.push_back(box_of(t));
+  std::string check_clearance(const PlacedObject& placed, const Rational& eps) const {
+    const std::vector<Ring>& object = placed.triangles;
+    const std::vector<CertifiedBox>& boxes = placed.boxes;
     for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
       const Robot& robot = scene_.robots[i];
       const Rational need = (robot.radius + eps) * (robot.radius + eps);
@@ -256,17 +296,19 @@ struct WitnessValidator::Impl {
     return {};
   }
 
-  std::string check_rotation(const WitnessPose& a, const WitnessPose& b, double split) const {
-    Big a_lo, a_hi, b_lo, b_hi;
-    if (!angle_interval(a.rotation, a.theta, a_lo, a_hi) || !angle_interval(b.rotation, b.theta, b_lo, b_hi)) {
-      return "an angle label does not match its exact rotation";
-    }
+  std::string check_rotation(const EscapeWitness& w, std::size_t i, PoseMemo& memo) const {
+    const WitnessPose& a = w.poses[i];
+    const WitnessPose& b = w.poses[i + 1];
+    const AngleEnclosure& angle_a = angle_of(a, i, memo);
+    const AngleEnclosure& angle_b = angle_of(b, i + 1, memo);
+    if (!angle_a.matches || !angle_b.matches) return "an angle label does not match its exact rotation";
     // Every angle between the two lies within |split - angle(R_a)| of angle(R_a) on one side of
     // the split and within |angle(R_b) - split| of angle(R_b) on the other.
-    const Rational eps_a = rho_ * angle_distance_upper(split, a_lo, a_hi);
-    const Rational eps_b = rho_ * angle_distance_upper(split, b_lo, b_hi);
-    if (const std::string p = check_clearance(a.rotation, a.position, eps_a); !p.empty()) return p;
-    return check_clearance(b.rotation, b.position, eps_b);
+    const double split = w.splits[i];
+    const Rational eps_a = rho_ * angle_distance_upper(split, angle_a.lo, angle_a.hi);
+    const Rational eps_b = rho_ * angle_distance_upper(split, angle_b.lo, angle_b.hi);
+    if (const std::string p = check_clearance(placed_at(a, i, memo), eps_a); !p.empty()) return p;
+    return check_clearance(placed_at(b, i + 1, memo), eps_b);
   }
 
   WitnessCheck check_end(const WitnessPose& last) const {
