@@ -25,7 +25,9 @@ Ring star(int vertices) {
 
 }  // namespace
 
-Scene ring_scene(int robots, int vertices) {
+namespace {
+
+Scene ring_of(int robots, int vertices, bool spread) {
   Scene s;
   s.object.outer = star(vertices);
   s.reference = Point2{0, 0};
@@ -33,13 +35,21 @@ Scene ring_scene(int robots, int vertices) {
   const double half_chord = std::sin(M_PI / robots);
   double radius = (2 * 1.35 * half_chord - 0.8) / (2 - 2 * half_chord);
   radius = std::max(radius, 0.1);
-  const double ring = 1.35 + radius;
+  double ring = 1.35 + radius;
+  // Neighbours' centres 2 * ring * half_chord apart; spread: at least a 0.8 gap between discs.
+  if (spread) ring = std::max(ring, (0.8 + 2 * radius) / (2 * half_chord));
   for (int k = 0; k < robots; ++k) {
     const double a = 2 * M_PI * k / robots + 0.05;
     s.robots.push_back(Robot{Point2{exact4(ring * std::cos(a)), exact4(ring * std::sin(a))}, exact4(radius)});
   }
   return s;
 }
+
+}  // namespace
+
+Scene ring_scene(int robots, int vertices) { return ring_of(robots, vertices, false); }
+
+Scene spread_ring_scene(int robots, int vertices) { return ring_of(robots, vertices, true); }
 
 Scene narrow_passage(double margin) {
   // Slot half-width h = (1 + margin) / 2 (robot diameter 1), written with 6 decimals, exactly.

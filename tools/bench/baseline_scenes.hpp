@@ -27,6 +27,12 @@ Scene narrow_passage(double margin);
 /// whose size is set by two numbers (the scaling benchmarks).
 Scene ring_scene(int robots, int vertices);
 
+/// Like ring_scene, but from the size where ring_scene's gaps narrow below 0.8 (9 robots on; its
+/// robots overlap from 46 on) the ring widens so that neighbours keep a gap of 0.8 between their
+/// discs (radius 0.1): formations robots can actually take, where each robot's C-obstacle meets
+/// only a few neighbours' instead of nearly all of them.
+Scene spread_ring_scene(int robots, int vertices);
+
 /// The comparison's scenes; `data_dir` holds data/paper and data/examples.
 std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_scenes);
 

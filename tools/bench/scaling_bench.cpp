@@ -77,6 +77,13 @@ double slope(const std::vector<Measurement>& ms, bool memory) {
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
+// The same fit for n log n at the same sizes: what "no worse than n log n" allows there.
+double n_log_n_slope(const std::vector<Measurement>& ms) {
+  std::vector<Measurement> reference = ms;
+  for (Measurement& m : reference) m.seconds = m.size * std::log(m.size);
+  return slope(reference, false);
+}
+
 std::string fmt(double v, int digits = 3) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -132,7 +139,7 @@ void table(const std::string& title, const std::string& column, const std::vecto
               << fmt(m.peak_mib, 1) << " |\n";
   }
   std::cout << "\nFitted exponent (" << title << "): time " << fmt(slope(ms, false), 2) << ", peak memory "
-            << fmt(slope(ms, true), 2) << "\n\n";
+            << fmt(slope(ms, true), 2) << " (n log n fitted at the same sizes: " << fmt(n_log_n_slope(ms), 2) << ")\n\n";
 }
 
 }  // namespace
@@ -155,10 +162,12 @@ int main(int argc, char** argv) {
     vertices = {8, 16, 32};
     arcs = {32, 64};
   }
-  std::vector<Measurement> by_robots, by_vertices, by_arcs;
+  std::vector<Measurement> by_robots, by_spread_robots, by_vertices, by_arcs;
   for (int n : robots) {
     by_robots.push_back(measure(bench::ring_scene(n, 16), options, n));
     std::cerr << "robots " << n << ": " << by_robots.back().seconds << " s\n";
+    by_spread_robots.push_back(measure(bench::spread_ring_scene(n, 16), options, n));
+    std::cerr << "robots " << n << " (spread): " << by_spread_robots.back().seconds << " s\n";
   }
   for (int v : vertices) {
     by_vertices.push_back(measure(bench::ring_scene(8, v), options, v));
@@ -173,17 +182,23 @@ int main(int argc, char** argv) {
   std::cout << "### Scaling\n\nRings of equal robots around a star-shaped object (`ring_scene` in "
             << "`tools/bench/baseline_scenes.cpp`), certified verify with default options; each measurement in its "
             << "own process (peak resident memory of that process, jemalloc).\n\n";
-  std::cout << "Robots, around a 16-vertex star:\n\n";
+  std::cout << "Robots, around a 16-vertex star, on a ring that stays clear of the star (from 64 robots on, "
+               "neighbouring robots overlap: every robot's C-obstacle meets nearly every other's):\n\n";
   table("robots", "robots", by_robots);
+  std::cout << "Robots, around a 16-vertex star, spread so that neighbours keep a gap of 0.8 (`spread_ring_scene`: from 16 "
+               "robots on the ring widens where `ring_scene` would narrow the gaps):\n\n";
+  table("robots, spread", "robots", by_spread_robots);
   std::cout << "Object vertices, 8 robots:\n\n";
   table("vertices", "vertices", by_vertices);
   std::cout << "Arcs (initial partition forced), 8 robots around a 16-vertex star:\n\n";
   table("arcs", "initial arcs", by_arcs);
   if (!plots.empty()) {
     plot(by_robots, "robots", plots + "/scaling-robots.svg");
+    plot(by_spread_robots, "robots (spread)", plots + "/scaling-robots-spread.svg");
     plot(by_vertices, "object vertices", plots + "/scaling-vertices.svg");
     plot(by_arcs, "initial arcs", plots + "/scaling-arcs.svg");
-    std::cout << "![time against robots](images/scaling-robots.svg) ![time against vertices](images/scaling-vertices.svg) "
+    std::cout << "![time against robots](images/scaling-robots.svg) ![time against robots, spread](images/scaling-robots-spread.svg) "
+                 "![time against vertices](images/scaling-vertices.svg) "
                  "![time against arcs](images/scaling-arcs.svg)\n\n";
   }
   return 0;
