@@ -113,19 +113,23 @@ class Engine {
           return escapes(inner, report);
         }
         // Then the outer graph, which alone proves a cage; the inner graph (the other half of the
-        // arrangements) only when the outer one does not.
-        const Search outer = search(kOuter, false);
-        if (!outer.start_found) {
+        // arrangements) only when the outer one does not. The outer search stops at the first
+        // escaping component it reaches (no cage this round): if the inner graph then proves
+        // the escape, the rest of the outer graph is never built; otherwise it is completed
+        // (slices and links are kept, so nothing is built twice) to choose the arcs to refine.
+        const Search first = search(kOuter, true);
+        if (!first.start_found) {
           report.verdict = Verdict::Undecided;
           report.reason = "the start is an isolated free point in every slice around theta = 0";
           return report;
         }
-        if (outer.escaping_node < 0) return caged(tightened(outer), report);
+        if (first.escaping_node < 0) return caged(tightened(first), report);
         const Search inner = search(kInner, true);
         if (inner.escaping_node >= 0) {
           report.arc_spans = spans({});
           return escapes(inner, report);
         }
+        const Search outer = search(kOuter, false);
         const std::string limit = refine(arcs_to_split(outer));
         if (!limit.empty()) {
           report.verdict = Verdict::Undecided;
