@@ -14,6 +14,7 @@ add_library(cagecheck
   src/cover_arrangement.cpp
   src/cobstacle.cpp
   src/slice_builder.cpp
+  src/window_clip.cpp
   src/free_slice.cpp
   src/escape_path.cpp
   src/certified_verifier.cpp

@@ -12,6 +12,7 @@ add_executable(cagecheck_tests
   slice_area_test.cpp
   render_test.cpp
   filtered_predicates_test.cpp
+  window_clip_test.cpp
   simulate_test.cpp
 )
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.

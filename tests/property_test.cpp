@@ -24,8 +24,9 @@ namespace {
 // A witness that fails validation is reported as undecided with an internal-error reason; no
 // property may meet one (an undecided verdict alone claims nothing, that one reveals a bug).
 // CAGECHECK_PROPERTY_MAX_ARCS lowers the arc limit where verify runs slowly (the sanitizer run).
-VerifyReport check(const Scene& scene) {
+VerifyReport check(const Scene& scene, bool cage_window = true) {
   VerifyOptions options;
+  options.cage_window = cage_window;
   const char* arcs = std::getenv("CAGECHECK_PROPERTY_MAX_ARCS");
   options.max_arcs = arcs ? std::max(4, std::atoi(arcs)) : 256;
   options.time_limit = 120;
@@ -190,4 +191,16 @@ TEST_CASE("properties: soundness cross-checks", "[property][soundness]") {
     const SliceReport start = compute_slice(scene, identity_rotation());
     RC_ASSERT(start.bounded != Knowledge::No);
   }, 100);  // cages are one scene in eight, fewer at a low arc limit (the sanitizer run)
+  property("the cage window proves only cages that whole slices prove too", 8, [] {
+    const Scene scene = *generated_scenes();
+    const VerifyReport windowed = check(scene, true);
+    RC_PRE(windowed.verdict == Verdict::Caged);
+    const VerifyReport whole = check(scene, false);
+    RC_ASSERT(whole.verdict != Verdict::Escapes);
+    // Both bound the same displacement from above; neither bound may undercut the other's lower one.
+    if (whole.verdict == Verdict::Caged) {
+      RC_ASSERT(windowed.max_displacement_upper >= whole.max_displacement_lower);
+      RC_ASSERT(whole.max_displacement_upper >= windowed.max_displacement_lower);
+    }
+  }, 100);
 }

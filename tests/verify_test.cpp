@@ -360,3 +360,33 @@ TEST_CASE("the validator decides contact exactly: touching passes, 1e-13 closer 
   CHECK(slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: [[3,1],[5,1],[5,2],[3,2]]}]\n"));
   CHECK_FALSE(slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: [[3,0.9999999999999],[5,0.9999999999999],[5,2],[3,2]]}]\n"));
 }
+
+TEST_CASE("the cage window proves the cages whole slices prove, within a box", "[verify][window]") {
+  VerifyOptions whole;
+  whole.cage_window = false;
+  whole.time_limit = 300;
+  int windowed = 0;
+  for (const char* file : {"paper/fig10-twenty-robots.yaml", "paper/fig11-four-robots-closed.yaml",
+                           "examples/bar-rotation-bounded.yaml", "examples/square-four-touching.yaml"}) {
+    const Scene s = data_scene(file);
+    INFO(file);
+    const VerifyReport boxed = run(s);
+    const VerifyReport plain = verify(s, whole);
+    REQUIRE(boxed.verdict == Verdict::Caged);
+    REQUIRE(plain.verdict == Verdict::Caged);
+    CHECK(plain.cage_window == 0);
+    // Both are upper bounds on the same displacement, the start slice gives both lower bounds.
+    CHECK(boxed.max_displacement_lower == plain.max_displacement_lower);
+    CHECK(boxed.max_displacement_upper >= boxed.max_displacement_lower);
+    if (boxed.cage_window > 0) {
+      ++windowed;
+      CHECK(boxed.max_displacement_upper < boxed.cage_window * std::sqrt(2.0));  // inside the box
+    }
+  }
+  CHECK(windowed >= 2);  // the window does prove formations around the object
+  // Escapes are never proven caged by the window: everything outside the box counts as free.
+  for (const char* file : {"examples/bar-must-rotate-to-escape.yaml", "paper/fig11-four-robots-searching.yaml"}) {
+    INFO(file);
+    CHECK(run(data_scene(file)).verdict == Verdict::Escapes);
+  }
+}

@@ -6,6 +6,7 @@
 #include "slice_builder.hpp"
 #include "straight_slide.hpp"
 #include "turn_plan.hpp"
+#include "window_clip.hpp"
 
 #include <cmath>
 #include <deque>
@@ -24,8 +25,12 @@ const double kTwoPiUp = std::nextafter(2 * M_PI, std::numeric_limits<double>::in
 // tighter computation from the same angles never exceeds it.
 const Rational kRhoSlack(1000000001, 1000000000);
 constexpr double kAngleSlack = 1e-12;
+// The cage window's half-width in units of how far the start's component reaches at theta = 0.
+constexpr double kWindowScale = 1.5;
 
-enum Model { kOuter = 0, kInner = 1 };
+// kWindow: the outer model with C-obstacles clipped to a box about the start (window_clip.hpp).
+enum Model { kOuter = 0, kInner = 1, kWindow = 2 };
+constexpr int kModels = 3;
 
 // One slice under one model, with its components' summaries measured from the start.
 struct SliceData {
@@ -44,7 +49,7 @@ struct ArcRecord {
   ExactRotation sample;
   Rational epsilon{0};
   int disc_vertices = 0;
-  std::array<std::unique_ptr<SliceData>, 2> slice;
+  std::array<std::unique_ptr<SliceData>, kModels> slice;
 };
 
 struct Link {
@@ -64,6 +69,7 @@ struct Search {
   std::vector<KPoint> via;     // point shared with the parent (the start: p0)
   long escaping_node = -1;     // first node found that is unbounded or reaches the threshold
   bool start_found = false;
+  int model = kOuter;
 };
 
 class Engine {
@@ -117,6 +123,12 @@ class Engine {
         // escaping component it reaches (no cage this round): if the inner graph then proves
         // the escape, the rest of the outer graph is never built; otherwise it is completed
         // (slices and links are kept, so nothing is built twice) to choose the arcs to refine.
+        if (options_.cage_window && !window_attempted_) window_ = cage_window();
+        window_attempted_ = true;
+        if (window_) {
+          const Search boxed = search(kWindow, true);
+          if (boxed.start_found && boxed.escaping_node < 0) return caged(tightened(boxed), report);
+        }
         const Search first = search(kOuter, true);
         if (!first.start_found) {
           report.verdict = Verdict::Undecided;
@@ -169,6 +181,9 @@ class Engine {
   std::map<std::size_t, std::size_t> position_;
   std::map<std::tuple<std::size_t, std::size_t, int>, std::vector<Link>> links_;
   std::unique_ptr<WitnessValidator> validator_;  // built on first use, kept for every witness
+  std::optional<Window> window_;                 // of the kWindow model, when it is tried
+  bool window_attempted_ = false;
+  double window_half_width_ = 0;
 
   void check_time() const {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -207,13 +222,14 @@ class Engine {
   const SliceData& slice(std::size_t record, int model) {
     ArcRecord& r = records_[record];
     if (r.disc_vertices != disc_vertices_) {
-      r.slice[0].reset();
-      r.slice[1].reset();
+      for (auto& s : r.slice) s.reset();
       r.disc_vertices = disc_vertices_;
     }
     if (!r.slice[model]) {
       check_time();
-      const SliceModel m{model == kOuter ? DiscBound::Inscribed : DiscBound::Circumscribed, r.epsilon, disc_vertices_};
+      SliceModel m{model == kInner ? DiscBound::Circumscribed : DiscBound::Inscribed, r.epsilon,
+                   corners_for(r.epsilon, model), {}};
+      if (model == kWindow) m.window = window_;
       auto data = std::make_unique<SliceData>(builder_.segments(r.sample, m));
       data->boundary = data->arrangement.union_boundary();
       data->components = data->arrangement.components(p0_);
@@ -223,6 +239,21 @@ class Engine {
       r.slice[model] = std::move(data);
     }
     return *r.slice[model];
+  }
+
+  // Disc polygon corners for an arc: an inscribed (circumscribed) polygon of any size keeps the
+  // outer (inner) set a superset (subset), so the count only sets how tight the models are. An
+  // arc already gives away epsilon; corners beyond what keeps the polygon's own error
+  // r (1 - cos(pi / m)) below epsilon / 8 for the largest modelled radius only add segments. A
+  // power of two from 8 up to the current refinement's count (robot shapes are cached by it).
+  int corners_for(const Rational& epsilon, int model) const {
+    if (epsilon <= 0) return disc_vertices_;
+    const double e = to_double(epsilon);
+    const double r = model == kInner ? max_radius_ + e : max_radius_ - e;
+    if (r <= 0) return disc_vertices_;  // every robot shrunk away: nothing to draw
+    int m = 8;
+    while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;
+    return std::min(m, disc_vertices_);
   }
 
   // Points shared by components of two neighbouring slices (one sweep of both boundaries).
@@ -259,6 +290,7 @@ class Engine {
   // Breadth-first search of the component graph of one model from the start's component.
   Search search(int model, bool stop_at_escape) {
     Search s;
+    s.model = model;
     std::map<std::pair<std::size_t, std::size_t>, long> id;
     auto visit = [&](std::size_t record, std::size_t component, long parent, const KPoint& via) {
       if (id.count({record, component})) return;
@@ -270,7 +302,7 @@ class Engine {
     };
     if (const auto c = slice(0, model).arrangement.component_at(p0_)) {
       visit(0, *c, -1, p0_);
-    } else if (model == kOuter) {
+    } else if (model != kInner) {
       // An isolated free start (a grasp at theta = 0): any motion starts by turning, inside the
       // arcs that hold theta = 0.
       for (std::size_t r : {order_.front(), order_.back()}) {
@@ -335,8 +367,7 @@ class Engine {
       const int level = records_[r].level + 1;
       order_.erase(std::find(order_.begin(), order_.end(), r));
       // The split arc is gone: free its slices (and, below, the links that name it).
-      records_[r].slice[0].reset();
-      records_[r].slice[1].reset();
+      for (auto& s : records_[r].slice) s.reset();
       const double mid = lo + 0.5 * (hi - lo);
       add_arc(lo, mid, level);
       add_arc(mid, hi, level);
@@ -382,12 +413,37 @@ class Engine {
 
   // Caged: no outer component reached is unbounded or reaches the threshold. The arcs reached
   // bound the orientations, the components the displacement; the inner graph gives lower bounds.
+  // The box of the kWindow model: about the start, wider than the start's free component at
+  // theta = 0 reaches (its inner bound, already built for the start's own check) by a factor
+  // and by rho / 4 for what turning may add. Only a guess: in a box too small the start's
+  // component reaches its edge, the window search proves nothing, and whole slices decide.
+  // Its lines are at multiples of 2^-20 (doubles, exact in interval arithmetic, so that the
+  // arrangement compares points cut at the box without exact fallbacks), rounded outwards.
+  std::optional<Window> cage_window() {
+    const SliceData& start = slice(0, kInner);
+    const auto c = start.arrangement.component_at(p0_);
+    if (!c || start.components[*c].unbounded) return std::nullopt;
+    const double reach = std::sqrt(CGAL::to_double(start.components[*c].farthest_squared));
+    const double half = kWindowScale * reach + 0.25 * to_double(builder_.rho());
+    const double x = CGAL::to_double(p0_.x()), y = CGAL::to_double(p0_.y());
+    if (!(half > 0 && half < 1e6 && std::fabs(x) < 1e6 && std::fabs(y) < 1e6)) return std::nullopt;
+    constexpr double kGrid = 0x1p20;
+    auto down = [](double v) { return std::floor(v * kGrid) / kGrid; };
+    auto up = [](double v) { return std::ceil(v * kGrid) / kGrid; };
+    const Window w{KPoint(down(x - half), down(y - half)), KPoint(up(x + half), up(y + half))};
+    // The box must hold the start strictly inside (rounding only widens it; checked exactly).
+    if (!(w.lo.x() < p0_.x() && p0_.x() < w.hi.x() && w.lo.y() < p0_.y() && p0_.y() < w.hi.y())) return std::nullopt;
+    window_half_width_ = half;
+    return w;
+  }
+
   VerifyReport caged(const Search& outer, VerifyReport report) {
     const std::set<std::size_t> reached = records_of(outer);
     report.verdict = Verdict::Caged;
     report.arcs = order_.size();
     report.disc_vertices = disc_vertices_;
     report.full_turn = reached.size() == order_.size();
+    if (outer.model == kWindow) report.cage_window = window_half_width_;
     report.arc_spans = spans(reached);
     if (!report.full_turn) {
       // The reached arcs form one cyclic run holding the first and last arcs.
@@ -403,7 +459,7 @@ class Engine {
       report.orientation_max = M_PI;
     }
     FT far = 0;
-    for (const Node& n : outer.nodes) far = std::max(far, slice(n.record, kOuter).components[n.component].farthest_squared);
+    for (const Node& n : outer.nodes) far = std::max(far, slice(n.record, outer.model).components[n.component].farthest_squared);
     report.max_displacement_upper = upward(sqrt_upper(to_rational(far)));
     // The lower bound from the start slice's inner component alone (every point of it is reached
     // by translating at theta = 0): searching the whole inner graph would cost as much again as
@@ -417,7 +473,7 @@ class Engine {
     // An isolated start at theta = 0 means the object cannot translate there; it may still turn
     // (a disc in a square hole spins), so it is not called immobilized: only the first-order
     // test in verify() proves that.
-    if (!slice(0, kOuter).arrangement.component_at(p0_)) {
+    if (!slice(0, outer.model).arrangement.component_at(p0_)) {
       report.reason = "at its pose the object cannot translate (the start is an isolated point of the "
                       "theta = 0 slice); the orientations it can reach are bounded as reported";
     }
@@ -444,7 +500,7 @@ class Engine {
       if (order_.size() + ends.size() > static_cast<std::size_t>(options_.max_arcs)) break;
       if (!refine(ends).empty()) break;
       index_positions();
-      Search again = search(kOuter, false);
+      Search again = search(outer.model, false);
       if (again.escaping_node >= 0 || !again.start_found) break;  // cannot happen; keep the proof
       outer = std::move(again);
     }
@@ -632,7 +688,7 @@ class Engine {
       EscapeWitness w = turn_in_place(plan);
       const ExactRotation target = w.poses.back().rotation;
       const double previous = w.poses.back().theta;
-      const CoverArrangement arrangement(builder_.segments(target, SliceModel{DiscBound::Circumscribed, Rational(0), disc_vertices_}));
+      const CoverArrangement arrangement(builder_.segments(target, SliceModel{DiscBound::Circumscribed, Rational(0), disc_vertices_, {}}));
       const auto component = arrangement.component_at(p0_);
       if (!component) continue;
       const ComponentSummary summary = arrangement.components(p0_)[*component];

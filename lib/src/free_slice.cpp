@@ -50,7 +50,7 @@ SliceBound compute_bound(const SliceBuilder& builder, const ExactRotation& rotat
                          const KPoint& start, bool start_free_exactly,
                          const std::optional<FT>& threshold_squared, DiscBound disc,
                          int disc_vertices, std::optional<CoverArrangement>* keep) {
-  CoverArrangement arrangement(builder.segments(rotation, SliceModel{disc, 0, disc_vertices}));
+  CoverArrangement arrangement(builder.segments(rotation, SliceModel{disc, 0, disc_vertices, {}}));
   SliceBound bound;
   bound.disc = disc;
   bound.disc_vertices = disc_vertices;

@@ -95,7 +95,7 @@ class Sampler {
       if (elapsed > options_.time_limit) throw TimeLimitReached{};
       s.rotation = k == 0 ? identity_rotation() : rotation_near(2 * M_PI * static_cast<double>(k) / count_, 1e-9);
       s.arrangement = std::make_unique<CoverArrangement>(
-          builder_.segments(s.rotation, SliceModel{DiscBound::Inscribed, 0, kDiscVertices}));
+          builder_.segments(s.rotation, SliceModel{DiscBound::Inscribed, 0, kDiscVertices, {}}));
       s.boundary = s.arrangement->union_boundary();
       s.components = s.arrangement->components(p0_);
     }

@@ -59,6 +59,17 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
   const std::vector<ConvexPiece> reflected = reflected_rotated(body_triangles_, rotation);
   const bool outer = model.disc == DiscBound::Inscribed;
   std::vector<BoundarySegment> out;
+  // Each C-obstacle (a set of regions with consistent labels) clipped on its own; where its
+  // position is degenerate for the clip, it stays whole, which is as valid.
+  auto append = [&](const std::vector<BoundarySegment>& shape) {
+    if (outer && model.window) {
+      if (const auto clipped = clipped_to_window(shape, *model.window)) {
+        out.insert(out.end(), clipped->begin(), clipped->end());
+        return;
+      }
+    }
+    out.insert(out.end(), shape.begin(), shape.end());
+  };
   // Obstacles: eroded (outer) or dilated (inner) by epsilon, then summed with -R A.
   const int dilation_vertices = std::max(8, model.disc_vertices / 2);
   for (const auto& triangles : obstacle_triangles_) {
@@ -80,7 +91,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     } else {
       boundary = obstacle_shape_boundary(modelled, reflected);
     }
-    out.insert(out.end(), boundary.begin(), boundary.end());
+    append(boundary);
   }
   // Robots: one shape per modelled radius, rotated exactly and translated to each centre
   // (DESIGN.md section 3).
@@ -110,8 +121,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
       }
       it = rotated_shape.emplace(radius, std::move(turned)).first;
     }
-    const auto moved = translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN);
-    out.insert(out.end(), moved.begin(), moved.end());
+    append(translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN));
   }
   return out;
 }

@@ -3,12 +3,14 @@
 #pragma once
 
 #include "cover_arrangement.hpp"
+#include "window_clip.hpp"
 
 #include <cagecheck/disc_polygon.hpp>
 #include <cagecheck/rotation.hpp>
 #include <cagecheck/scene.hpp>
 
 #include <map>
+#include <optional>
 #include <tuple>
 #include <vector>
 
@@ -21,10 +23,13 @@ namespace cagecheck::detail {
 /// - inner (Circumscribed): robots of radius r + epsilon as circumscribed polygons, obstacles
 ///   dilated by a circumscribed epsilon-polygon: a free set inside F(theta).
 /// epsilon = 0 gives the two bounds of the exact slice at the sample.
+/// An outer model may also clip its C-obstacles to a window about the start (window_clip.hpp):
+/// still a free set containing F(theta), with everything outside the window free.
 struct SliceModel {
   DiscBound disc = DiscBound::Inscribed;
   Rational epsilon{0};
   int disc_vertices = 32;
+  std::optional<Window> window;  ///< outer (Inscribed) models only
 };
 
 class SliceBuilder {

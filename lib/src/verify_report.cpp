@@ -52,6 +52,7 @@ std::string verify_report_json(const VerifyReport& r) {
   if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized) {
     doc["orientations"] = {{"full_turn", r.full_turn}, {"min", r.orientation_min}, {"max", r.orientation_max}};
     doc["max_displacement"] = {{"lower", r.max_displacement_lower}, {"upper", r.max_displacement_upper}};
+    if (r.cage_window > 0) doc["cage_window"] = r.cage_window;
   }
   if (r.verdict == Verdict::Escapes && r.witness) doc["witness"] = witness_poses(*r.witness);
   if (r.verdict == Verdict::Undecided) {

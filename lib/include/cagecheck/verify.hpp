@@ -35,6 +35,11 @@ struct VerifyOptions {
   /// floating-point plan, validated exactly like every witness). Off: the slices alone decide,
   /// as before this shortcut existed (for measuring it and for testing the slice search).
   bool straight_slides = true;
+  /// certified mode: first try to prove a cage from C-obstacles clipped to a box about the start
+  /// (everything outside it counted free: still a superset of the free space, DESIGN.md
+  /// section 4), falling back to whole slices when the start's component reaches the box. Off:
+  /// whole slices only (for measuring it and for testing).
+  bool cage_window = true;
 };
 
 /// One arc of the certified mode's final partition of the circle (radians, relative to the file's
@@ -53,7 +58,8 @@ struct VerifyReport {
   Point2 reference;
   std::optional<Rational> threshold;  ///< the threshold used; empty for infinity
   std::size_t arcs = 0;               ///< arcs (certified) or sample slices (sampled) used
-  int disc_vertices = 0;              ///< corners of the disc polygons used last
+  int disc_vertices = 0;              ///< disc polygon corners at the last refinement (arcs with a
+                                      ///< large epsilon use fewer, docs/theory.md)
   double seconds = 0.0;
   std::string reason;  ///< why undecided or invalid; what sampled mode does not prove
 
@@ -66,6 +72,10 @@ struct VerifyReport {
   double orientation_max = 0.0;
   double max_displacement_lower = 0.0;
   double max_displacement_upper = 0.0;
+  /// caged: half-width of the box about the start that the proof was made in (C-obstacles
+  /// clipped to it, everything outside counted free; VerifyOptions::cage_window); 0 when whole
+  /// slices made it.
+  double cage_window = 0.0;
 
   /// escapes: the validated escape path.
   std::optional<EscapeWitness> witness;
