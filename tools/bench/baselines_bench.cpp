@@ -46,6 +46,7 @@ struct Row {
   VerifyReport exact;
   double verify_seconds = 0;         // median over the runs
   double no_slide_seconds = 0;       // median over the runs, straight slides off (before them)
+  double no_window_seconds = 0;      // median over the runs, cage window off (before it)
   std::vector<RrtResult> rrt;
   std::vector<GridResult> grid;
   bool narrow = false;
@@ -101,16 +102,21 @@ int main(int argc, char** argv) {
     options.time_limit = 60;
     // Verify runs as often as RRT-Connect and is reported by its median too (its first run in
     // a process pays for cold caches); with the straight slide and without it, side by side.
-    std::vector<double> with, without;
+    // Cages are also run without the cage window.
+    std::vector<double> with, without, unwindowed;
     VerifyOptions before = options;
     before.straight_slides = false;
+    VerifyOptions whole = options;
+    whole.cage_window = false;
     for (int r = 1; r <= runs; ++r) {
       row.exact = verify(ns.scene, options);
       with.push_back(row.exact.seconds);
       without.push_back(verify(ns.scene, before).seconds);
+      if (row.exact.verdict == Verdict::Caged) unwindowed.push_back(verify(ns.scene, whole).seconds);
     }
     row.verify_seconds = median(with);
     row.no_slide_seconds = median(without);
+    row.no_window_seconds = median(unwindowed);
     const PoseChecker checker(ns.scene);
     for (int r = 1; r <= runs; ++r) row.rrt.push_back(rrt_connect_escape(checker, budget, static_cast<std::uint32_t>(r)));
     for (const Grid& g : grid_sizes) row.grid.push_back(grid_flood_fill(checker, g.xy, g.theta));
@@ -146,7 +152,9 @@ int main(int argc, char** argv) {
             << ", all escapable scenes " << (all.empty() ? std::string("-") : fmt(median(all), 1)) << " (targets: at least 10 and at least 1).\n\n";
 
   std::cout << "### Certified verify against RRT-Connect on caged scenes\n\n"
-            << "| scene | verify | verify s | without straight slide s | verify / RRT budget | RRT-Connect found |\n"
+            << "Verify by its median over the runs; beside it, in the same run, verify without its cage window (whole "
+            << "slices only, as before it existed).\n\n"
+            << "| scene | verify | verify s | without cage window s | verify / RRT budget | RRT-Connect found |\n"
             << "|---|---|---|---|---|---|\n";
   double worst_share = 0;
   for (const Row& r : rows) {
@@ -154,7 +162,7 @@ int main(int argc, char** argv) {
     const double share = r.verify_seconds / budget;
     worst_share = std::max(worst_share, share);
     std::cout << "| " << r.name << " | " << verdict_name(r.exact.verdict) << " | " << fmt(r.verify_seconds) << " | "
-              << fmt(r.no_slide_seconds) << " | "
+              << fmt(r.no_window_seconds) << " | "
               << fmt(100 * share, 2) << "% | " << r.rrt_found_seconds().size() << "/" << r.rrt.size() << " (any found path "
               << "would be a false escape) |\n";
   }
