@@ -118,11 +118,14 @@ class Engine {
           report.arc_spans = spans({});
           return escapes(inner, report);
         }
-        // Then the outer graph, which alone proves a cage; the inner graph (the other half of the
-        // arrangements) only when the outer one does not. The outer search stops at the first
-        // escaping component it reaches (no cage this round): if the inner graph then proves
-        // the escape, the rest of the outer graph is never built; otherwise it is completed
-        // (slices and links are kept, so nothing is built twice) to choose the arcs to refine.
+        // Then the outer graph, which alone proves a cage: first windowed (docs/theory.md, "Cage
+        // window": C-obstacles clipped to a box about the start, a cage proof when the start's
+        // components stay inside it), then of whole slices. The inner graph (the other half of
+        // the arrangements) only when neither proves a cage. The whole outer search stops at the
+        // first escaping component it reaches (no cage this round): if the inner graph then
+        // proves the escape, the rest of the outer graph is never built; otherwise it is
+        // completed (slices and links are kept, so nothing is built twice) to choose the arcs
+        // to refine.
         if (options_.cage_window && !window_attempted_) window_ = cage_window();
         window_attempted_ = true;
         if (window_) {
