@@ -111,6 +111,8 @@ class Engine {
                             "out at one exact orientation";
             return escaped(std::move(*w), report);
           }
+          // The cage window's box, once, from the start slice's inner component (needed next).
+          if (options_.cage_window) window_ = cage_window();
         }
         // An escape within the start slice needs no other slice: its inner component first.
         if (const auto c = slice(0, kInner).arrangement.component_at(p0_); c && slice(0, kInner).escaping[*c]) {
@@ -126,8 +128,6 @@ class Engine {
         // proves the escape, the rest of the outer graph is never built; otherwise it is
         // completed (slices and links are kept, so nothing is built twice) to choose the arcs
         // to refine.
-        if (options_.cage_window && !window_attempted_) window_ = cage_window();
-        window_attempted_ = true;
         if (window_) {
           const Search boxed = search(kWindow, true);
           if (boxed.start_found && boxed.escaping_node < 0) return caged(tightened(boxed), report);
@@ -185,7 +185,6 @@ class Engine {
   std::map<std::tuple<std::size_t, std::size_t, int>, std::vector<Link>> links_;
   std::unique_ptr<WitnessValidator> validator_;  // built on first use, kept for every witness
   std::optional<Window> window_;                 // of the kWindow model, when it is tried
-  bool window_attempted_ = false;
   double window_half_width_ = 0;
 
   void check_time() const {

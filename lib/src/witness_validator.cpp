@@ -194,13 +194,16 @@ struct WitnessValidator::Impl {
     std::vector<std::unique_ptr<AngleEnclosure>> angles;
   };
 
+  PlacedObject place(const ExactRotation& r, const Point2& at) const {
+    PlacedObject out;
+    out.triangles = detail::placed(body_, r, at);
+    for (const Ring& t : out.triangles) out.boxes.push_back(box_of(t));
+    return out;
+  }
+
   const PlacedObject& placed_at(const WitnessPose& pose, std::size_t index, PoseMemo& memo) const {
     std::optional<PlacedObject>& slot = memo.placed[index];
-    if (!slot) {
-      slot.emplace();
-      slot->triangles = detail::placed(body_, pose.rotation, pose.position);
-      for (const Ring& t : slot->triangles) slot->boxes.push_back(box_of(t));
-    }
+    if (!slot) slot = place(pose.rotation, pose.position);
     return *slot;
   }
 
@@ -222,17 +225,17 @@ struct WitnessValidator::Impl {
     if (same_rotation) {
       if (same_place) return {};
       if (std::abs(a.theta - b.theta) > 1e-9) return "a translation changes the angle label";
-      return check_translation(a.rotation, a.position, b.position);
+      return check_translation(placed_at(a, i, memo), a.position, b.position);
     }
     if (!same_place) return "the leg both translates and rotates";
     if (!std::isfinite(split)) return "a rotation leg has no split angle";
     return check_rotation(w, i, memo);
   }
 
-  std::string check_translation(const ExactRotation& r, const Point2& from, const Point2& to) const {
-    const std::vector<Ring> object = detail::placed(body_, r, from);
-    std::vector<CertifiedBox> boxes;
-    for (const Ring& t : object) boxes.push_back(box_of(t));
+  // The object placed at `from` translates to `to`.
+  std::string check_translation(const PlacedObject& placed, const Point2& from, const Point2& to) const {
+    const std::vector<Ring>& object = placed.triangles;
+    const std::vector<CertifiedBox>& boxes = placed.boxes;
     const Point2 v{to.x - from.x, to.y - from.y};
     for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
       const Robot& robot = scene_.robots[i];
@@ -347,7 +350,7 @@ WitnessCheck WitnessValidator::check(const EscapeWitness& witness) const { retur
 
 bool WitnessValidator::translation_clear(const ExactRotation& rotation, const Point2& from,
                                          const Point2& to) const {
-  return impl_->problem_.empty() && impl_->check_translation(rotation, from, to).empty();
+  return impl_->problem_.empty() && impl_->check_translation(impl_->place(rotation, from), from, to).empty();
 }
 
 WitnessCheck validate_witness(const Scene& scene, const EscapeWitness& witness,
