@@ -102,7 +102,6 @@ int main(int argc, char** argv) {
     options.time_limit = 60;
     // Verify runs as often as RRT-Connect and is reported by its median too (its first run in
     // a process pays for cold caches); with the straight slide and without it, side by side.
-    // Cages are also run without the cage window.
     std::vector<double> with, without, unwindowed;
     VerifyOptions before = options;
     before.straight_slides = false;
@@ -111,7 +110,8 @@ int main(int argc, char** argv) {
     for (int r = 1; r <= runs; ++r) {
       row.exact = verify(ns.scene, options);
       with.push_back(row.exact.seconds);
-      without.push_back(verify(ns.scene, before).seconds);
+      // Each "before" where its table shows it: escapes without the slide, cages without the window.
+      if (row.exact.verdict == Verdict::Escapes) without.push_back(verify(ns.scene, before).seconds);
       if (row.exact.verdict == Verdict::Caged) unwindowed.push_back(verify(ns.scene, whole).seconds);
     }
     row.verify_seconds = median(with);
