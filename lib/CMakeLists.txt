@@ -13,6 +13,7 @@ add_library(cagecheck
   src/convex_pieces.cpp
   src/cover_arrangement.cpp
   src/cobstacle.cpp
+  src/rounded_shape.cpp
   src/slice_builder.cpp
   src/window_clip.cpp
   src/free_slice.cpp

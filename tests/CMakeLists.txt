@@ -13,6 +13,7 @@ add_executable(cagecheck_tests
   render_test.cpp
   filtered_predicates_test.cpp
   window_clip_test.cpp
+  rounded_shape_test.cpp
   simulate_test.cpp
 )
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.

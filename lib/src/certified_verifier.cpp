@@ -229,8 +229,11 @@ class Engine {
     }
     if (!r.slice[model]) {
       check_time();
+      // Robots placed with rounded vertices (rounded_shape.hpp): the exact placement's lazy
+      // vertices cost a third of a cage proof, and an arc's sets need only contain (outer) or
+      // lie in (inner) F(theta).
       SliceModel m{model == kInner ? DiscBound::Circumscribed : DiscBound::Inscribed, r.epsilon,
-                   corners_for(r.epsilon, model), {}};
+                   corners_for(r.epsilon, model), {}, true};
       if (model == kWindow) m.window = window_;
       auto data = std::make_unique<SliceData>(builder_.segments(r.sample, m));
       data->boundary = data->arrangement.union_boundary();

@@ -4,6 +4,7 @@
 #include "exact_bounds.hpp"
 #include "ring_geometry.hpp"
 
+#include <cmath>
 #include <map>
 
 namespace cagecheck::detail {
@@ -52,6 +53,14 @@ SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
   Rational max_squared = 0;
   for (const Point2& p : body.outer) max_squared = std::max(max_squared, Rational(p.x * p.x + p.y * p.y));
   rho_ = sqrt_upper(max_squared);
+  // 2^-36 of the scene's extent about the origin: placing a vertex in interval arithmetic is
+  // off by a few units of 2^-52 of it (rounded_shape.hpp checks each one against the margin).
+  const double extent = 1 + to_double(rho_);
+  double far = 0;
+  for (const Robot& r : scene.robots) {
+    far = std::max(far, std::fabs(to_double(r.center.x)) + std::fabs(to_double(r.center.y)) + to_double(r.radius));
+  }
+  rounding_margin_ = Rational(std::ldexp(extent + far, -36));
 }
 
 std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation,
@@ -99,20 +108,31 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
   const FT sn = to_ft(rotation.sin);
   const bool identity = rotation.cos == 1 && rotation.sin == 0;
   auto turn = [&](const KPoint& p) { return KPoint(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()); };
+  const bool rounded = model.rounded_robots && model.epsilon > 0;
   std::map<Rational, std::vector<BoundarySegment>> rotated_shape;
   for (const Robot& robot : scene_.robots) {
-    const Rational radius = outer ? Rational(robot.radius - model.epsilon) : Rational(robot.radius + model.epsilon);
+    const Rational moved = rounded ? Rational(model.epsilon + rounding_margin_) : model.epsilon;
+    const Rational radius = outer ? Rational(robot.radius - moved) : Rational(robot.radius + moved);
     if (radius <= 0) continue;  // shrunk away: no constraint in the outer set
+    const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
+    auto cached = shapes_.find(key);
+    if (cached == shapes_.end()) {
+      cached = shapes_.emplace(key, RobotShape{robot_shape_boundary(reflected_rotated(body_triangles_, identity_rotation()),
+                                                                    disc_polygon(radius, model.disc_vertices, model.disc)),
+                                               std::nullopt})
+                   .first;
+    }
+    RobotShape& shape = cached->second;
+    if (rounded) {
+      if (!shape.rounded) shape.rounded.emplace(shape.exact, to_double(rounding_margin_));
+      if (auto placed = shape.rounded->placed(rotation, robot.center)) {
+        append(*placed);
+        continue;
+      }
+    }
     auto it = rotated_shape.find(radius);
     if (it == rotated_shape.end()) {
-      const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
-      auto cached = shapes_.find(key);
-      if (cached == shapes_.end()) {
-        cached = shapes_.emplace(key, robot_shape_boundary(reflected_rotated(body_triangles_, identity_rotation()),
-                                                           disc_polygon(radius, model.disc_vertices, model.disc)))
-                     .first;
-      }
-      std::vector<BoundarySegment> turned = cached->second;
+      std::vector<BoundarySegment> turned = shape.exact;
       if (!identity) {
         for (BoundarySegment& seg : turned) {
           seg.source = turn(seg.source);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cover_arrangement.hpp"
+#include "rounded_shape.hpp"
 #include "window_clip.hpp"
 
 #include <cagecheck/disc_polygon.hpp>
@@ -25,11 +26,15 @@ namespace cagecheck::detail {
 /// epsilon = 0 gives the two bounds of the exact slice at the sample.
 /// An outer model may also clip its C-obstacles to a window about the start (window_clip.hpp):
 /// still a free set containing F(theta), with everything outside the window free.
+/// With `rounded_robots` and epsilon > 0, robot shapes are placed with floating-point vertices
+/// (rounded_shape.hpp) and their radius moved by rounding_margin() to make room for it: still a
+/// superset (outer) or subset (inner) of F(theta), not the exact slice at the sample.
 struct SliceModel {
   DiscBound disc = DiscBound::Inscribed;
   Rational epsilon{0};
   int disc_vertices = 32;
   std::optional<Window> window;  ///< outer (Inscribed) models only
+  bool rounded_robots = false;
 };
 
 class SliceBuilder {
@@ -43,16 +48,24 @@ class SliceBuilder {
   const std::vector<std::vector<Ring>>& obstacle_triangles() const { return obstacle_triangles_; }
   /// A rational upper bound on the object's radius about its reference point (rho, section 4).
   const Rational& rho() const { return rho_; }
+  /// How far rounded robot shapes may move (a double, so exact as a rational): far above the
+  /// rounding error of placing a vertex, far below any geometry that decides a verdict.
+  const Rational& rounding_margin() const { return rounding_margin_; }
 
  private:
   const Scene& scene_;
   std::vector<Ring> body_triangles_;  // object in its body frame, reference at the origin
   std::vector<std::vector<Ring>> obstacle_triangles_;
   Rational rho_;
+  Rational rounding_margin_;
   // Robot shapes -A + P at theta = 0, by (radius, disc bound, corners). A shape at rotation R is
   // R applied to it: R(-A + P) = -RA + RP, and RP is still inscribed (circumscribed) in the disc
   // (CGAL-NOTES: "rotating a precomputed sum ... keeps an inscribed polygon inscribed").
-  mutable std::map<std::tuple<Rational, int, int>, std::vector<BoundarySegment>> shapes_;
+  struct RobotShape {
+    std::vector<BoundarySegment> exact;
+    std::optional<RoundedShape> rounded;  // built on first rounded placement
+  };
+  mutable std::map<std::tuple<Rational, int, int>, RobotShape> shapes_;
 };
 
 }  // namespace cagecheck::detail
