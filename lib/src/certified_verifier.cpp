@@ -139,6 +139,18 @@ class Engine {
           return report;
         }
         if (first.escaping_node < 0) return caged(tightened(first), report);
+        // At the first partition the arcs are wide and the inner model's robots grown by a large
+        // epsilon: the escapes its graph could show there are the easy ones that the straight
+        // slide, the turn-then-slide plan and the start slice's own inner component have already
+        // looked for. Searching it (for a cage, the whole inner graph reachable from the start)
+        // and completing the outer graph to choose arcs cost as much as the next round, so where
+        // neither outer graph proves a cage every arc is split at once (issue 7: the paper's
+        // four-robot cage, star escapes needing 64 arcs). Soundness is untouched: only the order
+        // of the work changes.
+        if (order_.size() == initial_arc_count &&
+            refine(std::set<std::size_t>(order_.begin(), order_.end())).empty()) {
+          continue;
+        }
         const Search inner = search(kInner, true);
         if (inner.escaping_node >= 0) {
           report.arc_spans = spans({});
