@@ -8,7 +8,7 @@ data=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failed=0
-untimed() { sed -E 's/"seconds": ?[0-9.e+-]+,?//g' "$1"; }
+untimed() { sed -E 's/"(decentral_)?seconds": ?[0-9.e+-]+,?//g' "$1"; }
 same() {  # same LABEL FILE1 FILE2
   if [ -s "$2" ] && cmp -s <(untimed "$2") <(untimed "$3"); then echo "ok: $1"; else echo "FAIL: $1 differs"; failed=$((failed + 1)); fi
 }
@@ -26,10 +26,10 @@ for scene in "$data/paper/fig11-four-robots-searching.yaml" "$data/examples/bar-
   rm -f "$work"/*.json
 done
 # A batch: the same JSON lines whatever the number of workers (lines come in finishing order,
-# so they are compared sorted; the summary is the last line either way).
+# so they are compared sorted, without their times; the summary is the last line either way).
 for jobs in 1 2 3; do
   "$cli" crosscheck --generate all --seed 11 --count 8 --jobs $jobs --json > "$work/cross$jobs.jsonl" 2> /dev/null
-  sort "$work/cross$jobs.jsonl" > "$work/sorted$jobs.jsonl"
+  untimed "$work/cross$jobs.jsonl" | sort > "$work/sorted$jobs.jsonl"  # untimed first: times would order lines
 done
 same "crosscheck --jobs 1 vs 2" "$work/sorted1.jsonl" "$work/sorted2.jsonl"
 same "crosscheck --jobs 1 vs 3" "$work/sorted1.jsonl" "$work/sorted3.jsonl"

@@ -17,6 +17,13 @@ using ConvexPiece = std::vector<KPoint>;  ///< convex, counter-clockwise, no rep
 /// clockwise, simple, strictly inside and pairwise disjoint.
 std::vector<Ring> triangulate(const PolygonWithHoles& polygon);
 
+/// Convex pieces with disjoint interiors covering the same set as `triangles` (counter-clockwise
+/// triangles that tile a polygon, as triangulate() gives): neighbouring pieces are merged while
+/// the merged piece stays convex (Hertel and Mehlhorn's greedy rule), and vertices left
+/// collinear are dropped. Minkowski sums are unions over the pieces, so fewer pieces mean fewer
+/// sums (for a sum of two polygons, the square of the count).
+std::vector<Ring> merged_convex(const std::vector<Ring>& triangles);
+
 /// The convex Minkowski sum a + b of two convex counter-clockwise polygons.
 ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b);
 

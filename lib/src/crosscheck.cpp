@@ -18,7 +18,9 @@ std::optional<CrosscheckRecord> record_of(const Scene& scene, const CrosscheckOp
                                           std::optional<bool> decentral_must_say) {
   CrosscheckRecord r;
   r.name = scene.name.empty() ? scene.source : scene.name;
-  r.decentral_closed = decentralized_test(scene, options.decentral).closed;
+  const DecentralReport decentral = decentralized_test(scene, options.decentral);
+  r.decentral_closed = decentral.closed;
+  r.decentral_seconds = decentral.seconds;
   if (decentral_must_say && r.decentral_closed != *decentral_must_say) return std::nullopt;
   r.exact = verify(scene, options.verify);
   return r;

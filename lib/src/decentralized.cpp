@@ -38,9 +38,8 @@ struct NeighbourPairTest::Impl {
     if (options.interval_filter) {
       const auto& [c, s] = sample_intervals[k];
       const detail::IntervalPoint u{c * di.x + s * di.y, c * di.y - s * di.x};
-      const detail::Interval distance = detail::squared_distance_to_boundary(u, region);
-      if (CGAL::certainly(distance < reach_squared_i)) return true;
-      if (CGAL::certainly(distance > reach_squared_i)) {
+      if (const std::optional<bool> near = detail::nearer_than(u, region, reach_squared_i)) {
+        if (*near) return true;
         if (const std::optional<bool> covered = detail::covered_by_parity(u, region)) return *covered;
       }
     }
@@ -73,7 +72,7 @@ NeighbourPairTest::NeighbourPairTest(const Scene& scene, const DecentralOptions&
   m.options = options;
   m.body = geom::body_frame(scene);
   m.reference = scene.reference;
-  const std::vector<Ring> triangles = detail::triangulate(m.body);
+  const std::vector<Ring> triangles = detail::merged_convex(detail::triangulate(m.body));
   std::vector<detail::BoundarySegment> segments;
   for (const Ring& a : triangles) {
     const detail::ConvexPiece pa = detail::to_kernel(a);

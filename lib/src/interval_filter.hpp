@@ -34,8 +34,10 @@ struct IntervalRegion {
   std::vector<std::pair<IntervalPoint, IntervalPoint>> separating;  ///< those with one covered side
 };
 
-/// Enclosure of the squared distance from p to the nearest boundary segment.
-Interval squared_distance_to_boundary(const IntervalPoint& p, const IntervalRegion& region);
+/// Whether the distance from p to the nearest boundary segment is certainly below (true) or
+/// certainly above (false) sqrt(bound); empty when uncertain. Stops at the first segment
+/// certainly nearer, so a near point costs a fraction of the full scan.
+std::optional<bool> nearer_than(const IntervalPoint& p, const IntervalRegion& region, const Interval& bound);
 
 /// Whether p, known to lie on no boundary segment, is in the covered region (ray to +x, parity of
 /// the separating segments it crosses); empty when an interval comparison is uncertain.

@@ -183,6 +183,7 @@ int run_crosscheck(CrosscheckArgs args) {
       line["decentral"] = r.decentral_closed ? "closed" : "open";
       line["exact"] = cagecheck::verdict_name(r.exact.verdict);
       line["seconds"] = r.exact.seconds;
+      line["decentral_seconds"] = r.decentral_seconds;
       line["arcs"] = r.exact.arcs;
       if (r.exact.verdict == cagecheck::Verdict::Undecided) line["reason"] = r.exact.reason;
       const char* kind = r.false_closure() ? "false-closure" : r.missed_closure() ? "missed-closure" : nullptr;

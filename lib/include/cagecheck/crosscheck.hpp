@@ -18,6 +18,7 @@ struct CrosscheckOptions {
 struct CrosscheckRecord {
   std::string name;
   bool decentral_closed = false;
+  double decentral_seconds = 0;  ///< the decentralized test's time (verify's is exact.seconds)
   VerifyReport exact;
   /// Disagreements: a closure claimed where the object escapes (dangerous), or a cage missed.
   bool false_closure() const { return decentral_closed && exact.verdict == Verdict::Escapes; }
