@@ -49,7 +49,6 @@ std::optional<Ring> eroded_triangle(const Ring& t, const Rational& epsilon) {
 SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
   const PolygonWithHoles body = geom::body_frame(scene);
   body_triangles_ = triangulate(body);
-  body_pieces_ = merged_convex(body_triangles_);
   for (const Obstacle& o : scene.obstacles) obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
   Rational max_squared = 0;
   for (const Point2& p : body.outer) max_squared = std::max(max_squared, Rational(p.x * p.x + p.y * p.y));
@@ -64,9 +63,15 @@ SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
   rounding_margin_ = Rational(std::ldexp(extent + far, -36));
 }
 
+const std::vector<Ring>& SliceBuilder::body_pieces() const {
+  // On first use: a verify that slides the object straight out builds no slice.
+  if (!body_pieces_) body_pieces_ = merged_convex(body_triangles_);
+  return *body_pieces_;
+}
+
 std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation,
                                                     const SliceModel& model) const {
-  const std::vector<ConvexPiece> reflected = reflected_rotated(body_pieces_, rotation);
+  const std::vector<ConvexPiece> reflected = reflected_rotated(body_pieces(), rotation);
   const bool outer = model.disc == DiscBound::Inscribed;
   std::vector<BoundarySegment> out;
   // Each C-obstacle (a set of regions with consistent labels) clipped on its own; where its
@@ -118,7 +123,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
     auto cached = shapes_.find(key);
     if (cached == shapes_.end()) {
-      cached = shapes_.emplace(key, RobotShape{robot_shape_boundary(reflected_rotated(body_pieces_, identity_rotation()),
+      cached = shapes_.emplace(key, RobotShape{robot_shape_boundary(reflected_rotated(body_pieces(), identity_rotation()),
                                                                     disc_polygon(radius, model.disc_vertices, model.disc)),
                                                std::nullopt})
                    .first;

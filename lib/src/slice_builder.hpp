@@ -55,7 +55,8 @@ class SliceBuilder {
  private:
   const Scene& scene_;
   std::vector<Ring> body_triangles_;  // object in its body frame, reference at the origin
-  std::vector<Ring> body_pieces_;     // the same, merged into fewer convex pieces (for sums)
+  mutable std::optional<std::vector<Ring>> body_pieces_;  // merged convex pieces, for sums
+  const std::vector<Ring>& body_pieces() const;
   std::vector<std::vector<Ring>> obstacle_triangles_;
   Rational rho_;
   Rational rounding_margin_;

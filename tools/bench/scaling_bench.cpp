@@ -34,7 +34,7 @@ struct Measurement {
 
 // verify in a child process: the verdict, arcs and seconds come back through a pipe, the peak
 // memory from wait4.
-Measurement measure(const Scene& scene, const VerifyOptions& options, double size) {
+Measurement measure_once(const Scene& scene, const VerifyOptions& options, double size) {
   int fd[2];
   if (pipe(fd) != 0) throw std::runtime_error("pipe failed");
   const pid_t child = fork();
@@ -61,6 +61,15 @@ Measurement measure(const Scene& scene, const VerifyOptions& options, double siz
   m.verdict = verdict;
   m.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
   return m;
+}
+
+// The run with the median time of three, each in its own process: one run on this machine
+// can take 40% longer than the next (its CPU speed varies), enough to bend a fitted exponent.
+Measurement measure(const Scene& scene, const VerifyOptions& options, double size) {
+  std::vector<Measurement> runs;
+  for (int k = 0; k < 3; ++k) runs.push_back(measure_once(scene, options, size));
+  std::sort(runs.begin(), runs.end(), [](const Measurement& a, const Measurement& b) { return a.seconds < b.seconds; });
+  return runs[1];
 }
 
 // Least-squares slope of log(y) against log(x).
@@ -180,8 +189,8 @@ int main(int argc, char** argv) {
     std::cerr << "arcs " << a << ": " << by_arcs.back().seconds << " s\n";
   }
   std::cout << "### Scaling\n\nRings of equal robots around a star-shaped object (`ring_scene` in "
-            << "`tools/bench/baseline_scenes.cpp`), certified verify with default options; each measurement in its "
-            << "own process (peak resident memory of that process, jemalloc).\n\n";
+            << "`tools/bench/baseline_scenes.cpp`), certified verify with default options; each measurement the median of three runs, each in its "
+            << "own process (seconds and peak resident memory of the median run, jemalloc).\n\n";
   std::cout << "Robots, around a 16-vertex star, on a ring that stays clear of the star (from 64 robots on, "
                "neighbouring robots overlap: every robot's C-obstacle meets nearly every other's):\n\n";
   table("robots", "robots", by_robots);
