@@ -43,7 +43,6 @@ TEST_CASE("rounded placements stay within the margin of the exact ones", "[round
   const SliceBuilder builder(scene);
   const SliceModel exact_model{DiscBound::Inscribed, Rational(1, 20), 16, {}, false};
   const ExactRotation rotation = rotation_near(0.7, 0.01);
-  const std::vector<BoundarySegment> exact = builder.segments(rotation, exact_model);
   const double margin = to_double(builder.rounding_margin());
   REQUIRE(margin > 0);
   // The same shape at theta = 0 about the origin, placed by RoundedShape and compared vertex by

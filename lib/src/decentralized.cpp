@@ -72,11 +72,11 @@ NeighbourPairTest::NeighbourPairTest(const Scene& scene, const DecentralOptions&
   m.options = options;
   m.body = geom::body_frame(scene);
   m.reference = scene.reference;
-  const std::vector<Ring> triangles = detail::merged_convex(detail::triangulate(m.body));
+  const std::vector<Ring> convex = detail::merged_convex(detail::triangulate(m.body));
   std::vector<detail::BoundarySegment> segments;
-  for (const Ring& a : triangles) {
+  for (const Ring& a : convex) {
     const detail::ConvexPiece pa = detail::to_kernel(a);
-    for (const Ring& b : triangles) {
+    for (const Ring& b : convex) {
       detail::ConvexPiece minus_b;
       for (const Point2& p : b) minus_b.push_back(detail::to_kernel(Point2{-p.x, -p.y}));
       detail::append_piece_boundary(detail::convex_sum(pa, minus_b), segments);

@@ -71,7 +71,6 @@ const std::vector<Ring>& SliceBuilder::body_pieces() const {
 
 std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation,
                                                     const SliceModel& model) const {
-  const std::vector<ConvexPiece> reflected = reflected_rotated(body_pieces(), rotation);
   const bool outer = model.disc == DiscBound::Inscribed;
   std::vector<BoundarySegment> out;
   // Each C-obstacle (a set of regions with consistent labels) clipped on its own; where its
@@ -87,6 +86,9 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
   };
   // Obstacles: eroded (outer) or dilated (inner) by epsilon, then summed with -R A.
   const int dilation_vertices = std::max(8, model.disc_vertices / 2);
+  // -R A, for the obstacles only (robot shapes are cached at theta = 0 and placed below).
+  const std::vector<ConvexPiece> reflected =
+      obstacle_triangles_.empty() ? std::vector<ConvexPiece>{} : reflected_rotated(body_pieces(), rotation);
   for (const auto& triangles : obstacle_triangles_) {
     std::vector<Ring> modelled;
     for (const Ring& t : triangles) {
@@ -108,16 +110,17 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     }
     append(boundary);
   }
-  // Robots: one shape per modelled radius, rotated exactly and translated to each centre
-  // (DESIGN.md section 3).
+  // Robots: one shape per modelled radius, placed at each centre with rounded vertices where the
+  // model allows it (rounded_shape.hpp), otherwise rotated exactly and translated (DESIGN.md
+  // section 3).
   const FT c = to_ft(rotation.cos);
   const FT sn = to_ft(rotation.sin);
   const bool identity = rotation.cos == 1 && rotation.sin == 0;
   auto turn = [&](const KPoint& p) { return KPoint(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()); };
   const bool rounded = model.rounded_robots && model.epsilon > 0;
   std::map<Rational, std::vector<BoundarySegment>> rotated_shape;
+  const Rational moved = rounded ? Rational(model.epsilon + rounding_margin_) : model.epsilon;
   for (const Robot& robot : scene_.robots) {
-    const Rational moved = rounded ? Rational(model.epsilon + rounding_margin_) : model.epsilon;
     const Rational radius = outer ? Rational(robot.radius - moved) : Rational(robot.radius + moved);
     if (radius <= 0) continue;  // shrunk away: no constraint in the outer set
     const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
