@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""Splits the holed family's study results by whether a robot stands in the object's hole.
+
+    cagecheck generate --family holed --seed 1 --count 10000 --out SCENES
+    python3 tools/study/robots_in_holes.py OUT_DIR SCENES
+
+OUT_DIR holds the chunks of tools/study/crosscheck_study.sh; SCENES the same scenes written by
+`generate` (file names holed-1-NNNNN.yaml). A robot is "in a hole" when its centre lies strictly
+inside one of the object's holes, decided exactly (the generator's numbers are read as fractions).
+Prints the confusion matrix of each group (docs/crosscheck.md, "Holed").
+
+The scene files are read with a pattern for the generator's own layout (one `[x, y]` list per
+hole line, one `{center: [x, y], radius: r}` per robot line) rather than a YAML library, so that
+the script needs nothing beyond Python.
+"""
+import glob
+import json
+import os
+import re
+import sys
+from collections import Counter
+from fractions import Fraction
+
+NUMBER = r'"?(-?[0-9./e+-]+)"?'
+PAIR = re.compile(r"\[\s*" + NUMBER + r"\s*,\s*" + NUMBER + r"\s*\]")
+CENTER = re.compile(r"center:\s*" + PAIR.pattern)
+
+
+def exact(text):
+    return Fraction(text)
+
+
+def inside(point, ring):
+    """Even-odd rule; a point on the boundary never occurs in generated scenes."""
+    x, y = point
+    crossings = False
+    for i in range(len(ring)):
+        (x1, y1), (x2, y2) = ring[i], ring[(i + 1) % len(ring)]
+        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
+            crossings = not crossings
+    return crossings
+
+
+def read_scene(path):
+    holes, centres, section = [], [], None
+    for line in open(path):
+        stripped = line.strip()
+        if not line.startswith(" "):
+            section = stripped.rstrip(":")
+        if section == "object" and stripped.startswith("- ["):
+            holes.append([(exact(a), exact(b)) for a, b in PAIR.findall(stripped)])
+        elif section == "robots":
+            match = CENTER.search(stripped)
+            if match:
+                centres.append((exact(match.group(1)), exact(match.group(2))))
+    return holes, centres
+
+
+def main(out, scenes):
+    results = {}
+    for path in glob.glob(os.path.join(out, "holed-*.jsonl")):
+        for line in open(path):
+            record = json.loads(line)
+            if "index" in record:
+                results[record["index"]] = (record["decentral"], record["exact"])
+    groups = Counter()
+    for index, verdicts in results.items():
+        holes, centres = read_scene(os.path.join(scenes, f"holed-1-{index:05d}.yaml"))
+        in_hole = any(inside(c, hole) for c in centres for hole in holes)
+        groups[(in_hole, verdicts)] += 1
+    print(f"{len(results)} holed scenes")
+    for in_hole in (False, True):
+        total = sum(n for (h, _), n in groups.items() if h == in_hole)
+        print(f"{'a robot in a hole' if in_hole else 'no robot in a hole'}: {total} scenes")
+        for decentral in ("closed", "open"):
+            row = "  ".join(f"{exact_verdict} {groups[(in_hole, (decentral, exact_verdict))]}"
+                            for exact_verdict in ("caged", "escapes", "undecided"))
+            print(f"  decentral_{decentral}  {row}")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])
