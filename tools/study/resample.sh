@@ -12,13 +12,19 @@ dir="${1:?usage: resample.sh OUT_DIR/disagreements/FAMILY}"
 shopt -s nullglob
 scenes=("$dir"/false-closure-*.yaml)
 [ ${#scenes[@]} -gt 0 ] || { echo "no false closures in $dir" >&2; exit 1; }
-verdict() { "$cagecheck" decentral "$@" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["verdict"])'; }
+verdict() {  # closed or open; anything else (exit 2, 64, 70) stops the script
+  local report status=0
+  report="$("$cagecheck" decentral "$@" --json)" || status=$?
+  [ "$status" -le 1 ] || { echo "cagecheck decentral $* failed (exit $status)" >&2; exit 1; }
+  python3 -c 'import json, sys; print(json.load(sys.stdin)["verdict"])' <<< "$report"
+}
 for variant in "--dtheta 0.1" "--variant min-width"; do
   closed=0
   opened=()
   for scene in "${scenes[@]}"; do
     # shellcheck disable=SC2086  # the variant is two words on purpose
-    if [ "$(verdict "$scene" $variant)" = closed ]; then closed=$((closed + 1)); else opened+=("$(basename "$scene")"); fi
+    answer="$(verdict "$scene" $variant)"  # a failed run ends the script (set -e)
+    if [ "$answer" = closed ]; then closed=$((closed + 1)); else opened+=("$(basename "$scene")"); fi
   done
   echo "$variant: ${#scenes[@]} false closures, $closed still closed${opened:+; open: ${opened[*]}}"
 done

@@ -2,12 +2,15 @@
 """Splits the holed family's study results by whether a robot stands in the object's hole.
 
     cagecheck generate --family holed --seed 1 --count 10000 --out SCENES
-    python3 tools/study/robots_in_holes.py OUT_DIR SCENES
+    python3 tools/study/robots_in_holes.py OUT_DIR SCENES [--pairs N]
 
 OUT_DIR holds the chunks of tools/study/crosscheck_study.sh; SCENES the same scenes written by
 `generate` (file names holed-1-NNNNN.yaml). A robot is "in a hole" when its centre lies strictly
 inside one of the object's holes, decided exactly (the generator's numbers are read as fractions).
-Prints the confusion matrix of each group (docs/crosscheck.md, "Holed").
+Prints the confusion matrix of each group (docs/crosscheck.md, "Holed"). With --pairs N it also
+runs `cagecheck decentral` (CAGECHECK, else build/tools/cagecheck) on the first N scenes with a
+robot in a hole and counts whether the two neighbour pairs of that robot, and the ring's other
+pairs, are closed.
 
 The scene files are read with a pattern for the generator's own layout (one `[x, y]` list per
 hole line, one `{center: [x, y], radius: r}` per robot line) rather than a YAML library, so that
@@ -17,6 +20,7 @@ import glob
 import json
 import os
 import re
+import subprocess
 import sys
 from collections import Counter
 from fractions import Fraction
@@ -56,6 +60,36 @@ def read_scene(path):
     return holes, centres
 
 
+def hole_robots(path):
+    holes, centres = read_scene(path)
+    return [i for i, c in enumerate(centres) if any(inside(c, hole) for hole in holes)]
+
+
+def count_pairs(scenes, limit):
+    here = os.path.dirname(os.path.abspath(__file__))
+    cagecheck = os.environ.get("CAGECHECK", os.path.join(here, "..", "..", "build", "tools", "cagecheck"))
+    groups, seen = Counter(), 0
+    for path in sorted(glob.glob(os.path.join(scenes, "holed-1-*.yaml"))):
+        inner = hole_robots(path)
+        if not inner:
+            continue
+        seen += 1
+        if seen > limit:
+            break
+        run = subprocess.run([cagecheck, "decentral", path, "--json"], capture_output=True, text=True)
+        if run.returncode not in (0, 1):  # 0 closed, 1 open (docs/cli.md)
+            sys.exit(f"{path}: cagecheck decentral failed: {run.stderr}")
+        report = json.loads(run.stdout)
+        touches = [r["robot"] in inner or r["successor"] in inner for r in report["robots"]]
+        own = all(r["pair_closed"] for r, t in zip(report["robots"], touches) if t)
+        ring = all(r["pair_closed"] for r, t in zip(report["robots"], touches) if not t)
+        groups[(own, ring, report["verdict"])] += 1
+    print(f"neighbour pairs in the first {min(seen, limit)} scenes with a robot in a hole:")
+    for (own, ring, verdict), n in sorted(groups.items()):
+        print(f"  its pairs {'closed' if own else 'open'}, ring's other pairs "
+              f"{'closed' if ring else 'open'}, test {verdict}: {n}")
+
+
 def main(out, scenes):
     results = {}
     for path in glob.glob(os.path.join(out, "holed-*.jsonl")):
@@ -65,8 +99,7 @@ def main(out, scenes):
                 results[record["index"]] = (record["decentral"], record["exact"])
     groups = Counter()
     for index, verdicts in results.items():
-        holes, centres = read_scene(os.path.join(scenes, f"holed-1-{index:05d}.yaml"))
-        in_hole = any(inside(c, hole) for c in centres for hole in holes)
+        in_hole = bool(hole_robots(os.path.join(scenes, f"holed-1-{index:05d}.yaml")))
         groups[(in_hole, verdicts)] += 1
     print(f"{len(results)} holed scenes")
     for in_hole in (False, True):
@@ -79,6 +112,10 @@ def main(out, scenes):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) == 3:
+        main(sys.argv[1], sys.argv[2])
+    elif len(sys.argv) == 5 and sys.argv[3] == "--pairs":
+        main(sys.argv[1], sys.argv[2])
+        count_pairs(sys.argv[2], int(sys.argv[4]))
+    else:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
