@@ -12,11 +12,14 @@ dir="${1:?usage: resample.sh OUT_DIR/disagreements/FAMILY}"
 shopt -s nullglob
 scenes=("$dir"/false-closure-*.yaml)
 [ ${#scenes[@]} -gt 0 ] || { echo "no false closures in $dir" >&2; exit 1; }
-verdict() {  # closed or open; anything else (exit 2, 64, 70) stops the script
-  local report status=0
-  report="$("$cagecheck" decentral "$@" --json)" || status=$?
-  [ "$status" -le 1 ] || { echo "cagecheck decentral $* failed (exit $status)" >&2; exit 1; }
-  python3 -c 'import json, sys; print(json.load(sys.stdin)["verdict"])' <<< "$report"
+verdict() {  # from the exit code (docs/cli.md): 0 closed, 1 open; anything else stops the script
+  local status=0
+  "$cagecheck" decentral "$@" > /dev/null || status=$?
+  case $status in
+    0) echo closed ;;
+    1) echo open ;;
+    *) echo "cagecheck decentral $* failed (exit $status)" >&2; exit 1 ;;
+  esac
 }
 for variant in "--dtheta 0.1" "--variant min-width"; do
   closed=0

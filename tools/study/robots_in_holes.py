@@ -16,7 +16,6 @@ The scene files are read with a pattern for the generator's own layout (one `[x,
 hole line, one `{center: [x, y], radius: r}` per robot line) rather than a YAML library, so that
 the script needs nothing beyond Python.
 """
-import glob
 import json
 import os
 import re
@@ -25,13 +24,11 @@ import sys
 from collections import Counter
 from fractions import Fraction
 
+from summarize import finished_chunks
+
 NUMBER = r'"?(-?[0-9./e+-]+)"?'
 PAIR = re.compile(r"\[\s*" + NUMBER + r"\s*,\s*" + NUMBER + r"\s*\]")
 CENTER = re.compile(r"center:\s*" + PAIR.pattern)
-
-
-def exact(text):
-    return Fraction(text)
 
 
 def inside(point, ring):
@@ -52,11 +49,11 @@ def read_scene(path):
         if not line.startswith(" "):
             section = stripped.rstrip(":")
         if section == "object" and stripped.startswith("- ["):
-            holes.append([(exact(a), exact(b)) for a, b in PAIR.findall(stripped)])
+            holes.append([(Fraction(a), Fraction(b)) for a, b in PAIR.findall(stripped)])
         elif section == "robots":
             match = CENTER.search(stripped)
             if match:
-                centres.append((exact(match.group(1)), exact(match.group(2))))
+                centres.append((Fraction(match.group(1)), Fraction(match.group(2))))
     return holes, centres
 
 
@@ -65,17 +62,18 @@ def hole_robots(path):
     return [i for i, c in enumerate(centres) if any(inside(c, hole) for hole in holes)]
 
 
-def count_pairs(scenes, limit):
+def scene_path(scenes, index):
+    return os.path.join(scenes, f"holed-1-{index:05d}.yaml")
+
+
+def count_pairs(scenes, inner_robots, limit):
+    """inner_robots: the robots in a hole of each scene, by index (from main)."""
     here = os.path.dirname(os.path.abspath(__file__))
     cagecheck = os.environ.get("CAGECHECK", os.path.join(here, "..", "..", "build", "tools", "cagecheck"))
-    groups, seen = Counter(), 0
-    for path in sorted(glob.glob(os.path.join(scenes, "holed-1-*.yaml"))):
-        inner = hole_robots(path)
-        if not inner:
-            continue
-        seen += 1
-        if seen > limit:
-            break
+    chosen = [index for index in sorted(inner_robots) if inner_robots[index]][:limit]
+    groups = Counter()
+    for index in chosen:
+        path, inner = scene_path(scenes, index), inner_robots[index]
         run = subprocess.run([cagecheck, "decentral", path, "--json"], capture_output=True, text=True)
         if run.returncode not in (0, 1):  # 0 closed, 1 open (docs/cli.md)
             sys.exit(f"{path}: cagecheck decentral failed: {run.stderr}")
@@ -84,23 +82,23 @@ def count_pairs(scenes, limit):
         own = all(r["pair_closed"] for r, t in zip(report["robots"], touches) if t)
         ring = all(r["pair_closed"] for r, t in zip(report["robots"], touches) if not t)
         groups[(own, ring, report["verdict"])] += 1
-    print(f"neighbour pairs in the first {min(seen, limit)} scenes with a robot in a hole:")
+    print(f"neighbour pairs in the first {len(chosen)} scenes with a robot in a hole:")
     for (own, ring, verdict), n in sorted(groups.items()):
         print(f"  its pairs {'closed' if own else 'open'}, ring's other pairs "
               f"{'closed' if ring else 'open'}, test {verdict}: {n}")
 
 
 def main(out, scenes):
+    """Prints the split matrix; returns the robots in a hole of each study scene, by index."""
     results = {}
-    for path in glob.glob(os.path.join(out, "holed-*.jsonl")):
-        for line in open(path):
+    for lines in finished_chunks(out).get("holed", []):
+        for line in lines[:-1]:  # the last line is the chunk's summary
             record = json.loads(line)
-            if "index" in record:
-                results[record["index"]] = (record["decentral"], record["exact"])
+            results[record["index"]] = (record["decentral"], record["exact"])
+    inner_robots = {index: hole_robots(scene_path(scenes, index)) for index in results}
     groups = Counter()
     for index, verdicts in results.items():
-        in_hole = bool(hole_robots(os.path.join(scenes, f"holed-1-{index:05d}.yaml")))
-        groups[(in_hole, verdicts)] += 1
+        groups[(bool(inner_robots[index]), verdicts)] += 1
     print(f"{len(results)} holed scenes")
     for in_hole in (False, True):
         total = sum(n for (h, _), n in groups.items() if h == in_hole)
@@ -109,13 +107,13 @@ def main(out, scenes):
             row = "  ".join(f"{exact_verdict} {groups[(in_hole, (decentral, exact_verdict))]}"
                             for exact_verdict in ("caged", "escapes", "undecided"))
             print(f"  decentral_{decentral}  {row}")
+    return inner_robots
 
 
 if __name__ == "__main__":
     if len(sys.argv) == 3:
         main(sys.argv[1], sys.argv[2])
     elif len(sys.argv) == 5 and sys.argv[3] == "--pairs":
-        main(sys.argv[1], sys.argv[2])
-        count_pairs(sys.argv[2], int(sys.argv[4]))
+        count_pairs(sys.argv[2], main(sys.argv[1], sys.argv[2]), int(sys.argv[4]))
     else:
         sys.exit(__doc__)

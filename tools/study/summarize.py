@@ -13,7 +13,8 @@ import sys
 from collections import defaultdict
 
 
-def main(out):
+def finished_chunks(out):
+    """The JSON lines of every finished chunk (one ending in its summary), by family."""
     families = defaultdict(list)
     for path in glob.glob(os.path.join(out, "*-*.jsonl")):
         family = os.path.basename(path).rsplit("-", 1)[0]
@@ -21,6 +22,11 @@ def main(out):
         if not lines or '"summary"' not in lines[-1]:
             continue
         families[family].append(lines)
+    return families
+
+
+def main(out):
+    families = finished_chunks(out)
     for family in sorted(families):
         matrix = defaultdict(int)
         seconds, disagreements, scenes, chunks = [], [], 0, 0
