@@ -114,6 +114,25 @@ TEST_CASE("a disagreement shrinks to the robots that matter", "[crosscheck][shri
   CHECK(crosscheck_scene(small.scene, options).missed_closure());
 }
 
+TEST_CASE("a disagreement shrinks to the walls that matter", "[crosscheck][shrink]") {
+  // Two robots and two walls cage the pentagon, and the test cannot see the walls; a third wall
+  // far away changes neither verdict, so shrinking removes it and keeps the two that make the cage.
+  const std::string file = "/crosscheck/missed-closure-obstacles-seed1-89.yaml";
+  Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) + file);
+  REQUIRE(scene.obstacles.size() == 2);
+  const Ring far_wall{Point2{Rational(20), Rational(20)}, Point2{Rational(21), Rational(20)},
+                      Point2{Rational(21), Rational(21)}, Point2{Rational(20), Rational(21)}};
+  scene.obstacles.insert(scene.obstacles.begin(), Obstacle{far_wall});
+  CrosscheckOptions options;
+  options.verify.time_limit = 60;
+  const ShrunkDisagreement small = shrink_disagreement(scene, options);
+  CHECK(small.record.missed_closure());
+  CHECK(small.scene.robots.size() == 2);
+  REQUIRE(small.scene.obstacles.size() == 2);
+  CHECK(small.scene.obstacles[0].vertices.front().x < Rational(20));
+  CHECK(small.scene.obstacles[1].vertices.front().x < Rational(20));
+}
+
 TEST_CASE("the interval filter decides every sample as rationals alone do", "[decentral][filter]") {
   // The filter only skips the rational computation where certified enclosures are clear, so
   // every robot's open orientations must come out identical, on every family (holed and

@@ -4,8 +4,8 @@
 # (128 arcs), in which the object may turn a full circle and its reference point moves at most
 # 1.51. With the walls removed the object slides straight out. From the study
 # (docs/crosscheck.md, "Obstacles"): cagecheck crosscheck --generate obstacles --seed 1, scene 89,
-# shrunk from 4 robots to 2 (all 5 vertices are needed; the shrinker keeps walls, but without
-# either wall the object slides straight out).
+# shrunk from 4 robots to 2 (all 5 vertices are needed; the study's shrinker kept walls, but
+# without either wall the object slides straight out).
 version: 1
 name: "obstacles seed 1 #89 (shrunk)"
 expected_verdict: caged

@@ -80,6 +80,18 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecor
         ++i;
       }
     }
+    // Walls next: the decentralized test never sees them (DESIGN.md section 5), so a wall that
+    // the disagreement does not need is only clutter in the saved scene.
+    for (std::size_t i = 0; i < best.obstacles.size() && checks < max_checks;) {
+      Scene candidate = best;
+      candidate.obstacles.erase(candidate.obstacles.begin() + static_cast<long>(i));
+      if (still(candidate)) {
+        best = std::move(candidate);
+        progress = true;
+      } else {
+        ++i;
+      }
+    }
     for (std::size_t i = 0; i < best.object.outer.size() && best.object.outer.size() > 3 && checks < max_checks;) {
       Scene candidate = best;
       candidate.object.outer.erase(candidate.object.outer.begin() + static_cast<long>(i));
