@@ -68,45 +68,38 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecor
     return true;
   };
   bool progress = true;
+  // Removes the elements of one of the scene's lists, first to last, while the disagreement
+  // stays and at least `keep` are left; `valid` rejects candidates that are no longer a scene.
+  auto remove_while_still = [&](auto list_of, std::size_t keep, auto valid) {
+    for (std::size_t i = 0;
+         i < list_of(best).size() && list_of(best).size() > keep && checks < max_checks;) {
+      Scene candidate = best;
+      auto& list = list_of(candidate);
+      list.erase(list.begin() + static_cast<long>(i));
+      if (valid(candidate) && still(candidate)) {
+        best = std::move(candidate);
+        progress = true;
+      } else {
+        ++i;
+      }
+    }
+  };
+  auto any_scene = [](const Scene&) { return true; };
+  auto simple_object = [](const Scene& candidate) {
+    bool valid = !geom::ring_defect(candidate.object.outer);
+    for (const Ring& h : candidate.object.holes) {
+      valid = valid && !geom::rings_touch(h, candidate.object.outer) &&
+              geom::side_of_ring(h.front(), candidate.object.outer) == geom::Side::Inside;
+    }
+    return valid;
+  };
   while (progress && checks < max_checks) {
     progress = false;
-    for (std::size_t i = 0; i < best.robots.size() && checks < max_checks;) {
-      Scene candidate = best;
-      candidate.robots.erase(candidate.robots.begin() + static_cast<long>(i));
-      if (candidate.robots.size() >= 2 && still(candidate)) {
-        best = std::move(candidate);
-        progress = true;
-      } else {
-        ++i;
-      }
-    }
+    remove_while_still([](Scene& s) -> auto& { return s.robots; }, 2, any_scene);
     // Walls next: the decentralized test never sees them (DESIGN.md section 5), so a wall that
     // the disagreement does not need is only clutter in the saved scene.
-    for (std::size_t i = 0; i < best.obstacles.size() && checks < max_checks;) {
-      Scene candidate = best;
-      candidate.obstacles.erase(candidate.obstacles.begin() + static_cast<long>(i));
-      if (still(candidate)) {
-        best = std::move(candidate);
-        progress = true;
-      } else {
-        ++i;
-      }
-    }
-    for (std::size_t i = 0; i < best.object.outer.size() && best.object.outer.size() > 3 && checks < max_checks;) {
-      Scene candidate = best;
-      candidate.object.outer.erase(candidate.object.outer.begin() + static_cast<long>(i));
-      bool valid = !geom::ring_defect(candidate.object.outer);
-      for (const Ring& h : candidate.object.holes) {
-        valid = valid && !geom::rings_touch(h, candidate.object.outer) &&
-                geom::side_of_ring(h.front(), candidate.object.outer) == geom::Side::Inside;
-      }
-      if (valid && still(candidate)) {
-        best = std::move(candidate);
-        progress = true;
-      } else {
-        ++i;
-      }
-    }
+    remove_while_still([](Scene& s) -> auto& { return s.obstacles; }, 0, any_scene);
+    remove_while_still([](Scene& s) -> auto& { return s.object.outer; }, 3, simple_object);
   }
   best.name = scene.name.empty() ? "shrunk" : scene.name + " (shrunk)";
   best_record.name = best.name;

@@ -24,7 +24,7 @@ import sys
 from collections import Counter
 from fractions import Fraction
 
-from summarize import finished_chunks
+from summarize import cagecheck_binary, finished_chunks
 
 NUMBER = r'"?(-?[0-9./e+-]+)"?'
 PAIR = re.compile(r"\[\s*" + NUMBER + r"\s*,\s*" + NUMBER + r"\s*\]")
@@ -68,8 +68,7 @@ def scene_path(scenes, index):
 
 def count_pairs(scenes, inner_robots, limit):
     """inner_robots: the robots in a hole of each scene, by index (from main)."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    cagecheck = os.environ.get("CAGECHECK", os.path.join(here, "..", "..", "build", "tools", "cagecheck"))
+    cagecheck = cagecheck_binary()
     chosen = [index for index in sorted(inner_robots) if inner_robots[index]][:limit]
     groups = Counter()
     for index in chosen:

@@ -13,6 +13,12 @@ import sys
 from collections import defaultdict
 
 
+def cagecheck_binary():
+    """The CLI the study scripts run: CAGECHECK if set, else this checkout's build."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    return os.environ.get("CAGECHECK", os.path.join(here, "..", "..", "build", "tools", "cagecheck"))
+
+
 def finished_chunks(out):
     """The JSON lines of every finished chunk (one ending in its summary), by family."""
     families = defaultdict(list)

@@ -31,15 +31,16 @@ import tempfile
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 
-from summarize import finished_chunks
+from summarize import cagecheck_binary, finished_chunks
 
 VERDICTS = {0: "caged", 1: "escapes", 3: "undecided", 4: "immobilized"}  # exit codes, docs/cli.md
 
 
-def robots_alone(path, directory):
-    """The scene's text without its obstacles block (and without the now wrong expectation)."""
+def robots_alone(path, lines, directory):
+    """The scene (its lines) without its obstacles block (and without the now wrong expectation),
+    written to a file of the same name in directory."""
     kept, section = [], None
-    for line in open(path):
+    for line in lines:
         if not line.startswith(" "):
             section = line.split(":", 1)[0]
         if section not in ("obstacles", "expected_verdict"):
@@ -50,10 +51,10 @@ def robots_alone(path, directory):
     return out
 
 
-def team(path):
-    """(robots, walls) of a generated scene: one line per robot and per wall."""
+def team(lines):
+    """(robots, walls) of a generated scene (its lines): one line per robot and per wall."""
     robots, walls, section = 0, 0, None
-    for line in open(path):
+    for line in lines:
         if not line.startswith(" "):
             section = line.split(":", 1)[0]
         robots += section == "robots" and line.startswith("  - {center")
@@ -70,8 +71,7 @@ def verify(cagecheck, path):
 
 
 def main(out, scenes, jobs):
-    here = os.path.dirname(os.path.abspath(__file__))
-    cagecheck = os.environ.get("CAGECHECK", os.path.join(here, "..", "..", "build", "tools", "cagecheck"))
+    cagecheck = cagecheck_binary()
     caged = []  # (index, decentralized verdict) of every scene the study found caged
     for lines in finished_chunks(out).get("obstacles", []):
         for line in lines[:-1]:
@@ -79,15 +79,16 @@ def main(out, scenes, jobs):
             if record.get("exact") == "caged":
                 caged.append((record["index"], record["decentral"]))
     caged.sort()
-    scene = {index: os.path.join(scenes, f"obstacles-1-{index:05d}.yaml") for index, _ in caged}
-    teams = Counter((team(scene[index]), decentral) for index, decentral in caged)
+    path = {index: os.path.join(scenes, f"obstacles-1-{index:05d}.yaml") for index, _ in caged}
+    lines = {index: open(path[index]).readlines() for index, _ in caged}
+    teams = Counter((team(lines[index]), decentral) for index, decentral in caged)
     print("caged scenes (missed closures) by robots and walls:")
     for size in sorted({size for size, _ in teams}):
         both = teams[(size, "closed")] + teams[(size, "open")]
         walls = f"{size[1]} wall" + ("s" if size[1] != 1 else "")
         print(f"  {size[0]} robots, {walls}: {both} ({teams[(size, 'open')]})")
     with tempfile.TemporaryDirectory() as directory:
-        paths = [robots_alone(scene[index], directory) for index, _ in caged]
+        paths = [robots_alone(path[index], lines[index], directory) for index, _ in caged]
         with ThreadPoolExecutor(max_workers=jobs) as pool:
             alone = list(pool.map(lambda p: verify(cagecheck, p), paths))
     table = Counter((decentral, verdict) for (_, decentral), verdict in zip(caged, alone))

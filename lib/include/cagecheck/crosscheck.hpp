@@ -33,7 +33,8 @@ CrosscheckRecord crosscheck_scene(const Scene& scene, const CrosscheckOptions& o
 /// time (greedily, first to last, repeated until nothing more can go) as long as the scene still
 /// disagrees the same way (false closure stays false closure, missed stays missed; exact
 /// verdicts recomputed by verify each time). Removing a vertex is tried only where the polygon
-/// stays simple with nonzero area. `max_checks` bounds the work. Returns the input when it does not disagree.
+/// stays simple with nonzero area. `max_checks` bounds the work. Returns the input when it does
+/// not disagree.
 struct ShrunkDisagreement {
   Scene scene;
   CrosscheckRecord record;  ///< both answers for `scene` (from the last accepted check)
