@@ -6,6 +6,7 @@ add_library(cagecheck
   src/disc_polygon.cpp
   src/penetration.cpp
   src/exact_bounds.cpp
+  src/eroded_triangle.cpp
   src/tiling_check.cpp
   src/immobility.cpp
   src/witness_validator.cpp

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <tuple>
 #include <stdexcept>
 
 namespace cagecheck {
@@ -154,10 +155,144 @@ void add_ring(Scene& scene, Stream& rng, int n, double width, double reach, bool
   }
 }
 
+// Regular k-gon of circumradius r about (cx, cy), first corner at angle `phase`.
+Shape regular_polygon(int k, double r, double phase, double cx = 0, double cy = 0) {
+  Shape s;
+  for (int i = 0; i < k; ++i) s.emplace_back(cx + r * std::cos(phase + 2 * M_PI * i / k), cy + r * std::sin(phase + 2 * M_PI * i / k));
+  return s;
+}
+
+Shape rectangle(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+// Two robots beyond `reach` of the origin, at random angles: they block nothing the scene's
+// obstacles do not already block (the family is about thin obstacles; two keep every scene
+// usable by the decentralized test).
+void add_far_robots(Scene& scene, Stream& rng, double reach) {
+  for (int k = 0; k < 2; ++k) {
+    const double r = rng.uniform(0.2, 0.5);
+    const double a = rng.uniform(0, 2 * M_PI), d = reach + r + rng.uniform(0.2, 1.0);
+    scene.robots.push_back(Robot{Point2{exact4(d * std::cos(a)), exact4(d * std::sin(a))}, exact4(r)});
+  }
+}
+
+// The `thin` family (issue 18): obstacles thinner than the epsilon of coarse arcs, where an
+// outer model that erodes them wrongly blocks real free space.
+// - keyhole: a square plate with a square cavity and a channel from it to the plate's edge,
+//   around a fixed bar across the cavity; the plate spins about the bar when the bar's
+//   circumradius is below the cavity's half-width, and slides off it when the bar is thinner
+//   than the channel;
+// - peg: a plate with a regular polygonal hole around a fixed regular polygonal peg, and a
+//   threshold: turning about the peg moves the reference point, which may lie off the hole;
+// - bars: a convex object among two to four robots and one to three thin bars.
+Scene thin_scene(Stream& rng, Scene scene) {
+  const int kind = rng.integer(0, 2);
+  if (kind == 0) {
+    const double plate = rng.uniform(2, 4), h = rng.uniform(0.6, 1.2), w = rng.uniform(0.08, 0.4);
+    const double t = rng.uniform(0.02, 0.3), half = rng.uniform(0.55, 0.98) * h;
+    // The whole keyhole turned by a random angle, so that its edges are not axis-parallel.
+    const double turn = rng.uniform(0, 2 * M_PI), c = std::cos(turn), sn = std::sin(turn);
+    auto turned = [&](Shape shape) {
+      for (auto& [x, y] : shape) std::tie(x, y) = std::make_pair(c * x - sn * y, sn * x + c * y);
+      return shape;
+    };
+    scene.object.outer = to_ring(turned({{-plate, -plate}, {plate, -plate}, {plate, plate}, {w / 2, plate}, {w / 2, h},
+                                         {h, h}, {h, -h}, {-h, -h}, {-h, h}, {-w / 2, h}, {-w / 2, plate}, {-plate, plate}}));
+    const double dx = rng.uniform(-0.5, 0.5) * (h - half), dy = rng.uniform(-0.5, 0.5) * (h - t / 2);
+    scene.obstacles.push_back(Obstacle{to_ring(turned(rectangle(dx - half, dy - t / 2, dx + half, dy + t / 2)))});
+    scene.reference = Point2{0, 0};
+    add_far_robots(scene, rng, plate * std::sqrt(2.0) + h);
+    scene.name += " keyhole";
+  } else if (kind == 1) {
+    const double plate = rng.uniform(2, 6);
+    const int k = rng.integer(3, 6), m = rng.integer(3, 6);
+    const double hole = rng.uniform(0.8, 1.5), inradius = hole * std::cos(M_PI / k);
+    double peg = rng.uniform(0.5, 1.05) * inradius;
+    const double hole_phase = rng.uniform(0, 2 * M_PI), peg_phase = rng.uniform(0, 2 * M_PI);
+    scene.object.outer = to_ring(rectangle(-plate, -plate, plate, plate));
+    scene.object.holes.push_back(geom::oriented(to_ring(regular_polygon(k, hole, hole_phase)), false));
+    // The peg must lie in the hole at the pose: shrink it until it does (checked exactly).
+    const std::vector<Ring> plate_triangles = detail::triangulate(scene.object);
+    for (int attempt = 0;; ++attempt) {
+      const Ring ring = to_ring(regular_polygon(m, peg, peg_phase));
+      const std::vector<std::vector<Ring>> peg_triangles{detail::triangulate({ring, {}})};
+      Scene probe = scene;
+      probe.obstacles = {Obstacle{ring}};
+      probe.robots.clear();
+      if (detail::penetrations_at(probe, plate_triangles, peg_triangles, identity_rotation(), Point2{0, 0}).empty()) {
+        scene.obstacles.push_back(Obstacle{ring});
+        break;
+      }
+      if (attempt == 50) throw std::logic_error("generate_scene: could not fit the peg in the hole");
+      peg *= 0.95;
+    }
+    const double a = rng.uniform(0, 2 * M_PI), off = rng.uniform(0, 1.5);
+    scene.reference = Point2{exact4(off * std::cos(a)), exact4(off * std::sin(a))};
+    scene.threshold = exact4(rng.uniform(0.2, 2.5));
+    add_far_robots(scene, rng, plate * std::sqrt(2.0) + off);
+    scene.name += " peg";
+  } else {
+    Shape shape = convex_shape(rng);
+    const double scale = rng.uniform(0.8, 1.5);
+    for (auto& [x, y] : shape) {
+      x *= scale;
+      y *= scale;
+    }
+    scene.object.outer = to_ring(shape);
+    scene.reference = geom::area_centroid(scene.object);
+    const auto [width, radius] = width_and_radius(shape);
+    add_ring(scene, rng, rng.integer(2, 4), width, radius, false);
+    const int bars = rng.integer(1, 3);
+    for (int b = 0; b < bars; ++b) {
+      const double a = rng.uniform(0, 2 * M_PI), d = radius + rng.uniform(0.02, 0.4);
+      const double len = rng.uniform(0.5, 2.5), thick = rng.uniform(0.005, 0.06);
+      const double cx = d * std::cos(a), cy = d * std::sin(a), ux = -std::sin(a), uy = std::cos(a);
+      const double nx = std::cos(a), ny = std::sin(a);
+      scene.obstacles.push_back(Obstacle{to_ring({{cx - ux * len / 2, cy - uy * len / 2},
+                                                  {cx + ux * len / 2, cy + uy * len / 2},
+                                                  {cx + ux * len / 2 + nx * thick, cy + uy * len / 2 + ny * thick},
+                                                  {cx - ux * len / 2 + nx * thick, cy - uy * len / 2 + ny * thick}})});
+    }
+    scene.name += " bars";
+  }
+  scene.reference_given = true;
+  return scene;
+}
+
+// Vet exactly: push anything the object overlaps outwards until nothing is overlapped (a robot
+// at the origin, in a hole, is halved instead).
+Scene vetted(Scene scene) {
+  const PolygonWithHoles body = geom::body_frame(scene);
+  const std::vector<Ring> body_triangles = detail::triangulate(body);
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    std::vector<std::vector<Ring>> obstacle_triangles;
+    for (const Obstacle& o : scene.obstacles) obstacle_triangles.push_back(detail::triangulate({o.vertices, {}}));
+    const auto hits = detail::penetrations_at(scene, body_triangles, obstacle_triangles, identity_rotation(), scene.reference);
+    if (hits.empty()) return scene;
+    for (const Penetration& p : hits) {
+      const std::size_t i = std::stoul(p.element.substr(p.element.find('[') + 1));
+      const Rational grow(11, 10);
+      if (p.element.rfind("robots", 0) == 0) {
+        Robot& r = scene.robots[i];
+        if (r.center == Point2{0, 0}) {
+          r.radius /= 2;  // the robot in the hole: make it smaller
+        } else {
+          r.center = Point2{scene.reference.x + grow * (r.center.x - scene.reference.x),
+                            scene.reference.y + grow * (r.center.y - scene.reference.y)};
+        }
+      } else {
+        for (Point2& v : scene.obstacles[i].vertices) {
+          v = Point2{scene.reference.x + grow * (v.x - scene.reference.x), scene.reference.y + grow * (v.y - scene.reference.y)};
+        }
+      }
+    }
+  }
+  throw std::logic_error("generate_scene: could not place the robots clear of the object");
+}
+
 }  // namespace
 
 const std::vector<std::string>& generator_families() {
-  static const std::vector<std::string> families{"ring", "star", "nonconvex", "holed", "mixed", "obstacles"};
+  static const std::vector<std::string> families{"ring", "star", "nonconvex", "holed", "mixed", "obstacles", "thin"};
   return families;
 }
 
@@ -168,6 +303,7 @@ Scene generate_scene(const std::string& family, std::uint64_t seed, std::uint64_
   Stream rng(seed, index, static_cast<std::uint64_t>(f - families.begin()));
   Scene scene;
   scene.name = family + " seed " + std::to_string(seed) + " #" + std::to_string(index);
+  if (family == "thin") return vetted(thin_scene(rng, std::move(scene)));
   Shape shape = family == "star" ? star_shape(rng) : family == "nonconvex" ? nonconvex_shape(rng) : convex_shape(rng);
   // A holed object needs room for its hole about the origin: redraw thin convex shapes.
   while (family == "holed" && inradius(shape) < 0.4) shape = convex_shape(rng);
@@ -207,33 +343,7 @@ Scene generate_scene(const std::string& family, std::uint64_t seed, std::uint64_
       scene.obstacles.push_back(Obstacle{to_ring(wall)});
     }
   }
-  // Vet exactly: push anything the object overlaps outwards until nothing is overlapped.
-  const PolygonWithHoles body = geom::body_frame(scene);
-  const std::vector<Ring> body_triangles = detail::triangulate(body);
-  for (int attempt = 0; attempt < 50; ++attempt) {
-    std::vector<std::vector<Ring>> obstacle_triangles;
-    for (const Obstacle& o : scene.obstacles) obstacle_triangles.push_back(detail::triangulate({o.vertices, {}}));
-    const auto hits = detail::penetrations_at(scene, body_triangles, obstacle_triangles, identity_rotation(), scene.reference);
-    if (hits.empty()) return scene;
-    for (const Penetration& p : hits) {
-      const std::size_t i = std::stoul(p.element.substr(p.element.find('[') + 1));
-      const Rational grow(11, 10);
-      if (p.element.rfind("robots", 0) == 0) {
-        Robot& r = scene.robots[i];
-        if (r.center == Point2{0, 0}) {
-          r.radius /= 2;  // the robot in the hole: make it smaller
-        } else {
-          r.center = Point2{scene.reference.x + grow * (r.center.x - scene.reference.x),
-                            scene.reference.y + grow * (r.center.y - scene.reference.y)};
-        }
-      } else {
-        for (Point2& v : scene.obstacles[i].vertices) {
-          v = Point2{scene.reference.x + grow * (v.x - scene.reference.x), scene.reference.y + grow * (v.y - scene.reference.y)};
-        }
-      }
-    }
-  }
-  throw std::logic_error("generate_scene: could not place the robots clear of the object");
+  return vetted(std::move(scene));
 }
 
 Scene hexagon_ring_scene(int robots, double gap_ratio) {

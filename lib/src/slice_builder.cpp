@@ -1,6 +1,7 @@
 #include "slice_builder.hpp"
 
 #include "cobstacle.hpp"
+#include "eroded_triangle.hpp"
 #include "exact_bounds.hpp"
 #include "ring_geometry.hpp"
 
@@ -8,44 +9,6 @@
 #include <map>
 
 namespace cagecheck::detail {
-namespace {
-
-// Triangle t (counter-clockwise) with each edge line moved inward by at least `epsilon`: a
-// subset of t eroded by the epsilon-disc. Empty when the offset lines no longer enclose a
-// triangle. Each edge normal's length is bounded above by a rational, so the moved line is at
-// least epsilon inside (moving farther only shrinks the result, which keeps it a subset).
-std::optional<Ring> eroded_triangle(const Ring& t, const Rational& epsilon) {
-  if (epsilon == 0) return t;
-  // Line i through t[i], t[i+1]: a_i x + b_i y <= c_i describes the interior side.
-  struct Line { Rational a, b, c; };
-  std::array<Line, 3> lines;
-  for (int i = 0; i < 3; ++i) {
-    const Point2& p = t[i];
-    const Point2& q = t[(i + 1) % 3];
-    // Interior on the left of p -> q: outward normal (dy, -dx).
-    const Rational a = q.y - p.y;
-    const Rational b = p.x - q.x;
-    const Rational c = a * p.x + b * p.y;
-    lines[i] = Line{a, b, c - epsilon * sqrt_upper(a * a + b * b)};
-  }
-  Ring out;
-  for (int i = 0; i < 3; ++i) {
-    // Vertex i of the result: lines i-1 and i.
-    const Line& l1 = lines[(i + 2) % 3];
-    const Line& l2 = lines[i];
-    const Rational det = l1.a * l2.b - l1.b * l2.a;
-    if (det == 0) return std::nullopt;
-    out.push_back(Point2{(l1.c * l2.b - l1.b * l2.c) / det, (l1.a * l2.c - l1.c * l2.a) / det});
-  }
-  // The moved lines enclose a triangle iff it keeps the original orientation.
-  const Rational twice_area = (out[1].x - out[0].x) * (out[2].y - out[0].y) -
-                              (out[1].y - out[0].y) * (out[2].x - out[0].x);
-  if (twice_area <= 0) return std::nullopt;
-  return out;
-}
-
-}  // namespace
-
 SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
   const PolygonWithHoles body = geom::body_frame(scene);
   body_triangles_ = triangulate(body);

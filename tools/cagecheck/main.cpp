@@ -355,7 +355,7 @@ int main(int argc, char** argv) {
   CLI::App* generate_cmd = app.add_subcommand("generate", "Write seeded, reproducible scenes of a family (docs/generator.md)");
   std::vector<std::string> family_names = cagecheck::generator_families();
   family_names.push_back("all");
-  generate_cmd->add_option("--family", generate_family, "ring, star, nonconvex, holed, mixed, obstacles, or all")
+  generate_cmd->add_option("--family", generate_family, "ring, star, nonconvex, holed, mixed, obstacles, thin, or all")
       ->required()
       ->check(CLI::IsMember(family_names));
   generate_cmd->add_option("--seed", generate_seed, "Random seed")->capture_default_str();

@@ -11,7 +11,9 @@ namespace cagecheck {
 
 /// The families: `ring` (convex object, equal robots), `star` (star-shaped object), `nonconvex`
 /// (L, C and comb shapes), `holed` (objects with a hole, sometimes a robot inside it), `mixed`
-/// (mixed radii), `obstacles` (fewer robots and walls).
+/// (mixed radii), `obstacles` (fewer robots and walls), `thin` (thin obstacles: a plate with a
+/// cavity and channel around a fixed bar, a plate with a hole around a fixed peg and a threshold,
+/// or a convex object among few robots and thin bars).
 const std::vector<std::string>& generator_families();
 
 /// Scene number `index` of `family` for `seed`: the same arguments give the same scene on every
