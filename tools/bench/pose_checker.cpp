@@ -41,7 +41,7 @@ bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& e) 
 
 }  // namespace
 
-PoseChecker::PoseChecker(const Scene& scene) : reference_(d(scene.reference)) {
+PoseChecker::PoseChecker(const Scene& scene, double clearance) : reference_(d(scene.reference)), clearance_(clearance) {
   auto body = [&](const Ring& ring) {
     std::vector<Vec2> out;
     for (const Point2& p : ring) {
@@ -74,12 +74,12 @@ bool PoseChecker::free(double x, double y, double theta) const {
   // Robots in the object's body frame: q = R(-theta) (centre - (x, y)).
   for (const auto& [centre, r] : robots_) {
     const double dx = centre.x - x, dy = centre.y - y;
-    if (std::hypot(dx, dy) > rho_ + r) continue;
+    if (std::hypot(dx, dy) > rho_ + r + clearance_) continue;
     const Vec2 q{c * dx + s * dy, -s * dx + c * dy};
     if (inside(q, object_)) return false;
     for (const auto& ring : object_) {
       for (std::size_t i = 0; i < ring.size(); ++i) {
-        if (segment_distance(q, ring[i], ring[(i + 1) % ring.size()]) < r) return false;
+        if (segment_distance(q, ring[i], ring[(i + 1) % ring.size()]) < r + clearance_) return false;
       }
     }
   }
@@ -95,7 +95,15 @@ bool PoseChecker::free(double x, double y, double theta) const {
     for (const auto& ring : placed) {
       for (std::size_t i = 0; i < ring.size(); ++i) {
         for (std::size_t j = 0; j < o.size(); ++j) {
-          if (segments_cross(ring[i], ring[(i + 1) % ring.size()], o[j], o[(j + 1) % o.size()])) return false;
+          const Vec2& a = ring[i];
+          const Vec2& b = ring[(i + 1) % ring.size()];
+          const Vec2& c = o[j];
+          const Vec2& e = o[(j + 1) % o.size()];
+          if (segments_cross(a, b, c, e)) return false;
+          if (clearance_ > 0 && std::min({segment_distance(a, c, e), segment_distance(b, c, e), segment_distance(c, a, b),
+                                          segment_distance(e, a, b)}) < clearance_) {
+            return false;
+          }
         }
       }
     }

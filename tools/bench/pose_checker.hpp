@@ -17,11 +17,13 @@ struct Vec2 {
 
 class PoseChecker {
  public:
-  explicit PoseChecker(const Scene& scene);
+  /// `clearance` >= 0: poses closer than this to a robot or obstacle count as blocked, so that a
+  /// path planned with it can become a witness the exact validator accepts (rrt_witness.hpp).
+  explicit PoseChecker(const Scene& scene, double clearance = 0);
 
   /// The object with its reference point at (x, y), turned by theta about it: interiors of the
   /// object and of every robot and obstacle are disjoint (touching counts as free, within
-  /// rounding).
+  /// rounding), and with a clearance, farther apart than it.
   bool free(double x, double y, double theta) const;
 
   Vec2 start() const { return reference_; }
@@ -41,6 +43,7 @@ class PoseChecker {
   double rho_ = 0;
   double clutter_ = 0;
   double escape_ = 0;
+  double clearance_ = 0;
 };
 
 }  // namespace cagecheck::bench

@@ -78,6 +78,17 @@ RrtResult rrt_connect_escape(const PoseChecker& checker, double budget, std::uin
   RrtResult out;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out.found = status == ob::PlannerStatus::EXACT_SOLUTION;
+  if (out.found) {
+    // The states as OMPL found them (its SE(2) motions turn along the shorter way: unwrap).
+    const og::PathGeometric& path = setup.getSolutionPath();
+    double previous = 0;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+      const auto* p = path.getState(i)->as<ob::SE2StateSpace::StateType>();
+      const double theta = i == 0 ? p->getYaw() : previous + std::remainder(p->getYaw() - previous, 2 * M_PI);
+      out.path.push_back(PlannedPose{p->getX(), p->getY(), theta});
+      previous = theta;
+    }
+  }
   return out;
 }
 

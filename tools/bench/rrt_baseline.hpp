@@ -6,12 +6,21 @@
 #include "pose_checker.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace cagecheck::bench {
+
+/// One state of a planned path: the reference point's position and the object's angle.
+struct PlannedPose {
+  double x = 0;
+  double y = 0;
+  double theta = 0;
+};
 
 struct RrtResult {
   bool found = false;  ///< a path to a pose beyond the escape radius, within the budget
   double seconds = 0;  ///< time to the first path, or the budget spent
+  std::vector<PlannedPose> path;  ///< found: the path's states, from the start (angles unwrapped)
 };
 
 /// One RRT-Connect run with OMPL's random seed `seed` and `budget` seconds. The goal is the

@@ -351,7 +351,7 @@ int main(int argc, char** argv) {
   decentral_cmd->add_option("-o,--output", decentral_output, "Write the report to this file instead of stdout");
 
   std::string generate_family, generate_out;
-  std::uint64_t generate_seed = 1, generate_count = 10;
+  std::uint64_t generate_seed = 1, generate_count = 10, generate_first = 0;
   CLI::App* generate_cmd = app.add_subcommand("generate", "Write seeded, reproducible scenes of a family (docs/generator.md)");
   std::vector<std::string> family_names = cagecheck::generator_families();
   family_names.push_back("all");
@@ -360,6 +360,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(family_names));
   generate_cmd->add_option("--seed", generate_seed, "Random seed")->capture_default_str();
   generate_cmd->add_option("--count", generate_count, "Number of scenes")->capture_default_str()->check(CLI::Range(1, 10000000));
+  generate_cmd->add_option("--first", generate_first, "Index of the first scene (as a property or crosscheck names it)")
+      ->capture_default_str();
   generate_cmd->add_option("--out", generate_out, "Directory for the scene files (created if missing)")->required();
 
   CrosscheckArgs cross;
@@ -517,7 +519,7 @@ int main(int argc, char** argv) {
     if (*generate_cmd) {
       std::filesystem::create_directories(generate_out);
       const auto& families = cagecheck::generator_families();
-      for (std::uint64_t i = 0; i < generate_count; ++i) {
+      for (std::uint64_t i = generate_first; i < generate_first + generate_count; ++i) {
         const std::string family = generate_family == "all" ? families[i % families.size()] : generate_family;
         char name[64];
         std::snprintf(name, sizeof name, "%s-%llu-%05llu.yaml", family.c_str(),
