@@ -7,6 +7,8 @@ add_library(cagecheck
   src/penetration.cpp
   src/exact_bounds.cpp
   src/eroded_triangle.cpp
+  src/scene_frame.cpp
+  src/supported_range.cpp
   src/tiling_check.cpp
   src/immobility.cpp
   src/witness_validator.cpp

@@ -16,6 +16,7 @@ add_executable(cagecheck_tests
   rounded_shape_test.cpp
   convex_pieces_test.cpp
   model_containment_test.cpp
+  scene_range_test.cpp
   simulate_test.cpp
 )
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.

@@ -107,13 +107,32 @@ TEST_CASE("properties: invariance", "[property][invariance]") {
     RC_CLASSIFY(before == Verdict::Caged, "caged");
     if (decided(before) && decided(after)) RC_ASSERT(before == after);
   });
-  property("a uniform rational scaling leaves the verdict unchanged", 6, [] {
+  // Verify works in the scene's own frame (reference at the origin, the object's extent as unit):
+  // where the scene lies and its unit change no number it computes with, so not even the arc
+  // count may change (issue 18: a cage shifted by 1e9 or scaled by 1e-9 had become undecided).
+  property("an exact translation by up to 1e12 leaves verdict and arc count unchanged", 6, [] {
     const Scene scene = *generated_scenes();
-    const Rational k(*rc::gen::inRange(1, 40), *rc::gen::inRange(1, 12));
-    const Verdict before = check(scene).verdict;
-    const Verdict after = check(scaled(scene, k)).verdict;
-    RC_CLASSIFY(before == Verdict::Caged, "caged");
-    if (decided(before) && decided(after)) RC_ASSERT(before == after);
+    const Rational reach(mpz_class(std::to_string(*rc::gen::inRange<long>(1, 1000001)) + "000000"));
+    const Point2 t{reach * *rc::gen::inRange(-1000, 1001) / 1000, reach * *rc::gen::inRange(-1000, 1001) / 997};
+    const VerifyReport before = check(scene);
+    const VerifyReport after = check(rigidly_moved(scene, identity_rotation(), t));
+    RC_CLASSIFY(before.verdict == Verdict::Caged, "caged");
+    RC_ASSERT(before.verdict == after.verdict);
+    RC_ASSERT(before.arcs == after.arcs);
+  });
+  property("a scaling by 1e-9 to 1e9 leaves verdict and arc count unchanged", 6, [] {
+    const Scene scene = *generated_scenes();
+    const int exponent = *rc::gen::inRange(-9, 10);
+    mpz_class ten;
+    mpz_ui_pow_ui(ten.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(exponent)));
+    Rational factor(*rc::gen::inRange(1, 40), *rc::gen::inRange(1, 12));
+    factor.canonicalize();  // GMP's two-integer constructor leaves 4/2 as it is
+    const Rational k = factor * (exponent >= 0 ? Rational(ten) : Rational(mpz_class(1), ten));
+    const VerifyReport before = check(scene);
+    const VerifyReport after = check(scaled(scene, k));
+    RC_CLASSIFY(before.verdict == Verdict::Caged, "caged");
+    RC_ASSERT(before.verdict == after.verdict);
+    RC_ASSERT(before.arcs == after.arcs);
   });
   property("robot order and polygon orientation change nothing", 6, [] {
     const Scene scene = *generated_scenes();

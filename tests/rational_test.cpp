@@ -1,5 +1,7 @@
 #include <cagecheck/rational.hpp>
 
+#include "../lib/src/exact_bounds.hpp"
+
 #include <catch2/catch.hpp>
 
 using cagecheck::parse_exact_number;
@@ -52,4 +54,24 @@ TEST_CASE("huge exponents are refused instead of exhausting memory", "[rational]
   const auto parsed = parse_exact_number("1e1000000000");
   CHECK_FALSE(parsed.value.has_value());
   CHECK(parsed.problem.find("exponent") != std::string::npos);
+}
+
+TEST_CASE("square-root bounds hold and are tight at any magnitude", "[rational][sqrt]") {
+  // Issue 18: the bounds started from a double and iterated, which hung from 1e155 on.
+  std::vector<Rational> values{Rational(1, 3), Rational(2), Rational(10201, 100), Rational(1, 1000003)};
+  for (int e : {-900, -310, -155, -40, 40, 155, 310, 900}) {
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(e)));
+    values.push_back(e > 0 ? Rational(p) * 7 / 3 : Rational(mpz_class(7), p * 3));
+  }
+  for (const Rational& x : values) {
+    INFO(x.get_d());
+    const Rational u = cagecheck::detail::sqrt_upper(x), l = cagecheck::detail::sqrt_lower(x);
+    CHECK(u * u >= x);
+    CHECK(l * l <= x);
+    CHECK(l > 0);
+    CHECK((u - l) / l < Rational(1, mpz_class(1) << 48));  // within 2^-48 relative
+  }
+  CHECK(cagecheck::detail::sqrt_upper(Rational(4)) == 2);  // exact squares come out exact
+  CHECK(cagecheck::detail::sqrt_lower(Rational(9, 4)) == Rational(3, 2));
 }

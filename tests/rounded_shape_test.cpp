@@ -43,7 +43,7 @@ TEST_CASE("rounded placements stay within the margin of the exact ones", "[round
   const SliceBuilder builder(scene);
   const SliceModel exact_model{DiscBound::Inscribed, Rational(1, 20), 16, {}, false};
   const ExactRotation rotation = rotation_near(0.7, 0.01);
-  const double margin = to_double(builder.rounding_margin());
+  const double margin = to_double(builder.rounding_margin(scene.robots.front()));
   REQUIRE(margin > 0);
   // The same shape at theta = 0 about the origin, placed by RoundedShape and compared vertex by
   // vertex with the exact rotation and translation (exactly: squared distance <= margin^2 / 2).

@@ -3,6 +3,8 @@
 #include <cagecheck/scene_io.hpp>
 
 #include "ring_geometry.hpp"
+#include "scene_frame.hpp"
+#include "supported_range.hpp"
 #include "scene_node.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -125,6 +127,7 @@ class SceneReader {
           }
         } else {
           if (*parsed.value <= 0) fail(t.Mark(), "threshold", "the threshold must be positive, found " + to_string(*parsed.value));
+          if (const auto problem = detail::magnitude_problem(*parsed.value)) fail(t.Mark(), "threshold", *problem);
           scene.threshold = *parsed.value;
         }
       }
@@ -177,6 +180,7 @@ class SceneReader {
   Rational number(const YAML::Node& node, const std::string& path) const {
     const ParsedNumber parsed = parse_number(node, path);
     if (parsed.non_finite) fail(node.Mark(), path, parsed.problem);
+    if (const auto problem = detail::magnitude_problem(*parsed.value)) fail(node.Mark(), path, *problem);
     return *parsed.value;
   }
 
@@ -289,6 +293,9 @@ class SceneReader {
       if (!keys.count("radius")) fail(r.Mark(), path, "missing required key 'radius'");
       Robot robot{point(r["center"], path + ".center"), number(r["radius"], path + ".radius")};
       if (robot.radius <= 0) fail(r["radius"].Mark(), path + ".radius", "the radius must be positive, found " + to_string(robot.radius));
+      if (const auto problem = detail::robot_range_problem(robot, scene.reference, detail::object_extent(scene))) {
+        fail(r.Mark(), path, *problem);
+      }
       scene.robots.push_back(robot);
     }
   }
@@ -303,7 +310,14 @@ class SceneReader {
       if (!o.IsMap()) fail(o.Mark(), path, "expected {vertices: [[x, y], ...]}, found " + kind_of(o));
       const auto keys = check_keys(o, path, {"vertices"});
       if (!keys.count("vertices")) fail(o.Mark(), path, "missing required key 'vertices'");
-      scene.obstacles.push_back(Obstacle{simple_ring(ring(o["vertices"], path + ".vertices"), true)});
+      const RingText vertices = ring(o["vertices"], path + ".vertices");
+      const Rational extent = detail::object_extent(scene);
+      for (std::size_t k = 0; k < vertices.vertices.size(); ++k) {
+        if (const auto problem = detail::vertex_range_problem(vertices.vertices[k], scene.reference, extent)) {
+          fail(vertices.marks[k], vertices.path + "[" + std::to_string(k) + "]", *problem);
+        }
+      }
+      scene.obstacles.push_back(Obstacle{simple_ring(vertices, true)});
     }
   }
 };

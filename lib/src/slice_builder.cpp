@@ -16,14 +16,25 @@ SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
   Rational max_squared = 0;
   for (const Point2& p : body.outer) max_squared = std::max(max_squared, Rational(p.x * p.x + p.y * p.y));
   rho_ = sqrt_upper(max_squared);
-  // 2^-36 of the scene's extent about the origin: placing a vertex in interval arithmetic is
-  // off by a few units of 2^-52 of it (rounded_shape.hpp checks each one against the margin).
-  const double extent = 1 + to_double(rho_);
-  double far = 0;
-  for (const Robot& r : scene.robots) {
-    far = std::max(far, std::fabs(to_double(r.center.x)) + std::fabs(to_double(r.center.y)) + to_double(r.radius));
+}
+
+Rational SliceBuilder::rounding_margin(const Robot& robot) const {
+  // Placing a vertex in interval arithmetic is off by a few units of 2^-52 of its coordinates,
+  // which are at most |c|_1 + r + rho: 2^-36 of the power of two above that leaves ample room
+  // (rounded_shape.hpp checks each vertex against it). Per robot, so that a far robot does not
+  // widen the margin of the near ones (which would shrink them out of the outer model), and
+  // in powers of two, so that robots of one radius and class share their shapes.
+  const double reach = 1 + to_double(rho_) + std::fabs(to_double(robot.center.x)) + std::fabs(to_double(robot.center.y)) +
+                       to_double(robot.radius);
+  int exponent = 0;
+  std::frexp(reach, &exponent);  // reach < 2^exponent
+  Rational margin(1);
+  if (exponent - 36 >= 0) {
+    mpq_mul_2exp(margin.get_mpq_t(), margin.get_mpq_t(), static_cast<mp_bitcnt_t>(exponent - 36));
+  } else {
+    mpq_div_2exp(margin.get_mpq_t(), margin.get_mpq_t(), static_cast<mp_bitcnt_t>(36 - exponent));
   }
-  rounding_margin_ = Rational(std::ldexp(extent + far, -36));
+  return margin;
 }
 
 const std::vector<Ring>& SliceBuilder::body_pieces() const {
@@ -82,8 +93,9 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
   auto turn = [&](const KPoint& p) { return KPoint(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()); };
   const bool rounded = model.rounded_robots && model.epsilon > 0;
   std::map<Rational, std::vector<BoundarySegment>> rotated_shape;
-  const Rational moved = rounded ? Rational(model.epsilon + rounding_margin_) : model.epsilon;
   for (const Robot& robot : scene_.robots) {
+    const Rational margin = rounded ? rounding_margin(robot) : Rational(0);
+    const Rational moved = model.epsilon + margin;
     const Rational radius = outer ? Rational(robot.radius - moved) : Rational(robot.radius + moved);
     if (radius <= 0) continue;  // shrunk away: no constraint in the outer set
     const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
@@ -96,7 +108,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     }
     RobotShape& shape = cached->second;
     if (rounded) {
-      if (!shape.rounded) shape.rounded.emplace(shape.exact, to_double(rounding_margin_));
+      if (!shape.rounded) shape.rounded.emplace(shape.exact, to_double(margin));
       if (auto placed = shape.rounded->placed(rotation, robot.center)) {
         append(*placed);
         continue;

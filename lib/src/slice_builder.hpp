@@ -48,9 +48,10 @@ class SliceBuilder {
   const std::vector<std::vector<Ring>>& obstacle_triangles() const { return obstacle_triangles_; }
   /// A rational upper bound on the object's radius about its reference point (rho, section 4).
   const Rational& rho() const { return rho_; }
-  /// How far rounded robot shapes may move (a double, so exact as a rational): far above the
-  /// rounding error of placing a vertex, far below any geometry that decides a verdict.
-  const Rational& rounding_margin() const { return rounding_margin_; }
+  /// How far the rounded shape of `robot` may move (a power of two, so exact as a double): far
+  /// above the rounding error of placing its vertices, far below any geometry that decides a
+  /// verdict (2^-36 of its distance from the origin, in the scene's own units).
+  Rational rounding_margin(const Robot& robot) const;
 
  private:
   const Scene& scene_;
@@ -59,7 +60,6 @@ class SliceBuilder {
   const std::vector<Ring>& body_pieces() const;
   std::vector<std::vector<Ring>> obstacle_triangles_;
   Rational rho_;
-  Rational rounding_margin_;
   // Robot shapes -A + P at theta = 0, by (radius, disc bound, corners). A shape at rotation R is
   // R applied to it: R(-A + P) = -RA + RP, and RP is still inscribed (circumscribed) in the disc
   // (CGAL-NOTES: "rotating a precomputed sum ... keeps an inscribed polygon inscribed").
