@@ -50,6 +50,12 @@ if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --no-shrink --save-disag
    [ "$(ls "$work"/dis/false-closure-*.yaml | wc -l)" -eq "$false_count" ]; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
 # The same results whatever --jobs: tests/determinism_test.sh.
 
+# Sampled mode's claims have their own words and exit codes (5, 6), never a proof's (0, 1).
+"$cli" verify "$data/examples/sampling-misses-escape.yaml" --mode sampled --slices 72 > "$work/s.txt" 2>&1; code=$?
+if [ $code -eq 5 ] && grep -q "verdict          closed-at-samples" "$work/s.txt"; then ok; else bad "sampled closed: exit $code $(cat "$work/s.txt")"; fi
+"$cli" verify "$data/examples/square-two-robots.yaml" --mode sampled --slices 36 --json > "$work/s.txt" 2>&1; code=$?
+if [ $code -eq 6 ] && grep -q '"verdict": "open-at-samples"' "$work/s.txt"; then ok; else bad "sampled open: exit $code $(cat "$work/s.txt")"; fi
+
 # Usage errors: exit code 64.
 "$cli" slice > /dev/null 2>&1; code=$?
 if [ $code -eq 64 ]; then ok; else bad "missing scene argument: exit code $code, expected 64"; fi

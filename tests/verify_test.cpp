@@ -229,10 +229,10 @@ TEST_CASE("certified and sampled modes agree on clear cases", "[verify][sampled]
   VerifyOptions every_5_degrees;
   every_5_degrees.mode = VerifyMode::Sampled;
   every_5_degrees.slices = 72;
-  CHECK(verify(caged, every_5_degrees).verdict == Verdict::Caged);
+  CHECK(verify(caged, every_5_degrees).verdict == Verdict::ClosedAtSamples);
   CHECK(run(caged).verdict == Verdict::Caged);
   const Scene open = data_scene("examples/square-two-robots.yaml");
-  CHECK(run(open, std::nullopt, VerifyMode::Sampled).verdict == Verdict::Escapes);
+  CHECK(run(open, std::nullopt, VerifyMode::Sampled).verdict == Verdict::OpenAtSamples);
   CHECK(run(open).verdict == Verdict::Escapes);
 }
 
@@ -241,7 +241,7 @@ TEST_CASE("sampled mode misses an escape between its samples that certified mode
   VerifyOptions sampled;
   sampled.mode = VerifyMode::Sampled;
   sampled.slices = 72;
-  CHECK(verify(scene, sampled).verdict == Verdict::Caged);
+  CHECK(verify(scene, sampled).verdict == Verdict::ClosedAtSamples);
   const VerifyReport certified = run(scene);
   REQUIRE(certified.verdict == Verdict::Escapes);
   CHECK(validate_witness(scene, *certified.witness, std::nullopt).valid);
@@ -260,9 +260,29 @@ TEST_CASE("sampled mode may call a certified cage an escape: its links are not m
   VerifyOptions sampled;
   sampled.mode = VerifyMode::Sampled;
   sampled.slices = 4;
-  CHECK(verify(scene, sampled).verdict == Verdict::Escapes);
+  CHECK(verify(scene, sampled).verdict == Verdict::OpenAtSamples);
   sampled.slices = 36;
-  CHECK(verify(scene, sampled).verdict == Verdict::Caged);
+  CHECK(verify(scene, sampled).verdict == Verdict::ClosedAtSamples);
+}
+
+TEST_CASE("sampled claims have their own words and exit codes, never a proven verdict's", "[verify][sampled]") {
+  // Issue 18: sampled mode exited 0, the code of a proven cage, for "closed at every sample".
+  CHECK(std::string(verdict_name(Verdict::ClosedAtSamples)) == "closed-at-samples");
+  CHECK(std::string(verdict_name(Verdict::OpenAtSamples)) == "open-at-samples");
+  CHECK(verdict_exit_code(Verdict::ClosedAtSamples) == 5);
+  CHECK(verdict_exit_code(Verdict::OpenAtSamples) == 6);
+  VerifyOptions sampled;
+  sampled.mode = VerifyMode::Sampled;
+  sampled.slices = 36;
+  for (const char* name : {"paper/fig10-twenty-robots.yaml", "examples/square-two-robots.yaml",
+                           "examples/bar-rotation-bounded.yaml"}) {
+    const Verdict v = verify(data_scene(name), sampled).verdict;
+    INFO(name << ": " << verdict_name(v));
+    CHECK((v == Verdict::ClosedAtSamples || v == Verdict::OpenAtSamples || v == Verdict::Undecided));
+  }
+  const std::string json = verify_report_json(verify(data_scene("paper/fig10-twenty-robots.yaml"), sampled));
+  CHECK(json.find("\"verdict\": \"closed-at-samples\"") != std::string::npos);
+  CHECK(json.find("\"certified\": false") != std::string::npos);
 }
 
 TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {

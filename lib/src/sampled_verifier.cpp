@@ -63,10 +63,10 @@ class Sampler {
       if (escaped || steps == count_) break;
     }
     if (escaped) {
-      report.verdict = Verdict::Escapes;
+      report.verdict = Verdict::OpenAtSamples;  // an overlap chain is not a motion: no proof
       return report;
     }
-    report.verdict = Verdict::Caged;
+    report.verdict = Verdict::ClosedAtSamples;  // nothing is known between the samples
     const double step = 2 * M_PI / count_;
     report.full_turn = reached_forward == count_ || reached_backward == count_;
     report.orientation_max = report.full_turn ? M_PI : reached_forward * step;

@@ -21,6 +21,8 @@ const char* verdict_name(Verdict verdict) {
     case Verdict::Invalid: return "invalid";
     case Verdict::Undecided: return "undecided";
     case Verdict::Immobilized: return "immobilized";
+    case Verdict::ClosedAtSamples: return "closed-at-samples";
+    case Verdict::OpenAtSamples: return "open-at-samples";
   }
   return "undecided";
 }
@@ -32,6 +34,8 @@ int verdict_exit_code(Verdict verdict) {
     case Verdict::Invalid: return 2;
     case Verdict::Undecided: return 3;
     case Verdict::Immobilized: return 4;
+    case Verdict::ClosedAtSamples: return 5;
+    case Verdict::OpenAtSamples: return 6;
   }
   return 3;
 }

@@ -49,7 +49,7 @@ std::string verify_report_json(const VerifyReport& r) {
     for (const Penetration& x : r.penetrations) p.push_back(x.element);
     doc["penetrates"] = p;
   }
-  if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized) {
+  if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized || r.verdict == Verdict::ClosedAtSamples) {
     doc["orientations"] = {{"full_turn", r.full_turn}, {"min", r.orientation_min}, {"max", r.orientation_max}};
     doc["max_displacement"] = {{"lower", r.max_displacement_lower}, {"upper", r.max_displacement_upper}};
     if (r.cage_window > 0) doc["cage_window"] = r.cage_window;
@@ -65,7 +65,7 @@ std::string verify_report_json(const VerifyReport& r) {
 std::string verify_report_text(const VerifyReport& r) {
   std::ostringstream s;
   s << "verdict          " << verdict_name(r.verdict);
-  if (r.mode == VerifyMode::Sampled) s << " (sampled mode: not a proof)";
+  if (r.mode == VerifyMode::Sampled) s << " (sampled mode: a claim about the samples, not a proof)";
   s << "\n";
   if (!r.reason.empty()) s << "  reason         " << r.reason << "\n";
   s << "  reference      (" << fixed(to_double(r.reference.x), 10) << ", " << fixed(to_double(r.reference.y), 10) << ")\n";
@@ -79,6 +79,16 @@ std::string verify_report_text(const VerifyReport& r) {
     }
     s << "  displacement   the reference point can move at most " << fixed(r.max_displacement_upper)
       << " (and at least " << fixed(r.max_displacement_lower) << ")\n";
+  }
+  if (r.verdict == Verdict::ClosedAtSamples) {
+    // What the samples saw, no bound on the motion: nothing is known between them.
+    if (r.full_turn) {
+      s << "  orientations   tracked through every sample\n";
+    } else {
+      s << "  orientations   tracked from " << fixed(r.orientation_min * 180 / M_PI) << " to "
+        << fixed(r.orientation_max * 180 / M_PI) << " deg, then no overlap with the next sample\n";
+    }
+    s << "  displacement   at most " << fixed(r.max_displacement_upper) << " at the samples\n";
   }
   if (r.verdict == Verdict::Escapes && r.witness) {
     const WitnessPose& last = r.witness->poses.back();

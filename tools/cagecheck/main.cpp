@@ -151,7 +151,8 @@ struct CrosscheckArgs {
 
 cagecheck::Verdict verdict_from_name(const std::string& name) {
   for (cagecheck::Verdict v : {cagecheck::Verdict::Caged, cagecheck::Verdict::Escapes, cagecheck::Verdict::Invalid,
-                               cagecheck::Verdict::Undecided, cagecheck::Verdict::Immobilized}) {
+                               cagecheck::Verdict::Undecided, cagecheck::Verdict::Immobilized,
+                               cagecheck::Verdict::ClosedAtSamples, cagecheck::Verdict::OpenAtSamples}) {
     if (name == cagecheck::verdict_name(v)) return v;
   }
   return cagecheck::Verdict::Undecided;

@@ -12,9 +12,12 @@
 
 namespace cagecheck {
 
-/// The answer (DESIGN.md section 1). Exit codes of the CLI: caged 0, escapes 1, invalid 2,
-/// undecided 3, immobilized 4.
-enum class Verdict { Caged, Escapes, Invalid, Undecided, Immobilized };
+/// The answer (docs/cli.md, "Exit codes"): caged 0, escapes 1, invalid 2, undecided 3,
+/// immobilized 4. Sampled mode proves nothing between its samples, so its two claims have words
+/// of their own: closed-at-samples 5 (the start's component is bounded, or stays within the
+/// threshold, at every sample it is tracked through) and open-at-samples 6 (a tracked component
+/// escapes at a sample; the links between samples are overlaps, not motions).
+enum class Verdict { Caged, Escapes, Invalid, Undecided, Immobilized, ClosedAtSamples, OpenAtSamples };
 
 /// `certified` proves its answers for every orientation; `sampled` is the paper's Proposition 2
 /// taken literally (slices every 360/K degrees) and proves nothing between samples.
@@ -93,7 +96,8 @@ struct VerifyReport {
 /// errors (std::logic_error).
 VerifyReport verify(const Scene& scene, const VerifyOptions& options = {});
 
-/// Lower-case name of a verdict: "caged", "escapes", "invalid", "undecided", "immobilized".
+/// Lower-case name of a verdict: "caged", "escapes", "invalid", "undecided", "immobilized",
+/// "closed-at-samples", "open-at-samples".
 const char* verdict_name(Verdict verdict);
 
 /// The CLI exit code of a verdict.
