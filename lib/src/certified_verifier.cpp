@@ -34,7 +34,7 @@ constexpr int kModels = 3;
 
 // One slice under one model, with its components' summaries measured from the start.
 struct SliceData {
-  explicit SliceData(std::vector<BoundarySegment> segments) : arrangement(std::move(segments)) {}
+  SliceData(const std::vector<BoundarySegment>& segments, const Deadline& deadline) : arrangement(segments, deadline) {}
   CoverArrangement arrangement;
   std::vector<BoundarySegment> boundary;
   std::vector<ComponentSummary> components;
@@ -76,7 +76,8 @@ class Engine {
  public:
   Engine(const Scene& scene, const VerifyOptions& options, const std::optional<Rational>& threshold,
          std::chrono::steady_clock::time_point started)
-      : scene_(scene), options_(options), threshold_(threshold), started_(started), builder_(scene),
+      : scene_(scene), options_(options), threshold_(threshold), started_(started),
+        deadline_(started, options.time_limit), builder_(scene),
         p0_(to_kernel(scene.reference)), disc_vertices_(std::max(8, options.disc_vertices)) {
     if (threshold_) threshold_squared_ = to_ft(*threshold_ * *threshold_);
     rho_planner_ = builder_.rho() * kRhoSlack;
@@ -186,6 +187,12 @@ class Engine {
   std::optional<Rational> threshold_;
   std::optional<FT> threshold_squared_;
   std::chrono::steady_clock::time_point started_;
+  Deadline deadline_;  // checked inside long steps too: sweeps, sums, paths, validation
+  // Freeing the kept arrangements after a stop takes time too (a third of a second for 200,000
+  // vertices): the deadline keeps room for it, from their size and the rate measured whenever
+  // slices are freed during refinement.
+  double alive_cells_ = 0;
+  double teardown_seconds_per_cell_ = 4e-7;  // measured below; the first guess is on the safe side
   SliceBuilder builder_;
   KPoint p0_;
   Rational rho_planner_;
@@ -199,10 +206,7 @@ class Engine {
   std::optional<Window> window_;                 // of the kWindow model, when it is tried
   double window_half_width_ = 0;
 
-  void check_time() const {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    if (elapsed > options_.time_limit) throw TimeLimitReached{};
-  }
+  void check_time() const { deadline_.check(); }
 
   // A new arc: its sample is the exact rotation with the smallest denominator within 1/64 of its
   // width from the middle (so inside it, and delta stays near half the width), and epsilon >= rho * delta bounds how far any body point moves between
@@ -236,7 +240,7 @@ class Engine {
   const SliceData& slice(std::size_t record, int model) {
     ArcRecord& r = records_[record];
     if (r.disc_vertices != disc_vertices_) {
-      for (auto& s : r.slice) s.reset();
+      for (auto& s : r.slice) release(s);
       r.disc_vertices = disc_vertices_;
     }
     if (!r.slice[model]) {
@@ -247,15 +251,33 @@ class Engine {
       SliceModel m{model == kInner ? DiscBound::Circumscribed : DiscBound::Inscribed, r.epsilon,
                    corners_for(r.epsilon, model), {}, true};
       if (model == kWindow) m.window = window_;
-      auto data = std::make_unique<SliceData>(builder_.segments(r.sample, m));
+      auto data = std::make_unique<SliceData>(builder_.segments(r.sample, m, deadline_), deadline_);
       data->boundary = data->arrangement.union_boundary();
       data->components = data->arrangement.components(p0_);
       for (const ComponentSummary& c : data->components) {
         data->escaping.push_back(c.unbounded || (threshold_squared_ && c.farthest_squared > *threshold_squared_));
       }
+      alive_cells_ += cells(*data);
       r.slice[model] = std::move(data);
+      deadline_.set_reserve(alive_cells_ * teardown_seconds_per_cell_, teardown_seconds_per_cell_);
     }
     return *r.slice[model];
+  }
+
+  static double cells(const SliceData& s) {
+    return static_cast<double>(s.arrangement.vertices() + s.arrangement.edges() + s.arrangement.faces());
+  }
+
+  // Frees a slice, measuring how long freeing takes per arrangement cell (for the reserve).
+  void release(std::unique_ptr<SliceData>& s) {
+    if (!s) return;
+    const double n = cells(*s);
+    const auto t0 = std::chrono::steady_clock::now();
+    s.reset();
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    alive_cells_ -= n;
+    if (n > 10000) teardown_seconds_per_cell_ = std::max(0.5 * teardown_seconds_per_cell_, 1.5 * spent / n);
+    deadline_.set_reserve(alive_cells_ * teardown_seconds_per_cell_, teardown_seconds_per_cell_);
   }
 
   // Disc polygon corners for an arc: an inscribed (circumscribed) polygon of any size keeps the
@@ -280,7 +302,7 @@ class Engine {
     const SliceData& sa = slice(a, model);
     const SliceData& sb = slice(b, model);
     check_time();
-    const CoverArrangement both(sa.boundary, sb.boundary);
+    const CoverArrangement both(sa.boundary, sb.boundary, deadline_);
     std::vector<Link> out;
     std::map<std::size_t, std::optional<std::size_t>> map_a, map_b;
     std::set<std::pair<std::size_t, std::size_t>> seen;
@@ -384,7 +406,7 @@ class Engine {
       const int level = records_[r].level + 1;
       order_.erase(std::find(order_.begin(), order_.end(), r));
       // The split arc is gone: free its slices (and, below, the links that name it).
-      for (auto& s : records_[r].slice) s.reset();
+      for (auto& s : records_[r].slice) release(s);
       const double mid = lo + 0.5 * (hi - lo);
       add_arc(lo, mid, level);
       add_arc(mid, hi, level);
@@ -593,7 +615,7 @@ class Engine {
     double theta = 0;
     auto estimate = [&](std::size_t record) { return record == 0 ? 0.0 : records_[record].sample.angle_estimate(); };
     auto translate = [&](std::size_t record, std::size_t component, const KPoint& to, const FT& half) {
-      const auto waypoints = path_in_component(slice(record, kInner).arrangement, component, at, to, p0_, half);
+      const auto waypoints = path_in_component(slice(record, kInner).arrangement, component, at, to, p0_, half, deadline_);
       if (!waypoints) throw std::logic_error("no path inside an inner component");
       for (std::size_t i = 1; i < waypoints->size(); ++i) {
         w.poses.push_back(WitnessPose{to_point((*waypoints)[i]), records_[record].sample, theta});
@@ -691,7 +713,7 @@ class Engine {
   // witness is validated exactly (DESIGN.md section 4: any validated witness proves an escape),
   // and a plan that fails costs only its slice. Skipped when the start slice already escapes.
   std::optional<EscapeWitness> turn_then_slide() {
-    const std::vector<TurnPlan> plans = plan_turns(scene_, 3);
+    const std::vector<TurnPlan> plans = plan_turns(scene_, 3, deadline_);
     // Straight slides after each turn first: no slice at all.
     if (options_.straight_slides) {
       for (const TurnPlan& plan : plans) {
@@ -705,14 +727,15 @@ class Engine {
       EscapeWitness w = turn_in_place(plan);
       const ExactRotation target = w.poses.back().rotation;
       const double previous = w.poses.back().theta;
-      const CoverArrangement arrangement(builder_.segments(target, SliceModel{DiscBound::Circumscribed, Rational(0), disc_vertices_, {}}));
+      const CoverArrangement arrangement(
+          builder_.segments(target, SliceModel{DiscBound::Circumscribed, Rational(0), disc_vertices_, {}}, deadline_), deadline_);
       const auto component = arrangement.component_at(p0_);
       if (!component) continue;
       const ComponentSummary summary = arrangement.components(p0_)[*component];
       if (!summary.unbounded && !(threshold_squared_ && summary.farthest_squared > *threshold_squared_)) continue;
       const FT far = far_distance(arrangement);
       const KPoint goal = summary.unbounded ? KPoint(p0_.x() + far, p0_.y()) : arrangement.farthest_vertex(*component, p0_);
-      const auto waypoints = path_in_component(arrangement, *component, p0_, goal, p0_, far + 2);
+      const auto waypoints = path_in_component(arrangement, *component, p0_, goal, p0_, far + 2, deadline_);
       if (!waypoints) continue;
       for (std::size_t i = 1; i < waypoints->size(); ++i) {
         w.poses.push_back(WitnessPose{to_point((*waypoints)[i]), target, previous});

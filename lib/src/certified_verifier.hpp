@@ -3,6 +3,8 @@
 // proofs, adaptive refinement. Internal; reached through cagecheck::verify.
 #pragma once
 
+#include "deadline.hpp"
+
 #include <cagecheck/verify.hpp>
 
 #include <chrono>
@@ -14,8 +16,5 @@ namespace cagecheck::detail {
 VerifyReport verify_certified(const Scene& scene, const VerifyOptions& options,
                               const std::optional<Rational>& threshold,
                               std::chrono::steady_clock::time_point started);
-
-/// Thrown by the verifiers when the time limit is reached.
-struct TimeLimitReached {};
 
 }  // namespace cagecheck::detail

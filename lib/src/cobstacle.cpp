@@ -3,11 +3,11 @@
 namespace cagecheck::detail {
 namespace {
 
-std::vector<BoundarySegment> union_of_pieces(const std::vector<ConvexPiece>& pieces) {
+std::vector<BoundarySegment> union_of_pieces(const std::vector<ConvexPiece>& pieces, const Deadline& deadline) {
   std::vector<BoundarySegment> segments;
   for (const ConvexPiece& p : pieces) append_piece_boundary(p, segments);
   if (pieces.size() == 1) return segments;  // one convex piece is its own boundary
-  return CoverArrangement(segments).union_boundary();
+  return CoverArrangement(segments, deadline).union_boundary();
 }
 
 }  // namespace
@@ -28,22 +28,24 @@ std::vector<ConvexPiece> reflected_rotated(const std::vector<Ring>& body_triangl
 }
 
 std::vector<BoundarySegment> robot_shape_boundary(const std::vector<ConvexPiece>& reflected_body,
-                                                  const Ring& disc) {
+                                                  const Ring& disc, const Deadline& deadline) {
   const ConvexPiece disc_piece = to_kernel(disc);
   std::vector<ConvexPiece> pieces;
   pieces.reserve(reflected_body.size());
   for (const ConvexPiece& t : reflected_body) pieces.push_back(convex_sum(t, disc_piece));
-  return union_of_pieces(pieces);
+  return union_of_pieces(pieces, deadline);
 }
 
-std::vector<BoundarySegment> obstacle_shape_boundary(
-    const std::vector<Ring>& obstacle_triangles, const std::vector<ConvexPiece>& reflected_body) {
+std::vector<BoundarySegment> obstacle_shape_boundary(const std::vector<Ring>& obstacle_triangles,
+                                                     const std::vector<ConvexPiece>& reflected_body,
+                                                     const Deadline& deadline) {
   std::vector<ConvexPiece> pieces;
   for (const Ring& o : obstacle_triangles) {
     const ConvexPiece obstacle_piece = to_kernel(o);
+    deadline.check();
     for (const ConvexPiece& t : reflected_body) pieces.push_back(convex_sum(obstacle_piece, t));
   }
-  return union_of_pieces(pieces);
+  return union_of_pieces(pieces, deadline);
 }
 
 }  // namespace cagecheck::detail

@@ -19,10 +19,11 @@ std::vector<ConvexPiece> reflected_rotated(const std::vector<Ring>& body_triangl
 /// Boundary (slits included) of the open shape int(-R A + P) centred at the origin, for a convex
 /// disc polygon P: shared by all robots whose disc polygon is P.
 std::vector<BoundarySegment> robot_shape_boundary(const std::vector<ConvexPiece>& reflected_body,
-                                                  const Ring& disc);
+                                                  const Ring& disc, const Deadline& deadline = {});
 
 /// Boundary of the open C-obstacle int(O + (-R A)) of an obstacle tiled by `obstacle_triangles`.
-std::vector<BoundarySegment> obstacle_shape_boundary(
-    const std::vector<Ring>& obstacle_triangles, const std::vector<ConvexPiece>& reflected_body);
+std::vector<BoundarySegment> obstacle_shape_boundary(const std::vector<Ring>& obstacle_triangles,
+                                                     const std::vector<ConvexPiece>& reflected_body,
+                                                     const Deadline& deadline = {});
 
 }  // namespace cagecheck::detail

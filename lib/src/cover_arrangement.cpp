@@ -6,6 +6,7 @@
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
+#include <CGAL/Arr_observer.h>
 #include <CGAL/Arrangement_2.h>
 
 #include <array>
@@ -96,6 +97,12 @@ struct CoverArrangement::Impl {
   std::vector<VertexH> vertex_handle;
   std::array<Layer, kLayers> layers;
   int layer_count = 1;
+  // While building: the deadline, and the cells a stop would have to free (Deadline::check).
+  const Deadline* deadline = nullptr;
+  double pending_cells = 0;
+  void tick(std::size_t step) const {
+    if (deadline && (step & 8191) == 0) deadline->check(pending_cells);
+  }
 
   std::size_t face_node(FaceH f) const { return static_cast<std::size_t>(f->data()); }
   std::size_t edge_index(HalfedgeH h) const { return static_cast<std::size_t>(h->data()); }
@@ -157,7 +164,9 @@ struct CoverArrangement::Impl {
         h = h->next();
       } while (h != first);
     };
+    std::size_t steps = 0;
     while (!queue.empty()) {
+      tick(++steps);
       const auto f = queue.front();
       queue.pop();
       const int c = count[face_node(f)];
@@ -179,6 +188,7 @@ struct CoverArrangement::Impl {
     layer.vertex_on_free_edge.assign(vertex_handle.size(), 0);
     layer.cells = UnionFind(node_count());
     for (std::size_t i = 0; i < edge_handle.size(); ++i) {
+      tick(i + 1);
       const auto h = edge_handle[i];
       const Sides& s = h->curve().data();
       const int left = layer.face_count[face_node(lex_left(h))];
@@ -233,19 +243,51 @@ struct CoverArrangement::Impl {
   }
 };
 
-CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0)
+CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0, const Deadline& deadline)
     : impl_(std::make_unique<Impl>()) {
-  build(layer0, {}, 1);
+  build(layer0, {}, 1, deadline);
 }
 
 CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0,
-                                   const std::vector<BoundarySegment>& layer1)
+                                   const std::vector<BoundarySegment>& layer1, const Deadline& deadline)
     : impl_(std::make_unique<Impl>()) {
-  build(layer0, layer1, 2);
+  build(layer0, layer1, 2, deadline);
 }
 
+namespace {
+
+// The sweep creates the arrangement's vertices and edges as it goes: a look at the clock at each
+// ends a sweep that outlasts the time limit. It observes the arrangement as its base class
+// (Arrangement_on_surface_2): CGAL 5.5 notifies observers through that type, and one attached
+// as an observer of Arrangement_2 was never called here. The exception leaves the sweep between two
+// edge insertions (the arrangement is discarded with it).
+class DeadlineObserver : public CGAL::Arr_observer<Arrangement::Base> {
+ public:
+  // The sweep's own events and curve records (two per input curve) are freed on a stop too.
+  DeadlineObserver(Arrangement& arrangement, const Deadline& deadline, std::size_t curves)
+      : CGAL::Arr_observer<Arrangement::Base>(arrangement), deadline_(deadline), cells_(2.0 * static_cast<double>(curves)) {}
+  // A clock reading costs tens of nanoseconds, an edge or vertex of an exact arrangement
+  // microseconds: every one is checked.
+  // The cells made so far must be freed too if the sweep stops: a face per edge is generous.
+  void before_create_edge(const X_monotone_curve_2&, Vertex_handle, Vertex_handle) override {
+    cells_ += 2;
+    deadline_.check(cells_);
+  }
+  void before_create_vertex(const Point_2&) override { deadline_.check(++cells_); }
+  void before_split_edge(Halfedge_handle, Vertex_handle, const X_monotone_curve_2&, const X_monotone_curve_2&) override {
+    cells_ += 2;
+    deadline_.check(cells_);
+  }
+
+ private:
+  const Deadline& deadline_;
+  double cells_;
+};
+
+}  // namespace
+
 void CoverArrangement::build(const std::vector<BoundarySegment>& layer0,
-                             const std::vector<BoundarySegment>& layer1, int layers) {
+                             const std::vector<BoundarySegment>& layer1, int layers, const Deadline& deadline) {
   impl_->layer_count = layers;
   std::vector<Traits::Curve_2> curves;
   curves.reserve(layer0.size() + layer1.size());
@@ -261,12 +303,22 @@ void CoverArrangement::build(const std::vector<BoundarySegment>& layer0,
   };
   add(layer0, 0);
   add(layer1, 1);
-  CGAL::insert(impl_->arrangement, curves.begin(), curves.end());
+  deadline.check();
+  {
+    DeadlineObserver watch(impl_->arrangement, deadline, curves.size());
+    CGAL::insert(impl_->arrangement, curves.begin(), curves.end());
+  }
+  impl_->deadline = &deadline;
+  impl_->pending_cells = 2.0 * static_cast<double>(curves.size()) + static_cast<double>(
+      impl_->arrangement.number_of_vertices() + impl_->arrangement.number_of_edges() + impl_->arrangement.number_of_faces());
+  deadline.check(impl_->pending_cells);
   impl_->index_cells();
   for (int l = 0; l < impl_->layer_count; ++l) {
+    deadline.check(impl_->pending_cells);
     impl_->count_cover(l);
     impl_->label_and_connect(l);
   }
+  impl_->deadline = nullptr;  // the caller's deadline may not outlive the arrangement
 }
 
 CoverArrangement::~CoverArrangement() = default;

@@ -11,6 +11,7 @@
 
 #include "cgal_kernel.hpp"
 #include "convex_pieces.hpp"
+#include "deadline.hpp"
 
 #include <memory>
 #include <optional>
@@ -79,10 +80,11 @@ class CoverArrangement {
   /// Builds the arrangement of the segments of both layers in one sweep and labels every cell.
   /// Throws std::logic_error if the labels are inconsistent (the input is not a set of region
   /// boundaries).
-  explicit CoverArrangement(const std::vector<BoundarySegment>& layer0);
+  /// The sweep and the labelling check `deadline` as they go (throwing TimeLimitReached).
+  explicit CoverArrangement(const std::vector<BoundarySegment>& layer0, const Deadline& deadline = {});
   /// Two layers (either may be empty: a slice with nothing in it).
   CoverArrangement(const std::vector<BoundarySegment>& layer0,
-                   const std::vector<BoundarySegment>& layer1);
+                   const std::vector<BoundarySegment>& layer1, const Deadline& deadline = {});
   ~CoverArrangement();
   CoverArrangement(CoverArrangement&&) noexcept;
   CoverArrangement& operator=(CoverArrangement&&) noexcept;
@@ -130,7 +132,7 @@ class CoverArrangement {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   void build(const std::vector<BoundarySegment>& layer0, const std::vector<BoundarySegment>& layer1,
-             int layers);
+             int layers, const Deadline& deadline);
 };
 
 }  // namespace cagecheck::detail

@@ -46,9 +46,13 @@ KPoint representative(const Cell& c) {
 std::optional<std::vector<KPoint>> path_in_component(const CoverArrangement& arrangement,
                                                      std::size_t component, const KPoint& from,
                                                      const KPoint& to, const KPoint& centre,
-                                                     const FT& half_size) {
+                                                     const FT& half_size, const Deadline& deadline) {
   CDT cdt;
-  for (const ArrangementEdge& e : arrangement.edges_of_layer0()) cdt.insert_constraint(e.source, e.target);
+  std::size_t step = 0;
+  for (const ArrangementEdge& e : arrangement.edges_of_layer0()) {
+    if ((++step & 1023) == 0) deadline.check();
+    cdt.insert_constraint(e.source, e.target);
+  }
   const FT x0 = centre.x() - half_size, x1 = centre.x() + half_size;
   const FT y0 = centre.y() - half_size, y1 = centre.y() + half_size;
   for (const KPoint& corner : {KPoint(x0, y0), KPoint(x1, y0), KPoint(x1, y1), KPoint(x0, y1)}) cdt.insert(corner);
@@ -123,6 +127,7 @@ std::optional<std::vector<KPoint>> path_in_component(const CoverArrangement& arr
   queue.push(0);
   int found = -1;
   while (!queue.empty() && found < 0) {
+    if ((++step & 1023) == 0) deadline.check();
     const int n = queue.front();
     queue.pop();
     const Cell c = cells[static_cast<std::size_t>(n)];

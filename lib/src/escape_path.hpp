@@ -14,10 +14,11 @@ namespace cagecheck::detail {
 /// constrained triangulation of the arrangement (triangles, edges and vertices are convex, and
 /// the closure of a free cell is free). The triangulation spans the square of half-size
 /// `half_size` about `centre`, which must hold the whole arrangement and both points. Empty when
-/// no path is found (the points are not in the component).
+/// no path is found (the points are not in the component). `deadline` is checked as the
+/// triangulation is built and searched.
 std::optional<std::vector<KPoint>> path_in_component(const CoverArrangement& arrangement,
                                                      std::size_t component, const KPoint& from,
                                                      const KPoint& to, const KPoint& centre,
-                                                     const FT& half_size);
+                                                     const FT& half_size, const Deadline& deadline = {});
 
 }  // namespace cagecheck::detail

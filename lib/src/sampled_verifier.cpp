@@ -26,7 +26,8 @@ class Sampler {
  public:
   Sampler(const Scene& scene, const VerifyOptions& options, const std::optional<Rational>& threshold,
           std::chrono::steady_clock::time_point started)
-      : options_(options), started_(started), builder_(scene), p0_(to_kernel(scene.reference)),
+      : options_(options), started_(started), deadline_(started, options.time_limit), builder_(scene),
+        p0_(to_kernel(scene.reference)),
         count_(std::max(2, options.slices)), samples_(static_cast<std::size_t>(count_)) {
     if (threshold) threshold_squared_ = to_ft(*threshold * *threshold);
   }
@@ -80,6 +81,7 @@ class Sampler {
   static constexpr int kDiscVertices = 64;
   VerifyOptions options_;
   std::chrono::steady_clock::time_point started_;
+  Deadline deadline_;
   SliceBuilder builder_;
   KPoint p0_;
   std::optional<FT> threshold_squared_;
@@ -91,11 +93,10 @@ class Sampler {
   const Sample& sample(std::size_t k) {
     Sample& s = samples_[k];
     if (!s.arrangement) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-      if (elapsed > options_.time_limit) throw TimeLimitReached{};
+      deadline_.check();
       s.rotation = k == 0 ? identity_rotation() : rotation_near(2 * M_PI * static_cast<double>(k) / count_, 1e-9);
       s.arrangement = std::make_unique<CoverArrangement>(
-          builder_.segments(s.rotation, SliceModel{DiscBound::Inscribed, 0, kDiscVertices, {}}));
+          builder_.segments(s.rotation, SliceModel{DiscBound::Inscribed, 0, kDiscVertices, {}}, deadline_), deadline_);
       s.boundary = s.arrangement->union_boundary();
       s.components = s.arrangement->components(p0_);
     }
@@ -106,7 +107,7 @@ class Sampler {
   std::set<std::size_t> overlapping(std::size_t a, std::size_t b, const std::set<std::size_t>& from) {
     const Sample& sa = sample(a);
     const Sample& sb = sample(b);
-    const CoverArrangement both(sa.boundary, sb.boundary);
+    const CoverArrangement both(sa.boundary, sb.boundary, deadline_);
     std::set<std::size_t> out;
     for (const SharedPoint& sp : both.shared_points()) {
       const auto ca = sa.arrangement->component_at(sp.point);

@@ -43,8 +43,8 @@ const std::vector<Ring>& SliceBuilder::body_pieces() const {
   return *body_pieces_;
 }
 
-std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation,
-                                                    const SliceModel& model) const {
+std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation, const SliceModel& model,
+                                                    const Deadline& deadline) const {
   const bool outer = model.disc == DiscBound::Inscribed;
   std::vector<BoundarySegment> out;
   // Each C-obstacle (a set of regions with consistent labels) clipped on its own; where its
@@ -64,6 +64,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
   const std::vector<ConvexPiece> reflected =
       obstacle_triangles_.empty() ? std::vector<ConvexPiece>{} : reflected_rotated(body_pieces(), rotation);
   for (const auto& triangles : obstacle_triangles_) {
+    deadline.check();
     std::vector<Ring> modelled;
     for (const Ring& t : triangles) {
       if (outer) {
@@ -78,9 +79,9 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
       const ConvexPiece grow = to_kernel(disc_polygon(model.epsilon, dilation_vertices, DiscBound::Circumscribed));
       std::vector<ConvexPiece> grown;
       for (const ConvexPiece& s : reflected) grown.push_back(convex_sum(s, grow));
-      boundary = obstacle_shape_boundary(modelled, grown);
+      boundary = obstacle_shape_boundary(modelled, grown, deadline);
     } else {
-      boundary = obstacle_shape_boundary(modelled, reflected);
+      boundary = obstacle_shape_boundary(modelled, reflected, deadline);
     }
     append(boundary);
   }
@@ -94,6 +95,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
   const bool rounded = model.rounded_robots && model.epsilon > 0;
   std::map<Rational, std::vector<BoundarySegment>> rotated_shape;
   for (const Robot& robot : scene_.robots) {
+    deadline.check();
     const Rational margin = rounded ? rounding_margin(robot) : Rational(0);
     const Rational moved = model.epsilon + margin;
     const Rational radius = outer ? Rational(robot.radius - moved) : Rational(robot.radius + moved);
@@ -102,7 +104,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     auto cached = shapes_.find(key);
     if (cached == shapes_.end()) {
       cached = shapes_.emplace(key, RobotShape{robot_shape_boundary(reflected_rotated(body_pieces(), identity_rotation()),
-                                                                    disc_polygon(radius, model.disc_vertices, model.disc)),
+                                                                    disc_polygon(radius, model.disc_vertices, model.disc), deadline),
                                                std::nullopt})
                    .first;
     }

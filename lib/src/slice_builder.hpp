@@ -41,8 +41,10 @@ class SliceBuilder {
  public:
   explicit SliceBuilder(const Scene& scene);
 
-  /// All C-obstacle boundary segments of the slice at `rotation` under `model`.
-  std::vector<BoundarySegment> segments(const ExactRotation& rotation, const SliceModel& model) const;
+  /// All C-obstacle boundary segments of the slice at `rotation` under `model`; `deadline` is
+  /// checked between robots and obstacles.
+  std::vector<BoundarySegment> segments(const ExactRotation& rotation, const SliceModel& model,
+                                        const Deadline& deadline = {}) const;
 
   const std::vector<Ring>& body_triangles() const { return body_triangles_; }
   const std::vector<std::vector<Ring>>& obstacle_triangles() const { return obstacle_triangles_; }

@@ -50,7 +50,7 @@ double best_gap(const FloatModel& m, double angle, const std::vector<Chord>& cho
 
 }  // namespace
 
-std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans) {
+std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadline& deadline) {
   const FloatModel m = float_model_of(scene);
   if (m.centres.size() < 2 || m.rho <= 0) return {};
   std::vector<std::size_t> order(m.centres.size());
@@ -80,6 +80,7 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans) {
     // clearance evaluation here and a leg for the validator; such a scene is left to the arcs.
     constexpr std::size_t kMaxSteps = 2000;
     while (angle < M_PI + kDegree && here > 0 && path.size() <= kMaxSteps) {
+      if (path.size() % 16 == 0) deadline.check();
       double step = std::min(0.05, 1.6 * here / m.rho);
       double there = m.clearance(sign * (angle + step));
       for (int tries = 0; tries < 4 && 1.6 * there / m.rho < step; ++tries) {

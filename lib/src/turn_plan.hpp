@@ -4,6 +4,8 @@
 // validator decides (DESIGN.md section 4). Doubles never decide a verdict here.
 #pragma once
 
+#include "deadline.hpp"
+
 #include <cagecheck/scene.hpp>
 
 #include <vector>
@@ -20,6 +22,7 @@ struct TurnPlan {
 /// object reaches by turning in place (sampled every 0.1 degree) at which some pair of angularly
 /// neighbouring robots leaves a gap wider than the object's extent along their chord (a straight
 /// passage between them may exist). Empty when no such orientation is reached.
-std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans);
+/// `deadline` is checked as the turns are explored.
+std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadline& deadline = {});
 
 }  // namespace cagecheck::detail

@@ -36,6 +36,8 @@ trap 'rm -f "$tmp"' EXIT
   mkdir -p docs/images
   "$build_dir/tools/bench/scaling_bench" --plots docs/images "$@"
   bash tools/bench/batch_bench.sh "$build_dir" "$@"
+  echo
+  "$build_dir/tools/bench/time_limit_bench" "$@"
   cat tools/bench/notes.md
 } > "$tmp"
 mv "$tmp" "$out"

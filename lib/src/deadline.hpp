@@ -1,0 +1,47 @@
+// The time limit of a verification, checked inside long steps too (issue 18: a run checked it
+// only between slices and ended after 137 s on a 60 s limit). Internal.
+#pragma once
+
+#include <chrono>
+
+namespace cagecheck::detail {
+
+/// Thrown where a deadline has passed; the verifiers turn it into `undecided`.
+struct TimeLimitReached {};
+
+/// A point in time after which work stops, or none.
+class Deadline {
+ public:
+  Deadline() = default;  ///< no deadline
+  Deadline(std::chrono::steady_clock::time_point started, double seconds)
+      : at_(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(seconds))),
+        set_(true) {}
+
+  /// Passed, or too close to leave time for the clean-up after a stop: the reserve, and as much
+  /// per cell of an arrangement under construction (`pending_cells` of them) as freeing takes.
+  bool passed(double pending_cells = 0) const {
+    if (!set_) return false;
+    const double keep = reserve_ + pending_cells * seconds_per_cell_;
+    return std::chrono::steady_clock::now() +
+               std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(keep)) >
+           at_;
+  }
+  /// Time to keep free before the deadline, and what freeing one arrangement cell costs.
+  void set_reserve(double seconds, double seconds_per_cell) {
+    reserve_ = seconds;
+    seconds_per_cell_ = seconds_per_cell;
+  }
+  /// Throws TimeLimitReached once the deadline has passed.
+  void check(double pending_cells = 0) const {
+    if (passed(pending_cells)) throw TimeLimitReached{};
+  }
+
+ private:
+  std::chrono::steady_clock::time_point at_{};
+  bool set_ = false;
+  double reserve_ = 0;
+  double seconds_per_cell_ = 0;
+};
+
+}  // namespace cagecheck::detail
