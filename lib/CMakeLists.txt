@@ -26,6 +26,7 @@ add_library(cagecheck
   src/verify.cpp
   src/decentralized.cpp
   src/turn_plan.cpp
+  src/contact_release.cpp
   src/float_model.cpp
   src/straight_slide.cpp
   src/potential_fields.cpp

@@ -285,6 +285,33 @@ TEST_CASE("sampled claims have their own words and exit codes, never a proven ve
   CHECK(json.find("\"certified\": false") != std::string::npos);
 }
 
+TEST_CASE("an object touching a robot escapes by first translating away from it", "[verify][witness][contact]") {
+  // Issue 18: a turn at a contact needs clearance the object lacks, and the inner start slice
+  // covers the start, so no escape from a contact could be proven.
+  const Scene scene = data_scene("regression/contact-bar-must-rotate.yaml");
+  const Robot& touching = scene.robots.back();
+  REQUIRE(touching.radius == Rational(1, 4));
+  const VerifyReport r = run(scene);
+  REQUIRE(r.verdict == Verdict::Escapes);
+  REQUIRE(r.witness);
+  CHECK(validate_witness(scene, *r.witness, std::nullopt).valid);
+  // The first leg is a translation at the file's orientation.
+  REQUIRE(r.witness->poses.size() > 2);
+  CHECK(r.witness->poses[1].rotation.cos == 1);
+  CHECK(r.witness->poses[1].rotation.sin == 0);
+  CHECK_FALSE(r.witness->poses[1].position == scene.reference);
+  // Without the translation (the object turned in place at its pose first) it is rejected.
+  EscapeWitness turned_first = *r.witness;
+  turned_first.poses.erase(turned_first.poses.begin() + 1);
+  turned_first.splits.erase(turned_first.splits.begin());
+  for (WitnessPose& p : turned_first.poses) {
+    if (&p == &turned_first.poses.front()) continue;
+    if (!(p.rotation.cos == 1 && p.rotation.sin == 0)) break;
+    p.position = scene.reference;  // the first translation, made at the pose, undone
+  }
+  CHECK_FALSE(validate_witness(scene, turned_first, std::nullopt).valid);
+}
+
 TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {
   const Scene scene = data_scene("examples/annulus-robot-in-hole.yaml");
   VerifyOptions few;

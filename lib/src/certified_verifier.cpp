@@ -1,5 +1,6 @@
 #include "certified_verifier.hpp"
 
+#include "contact_release.hpp"
 #include "cover_arrangement.hpp"
 #include "escape_path.hpp"
 #include "exact_bounds.hpp"
@@ -116,7 +117,7 @@ class Engine {
           if (options_.cage_window) window_ = cage_window();
         }
         // An escape within the start slice needs no other slice: its inner component first.
-        if (const auto c = slice(0, kInner).arrangement.component_at(p0_); c && slice(0, kInner).escaping[*c]) {
+        if (const auto c = slice(0, kInner).arrangement.component_at(inner_start()); c && slice(0, kInner).escaping[*c]) {
           const Search inner = search(kInner, true);
           report.arc_spans = spans({});
           return escapes(inner, report);
@@ -163,8 +164,9 @@ class Engine {
           report.verdict = Verdict::Undecided;
           report.reason = limit;
           if (!inner.start_found) {
-            report.reason += "; the object touches a robot or obstacle at its pose, so the inner "
-                             "bound cannot start there and no escape can be proven";
+            report.reason += "; the object touches a robot or obstacle at its pose and no translation "
+                             "away from the contacts was found (one that only a rotation releases is not "
+                             "handled), so the inner bound cannot start and no escape can be proven";
           }
           finest(report);
           report.arc_spans = spans({});
@@ -204,6 +206,11 @@ class Engine {
   std::map<std::tuple<std::size_t, std::size_t, int>, std::vector<Link>> links_;
   std::unique_ptr<WitnessValidator> validator_;  // built on first use, kept for every witness
   std::optional<Window> window_;                 // of the kWindow model, when it is tried
+  // The inner model's start (inner_start()): p0, or a point one validated translation away from
+  // contacts at the start; worked out again when the disc polygons change.
+  KPoint inner_start_;
+  std::optional<Point2> release_;
+  int inner_start_vertices_ = -1;
   double window_half_width_ = 0;
 
   void check_time() const { deadline_.check(); }
@@ -339,8 +346,9 @@ class Engine {
       s.via.push_back(via);
       if (s.escaping_node < 0 && slice(record, model).escaping[component]) s.escaping_node = static_cast<long>(s.nodes.size()) - 1;
     };
-    if (const auto c = slice(0, model).arrangement.component_at(p0_)) {
-      visit(0, *c, -1, p0_);
+    const KPoint start = model == kInner ? inner_start() : p0_;
+    if (const auto c = slice(0, model).arrangement.component_at(start)) {
+      visit(0, *c, -1, start);
     } else if (model != kInner) {
       // An isolated free start (a grasp at theta = 0): any motion starts by turning, inside the
       // arcs that hold theta = 0.
@@ -448,6 +456,40 @@ class Engine {
     }
     report.finest_arc = width;
     report.finest_epsilon = to_double(eps);
+  }
+
+  // Where the inner model starts (docs/theory.md, "Contact at the start"). Normally p0. When the
+  // object touches (or nearly touches) a robot or obstacle at its pose, the inner start slice
+  // covers p0 (its robots are grown, its obstacles dilated) and no escape could be proven; then a
+  // short translation away from the contacts, planned in floating point, is checked exactly (the
+  // validator's translation test from the file's pose) and its end must be free in the inner
+  // start slice. The escape witness begins with that leg. Steps from rho/8 down to rho 2^-30, the
+  // longest that works: the farther from the contact, the coarser the polygons that still free it.
+  KPoint inner_start() {
+    if (inner_start_vertices_ == disc_vertices_) return inner_start_;
+    inner_start_vertices_ = disc_vertices_;
+    inner_start_ = p0_;
+    release_.reset();
+    const CoverArrangement& start = slice(0, kInner).arrangement;
+    if (start.component_at(p0_)) return inner_start_;
+    const double rho = to_double(builder_.rho());
+    const double near = 0.02 * max_radius_ + 1e-9 * (1 + rho);
+    const std::vector<Vec2> directions = release_directions(scene_, near);
+    constexpr std::size_t kDirections = 12;
+    for (std::size_t d = 0; d < directions.size() && d < kDirections; ++d) {
+      for (int k = 3; k <= 30; ++k) {
+        check_time();
+        const double step = std::ldexp(rho, -k);
+        const Point2 p1{scene_.reference.x + Rational(step * directions[d].x),
+                        scene_.reference.y + Rational(step * directions[d].y)};
+        if (!start.component_at(to_kernel(p1))) continue;
+        if (!witness_validator().translation_clear(identity_rotation(), scene_.reference, p1)) continue;
+        release_ = p1;
+        inner_start_ = to_kernel(p1);
+        return inner_start_;
+      }
+    }
+    return inner_start_;
   }
 
   // Caged: no outer component reached is unbounded or reaches the threshold. The arcs reached
@@ -612,6 +654,11 @@ class Engine {
     EscapeWitness w;
     w.poses.push_back(WitnessPose{scene_.reference, identity_rotation(), 0.0});
     KPoint at = p0_;
+    if (release_) {  // first away from the contacts at the start (inner_start())
+      w.poses.push_back(WitnessPose{*release_, identity_rotation(), 0.0});
+      w.splits.push_back(std::nan(""));
+      at = to_kernel(*release_);
+    }
     double theta = 0;
     auto estimate = [&](std::size_t record) { return record == 0 ? 0.0 : records_[record].sample.angle_estimate(); };
     auto translate = [&](std::size_t record, std::size_t component, const KPoint& to, const FT& half) {
