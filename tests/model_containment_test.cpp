@@ -56,7 +56,8 @@ ExactRotation rotation_in(const Arc& a, double u) {
   const double width = a.hi - a.lo;
   const double tolerance = std::clamp(width * 1e-3, 1e-15, 0.1);
   const ExactRotation r = rotation_near(a.lo + tolerance + u * (width - 2 * tolerance), tolerance);
-  if (!(r.angle_lower >= a.lo && r.angle_upper <= a.hi)) throw std::logic_error("rotation_in: outside the arc");
+  if (!(r.angle_lower >= a.lo && r.angle_upper <= a.hi))
+    throw std::logic_error("rotation_in: outside the arc");
   return r;
 }
 
@@ -69,7 +70,8 @@ Rational unit_random(std::mt19937_64& random) {
 
 // Where the reference point is tried: near the start (where cages live) and across every robot's
 // and obstacle's C-obstacle (within rho of it).
-std::vector<Point2> sample_points(const Scene& scene, const Rational& rho, int count, std::mt19937_64& random) {
+std::vector<Point2> sample_points(const Scene& scene, const Rational& rho, int count,
+                                  std::mt19937_64& random) {
   std::vector<std::pair<Point2, Rational>> boxes{{scene.reference, 2 * rho}};
   for (const Robot& r : scene.robots) boxes.push_back({r.center, rho + r.radius});
   for (const Obstacle& o : scene.obstacles) {
@@ -78,7 +80,8 @@ std::vector<Point2> sample_points(const Scene& scene, const Rational& rho, int c
   std::vector<Point2> out;
   for (int i = 0; i < count; ++i) {
     const auto& [centre, half] = boxes[i % boxes.size()];
-    out.push_back(Point2{centre.x + half * unit_random(random), centre.y + half * unit_random(random)});
+    out.push_back(
+        Point2{centre.x + half * unit_random(random), centre.y + half * unit_random(random)});
   }
   return out;
 }
@@ -91,13 +94,15 @@ struct Tally {
 // The containment claims for one arc and one pair of models, at `count` points and three
 // orientations of the arc (its ends and one inside). Returns the first failure, described, or
 // an empty string.
-std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc& arc, const SliceModel& outer,
-               const SliceModel& inner, int count, std::mt19937_64& random, Tally& tally) {
+std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc& arc,
+                      const SliceModel& outer, const SliceModel& inner, int count,
+                      std::mt19937_64& random, Tally& tally) {
   const CoverArrangement outer_slice(builder.segments(arc.sample, outer));
   const CoverArrangement inner_slice(builder.segments(arc.sample, inner));
   std::vector<ExactRotation> thetas;
   if (arc.hi > arc.lo) {
-    thetas = {rotation_in(arc, 0), rotation_in(arc, 1), rotation_in(arc, std::uniform_real_distribution<double>(0, 1)(random))};
+    thetas = {rotation_in(arc, 0), rotation_in(arc, 1),
+              rotation_in(arc, std::uniform_real_distribution<double>(0, 1)(random))};
   } else {
     thetas = {arc.sample};  // a degenerate arc: the exact slice at its sample
   }
@@ -107,16 +112,19 @@ std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc
     const bool free_inner = inner_slice.component_at(to_kernel(p)).has_value();
     for (const ExactRotation& r : thetas) {
       const bool free_exact =
-          penetrations_at(scene, builder.body_triangles(), builder.obstacle_triangles(), r, p).empty();
-      const char* problem = free_exact && !free_outer   ? "free at theta but covered in the outer slice"
-                            : free_inner && !free_exact ? "free in the inner slice but covered at theta"
-                                                        : nullptr;
+          penetrations_at(scene, builder.body_triangles(), builder.obstacle_triangles(), r, p)
+              .empty();
+      const char* problem =
+          free_exact && !free_outer   ? "free at theta but covered in the outer slice"
+          : free_inner && !free_exact ? "free in the inner slice but covered at theta"
+                                      : nullptr;
       if (problem) {
         std::ostringstream out;
-        out << problem << ": arc [" << arc.lo << ", " << arc.hi << "], epsilon " << to_double(arc.epsilon)
-            << ", point (" << to_string(p.x) << ", " << to_string(p.y) << "), theta in [" << r.angle_lower << ", "
-            << r.angle_upper << "], window " << outer.window.has_value() << ", rounded " << outer.rounded_robots
-            << ", corners " << outer.disc_vertices << "\n"
+        out << problem << ": arc [" << arc.lo << ", " << arc.hi << "], epsilon "
+            << to_double(arc.epsilon) << ", point (" << to_string(p.x) << ", " << to_string(p.y)
+            << "), theta in [" << r.angle_lower << ", " << r.angle_upper << "], window "
+            << outer.window.has_value() << ", rounded " << outer.rounded_robots << ", corners "
+            << outer.disc_vertices << "\n"
             << scene_to_yaml(scene);
         return out.str();
       }
@@ -130,12 +138,14 @@ std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc
 // Arcs from a quarter turn (epsilon far above every feature of the scenes: robots shrink away,
 // thin obstacles vanish) down to 2 pi / 4096, outer and inner models with and without rounded
 // robot placement, a window or not, 8 or 32 disc corners.
-std::string check_scene(const Scene& scene, std::mt19937_64& random, int arcs, int points, Tally& tally) {
+std::string check_scene(const Scene& scene, std::mt19937_64& random, int arcs, int points,
+                        Tally& tally) {
   const SliceBuilder builder(scene);
   // The start slice: epsilon = 0 at theta = 0, exact rotation.
-  std::string problem = check_arc(scene, builder, Arc{0, 0, identity_rotation(), 0},
-                                  SliceModel{DiscBound::Inscribed, 0, 32, {}, false},
-                                  SliceModel{DiscBound::Circumscribed, 0, 32, {}, false}, points, random, tally);
+  std::string problem =
+      check_arc(scene, builder, Arc{0, 0, identity_rotation(), 0},
+                SliceModel{DiscBound::Inscribed, 0, 32, {}, false},
+                SliceModel{DiscBound::Circumscribed, 0, 32, {}, false}, points, random, tally);
   for (int k = 0; k < arcs && problem.empty(); ++k) {
     const int level = std::uniform_int_distribution<int>(2, 12)(random);
     const double width = 2 * M_PI / std::ldexp(1.0, level);
@@ -146,9 +156,11 @@ std::string check_scene(const Scene& scene, std::mt19937_64& random, int arcs, i
     SliceModel outer{DiscBound::Inscribed, arc.epsilon, corners, {}, rounded};
     if (random() % 2) {
       // A box about the start of random size: everything outside it counts as free.
-      const Rational half = builder.rho() * Rational(std::uniform_int_distribution<int>(1, 60)(random), 20);
+      const Rational half =
+          builder.rho() * Rational(std::uniform_int_distribution<int>(1, 60)(random), 20);
       const KPoint p0 = to_kernel(scene.reference);
-      outer.window = Window{KPoint(p0.x() - to_ft(half), p0.y() - to_ft(half)), KPoint(p0.x() + to_ft(half), p0.y() + to_ft(half))};
+      outer.window = Window{KPoint(p0.x() - to_ft(half), p0.y() - to_ft(half)),
+                            KPoint(p0.x() + to_ft(half), p0.y() + to_ft(half))};
     }
     const SliceModel inner{DiscBound::Circumscribed, arc.epsilon, corners, {}, rounded};
     problem = check_arc(scene, builder, arc, outer, inner, points, random, tally);
@@ -156,14 +168,17 @@ std::string check_scene(const Scene& scene, std::mt19937_64& random, int arcs, i
   return problem;
 }
 
-Scene read(const std::string& name) { return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + name); }
+Scene read(const std::string& name) {
+  return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + name);
+}
 
 bool inside_eroded(const Ring& t, const Rational& epsilon, const Point2& p) {
   // Every edge line of t at least epsilon away, on the inside: the epsilon-disc about p lies in t.
   for (int i = 0; i < 3; ++i) {
     const Point2& a = t[i];
     const Point2& b = t[(i + 1) % 3];
-    const Rational cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);  // |ab| * distance
+    const Rational cross =
+        (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);  // |ab| * distance
     if (cross < 0) return false;
     const Rational length2 = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
     if (cross * cross < epsilon * epsilon * length2) return false;
@@ -173,14 +188,16 @@ bool inside_eroded(const Ring& t, const Rational& epsilon, const Point2& p) {
 
 }  // namespace
 
-TEST_CASE("an eroded triangle lies in the erosion, also when epsilon exceeds its inradius", "[model][erosion]") {
+TEST_CASE("an eroded triangle lies in the erosion, also when epsilon exceeds its inradius",
+          "[model][erosion]") {
   std::mt19937_64 random(20261216);
   long inside = 0, empty = 0;
   for (int trial = 0; trial < 400; ++trial) {
     // Random triangles, many of them thin (one side squeezed by up to 1/1000).
     Ring t;
     const Rational squeeze(1, std::uniform_int_distribution<int>(1, 1000)(random));
-    for (int i = 0; i < 3; ++i) t.push_back(Point2{unit_random(random), squeeze * unit_random(random)});
+    for (int i = 0; i < 3; ++i)
+      t.push_back(Point2{unit_random(random), squeeze * unit_random(random)});
     if (geom::orientation(t[0], t[1], t[2]) == 0) continue;
     t = geom::oriented(t, true);
     // Its inradius: twice the area over the perimeter, bounded from both sides.
@@ -191,7 +208,8 @@ TEST_CASE("an eroded triangle lies in the erosion, also when epsilon exceeds its
       perimeter_up += sqrt_upper(dx * dx + dy * dy);
       perimeter_down += sqrt_lower(dx * dx + dy * dy);
     }
-    const Rational inradius_low = twice_area / perimeter_up, inradius_high = twice_area / perimeter_down;
+    const Rational inradius_low = twice_area / perimeter_up,
+                   inradius_high = twice_area / perimeter_down;
     // Epsilon from a thousandth of the inradius to a hundred times it.
     const double exponent = std::uniform_real_distribution<double>(-3, 2)(random);
     const Rational epsilon = inradius_low * Rational(std::pow(10.0, exponent));
@@ -212,7 +230,8 @@ TEST_CASE("an eroded triangle lies in the erosion, also when epsilon exceeds its
       const Point2& a = (*e)[0];
       const Point2& b = (*e)[1];
       const Point2& c = (*e)[2];
-      const Point2 p{a.x + u * (b.x - a.x) + w * (c.x - a.x), a.y + u * (b.y - a.y) + w * (c.y - a.y)};
+      const Point2 p{a.x + u * (b.x - a.x) + w * (c.x - a.x),
+                     a.y + u * (b.y - a.y) + w * (c.y - a.y)};
       REQUIRE(inside_eroded(t, epsilon, p));
       ++inside;
     }
@@ -221,7 +240,8 @@ TEST_CASE("an eroded triangle lies in the erosion, also when epsilon exceeds its
   CHECK(empty > 100);
 }
 
-TEST_CASE("the models contain and lie in F(theta) on the thin-obstacle scenes of issue 18", "[model]") {
+TEST_CASE("the models contain and lie in F(theta) on the thin-obstacle scenes of issue 18",
+          "[model]") {
   std::mt19937_64 random(18);
   Tally tally;
   for (const char* name : {"regression/keyhole-plate.yaml", "regression/peg-in-square-hole.yaml",

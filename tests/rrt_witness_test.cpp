@@ -22,12 +22,16 @@ using cagecheck::testing::property;
 
 namespace {
 
-Scene read(const std::string& name) { return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + name); }
+Scene read(const std::string& name) {
+  return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + name);
+}
 
 // The first validated RRT witness over a few seeds.
-std::optional<EscapeWitness> rrt_witness(const Scene& scene, double clearance, double budget, int seeds) {
+std::optional<EscapeWitness> rrt_witness(const Scene& scene, double clearance, double budget,
+                                         int seeds) {
   for (int seed = 1; seed <= seeds; ++seed) {
-    if (auto w = rrt_escape_witness(scene, clearance, budget, static_cast<std::uint32_t>(seed))) return w;
+    if (auto w = rrt_escape_witness(scene, clearance, budget, static_cast<std::uint32_t>(seed)))
+      return w;
   }
   return std::nullopt;
 }
@@ -43,11 +47,13 @@ VerifyReport coarse_verify(const Scene& scene, int initial_arcs) {
 
 }  // namespace
 
-TEST_CASE("RRT-Connect's paths become validated witnesses on the escapes of issue 18", "[rrt][witness][slow]") {
-  for (const auto& [name, clearance] : {std::pair<const char*, double>{"regression/keyhole-plate.yaml", 0.02},
-                                        {"regression/peg-in-square-hole-decidable.yaml", 0.04},
-                                        {"regression/thin-seed18-14612-triangle-peg.yaml", 0.02},
-                                        {"examples/bar-must-rotate-to-escape.yaml", 0.02}}) {
+TEST_CASE("RRT-Connect's paths become validated witnesses on the escapes of issue 18",
+          "[rrt][witness][slow]") {
+  for (const auto& [name, clearance] :
+       {std::pair<const char*, double>{"regression/keyhole-plate.yaml", 0.02},
+        {"regression/peg-in-square-hole-decidable.yaml", 0.04},
+        {"regression/thin-seed18-14612-triangle-peg.yaml", 0.02},
+        {"examples/bar-must-rotate-to-escape.yaml", 0.02}}) {
     INFO(name);
     const Scene scene = read(name);
     const std::optional<EscapeWitness> w = rrt_witness(scene, clearance, 20, 3);
@@ -69,17 +75,20 @@ TEST_CASE("a witness from a path through a robot fails validation", "[rrt][witne
 }
 
 TEST_CASE("properties: verify never cages what RRT-Connect escapes from", "[property][rrt]") {
-  property("no cage at coarse arcs where an RRT-Connect witness validates, on thin obstacles", 10, [] {
-    const Scene scene = generate_scene("thin", 18, *rc::gen::inRange<std::uint64_t>(0, 1000000));
-    const int arcs = *rc::gen::element(8, 16, 32);
-    const VerifyReport r = coarse_verify(scene, arcs);
-    RC_ASSERT(r.reason.find("internal error") == std::string::npos);
-    RC_CLASSIFY(r.verdict == Verdict::Caged, "caged");
-    if (r.verdict != Verdict::Caged) return;
-    // Clearance a two-hundredth of the object's radius: the family's channels and holes mostly
-    // leave more (too much only makes the search miss an escape: no claim either way).
-    const double clearance = PoseChecker(scene).rho() / 200;
-    const std::optional<EscapeWitness> w = rrt_witness(scene, clearance, 2.0, 1);
-    RC_ASSERT(!w.has_value());
-  });
+  property("no cage at coarse arcs where an RRT-Connect witness validates, on thin obstacles", 10,
+           [] {
+             const Scene scene =
+                 generate_scene("thin", 18, *rc::gen::inRange<std::uint64_t>(0, 1000000));
+             const int arcs = *rc::gen::element(8, 16, 32);
+             const VerifyReport r = coarse_verify(scene, arcs);
+             RC_ASSERT(r.reason.find("internal error") == std::string::npos);
+             RC_CLASSIFY(r.verdict == Verdict::Caged, "caged");
+             if (r.verdict != Verdict::Caged) return;
+             // Clearance a two-hundredth of the object's radius: the family's channels and holes
+             // mostly leave more (too much only makes the search miss an escape: no claim either
+             // way).
+             const double clearance = PoseChecker(scene).rho() / 200;
+             const std::optional<EscapeWitness> w = rrt_witness(scene, clearance, 2.0, 1);
+             RC_ASSERT(!w.has_value());
+           });
 }

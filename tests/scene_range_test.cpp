@@ -63,28 +63,34 @@ std::string refusal(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("a cage shifted by 1e9 or scaled by 1e-9 is the same cage, in as many arcs", "[verify][range]") {
+TEST_CASE("a cage shifted by 1e9 or scaled by 1e-9 is the same cage, in as many arcs",
+          "[verify][range]") {
   const Scene scene = data_scene("paper/fig11-four-robots-closed.yaml");
   const VerifyReport base = run(scene);
   REQUIRE(base.verdict == Verdict::Caged);
   for (const auto& [k, t] : {std::pair<Rational, Point2>{1, {ten_to(9), -ten_to(9)}},
-                            {ten_to(-9), {0, 0}},
-                            {ten_to(9), {Rational(7, 3), 0}},
-                            {Rational(3, 7) * ten_to(-9), {ten_to(12), ten_to(12)}}}) {
-    INFO("scale " << to_string(k) << ", shift (" << to_string(t.x) << ", " << to_string(t.y) << ")");
+                             {ten_to(-9), {0, 0}},
+                             {ten_to(9), {Rational(7, 3), 0}},
+                             {Rational(3, 7) * ten_to(-9), {ten_to(12), ten_to(12)}}}) {
+    INFO("scale " << to_string(k) << ", shift (" << to_string(t.x) << ", " << to_string(t.y)
+                  << ")");
     const VerifyReport r = run(transformed(scene, k, t));
     CHECK(r.verdict == Verdict::Caged);
     CHECK(r.arcs == base.arcs);
     // The displacement bounds scale along, up to their rounding to doubles.
-    CHECK(r.max_displacement_upper == Approx(to_double(k) * base.max_displacement_upper).epsilon(1e-12));
-    CHECK(r.max_displacement_lower == Approx(to_double(k) * base.max_displacement_lower).epsilon(1e-12));
+    CHECK(r.max_displacement_upper ==
+          Approx(to_double(k) * base.max_displacement_upper).epsilon(1e-12));
+    CHECK(r.max_displacement_lower ==
+          Approx(to_double(k) * base.max_displacement_lower).epsilon(1e-12));
     CHECK(r.full_turn == base.full_turn);
   }
 }
 
-TEST_CASE("an escape moved to x = 1e17 still escapes, with a witness valid where it is", "[verify][range]") {
-  for (const char* name : {"examples/square-two-robots.yaml", "examples/bar-must-rotate-to-escape.yaml",
-                           "regression/keyhole-plate.yaml"}) {
+TEST_CASE("an escape moved to x = 1e17 still escapes, with a witness valid where it is",
+          "[verify][range]") {
+  for (const char* name :
+       {"examples/square-two-robots.yaml", "examples/bar-must-rotate-to-escape.yaml",
+        "regression/keyhole-plate.yaml"}) {
     INFO(name);
     const Scene base = data_scene(name);
     const Scene far = transformed(base, 1, Point2{ten_to(17), Rational(-1, 3)});
@@ -99,7 +105,8 @@ TEST_CASE("an escape moved to x = 1e17 still escapes, with a witness valid where
   }
 }
 
-TEST_CASE("a threshold beyond every robot and obstacle is reached by the witness", "[verify][range]") {
+TEST_CASE("a threshold beyond every robot and obstacle is reached by the witness",
+          "[verify][range]") {
   // Thresholds past M + rho are infinity to the verifier; the witness is extended to pass them.
   const Scene scene = data_scene("examples/square-two-robots.yaml");
   for (const Rational& d : {Rational(1000), ten_to(25)}) {
@@ -118,20 +125,27 @@ TEST_CASE("a threshold beyond every robot and obstacle is reached by the witness
 TEST_CASE("numbers outside the supported range are refused with their place", "[scene][range]") {
   const std::string head = "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\n";
   CHECK(refusal(head + "robots:\n  - {center: [1e31, 0], radius: 1}\n") ==
-        "range.yaml:4:15: robots[0].center[0]: the number 1e+31 is outside the supported range: nonzero "
+        "range.yaml:4:15: robots[0].center[0]: the number 1e+31 is outside the supported range: "
+        "nonzero "
         "numbers must have a magnitude between 1e-30 and 1e30");
-  CHECK(refusal(head + "robots:\n  - {center: [3, 0], radius: 1e-31}\n").find("range.yaml:4:30: robots[0].radius: the number 1e-31") == 0);
-  CHECK(refusal(head + "robots: []\nthreshold: 1e999\n").find("range.yaml:4:12: threshold: the number") == 0);
-  CHECK(refusal("object:\n  vertices: [[-1e-20, -1e-20], [1e-20, -1e-20], [1e-20, 1e-20], [-1e-20, 1e-20]]\n"
+  CHECK(refusal(head + "robots:\n  - {center: [3, 0], radius: 1e-31}\n")
+            .find("range.yaml:4:30: robots[0].radius: the number 1e-31") == 0);
+  CHECK(refusal(head + "robots: []\nthreshold: 1e999\n")
+            .find("range.yaml:4:12: threshold: the number") == 0);
+  CHECK(refusal("object:\n  vertices: [[-1e-20, -1e-20], [1e-20, -1e-20], [1e-20, 1e-20], [-1e-20, "
+                "1e-20]]\n"
                 "robots:\n  - {center: [1e-7, 0], radius: 1e-9}\n")
-            .find("range.yaml:4:5: robots[0]: the robot lies 1.01e+13 times the object's extent from the reference "
+            .find("range.yaml:4:5: robots[0]: the robot lies 1.01e+13 times the object's extent "
+                  "from the reference "
                   "point; the supported range is 1e12 times it") == 0);
-  CHECK(refusal(head + "robots:\n  - {center: [3, 0], radius: 1e-13}\n").find("range.yaml:4:5: robots[0]: the radius is 1e-13") == 0);
+  CHECK(refusal(head + "robots:\n  - {center: [3, 0], radius: 1e-13}\n")
+            .find("range.yaml:4:5: robots[0]: the radius is 1e-13") == 0);
   CHECK(refusal(head + "robots: []\nobstacles:\n  - vertices: [[2, 0], [3, 0], [2e13, 1]]\n")
             .find("range.yaml:5:32: obstacles[0].vertices[2]: the vertex lies 2e+13 times") == 0);
   // The edges themselves are inside.
-  CHECK(refusal(head + "robots:\n  - {center: [999999999999, 0], radius: 1}\n  - {center: [3, 0], radius: 1e-12}\n"
-                "threshold: 1e30\n") == "accepted");
+  CHECK(refusal(head + "robots:\n  - {center: [999999999999, 0], radius: 1}\n  - {center: [3, 0], "
+                       "radius: 1e-12}\n"
+                       "threshold: 1e30\n") == "accepted");
   // A scene made in code is checked by verify itself.
   Scene s = parse_scene(head + "robots: []\n", "code.yaml");
   s.robots.push_back(Robot{Point2{ten_to(31), 0}, 1});
@@ -140,7 +154,8 @@ TEST_CASE("numbers outside the supported range are refused with their place", "[
   CHECK(r.reason.find("outside the supported range: robots[0].center[0]") != std::string::npos);
 }
 
-TEST_CASE("scenes at the edges of the supported range are verified, sliced and tested", "[verify][range]") {
+TEST_CASE("scenes at the edges of the supported range are verified, sliced and tested",
+          "[verify][range]") {
   const Scene cage = data_scene("paper/fig11-four-robots-closed.yaml");
   const Scene escape = data_scene("examples/bar-must-rotate-to-escape.yaml");
   std::vector<std::pair<std::string, Scene>> scenes{
@@ -151,12 +166,14 @@ TEST_CASE("scenes at the edges of the supported range are verified, sliced and t
       {"escape of size 1e-18 at 1e-6", transformed(escape, ten_to(-18), {ten_to(-6), 0})}};
   // Robots at the relative edges: one 1e12 extents away, one 1e-12 extents small, beside a cage.
   Scene edges = cage;
-  edges.robots.push_back(Robot{Point2{ten_to(12) * Rational(99, 100), 0}, 1});  // the star's extent is 0.995
+  edges.robots.push_back(
+      Robot{Point2{ten_to(12) * Rational(99, 100), 0}, 1});  // the star's extent is 0.995
   edges.robots.push_back(Robot{Point2{5, 5}, ten_to(-12)});
   scenes.push_back({"cage with a robot 1e12 extents away and one of 1e-12 extents", edges});
   for (const auto& [what, scene] : scenes) {
     INFO(what);
-    const Scene read_back = parse_scene(scene_to_yaml(scene), "edge.yaml");  // the reader accepts it
+    const Scene read_back =
+        parse_scene(scene_to_yaml(scene), "edge.yaml");  // the reader accepts it
     const VerifyReport certified = run(read_back);
     CHECK(certified.reason.find("internal error") == std::string::npos);
     CHECK(certified.verdict == (what.rfind("cage", 0) == 0 ? Verdict::Caged : Verdict::Escapes));

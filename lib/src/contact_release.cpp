@@ -43,7 +43,8 @@ std::vector<Vec2> release_directions(const Scene& scene, double near) {
   for (const auto& obstacle : m.obstacles) {
     for (std::size_t j = 0; j < obstacle.size(); ++j) {
       const Vec q = obstacle[j];
-      if (!m.inside_object(q) && m.distance_to_object(q) <= near) normals.push_back(unit(q - closest_on_object(m, q)));
+      if (!m.inside_object(q) && m.distance_to_object(q) <= near)
+        normals.push_back(unit(q - closest_on_object(m, q)));
       for (const auto& ring : m.rings) {
         for (const Vec& a : ring) {
           const Vec y = closest_on_segment(a, q, obstacle[(j + 1) % obstacle.size()]);
@@ -52,10 +53,12 @@ std::vector<Vec2> release_directions(const Scene& scene, double near) {
       }
     }
   }
-  normals.erase(std::remove_if(normals.begin(), normals.end(), [](Vec n) { return norm(n) == 0; }), normals.end());
+  normals.erase(std::remove_if(normals.begin(), normals.end(), [](Vec n) { return norm(n) == 0; }),
+                normals.end());
   constexpr int kSpread = 72;
   std::vector<Vec> candidates;
-  for (int k = 0; k < kSpread; ++k) candidates.push_back(Vec{std::cos(2 * M_PI * k / kSpread), std::sin(2 * M_PI * k / kSpread)});
+  for (int k = 0; k < kSpread; ++k)
+    candidates.push_back(Vec{std::cos(2 * M_PI * k / kSpread), std::sin(2 * M_PI * k / kSpread)});
   if (normals.empty()) return candidates;
   Vec away{};
   for (const Vec& n : normals) {
@@ -69,9 +72,11 @@ std::vector<Vec2> release_directions(const Scene& scene, double near) {
     for (const Vec& n : normals) s = std::min(s, -dot(n, v));
     return s;
   };
-  candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [&](Vec v) { return score(v) <= 0; }),
-                   candidates.end());
-  std::stable_sort(candidates.begin(), candidates.end(), [&](Vec a, Vec b) { return score(a) > score(b); });
+  candidates.erase(
+      std::remove_if(candidates.begin(), candidates.end(), [&](Vec v) { return score(v) <= 0; }),
+      candidates.end());
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [&](Vec a, Vec b) { return score(a) > score(b); });
   return candidates;
 }
 

@@ -24,7 +24,8 @@ class Deadline {
     if (!set_) return false;
     const double keep = reserve_ + pending_cells * seconds_per_cell_;
     return std::chrono::steady_clock::now() +
-               std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(keep)) >
+               std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                   std::chrono::duration<double>(keep)) >
            at_;
   }
   /// Time to keep free before the deadline, and what freeing one arrangement cell costs.

@@ -19,7 +19,9 @@ namespace cagecheck::detail {
 std::optional<Ring> eroded_triangle(const Ring& t, const Rational& epsilon) {
   if (epsilon == 0) return t;
   // Line i through t[i], t[i+1]: a_i x + b_i y <= c_i describes the interior side.
-  struct Line { Rational a, b, c; };
+  struct Line {
+    Rational a, b, c;
+  };
   std::array<Line, 3> lines;
   for (int i = 0; i < 3; ++i) {
     const Point2& p = t[i];

@@ -8,7 +8,8 @@ namespace cagecheck::detail {
 Rational object_extent(const Scene& scene) {
   Rational extent = 0;
   for (const Point2& p : scene.object.outer) {
-    extent = std::max({extent, Rational(abs(p.x - scene.reference.x)), Rational(abs(p.y - scene.reference.y))});
+    extent = std::max(
+        {extent, Rational(abs(p.x - scene.reference.x)), Rational(abs(p.y - scene.reference.y))});
   }
   return extent;
 }

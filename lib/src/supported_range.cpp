@@ -28,7 +28,9 @@ const Rational& smallest_ratio() {
   return v;
 }
 
-Rational off(const Point2& p, const Point2& p0) { return std::max(abs(p.x - p0.x), abs(p.y - p0.y)); }
+Rational off(const Point2& p, const Point2& p0) {
+  return std::max(abs(p.x - p0.x), abs(p.y - p0.y));
+}
 
 std::string approx(const Rational& v) {
   char text[32];
@@ -42,13 +44,16 @@ std::optional<std::string> magnitude_problem(const Rational& value) {
   const Rational a = abs(value);
   if (a == 0 || (a >= smallest_magnitude() && a <= largest_magnitude())) return std::nullopt;
   return "the number " + approx(value) +
-         " is outside the supported range: nonzero numbers must have a magnitude between 1e-30 and 1e30";
+         " is outside the supported range: nonzero numbers must have a magnitude between 1e-30 and "
+         "1e30";
 }
 
-std::optional<std::string> robot_range_problem(const Robot& robot, const Point2& p0, const Rational& extent) {
+std::optional<std::string> robot_range_problem(const Robot& robot, const Point2& p0,
+                                               const Rational& extent) {
   if (off(robot.center, p0) + robot.radius > widest_ratio() * extent) {
     return "the robot lies " + approx((off(robot.center, p0) + robot.radius) / extent) +
-           " times the object's extent from the reference point; the supported range is 1e12 times it";
+           " times the object's extent from the reference point; the supported range is 1e12 times "
+           "it";
   }
   if (robot.radius < smallest_ratio() * extent) {
     return "the radius is " + approx(robot.radius / extent) +
@@ -57,10 +62,12 @@ std::optional<std::string> robot_range_problem(const Robot& robot, const Point2&
   return std::nullopt;
 }
 
-std::optional<std::string> vertex_range_problem(const Point2& vertex, const Point2& p0, const Rational& extent) {
+std::optional<std::string> vertex_range_problem(const Point2& vertex, const Point2& p0,
+                                                const Rational& extent) {
   if (off(vertex, p0) <= widest_ratio() * extent) return std::nullopt;
   return "the vertex lies " + approx(off(vertex, p0) / extent) +
-         " times the object's extent from the reference point; the supported range is 1e12 times it";
+         " times the object's extent from the reference point; the supported range is 1e12 times "
+         "it";
 }
 
 std::string range_problem(const Scene& scene) {
@@ -70,7 +77,9 @@ std::string range_problem(const Scene& scene) {
     return {};
   };
   for (std::size_t i = 0; i < scene.object.outer.size(); ++i) {
-    if (auto p = point(scene.object.outer[i], "object.vertices[" + std::to_string(i) + "]"); !p.empty()) return p;
+    if (auto p = point(scene.object.outer[i], "object.vertices[" + std::to_string(i) + "]");
+        !p.empty())
+      return p;
   }
   for (std::size_t h = 0; h < scene.object.holes.size(); ++h) {
     for (std::size_t i = 0; i < scene.object.holes[h].size(); ++i) {
@@ -84,13 +93,16 @@ std::string range_problem(const Scene& scene) {
     const std::string path = "robots[" + std::to_string(i) + "]";
     if (auto p = point(scene.robots[i].center, path + ".center"); !p.empty()) return p;
     if (auto m = magnitude_problem(scene.robots[i].radius)) return path + ".radius: " + *m;
-    if (auto m = robot_range_problem(scene.robots[i], scene.reference, extent)) return path + ": " + *m;
+    if (auto m = robot_range_problem(scene.robots[i], scene.reference, extent))
+      return path + ": " + *m;
   }
   for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
     for (std::size_t i = 0; i < scene.obstacles[j].vertices.size(); ++i) {
-      const std::string path = "obstacles[" + std::to_string(j) + "].vertices[" + std::to_string(i) + "]";
+      const std::string path =
+          "obstacles[" + std::to_string(j) + "].vertices[" + std::to_string(i) + "]";
       if (auto p = point(scene.obstacles[j].vertices[i], path); !p.empty()) return p;
-      if (auto m = vertex_range_problem(scene.obstacles[j].vertices[i], scene.reference, extent)) return path + ": " + *m;
+      if (auto m = vertex_range_problem(scene.obstacles[j].vertices[i], scene.reference, extent))
+        return path + ": " + *m;
     }
   }
   if (scene.threshold) {

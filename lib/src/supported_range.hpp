@@ -18,11 +18,13 @@ std::optional<std::string> magnitude_problem(const Rational& value);
 /// Why a robot is outside the supported range about the reference point `p0`, the object's
 /// extent about it being `extent`: its centre's coordinates off p0 plus its radius within
 /// 1e12 extents, its radius at least 1e-12 extents.
-std::optional<std::string> robot_range_problem(const Robot& robot, const Point2& p0, const Rational& extent);
+std::optional<std::string> robot_range_problem(const Robot& robot, const Point2& p0,
+                                               const Rational& extent);
 
 /// Why an obstacle vertex is outside the supported range (coordinates off p0 within 1e12
 /// extents).
-std::optional<std::string> vertex_range_problem(const Point2& vertex, const Point2& p0, const Rational& extent);
+std::optional<std::string> vertex_range_problem(const Point2& vertex, const Point2& p0,
+                                                const Rational& extent);
 
 /// The first problem of a whole scene, with the element's path (`robots[2].center[0]: ...`);
 /// empty when it is within the supported range.

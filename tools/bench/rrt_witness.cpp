@@ -10,8 +10,8 @@
 
 namespace cagecheck::bench {
 
-EscapeWitness witness_from_path(const Scene& scene, const std::vector<PlannedPose>& path, double max_step,
-                                double max_turn) {
+EscapeWitness witness_from_path(const Scene& scene, const std::vector<PlannedPose>& path,
+                                double max_step, double max_turn) {
   EscapeWitness w;
   w.poses.push_back(WitnessPose{scene.reference, identity_rotation(), 0.0});
   double label = 0;

@@ -16,8 +16,8 @@ namespace cagecheck::bench {
 /// turn in place (split halfway) followed by a translation. Positions are the planned doubles,
 /// held exactly; rotations are exact, within 1e-9 rad of the planned angles. The first pose is
 /// the file's pose. Nothing is checked here.
-EscapeWitness witness_from_path(const Scene& scene, const std::vector<PlannedPose>& path, double max_step,
-                                double max_turn);
+EscapeWitness witness_from_path(const Scene& scene, const std::vector<PlannedPose>& path,
+                                double max_step, double max_turn);
 
 /// RRT-Connect (budget in seconds, OMPL seed) planning with every robot and obstacle kept at
 /// `clearance` from the object, its path turned into a witness with steps small against the

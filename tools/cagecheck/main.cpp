@@ -281,7 +281,7 @@ int main(int argc, char** argv) {
 
   SliceArgs slice;
   CLI::App* slice_cmd = app.add_subcommand(
-      "slice", "Exact free space of the reference point at one orientation (DESIGN.md section 3)");
+      "slice", "Exact free space of the reference point at one orientation (docs/theory.md)");
   slice_cmd->add_option("scene", slice.scene, "Scene file (YAML or JSON)")->required();
   slice_cmd->add_option("--theta", slice.theta,
                         "Orientation in degrees relative to the file's pose (exact text: 30, 12.5, 1/3)")
@@ -302,7 +302,7 @@ int main(int argc, char** argv) {
 
   VerifyArgs verify;
   CLI::App* verify_cmd = app.add_subcommand(
-      "verify", "Is the object caged? Certified over every orientation (DESIGN.md section 4)");
+      "verify", "Is the object caged? Certified over every orientation (docs/theory.md)");
   verify_cmd->add_option("scene", verify.scene, "Scene file (YAML or JSON)")->required();
   verify_cmd->add_flag("--json", verify.json, "Print the report as JSON");
   verify_cmd->add_option("--threshold", verify.threshold, "Escape distance d (overrides the scene's; inf for infinity)");
@@ -340,7 +340,7 @@ int main(int argc, char** argv) {
   bool decentral_json = false;
   cagecheck::DecentralOptions decentral_options;
   CLI::App* decentral_cmd = app.add_subcommand(
-      "decentral", "The paper's decentralized neighbour-pair test (DESIGN.md section 5; not a proof)");
+      "decentral", "The paper's decentralized neighbour-pair test (not a proof; docs/theory.md)");
   decentral_cmd->add_option("scene", decentral_scene, "Scene file (YAML or JSON)")->required();
   decentral_cmd->add_option("--variant", decentral_variant, "sampled (every --dtheta) or min-width (gap rule)")
       ->capture_default_str()
