@@ -18,6 +18,7 @@ add_executable(cagecheck_tests
   model_containment_test.cpp
   scene_range_test.cpp
   simulate_test.cpp
+  time_limit_test.cpp
 )
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.
 if(TARGET cagecheck_baselines)

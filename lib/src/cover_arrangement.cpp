@@ -6,8 +6,11 @@
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
-#include <CGAL/Arr_observer.h>
 #include <CGAL/Arrangement_2.h>
+#include <CGAL/Surface_sweep_2.h>
+#include <CGAL/Surface_sweep_2/Arr_construction_event.h>
+#include <CGAL/Surface_sweep_2/Arr_construction_ss_visitor.h>
+#include <CGAL/Surface_sweep_2/Arr_construction_subcurve.h>
 
 #include <array>
 #include <map>
@@ -256,32 +259,82 @@ CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0,
 
 namespace {
 
-// The sweep creates the arrangement's vertices and edges as it goes: a look at the clock at each
-// ends a sweep that outlasts the time limit. It observes the arrangement as its base class
-// (Arrangement_on_surface_2): CGAL 5.5 notifies observers through that type, and one attached
-// as an observer of Arrangement_2 was never called here. The exception leaves the sweep between two
-// edge insertions (the arrangement is discarded with it).
-class DeadlineObserver : public CGAL::Arr_observer<Arrangement::Base> {
+// CGAL::insert's sweep, made stoppable. The deadline is checked at every endpoint the sweep's
+// initialisation sorts into its event queue and at every event of the sweep proper: the
+// initialisation alone took 1.9 s for 400,000 segments, and an observer of the arrangement, the
+// earlier way, saw nothing of it. The checks sit between two steps of the sweep, never inside an
+// arrangement update (a throw from an observer's before_create_vertex leaked the vertex's point),
+// and after a stop the sweep's own records are freed here: CGAL frees them only at the end of a
+// completed sweep (a stop used to leak 230 MB on 400,000 segments).
+using Allocator = Arrangement::Allocator;
+using SweepEvent = CGAL::Arr_construction_event<Traits, Arrangement::Base, Allocator>;
+using SweepCurve = CGAL::Arr_construction_subcurve<Traits, SweepEvent, Allocator>;
+using SweepHelper = Arrangement::Topology_traits::Construction_helper<SweepEvent, SweepCurve>;
+
+class StoppableVisitor : public CGAL::Arr_construction_ss_visitor<SweepHelper, StoppableVisitor> {
+  using Base = CGAL::Arr_construction_ss_visitor<SweepHelper, StoppableVisitor>;
+
  public:
-  // The sweep's own events and curve records (two per input curve) are freed on a stop too.
-  DeadlineObserver(Arrangement& arrangement, const Deadline& deadline, std::size_t curves)
-      : CGAL::Arr_observer<Arrangement::Base>(arrangement), deadline_(deadline), cells_(2.0 * static_cast<double>(curves)) {}
-  // A clock reading costs tens of nanoseconds, an edge or vertex of an exact arrangement
-  // microseconds: every one is checked.
-  // The cells made so far must be freed too if the sweep stops: a face per edge is generous.
-  void before_create_edge(const X_monotone_curve_2&, Vertex_handle, Vertex_handle) override {
-    cells_ += 2;
+  StoppableVisitor(Arrangement::Base* arrangement, const Deadline& deadline, std::size_t curves)
+      : Base(arrangement), deadline_(deadline), cells_(2.0 * static_cast<double>(curves)) {}
+
+  using Base::update_event;
+  // Called twice per curve by the initialisation, after the curve's record is made (its maximal
+  // end first): the count of maximal ends is the count of records to free after a stop there.
+  void update_event(Event* event, const Point_2& point, const X_monotone_curve_2& curve,
+                    CGAL::Arr_curve_end end, bool is_new) {
+    Base::update_event(event, point, curve, end, is_new);
+    if (end == CGAL::ARR_MAX_END) ++initialised_;
     deadline_.check(cells_);
   }
-  void before_create_vertex(const Point_2&) override { deadline_.check(++cells_); }
-  void before_split_edge(Halfedge_handle, Vertex_handle, const X_monotone_curve_2&, const X_monotone_curve_2&) override {
-    cells_ += 2;
+  // Every event creates at most a vertex and the edges ending there; three cells per event
+  // (a face per edge) is generous for what a stop must free.
+  void before_handle_event(Event* event) {
+    cells_ += 3;
     deadline_.check(cells_);
+    Base::before_handle_event(event);
   }
+  std::size_t initialised_curves() const { return initialised_; }
 
  private:
   const Deadline& deadline_;
   double cells_;
+  std::size_t initialised_ = 0;
+};
+
+class StoppableSweep : public CGAL::Ss2::Surface_sweep_2<StoppableVisitor> {
+  using Base = CGAL::Ss2::Surface_sweep_2<StoppableVisitor>;
+
+ public:
+  using Base::Base;
+  template <class Iterator>
+  void run(Iterator begin, Iterator end, const StoppableVisitor& visitor) {
+    try {
+      this->sweep(begin, end);
+    } catch (const TimeLimitReached&) {
+      release_after_stop(visitor.initialised_curves());
+      throw;
+    }
+  }
+
+ private:
+  // What _complete_sweep frees, for the records made so far (the events free themselves with
+  // the sweep's event container).
+  void release_after_stop(std::size_t initialised) {
+    const std::size_t made = std::min<std::size_t>(initialised, this->m_num_of_subCurves);
+    for (std::size_t i = 0; i < made; ++i) {
+      std::allocator_traits<Subcurve_alloc>::destroy(this->m_subCurveAlloc, this->m_subCurves + i);
+    }
+    if (this->m_num_of_subCurves > 0) {
+      this->m_subCurveAlloc.deallocate(this->m_subCurves, this->m_num_of_subCurves);
+    }
+    this->m_num_of_subCurves = 0;
+    for (Subcurve* overlap : this->m_overlap_subCurves) {
+      std::allocator_traits<Subcurve_alloc>::destroy(this->m_subCurveAlloc, overlap);
+      this->m_subCurveAlloc.deallocate(overlap, 1);
+    }
+    this->m_overlap_subCurves.clear();
+  }
 };
 
 }  // namespace
@@ -289,7 +342,7 @@ class DeadlineObserver : public CGAL::Arr_observer<Arrangement::Base> {
 void CoverArrangement::build(const std::vector<BoundarySegment>& layer0,
                              const std::vector<BoundarySegment>& layer1, int layers, const Deadline& deadline) {
   impl_->layer_count = layers;
-  std::vector<Traits::Curve_2> curves;
+  std::vector<Traits::X_monotone_curve_2> curves;
   curves.reserve(layer0.size() + layer1.size());
   auto add = [&curves](const std::vector<BoundarySegment>& segments, int l) {
     for (const BoundarySegment& s : segments) {
@@ -298,15 +351,17 @@ void CoverArrangement::build(const std::vector<BoundarySegment>& layer0,
       Sides sides;
       sides.left[l] = order == CGAL::SMALLER ? s.left : s.right;
       sides.right[l] = order == CGAL::SMALLER ? s.right : s.left;
-      curves.emplace_back(BaseTraits::Curve_2(s.source, s.target), sides);
+      curves.emplace_back(BaseTraits::X_monotone_curve_2(s.source, s.target), sides);
     }
   };
   add(layer0, 0);
   add(layer1, 1);
   deadline.check();
   {
-    DeadlineObserver watch(impl_->arrangement, deadline, curves.size());
-    CGAL::insert(impl_->arrangement, curves.begin(), curves.end());
+    // As CGAL::insert into an empty arrangement (the segments are x-monotone already).
+    StoppableVisitor visitor(&impl_->arrangement, deadline, curves.size());
+    StoppableSweep sweep(impl_->arrangement.geometry_traits(), &visitor);
+    sweep.run(curves.begin(), curves.end(), visitor);
   }
   impl_->deadline = &deadline;
   impl_->pending_cells = 2.0 * static_cast<double>(curves.size()) + static_cast<double>(

@@ -18,10 +18,24 @@ class Deadline {
                           std::chrono::duration<double>(seconds))),
         set_(true) {}
 
+  /// A deadline that passes at its `checks`-th look, whatever the clock says: tests stop long
+  /// steps at a chosen point with it (inside a sweep's initialisation or its sweep proper).
+  static Deadline after_checks(unsigned long checks) {
+    Deadline d;
+    d.set_ = true;
+    d.counted_ = true;
+    d.checks_left_ = checks;
+    return d;
+  }
+
+  /// For after_checks deadlines: the looks left before it passes.
+  unsigned long checks_left() const { return checks_left_; }
+
   /// Passed, or too close to leave time for the clean-up after a stop: the reserve, and as much
   /// per cell of an arrangement under construction (`pending_cells` of them) as freeing takes.
   bool passed(double pending_cells = 0) const {
     if (!set_) return false;
+    if (counted_) return checks_left_ == 0 || --checks_left_ == 0;
     const double keep = reserve_ + pending_cells * seconds_per_cell_;
     return std::chrono::steady_clock::now() +
                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -43,6 +57,8 @@ class Deadline {
   bool set_ = false;
   double reserve_ = 0;
   double seconds_per_cell_ = 0;
+  bool counted_ = false;
+  mutable unsigned long checks_left_ = 0;  // after_checks: looks left before it passes
 };
 
 }  // namespace cagecheck::detail
