@@ -194,7 +194,7 @@ class Engine {
   // vertices): the deadline keeps room for it, from their size and the rate measured whenever
   // slices are freed during refinement.
   double alive_cells_ = 0;
-  double teardown_seconds_per_cell_ = 4e-7;  // measured below; the first guess is on the safe side
+  double teardown_seconds_per_cell_ = kFirstSecondsPerCell;  // measured below
   SliceBuilder builder_;
   KPoint p0_;
   Rational rho_planner_;

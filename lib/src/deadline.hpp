@@ -9,6 +9,9 @@ namespace cagecheck::detail {
 /// Thrown where a deadline has passed; the verifiers turn it into `undecided`.
 struct TimeLimitReached {};
 
+/// Seconds to free one arrangement cell, before a verifier has measured it.
+inline constexpr double kFirstSecondsPerCell = 4e-7;
+
 /// A point in time after which work stops, or none.
 class Deadline {
  public:
@@ -56,7 +59,10 @@ class Deadline {
   std::chrono::steady_clock::time_point at_{};
   bool set_ = false;
   double reserve_ = 0;
-  double seconds_per_cell_ = 0;
+  // Until a verifier has measured its own rate (set_reserve), this guess, on the safe side of
+  // what freeing took here (2e-7 to 4e-7 s a cell): a run stopped inside its first slice must
+  // keep room too (a 10 s limit on 1,600 robots ended after 11.5 s without it).
+  double seconds_per_cell_ = kFirstSecondsPerCell;
   bool counted_ = false;
   mutable unsigned long checks_left_ = 0;  // after_checks: looks left before it passes
 };

@@ -80,7 +80,8 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadli
     // clearance evaluation here and a leg for the validator; such a scene is left to the arcs.
     constexpr std::size_t kMaxSteps = 2000;
     while (angle < M_PI + kDegree && here > 0 && path.size() <= kMaxSteps) {
-      if (path.size() % 16 == 0) deadline.check();
+      // A clearance costs robots x object vertices, far more than a look at the clock.
+      deadline.check();
       double step = std::min(0.05, 1.6 * here / m.rho);
       double there = m.clearance(sign * (angle + step));
       for (int tries = 0; tries < 4 && 1.6 * there / m.rho < step; ++tries) {
@@ -92,6 +93,7 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadli
       here = there;
       path.push_back(sign * angle);
       while (next_sample <= angle) {
+        deadline.check();
         const double gap = best_gap(m, sign * next_sample, chords);
         if (gap > 0) candidates.push_back(Candidate{gap, way, sign * next_sample});
         next_sample += kSample;
