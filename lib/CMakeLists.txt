@@ -2,6 +2,9 @@ add_library(cagecheck
   src/rational.cpp
   src/ring_geometry.cpp
   src/scene_parse.cpp
+  src/text_file.cpp
+  src/json_syntax.cpp
+  src/nearest_name.cpp
   src/rotation.cpp
   src/disc_polygon.cpp
   src/penetration.cpp
@@ -12,6 +15,7 @@ add_library(cagecheck
   src/tiling_check.cpp
   src/immobility.cpp
   src/witness_validator.cpp
+  src/witness_end.cpp
   # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
   src/convex_pieces.cpp
   src/cover_arrangement.cpp

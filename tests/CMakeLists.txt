@@ -19,6 +19,7 @@ add_executable(cagecheck_tests
   scene_range_test.cpp
   simulate_test.cpp
   time_limit_test.cpp
+  witness_end_test.cpp
 )
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.
 if(TARGET cagecheck_baselines)
@@ -46,6 +47,9 @@ set_tests_properties(slow_unit_tests PROPERTIES LABELS slow)
 if(TARGET cagecheck_cli)
   add_test(NAME cli_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
+  add_test(NAME new_user_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/new_user_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME regression_corpus
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.sh $<TARGET_FILE:cagecheck_cli>

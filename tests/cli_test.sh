@@ -65,7 +65,7 @@ if [ $code -eq 64 ]; then ok; else bad "bad --theta: exit code $code, expected 6
 if [ $code -eq 64 ]; then ok; else bad "unknown command: exit code $code, expected 64"; fi
 # A missing file is invalid input (exit 2) with its name in the message.
 "$cli" slice "$work/nope.yaml" 2> "$work/err.txt" > /dev/null; code=$?
-if [ $code -eq 2 ] && grep -q "nope.yaml:1:1: cannot open the file" "$work/err.txt"; then ok; else bad "missing file: exit $code"; fi
+if [ $code -eq 2 ] && grep -q "nope.yaml: cannot open the file: No such file or directory" "$work/err.txt"; then ok; else bad "missing file: exit $code"; fi
 
 echo "cli: $passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -32,7 +32,7 @@ using cagecheck::testing::property;
 
 namespace {
 
-// An arc [lo, hi] with the sample and the epsilon of DESIGN.md section 4's Lemma, taken as small
+// An arc [lo, hi] with the sample and the epsilon of the Lemma of docs/theory.md, "Over every orientation", taken as small
 // as the Lemma allows (rho times the largest angle to the sample): the strictest test of both
 // models, since the verifier's own epsilon is at least this large.
 struct Arc {

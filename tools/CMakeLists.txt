@@ -1,4 +1,4 @@
-add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp cagecheck/batch.cpp
+add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp cagecheck/threshold_option.cpp cagecheck/usage_hint.cpp cagecheck/exit_codes.cpp cagecheck/batch.cpp
   cagecheck/picture_commands.cpp cagecheck/progress_line.cpp cagecheck/sim_commands.cpp)
 set_target_properties(cagecheck_cli PROPERTIES OUTPUT_NAME cagecheck)
 target_compile_options(cagecheck_cli PRIVATE -Wall -Wextra)

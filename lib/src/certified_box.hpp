@@ -4,7 +4,7 @@
 // margins many orders above the rounding of the few operations involved. So "boxes apart" proves
 // that the exact sets are farther apart than the clearance along x or y, hence in distance: the
 // cull only skips exact tests whose answer is "clear", it never decides "not clear" (used by the
-// witness validator and the penetration test; DESIGN.md section 2: doubles never decide).
+// witness validator and the penetration test; docs/theory.md, "Exactness": doubles never decide).
 #pragma once
 
 #include "quick_double.hpp"

@@ -217,7 +217,7 @@ class Engine {
 
   // A new arc: its sample is the exact rotation with the smallest denominator within 1/64 of its
   // width from the middle (so inside it, and delta stays near half the width), and epsilon >= rho * delta bounds how far any body point moves between
-  // the sample and any angle of the arc (DESIGN.md section 4, Lemma).
+  // the sample and any angle of the arc (docs/theory.md, "Over every orientation", Lemma).
   // Epsilon is taken from a bound on delta common to the level, (1/2 + 1/64) of its nominal
   // width with slack, so that all arcs of a level model their robots with the same radii; the
   // arc's own delta is checked against it and used instead if larger.
@@ -757,7 +757,7 @@ class Engine {
   // The simplest escapes that need a turn, tried before any arc graph: turn in place at the
   // start to one orientation, then slide out in the exact slice there (one slice per plan instead
   // of every arc refined until the inner graph connects). The plan is floating point; the
-  // witness is validated exactly (DESIGN.md section 4: any validated witness proves an escape),
+  // witness is validated exactly (docs/theory.md, "Over every orientation": any validated witness proves an escape),
   // and a plan that fails costs only its slice. Skipped when the start slice already escapes.
   std::optional<EscapeWitness> turn_then_slide() {
     const std::vector<TurnPlan> plans = plan_turns(scene_, 3, deadline_);

@@ -1,4 +1,4 @@
-// The certified verifier (DESIGN.md section 4): arcs covering the circle, conservative outer and
+// The certified verifier (docs/theory.md, "Over every orientation"): arcs covering the circle, conservative outer and
 // inner slices per arc, the graph of components across neighbouring arcs, closure and escape
 // proofs, adaptive refinement. Internal; reached through cagecheck::verify.
 #pragma once

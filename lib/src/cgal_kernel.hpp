@@ -1,4 +1,4 @@
-// The exact kernel used by every verdict-deciding construction (DESIGN.md section 2), and the
+// The exact kernel used by every verdict-deciding construction (docs/theory.md, "Exactness"), and the
 // conversions between the library's Rational values and kernel numbers. Internal header.
 #pragma once
 

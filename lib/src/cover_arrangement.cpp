@@ -182,7 +182,7 @@ struct CoverArrangement::Impl {
   }
 
   // An edge is free iff no region contains it in its interior: the regions covering its left
-  // face are exactly those bounded by it on the left (DESIGN.md section 3, touching is free).
+  // face are exactly those bounded by it on the left (docs/theory.md, "Configuration space and slices", touching is free).
   // A free face's boundary is free and a free edge's endpoints are free, so the free cells of
   // positive dimension are joined along these incidences.
   void label_and_connect(int l) {

@@ -1,12 +1,12 @@
 // The arrangement of the boundaries of open regions, with each face's cover count and the free
-// cells and their connectivity (DESIGN.md section 3). Touching is free: an edge or vertex lying
+// cells and their connectivity (docs/theory.md, "Configuration space and slices"). Touching is free: an edge or vertex lying
 // on region boundaries but inside none is free even when every face around it is covered, and
 // connectivity follows it.
 //
 // An arrangement has one or two layers: each segment belongs to one layer, and cover counts,
 // free cells and components are kept per layer. Two layers in one sweep give the overlay of two
 // free sets, and so the points they share (used to join the slices of neighbouring arcs,
-// DESIGN.md section 4).
+// docs/theory.md, "Over every orientation").
 #pragma once
 
 #include "cgal_kernel.hpp"

@@ -96,7 +96,7 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecor
   while (progress && checks < max_checks) {
     progress = false;
     remove_while_still([](Scene& s) -> auto& { return s.robots; }, 2, any_scene);
-    // Walls next: the decentralized test never sees them (DESIGN.md section 5), so a wall that
+    // Walls next: the decentralized test never sees them (docs/theory.md, "The paper's decentralized test"), so a wall that
     // the disagreement does not need is only clutter in the saved scene.
     remove_while_still([](Scene& s) -> auto& { return s.obstacles; }, 0, any_scene);
     remove_while_still([](Scene& s) -> auto& { return s.object.outer; }, 3, simple_object);

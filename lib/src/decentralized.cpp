@@ -1,4 +1,4 @@
-// The paper's decentralized test (DESIGN.md section 5). A + (-A) is built once per object as the
+// The paper's decentralized test (docs/theory.md, "The paper's decentralized test"). A + (-A) is built once per object as the
 // union of convex sums of its triangles (cannot lose holes); each pair test is then a point-to-
 // set distance at one exact rotation: C-obstacles of robots i and j (open) intersect at R iff
 // c_j - c_i is in R(A + (-A)) + int D(r_i + r_j), iff dist(R^T (c_j - c_i), A + (-A)) < r_i + r_j.

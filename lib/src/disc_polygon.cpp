@@ -1,4 +1,4 @@
-// Inscribed and circumscribed rational polygons of a disc (DESIGN.md section 3).
+// Inscribed and circumscribed rational polygons of a disc (docs/theory.md, "Configuration space and slices").
 #include <cagecheck/disc_polygon.hpp>
 #include <cagecheck/rotation.hpp>
 

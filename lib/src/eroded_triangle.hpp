@@ -1,4 +1,4 @@
-// The outer model's eroded obstacles (DESIGN.md section 4, docs/theory.md "Eroded obstacles"):
+// The outer model's eroded obstacles (docs/theory.md, "Eroded obstacles"):
 // every set the outer model uses must lie inside the real obstacle.
 #pragma once
 

@@ -1,5 +1,5 @@
 // A path inside one free component of a slice, for the translation legs of an escape witness
-// (DESIGN.md section 4: "inside a component the object translates at the sample").
+// (docs/theory.md, "Over every orientation": "inside a component the object translates at the sample").
 #pragma once
 
 #include "cover_arrangement.hpp"

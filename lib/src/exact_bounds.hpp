@@ -1,4 +1,4 @@
-// Rational bounds of irrational quantities (DESIGN.md section 2: doubles never decide).
+// Rational bounds of irrational quantities (docs/theory.md, "Exactness": doubles never decide).
 #pragma once
 
 #include <cagecheck/rational.hpp>

@@ -1,7 +1,7 @@
 // The scene about the object's start in doubles, for the planners that propose escape
 // witnesses (turn_plan, straight_slide), and the few floating-point predicates they and the
 // simulation (potential_fields, simulate) share. Only plans come from here: every witness is validated
-// exactly before it counts (DESIGN.md section 2: doubles never decide a verdict).
+// exactly before it counts (docs/theory.md, "Exactness": doubles never decide a verdict).
 #pragma once
 
 #include <cagecheck/scene.hpp>

@@ -1,4 +1,4 @@
-// One slice (DESIGN.md section 3): the free set of the reference point at a fixed exact
+// One slice (docs/theory.md, "Configuration space and slices"): the free set of the reference point at a fixed exact
 // orientation, bounded from outside (inscribed disc polygons) and inside (circumscribed).
 #include <cagecheck/slice.hpp>
 

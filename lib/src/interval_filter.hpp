@@ -1,4 +1,4 @@
-// Interval filter for the decentralized pair test (DESIGN.md section 2: exact decisions). The
+// Interval filter for the decentralized pair test (docs/theory.md, "Exactness": exact decisions). The
 // enclosures are computed with CGAL's protected interval arithmetic, so every "certainly" below
 // is a proof; where an interval decision is uncertain the caller falls back to exact rationals.
 // The test then decides exactly as before, only faster where the answer is clear.

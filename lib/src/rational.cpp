@@ -1,4 +1,4 @@
-// Exact parsing of scene numbers (DESIGN.md section 2: "0.1 is 1/10, never through a double").
+// Exact parsing of scene numbers (docs/theory.md, "Exactness": "0.1 is 1/10, never through a double").
 #include <cagecheck/rational.hpp>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // Exact predicates on rings and segments in plain rationals (no CGAL). Used by scene validation,
 // the penetration test and (later) the witness validator, which must stay independent of the
-// arrangement code (DESIGN.md section 4).
+// arrangement code (docs/theory.md, "Over every orientation").
 #pragma once
 
 #include <cagecheck/scene.hpp>

@@ -1,5 +1,5 @@
 // Exact rotations from Pythagorean triples, their angles bounded with outward-rounded MPFR
-// arithmetic (DESIGN.md section 2: "its angle is known only within an interval").
+// arithmetic (docs/theory.md, "Exactness": "its angle is known only within an interval").
 #include <cagecheck/rotation.hpp>
 
 #include <mpfr.h>

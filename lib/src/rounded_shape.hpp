@@ -3,7 +3,7 @@
 // Placing the exact shape (rotating and translating its rational vertices) gives every vertex
 // twice as a lazy expression, and the sweep compares equal endpoints by evaluating both exactly:
 // that was a third of a cage proof's profile. An arc's outer and inner sets only have to be a
-// superset and a subset of F(theta) (DESIGN.md section 4), so the shape may move by a small
+// superset and a subset of F(theta) (docs/theory.md, "Over every orientation"), so the shape may move by a small
 // amount `e` if its radius leaves room for it: a shape built for radius r - epsilon - margin and
 // moved by at most e < margin cos(pi / k) stays inside the one for r - epsilon (an inscribed
 // k-gon of radius s grown by d lies inside the one of radius s + d / cos(pi / k)), and one built

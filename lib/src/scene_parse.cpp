@@ -1,10 +1,13 @@
 // Scene format v1 (docs/scene-format.md): YAML or JSON, numbers read exactly from their text,
 // every problem reported with file, line, column and the element's path.
+#include <cagecheck/nearest_name.hpp>
 #include <cagecheck/scene_io.hpp>
 
 #include "ring_geometry.hpp"
 #include "scene_frame.hpp"
 #include "supported_range.hpp"
+#include "json_syntax.hpp"
+#include "text_file.hpp"
 #include "scene_node.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -21,7 +24,8 @@ namespace cagecheck {
 
 SceneError::SceneError(std::string file, int line, int column, std::string element,
                        std::string message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+    // Line 0: a problem with the file as a whole (it cannot be opened, is too large), no place.
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : std::string()) + ": " +
                          (element.empty() ? std::string() : element + ": ") + message),
       file_(std::move(file)),
       line_(line),
@@ -33,26 +37,10 @@ namespace {
 
 // Size limits (docs/scene-format.md): beyond them a scene is refused up front rather than left
 // to run for hours.
-constexpr std::size_t kMaxFileBytes = 64u << 20;
 constexpr std::size_t kMaxRingVertices = 100000;
 constexpr std::size_t kMaxRobots = 100000;
 constexpr std::size_t kMaxObstacles = 10000;
 constexpr std::size_t kMaxHoles = 10000;
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 bool is_positive_infinity(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
@@ -147,15 +135,8 @@ class SceneReader {
       const std::string name = key.Scalar();
       const std::string where = path.empty() ? name : path + "." + name;
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-        std::string hint;
-        std::size_t best = 3;
-        for (const std::string& candidate : allowed) {
-          const std::size_t d = edit_distance(name, candidate);
-          if (d < best) {
-            best = d;
-            hint = " (did you mean '" + candidate + "'?)";
-          }
-        }
+        const auto near = nearest_name(name, allowed);
+        const std::string hint = near ? " (did you mean '" + *near + "'?)" : "";
         std::string list;
         for (const std::string& candidate : allowed) list += (list.empty() ? "" : ", ") + candidate;
         fail(key.Mark(), where, "unknown key '" + name + "'" + hint + "; allowed here: " + list);
@@ -333,6 +314,12 @@ Scene detail::scene_from_node(const YAML::Node& node, const std::string& source)
 }
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
+  // A file named *.json must be JSON, not merely YAML that looks like it (a trailing comma).
+  if (source_name.size() >= 5 && source_name.compare(source_name.size() - 5, 5, ".json") == 0) {
+    if (const auto p = detail::json_syntax_problem(text)) {
+      throw SceneError(source_name, p->line, p->column, "", "not valid JSON: " + p->message);
+    }
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -352,18 +339,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
 }
 
 Scene load_scene_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 1, 1, "", "is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 1, 1, "", "cannot open the file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  if (text.size() > kMaxFileBytes) {
-    throw SceneError(path, 1, 1, "", "the file is larger than 64 MiB; refusing to read it");
-  }
-  if (text.find('\0') != std::string::npos) throw SceneError(path, 1, 1, "", "the file contains a NUL byte; is it a text file?");
-  return parse_scene(text, path);
+  return parse_scene(detail::read_text_file(path, "scene"), path);
 }
 
 }  // namespace cagecheck

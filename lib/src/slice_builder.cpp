@@ -86,8 +86,8 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     append(boundary);
   }
   // Robots: one shape per modelled radius, placed at each centre with rounded vertices where the
-  // model allows it (rounded_shape.hpp), otherwise rotated exactly and translated (DESIGN.md
-  // section 3).
+  // model allows it (rounded_shape.hpp), otherwise rotated exactly and translated (docs/theory.md,
+  // "Configuration space and slices").
   const FT c = to_ft(rotation.cos);
   const FT sn = to_ft(rotation.sin);
   const bool identity = rotation.cos == 1 && rotation.sin == 0;

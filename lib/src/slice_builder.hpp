@@ -1,5 +1,5 @@
 // The boundary segments of one slice's C-obstacles, for a fixed exact rotation and a model of
-// the robots and obstacles (DESIGN.md sections 3 and 4). Shared by `slice` and `verify`.
+// the robots and obstacles (docs/theory.md, slices and arcs). Shared by `slice` and `verify`.
 #pragma once
 
 #include "cover_arrangement.hpp"
@@ -18,7 +18,7 @@
 namespace cagecheck::detail {
 
 /// How robots and obstacles are modelled in a slice that must hold for every orientation of an
-/// arc around the sample (DESIGN.md section 4, Lemma: points move at most epsilon):
+/// arc around the sample (docs/theory.md, "Over every orientation", Lemma: points move at most epsilon):
 /// - outer (Inscribed): robots of radius r - epsilon as inscribed polygons (dropped when
 ///   r <= epsilon), obstacles eroded by epsilon: a free set containing F(theta);
 /// - inner (Circumscribed): robots of radius r + epsilon as circumscribed polygons, obstacles

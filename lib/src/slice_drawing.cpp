@@ -1,5 +1,5 @@
 // Slice geometry for pictures: the outer bound's arrangement at one exact rotation, read out as
-// faces, slits and boundary in doubles (drawing only; DESIGN.md section 2 keeps doubles out of
+// faces, slits and boundary in doubles (drawing only; docs/theory.md, "Exactness" keeps doubles out of
 // decisions, and nothing here feeds back into a verdict).
 #include <cagecheck/slice_drawing.hpp>
 

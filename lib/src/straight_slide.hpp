@@ -1,6 +1,6 @@
 // A plan, in floating point, for the simplest escapes of all: the object slides straight out at
 // its start orientation. Only a plan: the verifier turns a direction into an exact witness and
-// the independent validator decides (DESIGN.md section 4); a direction that fails costs one
+// the independent validator decides (docs/theory.md, "Over every orientation"); a direction that fails costs one
 // translation test and no arrangement.
 #pragma once
 

@@ -2,6 +2,9 @@
 
 #include "scene_frame.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 namespace cagecheck::detail {
 namespace {
 
@@ -33,8 +36,16 @@ Rational off(const Point2& p, const Point2& p0) {
 }
 
 std::string approx(const Rational& v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v.get_d());
+  char text[48];
+  const double d = v.get_d();
+  if (v != 0 && (!std::isfinite(d) || d == 0)) {
+    // Beyond a double: the power of ten from the digits of numerator and denominator.
+    const long digits = static_cast<long>(mpz_sizeinbase(v.get_num_mpz_t(), 10)) -
+                        static_cast<long>(mpz_sizeinbase(v.get_den_mpz_t(), 10));
+    std::snprintf(text, sizeof text, "%sabout 1e%ld", v < 0 ? "-" : "", digits);
+    return text;
+  }
+  std::snprintf(text, sizeof text, "%.3g", d);
   return text;
 }
 

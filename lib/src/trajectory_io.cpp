@@ -5,6 +5,7 @@
 #include <cagecheck/simulate.hpp>
 
 #include "scene_node.hpp"
+#include "text_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -81,6 +82,12 @@ class TrajectoryReader {
   Trajectory read(const std::vector<YAML::Node>& docs) const {
     if (docs.empty() || docs[0].IsNull()) throw SceneError(file_, 1, 1, "", "empty: expected a trajectory header");
     const YAML::Node& h = docs[0];
+    // A scene given where a trajectory belongs: say so, rather than name its first unknown key.
+    if (h.IsMap() && h["object"] && !h["format"]) {
+      throw SceneError(file_, 0, 0, "",
+                       "this is a scene file, not a trajectory (trajectories are written by cagecheck simulate; "
+                       "a scene is drawn by render without --frame and verified by verify)");
+    }
     keys(h, "header", {"format", "version", "source", "closure", "dt", "steps", "test_every", "goal", "separation",
                        "sensor_range", "controller"},
          {"format", "version", "closure", "dt"});
@@ -188,15 +195,10 @@ std::string trajectory_to_yaml(const Trajectory& t) {
 }
 
 Trajectory load_trajectory_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 1, 1, "", "is a directory, not a trajectory file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 1, 1, "", "cannot open the file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  const std::string text = detail::read_text_file(path, "trajectory");
   std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(buffer.str());
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw SceneError(path, e.mark.line + 1, e.mark.column + 1, "", "not valid YAML: " + e.msg);
   }

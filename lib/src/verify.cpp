@@ -1,4 +1,4 @@
-// verify(): the checks common to both modes, then the mode itself (DESIGN.md section 1).
+// verify(): the checks common to both modes, then the mode itself (docs/theory.md, "What the answers mean").
 #include <cagecheck/verify.hpp>
 
 #include "certified_verifier.hpp"
@@ -9,6 +9,7 @@
 #include "scene_frame.hpp"
 #include "slice_builder.hpp"
 #include "supported_range.hpp"
+#include "witness_end.hpp"
 
 #include <limits>
 
@@ -93,18 +94,39 @@ VerifyReport in_world(VerifyReport report, const Scene& scene, const std::option
   if (report.witness) {
     report.witness = frame.to_world(std::move(*report.witness));
     if (threshold) reach_past(*report.witness, scene.reference, *threshold);
-    const WitnessCheck check = validate_witness(scene, *report.witness, threshold);
+    const WitnessValidator validator(scene, threshold);
+    const WitnessCheck check = validator.check(*report.witness);
     if (!check.valid) {
       report.verdict = Verdict::Undecided;
       report.reason = "internal error: the escape witness failed validation in the scene's own coordinates (" +
                       check.problem + "); please report this scene";
       report.witness.reset();
+    } else {
+      detail::end_at_first_escape(*report.witness, validator);
     }
   }
   return report;
 }
 
+// What the object overlaps at its pose (exact).
+std::vector<Penetration> penetrations_at_pose(const Scene& scene) {
+  const detail::SliceBuilder builder(scene);
+  return detail::penetrations_at(scene, builder.body_triangles(), builder.obstacle_triangles(),
+                                 identity_rotation(), scene.reference);
+}
+
 }  // namespace
+
+std::vector<std::string> invalid_scene_problems(const Scene& scene) {
+  if (const std::string problem = detail::range_problem(scene); !problem.empty()) {
+    return {"outside the supported range: " + problem};
+  }
+  std::vector<std::string> out;
+  for (const Penetration& p : penetrations_at_pose(scene)) {
+    out.push_back(p.element + ": overlaps the object at its pose (touching is allowed, overlap is not)");
+  }
+  return out;
+}
 
 VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
   const auto started = std::chrono::steady_clock::now();
@@ -120,14 +142,11 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
   if (const std::string problem = detail::range_problem(scene); !problem.empty()) {
     report.verdict = Verdict::Invalid;
     report.reason = "outside the supported range: " + problem;
+    report.scene_name = scene.name;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return report;
   }
-  {
-    const detail::SliceBuilder builder(scene);
-    report.penetrations = detail::penetrations_at(scene, builder.body_triangles(), builder.obstacle_triangles(),
-                                                  identity_rotation(), scene.reference);
-  }
+  report.penetrations = penetrations_at_pose(scene);
   if (!report.penetrations.empty()) {
     report.verdict = Verdict::Invalid;
     report.reason = "the object penetrates";
@@ -156,6 +175,7 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     }
     report = in_world(std::move(report), scene, threshold, frame);
   }
+  report.scene_name = scene.name;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }

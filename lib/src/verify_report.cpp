@@ -1,5 +1,8 @@
 // Verify reports and witness files (docs/cli.md). The JSON keys are a contract.
 #include <cagecheck/report.hpp>
+#include <cagecheck/scene_io.hpp>
+
+#include "text_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -43,6 +46,7 @@ std::string verify_report_json(const VerifyReport& r) {
            {"arcs", r.arcs},
            {"disc_vertices", r.disc_vertices},
            {"seconds", r.seconds}};
+  if (!r.scene_name.empty()) doc["name"] = r.scene_name;
   if (!r.reason.empty()) doc["reason"] = r.reason;
   if (r.verdict == Verdict::Invalid) {
     json p = json::array();
@@ -64,6 +68,7 @@ std::string verify_report_json(const VerifyReport& r) {
 
 std::string verify_report_text(const VerifyReport& r) {
   std::ostringstream s;
+  if (!r.scene_name.empty()) s << "name             " << r.scene_name << "\n";
   s << "verdict          " << verdict_name(r.verdict);
   if (r.mode == VerifyMode::Sampled) s << " (sampled mode: a claim about the samples, not a proof)";
   s << "\n";
@@ -142,6 +147,15 @@ EscapeWitness witness_from_json(const std::string& text) {
     w.poses.push_back(pose);
   }
   return w;
+}
+
+EscapeWitness load_witness_file(const std::string& path) {
+  const std::string text = detail::read_text_file(path, "witness");
+  try {
+    return witness_from_json(text);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(path, 0, 0, "", e.what());
+  }
 }
 
 }  // namespace cagecheck

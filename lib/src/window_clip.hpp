@@ -1,4 +1,4 @@
-// Clipping a slice's C-obstacles to a box about the start (DESIGN.md section 4). An outer set
+// Clipping a slice's C-obstacles to a box about the start (docs/theory.md, "Over every orientation"). An outer set
 // only has to contain the free set F(theta) of every orientation of its arc; declaring
 // everything outside a box free keeps it a superset, so the part of each C-obstacle inside the
 // box is enough for a cage proof as long as the start's component stays inside the box (one

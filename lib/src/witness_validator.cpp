@@ -1,4 +1,4 @@
-// The independent witness validator (DESIGN.md section 4): plain rationals and MPFR, no
+// The independent witness validator (docs/theory.md, "Over every orientation"): plain rationals and MPFR, no
 // arrangements, no Minkowski sums. It must accept only motions that are really free; it shares
 // with the planner nothing but the scene and the triangulation, which it checks itself.
 #include <cagecheck/witness.hpp>
@@ -344,6 +344,8 @@ struct WitnessValidator::Impl {
 
 WitnessValidator::WitnessValidator(const Scene& scene, const std::optional<Rational>& threshold)
     : impl_(std::make_unique<Impl>(scene, threshold)) {}
+
+bool WitnessValidator::ends_escape(const WitnessPose& pose) const { return impl_->check_end(pose).valid; }
 WitnessValidator::~WitnessValidator() = default;
 
 WitnessCheck WitnessValidator::check(const EscapeWitness& witness) const { return impl_->check(witness); }

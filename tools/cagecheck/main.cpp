@@ -6,6 +6,9 @@
 #include "output_file.hpp"
 #include "picture_commands.hpp"
 #include "sim_commands.hpp"
+#include "threshold_option.hpp"
+#include "usage_hint.hpp"
+#include "exit_codes.hpp"
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -37,11 +40,24 @@ struct SliceArgs {
   std::string output;
 };
 
+// Prints the report, or writes it to `output`; when that fails, the work is not lost: the report
+// goes to standard output, and the failure is still an error (exit 2).
 void emit(const std::string& text, const std::string& output) {
   if (output.empty()) {
     std::cout << text << std::flush;
-  } else {
+    return;
+  }
+  try {
     cagecheck::cli::write_file_atomically(output, text);
+  } catch (const cagecheck::cli::OutputError&) {
+    std::cout << text << std::flush;
+    throw;
+  }
+}
+
+void check_outputs(std::initializer_list<std::string> paths) {
+  for (const std::string& p : paths) {
+    if (!p.empty()) cagecheck::cli::check_output_file(p);
   }
 }
 
@@ -51,6 +67,7 @@ int run_slice(const SliceArgs& args) {
     std::cerr << "cagecheck slice: --theta: " << theta.problem << "\n";
     return kExitUsage;
   }
+  check_outputs({args.output});
   const cagecheck::Scene scene = cagecheck::load_scene_file(args.scene);
   cagecheck::SliceOptions options;
   options.disc_vertices = args.disc_vertices;
@@ -78,22 +95,28 @@ struct VerifyArgs {
 
 int run_verify(VerifyArgs args) {
   if (!args.threshold.empty()) {
-    const cagecheck::ParsedNumber t = cagecheck::parse_exact_number(args.threshold);
-    if (t.non_finite && (args.threshold == "inf" || args.threshold == ".inf")) {
-      args.options.threshold_infinite = true;
-    } else if (!t.value || *t.value <= 0) {
-      std::cerr << "cagecheck verify: --threshold: expected a positive number or inf\n";
+    std::string problem;
+    const auto t = cagecheck::cli::parse_threshold_option(args.threshold, problem);
+    if (!t) {
+      std::cerr << "cagecheck verify: " << problem << "\n";
       return kExitUsage;
-    } else {
-      args.options.threshold = *t.value;
     }
+    args.options.threshold_infinite = t->infinite;
+    if (t->value) args.options.threshold = *t->value;
   }
   args.options.mode = args.mode == "sampled" ? cagecheck::VerifyMode::Sampled : cagecheck::VerifyMode::Certified;
+  check_outputs({args.witness, args.output});
   const cagecheck::Scene scene = cagecheck::load_scene_file(args.scene);
   const cagecheck::VerifyReport report = cagecheck::verify(scene, args.options);
+  // A witness that cannot be written is an error, but the verdict is still reported.
+  std::optional<cagecheck::cli::OutputError> witness_failure;
   if (!args.witness.empty()) {
     if (report.witness) {
-      cagecheck::cli::write_file_atomically(args.witness, cagecheck::witness_json(*report.witness));
+      try {
+        cagecheck::cli::write_file_atomically(args.witness, cagecheck::witness_json(*report.witness));
+      } catch (const cagecheck::cli::OutputError& e) {
+        witness_failure = e;
+      }
     } else {
       std::cerr << "cagecheck verify: no witness to write (verdict " << cagecheck::verdict_name(report.verdict) << ")\n";
     }
@@ -101,30 +124,25 @@ int run_verify(VerifyArgs args) {
   emit(args.json ? cagecheck::verify_report_json(report)
                  : "scene            " + scene.source + "\n" + cagecheck::verify_report_text(report),
        args.output);
+  if (witness_failure) throw *witness_failure;
   return cagecheck::verdict_exit_code(report.verdict);
 }
 
 int run_validate(const std::string& scene_path, const std::string& witness_path, const std::string& threshold) {
-  const cagecheck::Scene scene = cagecheck::load_scene_file(scene_path);
-  std::ifstream in(witness_path);
-  if (!in) {
-    std::cerr << "error: " << witness_path << ": cannot open the file\n";
-    return kExitInvalidInput;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  cagecheck::EscapeWitness witness;
-  try {
-    witness = cagecheck::witness_from_json(text.str());
-  } catch (const std::runtime_error& e) {
-    std::cerr << "error: " << witness_path << ": " << e.what() << "\n";
-    return kExitInvalidInput;
-  }
-  std::optional<cagecheck::Rational> d = scene.threshold;
+  std::optional<cagecheck::cli::ThresholdOption> given;
   if (!threshold.empty()) {
-    const cagecheck::ParsedNumber t = cagecheck::parse_exact_number(threshold);
-    if (t.non_finite) d.reset(); else if (t.value) d = *t.value;
+    std::string problem;
+    given = cagecheck::cli::parse_threshold_option(threshold, problem);
+    if (!given) {
+      std::cerr << "cagecheck validate: " << problem << "\n";
+      return kExitUsage;
+    }
   }
+  const cagecheck::Scene scene = cagecheck::load_scene_file(scene_path);
+  const cagecheck::EscapeWitness witness = cagecheck::load_witness_file(witness_path);
+  std::optional<cagecheck::Rational> d = scene.threshold;
+  if (given && given->infinite) d.reset();
+  if (given && given->value) d = *given->value;
   const cagecheck::WitnessCheck check = cagecheck::validate_witness(scene, witness, d);
   if (check.valid) {
     std::cout << "valid: the witness is a collision-free escape (" << witness.poses.size() << " poses)\n";
@@ -166,8 +184,8 @@ int run_crosscheck(CrosscheckArgs args) {
   args.options.decentral.variant =
       args.variant == "min-width" ? cagecheck::DecentralVariant::MinWidth : cagecheck::DecentralVariant::Sampled;
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
-  if (!args.save_dir.empty()) std::filesystem::create_directories(args.save_dir);
-  if (!args.render_dir.empty()) std::filesystem::create_directories(args.render_dir);
+  if (!args.save_dir.empty()) cagecheck::cli::make_output_directory(args.save_dir);
+  if (!args.render_dir.empty()) cagecheck::cli::make_output_directory(args.render_dir);
   const std::size_t count = args.generate.empty() ? args.scenes.size() : static_cast<std::size_t>(args.count);
   const auto& families = cagecheck::generator_families();
   auto work = [&](std::size_t k) -> std::string {
@@ -265,6 +283,12 @@ int run_crosscheck(CrosscheckArgs args) {
 
 int run_check(const std::string& path) {
   const cagecheck::Scene scene = cagecheck::load_scene_file(path);
+  // Everything verify would refuse the scene for, not only what the reader checks.
+  const std::vector<std::string> problems = cagecheck::invalid_scene_problems(scene);
+  if (!problems.empty()) {
+    for (const std::string& p : problems) std::cerr << "error: " << path << ": " << p << "\n";
+    return kExitInvalidInput;
+  }
   std::cout << path << ": valid scene: object with " << scene.object.outer.size() << " vertices and "
             << scene.object.holes.size() << " hole(s), " << scene.robots.size() << " robot(s), "
             << scene.obstacles.size() << " obstacle(s), threshold "
@@ -502,9 +526,20 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "Read and validate a scene file");
   check_cmd->add_option("scene", check_path, "Scene file (YAML or JSON)")->required();
 
+  // Every command's --help ends with its exit codes.
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    sub->footer(cagecheck::cli::exit_codes_help(sub->get_name()));
+  }
+  app.footer("Exit codes depend on the command: cagecheck COMMAND --help lists them (docs/cli.md).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) {
+      if (const auto hint = cagecheck::cli::usage_hint(app, argc, argv)) {
+        std::cerr << *hint << "\n";
+        return kExitUsage;
+      }
+    }
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitUsage;
   }
@@ -518,7 +553,7 @@ int main(int argc, char** argv) {
     if (*sim_cmd) return cagecheck::cli::run_simulate(sim);
     if (*vtraj_cmd) return cagecheck::cli::run_verify_trajectory(vtraj);
     if (*generate_cmd) {
-      std::filesystem::create_directories(generate_out);
+      cagecheck::cli::make_output_directory(generate_out);
       const auto& families = cagecheck::generator_families();
       for (std::uint64_t i = generate_first; i < generate_first + generate_count; ++i) {
         const std::string family = generate_family == "all" ? families[i % families.size()] : generate_family;
@@ -532,6 +567,7 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (*decentral_cmd) {
+      check_outputs({decentral_output});
       decentral_options.variant = decentral_variant == "min-width" ? cagecheck::DecentralVariant::MinWidth
                                                                    : cagecheck::DecentralVariant::Sampled;
       const cagecheck::Scene scene = cagecheck::load_scene_file(decentral_scene);
@@ -544,6 +580,9 @@ int main(int argc, char** argv) {
     if (*verify_cmd) return run_verify(verify);
     if (*validate_cmd) return run_validate(validate_scene, validate_witness, validate_threshold);
   } catch (const cagecheck::SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInvalidInput;
+  } catch (const cagecheck::cli::OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitInvalidInput;
   } catch (const std::exception& e) {

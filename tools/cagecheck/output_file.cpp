@@ -1,14 +1,39 @@
 #include "output_file.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <stdexcept>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace cagecheck::cli {
+
+void check_output_file(const std::string& path) {
+  const std::filesystem::path target(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(target, ec))
+    throw OutputError(path + ": cannot write the output file: it is a directory");
+  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw OutputError(path + ": cannot create the output file: " +
+                      (std::filesystem::exists(dir, ec) ? dir.string() + " is not a directory"
+                                                        : "no directory " + dir.string()));
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw OutputError(path + ": cannot create the output file in " + dir.string() + ": " +
+                      std::strerror(errno));
+  }
+}
+
+void make_output_directory(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw OutputError(path + ": cannot create the output directory: " + ec.message());
+  if (::access(path.c_str(), W_OK) != 0) {
+    throw OutputError(path + ": cannot write into the output directory: " + std::strerror(errno));
+  }
+}
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::filesystem::path target(path);
@@ -18,7 +43,7 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   hidden_name += ".XXXXXX";
   std::string pattern = (dir / hidden_name).string();
   const int fd = mkstemp(pattern.data());
-  if (fd < 0) throw std::runtime_error(path + ": cannot create the output file: " + std::strerror(errno));
+  if (fd < 0) throw OutputError(path + ": cannot create the output file: " + std::strerror(errno));
   // mkstemp creates the file for its owner only; give it the permissions any new file gets
   // (0666 less the umask), so that reports and pictures can be shared like other outputs.
   const mode_t mask = ::umask(0);
@@ -31,14 +56,14 @@ void write_file_atomically(const std::string& path, const std::string& content) 
       const int err = errno;
       ::close(fd);
       std::remove(pattern.c_str());
-      throw std::runtime_error(path + ": cannot write the output file: " + std::strerror(err));
+      throw OutputError(path + ": cannot write the output file: " + std::strerror(err));
     }
     written += static_cast<std::size_t>(n);
   }
   if (::close(fd) != 0 || std::rename(pattern.c_str(), path.c_str()) != 0) {
     const int err = errno;
     std::remove(pattern.c_str());
-    throw std::runtime_error(path + ": cannot write the output file: " + std::strerror(err));
+    throw OutputError(path + ": cannot write the output file: " + std::strerror(err));
   }
 }
 

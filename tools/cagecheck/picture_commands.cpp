@@ -17,6 +17,7 @@ int run_render(const RenderArgs& args) {
     std::cerr << "cagecheck render: --theta: " << theta.problem << "\n";
     return 64;
   }
+  check_output_file(args.output);
   Scene scene;
   if (args.frame >= 0) {
     const Trajectory t = load_trajectory_file(args.scene);
@@ -39,14 +40,22 @@ int run_render(const RenderArgs& args) {
 }
 
 int run_report(ReportArgs args) {
+  check_output_file(args.output);
   const Scene scene = load_scene_file(args.scene);
   args.decentral.variant =
       args.variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
   const VerifyReport verdict = verify(scene, args.verify);
   const DecentralReport decentral = decentralized_test(scene, args.decentral);
-  if (args.options.scene_label.empty())
+  if (args.options.scene_label.empty()) {
     args.options.scene_label = std::filesystem::path(args.scene).filename().string();
-  write_file_atomically(args.output, html_report(scene, verdict, decentral, args.options));
+    if (!scene.name.empty()) args.options.scene_label = scene.name + " (" + args.options.scene_label + ")";
+  }
+  try {
+    write_file_atomically(args.output, html_report(scene, verdict, decentral, args.options));
+  } catch (const OutputError&) {
+    std::cerr << "verdict " << verdict_name(verdict.verdict) << " (the page was not written)\n";
+    throw;
+  }
   std::cerr << "wrote " << args.output << " (verdict " << verdict_name(verdict.verdict) << ")\n";
   return verdict_exit_code(verdict.verdict);
 }

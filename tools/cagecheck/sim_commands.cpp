@@ -43,6 +43,7 @@ int run_simulate(SimulateArgs args) {
   args.options.closure = args.closure == "decentral" ? ClosureTest::Decentral : ClosureTest::Exact;
   args.options.decentral.variant = args.variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
   if (args.scatter > 0) args.options.scatter = Scatter{args.scatter, args.scatter_radius, args.seed};
+  check_output_file(args.output);
   const Scene scene = load_scene_file(args.scene);
   const ProgressLine progress(static_cast<std::size_t>(args.options.steps), "steps");
   Trajectory t;
@@ -74,6 +75,7 @@ int run_simulate(SimulateArgs args) {
 }
 
 int run_verify_trajectory(VerifyTrajectoryArgs args) {
+  if (!args.output.empty()) check_output_file(args.output);
   const Trajectory t = load_trajectory_file(args.trajectory);
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   std::vector<nlohmann::json> results(t.frames.size());
@@ -172,7 +174,12 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
   if (args.output.empty()) {
     std::cout << out.str() << std::flush;
   } else {
-    write_file_atomically(args.output, out.str());
+    try {
+      write_file_atomically(args.output, out.str());
+    } catch (const OutputError&) {
+      std::cout << out.str() << std::flush;  // the work is not lost
+      throw;
+    }
   }
   return code;
 }

@@ -1,4 +1,4 @@
-// Cross-check of the decentralized test against the exact verifier (DESIGN.md section 5).
+// Cross-check of the decentralized test against the exact verifier (docs/theory.md, "The paper's decentralized test").
 #pragma once
 
 #include <cagecheck/decentralized.hpp>

@@ -1,4 +1,4 @@
-// The paper's decentralized neighbour-pair test (DESIGN.md section 5; the paper's section 5,
+// The paper's decentralized neighbour-pair test (docs/theory.md, "The paper's decentralized test"; the paper's section 5,
 // steps (A) and (B)), computed per robot from what a robot has on board.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Rational polygons provably inside or outside a disc (DESIGN.md sections 3 and 4).
+// Rational polygons provably inside or outside a disc (docs/theory.md, slices and arcs).
 #pragma once
 
 #include <cagecheck/scene.hpp>

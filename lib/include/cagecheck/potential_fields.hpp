@@ -1,5 +1,5 @@
 // The potential fields of the paper's controllers (Wang & Kumar, section 2.2, eqs. 4-6), in
-// doubles: they drive a simulation, never a verdict (DESIGN.md section 2). Every frame a
+// doubles: they drive a simulation, never a verdict (docs/theory.md, "Exactness"). Every frame a
 // simulation records is converted to an exact scene and verified on its own.
 #pragma once
 

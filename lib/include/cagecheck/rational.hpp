@@ -1,4 +1,4 @@
-// Exact rational numbers and their parsing from scene text (DESIGN.md section 2).
+// Exact rational numbers and their parsing from scene text (docs/theory.md, "Exactness").
 #pragma once
 
 #include <gmpxx.h>

@@ -1,4 +1,4 @@
-// Exact rational rotations with rigorously bounded angles (DESIGN.md section 2).
+// Exact rational rotations with rigorously bounded angles (docs/theory.md, "Exactness").
 #pragma once
 
 #include <cagecheck/rational.hpp>

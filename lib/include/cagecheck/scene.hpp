@@ -1,4 +1,4 @@
-// The scene model: object, disc robots, obstacles, threshold (DESIGN.md section 1).
+// The scene model: object, disc robots, obstacles, threshold (docs/theory.md, "What the answers mean").
 #pragma once
 
 #include <cagecheck/rational.hpp>

@@ -1,4 +1,4 @@
-// One exact slice of the object's configuration space at a fixed orientation (DESIGN.md sec. 3).
+// One exact slice of the object's configuration space at a fixed orientation (docs/theory.md, "Configuration space and slices").
 #pragma once
 
 #include <cagecheck/disc_polygon.hpp>

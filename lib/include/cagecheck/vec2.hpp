@@ -1,6 +1,6 @@
 // A plane vector in doubles, for what runs in floating point: the controllers' fields and
-// simulation, and the planners that propose escape witnesses. Never for a verdict (DESIGN.md
-// section 2).
+// simulation, and the planners that propose escape witnesses. Never for a verdict (docs/theory.md,
+// "Exactness").
 #pragma once
 
 #include <cmath>

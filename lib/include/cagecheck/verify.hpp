@@ -1,4 +1,4 @@
-// Object closure over every orientation: `cagecheck verify` (DESIGN.md sections 1 and 4).
+// Object closure over every orientation: `cagecheck verify` (docs/theory.md, "What the answers mean" and "Over every orientation").
 #pragma once
 
 #include <cagecheck/rotation.hpp>
@@ -39,8 +39,8 @@ struct VerifyOptions {
   /// as before this shortcut existed (for measuring it and for testing the slice search).
   bool straight_slides = true;
   /// certified mode: first try to prove a cage from C-obstacles clipped to a box about the start
-  /// (everything outside it counted free: still a superset of the free space, DESIGN.md
-  /// section 4), falling back to whole slices when the start's component reaches the box. Off:
+  /// (everything outside it counted free: still a superset of the free space, docs/theory.md,
+  /// "Over every orientation"), falling back to whole slices when the start's component reaches the box. Off:
   /// whole slices only (for measuring it and for testing).
   bool cage_window = true;
 };
@@ -56,6 +56,7 @@ struct ArcSpan {
 
 /// What `verify` found, with its evidence.
 struct VerifyReport {
+  std::string scene_name;  ///< the scene's `name`, if it has one
   Verdict verdict = Verdict::Undecided;
   VerifyMode mode = VerifyMode::Certified;
   Point2 reference;
@@ -91,6 +92,11 @@ struct VerifyReport {
   /// Certified mode, when an arc graph was built: the final arcs by angle (for pictures).
   std::vector<ArcSpan> arc_spans;
 };
+
+/// Why `verify` would answer `invalid` for a scene that reads well: outside the supported range,
+/// or the object overlapping robots or obstacles at its pose (one line each); empty when
+/// nothing. `cagecheck check` reports these too.
+std::vector<std::string> invalid_scene_problems(const Scene& scene);
 
 /// Decides object closure for the scene. Never throws for a valid scene except on internal
 /// errors (std::logic_error).

@@ -1,4 +1,4 @@
-// Escape witnesses and their independent validator (DESIGN.md section 4).
+// Escape witnesses and their independent validator (docs/theory.md, "Over every orientation").
 #pragma once
 
 #include <cagecheck/rotation.hpp>
@@ -64,6 +64,9 @@ class WitnessValidator {
   /// The object translating at `rotation` from `from` to `to` stays clear of every robot and
   /// obstacle (touching allowed): the test of one translation leg.
   bool translation_clear(const ExactRotation& rotation, const Point2& from, const Point2& to) const;
+  /// The pose ends an escape: its reference point lies beyond the threshold, or (no threshold)
+  /// beyond every robot and obstacle (M + rho), the test of a witness's last pose.
+  bool ends_escape(const WitnessPose& pose) const;
 
  private:
   struct Impl;

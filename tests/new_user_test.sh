@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# What a new user hit (issue 19), end to end: unwritable output paths, check refusing what verify
+# refuses, one size guard for every input file, one --threshold parser, strict JSON, suggestions
+# for misspelt commands and options, a scene given for a trajectory, the operating system's
+# reason for an unreadable file, exit codes in every --help, the scene's name in the reports,
+# and no reference to files outside the repository.
+# Usage: new_user_test.sh CAGECHECK_BINARY DATA_DIR
+set -uo pipefail
+cli=$1
+data=$2
+root=$(cd "$data/.." && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+expect() {  # expect CODE PATTERN FILE DESCRIPTION
+  if [ "$code" -eq "$1" ] && grep -q -- "$2" "$3"; then ok; else bad "$4: exit $code, $(head -c 400 "$3")"; fi
+}
+two="$data/examples/square-two-robots.yaml"
+four="$data/examples/square-four-robots.yaml"
+
+# 2. An output path that cannot be written is the user's error (exit 2, path and reason), found
+# before the work; nothing is left behind.
+"$cli" verify "$four" --witness /nonexistent/dir/w.json > "$work/out" 2> "$work/err"; code=$?
+expect 2 "/nonexistent/dir/w.json: cannot create the output file: no directory /nonexistent/dir" "$work/err" "verify --witness to a missing directory"
+if ! grep -q "internal error" "$work/err"; then ok; else bad "an unwritable path reported as an internal error"; fi
+"$cli" render "$two" -o /nonexistent/x.svg > /dev/null 2> "$work/err"; code=$?
+expect 2 "/nonexistent/x.svg: cannot create the output file" "$work/err" "render -o to a missing directory"
+"$cli" verify "$two" -o "$work" > /dev/null 2> "$work/err"; code=$?
+expect 2 "it is a directory" "$work/err" "verify -o DIRECTORY"
+"$cli" generate --family ring --count 1 --out /proc/no-such-dir > /dev/null 2> "$work/err"; code=$?
+expect 2 "cannot create the output directory" "$work/err" "generate --out an impossible directory"
+for sub in slice decentral report simulate verify-trajectory; do
+  target=$two
+  [ "$sub" = verify-trajectory ] && target=$data/examples/square-two-robots.yaml
+  "$cli" "$sub" "$target" -o /nonexistent/out > /dev/null 2> "$work/err"; code=$?
+  if [ "$sub" = verify-trajectory ]; then expect 2 "" "$work/err" "$sub -o missing dir"; else
+    expect 2 "/nonexistent/out: cannot create the output file" "$work/err" "$sub -o to a missing directory"; fi
+done
+
+# 3. check refuses what verify refuses (a robot overlapping the object).
+"$cli" check "$data/regression/robot-overlaps-object.yaml" > /dev/null 2> "$work/err"; code=$?
+expect 2 "robots\[0\]: overlaps the object at its pose" "$work/err" "check on an overlapping robot"
+"$cli" check "$two" > "$work/out" 2>&1; code=$?
+expect 0 "valid scene" "$work/out" "check on a valid scene"
+
+# 4. One input reader for scenes, trajectories and witnesses: the 64 MiB guard everywhere.
+truncate -s 65M "$work/huge.yaml"
+for sub in check verify-trajectory; do
+  "$cli" $sub "$work/huge.yaml" > /dev/null 2> "$work/err"; code=$?
+  expect 2 "huge.yaml: the file is larger than 64 MiB" "$work/err" "$sub on a 65 MiB file"
+done
+"$cli" validate "$two" "$work/huge.yaml" > /dev/null 2> "$work/err"; code=$?
+expect 2 "huge.yaml: the file is larger than 64 MiB" "$work/err" "validate on a 65 MiB witness"
+
+# 5. One --threshold parser: validate refuses what verify refuses.
+"$cli" verify "$two" --witness "$work/w.json" > /dev/null 2>&1
+for t in foo -1 nan 0; do
+  for sub in verify validate; do
+    if [ $sub = verify ]; then "$cli" verify "$two" --threshold "$t" > /dev/null 2> "$work/err"; code=$?
+    else "$cli" validate "$two" "$work/w.json" --threshold "$t" > /dev/null 2> "$work/err"; code=$?; fi
+    expect 64 "expected a positive number or inf" "$work/err" "$sub --threshold $t"
+  done
+done
+"$cli" validate "$two" "$work/w.json" --threshold inf > "$work/out" 2>&1; code=$?
+expect 0 "valid" "$work/out" "validate --threshold inf"
+
+# 6. A .json scene must be JSON: a trailing comma is refused with its place.
+printf '{"object": {"vertices": [[0,0],[1,0],[0,1],]}, "robots": []}\n' > "$work/comma.json"
+"$cli" check "$work/comma.json" > /dev/null 2> "$work/err"; code=$?
+expect 2 "comma.json:1:44: not valid JSON" "$work/err" "trailing comma in JSON"
+printf '{"object": {"vertices": [[0,0],[1,0],[0,1]]}, "robots": []}\n' > "$work/fine.json"
+"$cli" check "$work/fine.json" > "$work/out" 2>&1; code=$?
+expect 0 "valid scene" "$work/out" "strict JSON accepted"
+
+# 9. Misspelt commands and options get the nearest name.
+"$cli" verfy "$two" > /dev/null 2> "$work/err"; code=$?
+expect 64 "unknown command 'verfy'; did you mean 'verify'?" "$work/err" "misspelt command"
+"$cli" verify "$two" --thresold 1 > /dev/null 2> "$work/err"; code=$?
+expect 64 "unknown option '--thresold'; did you mean '--threshold'?" "$work/err" "misspelt option"
+
+# 10. A scene where a trajectory belongs.
+"$cli" render "$two" --frame 3 -o "$work/x.svg" > /dev/null 2> "$work/err"; code=$?
+expect 2 "this is a scene file, not a trajectory" "$work/err" "render --frame on a scene"
+"$cli" verify-trajectory "$two" > /dev/null 2> "$work/err"; code=$?
+expect 2 "this is a scene file, not a trajectory" "$work/err" "verify-trajectory on a scene"
+
+# 11. An unreadable file: the operating system's reason, no invented place.
+"$cli" check "$work/nope.yaml" > /dev/null 2> "$work/err"; code=$?
+expect 2 "nope.yaml: cannot open the file: No such file or directory" "$work/err" "missing file"
+if ! grep -q "nope.yaml:1:1" "$work/err"; then ok; else bad "missing file given a place 1:1"; fi
+
+# 12. Every command's --help lists its exit codes.
+for sub in slice verify validate decentral generate crosscheck render report simulate verify-trajectory check; do
+  "$cli" $sub --help > "$work/out" 2>&1; code=$?
+  if [ $code -eq 0 ] && grep -q "^Exit codes:" "$work/out" && grep -q "^  64 usage error" "$work/out"; then ok; else bad "$sub --help lists no exit codes"; fi
+done
+"$cli" verify --help > "$work/out" 2>&1; code=$?
+expect 0 "  3  undecided" "$work/out" "verify --help: undecided's code"
+
+# 13. Nothing in the repository sends a user to a file outside it.
+outside="DESIGN""\.md|\.\./shared"
+if ! grep -rEn "$outside" "$root/lib" "$root/tools" "$root/tests" "$root/docs" "$root/data" "$root/README.md" \
+     "$root/CMakeLists.txt" > "$work/out" 2>/dev/null; then ok; else bad "references outside the repository: $(head -3 "$work/out")"; fi
+if ! "$cli" --help 2>&1 | grep -Eq "$outside"; then ok; else bad "--help cites a file outside the repository"; fi
+
+# 14. The scene's name in verify's text and JSON, and in the report's title.
+"$cli" verify "$two" > "$work/out" 2>&1; code=$?
+expect 1 "^name             square between two robots" "$work/out" "verify text shows the name"
+"$cli" verify "$two" --json > "$work/out" 2>&1; code=$?
+expect 1 '"name": "square between two robots"' "$work/out" "verify JSON has the name"
+"$cli" report "$two" -o "$work/r.html" > /dev/null 2>&1; code=$?
+expect 1 "square between two robots" "$work/r.html" "report title has the name"
+
+echo "new user: $passed passed, $failed failed"
+[ $failed -eq 0 ]
