@@ -114,5 +114,17 @@ expect 1 '"name": "square between two robots"' "$work/out" "verify JSON has the 
 "$cli" report "$two" -o "$work/r.html" > /dev/null 2>&1; code=$?
 expect 1 "square between two robots" "$work/r.html" "report title has the name"
 
+# 15. decentral's columns line up past robots[9].
+"$cli" decentral "$data/paper/fig10-twenty-robots.yaml" > "$work/out" 2>&1
+columns=$(grep "^  robots\[" "$work/out" | awk '{ print index($0, "pair with") }' | sort -u | wc -l)
+if [ "$columns" -eq 1 ] && [ "$(grep -c "^  robots\[" "$work/out")" -eq 20 ]; then ok; else bad "decentral columns misaligned: $(grep "^  robots\[" "$work/out" | sed -n '9,11p')"; fi
+
+# 20. The quick start installs what the main job needs; the test command adds the rest.
+bash "$root/tools/setup.sh" --list main > "$work/main.txt"; bash "$root/tools/setup.sh" --list test > "$work/test.txt"
+for p in clang chromium chromium-driver libompl-dev catch2 librapidcheck-dev; do
+  if ! grep -qx "$p" "$work/main.txt" && grep -qx "$p" "$work/test.txt"; then ok; else bad "$p: main job installs it, or the tests do not"; fi
+done
+if grep -q "tools/setup.sh main" "$root/tools/quickstart.sh"; then ok; else bad "quickstart.sh does not set up for the main job only"; fi
+
 echo "new user: $passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -17,6 +17,17 @@ fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
 grep -q "wrote 7 frames" "$work/out.txt" || fail "simulate: expected 7 frames: $(cat "$work/out.txt")"
 [ "$(grep -c '^---' "$work/t.traj")" = 7 ] || fail "trajectory: expected 7 frame documents"
 
+# "first said closed" is the first frame whose recorded test says closed (issue 19, item 17: the
+# summary used the phase change instead and disagreed with the frames).
+python3 - "$work/t.traj" "$work/out.txt" <<'PY' || fail "simulate's 'first said closed' disagrees with the frames"
+import re, sys
+says = [m.group(1) for m in re.finditer(r"^test_says: (\S+)", open(sys.argv[1]).read(), re.M)]
+first = next((k for k, v in enumerate(says) if v in ("closed", "caged", "immobilized")), None)
+out = open(sys.argv[2]).read()
+m = re.search(r"first said closed at frame (\d+)", out)
+assert (m is None and first is None and "never said closed" in out) or (m and int(m.group(1)) == first), (first, out)
+PY
+
 # verify-trajectory: every frame verified; the exit code says whether closure held (0), was lost
 # (1) or never proven (3), and agrees with the JSON.
 "$cli" verify-trajectory "$work/t.traj" --jobs 2 --json -o "$work/v.json" 2> "$work/err.txt"

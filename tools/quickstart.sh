@@ -2,7 +2,7 @@
 # Set up, build, and run cagecheck's main job on a bundled scene (the paper's Fig. 10).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-bash tools/setup.sh
+bash tools/setup.sh main  # only what the main job needs; tools/test.sh adds the rest
 build_dir=${CAGECHECK_BUILD_DIR:-build}
 scene=${1:-data/paper/fig10-twenty-robots.yaml}
 echo

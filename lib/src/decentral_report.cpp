@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <sstream>
 
 namespace cagecheck {
@@ -37,9 +38,18 @@ std::string decentral_report_text(const DecentralReport& r) {
                                                 : std::string("min-width gap rule"))
     << "; not a proof: compare with verify)\n";
   s << "  min width w      " << r.min_width << "\n";
+  // Columns padded to the widest robot name, so that they line up past robots[9].
+  std::size_t widest = 0;
   for (const RobotResult& x : r.robots) {
-    s << "  robots[" << x.robot << "]  (A) " << (x.clear_of_object ? "clear" : "PENETRATED") << ", pair with robots["
-      << x.pair.successor << "] " << (x.pair.closed ? "closed" : "open");
+    widest = std::max({widest, std::to_string(x.robot).size(), std::to_string(x.pair.successor).size()});
+  }
+  const auto name = [widest](std::size_t i) {
+    const std::string n = "robots[" + std::to_string(i) + "]";
+    return n + std::string(widest + 8 - n.size(), ' ');
+  };
+  for (const RobotResult& x : r.robots) {
+    s << "  " << name(x.robot) << "  (A) " << (x.clear_of_object ? "clear,      " : "PENETRATED, ") << "pair with "
+      << name(x.pair.successor) << " " << (x.pair.closed ? "closed" : "open");
     if (!x.pair.open_orientations.empty()) {
       s << " at " << x.pair.open_orientations.size() << " sample(s), first "
         << x.pair.open_orientations.front() * 180 / M_PI << " deg";

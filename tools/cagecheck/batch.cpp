@@ -29,7 +29,7 @@ std::size_t run_batch(std::size_t count, int jobs, const std::function<std::stri
   action.sa_handler = on_interrupt;
   struct sigaction previous {};
   sigaction(SIGINT, &action, &previous);
-  const ProgressLine progress(count, "scenes");
+  ProgressLine progress(count, "scenes");
   std::size_t done = 0;
   if (jobs <= 1) {
     for (std::size_t i = 0; i < count && !interrupted; ++i) {

@@ -7,19 +7,43 @@
 
 namespace cagecheck::cli {
 
-ProgressLine::ProgressLine(std::size_t total, std::string unit)
-    : total_(total), unit_(std::move(unit)), shown_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+void RateWindow::add(double seconds, std::size_t done) {
+  readings_.emplace_back(seconds, done);
+  // Keep one reading older than the window, so that the window is always spanned.
+  while (readings_.size() > 2 && readings_[1].first < seconds - window_) readings_.pop_front();
+}
 
-void ProgressLine::update(std::size_t done, const std::string& note) const {
+double RateWindow::rate() const {
+  if (readings_.size() < 2) return 0;
+  const double dt = readings_.back().first - readings_.front().first;
+  const double units =
+      static_cast<double>(readings_.back().second) - static_cast<double>(readings_.front().second);
+  return dt > 0 && units > 0 ? units / dt : 0;
+}
+
+double RateWindow::seconds_left(std::size_t total) const {
+  const double r = rate();
+  if (r <= 0 || readings_.empty() || total <= readings_.back().second) return 0;
+  return static_cast<double>(total - readings_.back().second) / r;
+}
+
+ProgressLine::ProgressLine(std::size_t total, std::string unit)
+    : total_(total),
+      unit_(std::move(unit)),
+      shown_(isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()) {}
+
+void ProgressLine::update(std::size_t done, const std::string& note) {
   if (!shown_) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
-  const double eta = rate > 0 && total_ >= done ? static_cast<double>(total_ - done) / rate : 0;
+  window_.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(),
+              done);
+  const double rate = window_.rate();
+  const double eta = window_.seconds_left(total_);
   const int width = 30;
   const int filled = total_ ? static_cast<int>(width * std::min(done, total_) / total_) : width;
-  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu  %.2f %s/s  ETA %dm%02ds %s ", filled, "==============================",
-               width - filled, "", done, total_, rate, unit_.c_str(), static_cast<int>(eta) / 60, static_cast<int>(eta) % 60,
-               note.c_str());
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu  %.2f %s/s  ETA %dm%02ds %s ", filled,
+               "==============================", width - filled, "", done, total_, rate,
+               unit_.c_str(), static_cast<int>(eta) / 60, static_cast<int>(eta) % 60, note.c_str());
   std::fflush(stderr);
 }
 

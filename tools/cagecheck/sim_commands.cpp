@@ -45,7 +45,7 @@ int run_simulate(SimulateArgs args) {
   if (args.scatter > 0) args.options.scatter = Scatter{args.scatter, args.scatter_radius, args.seed};
   check_output_file(args.output);
   const Scene scene = load_scene_file(args.scene);
-  const ProgressLine progress(static_cast<std::size_t>(args.options.steps), "steps");
+  ProgressLine progress(static_cast<std::size_t>(args.options.steps), "steps");
   Trajectory t;
   try {
     t = simulate(scene, args.options, [&](int step) {
@@ -60,13 +60,24 @@ int run_simulate(SimulateArgs args) {
   write_file_atomically(args.output, trajectory_to_yaml(t));
   std::cout << "wrote " << t.frames.size() << " frames to " << args.output << " (P_d " << fixed(t.separation, 4)
             << ", L_sen " << fixed(t.sensor_range, 4) << ")\n";
-  int first_closed = -1;
-  for (std::size_t k = 0; k < t.frames.size() && first_closed < 0; ++k) {
-    if (t.frames[k].phase != SimPhase::Approach && t.frames[k].phase != SimPhase::Search) first_closed = static_cast<int>(k);
+  // One definition, the one the trajectory's frames record: the first frame whose test says
+  // closed (caged or immobilized for the exact test). The controllers act on it only once the
+  // approach has settled (the paper's step (a) runs to its end), which may be later: said apart.
+  int first_closed = -1, first_acted = -1;
+  for (std::size_t k = 0; k < t.frames.size(); ++k) {
+    const std::string& says = t.frames[k].test_says;
+    if (first_closed < 0 && (says == "closed" || caged(says))) first_closed = static_cast<int>(k);
+    const SimPhase phase = t.frames[k].phase;
+    if (first_acted < 0 && phase != SimPhase::Approach && phase != SimPhase::Search) first_acted = static_cast<int>(k);
   }
   if (first_closed >= 0) {
     std::cout << "the " << closure_test_name(t.options.closure) << " closure test first said closed at frame " << first_closed
-              << " (step " << t.frames[static_cast<std::size_t>(first_closed)].step << ")\n";
+              << " (step " << t.frames[static_cast<std::size_t>(first_closed)].step << ")";
+    if (first_acted >= 0 && first_acted != first_closed) {
+      std::cout << "; the controllers acted on it from frame " << first_acted << " (step "
+                << t.frames[static_cast<std::size_t>(first_acted)].step << "), once the approach had settled";
+    }
+    std::cout << "\n";
   } else {
     std::cout << "the " << closure_test_name(t.options.closure) << " closure test never said closed\n";
   }
