@@ -29,6 +29,7 @@ add_library(cagecheck
   src/sampled_verifier.cpp
   src/verify.cpp
   src/decentralized.cpp
+  src/decentral_preconditions.cpp
   src/turn_plan.cpp
   src/contact_release.cpp
   src/float_model.cpp

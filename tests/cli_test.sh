@@ -46,7 +46,8 @@ done
 false_count=$(ls "$data"/crosscheck/false-closure-*.yaml | wc -l)
 missed_count=$(ls "$data"/crosscheck/missed-closure-*.yaml | wc -l)
 if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --no-shrink --save-disagreements "$work/dis" > "$work/cross.txt" 2>&1 &&
-   grep -q "false closures: $false_count of $false_count escaping scenes; missed closures: $missed_count of $missed_count caged scenes" "$work/cross.txt" &&
+   [ "$(grep -c "^  false-closure: " "$work/cross.txt")" -eq "$false_count" ] &&
+   [ "$(grep -c "^  missed-closure: " "$work/cross.txt")" -eq "$missed_count" ] &&
    [ "$(ls "$work"/dis/false-closure-*.yaml | wc -l)" -eq "$false_count" ]; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
 # The same results whatever --jobs: tests/determinism_test.sh.
 

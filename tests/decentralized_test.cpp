@@ -157,3 +157,38 @@ TEST_CASE("the interval filter decides every sample as rationals alone do", "[de
   // Ties (a pair exactly at the critical distance) go to the rational fallback: the first test
   // of this file, which runs with the filter on.
 }
+
+TEST_CASE("the decentralized test's preconditions are checked exactly", "[decentral]") {
+  const auto met = [](const std::string& robots, const std::string& name, const std::string& extra = "") {
+    const Scene s = parse_scene("object:\n  vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]\n" + extra + "robots:\n" + robots, "p.yaml");
+    for (const DecentralPrecondition& p : decentral_preconditions(s)) {
+      if (p.name == name) return p.met;
+    }
+    FAIL("no precondition " << name);
+    return false;
+  };
+  const std::string around = "  - {center: [3, 0], radius: 1}\n  - {center: [-2, 3], radius: 1}\n  - {center: [-2, -3], radius: 1}\n";
+  CHECK(met(around, "surrounding"));
+  CHECK(met(around, "three-robots"));
+  CHECK(met(around, "no-obstacles"));
+  // The reference exactly on the hull's boundary (between (3, 0) and (-3, 0)) is not surrounded.
+  CHECK_FALSE(met("  - {center: [3, 0], radius: 1}\n  - {center: [-3, 0], radius: 1}\n  - {center: [0, 3], radius: 1}\n",
+                  "surrounding"));
+  // Two robots on one ray count as one direction.
+  CHECK_FALSE(met("  - {center: [3, 0], radius: 1}\n  - {center: [6, 0], radius: 1}\n  - {center: [0, 3], radius: 1}\n",
+                  "surrounding"));
+  CHECK_FALSE(met("  - {center: [3, 0], radius: 1}\n  - {center: [-3, 1], radius: 1}\n", "three-robots"));
+  CHECK_FALSE(met(around, "no-obstacles", "obstacles:\n  - vertices: [[9,9],[10,9],[10,10]]\n"));
+}
+
+TEST_CASE("a robot inside the object's hole fails a precondition", "[decentral]") {
+  const Scene s = parse_scene(
+      "object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n  holes: [[[-1,-1],[-1,1],[1,1],[1,-1]]]\n  reference: [0, 0]\n"
+      "robots:\n  - {center: [0, 0], radius: 0.5}\n  - {center: [5, 0], radius: 1}\n  - {center: [-4, 4], radius: 1}\n"
+      "  - {center: [-4, -4], radius: 1}\n",
+      "h.yaml");
+  const DecentralReport r = decentralized_test(s);
+  CHECK_FALSE(r.preconditions_met());
+  CHECK_FALSE(r.preconditions[2].met);
+  CHECK(r.preconditions[2].reason.find("robots[0] is inside object.holes[0]") != std::string::npos);
+}

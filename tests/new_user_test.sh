@@ -114,6 +114,23 @@ expect 1 '"name": "square between two robots"' "$work/out" "verify JSON has the 
 "$cli" report "$two" -o "$work/r.html" > /dev/null 2>&1; code=$?
 expect 1 "square between two robots" "$work/r.html" "report title has the name"
 
+# 7. decentral names the preconditions a scene does not meet; crosscheck counts such scenes apart.
+sector="$data/examples/three-robots-in-a-sector.yaml"
+"$cli" decentral "$sector" > "$work/out" 2>&1; code=$?
+expect 0 "preconditions    NOT MET" "$work/out" "decentral on robots in a sector: says closed, with the failed precondition"
+expect 0 "surrounding: the robots do not surround the reference point" "$work/out" "decentral names the precondition"
+"$cli" decentral "$sector" --json > "$work/out" 2>&1; code=$?
+expect 0 '"preconditions_met": false' "$work/out" "decentral JSON preconditions_met"
+printf 'object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}\nrobots:\n  - {center: [3, 0], radius: 0.5}\n' > "$work/one.yaml"
+"$cli" decentral "$work/one.yaml" > "$work/out" 2>&1; code=$?
+expect 1 "three-robots: only 1 robot(s)" "$work/out" "decentral with one robot gives a reason"
+"$cli" decentral "$data/paper/fig10-twenty-robots.yaml" > "$work/out" 2>&1; code=$?
+expect 0 "preconditions    met" "$work/out" "decentral on the paper's Fig. 10"
+"$cli" crosscheck "$sector" "$data/paper/fig10-twenty-robots.yaml" --jobs 1 --save-disagreements "$work/dis" > "$work/out" 2>&1; code=$?
+expect 0 "scenes meeting the decentralized test's preconditions: 1" "$work/out" "crosscheck counts the met scenes"
+expect 0 "scenes outside its preconditions.*: 1" "$work/out" "crosscheck counts the others apart"
+expect 0 "false-closure: .*(outside the test's preconditions)" "$work/out" "crosscheck marks the disagreement outside"
+
 # 15. decentral's columns line up past robots[9].
 "$cli" decentral "$data/paper/fig10-twenty-robots.yaml" > "$work/out" 2>&1
 columns=$(grep "^  robots\[" "$work/out" | awk '{ print index($0, "pair with") }' | sort -u | wc -l)

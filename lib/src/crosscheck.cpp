@@ -20,6 +20,7 @@ std::optional<CrosscheckRecord> record_of(const Scene& scene, const CrosscheckOp
   r.name = scene.name.empty() ? scene.source : scene.name;
   const DecentralReport decentral = decentralized_test(scene, options.decentral);
   r.decentral_closed = decentral.closed;
+  r.decentral_preconditions_met = decentral.preconditions_met();
   r.decentral_seconds = decentral.seconds;
   if (decentral_must_say && r.decentral_closed != *decentral_must_say) return std::nullopt;
   r.exact = verify(scene, options.verify);

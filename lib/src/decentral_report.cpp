@@ -20,8 +20,14 @@ std::string decentral_report_json(const DecentralReport& r) {
                       {"pair_closed", x.pair.closed},
                       {"open_orientations", open}});
   }
+  nlohmann::json preconditions = nlohmann::json::array();
+  for (const DecentralPrecondition& p : r.preconditions) {
+    preconditions.push_back({{"name", p.name}, {"met", p.met}, {"reason", p.reason}});
+  }
   const nlohmann::json doc{
       {"verdict", r.closed ? "closed" : "open"},
+      {"preconditions_met", r.preconditions_met()},
+      {"preconditions", preconditions},
       {"variant", r.variant == DecentralVariant::Sampled ? "sampled" : "min-width"},
       {"dtheta_degrees", r.variant == DecentralVariant::Sampled ? nlohmann::json(r.dtheta_degrees) : nlohmann::json(nullptr)},
       {"min_width", r.min_width},
@@ -37,6 +43,14 @@ std::string decentral_report_text(const DecentralReport& r) {
     << (r.variant == DecentralVariant::Sampled ? "sampled every " + std::to_string(r.dtheta_degrees) + " deg"
                                                 : std::string("min-width gap rule"))
     << "; not a proof: compare with verify)\n";
+  if (r.preconditions_met()) {
+    s << "  preconditions    met (at least three robots around the object, none in a hole, no obstacles)\n";
+  } else {
+    s << "  preconditions    NOT MET: the test's answer means little for this scene\n";
+    for (const DecentralPrecondition& p : r.preconditions) {
+      if (!p.met) s << "    " << p.name << ": " << p.reason << "\n";
+    }
+  }
   s << "  min width w      " << r.min_width << "\n";
   // Columns padded to the widest robot name, so that they line up past robots[9].
   std::size_t widest = 0;

@@ -170,6 +170,7 @@ DecentralReport decentralized_test(const Scene& scene, const DecentralOptions& o
   report.dtheta_degrees = options.dtheta_degrees;
   const NeighbourPairTest test(scene, options);
   report.min_width = test.min_width();
+  report.preconditions = decentral_preconditions(scene);
   const std::size_t n = scene.robots.size();
   report.polar_order.resize(n);
   for (std::size_t i = 0; i < n; ++i) report.polar_order[i] = i;

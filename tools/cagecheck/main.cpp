@@ -200,6 +200,7 @@ int run_crosscheck(CrosscheckArgs args) {
       const cagecheck::CrosscheckRecord r = cagecheck::crosscheck_scene(scene, args.options);
       line["name"] = args.generate.empty() ? args.scenes[i] : r.name;
       line["decentral"] = r.decentral_closed ? "closed" : "open";
+      line["preconditions_met"] = r.decentral_preconditions_met;
       line["exact"] = cagecheck::verdict_name(r.exact.verdict);
       line["seconds"] = r.exact.seconds;
       line["decentral_seconds"] = r.decentral_seconds;
@@ -247,7 +248,9 @@ int run_crosscheck(CrosscheckArgs args) {
     }
     return line.dump();
   };
-  cagecheck::ConfusionMatrix matrix;
+  // Scenes outside the decentralized test's preconditions are counted apart: the test's answer
+  // means nothing there, and mixing them in would blame or credit it for scenes it does not claim.
+  cagecheck::ConfusionMatrix matrix, outside;
   std::vector<std::string> disagreements;
   std::size_t errors = 0;
   const std::size_t done = cagecheck::cli::run_batch(count, args.jobs, work, [&](std::size_t, const std::string& text) {
@@ -261,19 +264,31 @@ int run_crosscheck(CrosscheckArgs args) {
     cagecheck::CrosscheckRecord r;
     r.decentral_closed = line["decentral"] == "closed";
     r.exact.verdict = verdict_from_name(line["exact"].get<std::string>());
-    matrix.add(r);
+    const bool met = line.value("preconditions_met", true);
+    (met ? matrix : outside).add(r);
     if (!line["disagreement"].is_null()) {
-      disagreements.push_back(line["disagreement"].get<std::string>() + ": " + line["name"].get<std::string>());
+      disagreements.push_back(line["disagreement"].get<std::string>() + ": " + line["name"].get<std::string>() +
+                              (met ? "" : " (outside the test's preconditions)"));
     }
   });
   if (args.json) {
     nlohmann::json summary{{"summary", {{"scenes", count}, {"first", args.generate.empty() ? 0 : args.first},
                                         {"finished", done}, {"errors", errors},
                                         {"decentral_closed", {{"caged", matrix.count[0][0]}, {"escapes", matrix.count[0][1]}, {"undecided", matrix.count[0][2]}}},
-                                        {"decentral_open", {{"caged", matrix.count[1][0]}, {"escapes", matrix.count[1][1]}, {"undecided", matrix.count[1][2]}}}}}};
+                                        {"decentral_open", {{"caged", matrix.count[1][0]}, {"escapes", matrix.count[1][1]}, {"undecided", matrix.count[1][2]}}},
+                                        {"outside_preconditions",
+                                         {{"scenes", outside.total()},
+                                          {"decentral_closed", {{"caged", outside.count[0][0]}, {"escapes", outside.count[0][1]}, {"undecided", outside.count[0][2]}}},
+                                          {"decentral_open", {{"caged", outside.count[1][0]}, {"escapes", outside.count[1][1]}, {"undecided", outside.count[1][2]}}}}}}}};
     std::cout << summary.dump() << "\n";
   } else {
-    std::cout << matrix.text();
+    std::cout << "scenes meeting the decentralized test's preconditions: " << matrix.total() << "\n" << matrix.text();
+    if (outside.total() > 0) {
+      std::cout << "scenes outside its preconditions (fewer than three robots, robots not all around the object, a "
+                   "robot in a hole, or obstacles): "
+                << outside.total() << "\n"
+                << outside.text();
+    }
     if (errors) std::cout << errors << " scene(s) could not be read\n";
     for (const std::string& d : disagreements) std::cout << "  " << d << "\n";
   }

@@ -18,6 +18,9 @@ struct CrosscheckOptions {
 struct CrosscheckRecord {
   std::string name;
   bool decentral_closed = false;
+  /// The scene meets the decentralized test's preconditions (DecentralReport::preconditions);
+  /// scenes that do not are counted apart: the test says nothing about them.
+  bool decentral_preconditions_met = true;
   double decentral_seconds = 0;  ///< the decentralized test's time (verify's is exact.seconds)
   VerifyReport exact;
   /// Disagreements: a closure claimed where the object escapes (dangerous), or a cage missed.

@@ -52,6 +52,18 @@ struct RobotResult {
   PairResult pair;               ///< (B) with its successor
 };
 
+/// One assumption of the paper's test (its section 5 presumes a closed chain of robots around the
+/// object and knows nothing of obstacles), checked exactly on the scene. Where one fails, the
+/// test's answer carries no meaning: `decentral` says so and `crosscheck` counts such scenes apart.
+struct DecentralPrecondition {
+  std::string name;    ///< "three-robots", "surrounding", "no-robot-in-hole", "no-obstacles"
+  bool met = false;
+  std::string reason;  ///< what fails (or holds), in words
+};
+
+/// The four preconditions, in that order.
+std::vector<DecentralPrecondition> decentral_preconditions(const Scene& scene);
+
 struct DecentralReport {
   DecentralVariant variant = DecentralVariant::Sampled;
   double dtheta_degrees = 1.0;
@@ -59,6 +71,13 @@ struct DecentralReport {
   std::vector<RobotResult> robots;       ///< in polar order
   bool closed = false;                   ///< every (A) holds and every pair is closed
   double min_width = 0.0;                ///< w (display only; decisions are exact)
+  std::vector<DecentralPrecondition> preconditions;  ///< the paper's assumptions, checked
+  bool preconditions_met() const {
+    for (const DecentralPrecondition& p : preconditions) {
+      if (!p.met) return false;
+    }
+    return true;
+  }
   double seconds = 0.0;
 };
 
