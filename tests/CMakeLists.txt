@@ -64,11 +64,21 @@ if(TARGET cagecheck_cli)
   add_test(NAME render_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
+  # Debian's own interpreter: its packages (python3-*) are not seen by another python3 that may
+  # come first on PATH.
+  find_program(CAGECHECK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT CAGECHECK_PYTHON)
+    find_program(CAGECHECK_PYTHON python3 REQUIRED)
+  endif()
+  # Every command output quoted in README.md and docs/ is what the current build prints.
+  add_test(NAME doc_quotes
+           COMMAND ${CAGECHECK_PYTHON} ${PROJECT_SOURCE_DIR}/tools/doc_quotes.py --check
+                   --cli $<TARGET_FILE:cagecheck_cli>)
   # Skipped (exit 77) with a message when Chromium or ChromeDriver is missing.
   add_test(NAME browser_report
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:cagecheck_cli>
+           COMMAND ${CAGECHECK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(browser_report PROPERTIES SKIP_RETURN_CODE 77)
   # Pictures repeat paths the [render] unit tests cover, on inputs much slower under sanitizers.
-  set_tests_properties(regression_corpus determinism render_end_to_end PROPERTIES LABELS slow)
+  set_tests_properties(regression_corpus determinism render_end_to_end doc_quotes PROPERTIES LABELS slow)
 endif()
