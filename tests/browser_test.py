@@ -167,6 +167,10 @@ def main():
         moving = driver.attribute(obj, "transform")
         check(moving != at_start, "Play moves the object along the escape witness")
         check(driver.text(driver.find("#play")) == "Pause", "the Play button turns into Pause")
+        following = driver.attribute(slices, "data-shown") or ""
+        check(following.startswith("w"), f"the slice panel follows the witness (data-shown {following})")
+        label_now = driver.text(driver.find("#slice-label"))
+        check("witness" in label_now, f"the slice label says it is the witness's orientation: {label_now!r}")
         driver.call("POST", driver.s(f"/element/{driver.find('#play')}/click"), {})
         paused = driver.attribute(obj, "transform")
         time.sleep(0.5)

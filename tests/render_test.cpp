@@ -147,3 +147,60 @@ TEST_CASE("a start component too small to see gets a magnified inset", "[render]
   CHECK(count(render_svg(bar, identity_rotation()), "class=\"inset\"") == 1);  // 0.28 wide in ~10
   CHECK(count(render_svg(scene_from(kSquareInFour), identity_rotation()), "class=\"inset\"") == 0);
 }
+
+// Issue 19, item 16: what the report draws must not mislead.
+TEST_CASE("the report draws rotation limits as outlines behind the robots, bounds above the object",
+          "[render]") {
+  const Scene bar = load_scene_file(CAGECHECK_DATA_DIR "/examples/bar-rotation-bounded.yaml");
+  const VerifyReport v = verify(bar);
+  REQUIRE(v.verdict == Verdict::Caged);
+  REQUIRE_FALSE(v.full_turn);
+  const std::string html = html_report(bar, v, decentralized_test(bar));
+  const std::size_t limits = html.find("class=\"orientation-limits\"");
+  const std::size_t first_robot = html.find("<circle", limits);
+  const std::size_t object = html.find("id=\"object\"");
+  const std::size_t bounds = html.find("class=\"cage-evidence\"");
+  REQUIRE(limits != std::string::npos);
+  REQUIRE(object != std::string::npos);
+  REQUIRE(bounds != std::string::npos);
+  CHECK(limits < first_robot);  // behind the robots
+  CHECK(html.substr(limits, html.find("</g>", limits) - limits).find("fill=\"none\"") != std::string::npos);
+  CHECK(object < bounds);  // the displacement circles above the object
+  CHECK(html.find("dashed brown outlines, behind the robots") != std::string::npos);
+  // The start component (0.28 wide in a panel of about 10) gets the inset `render` has.
+  CHECK(count(html, "class=\"inset\"") >= 1);
+}
+
+TEST_CASE("an immobilized report claims no displacement; an undecided one marks what is unresolved",
+          "[render]") {
+  const Scene held = load_scene_file(CAGECHECK_DATA_DIR "/examples/square-form-closure.yaml");
+  const VerifyReport still = verify(held);
+  REQUIRE(still.verdict == Verdict::Immobilized);
+  const std::string page = html_report(held, still, decentralized_test(held));
+  CHECK(page.find("between 0 and 0") == std::string::npos);
+  CHECK(page.find("class=\"cage-evidence\"") == std::string::npos);
+  CHECK(page.find("no motion at all") != std::string::npos);
+  CHECK(page.find("class=\"inset\"") == std::string::npos);  // a point has nothing to magnify
+
+  const Scene plate = load_scene_file(CAGECHECK_DATA_DIR "/regression/keyhole-plate.yaml");
+  VerifyOptions few;
+  few.max_arcs = 40;
+  const VerifyReport open = verify(plate, few);
+  REQUIRE(open.verdict == Verdict::Undecided);
+  std::size_t unresolved = 0;
+  for (const ArcSpan& a : open.arc_spans) unresolved += a.unresolved ? 1 : 0;
+  CHECK(unresolved > 0);
+  const std::string undecided = html_report(plate, open, decentralized_test(plate));
+  CHECK(undecided.find("unresolved orientations</th><td>[") != std::string::npos);
+  CHECK(undecided.find("id=\"unresolved-bar\"") != std::string::npos);
+  CHECK(undecided.find("unresolved: the proofs still disagree here") != std::string::npos);
+}
+
+TEST_CASE("an escape's report has slices at the witness's orientations for the animation", "[render]") {
+  const Scene bar = load_scene_file(CAGECHECK_DATA_DIR "/examples/bar-must-rotate-to-escape.yaml");
+  const VerifyReport v = verify(bar);
+  REQUIRE(v.verdict == Verdict::Escapes);
+  const std::string html = html_report(bar, v, decentralized_test(bar));
+  CHECK(count(html, "class=\"slice-view witness-slice\"") >= 2);
+  CHECK(html.find("\"witness_slices\":[{") != std::string::npos);
+}

@@ -169,7 +169,7 @@ class Engine {
                              "handled), so the inner bound cannot start and no escape can be proven";
           }
           finest(report);
-          report.arc_spans = spans({});
+          report.arc_spans = spans({}, escaping_arcs(outer));
           return report;
         }
       }
@@ -436,11 +436,28 @@ class Engine {
     return {};
   }
 
-  std::vector<ArcSpan> spans(const std::set<std::size_t>& reached) const {
+  std::vector<ArcSpan> spans(const std::set<std::size_t>& reached,
+                             const std::set<std::size_t>& unresolved = {}) const {
     std::vector<ArcSpan> out;
     out.reserve(order_.size());
     for (std::size_t r : order_) {
-      out.push_back(ArcSpan{records_[r].lo, records_[r].hi, records_[r].sample, reached.count(r) > 0});
+      out.push_back(ArcSpan{records_[r].lo, records_[r].hi, records_[r].sample, reached.count(r) > 0,
+                            unresolved.count(r) > 0});
+    }
+    return out;
+  }
+
+  // The arcs where the outer graph's start component escapes (the start slice's own, 0, stands
+  // for its neighbours): where a motion may exist that no proof has settled.
+  std::set<std::size_t> escaping_arcs(const Search& outer) {
+    std::set<std::size_t> out;
+    for (const Node& n : outer.nodes) {
+      if (!slice(n.record, kOuter).escaping[n.component]) continue;
+      if (n.record != 0) {
+        out.insert(n.record);
+      } else {
+        for (std::size_t m : neighbours(0)) out.insert(m);
+      }
     }
     return out;
   }

@@ -51,6 +51,7 @@ std::vector<SliderStop> slider_stops(const VerifyReport& v, int max_slices) {
       std::string label = "sample of arc [" + degrees(a.lo) + ", " + degrees(a.hi) + "]";
       if (v.verdict == Verdict::Caged)
         label += a.reached ? ", reached from the start" : ", not reached from the start";
+      if (v.verdict == Verdict::Undecided && a.unresolved) label += ", unresolved: the proofs still disagree here";
       stops.push_back({a.sample, label});
     }
     if (count < n)
@@ -64,6 +65,55 @@ std::vector<SliderStop> slider_stops(const VerifyReport& v, int max_slices) {
     }
   }
   return stops;
+}
+
+// The arcs an undecided run left unresolved, merged where they touch, in degrees.
+std::vector<std::pair<double, double>> unresolved_ranges(const VerifyReport& v) {
+  std::vector<std::pair<double, double>> out;
+  for (const ArcSpan& a : v.arc_spans) {
+    if (!a.unresolved) continue;
+    if (!out.empty() && std::abs(out.back().second - a.lo) < 1e-12) {
+      out.back().second = a.hi;
+    } else {
+      out.emplace_back(a.lo, a.hi);
+    }
+  }
+  return out;
+}
+
+std::string unresolved_text(const VerifyReport& v) {
+  std::string out;
+  for (const auto& [lo, hi] : unresolved_ranges(v)) {
+    if (!out.empty()) out += ", ";
+    out += "[";
+    out += degrees(lo);
+    out += ", ";
+    out += degrees(hi);
+    out += "]";
+  }
+  return out;
+}
+
+// A bar over a full turn: yellow where the proofs still disagree (undecided).
+std::string unresolved_bar(const VerifyReport& v) {
+  const auto ranges = unresolved_ranges(v);
+  if (ranges.empty()) return {};
+  const double width = 600, height = 10;
+  std::string out = "<svg id=\"unresolved-bar\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(width) +
+                    "\" height=\"" + svg_number(height + 14) + "\" font-family=\"sans-serif\" font-size=\"10\">";
+  out += "<rect x=\"0\" y=\"0\" width=\"" + svg_number(width) + "\" height=\"" + svg_number(height) +
+         "\" fill=\"#e8e8e8\"/>";
+  for (const auto& [lo, hi] : ranges) {
+    out += "<rect class=\"unresolved\" x=\"" + svg_number(lo / (2 * M_PI) * width) + "\" y=\"0\" width=\"" +
+           svg_number(std::max(1.0, (hi - lo) / (2 * M_PI) * width)) + "\" height=\"" + svg_number(height) +
+           "\" fill=\"#e0c000\"/>";
+  }
+  for (int deg = 0; deg <= 360; deg += 90) {
+    const char* anchor = deg == 0 ? "start" : deg == 360 ? "end" : "middle";
+    out += "<text x=\"" + svg_number(deg / 360.0 * width) + "\" y=\"" + svg_number(height + 11) +
+           "\" text-anchor=\"" + anchor + "\">" + std::to_string(deg) + "\xC2\xB0</text>";
+  }
+  return out + "</svg>";
 }
 
 std::string facts_table(const Scene& scene, const VerifyReport& v) {
@@ -81,8 +131,17 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
                                                         : "within [" + degrees(v.orientation_min) +
                                                               ", " + degrees(v.orientation_max) +
                                                               "] (rigorous outer bound)"});
-    rows.push_back({"largest displacement", "between " + number(v.max_displacement_lower) +
-                                                " and " + number(v.max_displacement_upper)});
+    if (v.verdict == Verdict::Immobilized) {
+      rows.push_back({"largest displacement", "none: the touching robots leave the object no motion at all"});
+    } else {
+      rows.push_back({"largest displacement", "between " + number(v.max_displacement_lower) + " and " +
+                                                  number(v.max_displacement_upper)});
+    }
+  }
+  if (v.verdict == Verdict::Undecided) {
+    const std::string arcs = unresolved_text(v);
+    rows.push_back({"unresolved orientations",
+                    arcs.empty() ? "not known (the run stopped before its last arc graph was searched)" : arcs});
   }
   if (v.verdict == Verdict::Escapes && v.witness) {
     rows.push_back({"escape witness", std::to_string(v.witness->poses.size()) +
@@ -96,24 +155,28 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
   return out + "</table>\n";
 }
 
-// Caged: the displacement bounds as circles about the start, and the reachable orientations as
-// ghosts of the object at both ends of the range.
-std::string cage_evidence_svg(const SvgPanel& panel, const WorldGeometry& world,
-                              const VerifyReport& v) {
+// Caged: the reachable orientations as outlines of the object at both ends of the range, drawn
+// behind the robots (a filled copy over a robot looked like a penetration).
+std::string orientation_limits_svg(const SvgPanel& panel, const WorldGeometry& world, const VerifyReport& v) {
+  if (v.verdict != Verdict::Caged || v.full_turn) return {};
+  std::string out = "<g class=\"orientation-limits\">";
+  for (double t : {v.orientation_min, v.orientation_max}) {
+    out += "<path d=\"" + panel.path_data(world.object) + "\" transform=\"" +
+           object_transform(panel, world, world.reference, t) +
+           "\" fill=\"none\" fill-rule=\"evenodd\" stroke=\"#8a5a12\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>";
+  }
+  return out + "</g>\n";
+}
+
+// Caged: the displacement bounds as circles about the start, above the object.
+std::string displacement_svg(const SvgPanel& panel, const WorldGeometry& world, const VerifyReport& v) {
+  if (v.verdict != Verdict::Caged) return {};
   std::string out = "<g class=\"cage-evidence\">";
   out += panel.circle(world.reference, v.max_displacement_upper,
                       "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1.5\"");
   if (v.max_displacement_lower > 0) {
-    out += panel.circle(
-        world.reference, v.max_displacement_lower,
-        "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
-  }
-  if (!v.full_turn) {
-    for (double t : {v.orientation_min, v.orientation_max}) {
-      out += "<g opacity=\"0.35\">" +
-             object_svg(panel, world, object_transform(panel, world, world.reference, t), "") +
-             "</g>";
-    }
+    out += panel.circle(world.reference, v.max_displacement_lower,
+                        "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
   }
   return out + "</g>\n";
 }
@@ -229,9 +292,25 @@ const char* kScript = R"(
     }
     return poses[0].concat([0]);
   }
+  const witnessSlices = data.witness_slices || [];
+  function followSlice(theta) {
+    if (!witnessSlices.length) return;
+    let best = 0, gap = Infinity;
+    for (let k = 0; k < witnessSlices.length; ++k) {
+      const d = Math.abs(witnessSlices[k].theta - theta);
+      if (d < gap) { gap = d; best = k; }
+    }
+    for (const g of slicesSvg.querySelectorAll('g.slice-view')) g.style.display = 'none';
+    document.getElementById('witness-slice-' + best).style.display = '';
+    slicesSvg.setAttribute('data-shown', 'w' + best);
+    label.textContent = '\u03b8 = ' + (witnessSlices[best].theta * 180 / Math.PI).toFixed(3) +
+      '\u00b0: the slice at the witness\'s orientation nearest its current one';
+    summary.textContent = witnessSlices[best].summary;
+  }
   function showPose(s) {
     const p = poseAt(s);
     place(p[0], p[1], p[2]);
+    followSlice(p[2]);
     witnessLabel.textContent = 'leg ' + (p[3] + 1) + ' of ' + legs.length + ', \u03b8 = ' +
       (p[2] * 180 / Math.PI).toFixed(2) + '\u00b0';
     if (timeSlider) timeSlider.value = String(Math.round(s * 1000));
@@ -278,11 +357,29 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
   slices.reserve(stops.size());
   for (const SliderStop& s : stops)
     slices.push_back(draw_slice(scene, s.rotation, options.disc_vertices));
+  const EscapeWitness* witness = v.verdict == Verdict::Escapes && v.witness ? &*v.witness : nullptr;
+  // The slice panel follows the witness animation: slices at the witness's own (exact) pose
+  // rotations, distinct ones, at most kWitnessSlices of them evenly chosen; the animation shows
+  // the one nearest the current angle.
+  constexpr std::size_t kWitnessSlices = 24;
+  std::vector<std::size_t> witness_poses;
+  if (witness) {
+    std::vector<std::size_t> distinct;
+    for (std::size_t i = 0; i < witness->poses.size(); ++i) {
+      if (distinct.empty() || witness->poses[i].theta != witness->poses[distinct.back()].theta) distinct.push_back(i);
+    }
+    const std::size_t count = std::min(distinct.size(), kWitnessSlices);
+    for (std::size_t k = 0; k < count; ++k) witness_poses.push_back(distinct[k * distinct.size() / count]);
+  }
+  std::vector<SliceDrawing> witness_slices;
+  for (std::size_t i : witness_poses) {
+    witness_slices.push_back(draw_slice(scene, witness->poses[i].rotation, options.disc_vertices));
+  }
   std::vector<const SliceDrawing*> all;
   for (const SliceDrawing& s : slices) all.push_back(&s);
+  for (const SliceDrawing& s : witness_slices) all.push_back(&s);
 
   const WorldGeometry world = world_geometry(scene);
-  const EscapeWitness* witness = v.verdict == Verdict::Escapes && v.witness ? &*v.witness : nullptr;
   const SvgPanel world_panel(world_box(world, witness), kMargin, kMargin, kSide);
   bool threshold_shown = false;
   const SvgPanel slice_panel(slice_box(all, scene, threshold_shown), kMargin, kMargin, kSide);
@@ -291,28 +388,41 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
                                svg_number(panel_size) + "\" height=\"" + svg_number(panel_size) +
                                "\" font-family=\"sans-serif\"";
 
-  std::string world_svg =
-      svg_open + " id=\"world\">\n<defs>" + world_panel.clip_definition("world-clip") +
-      "</defs>\n<g clip-path=\"url(#world-clip)\">\n" + world_fixed_svg(world_panel, world);
-  if (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized)
-    world_svg += cage_evidence_svg(world_panel, world, v);
+  std::string world_svg = svg_open + " id=\"world\">\n<defs>" + world_panel.clip_definition("world-clip") +
+                          "</defs>\n<g clip-path=\"url(#world-clip)\">\n" +
+                          orientation_limits_svg(world_panel, world, v) + world_fixed_svg(world_panel, world);
   if (witness) world_svg += witness_path_svg(world_panel, *witness);
   world_svg += object_svg(world_panel, world, "", "object");
+  world_svg += displacement_svg(world_panel, world, v);
   world_svg += "</g>\n" + world_panel.frame() + world_panel.scale_bar() + "</svg>\n";
 
   std::string slices_svg = svg_open + " id=\"slices\" data-shown=\"0\">\n<defs>" +
                            slice_panel.clip_definition("slice-clip") + "</defs>\n";
   json stop_data = json::array();
+  const double inset = kSide / 3;
+  const auto inset_of = [&](const SliceDrawing& drawing, const std::string& clip) {
+    return start_inset_svg(slice_panel, drawing, scene, threshold_shown, kMargin + kSide - inset - 6, kMargin + 6, inset,
+                           clip);
+  };
   for (std::size_t k = 0; k < slices.size(); ++k) {
     slices_svg += "<g class=\"slice-view\" id=\"slice-" + std::to_string(k) + "\"" +
                   (k == 0 ? "" : " style=\"display:none\"") + ">\n" +
                   slice_svg(slice_panel, slices[k], scene, threshold_shown, "slice-clip") +
-                  "</g>\n";
+                  inset_of(slices[k], "inset-clip-" + std::to_string(k)) + "</g>\n";
     const double theta = stops[k].rotation.angle_estimate();
     stop_data.push_back({{"theta", theta},
                          {"degrees", theta * 180 / M_PI},
                          {"label", stops[k].label},
                          {"summary", slice_summary(slices[k])}});
+  }
+  json witness_stop_data = json::array();
+  for (std::size_t k = 0; k < witness_slices.size(); ++k) {
+    slices_svg += "<g class=\"slice-view witness-slice\" id=\"witness-slice-" + std::to_string(k) +
+                  "\" style=\"display:none\">\n" +
+                  slice_svg(slice_panel, witness_slices[k], scene, threshold_shown, "slice-clip") +
+                  inset_of(witness_slices[k], "inset-clip-w" + std::to_string(k)) + "</g>\n";
+    const double theta = witness->poses[witness_poses[k]].theta;
+    witness_stop_data.push_back({{"theta", theta}, {"summary", slice_summary(witness_slices[k])}});
   }
   slices_svg += slice_panel.frame() + slice_panel.scale_bar() + "</svg>\n";
 
@@ -331,6 +441,7 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
     for (const WitnessPose& p : witness->poses)
       poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
     data["witness"] = poses;
+    data["witness_slices"] = witness_stop_data;
   }
 
   const std::string title = options.scene_label.empty()
@@ -348,10 +459,17 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
           "<figcaption>World: robots (numbered), obstacles, the object";
   if (witness) html += "; dashed red: the reference point's escape path";
   if (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized) {
-    html +=
-        "; green circles: upper (solid) and lower (dashed) bounds on how far the reference point "
-        "can move";
-    if (!v.full_turn) html += "; faint: the object at both ends of its reachable orientations";
+    if (v.verdict == Verdict::Caged) {
+      html +=
+          "; green circles: upper (solid) and lower (dashed) bounds on how far the reference point "
+          "can move";
+      if (!v.full_turn) {
+        html += "; dashed brown outlines, behind the robots: the object turned to both ends of its reachable "
+                "orientations about its start (where it may turn, not where it may go)";
+      }
+    } else {
+      html += "; immobilized: the object cannot move at all";
+    }
   }
   html +=
       ".</figcaption></figure>\n<figure>" + slices_svg +
@@ -367,6 +485,14 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
       std::to_string(slices.size() - 1) +
       "\" value=\"0\" step=\"1\"><br><span id=\"slice-label\"></span><br><span "
       "id=\"slice-summary\"></span></div>\n";
+  if (v.verdict == Verdict::Undecided) {
+    const std::string bar = unresolved_bar(v);
+    html += bar.empty() ? "<p id=\"unresolved\">Unresolved orientations: not known (the run stopped before its last "
+                          "arc graph was searched).</p>\n"
+                        : "<p id=\"unresolved\">Unresolved orientations (yellow): the outer bound lets the object "
+                          "escape there and no escape is proven yet.<br>" +
+                              bar + "</p>\n";
+  }
   if (witness) {
     html +=
         "<div class=\"controls\"><button id=\"play\" type=\"button\">Play</button> <input "

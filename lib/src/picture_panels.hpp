@@ -54,6 +54,12 @@ std::string witness_path_svg(const SvgPanel& panel, const EscapeWitness& witness
 /// caller with SvgPanel::clip_definition).
 std::string slice_svg(const SvgPanel& panel, const SliceDrawing& slice, const Scene& scene,
                       bool threshold_shown, const std::string& clip_id);
+/// A start component too small to see in `panel` (under 8% of its width) drawn again,
+/// magnified, in a white square of `size` pixels at (x, y), with its zoom factor; empty when the
+/// component is large enough or unbounded. `clip_id` must be unique in the document.
+std::string start_inset_svg(const SvgPanel& panel, const SliceDrawing& slice, const Scene& scene,
+                            bool threshold_shown, double x, double y, double size, const std::string& clip_id);
+
 /// One line saying what the slice proves, e.g. "bounded, stays within d" (for captions).
 std::string slice_summary(const SliceDrawing& slice);
 

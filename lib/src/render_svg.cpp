@@ -74,22 +74,9 @@ std::string render_svg(const Scene& scene, const ExactRotation& rotation,
          slice_svg(slice_panel, slice, scene, threshold_shown, "slice-clip") + "</g>\n";
   out += slice_panel.frame() + slice_panel.scale_bar();
   // A start component too small to see gets an inset, magnified, in the panel's upper right.
-  const DrawBox component = start_component_box(slice, scene);
-  if (!component.empty() &&
-      std::max(component.width(), component.height()) < 0.08 * slice_panel.box().width()) {
-    const DrawBox zoomed = component.squared(0.6);
-    const double inset = side / 3;
-    const SvgPanel inset_panel(zoomed, 2 * margin + side + side - inset - 6, header + 6, inset);
-    char factor[32];
-    std::snprintf(factor, sizeof factor, "zoom x%.0f", slice_panel.box().width() / zoomed.width());
-    out += "<g class=\"inset\"><defs>" + inset_panel.clip_definition("inset-clip") + "</defs>";
-    out += "<rect x=\"" + svg_number(2 * margin + 2 * side - inset - 6) + "\" y=\"" + svg_number(header + 6) +
-           "\" width=\"" + svg_number(inset) + "\" height=\"" + svg_number(inset) + "\" fill=\"#fff\"/>\n";
-    out += slice_svg(inset_panel, slice, scene, threshold_shown, "inset-clip") + inset_panel.frame() +
-           inset_panel.scale_bar();
-    out += "<text x=\"" + svg_number(2 * margin + 2 * side - inset) + "\" y=\"" + svg_number(header + 18) +
-           "\" font-size=\"10\">" + factor + "</text></g>\n";
-  }
+  const double inset = side / 3;
+  out += start_inset_svg(slice_panel, slice, scene, threshold_shown, 2 * margin + 2 * side - inset - 6, header + 6,
+                         inset, "inset-clip");
   std::string note = slice_summary(slice);
   if (scene.threshold && !threshold_shown)
     note += "; the threshold circle lies outside the picture";

@@ -52,6 +52,9 @@ struct ArcSpan {
   double hi = 0.0;
   ExactRotation sample;
   bool reached = false;  ///< caged: the start's component in the outer graph reaches this arc
+  /// undecided at an arc or resolution limit: the outer graph lets the start's component escape
+  /// at this arc, and no escape is proven there: the orientations still unresolved
+  bool unresolved = false;
 };
 
 /// What `verify` found, with its evidence.
