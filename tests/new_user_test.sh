@@ -75,6 +75,10 @@ printf '{"object": {"vertices": [[0,0],[1,0],[0,1]]}, "robots": []}\n' > "$work/
 "$cli" check "$work/fine.json" > "$work/out" 2>&1; code=$?
 expect 0 "valid scene" "$work/out" "strict JSON accepted"
 
+# 8. README's summary of the cross-check says for which families it was measured.
+if grep -q "Measured on those six generator families" "$root/README.md" &&
+   ! grep -q "false cages only for$" "$root/README.md"; then ok; else bad "README's cross-check summary reads as a general claim"; fi
+
 # 9. Misspelt commands and options get the nearest name.
 "$cli" verfy "$two" > /dev/null 2> "$work/err"; code=$?
 expect 64 "unknown command 'verfy'; did you mean 'verify'?" "$work/err" "misspelt command"
