@@ -40,6 +40,17 @@ for sub in slice decentral report simulate verify-trajectory; do
     expect 2 "/nonexistent/out: cannot create the output file" "$work/err" "$sub -o to a missing directory"; fi
 done
 
+# A write that fails after the work (here: a file-size limit, so that writing more than 1 KB
+# fails with EFBIG) still reports the verdict, exits 2 and leaves no partial file.
+(trap '' XFSZ; ulimit -f 1; "$cli" verify "$data/examples/bar-must-rotate-to-escape.yaml" --witness "$work/big-w.json" \
+   > "$work/out" 2> "$work/err"); code=$?
+expect 2 "^verdict          escapes" "$work/out" "a late witness write failure still prints the verdict"
+expect 2 "big-w.json: cannot write the output file: File too large" "$work/err" "a late write failure names the reason"
+if [ -z "$(ls -a "$work" | grep big-w)" ]; then ok; else bad "a failed write left a file behind"; fi
+(trap '' XFSZ; ulimit -f 1; "$cli" verify "$data/examples/bar-must-rotate-to-escape.yaml" --json -o "$work/big.json" \
+   > "$work/out" 2> "$work/err"); code=$?
+expect 2 '"verdict": "escapes"' "$work/out" "a late report write failure prints the report on stdout"
+
 # 3. check refuses what verify refuses (a robot overlapping the object).
 "$cli" check "$data/regression/robot-overlaps-object.yaml" > /dev/null 2> "$work/err"; code=$?
 expect 2 "robots\[0\]: overlaps the object at its pose" "$work/err" "check on an overlapping robot"
