@@ -15,6 +15,7 @@ add_library(cagecheck
   src/tiling_check.cpp
   src/immobility.cpp
   src/witness_validator.cpp
+  src/contact_turn.cpp
   src/witness_end.cpp
   # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
   src/convex_pieces.cpp
@@ -32,6 +33,7 @@ add_library(cagecheck
   src/decentral_preconditions.cpp
   src/turn_plan.cpp
   src/contact_release.cpp
+  src/turn_out_of_contact.cpp
   src/float_model.cpp
   src/straight_slide.cpp
   src/potential_fields.cpp

@@ -20,6 +20,7 @@ add_executable(cagecheck_tests
   simulate_test.cpp
   time_limit_test.cpp
   witness_end_test.cpp
+  contact_turn_test.cpp
   progress_line_test.cpp ../tools/cagecheck/progress_line.cpp
 )
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.

@@ -437,3 +437,24 @@ TEST_CASE("the cage window proves the cages whole slices prove, within a box", "
     CHECK(run(data_scene(file)).verdict == Verdict::Escapes);
   }
 }
+
+TEST_CASE("an object wedged so that only a turn releases it escapes by turning first", "[contact]") {
+  // Issue 18, item 7: four contacts whose normals block every translation; a counter-clockwise
+  // turn moves each apart. Undecided at 4096 arcs before the validator's exact contact rule.
+  const Scene scene = load_scene_file(CAGECHECK_DATA_DIR "/regression/wedged-bar-turns-free.yaml");
+  const VerifyReport r = verify(scene);
+  REQUIRE(r.verdict == Verdict::Escapes);
+  REQUIRE(r.witness);
+  const EscapeWitness& w = *r.witness;
+  REQUIRE(w.poses.size() >= 3);
+  CHECK(w.poses[1].position == scene.reference);  // the first leg turns in place
+  CHECK(w.poses[1].rotation.sin != 0);
+  CHECK(r.reason.find("first turn") != std::string::npos);
+  CHECK(validate_witness(scene, w, std::nullopt).valid);
+  // The turn alone is a valid path: by the exact contact rule, since the general turn rule
+  // (clearance r + rho * dphi at its ends) cannot accept a turn that starts touching.
+  EscapeWitness turn;
+  turn.poses = {w.poses[0], w.poses[1]};
+  turn.splits = {w.splits[0]};
+  CHECK(WitnessValidator(scene, std::nullopt).check_path(turn).valid);
+}

@@ -164,9 +164,11 @@ class Engine {
           report.verdict = Verdict::Undecided;
           report.reason = limit;
           if (!inner.start_found) {
+            report.start_in_contact = true;
             report.reason += "; the object touches a robot or obstacle at its pose and no translation "
-                             "away from the contacts was found (one that only a rotation releases is not "
-                             "handled), so the inner bound cannot start and no escape can be proven";
+                             "away from the contacts was found, so the inner bound cannot start there (a first "
+                             "turn out of the contacts is tried next; contacts with obstacles are not released "
+                             "by turning)";
           }
           finest(report);
           report.arc_spans = spans({}, escaping_arcs(outer));

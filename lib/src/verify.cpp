@@ -9,6 +9,7 @@
 #include "scene_frame.hpp"
 #include "slice_builder.hpp"
 #include "supported_range.hpp"
+#include "turn_out_of_contact.hpp"
 #include "witness_end.hpp"
 
 #include <limits>
@@ -165,6 +166,9 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     const std::optional<Rational> local_threshold = effective_threshold(local, threshold, frame);
     if (options.mode == VerifyMode::Certified) {
       report = detail::verify_certified(local, options, local_threshold, started);
+      if (report.verdict == Verdict::Undecided && report.start_in_contact) {
+        if (auto turned = detail::verify_after_turning(local, options, local_threshold, started)) report = std::move(*turned);
+      }
     } else {
       try {
         report = detail::verify_sampled(local, options, local_threshold, started);

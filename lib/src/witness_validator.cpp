@@ -4,6 +4,7 @@
 #include <cagecheck/witness.hpp>
 
 #include "certified_box.hpp"
+#include "contact_turn.hpp"
 #include "convex_pieces.hpp"
 #include "exact_bounds.hpp"
 #include "penetration.hpp"
@@ -150,6 +151,12 @@ struct WitnessValidator::Impl {
   }
 
   WitnessCheck check(const EscapeWitness& w) const {
+    if (const WitnessCheck legs = check_path(w); !legs.valid) return legs;
+    return check_end(w.poses.back());
+  }
+
+  // Everything but the end: the start, exact rotations, every leg.
+  WitnessCheck check_path(const EscapeWitness& w) const {
     if (!problem_.empty()) return fail(problem_);
     if (w.poses.empty()) return fail("the witness has no poses");
     if (w.splits.size() + 1 != w.poses.size()) return fail("the witness needs one split entry per leg");
@@ -165,7 +172,7 @@ struct WitnessValidator::Impl {
       const std::string problem = check_leg(w, i, memo);
       if (!problem.empty()) return fail("leg " + std::to_string(i) + ": " + problem);
     }
-    return check_end(w.poses.back());
+    return WitnessCheck{true, {}};
   }
 
   const Scene& scene_;
@@ -310,8 +317,60 @@ struct WitnessValidator::Impl {
     const double split = w.splits[i];
     const Rational eps_a = rho_ * angle_distance_upper(split, angle_a.lo, angle_a.hi);
     const Rational eps_b = rho_ * angle_distance_upper(split, angle_b.lo, angle_b.hi);
-    if (const std::string p = check_clearance(placed_at(a, i, memo), eps_a); !p.empty()) return p;
-    return check_clearance(placed_at(b, i + 1, memo), eps_b);
+    const std::string at_a = check_clearance(placed_at(a, i, memo), eps_a);
+    const std::string at_b = at_a.empty() ? check_clearance(placed_at(b, i + 1, memo), eps_b) : std::string();
+    if (at_a.empty() && at_b.empty()) return {};
+    // A turn out of (or into) a contact has no clearance to spare: each robot is checked on its
+    // own, by the rule above where it holds and otherwise by following its centre exactly
+    // (contact_turn.hpp); obstacles keep the rule above.
+    if (const std::string p = obstacle_clearance(placed_at(a, i, memo), eps_a); !p.empty()) return p;
+    if (const std::string p = obstacle_clearance(placed_at(b, i + 1, memo), eps_b); !p.empty()) return p;
+    const double phi = b.theta - a.theta;
+    const ExactRotation turn{a.rotation.cos * b.rotation.cos + a.rotation.sin * b.rotation.sin,
+                             a.rotation.cos * b.rotation.sin - a.rotation.sin * b.rotation.cos};
+    // The exact rule needs the labels' turn to be the relative rotation's own: under a quarter
+    // turn, the same way round.
+    const bool exact_turn_usable = std::abs(phi) < M_PI / 2 - 1e-6 && turn.cos > 0 &&
+                                   ((phi > 0 && turn.sin > 0) || (phi < 0 && turn.sin < 0));
+    for (std::size_t k = 0; k < scene_.robots.size(); ++k) {
+      if (robot_clear(placed_at(a, i, memo), k, eps_a) && robot_clear(placed_at(b, i + 1, memo), k, eps_b)) continue;
+      const Robot& robot = scene_.robots[k];
+      const Point2 v{robot.center.x - a.position.x, robot.center.y - a.position.y};
+      // The centre in the body frame of pose a: R_a^T (c - p).
+      const Point2 centre{a.rotation.cos * v.x + a.rotation.sin * v.y, -a.rotation.sin * v.x + a.rotation.cos * v.y};
+      if (exact_turn_usable && detail::turn_keeps_clear(body_, centre, robot.radius, turn)) continue;
+      return "turning in place brings the object into robots[" + std::to_string(k) + "]";
+    }
+    return {};
+  }
+
+  bool robot_clear(const PlacedObject& placed, std::size_t i, const Rational& eps) const {
+    const Robot& robot = scene_.robots[i];
+    const Rational need = (robot.radius + eps) * (robot.radius + eps);
+    const CertifiedBox centre = box_of(robot.center, robot.center);
+    const double clearance = upper(robot.radius + eps);
+    for (std::size_t k = 0; k < placed.triangles.size(); ++k) {
+      if (apart(placed.boxes[k], centre, clearance)) continue;
+      if (squared_distance_to_triangle(robot.center, placed.triangles[k]) < need) return false;
+    }
+    return true;
+  }
+
+  std::string obstacle_clearance(const PlacedObject& placed, const Rational& eps) const {
+    const std::vector<Ring>& object = placed.triangles;
+    const double eps_up = upper(eps);
+    for (std::size_t j = 0; j < obstacles_.size(); ++j) {
+      for (std::size_t k = 0; k < object.size(); ++k) {
+        for (std::size_t m = 0; m < obstacles_[j].size(); ++m) {
+          if (apart(placed.boxes[k], obstacle_boxes_[j][m], eps_up)) continue;
+          const Ring& t = object[k];
+          const Ring& o = obstacles_[j][m];
+          const bool clash = eps == 0 ? convex_interiors_overlap(t, o) : polygon_polygon_squared(t, o) < eps * eps;
+          if (clash) return "turning in place brings the object into obstacles[" + std::to_string(j) + "]";
+        }
+      }
+    }
+    return {};
   }
 
   WitnessCheck check_end(const WitnessPose& last) const {
@@ -346,6 +405,8 @@ WitnessValidator::WitnessValidator(const Scene& scene, const std::optional<Ratio
     : impl_(std::make_unique<Impl>(scene, threshold)) {}
 
 bool WitnessValidator::ends_escape(const WitnessPose& pose) const { return impl_->check_end(pose).valid; }
+
+WitnessCheck WitnessValidator::check_path(const EscapeWitness& witness) const { return impl_->check_path(witness); }
 WitnessValidator::~WitnessValidator() = default;
 
 WitnessCheck WitnessValidator::check(const EscapeWitness& witness) const { return impl_->check(witness); }

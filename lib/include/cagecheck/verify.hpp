@@ -69,6 +69,9 @@ struct VerifyReport {
                                       ///< large epsilon use fewer, docs/theory.md)
   double seconds = 0.0;
   std::string reason;  ///< why undecided or invalid; what sampled mode does not prove
+  /// Undecided: the object touches a robot or obstacle at its pose and no translation away from
+  /// the contacts was found (verify then tries a first turn out of the contact).
+  bool start_in_contact = false;
 
   std::vector<Penetration> penetrations;  ///< invalid: what the object overlaps at its pose
 

@@ -67,6 +67,9 @@ class WitnessValidator {
   /// The pose ends an escape: its reference point lies beyond the threshold, or (no threshold)
   /// beyond every robot and obstacle (M + rho), the test of a witness's last pose.
   bool ends_escape(const WitnessPose& pose) const;
+  /// The path without its end condition: it starts at the file's pose and every leg is clear
+  /// (a path that need not escape, such as a first turn out of a contact).
+  WitnessCheck check_path(const EscapeWitness& witness) const;
 
  private:
   struct Impl;
