@@ -438,11 +438,15 @@ TEST_CASE("the cage window proves the cages whole slices prove, within a box", "
   }
 }
 
-TEST_CASE("an object wedged so that only a turn releases it escapes by turning first", "[contact]") {
+TEST_CASE("an object wedged so that only a turn releases it escapes by turning first", "[contact][slow]") {
   // Issue 18, item 7: four contacts whose normals block every translation; a counter-clockwise
   // turn moves each apart. Undecided at 4096 arcs before the validator's exact contact rule.
+  // About 10 s in Release (the first run refines to its arc limit before the turn is tried): a
+  // time limit that cannot decide the verdict, and [slow], out of the sanitizer run.
   const Scene scene = load_scene_file(CAGECHECK_DATA_DIR "/regression/wedged-bar-turns-free.yaml");
-  const VerifyReport r = verify(scene);
+  VerifyOptions options;
+  options.time_limit = 3600;
+  const VerifyReport r = verify(scene, options);
   REQUIRE(r.verdict == Verdict::Escapes);
   REQUIRE(r.witness);
   const EscapeWitness& w = *r.witness;
