@@ -68,5 +68,9 @@ if [ $code -eq 64 ]; then ok; else bad "unknown command: exit code $code, expect
 "$cli" slice "$work/nope.yaml" 2> "$work/err.txt" > /dev/null; code=$?
 if [ $code -eq 2 ] && grep -q "nope.yaml: cannot open the file: No such file or directory" "$work/err.txt"; then ok; else bad "missing file: exit $code"; fi
 
+# --version is the project's version in CMakeLists.txt.
+version=$(sed -n 's/^project(cagecheck VERSION \([0-9.]*\).*/\1/p' "$data/../CMakeLists.txt")
+if [ -n "$version" ] && [ "$("$cli" --version)" = "cagecheck $version" ]; then ok; else bad "--version: $("$cli" --version), CMakeLists.txt says $version"; fi
+
 echo "cli: $passed passed, $failed failed"
 [ $failed -eq 0 ]

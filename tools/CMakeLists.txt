@@ -2,6 +2,8 @@ add_executable(cagecheck_cli cagecheck/main.cpp cagecheck/output_file.cpp cagech
   cagecheck/picture_commands.cpp cagecheck/progress_line.cpp cagecheck/sim_commands.cpp)
 set_target_properties(cagecheck_cli PROPERTIES OUTPUT_NAME cagecheck)
 target_compile_options(cagecheck_cli PRIVATE -Wall -Wextra)
+# --version says what project() says, nothing written twice.
+target_compile_definitions(cagecheck_cli PRIVATE CAGECHECK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cagecheck_cli PRIVATE cagecheck::cagecheck CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # Arrangements allocate and free many small objects; jemalloc makes verify about 20% faster

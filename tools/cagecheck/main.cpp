@@ -316,7 +316,7 @@ int run_check(const std::string& path) {
 int main(int argc, char** argv) {
   CLI::App app{"cagecheck: exact verification of object closure (caging) by disc robots"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "cagecheck 0.1.0");
+  app.set_version_flag("--version", std::string("cagecheck ") + CAGECHECK_VERSION);
 
   SliceArgs slice;
   CLI::App* slice_cmd = app.add_subcommand(
