@@ -5,12 +5,7 @@
 set -uo pipefail
 cli=$1
 data=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+source "$(dirname "${BASH_SOURCE[0]}")/tally.sh"
 
 # Every valid scene: text and JSON reports, exit 0.
 while IFS= read -r scene; do
@@ -72,5 +67,4 @@ if [ $code -eq 2 ] && grep -q "nope.yaml: cannot open the file: No such file or 
 version=$(sed -n 's/^project(cagecheck VERSION \([0-9.]*\).*/\1/p' "$data/../CMakeLists.txt")
 if [ -n "$version" ] && [ "$("$cli" --version)" = "cagecheck $version" ]; then ok; else bad "--version: $("$cli" --version), CMakeLists.txt says $version"; fi
 
-echo "cli: $passed passed, $failed failed"
-[ $failed -eq 0 ]
+tally "cli"

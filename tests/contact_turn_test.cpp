@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 using namespace cagecheck;
@@ -38,6 +39,20 @@ double sampled_clearance(const Ring& ring, double cx, double cy, double phi, int
     }
   }
   return best;
+}
+
+// A triangle with corners at tenths of `coordinate`'s draws, counter-clockwise; nothing when
+// the three are collinear.
+std::optional<Ring> random_triangle(std::mt19937_64& random,
+                                    std::uniform_int_distribution<int>& coordinate) {
+  Ring t{Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)},
+         Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)},
+         Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)}};
+  const Rational area =
+      (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[1].y - t[0].y) * (t[2].x - t[0].x);
+  if (area == 0) return std::nullopt;
+  if (area < 0) std::swap(t[1], t[2]);
+  return t;
 }
 
 }  // namespace
@@ -75,16 +90,12 @@ TEST_CASE("every turn the exact rule accepts is clear at sampled angles", "[cont
   std::uniform_real_distribution<double> angle(-1.5, 1.5);
   int accepted = 0, refused = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    // A random triangle and a robot touching one of its vertices or near it.
-    Ring t{Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)},
-           Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)},
-           Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)}};
-    const Rational area =
-        (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[1].y - t[0].y) * (t[2].x - t[0].x);
-    if (area == 0) continue;
-    if (area < 0) std::swap(t[1], t[2]);
+    // A random triangle and a robot near it.
+    const std::optional<Ring> drawn = random_triangle(random, coordinate);
+    if (!drawn) continue;
+    const Ring& t = *drawn;
     const Point2 centre{Rational(coordinate(random), 8), Rational(coordinate(random), 8)};
-    // Radius: the exact distance when it is rational (a contact), else a little less.
+    // Radius: the distance rounded down to a thousandth (a contact where that is exact).
     Rational d2 = detail::squared_distance_to_triangle(centre, t);
     if (d2 == 0) continue;
     const Rational radius =
@@ -117,13 +128,9 @@ TEST_CASE("every turn out of an exact contact the rule accepts is clear at sampl
   const int signs[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
   int contacts = 0, accepted = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    Ring t{Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)},
-           Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)},
-           Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)}};
-    const Rational area =
-        (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[1].y - t[0].y) * (t[2].x - t[0].x);
-    if (area == 0) continue;
-    if (area < 0) std::swap(t[1], t[2]);
+    const std::optional<Ring> drawn = random_triangle(random, coordinate);
+    if (!drawn) continue;
+    const Ring& t = *drawn;
     const auto [p, q] = triples[static_cast<std::size_t>(trial) % triples.size()];
     const int* s = signs[(trial / 7) % 4];
     const Rational hyp = Rational(p * p + q * q);

@@ -9,12 +9,7 @@ set -uo pipefail
 cli=$1
 data=$2
 root=$(cd "$data/.." && pwd)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+source "$(dirname "${BASH_SOURCE[0]}")/tally.sh"
 expect() {  # expect CODE PATTERN FILE DESCRIPTION
   if [ "$code" -eq "$1" ] && grep -q -- "$2" "$3"; then ok; else bad "$4: exit $code, $(head -c 400 "$3")"; fi
 }
@@ -158,5 +153,4 @@ for p in clang chromium chromium-driver libompl-dev catch2 librapidcheck-dev; do
 done
 if grep -q "tools/setup.sh main" "$root/tools/quickstart.sh"; then ok; else bad "quickstart.sh does not set up for the main job only"; fi
 
-echo "new user: $passed passed, $failed failed"
-[ $failed -eq 0 ]
+tally "new user"

@@ -7,12 +7,7 @@
 set -uo pipefail
 cli=$1
 data=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+source "$(dirname "${BASH_SOURCE[0]}")/tally.sh"
 # Well-formed XML (the SVG) or, for the page, well-formed enough that an XML parser reads its SVG.
 well_formed() { python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' "$1" 2>> "$work/err.txt"; }
 
@@ -57,5 +52,4 @@ for p in "$work/pictures"/*.svg; do
   if well_formed "$p" && grep -q -e 'false-closure: ' -e 'missed-closure: ' "$p"; then ok; else bad "picture $p"; fi
 done
 
-echo "render checks: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+tally "render checks"

@@ -308,11 +308,11 @@ class StoppableSweep : public CGAL::Ss2::Surface_sweep_2<StoppableVisitor> {
  public:
   using Base::Base;
   template <class Iterator>
-  void run(Iterator begin, Iterator end, const StoppableVisitor& visitor) {
+  void run(Iterator begin, Iterator end) {
     try {
       this->sweep(begin, end);
     } catch (const TimeLimitReached&) {
-      release_after_stop(visitor.initialised_curves());
+      release_after_stop(this->m_visitor->initialised_curves());
       throw;
     }
   }
@@ -361,7 +361,7 @@ void CoverArrangement::build(const std::vector<BoundarySegment>& layer0,
     // As CGAL::insert into an empty arrangement (the segments are x-monotone already).
     StoppableVisitor visitor(&impl_->arrangement, deadline, curves.size());
     StoppableSweep sweep(impl_->arrangement.geometry_traits(), &visitor);
-    sweep.run(curves.begin(), curves.end(), visitor);
+    sweep.run(curves.begin(), curves.end());
   }
   impl_->deadline = &deadline;
   impl_->pending_cells = 2.0 * static_cast<double>(curves.size()) + static_cast<double>(

@@ -16,26 +16,24 @@ Rational cross(const Point2& a, const Point2& b) {
   return a.x * b.y - a.y * b.x;
 }
 
-// Directions about the origin in counter-clockwise order from the positive x axis, exactly.
-bool angle_less(const Point2& a, const Point2& b) {
-  const auto half = [](const Point2& v) { return v.y < 0 || (v.y == 0 && v.x < 0) ? 1 : 0; };
-  if (half(a) != half(b)) return half(a) < half(b);
-  return cross(a, b) > 0;
-}
-
 // The reference point lies strictly inside the convex hull of the robot centres: the centres'
 // directions about it leave no gap of half a turn or more (a gap exactly half a turn puts it on
 // the hull's boundary).
 bool surrounded(const Scene& scene) {
-  std::vector<Point2> directions;
+  std::vector<Point2> centres;
   for (const Robot& r : scene.robots) {
-    const Point2 v{r.center.x - scene.reference.x, r.center.y - scene.reference.y};
-    if (v.x != 0 || v.y != 0) directions.push_back(v);
+    if (!(r.center == scene.reference)) centres.push_back(r.center);
   }
-  std::sort(directions.begin(), directions.end(), angle_less);
+  std::sort(centres.begin(), centres.end(), [&](const Point2& a, const Point2& b) {
+    return geom::polar_less(scene.reference, a, b);
+  });
+  // One direction per ray (centres on one ray are neighbours in polar order).
   std::vector<Point2> distinct;
-  for (const Point2& d : directions) {
-    if (distinct.empty() || angle_less(distinct.back(), d)) distinct.push_back(d);
+  for (const Point2& c : centres) {
+    const Point2 d{c.x - scene.reference.x, c.y - scene.reference.y};
+    const bool same_ray = !distinct.empty() && cross(distinct.back(), d) == 0 &&
+                          distinct.back().x * d.x + distinct.back().y * d.y > 0;
+    if (!same_ray) distinct.push_back(d);
   }
   if (distinct.size() < 3) return false;
   for (std::size_t i = 0; i < distinct.size(); ++i) {

@@ -147,21 +147,6 @@ RobotResult NeighbourPairTest::evaluate(const RobotView& view) const {
   return out;
 }
 
-namespace {
-
-// Exact polar order about p: half-plane first (angle in [0, pi) before [pi, 2 pi)), then the
-// cross product, then distance.
-bool polar_less(const Point2& p, const Point2& a, const Point2& b) {
-  const Rational ax = a.x - p.x, ay = a.y - p.y, bx = b.x - p.x, by = b.y - p.y;
-  const auto upper = [](const Rational& x, const Rational& y) { return y > 0 || (y == 0 && x >= 0); };
-  const bool ua = upper(ax, ay), ub = upper(bx, by);
-  if (ua != ub) return ua;
-  const Rational cross = ax * by - ay * bx;
-  if (cross != 0) return cross > 0;
-  return ax * ax + ay * ay < bx * bx + by * by;
-}
-
-}  // namespace
 
 DecentralReport decentralized_test(const Scene& scene, const DecentralOptions& options) {
   const auto started = std::chrono::steady_clock::now();
@@ -175,7 +160,7 @@ DecentralReport decentralized_test(const Scene& scene, const DecentralOptions& o
   report.polar_order.resize(n);
   for (std::size_t i = 0; i < n; ++i) report.polar_order[i] = i;
   std::stable_sort(report.polar_order.begin(), report.polar_order.end(), [&](std::size_t a, std::size_t b) {
-    return polar_less(scene.reference, scene.robots[a].center, scene.robots[b].center);
+    return geom::polar_less(scene.reference, scene.robots[a].center, scene.robots[b].center);
   });
   report.closed = n >= 2;
   for (std::size_t k = 0; k < n; ++k) {

@@ -256,13 +256,17 @@ const char* kScript = R"(
     object.setAttribute('transform', 'translate(' + (p[0] - r[0]) + ' ' + (p[1] - r[1]) + ') rotate(' +
       (-theta * 180 / Math.PI) + ' ' + r[0] + ' ' + r[1] + ')');
   }
+  // One slice view at a time: `id` shown, `shown` recorded on the panel (the tests read it).
+  function display(id, shown, text, what) {
+    for (const g of slicesSvg.querySelectorAll('g.slice-view')) g.style.display = 'none';
+    document.getElementById(id).style.display = '';
+    slicesSvg.setAttribute('data-shown', shown);
+    label.textContent = text;
+    summary.textContent = what;
+  }
   function show(k) {
     const stop = data.stops[k];
-    for (const g of slicesSvg.querySelectorAll('g.slice-view')) g.style.display = 'none';
-    document.getElementById('slice-' + k).style.display = '';
-    slicesSvg.setAttribute('data-shown', String(k));
-    label.textContent = '\u03b8 = ' + stop.degrees.toFixed(3) + '\u00b0: ' + stop.label;
-    summary.textContent = stop.summary;
+    display('slice-' + k, String(k), '\u03b8 = ' + stop.degrees.toFixed(3) + '\u00b0: ' + stop.label, stop.summary);
     place(w.ref[0], w.ref[1], stop.theta);
   }
   slider.addEventListener('input', function () { stopAnimation(); show(Number(slider.value)); });
@@ -300,12 +304,8 @@ const char* kScript = R"(
       const d = Math.abs(witnessSlices[k].theta - theta);
       if (d < gap) { gap = d; best = k; }
     }
-    for (const g of slicesSvg.querySelectorAll('g.slice-view')) g.style.display = 'none';
-    document.getElementById('witness-slice-' + best).style.display = '';
-    slicesSvg.setAttribute('data-shown', 'w' + best);
-    label.textContent = '\u03b8 = ' + (witnessSlices[best].theta * 180 / Math.PI).toFixed(3) +
-      '\u00b0: the slice at the witness\'s orientation nearest its current one';
-    summary.textContent = witnessSlices[best].summary;
+    display('witness-slice-' + best, 'w' + best, '\u03b8 = ' + (witnessSlices[best].theta * 180 / Math.PI).toFixed(3) +
+      '\u00b0: the slice at the witness\'s orientation nearest its current one', witnessSlices[best].summary);
   }
   function showPose(s) {
     const p = poseAt(s);
@@ -404,11 +404,16 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
     return start_inset_svg(slice_panel, drawing, scene, threshold_shown, kMargin + kSide - inset - 6, kMargin + 6, inset,
                            clip);
   };
+  // One view per slice, hidden but the first; its start-component inset clipped on its own.
+  const auto slice_view = [&](const std::string& classes, const std::string& id, bool hidden,
+                              const SliceDrawing& drawing, const std::string& inset_clip) {
+    return "<g class=\"" + classes + "\" id=\"" + id + "\"" + (hidden ? " style=\"display:none\"" : "") + ">\n" +
+           slice_svg(slice_panel, drawing, scene, threshold_shown, "slice-clip") + inset_of(drawing, inset_clip) +
+           "</g>\n";
+  };
   for (std::size_t k = 0; k < slices.size(); ++k) {
-    slices_svg += "<g class=\"slice-view\" id=\"slice-" + std::to_string(k) + "\"" +
-                  (k == 0 ? "" : " style=\"display:none\"") + ">\n" +
-                  slice_svg(slice_panel, slices[k], scene, threshold_shown, "slice-clip") +
-                  inset_of(slices[k], "inset-clip-" + std::to_string(k)) + "</g>\n";
+    slices_svg += slice_view("slice-view", "slice-" + std::to_string(k), k != 0, slices[k],
+                             "inset-clip-" + std::to_string(k));
     const double theta = stops[k].rotation.angle_estimate();
     stop_data.push_back({{"theta", theta},
                          {"degrees", theta * 180 / M_PI},
@@ -417,10 +422,8 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
   }
   json witness_stop_data = json::array();
   for (std::size_t k = 0; k < witness_slices.size(); ++k) {
-    slices_svg += "<g class=\"slice-view witness-slice\" id=\"witness-slice-" + std::to_string(k) +
-                  "\" style=\"display:none\">\n" +
-                  slice_svg(slice_panel, witness_slices[k], scene, threshold_shown, "slice-clip") +
-                  inset_of(witness_slices[k], "inset-clip-w" + std::to_string(k)) + "</g>\n";
+    slices_svg += slice_view("slice-view witness-slice", "witness-slice-" + std::to_string(k), true, witness_slices[k],
+                             "inset-clip-w" + std::to_string(k));
     const double theta = witness->poses[witness_poses[k]].theta;
     witness_stop_data.push_back({{"theta", theta}, {"summary", slice_summary(witness_slices[k])}});
   }

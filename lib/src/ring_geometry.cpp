@@ -72,6 +72,16 @@ std::optional<std::pair<int, int>> first_touching_edges(
 // by 64 u S^2 including every rounding; beyond 80 u S^2 its sign is the exact one. S is kept in
 // [1e-140, 1e140] so that nothing overflows and underflow (absolute 1e-308) stays far below the
 // bound; outside, and whenever the determinant is within the bound, the exact rationals decide.
+bool polar_less(const Point2& p, const Point2& a, const Point2& b) {
+  const Rational ax = a.x - p.x, ay = a.y - p.y, bx = b.x - p.x, by = b.y - p.y;
+  const auto upper = [](const Rational& x, const Rational& y) { return y > 0 || (y == 0 && x >= 0); };
+  const bool ua = upper(ax, ay), ub = upper(bx, by);
+  if (ua != ub) return ua;
+  const Rational cross = ax * by - ay * bx;
+  if (cross != 0) return cross > 0;
+  return ax * ax + ay * ay < bx * bx + by * by;
+}
+
 int orientation(const Point2& a, const Point2& b, const Point2& c) {
   // Repeated points (edges that share an end, common in the tiling and crossing tests) are the
   // one degenerate case the filter cannot decide; comparing them costs far less than the exact

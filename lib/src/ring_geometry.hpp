@@ -14,6 +14,10 @@ namespace cagecheck::geom {
 /// Sign of the cross product (b - a) x (c - a): +1 left turn, -1 right turn, 0 collinear.
 int orientation(const Point2& a, const Point2& b, const Point2& c);
 
+/// Exact polar order about `about`: angle in [0, pi) before [pi, 2 pi), then counter-clockwise
+/// (the cross product), then nearer first.
+bool polar_less(const Point2& about, const Point2& a, const Point2& b);
+
 /// Twice the signed area (positive for counter-clockwise rings).
 Rational twice_signed_area(const Ring& ring);
 

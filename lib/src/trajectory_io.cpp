@@ -10,8 +10,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 

@@ -19,8 +19,8 @@ ExactRotation compose(const ExactRotation& a, const ExactRotation& b) {  // a af
 }
 
 Point2 turned(const Point2& v, const Point2& about, const ExactRotation& r) {
-  const Rational x = v.x - about.x, y = v.y - about.y;
-  return Point2{about.x + r.cos * x - r.sin * y, about.y + r.sin * x + r.cos * y};
+  const Point2 t = r.apply(Point2{v.x - about.x, v.y - about.y});
+  return Point2{about.x + t.x, about.y + t.y};
 }
 
 Scene turned_scene(const Scene& scene, const ExactRotation& r) {

@@ -275,37 +275,6 @@ struct WitnessValidator::Impl {
     return {};
   }
 
-  // Clearance at rotation r: robots >= r_i + eps, obstacles >= eps (eps = 0: no overlap).
-  std::string check_clearance(const PlacedObject& placed, const Rational& eps) const {
-    const std::vector<Ring>& object = placed.triangles;
-    const std::vector<CertifiedBox>& boxes = placed.boxes;
-    for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
-      const Robot& robot = scene_.robots[i];
-      const Rational need = (robot.radius + eps) * (robot.radius + eps);
-      const CertifiedBox centre = box_of(robot.center, robot.center);
-      const double clearance = upper(robot.radius + eps);
-      for (std::size_t k = 0; k < object.size(); ++k) {
-        if (apart(boxes[k], centre, clearance)) continue;
-        if (squared_distance_to_triangle(robot.center, object[k]) < need) {
-          return "turning in place brings the object into robots[" + std::to_string(i) + "]";
-        }
-      }
-    }
-    const double eps_up = upper(eps);
-    for (std::size_t j = 0; j < obstacles_.size(); ++j) {
-      for (std::size_t k = 0; k < object.size(); ++k) {
-        for (std::size_t m = 0; m < obstacles_[j].size(); ++m) {
-          if (apart(boxes[k], obstacle_boxes_[j][m], eps_up)) continue;
-          const Ring& t = object[k];
-          const Ring& o = obstacles_[j][m];
-          const bool clash = eps == 0 ? convex_interiors_overlap(t, o) : polygon_polygon_squared(t, o) < eps * eps;
-          if (clash) return "turning in place brings the object into obstacles[" + std::to_string(j) + "]";
-        }
-      }
-    }
-    return {};
-  }
-
   std::string check_rotation(const EscapeWitness& w, std::size_t i, PoseMemo& memo) const {
     const WitnessPose& a = w.poses[i];
     const WitnessPose& b = w.poses[i + 1];
@@ -317,14 +286,14 @@ struct WitnessValidator::Impl {
     const double split = w.splits[i];
     const Rational eps_a = rho_ * angle_distance_upper(split, angle_a.lo, angle_a.hi);
     const Rational eps_b = rho_ * angle_distance_upper(split, angle_b.lo, angle_b.hi);
-    const std::string at_a = check_clearance(placed_at(a, i, memo), eps_a);
-    const std::string at_b = at_a.empty() ? check_clearance(placed_at(b, i + 1, memo), eps_b) : std::string();
-    if (at_a.empty() && at_b.empty()) return {};
-    // A turn out of (or into) a contact has no clearance to spare: each robot is checked on its
-    // own, by the rule above where it holds and otherwise by following its centre exactly
-    // (contact_turn.hpp); obstacles keep the rule above.
-    if (const std::string p = obstacle_clearance(placed_at(a, i, memo), eps_a); !p.empty()) return p;
-    if (const std::string p = obstacle_clearance(placed_at(b, i + 1, memo), eps_b); !p.empty()) return p;
+    const PlacedObject& placed_a = placed_at(a, i, memo);
+    const PlacedObject& placed_b = placed_at(b, i + 1, memo);
+    // Obstacles: at least eps_a from the object at R_a and eps_b at R_b (eps = 0: no overlap).
+    if (const std::string p = obstacle_clearance(placed_a, eps_a); !p.empty()) return p;
+    if (const std::string p = obstacle_clearance(placed_b, eps_b); !p.empty()) return p;
+    // Robots: each at least r + eps_a and r + eps_b away at the two ends; a turn out of (or
+    // into) a contact has no clearance to spare, so a robot that fails that is followed exactly
+    // along the turn instead (contact_turn.hpp).
     const double phi = b.theta - a.theta;
     const ExactRotation turn{a.rotation.cos * b.rotation.cos + a.rotation.sin * b.rotation.sin,
                              a.rotation.cos * b.rotation.sin - a.rotation.sin * b.rotation.cos};
@@ -333,7 +302,7 @@ struct WitnessValidator::Impl {
     const bool exact_turn_usable = std::abs(phi) < M_PI / 2 - 1e-6 && turn.cos > 0 &&
                                    ((phi > 0 && turn.sin > 0) || (phi < 0 && turn.sin < 0));
     for (std::size_t k = 0; k < scene_.robots.size(); ++k) {
-      if (robot_clear(placed_at(a, i, memo), k, eps_a) && robot_clear(placed_at(b, i + 1, memo), k, eps_b)) continue;
+      if (robot_clear(placed_a, k, eps_a) && robot_clear(placed_b, k, eps_b)) continue;
       const Robot& robot = scene_.robots[k];
       const Point2 v{robot.center.x - a.position.x, robot.center.y - a.position.y};
       // The centre in the body frame of pose a: R_a^T (c - p).

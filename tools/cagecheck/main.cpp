@@ -40,21 +40,6 @@ struct SliceArgs {
   std::string output;
 };
 
-// Prints the report, or writes it to `output`; when that fails, the work is not lost: the report
-// goes to standard output, and the failure is still an error (exit 2).
-void emit(const std::string& text, const std::string& output) {
-  if (output.empty()) {
-    std::cout << text << std::flush;
-    return;
-  }
-  try {
-    cagecheck::cli::write_file_atomically(output, text);
-  } catch (const cagecheck::cli::OutputError&) {
-    std::cout << text << std::flush;
-    throw;
-  }
-}
-
 void check_outputs(std::initializer_list<std::string> paths) {
   for (const std::string& p : paths) {
     if (!p.empty()) cagecheck::cli::check_output_file(p);
@@ -77,9 +62,10 @@ int run_slice(const SliceArgs& args) {
   const double radians = std::remainder(cagecheck::to_double(*theta.value), 360.0) * M_PI / 180.0;
   const cagecheck::SliceReport report = cagecheck::compute_slice_near(
       scene, *theta.value == 0 ? 0.0 : radians, args.angle_tolerance, options);
-  emit(args.json ? cagecheck::slice_report_json(report)
-                 : "scene            " + scene.source + "\n" + cagecheck::slice_report_text(report),
-       args.output);
+  cagecheck::cli::write_or_print(
+      args.json ? cagecheck::slice_report_json(report)
+                : "scene            " + scene.source + "\n" + cagecheck::slice_report_text(report),
+      args.output);
   return kExitOk;
 }
 
@@ -121,9 +107,10 @@ int run_verify(VerifyArgs args) {
       std::cerr << "cagecheck verify: no witness to write (verdict " << cagecheck::verdict_name(report.verdict) << ")\n";
     }
   }
-  emit(args.json ? cagecheck::verify_report_json(report)
-                 : "scene            " + scene.source + "\n" + cagecheck::verify_report_text(report),
-       args.output);
+  cagecheck::cli::write_or_print(
+      args.json ? cagecheck::verify_report_json(report)
+                : "scene            " + scene.source + "\n" + cagecheck::verify_report_text(report),
+      args.output);
   if (witness_failure) throw *witness_failure;
   return cagecheck::verdict_exit_code(report.verdict);
 }
@@ -587,9 +574,10 @@ int main(int argc, char** argv) {
                                                                    : cagecheck::DecentralVariant::Sampled;
       const cagecheck::Scene scene = cagecheck::load_scene_file(decentral_scene);
       const cagecheck::DecentralReport report = cagecheck::decentralized_test(scene, decentral_options);
-      emit(decentral_json ? cagecheck::decentral_report_json(report)
-                          : "scene               " + scene.source + "\n" + cagecheck::decentral_report_text(report),
-           decentral_output);
+      cagecheck::cli::write_or_print(
+          decentral_json ? cagecheck::decentral_report_json(report)
+                         : "scene               " + scene.source + "\n" + cagecheck::decentral_report_text(report),
+          decentral_output);
       return report.closed ? kExitOk : 1;
     }
     if (*verify_cmd) return run_verify(verify);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 
 namespace cagecheck::cli {
 
@@ -64,6 +65,19 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     const int err = errno;
     std::remove(pattern.c_str());
     throw OutputError(path + ": cannot write the output file: " + std::strerror(err));
+  }
+}
+
+void write_or_print(const std::string& text, const std::string& output) {
+  if (output.empty()) {
+    std::cout << text << std::flush;
+    return;
+  }
+  try {
+    write_file_atomically(output, text);
+  } catch (const OutputError&) {
+    std::cout << text << std::flush;
+    throw;
   }
 }
 

@@ -22,6 +22,11 @@ void check_output_file(const std::string& path);
 /// Creates the directory (and its parents) if missing; OutputError when it cannot.
 void make_output_directory(const std::string& path);
 
+/// Prints a report to stdout when `output` is empty, else writes it there atomically; when that
+/// write fails the report still goes to stdout (the work is not lost) and the OutputError
+/// propagates (exit 2).
+void write_or_print(const std::string& text, const std::string& output);
+
 /// Writes `content` to `path` through a temporary file in the same directory and a rename.
 /// Throws OutputError naming the path and the reason on failure.
 void write_file_atomically(const std::string& path, const std::string& content);

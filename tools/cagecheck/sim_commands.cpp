@@ -182,16 +182,7 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
           << " frame(s), first " << claimed_not_proven.front() << "\n";
     }
   }
-  if (args.output.empty()) {
-    std::cout << out.str() << std::flush;
-  } else {
-    try {
-      write_file_atomically(args.output, out.str());
-    } catch (const OutputError&) {
-      std::cout << out.str() << std::flush;  // the work is not lost
-      throw;
-    }
-  }
+  write_or_print(out.str(), args.output);
   return code;
 }
 

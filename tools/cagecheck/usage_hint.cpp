@@ -18,11 +18,9 @@ std::optional<std::string> usage_hint(const CLI::App& app, int argc, const char*
   const std::string first = argv[1];
   if (first.empty() || first[0] == '-') return std::nullopt;
   std::vector<std::string> commands;
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-    commands.push_back(sub->get_name());
-  }
   const CLI::App* command = nullptr;
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    commands.push_back(sub->get_name());
     if (sub->get_name() == first) command = sub;
   }
   if (!command) {
