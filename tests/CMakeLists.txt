@@ -35,10 +35,9 @@ if(TARGET cagecheck_rrt)
 endif()
 target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(cagecheck_tests PRIVATE CAGECHECK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-target_link_libraries(cagecheck_tests PRIVATE cagecheck::cagecheck Catch2::Catch2 rapidcheck CGAL::CGAL)
-# slice_area_test.cpp instantiates CGAL itself: the library's CGAL configuration, or the two
-# would disagree on what CGAL::Epeck is (one definition rule).
-target_compile_definitions(cagecheck_tests PRIVATE CGAL_USE_GMPXX=1 CGAL_HAS_NO_THREADS=1)
+# cagecheck_internal: the tests reach the library's rooms ("slice/cover_arrangement.hpp"), with
+# the library's CGAL configuration.
+target_link_libraries(cagecheck_tests PRIVATE cagecheck_internal Catch2::Catch2 rapidcheck)
 # One ctest entry per test case, except those tagged [slow] (bigger inputs on code paths the
 # others cover too), which run together as one entry labelled `slow`: the sanitizer run
 # (tools/sanitize.sh) leaves that label out.

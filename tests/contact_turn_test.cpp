@@ -1,10 +1,10 @@
 // The validator's exact rule for turning out of a contact (lib/src/contact_turn.*, issue 18,
 // item 7): hand-checked contacts, and on random ones, every turn it accepts is clear at a
 // thousand sampled angles.
-#include "../lib/src/contact_turn.hpp"
-#include "../lib/src/penetration.hpp"
+#include "witness/contact_turn.hpp"
+#include "geometry/penetration.hpp"
 
-#include <cagecheck/rotation.hpp>
+#include <cagecheck/geometry/rotation.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,10 +1,10 @@
 // Convex pieces merged from a triangulation (lib/src/convex_pieces.*, issue 7): every piece
 // convex and counter-clockwise, together exactly as large as the polygon (so nothing lost or
 // doubled: they are unions of its disjoint triangles), and fewer than the triangles.
-#include "../lib/src/convex_pieces.hpp"
-#include "../lib/src/ring_geometry.hpp"
+#include "geometry/convex_pieces.hpp"
+#include "geometry/ring_geometry.hpp"
 
-#include <cagecheck/generate.hpp>
+#include <cagecheck/scene/generate.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // The paper's decentralized test (issue 4, first part): hand-checked neighbour pairs and teams.
-#include <cagecheck/crosscheck.hpp>
-#include <cagecheck/decentralized.hpp>
-#include <cagecheck/generate.hpp>
-#include <cagecheck/scene_io.hpp>
+#include <cagecheck/decentral/crosscheck.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/io/scene_file.hpp>
 
 #include <catch2/catch.hpp>
 

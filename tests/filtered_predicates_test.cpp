@@ -1,8 +1,8 @@
 // White-box tests of the floating-point filters in front of exact predicates: the filtered
 // answer must be the exact one, including where plain doubles get it wrong.
-#include "../lib/src/certified_box.hpp"
-#include "../lib/src/quick_double.hpp"
-#include "../lib/src/ring_geometry.hpp"
+#include "geometry/certified_box.hpp"
+#include "geometry/quick_double.hpp"
+#include "geometry/ring_geometry.hpp"
 
 #include <catch2/catch.hpp>
 

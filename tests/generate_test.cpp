@@ -1,7 +1,7 @@
 // The scene generator: reproducible, exact round trip, valid scenes (issue 4, item 3).
-#include <cagecheck/generate.hpp>
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/slice.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/slice/free_slice.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
-#include <cagecheck/disc_polygon.hpp>
-#include <cagecheck/rotation.hpp>
+#include <cagecheck/geometry/disc_polygon.hpp>
+#include <cagecheck/geometry/rotation.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -9,14 +9,14 @@
 // (plain rationals, no arrangement) at exact rotations whose angle is certified inside the arc.
 #include "property_support.hpp"
 
-#include "../lib/src/cover_arrangement.hpp"
-#include "../lib/src/eroded_triangle.hpp"
-#include "../lib/src/exact_bounds.hpp"
-#include "../lib/src/penetration.hpp"
-#include "../lib/src/ring_geometry.hpp"
-#include "../lib/src/slice_builder.hpp"
+#include "slice/cover_arrangement.hpp"
+#include "geometry/eroded_triangle.hpp"
+#include "geometry/exact_bounds.hpp"
+#include "geometry/penetration.hpp"
+#include "geometry/ring_geometry.hpp"
+#include "slice/slice_builder.hpp"
 
-#include <cagecheck/scene_io.hpp>
+#include <cagecheck/io/scene_file.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -4,8 +4,8 @@
 // (within 1e-6 in x, y or theta) either answer is accepted.
 #include "pose_checker.hpp"
 
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/slice.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/slice/free_slice.hpp>
 
 #include <catch2/catch.hpp>
 

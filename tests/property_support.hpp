@@ -3,9 +3,9 @@
 // the counts (100 for a long run, 0.5 under sanitizers), RC_PARAMS="seed=..." repeats a run.
 #pragma once
 
-#include <cagecheck/generate.hpp>
-#include <cagecheck/rotation.hpp>
-#include <cagecheck/scene.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/geometry/rotation.hpp>
+#include <cagecheck/scene/scene.hpp>
 
 #include <rapidcheck.h>
 #include <catch2/catch.hpp>

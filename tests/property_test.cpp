@@ -3,11 +3,11 @@
 // cross-checks between verify, its witnesses, the independent validator and the slice.
 #include "property_support.hpp"
 
-#include <cagecheck/generate.hpp>
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/slice.hpp>
-#include <cagecheck/verify.hpp>
-#include <cagecheck/witness.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/slice/free_slice.hpp>
+#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/witness/witness_validator.hpp>
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,6 +1,6 @@
-#include <cagecheck/rational.hpp>
+#include <cagecheck/geometry/rational.hpp>
 
-#include "../lib/src/exact_bounds.hpp"
+#include "geometry/exact_bounds.hpp"
 
 #include <catch2/catch.hpp>
 

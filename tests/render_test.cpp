@@ -1,11 +1,12 @@
 // Pictures (issue 6): the slice drawn is the slice computed, and the SVG and HTML say what they
 // show. Areas are compared in doubles against the exact areas of the slice report: drawings are
 // doubles, the report is exact.
-#include <cagecheck/decentralized.hpp>
-#include <cagecheck/render.hpp>
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/slice_drawing.hpp>
-#include <cagecheck/verify.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/render/render_svg.hpp>
+#include <cagecheck/render/html_report.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/render/slice_drawing.hpp>
+#include <cagecheck/closure/verify.hpp>
 
 #include <catch2/catch.hpp>
 

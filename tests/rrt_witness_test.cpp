@@ -8,9 +8,9 @@
 #include "pose_checker.hpp"
 #include "rrt_witness.hpp"
 
-#include <cagecheck/generate.hpp>
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/verify.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/closure/verify.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-#include <cagecheck/scene_io.hpp>
+#include <cagecheck/io/scene_file.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -3,12 +3,12 @@
 // number of arcs, wherever the scene is and whatever its unit; numbers outside the supported
 // range are refused with their place in the file; scenes at the edges of the range are verified,
 // sliced and tested without a crash.
-#include <cagecheck/decentralized.hpp>
-#include <cagecheck/generate.hpp>
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/slice.hpp>
-#include <cagecheck/verify.hpp>
-#include <cagecheck/witness.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/slice/free_slice.hpp>
+#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/witness/witness_validator.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -4,8 +4,8 @@
 // component holding the start must have exactly the same area.
 #include "property_support.hpp"
 
-#include <cagecheck/disc_polygon.hpp>
-#include <cagecheck/slice.hpp>
+#include <cagecheck/geometry/disc_polygon.hpp>
+#include <cagecheck/slice/free_slice.hpp>
 
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>

@@ -1,6 +1,6 @@
 // Hand-checked slices (issue 2, item 7). Every expected value below is worked out in a comment.
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/slice.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/slice/free_slice.hpp>
 
 #include <catch2/catch.hpp>
 

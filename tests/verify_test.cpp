@@ -1,10 +1,11 @@
 // verify: each verdict on hand-checked scenes, threshold semantics, rotation, witnesses and the
 // validator, certified against sampled (issue 3, item 7).
-#include <cagecheck/generate.hpp>
-#include <cagecheck/report.hpp>
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/verify.hpp>
-#include <cagecheck/witness.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/io/verify_report.hpp>
+#include <cagecheck/io/witness_file.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/witness/witness_validator.hpp>
 
 #include <catch2/catch.hpp>
 

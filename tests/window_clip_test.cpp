@@ -1,8 +1,8 @@
 // The cage window (lib/src/window_clip.*, issue 7): C-obstacles clipped to a box must cover
 // exactly what they covered inside the box and nothing outside it, with labels the cover
 // arrangement accepts; degenerate positions are refused (the caller keeps the shape whole).
-#include "../lib/src/cover_arrangement.hpp"
-#include "../lib/src/window_clip.hpp"
+#include "slice/cover_arrangement.hpp"
+#include "slice/window_clip.hpp"
 
 #include <CGAL/convex_hull_2.h>
 #include <catch2/catch.hpp>

@@ -1,9 +1,9 @@
 // A witness ends at its first pose beyond the escape radius (issue 19, item 18): a path that
 // reaches past it and wanders on is cut there, and stays valid; one that never goes past keeps
 // every pose.
-#include "../lib/src/witness_end.hpp"
+#include "witness/witness_end.hpp"
 
-#include <cagecheck/scene_io.hpp>
+#include <cagecheck/io/scene_file.hpp>
 
 #include <catch2/catch.hpp>
 

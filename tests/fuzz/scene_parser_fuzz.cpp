@@ -2,7 +2,7 @@
 // bytes, parse_scene either returns a valid scene or throws SceneError (a clean error with file,
 // line, column and element). Anything else — another exception, a crash, a leak, undefined
 // behaviour, a hang — is a finding.
-#include <cagecheck/scene_io.hpp>
+#include <cagecheck/io/scene_file.hpp>
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #include "baseline_scenes.hpp"
 
-#include <cagecheck/generate.hpp>
-#include <cagecheck/scene_io.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/io/scene_file.hpp>
 
 #include <algorithm>
 #include <cmath>

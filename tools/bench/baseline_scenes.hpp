@@ -3,7 +3,7 @@
 // rotation-limited cage.
 #pragma once
 
-#include <cagecheck/scene.hpp>
+#include <cagecheck/scene/scene.hpp>
 
 #include <string>
 #include <vector>

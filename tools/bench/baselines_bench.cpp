@@ -7,7 +7,7 @@
 #include "pose_checker.hpp"
 #include "rrt_baseline.hpp"
 
-#include <cagecheck/verify.hpp>
+#include <cagecheck/closure/verify.hpp>
 
 #include <CLI/CLI.hpp>
 

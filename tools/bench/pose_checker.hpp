@@ -4,7 +4,7 @@
 // checks it against the exact test away from contact.
 #pragma once
 
-#include <cagecheck/scene.hpp>
+#include <cagecheck/scene/scene.hpp>
 
 #include <vector>
 

@@ -2,7 +2,7 @@
 
 #include "pose_checker.hpp"
 
-#include <cagecheck/rotation.hpp>
+#include <cagecheck/geometry/rotation.hpp>
 
 #include <algorithm>
 #include <cmath>

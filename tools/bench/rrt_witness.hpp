@@ -5,7 +5,7 @@
 
 #include "rrt_baseline.hpp"
 
-#include <cagecheck/witness.hpp>
+#include <cagecheck/witness/witness_validator.hpp>
 
 #include <optional>
 

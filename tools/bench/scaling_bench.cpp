@@ -4,7 +4,7 @@
 // memory (getrusage of the child) is its own. Not a test: nothing here fails on timing.
 #include "baseline_scenes.hpp"
 
-#include <cagecheck/verify.hpp>
+#include <cagecheck/closure/verify.hpp>
 
 #include <CLI/CLI.hpp>
 

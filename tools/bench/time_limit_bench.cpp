@@ -5,7 +5,7 @@
 // limit. Prints a Markdown table; run through tools/bench/run_benchmarks.sh.
 #include "baseline_scenes.hpp"
 
-#include <cagecheck/verify.hpp>
+#include <cagecheck/closure/verify.hpp>
 
 #include <CLI/CLI.hpp>
 

@@ -2,8 +2,9 @@
 
 #include "output_file.hpp"
 
-#include <cagecheck/scene_io.hpp>
-#include <cagecheck/simulate.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/sim/simulate.hpp>
+#include <cagecheck/io/trajectory_file.hpp>
 
 #include <cmath>
 #include <filesystem>

@@ -1,9 +1,10 @@
 // `cagecheck render` and `cagecheck report` (docs/cli.md, docs/rendering.md).
 #pragma once
 
-#include <cagecheck/decentralized.hpp>
-#include <cagecheck/render.hpp>
-#include <cagecheck/verify.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/render/render_svg.hpp>
+#include <cagecheck/render/html_report.hpp>
+#include <cagecheck/closure/verify.hpp>
 
 #include <string>
 

@@ -4,7 +4,8 @@
 #include "output_file.hpp"
 #include "progress_line.hpp"
 
-#include <cagecheck/scene_io.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/io/trajectory_file.hpp>
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>

@@ -1,7 +1,7 @@
 // `cagecheck simulate` and `cagecheck verify-trajectory` (docs/cli.md, docs/simulation.md).
 #pragma once
 
-#include <cagecheck/simulate.hpp>
+#include <cagecheck/sim/simulate.hpp>
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // number or `inf`, read one way everywhere.
 #pragma once
 
-#include <cagecheck/rational.hpp>
+#include <cagecheck/geometry/rational.hpp>
 
 #include <optional>
 #include <string>

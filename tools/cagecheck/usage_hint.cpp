@@ -1,6 +1,6 @@
 #include "usage_hint.hpp"
 
-#include <cagecheck/nearest_name.hpp>
+#include <cagecheck/io/nearest_name.hpp>
 
 namespace cagecheck::cli {
 namespace {

@@ -1,0 +1,20 @@
+// Rational polygons provably inside or outside a disc (docs/theory.md, slices and arcs).
+#pragma once
+
+#include <cagecheck/scene/scene.hpp>
+
+namespace cagecheck {
+
+/// Which side of the disc the polygon is on.
+enum class DiscBound {
+  Inscribed,      ///< every vertex on the circle: the polygon lies inside the disc
+  Circumscribed,  ///< every edge on a tangent line: the polygon contains the disc
+};
+
+/// A convex counter-clockwise polygon with `vertices` corners (>= 4), centred at the origin, that
+/// is inside (Inscribed) or contains (Circumscribed) the disc of radius `radius`. Its corners lie
+/// on rational points of the unit circle scaled by `radius`, spread almost uniformly, so every
+/// coordinate is exact.
+Ring disc_polygon(const Rational& radius, int vertices, DiscBound bound);
+
+}  // namespace cagecheck

@@ -1,0 +1,28 @@
+// The self-contained HTML report (docs/rendering.md): verdict, decentralized test, and the
+// slices to scroll through.
+#pragma once
+
+#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/scene/scene.hpp>
+
+#include <string>
+
+namespace cagecheck {
+
+
+/// Options of `report`; each maps to one CLI flag (docs/cli.md).
+struct HtmlReportOptions {
+  int max_slices = 72;      ///< at most this many slider positions (arcs are subsampled evenly)
+  int disc_vertices = 64;   ///< corners of the robots' inscribed polygons in the slices
+  std::string scene_label;  ///< shown in the title (e.g. the file name)
+};
+
+/// One self-contained HTML page (no network, scripts inline) with the verdict and its evidence:
+/// a slider over orientation showing each arc's slice, the escape witness animated (escapes),
+/// the reachable orientations and displacement bounds (caged), and the decentralized test's
+/// open orientations per neighbour pair as a strip chart.
+std::string html_report(const Scene& scene, const VerifyReport& verdict,
+                        const DecentralReport& decentral, const HtmlReportOptions& options = {});
+
+}  // namespace cagecheck

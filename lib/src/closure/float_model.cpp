@@ -1,0 +1,107 @@
+#include "closure/float_model.hpp"
+
+#include "geometry/ring_geometry.hpp"
+
+#include <algorithm>
+
+namespace cagecheck::detail {
+namespace {
+
+Vec to_vec(const Point2& p) { return {to_double(p.x), to_double(p.y)}; }
+
+}  // namespace
+
+double distance_to_segment(Vec p, Vec a, Vec b) {
+  const Vec d = b - a, q = p - a;
+  const double len2 = dot(d, d);
+  const double t = len2 > 0 ? std::clamp(dot(q, d) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(q.x - t * d.x, q.y - t * d.y);
+}
+
+Vec closest_on_segment(Vec p, Vec a, Vec b) {
+  const Vec d = b - a, q = p - a;
+  const double len2 = dot(d, d);
+  const double t = len2 > 0 ? std::clamp(dot(q, d) / len2, 0.0, 1.0) : 0.0;
+  return a + t * d;
+}
+
+double segment_distance(Vec a, Vec b, Vec c, Vec d) {
+  const double abc = cross(b - a, c - a), abd = cross(b - a, d - a);
+  const double cda = cross(d - c, a - c), cdb = cross(d - c, b - c);
+  if (((abc > 0 && abd < 0) || (abc < 0 && abd > 0)) && ((cda > 0 && cdb < 0) || (cda < 0 && cdb > 0))) return 0;
+  return std::min({distance_to_segment(a, c, d), distance_to_segment(b, c, d), distance_to_segment(c, a, b),
+                   distance_to_segment(d, a, b)});
+}
+
+bool inside_ring(Vec p, const std::vector<Vec>& ring) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Vec a = ring[j], b = ring[i];
+    if ((a.y > p.y) != (b.y > p.y) && (cross(b - a, p - a) > 0) == (b.y > a.y)) in = !in;
+  }
+  return in;
+}
+
+bool FloatModel::inside_object(Vec p) const {
+  if (!inside_ring(p, rings[0])) return false;
+  for (std::size_t h = 1; h < rings.size(); ++h) {
+    if (inside_ring(p, rings[h])) return false;
+  }
+  return true;
+}
+
+double FloatModel::distance_to_object(Vec p) const {
+  if (inside_object(p)) return -1;
+  double best = HUGE_VAL;
+  for (const auto& ring : rings) {
+    for (std::size_t i = 0; i < ring.size(); ++i) best = std::min(best, distance_to_segment(p, ring[i], ring[(i + 1) % ring.size()]));
+  }
+  return best;
+}
+
+// Robots and obstacles are turned back into the body frame instead of turning the object.
+double FloatModel::clearance(double angle) const {
+  double c = HUGE_VAL;
+  for (std::size_t i = 0; i < centres.size(); ++i) c = std::min(c, distance_to_object(rotated(centres[i], -angle)) - radii[i]);
+  for (const auto& o : obstacles) {
+    std::vector<Vec> turned;
+    for (const Vec& v : o) turned.push_back(rotated(v, -angle));
+    for (const Vec& v : turned) c = std::min(c, distance_to_object(v));
+    for (const Vec& v : rings[0]) {
+      if (inside_ring(v, turned)) return -1;
+    }
+    for (std::size_t i = 0; i < turned.size(); ++i) {
+      for (const auto& ring : rings) {
+        for (const Vec& v : ring) c = std::min(c, distance_to_segment(v, turned[i], turned[(i + 1) % turned.size()]));
+      }
+    }
+  }
+  return c;
+}
+
+FloatModel float_model_of(const Scene& scene) {
+  FloatModel m;
+  const PolygonWithHoles body = geom::body_frame(scene);
+  std::vector<Vec> outer;
+  for (const Point2& p : body.outer) outer.push_back(to_vec(p));
+  m.rings.push_back(outer);
+  for (const Ring& h : body.holes) {
+    std::vector<Vec> ring;
+    for (const Point2& p : h) ring.push_back(to_vec(p));
+    m.rings.push_back(ring);
+  }
+  for (const Vec& v : outer) m.rho = std::max(m.rho, std::hypot(v.x, v.y));
+  const Vec start = to_vec(scene.reference);
+  for (const Robot& r : scene.robots) {
+    m.centres.push_back(to_vec(r.center) - start);
+    m.radii.push_back(to_double(r.radius));
+  }
+  for (const Obstacle& o : scene.obstacles) {
+    std::vector<Vec> ring;
+    for (const Point2& p : o.vertices) ring.push_back(to_vec(p) - start);
+    m.obstacles.push_back(ring);
+  }
+  return m;
+}
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,187 @@
+// verify(): the checks common to both modes, then the mode itself (docs/theory.md, "What the answers mean").
+#include <cagecheck/closure/verify.hpp>
+
+#include "closure/certified_verifier.hpp"
+#include "closure/immobility.hpp"
+#include "geometry/penetration.hpp"
+#include "geometry/exact_bounds.hpp"
+#include "closure/sampled_verifier.hpp"
+#include "scene/scene_frame.hpp"
+#include "slice/slice_builder.hpp"
+#include "scene/supported_range.hpp"
+#include "closure/turn_out_of_contact.hpp"
+#include "witness/witness_end.hpp"
+
+#include <limits>
+
+namespace cagecheck {
+
+const char* verdict_name(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::Caged: return "caged";
+    case Verdict::Escapes: return "escapes";
+    case Verdict::Invalid: return "invalid";
+    case Verdict::Undecided: return "undecided";
+    case Verdict::Immobilized: return "immobilized";
+    case Verdict::ClosedAtSamples: return "closed-at-samples";
+    case Verdict::OpenAtSamples: return "open-at-samples";
+  }
+  return "undecided";
+}
+
+int verdict_exit_code(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::Caged: return 0;
+    case Verdict::Escapes: return 1;
+    case Verdict::Invalid: return 2;
+    case Verdict::Undecided: return 3;
+    case Verdict::Immobilized: return 4;
+    case Verdict::ClosedAtSamples: return 5;
+    case Verdict::OpenAtSamples: return 6;
+  }
+  return 3;
+}
+
+namespace {
+
+// The threshold in the scene's frame. One at or beyond M + rho (M: the radius about the start
+// holding every robot and obstacle, rho: the object's radius about its reference point) is
+// infinity in all but name: beyond M + rho the object translates away freely (docs/theory.md,
+// "Escape"), so reaching past such a threshold is escaping, and a cage never reaches that far.
+// Dropping it keeps the verifiers' far points near the scene instead of at the threshold.
+std::optional<Rational> effective_threshold(const Scene& local, const std::optional<Rational>& threshold,
+                                            const detail::SceneFrame& frame) {
+  if (!threshold) return std::nullopt;
+  const Rational d = *threshold / frame.unit();
+  Rational rho2 = 0;
+  for (const Point2& p : local.object.outer) rho2 = std::max(rho2, Rational(p.x * p.x + p.y * p.y));
+  Rational reach = 0;
+  for (const Robot& r : local.robots) {
+    reach = std::max(reach, Rational(detail::sqrt_upper(r.center.x * r.center.x + r.center.y * r.center.y) + r.radius));
+  }
+  for (const Obstacle& o : local.obstacles) {
+    for (const Point2& p : o.vertices) reach = std::max(reach, detail::sqrt_upper(p.x * p.x + p.y * p.y));
+  }
+  reach += detail::sqrt_upper(rho2);
+  if (d >= reach) return std::nullopt;
+  return d;
+}
+
+// A witness made without a threshold that effective_threshold() dropped ends beyond M + rho,
+// where the object translates straight away from the start freely (every point of it moves
+// away from the start: docs/theory.md, "Escape"); a last translation leg of that kind takes it
+// past the threshold. The validator checks it with the rest.
+void reach_past(EscapeWitness& w, const Point2& start, const Rational& threshold) {
+  const WitnessPose last = w.poses.back();
+  const Point2 v{last.position.x - start.x, last.position.y - start.y};
+  const Rational norm = std::max(abs(v.x), abs(v.y));  // |v| >= norm
+  if (norm == 0 || v.x * v.x + v.y * v.y > threshold * threshold) return;
+  const Rational k = threshold / norm + 1;  // |k v| >= k norm > threshold
+  w.poses.push_back(WitnessPose{Point2{start.x + k * v.x, start.y + k * v.y}, last.rotation, last.theta});
+  w.splits.push_back(std::numeric_limits<double>::quiet_NaN());
+}
+
+// A report made in the scene's frame, in world terms: lengths scaled back (rounded outwards),
+// the witness moved back and validated again against the scene as given, by the independent
+// validator (what is reported must hold for the file, not only for its image).
+VerifyReport in_world(VerifyReport report, const Scene& scene, const std::optional<Rational>& threshold,
+                      const detail::SceneFrame& frame) {
+  report.reference = scene.reference;
+  report.threshold = threshold;
+  report.max_displacement_lower = frame.length_down(report.max_displacement_lower);
+  report.max_displacement_upper = frame.length_up(report.max_displacement_upper);
+  report.cage_window = frame.length_up(report.cage_window);
+  report.finest_epsilon = frame.length_up(report.finest_epsilon);
+  if (report.witness) {
+    report.witness = frame.to_world(std::move(*report.witness));
+    if (threshold) reach_past(*report.witness, scene.reference, *threshold);
+    const WitnessValidator validator(scene, threshold);
+    const WitnessCheck check = validator.check(*report.witness);
+    if (!check.valid) {
+      report.verdict = Verdict::Undecided;
+      report.reason = "internal error: the escape witness failed validation in the scene's own coordinates (" +
+                      check.problem + "); please report this scene";
+      report.witness.reset();
+    } else {
+      detail::end_at_first_escape(*report.witness, validator);
+    }
+  }
+  return report;
+}
+
+// What the object overlaps at its pose (exact).
+std::vector<Penetration> penetrations_at_pose(const Scene& scene) {
+  const detail::SliceBuilder builder(scene);
+  return detail::penetrations_at(scene, builder.body_triangles(), builder.obstacle_triangles(),
+                                 identity_rotation(), scene.reference);
+}
+
+}  // namespace
+
+std::vector<std::string> invalid_scene_problems(const Scene& scene) {
+  if (const std::string problem = detail::range_problem(scene); !problem.empty()) {
+    return {"outside the supported range: " + problem};
+  }
+  std::vector<std::string> out;
+  for (const Penetration& p : penetrations_at_pose(scene)) {
+    out.push_back(p.element + ": overlaps the object at its pose (touching is allowed, overlap is not)");
+  }
+  return out;
+}
+
+VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  std::optional<Rational> threshold = scene.threshold;
+  if (options.threshold) threshold = options.threshold;
+  if (options.threshold_infinite) threshold.reset();
+
+  VerifyReport report;
+  report.mode = options.mode;
+  report.reference = scene.reference;
+  report.threshold = threshold;
+  // Scenes made in code have not been through the reader's range check.
+  if (const std::string problem = detail::range_problem(scene); !problem.empty()) {
+    report.verdict = Verdict::Invalid;
+    report.reason = "outside the supported range: " + problem;
+    report.scene_name = scene.name;
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return report;
+  }
+  report.penetrations = penetrations_at_pose(scene);
+  if (!report.penetrations.empty()) {
+    report.verdict = Verdict::Invalid;
+    report.reason = "the object penetrates";
+    for (const Penetration& p : report.penetrations) report.reason += " " + p.element;
+    report.reason += " at its pose";
+  } else if (detail::first_order_immobilized(scene)) {
+    // The touching robots hold the object to first order: no motion at all, so no escape.
+    report.verdict = Verdict::Immobilized;
+    report.reason = "the touching robots immobilize the object to first order (form closure)";
+  } else {
+    // The verifiers work in the scene's own frame (scene_frame.hpp): reference point at the
+    // origin, lengths in units of the object's extent, so that no double they use depends on
+    // where the scene lies or on its unit; the report is mapped back exactly.
+    const detail::SceneFrame frame(scene);
+    const Scene local = frame.local(scene);
+    const std::optional<Rational> local_threshold = effective_threshold(local, threshold, frame);
+    if (options.mode == VerifyMode::Certified) {
+      report = detail::verify_certified(local, options, local_threshold, started);
+      if (report.verdict == Verdict::Undecided && report.start_in_contact) {
+        if (auto turned = detail::verify_after_turning(local, options, local_threshold, started)) report = std::move(*turned);
+      }
+    } else {
+      try {
+        report = detail::verify_sampled(local, options, local_threshold, started);
+      } catch (const detail::TimeLimitReached&) {
+        report.verdict = Verdict::Undecided;
+        report.reason = "time limit reached";
+      }
+    }
+    report = in_world(std::move(report), scene, threshold, frame);
+  }
+  report.scene_name = scene.name;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return report;
+}
+
+}  // namespace cagecheck

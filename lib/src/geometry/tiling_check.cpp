@@ -1,0 +1,123 @@
+#include "geometry/tiling_check.hpp"
+
+#include "geometry/penetration.hpp"
+#include "geometry/ring_geometry.hpp"
+
+#include <algorithm>
+#include <set>
+
+namespace cagecheck::detail {
+namespace {
+
+using Key = std::pair<Rational, Rational>;
+
+struct Box {
+  Rational x_min, x_max, y_min, y_max;
+};
+
+Box box_of(const Ring& r) {
+  Box b{r[0].x, r[0].x, r[0].y, r[0].y};
+  for (const Point2& p : r) {
+    b.x_min = std::min(b.x_min, p.x);
+    b.x_max = std::max(b.x_max, p.x);
+    b.y_min = std::min(b.y_min, p.y);
+    b.y_max = std::max(b.y_max, p.y);
+  }
+  return b;
+}
+
+bool boxes_meet(const Box& a, const Box& b) {
+  return a.x_min <= b.x_max && b.x_min <= a.x_max && a.y_min <= b.y_max && b.y_min <= a.y_max;
+}
+
+// Proper crossing: the open segments cross at one point interior to both.
+bool properly_cross(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  return geom::orientation(a, b, c) * geom::orientation(a, b, d) < 0 &&
+         geom::orientation(c, d, a) * geom::orientation(c, d, b) < 0;
+}
+
+}  // namespace
+
+std::string tiling_problem(const PolygonWithHoles& polygon, const std::vector<Ring>& triangles) {
+  std::vector<const Ring*> rings{&polygon.outer};
+  for (const Ring& h : polygon.holes) rings.push_back(&h);
+  std::set<Key> corners;
+  std::vector<Point2> vertices;
+  Rational polygon_twice_area = 0;
+  for (const Ring* r : rings) {
+    for (const Point2& p : *r) {
+      corners.insert({p.x, p.y});
+      vertices.push_back(p);
+    }
+    polygon_twice_area += geom::twice_signed_area(geom::oriented(*r, r == &polygon.outer));
+  }
+  std::vector<std::pair<Point2, Point2>> edges;
+  for (const Ring* r : rings) {
+    for (std::size_t i = 0; i < r->size(); ++i) edges.emplace_back((*r)[i], (*r)[(i + 1) % r->size()]);
+  }
+
+  Rational sum = 0;
+  std::vector<Box> boxes;
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    const Ring& t = triangles[k];
+    const std::string which = "triangle " + std::to_string(k);
+    if (t.size() != 3) return which + " does not have 3 corners";
+    const Rational a = geom::twice_signed_area(t);
+    if (a <= 0) return which + " is not counter-clockwise with positive area";
+    sum += a;
+    for (const Point2& p : t) {
+      if (!corners.count({p.x, p.y})) return which + " has a corner that is not a polygon vertex";
+    }
+    const Point2 centroid{(t[0].x + t[1].x + t[2].x) / 3, (t[0].y + t[1].y + t[2].y) / 3};
+    if (geom::side_of_polygon(centroid, polygon) != geom::Side::Inside) return which + " lies outside the polygon";
+    boxes.push_back(box_of(t));
+  }
+  if (sum != polygon_twice_area) return "the triangles' areas do not add up to the polygon's";
+
+  // Pairwise tests, restricted to overlapping bounding boxes by sorting on x.
+  std::vector<std::size_t> order(triangles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t u, std::size_t v) { return boxes[u].x_min < boxes[v].x_min; });
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].x_min <= boxes[order[i]].x_max; ++j) {
+      const std::size_t u = order[i];
+      const std::size_t v = order[j];
+      if (boxes_meet(boxes[u], boxes[v]) && convex_interiors_overlap(triangles[u], triangles[v])) {
+        return "triangles " + std::to_string(u) + " and " + std::to_string(v) + " overlap";
+      }
+    }
+  }
+  // Polygon vertices and edges against triangles (the triangle then lies inside the polygon:
+  // its interior meets no boundary, and its centroid is inside). Vertices and edges are sorted
+  // on x so that each triangle meets only those in its x-range.
+  std::sort(vertices.begin(), vertices.end(), [](const Point2& u, const Point2& v) { return u.x < v.x; });
+  std::sort(edges.begin(), edges.end(), [](const auto& u, const auto& v) {
+    return std::min(u.first.x, u.second.x) < std::min(v.first.x, v.second.x);
+  });
+  Rational widest = 0;
+  for (const auto& [p, q] : edges) widest = std::max(widest, Rational(abs(p.x - q.x)));
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    const Ring& t = triangles[k];
+    const Box& b = boxes[k];
+    auto v = std::lower_bound(vertices.begin(), vertices.end(), b.x_min,
+                              [](const Point2& u, const Rational& x) { return u.x < x; });
+    for (; v != vertices.end() && v->x <= b.x_max; ++v) {
+      if (v->y < b.y_min || v->y > b.y_max) continue;
+      if (*v == t[0] || *v == t[1] || *v == t[2]) continue;
+      if (geom::side_of_ring(*v, t) != geom::Side::Outside) return "triangle " + std::to_string(k) + " contains a polygon vertex";
+    }
+    const Rational from = b.x_min - widest;
+    auto e = std::lower_bound(edges.begin(), edges.end(), from, [](const auto& u, const Rational& x) {
+      return std::min(u.first.x, u.second.x) < x;
+    });
+    for (; e != edges.end() && std::min(e->first.x, e->second.x) <= b.x_max; ++e) {
+      if (std::max(e->first.x, e->second.x) < b.x_min) continue;
+      for (int i = 0; i < 3; ++i) {
+        if (properly_cross(t[i], t[(i + 1) % 3], e->first, e->second)) return "triangle " + std::to_string(k) + " crosses the polygon boundary";
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace cagecheck::detail

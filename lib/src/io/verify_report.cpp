@@ -1,0 +1,103 @@
+// Verify reports (docs/cli.md). The JSON keys are a contract.
+#include <cagecheck/io/verify_report.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace cagecheck {
+namespace {
+
+using nlohmann::json;
+
+std::string fixed(double v, int digits = 6) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+json witness_poses(const EscapeWitness& w) {
+  json poses = json::array();
+  for (const WitnessPose& p : w.poses) poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
+  return poses;
+}
+
+}  // namespace
+
+std::string verify_report_json(const VerifyReport& r) {
+  json doc{{"verdict", verdict_name(r.verdict)},
+           {"mode", r.mode == VerifyMode::Certified ? "certified" : "sampled"},
+           {"certified", r.mode == VerifyMode::Certified},
+           {"reference", {to_double(r.reference.x), to_double(r.reference.y)}},
+           {"threshold", r.threshold ? json(to_double(*r.threshold)) : json(nullptr)},
+           {"arcs", r.arcs},
+           {"disc_vertices", r.disc_vertices},
+           {"seconds", r.seconds}};
+  if (!r.scene_name.empty()) doc["name"] = r.scene_name;
+  if (!r.reason.empty()) doc["reason"] = r.reason;
+  if (r.verdict == Verdict::Invalid) {
+    json p = json::array();
+    for (const Penetration& x : r.penetrations) p.push_back(x.element);
+    doc["penetrates"] = p;
+  }
+  if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized || r.verdict == Verdict::ClosedAtSamples) {
+    doc["orientations"] = {{"full_turn", r.full_turn}, {"min", r.orientation_min}, {"max", r.orientation_max}};
+    doc["max_displacement"] = {{"lower", r.max_displacement_lower}, {"upper", r.max_displacement_upper}};
+    if (r.cage_window > 0) doc["cage_window"] = r.cage_window;
+  }
+  if (r.verdict == Verdict::Escapes && r.witness) doc["witness"] = witness_poses(*r.witness);
+  if (r.verdict == Verdict::Undecided) {
+    doc["finest_arc"] = r.finest_arc;
+    doc["finest_epsilon"] = r.finest_epsilon;
+  }
+  return doc.dump(2) + "\n";
+}
+
+std::string verify_report_text(const VerifyReport& r) {
+  std::ostringstream s;
+  if (!r.scene_name.empty()) s << "name             " << r.scene_name << "\n";
+  s << "verdict          " << verdict_name(r.verdict);
+  if (r.mode == VerifyMode::Sampled) s << " (sampled mode: a claim about the samples, not a proof)";
+  s << "\n";
+  if (!r.reason.empty()) s << "  reason         " << r.reason << "\n";
+  s << "  reference      (" << fixed(to_double(r.reference.x), 10) << ", " << fixed(to_double(r.reference.y), 10) << ")\n";
+  s << "  threshold      " << (r.threshold ? to_string(*r.threshold) : std::string("inf")) << "\n";
+  if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized) {
+    if (r.full_turn) {
+      s << "  orientations   the object may turn a full circle\n";
+    } else {
+      s << "  orientations   within [" << fixed(r.orientation_min * 180 / M_PI) << ", "
+        << fixed(r.orientation_max * 180 / M_PI) << "] deg of the file's pose\n";
+    }
+    s << "  displacement   the reference point can move at most " << fixed(r.max_displacement_upper)
+      << " (and at least " << fixed(r.max_displacement_lower) << ")\n";
+  }
+  if (r.verdict == Verdict::ClosedAtSamples) {
+    // What the samples saw, no bound on the motion: nothing is known between them.
+    if (r.full_turn) {
+      s << "  orientations   tracked through every sample\n";
+    } else {
+      s << "  orientations   tracked from " << fixed(r.orientation_min * 180 / M_PI) << " to "
+        << fixed(r.orientation_max * 180 / M_PI) << " deg, then no overlap with the next sample\n";
+    }
+    s << "  displacement   at most " << fixed(r.max_displacement_upper) << " at the samples\n";
+  }
+  if (r.verdict == Verdict::Escapes && r.witness) {
+    const WitnessPose& last = r.witness->poses.back();
+    s << "  witness        " << r.witness->poses.size() << " poses, validated; ends at ("
+      << fixed(to_double(last.position.x)) << ", " << fixed(to_double(last.position.y)) << ") turned "
+      << fixed(last.theta * 180 / M_PI) << " deg\n";
+  }
+  if (r.verdict == Verdict::Undecided) {
+    s << "  finest arc     " << fixed(r.finest_arc * 180 / M_PI) << " deg (epsilon " << fixed(r.finest_epsilon) << ")\n";
+  }
+  s << "  arcs           " << r.arcs << (r.mode == VerifyMode::Sampled ? " sample slices" : "") << ", disc polygons of "
+    << r.disc_vertices << " corners\n";
+  s << "  time           " << fixed(r.seconds, 3) << " s\n";
+  return s.str();
+}
+
+}  // namespace cagecheck

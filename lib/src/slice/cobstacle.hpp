@@ -1,0 +1,29 @@
+// C-obstacles of robots and obstacles at one exact orientation (docs/theory.md, "Configuration space and slices"):
+// robot i: c_i + (-R A) + D(r_i), obstacle j: O_j + (-R A), with A in its body frame.
+#pragma once
+
+#include "geometry/convex_pieces.hpp"
+#include "slice/cover_arrangement.hpp"
+
+#include <cagecheck/geometry/rotation.hpp>
+
+#include <vector>
+
+namespace cagecheck::detail {
+
+/// -R t for each body-frame triangle t: the pieces of -R A. The point reflection keeps
+/// counter-clockwise orientation.
+std::vector<ConvexPiece> reflected_rotated(const std::vector<Ring>& body_triangles,
+                                           const ExactRotation& rotation);
+
+/// Boundary (slits included) of the open shape int(-R A + P) centred at the origin, for a convex
+/// disc polygon P: shared by all robots whose disc polygon is P.
+std::vector<BoundarySegment> robot_shape_boundary(const std::vector<ConvexPiece>& reflected_body,
+                                                  const Ring& disc, const Deadline& deadline = {});
+
+/// Boundary of the open C-obstacle int(O + (-R A)) of an obstacle tiled by `obstacle_triangles`.
+std::vector<BoundarySegment> obstacle_shape_boundary(const std::vector<Ring>& obstacle_triangles,
+                                                     const std::vector<ConvexPiece>& reflected_body,
+                                                     const Deadline& deadline = {});
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,135 @@
+#include "slice/slice_builder.hpp"
+
+#include "slice/cobstacle.hpp"
+#include "geometry/eroded_triangle.hpp"
+#include "geometry/exact_bounds.hpp"
+#include "geometry/ring_geometry.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace cagecheck::detail {
+SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
+  const PolygonWithHoles body = geom::body_frame(scene);
+  body_triangles_ = triangulate(body);
+  for (const Obstacle& o : scene.obstacles) obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
+  Rational max_squared = 0;
+  for (const Point2& p : body.outer) max_squared = std::max(max_squared, Rational(p.x * p.x + p.y * p.y));
+  rho_ = sqrt_upper(max_squared);
+}
+
+Rational SliceBuilder::rounding_margin(const Robot& robot) const {
+  // Placing a vertex in interval arithmetic is off by a few units of 2^-52 of its coordinates,
+  // which are at most |c|_1 + r + rho: 2^-36 of the power of two above that leaves ample room
+  // (rounded_shape.hpp checks each vertex against it). Per robot, so that a far robot does not
+  // widen the margin of the near ones (which would shrink them out of the outer model), and
+  // in powers of two, so that robots of one radius and class share their shapes.
+  const double reach = 1 + to_double(rho_) + std::fabs(to_double(robot.center.x)) + std::fabs(to_double(robot.center.y)) +
+                       to_double(robot.radius);
+  int exponent = 0;
+  std::frexp(reach, &exponent);  // reach < 2^exponent
+  Rational margin(1);
+  if (exponent - 36 >= 0) {
+    mpq_mul_2exp(margin.get_mpq_t(), margin.get_mpq_t(), static_cast<mp_bitcnt_t>(exponent - 36));
+  } else {
+    mpq_div_2exp(margin.get_mpq_t(), margin.get_mpq_t(), static_cast<mp_bitcnt_t>(36 - exponent));
+  }
+  return margin;
+}
+
+const std::vector<Ring>& SliceBuilder::body_pieces() const {
+  // On first use: a verify that slides the object straight out builds no slice.
+  if (!body_pieces_) body_pieces_ = merged_convex(body_triangles_);
+  return *body_pieces_;
+}
+
+std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation, const SliceModel& model,
+                                                    const Deadline& deadline) const {
+  const bool outer = model.disc == DiscBound::Inscribed;
+  std::vector<BoundarySegment> out;
+  // Each C-obstacle (a set of regions with consistent labels) clipped on its own; where its
+  // position is degenerate for the clip, it stays whole, which is as valid.
+  auto append = [&](const std::vector<BoundarySegment>& shape) {
+    if (outer && model.window) {
+      if (const auto clipped = clipped_to_window(shape, *model.window)) {
+        out.insert(out.end(), clipped->begin(), clipped->end());
+        return;
+      }
+    }
+    out.insert(out.end(), shape.begin(), shape.end());
+  };
+  // Obstacles: eroded (outer) or dilated (inner) by epsilon, then summed with -R A.
+  const int dilation_vertices = std::max(8, model.disc_vertices / 2);
+  // -R A, for the obstacles only (robot shapes are cached at theta = 0 and placed below).
+  const std::vector<ConvexPiece> reflected =
+      obstacle_triangles_.empty() ? std::vector<ConvexPiece>{} : reflected_rotated(body_pieces(), rotation);
+  for (const auto& triangles : obstacle_triangles_) {
+    deadline.check();
+    std::vector<Ring> modelled;
+    for (const Ring& t : triangles) {
+      if (outer) {
+        if (auto e = eroded_triangle(t, model.epsilon)) modelled.push_back(*e);
+      } else {
+        modelled.push_back(t);
+      }
+    }
+    if (modelled.empty()) continue;
+    std::vector<BoundarySegment> boundary;
+    if (!outer && model.epsilon > 0) {
+      const ConvexPiece grow = to_kernel(disc_polygon(model.epsilon, dilation_vertices, DiscBound::Circumscribed));
+      std::vector<ConvexPiece> grown;
+      for (const ConvexPiece& s : reflected) grown.push_back(convex_sum(s, grow));
+      boundary = obstacle_shape_boundary(modelled, grown, deadline);
+    } else {
+      boundary = obstacle_shape_boundary(modelled, reflected, deadline);
+    }
+    append(boundary);
+  }
+  // Robots: one shape per modelled radius, placed at each centre with rounded vertices where the
+  // model allows it (rounded_shape.hpp), otherwise rotated exactly and translated (docs/theory.md,
+  // "Configuration space and slices").
+  const FT c = to_ft(rotation.cos);
+  const FT sn = to_ft(rotation.sin);
+  const bool identity = rotation.cos == 1 && rotation.sin == 0;
+  auto turn = [&](const KPoint& p) { return KPoint(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()); };
+  const bool rounded = model.rounded_robots && model.epsilon > 0;
+  std::map<Rational, std::vector<BoundarySegment>> rotated_shape;
+  for (const Robot& robot : scene_.robots) {
+    deadline.check();
+    const Rational margin = rounded ? rounding_margin(robot) : Rational(0);
+    const Rational moved = model.epsilon + margin;
+    const Rational radius = outer ? Rational(robot.radius - moved) : Rational(robot.radius + moved);
+    if (radius <= 0) continue;  // shrunk away: no constraint in the outer set
+    const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
+    auto cached = shapes_.find(key);
+    if (cached == shapes_.end()) {
+      cached = shapes_.emplace(key, RobotShape{robot_shape_boundary(reflected_rotated(body_pieces(), identity_rotation()),
+                                                                    disc_polygon(radius, model.disc_vertices, model.disc), deadline),
+                                               std::nullopt})
+                   .first;
+    }
+    RobotShape& shape = cached->second;
+    if (rounded) {
+      if (!shape.rounded) shape.rounded.emplace(shape.exact, to_double(margin));
+      if (auto placed = shape.rounded->placed(rotation, robot.center)) {
+        append(*placed);
+        continue;
+      }
+    }
+    auto it = rotated_shape.find(radius);
+    if (it == rotated_shape.end()) {
+      std::vector<BoundarySegment> turned = shape.exact;
+      if (!identity) {
+        for (BoundarySegment& seg : turned) {
+          seg.source = turn(seg.source);
+          seg.target = turn(seg.target);
+        }
+      }
+      it = rotated_shape.emplace(radius, std::move(turned)).first;
+    }
+    append(translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN));
+  }
+  return out;
+}
+
+}  // namespace cagecheck::detail

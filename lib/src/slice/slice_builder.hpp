@@ -1,0 +1,75 @@
+// The boundary segments of one slice's C-obstacles, for a fixed exact rotation and a model of
+// the robots and obstacles (docs/theory.md, slices and arcs). Shared by `slice` and `verify`.
+#pragma once
+
+#include "slice/cover_arrangement.hpp"
+#include "geometry/rounded_shape.hpp"
+#include "slice/window_clip.hpp"
+
+#include <cagecheck/geometry/disc_polygon.hpp>
+#include <cagecheck/geometry/rotation.hpp>
+#include <cagecheck/scene/scene.hpp>
+
+#include <map>
+#include <optional>
+#include <tuple>
+#include <vector>
+
+namespace cagecheck::detail {
+
+/// How robots and obstacles are modelled in a slice that must hold for every orientation of an
+/// arc around the sample (docs/theory.md, "Over every orientation", Lemma: points move at most epsilon):
+/// - outer (Inscribed): robots of radius r - epsilon as inscribed polygons (dropped when
+///   r <= epsilon), obstacles eroded by epsilon: a free set containing F(theta);
+/// - inner (Circumscribed): robots of radius r + epsilon as circumscribed polygons, obstacles
+///   dilated by a circumscribed epsilon-polygon: a free set inside F(theta).
+/// epsilon = 0 gives the two bounds of the exact slice at the sample.
+/// An outer model may also clip its C-obstacles to a window about the start (window_clip.hpp):
+/// still a free set containing F(theta), with everything outside the window free.
+/// With `rounded_robots` and epsilon > 0, robot shapes are placed with floating-point vertices
+/// (rounded_shape.hpp) and their radius moved by rounding_margin() to make room for it: still a
+/// superset (outer) or subset (inner) of F(theta), not the exact slice at the sample.
+struct SliceModel {
+  DiscBound disc = DiscBound::Inscribed;
+  Rational epsilon{0};
+  int disc_vertices = 32;
+  std::optional<Window> window;  ///< outer (Inscribed) models only
+  bool rounded_robots = false;
+};
+
+class SliceBuilder {
+ public:
+  explicit SliceBuilder(const Scene& scene);
+
+  /// All C-obstacle boundary segments of the slice at `rotation` under `model`; `deadline` is
+  /// checked between robots and obstacles.
+  std::vector<BoundarySegment> segments(const ExactRotation& rotation, const SliceModel& model,
+                                        const Deadline& deadline = {}) const;
+
+  const std::vector<Ring>& body_triangles() const { return body_triangles_; }
+  const std::vector<std::vector<Ring>>& obstacle_triangles() const { return obstacle_triangles_; }
+  /// A rational upper bound on the object's radius about its reference point (rho, section 4).
+  const Rational& rho() const { return rho_; }
+  /// How far the rounded shape of `robot` may move (a power of two, so exact as a double): far
+  /// above the rounding error of placing its vertices, far below any geometry that decides a
+  /// verdict (2^-36 of its distance from the origin, in the scene's own units).
+  Rational rounding_margin(const Robot& robot) const;
+
+ private:
+  const Scene& scene_;
+  std::vector<Ring> body_triangles_;  // object in its body frame, reference at the origin
+  mutable std::optional<std::vector<Ring>> body_pieces_;  // merged convex pieces, for sums
+  const std::vector<Ring>& body_pieces() const;
+  std::vector<std::vector<Ring>> obstacle_triangles_;
+  Rational rho_;
+  // Robot shapes -A + P at theta = 0, by (radius, disc bound, corners). A shape at rotation R is
+  // R applied to it: R(-A + P) = -RA + RP, and RP is still inscribed (circumscribed) in the disc
+  // (CGAL-NOTES: "rotating a precomputed sum ... keeps an inscribed polygon inscribed").
+  struct RobotShape {
+    std::vector<BoundarySegment> exact;
+    std::optional<RoundedShape> rounded;  // built on first rounded placement
+  };
+  mutable std::map<std::tuple<Rational, int, int>, RobotShape> shapes_;
+};
+
+}  // namespace cagecheck::detail
