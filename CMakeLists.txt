@@ -39,6 +39,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(lib)
 if(CAGECHECK_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
@@ -50,3 +51,18 @@ if(CAGECHECK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `cpack -G DEB` in the build directory: one Debian package with the CLI, the library, its
+# headers, CMake package and pkg-config file (docs/library.md; tested by tests/package_test.sh).
+set(CPACK_PACKAGE_NAME cagecheck)
+set(CPACK_PACKAGE_VENDOR "cagecheck")
+set(CPACK_PACKAGE_CONTACT "cagecheck maintainers <cagecheck@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The run-time libraries from what the binaries link (dpkg-shlibdeps); what the library's users
+# compile against besides.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libcgal-dev (>= 5.5), libgmp-dev, libmpfr-dev, libyaml-cpp-dev, pkg-config")
+include(CPack)

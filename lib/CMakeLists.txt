@@ -7,10 +7,11 @@ add_library(cagecheck
   src/io/nearest_name.cpp
   src/geometry/rotation.cpp
   src/geometry/disc_polygon.cpp
-  src/geometry/penetration.cpp
+  src/scene/penetration.cpp
+  src/geometry/convex_overlap.cpp
   src/geometry/exact_bounds.cpp
   src/geometry/eroded_triangle.cpp
-  src/scene/scene_frame.cpp
+  src/closure/scene_frame.cpp
   src/scene/supported_range.cpp
   src/geometry/tiling_check.cpp
   src/closure/immobility.cpp
@@ -21,7 +22,7 @@ add_library(cagecheck
   src/geometry/convex_pieces.cpp
   src/slice/cover_arrangement.cpp
   src/slice/cobstacle.cpp
-  src/geometry/rounded_shape.cpp
+  src/slice/rounded_shape.cpp
   src/slice/slice_builder.cpp
   src/slice/window_clip.cpp
   src/slice/free_slice.cpp
@@ -55,21 +56,51 @@ add_library(cagecheck
 add_library(cagecheck::cagecheck ALIAS cagecheck)
 target_include_directories(cagecheck
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(cagecheck PUBLIC cxx_std_20)
-target_compile_definitions(cagecheck PRIVATE CGAL_USE_GMPXX=1 CGAL_HAS_NO_THREADS=1)
+# Public: the library's CGAL configuration must be every includer's, or a program that also
+# instantiates CGAL would see two different CGAL::Epeck (one definition rule).
+target_compile_definitions(cagecheck PUBLIC CGAL_USE_GMPXX=1 CGAL_HAS_NO_THREADS=1)
 target_compile_options(cagecheck PRIVATE -Wall -Wextra)
-find_library(CAGECHECK_GMPXX gmpxx REQUIRED)
-find_library(CAGECHECK_GMP gmp REQUIRED)
-find_library(CAGECHECK_MPFR mpfr REQUIRED)
+# GMP and MPFR through imported targets of their pkg-config files (Debian's libgmp-dev and
+# libmpfr-dev ship them); cagecheckConfig.cmake makes the same targets for the library's users.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(cagecheck_gmp REQUIRED IMPORTED_TARGET GLOBAL gmpxx gmp)
+pkg_check_modules(cagecheck_mpfr REQUIRED IMPORTED_TARGET GLOBAL mpfr)
+# The public headers use gmpxx (Rational is mpq_class); CGAL, MPFR and yaml-cpp are needed only
+# to link the static library; nlohmann_json is header-only and compiled in.
 target_link_libraries(cagecheck
-  PUBLIC ${CAGECHECK_GMPXX} ${CAGECHECK_GMP}
-  PRIVATE CGAL::CGAL ${CAGECHECK_MPFR} yaml-cpp nlohmann_json::nlohmann_json)
+  PUBLIC PkgConfig::cagecheck_gmp
+  PRIVATE CGAL::CGAL PkgConfig::cagecheck_mpfr yaml-cpp
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+set_target_properties(cagecheck PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME cagecheck)
 
 # The library's internals (lib/src/<room>/*.hpp, namespace cagecheck::detail) for its own tests
 # and benchmarks, never installed: they include "slice/cover_arrangement.hpp" and so on, and get
 # CGAL with the library's configuration (the same CGAL::Epeck on both sides: one definition rule).
 add_library(cagecheck_internal INTERFACE)
 target_include_directories(cagecheck_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(cagecheck_internal INTERFACE CGAL_USE_GMPXX=1 CGAL_HAS_NO_THREADS=1)
-target_link_libraries(cagecheck_internal INTERFACE cagecheck CGAL::CGAL ${CAGECHECK_MPFR})
+target_link_libraries(cagecheck_internal INTERFACE cagecheck CGAL::CGAL PkgConfig::cagecheck_mpfr)
+
+# Installed: the public headers, the static library, cagecheckConfig.cmake with its version file
+# (find_package(cagecheck 0.1 CONFIG) gives cagecheck::cagecheck), and cagecheck.pc
+# (docs/library.md).
+include(CMakePackageConfigHelpers)
+install(TARGETS cagecheck EXPORT cagecheckTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/cagecheck DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(cagecheck_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/cagecheck)
+install(EXPORT cagecheckTargets NAMESPACE cagecheck:: DESTINATION ${cagecheck_cmake_dir})
+configure_package_config_file(cagecheckConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/cagecheckConfig.cmake INSTALL_DESTINATION ${cagecheck_cmake_dir})
+# 0.x: a new minor version may change the interface, so only the same minor version satisfies.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cagecheckConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cagecheckConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/cagecheckConfigVersion.cmake
+        DESTINATION ${cagecheck_cmake_dir})
+file(RELATIVE_PATH cagecheck_pc_to_prefix /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" cagecheck_pc_to_prefix "${cagecheck_pc_to_prefix}")
+configure_file(cagecheck.pc.in ${CMAKE_CURRENT_BINARY_DIR}/cagecheck.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cagecheck.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

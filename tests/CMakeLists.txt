@@ -64,6 +64,18 @@ if(TARGET cagecheck_cli)
   add_test(NAME render_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
+  # The installed library and the Debian package, as their users meet them (docs/library.md).
+  # Not under the sanitizers: a user's program is not built with them.
+  if(NOT CAGECHECK_SANITIZE)
+    add_test(NAME install_and_consume
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR}/data)
+    add_test(NAME debian_package
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR}/data)
+    # Both install the build tree (install_manifest.txt is the build directory's).
+    set_tests_properties(install_and_consume debian_package PROPERTIES RESOURCE_LOCK build_tree_install)
+  endif()
   # Debian's own interpreter: its packages (python3-*) are not seen by another python3 that may
   # come first on PATH.
   find_program(CAGECHECK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

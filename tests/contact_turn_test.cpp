@@ -2,7 +2,7 @@
 // item 7): hand-checked contacts, and on random ones, every turn it accepts is clear at a
 // thousand sampled angles.
 #include "witness/contact_turn.hpp"
-#include "geometry/penetration.hpp"
+#include "geometry/convex_overlap.hpp"
 
 #include <cagecheck/geometry/rotation.hpp>
 

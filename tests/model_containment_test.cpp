@@ -12,7 +12,7 @@
 #include "slice/cover_arrangement.hpp"
 #include "geometry/eroded_triangle.hpp"
 #include "geometry/exact_bounds.hpp"
-#include "geometry/penetration.hpp"
+#include "scene/penetration.hpp"
 #include "geometry/ring_geometry.hpp"
 #include "slice/slice_builder.hpp"
 

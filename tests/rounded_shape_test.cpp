@@ -2,7 +2,7 @@
 // within the margin of its exact place, shapes whose features could touch when moved that far
 // are refused, and the slices built with them are still an outer superset and an inner subset of
 // the exact ones (the radius moves by the margin in the safe direction).
-#include "geometry/rounded_shape.hpp"
+#include "slice/rounded_shape.hpp"
 #include "slice/slice_builder.hpp"
 
 #include <cagecheck/io/scene_file.hpp>

@@ -4,7 +4,7 @@
 // once leaked the sweep's records, 230 MB on 400,000 segments); a build whose deadline comes one
 // look later completes with the result of a build without deadline.
 #include "slice/cover_arrangement.hpp"
-#include "closure/deadline.hpp"
+#include "slice/deadline.hpp"
 
 #include <CGAL/convex_hull_2.h>
 #include <catch2/catch.hpp>

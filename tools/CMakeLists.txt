@@ -5,6 +5,7 @@ target_compile_options(cagecheck_cli PRIVATE -Wall -Wextra)
 # --version says what project() says, nothing written twice.
 target_compile_definitions(cagecheck_cli PRIVATE CAGECHECK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cagecheck_cli PRIVATE cagecheck::cagecheck CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS cagecheck_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Arrangements allocate and free many small objects; jemalloc makes verify about 20% faster
 # (measured on the hexagon scenes, docs/benchmarks.md). The library itself does not depend on it.

@@ -15,7 +15,7 @@ case "$mode" in main | test) ;; *) echo "tools/setup.sh: mode is main or test, n
 
 build_dir=${CAGECHECK_BUILD_DIR:-build}
 packages=(
-  cmake make g++ ccache
+  cmake make g++ ccache pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libjemalloc-dev
 )
@@ -25,6 +25,7 @@ if [ "$mode" = test ]; then
     clang libclang-rt-14-dev          # the fuzzer (libFuzzer) of tools/fuzz.sh
     python3 chromium chromium-driver  # the picture tests and the browser test of `report`
     libompl-dev                       # the RRT-Connect baseline of tools/bench (docs/benchmarks.md)
+    dpkg-dev file                     # cpack -G DEB and its test (docs/library.md)
   )
 fi
 if ((list_only)); then

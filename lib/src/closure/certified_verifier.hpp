@@ -3,7 +3,7 @@
 // proofs, adaptive refinement. Internal; reached through cagecheck::verify.
 #pragma once
 
-#include "closure/deadline.hpp"
+#include "slice/deadline.hpp"
 
 #include <cagecheck/closure/verify.hpp>
 

@@ -81,7 +81,7 @@ double FloatModel::clearance(double angle) const {
 
 FloatModel float_model_of(const Scene& scene) {
   FloatModel m;
-  const PolygonWithHoles body = geom::body_frame(scene);
+  const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
   std::vector<Vec> outer;
   for (const Point2& p : body.outer) outer.push_back(to_vec(p));
   m.rings.push_back(outer);

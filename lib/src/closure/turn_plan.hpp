@@ -4,7 +4,7 @@
 // validator decides (docs/theory.md, "Over every orientation"). Doubles never decide a verdict here.
 #pragma once
 
-#include "closure/deadline.hpp"
+#include "slice/deadline.hpp"
 
 #include <cagecheck/scene/scene.hpp>
 

@@ -3,10 +3,10 @@
 
 #include "closure/certified_verifier.hpp"
 #include "closure/immobility.hpp"
-#include "geometry/penetration.hpp"
+#include "scene/penetration.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "closure/sampled_verifier.hpp"
-#include "scene/scene_frame.hpp"
+#include "closure/scene_frame.hpp"
 #include "slice/slice_builder.hpp"
 #include "scene/supported_range.hpp"
 #include "closure/turn_out_of_contact.hpp"

@@ -70,7 +70,7 @@ NeighbourPairTest::NeighbourPairTest(const Scene& scene, const DecentralOptions&
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = options;
-  m.body = geom::body_frame(scene);
+  m.body = geom::body_frame(scene.object, scene.reference);
   m.reference = scene.reference;
   const std::vector<Ring> convex = detail::merged_convex(detail::triangulate(m.body));
   std::vector<detail::BoundarySegment> segments;

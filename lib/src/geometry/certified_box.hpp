@@ -9,7 +9,7 @@
 
 #include "geometry/quick_double.hpp"
 
-#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/geometry/polygon.hpp>
 
 #include <algorithm>
 #include <cmath>

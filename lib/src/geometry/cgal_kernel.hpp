@@ -2,7 +2,7 @@
 // conversions between the library's Rational values and kernel numbers. Internal header.
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/geometry/polygon.hpp>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 

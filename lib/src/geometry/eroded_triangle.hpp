@@ -2,7 +2,7 @@
 // every set the outer model uses must lie inside the real obstacle.
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/geometry/polygon.hpp>
 
 #include <optional>
 

@@ -4,7 +4,7 @@
 // The test then decides exactly as before, only faster where the answer is clear.
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/geometry/polygon.hpp>
 
 #include <CGAL/Interval_nt.h>
 

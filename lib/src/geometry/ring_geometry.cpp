@@ -228,10 +228,10 @@ Ring oriented(const Ring& ring, bool ccw) {
   return Ring(ring.rbegin(), ring.rend());
 }
 
-PolygonWithHoles body_frame(const Scene& scene) {
-  PolygonWithHoles body = scene.object;
+PolygonWithHoles body_frame(const PolygonWithHoles& object, const Point2& reference) {
+  PolygonWithHoles body = object;
   auto shift = [&](Ring& ring) {
-    for (Point2& p : ring) p = Point2{p.x - scene.reference.x, p.y - scene.reference.y};
+    for (Point2& p : ring) p = Point2{p.x - reference.x, p.y - reference.y};
   };
   shift(body.outer);
   for (Ring& hole : body.holes) shift(hole);

@@ -3,7 +3,7 @@
 // arrangement code (docs/theory.md, "Over every orientation").
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/geometry/polygon.hpp>
 
 #include <functional>
 #include <optional>
@@ -63,8 +63,8 @@ std::optional<std::pair<int, int>> rings_touch(const Ring& a, const Ring& b);
 /// The ring reversed if needed so that it is counter-clockwise (ccw = true) or clockwise.
 Ring oriented(const Ring& ring, bool ccw);
 
-/// The scene's object in its body frame: every vertex minus the reference point.
-PolygonWithHoles body_frame(const Scene& scene);
+/// An object in its body frame: every vertex minus its reference point.
+PolygonWithHoles body_frame(const PolygonWithHoles& object, const Point2& reference);
 
 /// Area centroid of a polygon with holes (holes subtracted). Precondition: nonzero area.
 Point2 area_centroid(const PolygonWithHoles& polygon);

@@ -1,6 +1,6 @@
 #include "geometry/tiling_check.hpp"
 
-#include "geometry/penetration.hpp"
+#include "geometry/convex_overlap.hpp"
 #include "geometry/ring_geometry.hpp"
 
 #include <algorithm>

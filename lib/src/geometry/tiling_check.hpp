@@ -2,7 +2,7 @@
 // not have to trust the triangulation it is handed.
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/geometry/polygon.hpp>
 
 #include <string>
 #include <vector>

@@ -4,7 +4,6 @@
 #include <cagecheck/io/scene_file.hpp>
 
 #include "geometry/ring_geometry.hpp"
-#include "scene/scene_frame.hpp"
 #include "scene/supported_range.hpp"
 #include "io/json_syntax.hpp"
 #include "io/text_file.hpp"

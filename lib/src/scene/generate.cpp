@@ -2,7 +2,7 @@
 // rounded to 4 decimals and held exactly, and the exact penetration test vets the result.
 #include <cagecheck/scene/generate.hpp>
 
-#include "geometry/penetration.hpp"
+#include "scene/penetration.hpp"
 #include "geometry/ring_geometry.hpp"
 #include "geometry/convex_pieces.hpp"
 
@@ -261,7 +261,7 @@ Scene thin_scene(Stream& rng, Scene scene) {
 // Vet exactly: push anything the object overlaps outwards until nothing is overlapped (a robot
 // at the origin, in a hole, is halved instead).
 Scene vetted(Scene scene) {
-  const PolygonWithHoles body = geom::body_frame(scene);
+  const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
   const std::vector<Ring> body_triangles = detail::triangulate(body);
   for (int attempt = 0; attempt < 50; ++attempt) {
     std::vector<std::vector<Ring>> obstacle_triangles;

@@ -1,7 +1,5 @@
 #include "scene/supported_range.hpp"
 
-#include "scene/scene_frame.hpp"
-
 #include <cmath>
 #include <cstdio>
 
@@ -50,6 +48,15 @@ std::string approx(const Rational& v) {
 }
 
 }  // namespace
+
+Rational object_extent(const Scene& scene) {
+  Rational extent = 0;
+  for (const Point2& p : scene.object.outer) {
+    extent = std::max(
+        {extent, Rational(abs(p.x - scene.reference.x)), Rational(abs(p.y - scene.reference.y))});
+  }
+  return extent;
+}
 
 std::optional<std::string> magnitude_problem(const Rational& value) {
   const Rational a = abs(value);

@@ -12,6 +12,10 @@
 
 namespace cagecheck::detail {
 
+/// The object's extent about its reference point: the largest coordinate difference of an outer
+/// vertex from it (the unit of the supported range and of verify's own frame).
+Rational object_extent(const Scene& scene);
+
 /// Why a number is outside the supported magnitudes (nonzero ones within [1e-30, 1e30]).
 std::optional<std::string> magnitude_problem(const Rational& value);
 

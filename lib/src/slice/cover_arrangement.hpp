@@ -11,7 +11,7 @@
 
 #include "geometry/cgal_kernel.hpp"
 #include "geometry/convex_pieces.hpp"
-#include "closure/deadline.hpp"
+#include "slice/deadline.hpp"
 
 #include <memory>
 #include <optional>

@@ -3,7 +3,7 @@
 #include <cagecheck/slice/free_slice.hpp>
 
 #include "slice/free_slice_outer.hpp"
-#include "geometry/penetration.hpp"
+#include "scene/penetration.hpp"
 #include "slice/slice_builder.hpp"
 
 #include <chrono>

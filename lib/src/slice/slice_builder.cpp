@@ -10,7 +10,7 @@
 
 namespace cagecheck::detail {
 SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
-  const PolygonWithHoles body = geom::body_frame(scene);
+  const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
   body_triangles_ = triangulate(body);
   for (const Obstacle& o : scene.obstacles) obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
   Rational max_squared = 0;

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "slice/cover_arrangement.hpp"
-#include "geometry/rounded_shape.hpp"
+#include "slice/rounded_shape.hpp"
 #include "slice/window_clip.hpp"
 
 #include <cagecheck/geometry/disc_polygon.hpp>

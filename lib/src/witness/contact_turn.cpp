@@ -1,6 +1,6 @@
 #include "witness/contact_turn.hpp"
 
-#include "geometry/penetration.hpp"
+#include "geometry/convex_overlap.hpp"
 
 #include <array>
 

@@ -7,7 +7,7 @@
 #include "witness/contact_turn.hpp"
 #include "geometry/convex_pieces.hpp"
 #include "geometry/exact_bounds.hpp"
-#include "geometry/penetration.hpp"
+#include "geometry/convex_overlap.hpp"
 #include "geometry/ring_geometry.hpp"
 #include "geometry/tiling_check.hpp"
 
@@ -133,7 +133,7 @@ Rational angle_distance_upper(double phi, const Big& lo, const Big& hi) {
 struct WitnessValidator::Impl {
   Impl(const Scene& scene, const std::optional<Rational>& threshold)
       : scene_(scene), threshold_(threshold) {
-    const PolygonWithHoles body = geom::body_frame(scene);
+    const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
     body_ = detail::triangulate(body);
     problem_ = detail::tiling_problem(body, body_);
     if (!problem_.empty()) problem_ = "the object's triangulation is wrong: " + problem_;

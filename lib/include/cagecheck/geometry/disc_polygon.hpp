@@ -1,7 +1,7 @@
 // Rational polygons provably inside or outside a disc (docs/theory.md, slices and arcs).
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/geometry/polygon.hpp>
 
 namespace cagecheck {
 

@@ -2,7 +2,7 @@
 #pragma once
 
 #include <cagecheck/geometry/rational.hpp>
-#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/geometry/polygon.hpp>
 
 namespace cagecheck {
 

@@ -1,6 +1,7 @@
 // The scene model: object, disc robots, obstacles, threshold (docs/theory.md, "What the answers mean").
 #pragma once
 
+#include <cagecheck/geometry/polygon.hpp>
 #include <cagecheck/geometry/rational.hpp>
 
 #include <optional>
@@ -8,22 +9,6 @@
 #include <vector>
 
 namespace cagecheck {
-
-/// A point or vector in the plane, exact.
-struct Point2 {
-  Rational x;
-  Rational y;
-  friend bool operator==(const Point2&, const Point2&) = default;
-};
-
-/// A closed polygonal chain given by its vertices; the last vertex joins the first.
-using Ring = std::vector<Point2>;
-
-/// A polygon with holes. After loading, `outer` is counter-clockwise and every hole clockwise.
-struct PolygonWithHoles {
-  Ring outer;
-  std::vector<Ring> holes;
-};
 
 /// A disc-shaped robot, placed in the world. Its radius is positive.
 struct Robot {
@@ -34,6 +19,12 @@ struct Robot {
 /// A static polygonal obstacle (wall, furniture), counter-clockwise after loading.
 struct Obstacle {
   Ring vertices;
+};
+
+/// A body of the scene that the object overlaps at a pose (interiors overlap): what makes a
+/// pose invalid.
+struct Penetration {
+  std::string element;  ///< `robots[3]` or `obstacles[0]`
 };
 
 /// Everything a closure question needs, in world coordinates at the object's current pose.

@@ -20,11 +20,6 @@ struct SliceOptions {
   int max_disc_vertices = 512;  ///< refinement stops here (doubling from disc_vertices)
 };
 
-/// A body that the object overlaps at the slice's pose (interiors overlap).
-struct Penetration {
-  std::string element;  ///< `robots[3]` or `obstacles[0]`
-};
-
 /// The reference point's free component in one polygonal bound of the slice.
 struct FreeComponent {
   bool start_free = false;  ///< the reference point is in this bound's free set

@@ -1,18 +1,9 @@
-#include "scene/scene_frame.hpp"
+#include "closure/scene_frame.hpp"
 
 #include <cmath>
 #include <limits>
 
 namespace cagecheck::detail {
-
-Rational object_extent(const Scene& scene) {
-  Rational extent = 0;
-  for (const Point2& p : scene.object.outer) {
-    extent = std::max(
-        {extent, Rational(abs(p.x - scene.reference.x)), Rational(abs(p.y - scene.reference.y))});
-  }
-  return extent;
-}
 
 SceneFrame::SceneFrame(const Scene& scene) : origin_(scene.reference), unit_(object_extent(scene)) {
   if (unit_ <= 0) unit_ = 1;  // no valid scene: an object has area, so some vertex is off p0

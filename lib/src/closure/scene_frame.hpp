@@ -8,6 +8,8 @@
 #include <cagecheck/scene/scene.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
 
+#include "scene/supported_range.hpp"
+
 #include <optional>
 
 namespace cagecheck::detail {
@@ -36,8 +38,5 @@ class SceneFrame {
   Point2 origin_;
   Rational unit_;
 };
-
-/// The object's extent about its reference point, as SceneFrame uses it.
-Rational object_extent(const Scene& scene);
 
 }  // namespace cagecheck::detail

@@ -5,22 +5,10 @@
 
 #include <cagecheck/geometry/rotation.hpp>
 #include <cagecheck/scene/scene.hpp>
-#include <cagecheck/slice/free_slice.hpp>
 
 #include <vector>
 
 namespace cagecheck::detail {
-
-/// Interiors of two convex counter-clockwise polygons overlap (separating-axis test: they are
-/// disjoint iff the line of some edge weakly separates them).
-bool convex_interiors_overlap(const Ring& a, const Ring& b);
-
-/// Squared distance from a point to a closed triangle (0 inside).
-Rational squared_distance_to_triangle(const Point2& p, const Ring& triangle);
-
-/// The world placement p + R (t) of body-frame triangles.
-std::vector<Ring> placed(const std::vector<Ring>& body_triangles, const ExactRotation& rotation,
-                         const Point2& position);
 
 /// Robots and obstacles whose interiors the object overlaps with its reference point at
 /// `position` and orientation `rotation`. `body_triangles` tile the object in its body frame

@@ -1,4 +1,4 @@
-#include "geometry/rounded_shape.hpp"
+#include "slice/rounded_shape.hpp"
 
 #include "geometry/interval_filter.hpp"
 
