@@ -39,7 +39,10 @@ add_library(cagecheck
   src/closure/straight_slide.cpp
   src/sim/potential_fields.cpp
   src/sim/simulate.cpp
+  src/sim/trajectory_check.cpp
   src/io/trajectory_file.cpp
+  src/io/trajectory_report.cpp
+  src/io/crosscheck_report.cpp
   src/geometry/interval_filter.cpp
   src/scene/generate.cpp
   src/decentral/crosscheck.cpp

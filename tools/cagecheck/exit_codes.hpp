@@ -1,11 +1,16 @@
-// The exit codes of each command, for its --help (the table in docs/cli.md says the same).
+// The CLI's exit codes (docs/cli.md) and the lines each command's --help ends with.
 #pragma once
 
 #include <string>
 
 namespace cagecheck::cli {
 
-/// "Exit codes:" and one line per code that `command` can return (codes 2, 64 and 70 included).
+constexpr int kExitOk = 0;
+constexpr int kExitInvalidInput = 2;  ///< malformed or unreadable input, or an unwritable output
+constexpr int kExitUsage = 64;
+constexpr int kExitInternal = 70;
+
+/// The "Exit codes:" footer of `command`'s --help.
 std::string exit_codes_help(const std::string& command);
 
 }  // namespace cagecheck::cli

@@ -29,6 +29,14 @@ const char* verdict_name(Verdict verdict) {
   return "undecided";
 }
 
+std::optional<Verdict> verdict_from_name(const std::string& name) {
+  for (const Verdict v : {Verdict::Caged, Verdict::Escapes, Verdict::Invalid, Verdict::Undecided, Verdict::Immobilized,
+                          Verdict::ClosedAtSamples, Verdict::OpenAtSamples}) {
+    if (name == verdict_name(v)) return v;
+  }
+  return std::nullopt;
+}
+
 int verdict_exit_code(Verdict verdict) {
   switch (verdict) {
     case Verdict::Caged: return 0;

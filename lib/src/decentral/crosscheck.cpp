@@ -107,6 +107,24 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecor
   return {best, best_record};
 }
 
+std::string disagreement_kind(const CrosscheckRecord& r) {
+  return r.false_closure() ? "false-closure" : r.missed_closure() ? "missed-closure" : "";
+}
+
+std::optional<KeptDisagreement> keep_disagreement(std::size_t index, const Scene& scene, const CrosscheckRecord& r,
+                                                  const CrosscheckOptions& options, bool shrink) {
+  const std::string kind = disagreement_kind(r);
+  if (kind.empty()) return std::nullopt;
+  // Kept shrunk to the fewest robots and object vertices that still disagree.
+  ShrunkDisagreement shrunk = shrink ? shrink_disagreement(scene, r, options) : ShrunkDisagreement{scene, r};
+  shrunk.scene.expected_verdict = verdict_name(shrunk.record.exact.verdict);
+  char base[64];
+  std::snprintf(base, sizeof base, "%s-%05zu", kind.c_str(), index);
+  const std::string verdicts = std::string("decentralized test ") + (r.decentral_closed ? "closed" : "open") +
+                               ", exact verdict " + verdict_name(r.exact.verdict);
+  return KeptDisagreement{kind, base, verdicts, std::move(shrunk.scene), std::move(shrunk.record)};
+}
+
 void ConfusionMatrix::add(const CrosscheckRecord& r) { ++count[r.decentral_closed ? 0 : 1][static_cast<std::size_t>(column(r.exact.verdict))]; }
 
 long ConfusionMatrix::total() const {

@@ -112,6 +112,9 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options = {});
 /// "closed-at-samples", "open-at-samples".
 const char* verdict_name(Verdict verdict);
 
+/// The verdict of a name of verdict_name; empty for any other text.
+std::optional<Verdict> verdict_from_name(const std::string& name);
+
 /// The CLI exit code of a verdict.
 int verdict_exit_code(Verdict verdict);
 

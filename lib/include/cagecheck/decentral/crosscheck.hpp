@@ -5,13 +5,20 @@
 #include <cagecheck/closure/verify.hpp>
 
 #include <array>
+#include <optional>
 #include <string>
 
 namespace cagecheck {
 
 struct CrosscheckOptions {
   DecentralOptions decentral;
-  VerifyOptions verify;
+  /// verify's limits per scene: 20 s, not the 60 s of one verify, so that a study of thousands
+  /// of scenes ends in hours; the scenes it leaves undecided are counted as such.
+  VerifyOptions verify = [] {
+    VerifyOptions o;
+    o.time_limit = 20;
+    return o;
+  }();
 };
 
 /// Both answers for one scene.
@@ -46,6 +53,25 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptio
 /// The same, for a scene whose record (crosscheck_scene with the same options) is known.
 ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecord& record,
                                        const CrosscheckOptions& options, int max_checks = 200);
+
+/// "false-closure" or "missed-closure" for a disagreement, empty when the two answers agree.
+std::string disagreement_kind(const CrosscheckRecord& record);
+
+/// A disagreement as it is kept: shrunk (or not) with its answers, named by its kind and scene
+/// number, its expected verdict set to the exact one.
+struct KeptDisagreement {
+  std::string kind;       ///< disagreement_kind of the scene as found
+  std::string base_name;  ///< `false-closure-00042`
+  std::string verdicts;   ///< both answers of the scene as found, in words
+  Scene scene;            ///< the scene kept (shrunk unless asked not to)
+  CrosscheckRecord record;  ///< both answers for `scene`
+};
+
+/// The disagreement of scene number `index` (record from crosscheck_scene), shrunk when
+/// `shrink`; empty when it does not disagree.
+std::optional<KeptDisagreement> keep_disagreement(std::size_t index, const Scene& scene,
+                                                  const CrosscheckRecord& record,
+                                                  const CrosscheckOptions& options, bool shrink);
 
 /// Counts: rows decentralized closed / open, columns exact caged (and immobilized) / escapes /
 /// undecided (and invalid).

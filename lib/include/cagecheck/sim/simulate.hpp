@@ -63,7 +63,13 @@ struct SimOptions {
   int test_every = 10;          ///< the closure test runs, and a frame is recorded, every N steps
   double settle_speed = 0.02;   ///< approach ends (search starts) when every robot is this slow
   double goal_tolerance = 0.05;
-  VerifyOptions verify;         ///< for the exact closure test
+  /// For the exact closure test: 30 s, half of one verify's default, since the test runs every
+  /// test_every steps and a simulation holds many of them.
+  VerifyOptions verify = [] {
+    VerifyOptions o;
+    o.time_limit = 30;
+    return o;
+  }();
   DecentralOptions decentral;   ///< for the decentralized closure test
 };
 

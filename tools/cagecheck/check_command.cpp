@@ -1,0 +1,38 @@
+// `cagecheck check`: a scene file read and validated, with everything verify would refuse it for.
+#include "command.hpp"
+#include "exit_codes.hpp"
+
+#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/io/scene_file.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace cagecheck::cli {
+namespace {
+
+int run_check(const std::string& path) {
+  const Scene scene = load_scene_file(path);
+  // Everything verify would refuse the scene for, not only what the reader checks.
+  const std::vector<std::string> problems = invalid_scene_problems(scene);
+  if (!problems.empty()) {
+    for (const std::string& p : problems) std::cerr << "error: " << path << ": " << p << "\n";
+    return kExitInvalidInput;
+  }
+  std::cout << path << ": valid scene: object with " << scene.object.outer.size() << " vertices and "
+            << scene.object.holes.size() << " hole(s), " << scene.robots.size() << " robot(s), "
+            << scene.obstacles.size() << " obstacle(s), threshold "
+            << (scene.threshold ? to_string(*scene.threshold) : std::string("inf")) << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_check_command(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("check", "Read and validate a scene file");
+  cmd->add_option("scene", *path, "Scene file (YAML or JSON)")->required();
+  return {cmd, [path] { return run_check(*path); }};
+}
+
+}  // namespace cagecheck::cli

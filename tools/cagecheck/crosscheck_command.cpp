@@ -1,0 +1,136 @@
+// `cagecheck crosscheck`: the decentralized test against verify over many scenes, in worker
+// processes (docs/crosscheck.md). The policy (what a disagreement is, how it is kept, how scenes
+// are counted) is the library's; this file reads options, runs the batch and writes files.
+#include "batch.hpp"
+#include "command.hpp"
+#include "enum_options.hpp"
+#include "exit_codes.hpp"
+#include "output_file.hpp"
+
+#include <cagecheck/io/crosscheck_report.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/io/witness_file.hpp>
+#include <cagecheck/scene/generate.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace cagecheck::cli {
+namespace {
+
+struct CrosscheckArgs {
+  std::vector<std::string> scenes;
+  std::string generate;
+  std::uint64_t seed = 1;
+  std::uint64_t count = 100;
+  std::uint64_t first = 0;
+  int jobs = 0;
+  std::string save_dir;
+  std::string render_dir;
+  bool json = false;
+  bool shrink = true;
+  CrosscheckOptions options;
+};
+
+// Writes what was asked of a kept disagreement; returns where.
+KeptFiles write_kept(const KeptDisagreement& kept, const CrosscheckArgs& args) {
+  KeptFiles files;
+  if (!args.save_dir.empty()) {
+    const std::filesystem::path dir(args.save_dir);
+    files.scene = (dir / (kept.base_name + ".yaml")).string();
+    write_file_atomically(files.scene, disagreement_scene_file(kept));
+    if (kept.record.exact.witness) {
+      write_file_atomically((dir / (kept.base_name + ".witness.json")).string(),
+                            witness_json(*kept.record.exact.witness));
+    }
+  }
+  if (!args.render_dir.empty()) {
+    files.picture = (std::filesystem::path(args.render_dir) / (kept.base_name + ".svg")).string();
+    write_file_atomically(files.picture, disagreement_picture(kept));
+  }
+  return files;
+}
+
+// One scene, in a worker process: its line of the report.
+std::string check_one(std::size_t k, const CrosscheckArgs& args) {
+  // Generated scene numbers start at --first, so that a long run can be split into chunks
+  // (across machines or sittings) whose union is exactly the run of the whole range.
+  const std::size_t i = args.generate.empty() ? k : static_cast<std::size_t>(args.first) + k;
+  try {
+    const auto& families = generator_families();
+    const std::string family = args.generate == "all" ? families[i % families.size()] : args.generate;
+    const Scene scene =
+        args.generate.empty() ? load_scene_file(args.scenes[i]) : generate_scene(family, args.seed, i);
+    const CrosscheckRecord r = crosscheck_scene(scene, args.options);
+    const std::string name = args.generate.empty() ? args.scenes[i] : r.name;
+    const bool keep = !args.save_dir.empty() || !args.render_dir.empty();
+    const std::optional<KeptDisagreement> kept =
+        keep ? keep_disagreement(i, scene, r, args.options, args.shrink) : std::nullopt;
+    const KeptFiles files = kept ? write_kept(*kept, args) : KeptFiles{};
+    return crosscheck_line_json(i, name, r, kept ? &*kept : nullptr, files);
+  } catch (const std::exception& e) {
+    return crosscheck_error_line_json(i, e.what());
+  }
+}
+
+int run_crosscheck(CrosscheckArgs args) {
+  if (args.scenes.empty() == args.generate.empty()) {
+    std::cerr << "cagecheck crosscheck: give scene files or --generate FAMILY, not both\n";
+    return kExitUsage;
+  }
+  if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+  if (!args.save_dir.empty()) make_output_directory(args.save_dir);
+  if (!args.render_dir.empty()) make_output_directory(args.render_dir);
+  const std::size_t count = args.generate.empty() ? args.scenes.size() : static_cast<std::size_t>(args.count);
+  CrosscheckTally tally;
+  const std::size_t done = run_batch(
+      count, args.jobs, [&](std::size_t k) { return check_one(k, args); },
+      [&](std::size_t, const std::string& line) {
+        if (args.json) std::cout << line << "\n" << std::flush;
+        const std::optional<std::string> error = tally.add_line(line);
+        if (error && !args.json) std::cerr << "error: " << *error << "\n";
+      });
+  if (args.json) {
+    std::cout << tally.summary_json(count, args.generate.empty() ? 0 : args.first, done);
+  } else {
+    std::cout << tally.text();
+  }
+  if (done < count) std::cerr << "interrupted: " << done << " of " << count << " scenes finished\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_crosscheck_command(CLI::App& app) {
+  auto args = std::make_shared<CrosscheckArgs>();
+  CLI::App* cmd = app.add_subcommand("crosscheck", "The decentralized test against verify, over many scenes");
+  std::vector<std::string> family_names = generator_families();
+  family_names.push_back("all");
+  cmd->add_option("scenes", args->scenes, "Scene files");
+  cmd->add_option("--generate", args->generate, "Generate scenes of this family instead (or all)")
+      ->check(CLI::IsMember(family_names));
+  cmd->add_option("--seed", args->seed, "Seed for --generate")->capture_default_str();
+  cmd->add_option("--count", args->count, "Number of scenes for --generate")->capture_default_str();
+  cmd->add_option("--first", args->first, "Number of the first generated scene (to split a run)")
+      ->capture_default_str();
+  cmd->add_option("--jobs", args->jobs, "Worker processes (default: all cores)");
+  cmd->add_option("--save-disagreements", args->save_dir, "Write every disagreement here as a scene file");
+  cmd->add_option("--render", args->render_dir, "Draw every disagreement here as an SVG picture");
+  cmd->add_flag("--json", args->json, "JSON lines: one per scene, then a summary");
+  cmd->add_flag("!--no-shrink", args->shrink, "Save disagreements as found, not shrunk");
+  add_variant_option(cmd, args->options.decentral.variant, "Decentralized variant: sampled or min-width");
+  cmd->add_option("--dtheta", args->options.decentral.dtheta_degrees, "Decentralized sample spacing (degrees)")
+      ->capture_default_str();
+  cmd->add_option("--time-limit", args->options.verify.time_limit, "verify's time limit per scene (seconds)")
+      ->capture_default_str();
+  cmd->add_option("--max-arcs", args->options.verify.max_arcs,
+                  "verify's arc limit per scene (a limit that does not depend on the machine's speed)")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 4194304));
+  return {cmd, [args] { return run_crosscheck(*args); }};
+}
+
+}  // namespace cagecheck::cli

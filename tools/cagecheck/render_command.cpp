@@ -1,0 +1,81 @@
+// `cagecheck render`: the world beside the slice at one orientation, as one SVG
+// (docs/rendering.md); a scene file, or a frame of a trajectory.
+#include "command.hpp"
+#include "exit_codes.hpp"
+#include "output_file.hpp"
+
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/io/trajectory_file.hpp>
+#include <cagecheck/render/render_svg.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+namespace cagecheck::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scene;
+  int frame = -1;  ///< >= 0: `scene` is a trajectory file, draw this frame
+  std::string theta = "0";
+  double angle_tolerance = 1e-9;
+  PictureOptions options;
+  std::string output;
+};
+
+int run_render(const RenderArgs& args) {
+  const ParsedNumber theta = parse_exact_number(args.theta);
+  if (!theta.value) {
+    std::cerr << "cagecheck render: --theta: " << theta.problem << "\n";
+    return kExitUsage;
+  }
+  check_output_file(args.output);
+  Scene scene;
+  if (args.frame >= 0) {
+    const Trajectory t = load_trajectory_file(args.scene);
+    if (static_cast<std::size_t>(args.frame) >= t.frames.size()) {
+      std::cerr << "cagecheck render: --frame " << args.frame << ": " << args.scene << " has " << t.frames.size()
+                << " frames\n";
+      return kExitUsage;
+    }
+    scene = t.frames[static_cast<std::size_t>(args.frame)].scene;
+  } else {
+    scene = load_scene_file(args.scene);
+  }
+  // The picture's rotation is exact (the slice drawn is the exact one at that rotation); the
+  // requested angle is only an aim, as for `slice`.
+  const double radians = std::remainder(to_double(*theta.value), 360.0) * M_PI / 180.0;
+  const ExactRotation rotation =
+      *theta.value == 0 ? identity_rotation() : rotation_near(radians, args.angle_tolerance);
+  write_file_atomically(args.output, render_svg(scene, rotation, args.options));
+  std::cerr << "wrote " << args.output << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("render", "Draw the world beside the slice at one orientation as SVG (docs/rendering.md)");
+  cmd->add_option("scene", args->scene, "Scene file (YAML or JSON), or a trajectory with --frame")->required();
+  cmd->add_option("--frame", args->frame, "Draw this frame of a trajectory file (from simulate)")
+      ->check(CLI::Range(0, 100000000));
+  cmd->add_option("--theta", args->theta, "Orientation in degrees relative to the file's pose (exact text)")
+      ->capture_default_str();
+  cmd->add_option("--angle-tolerance", args->angle_tolerance,
+                  "Largest distance in radians between the requested and the exact rotation")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-15, 0.1));
+  cmd->add_option("--disc-vertices", args->options.disc_vertices, "Corners of the robots' inscribed polygons")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 4096));
+  cmd->add_option("--size", args->options.panel_pixels, "Width of each panel in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(100.0, 4000.0));
+  cmd->add_option("-o,--output", args->output, "The SVG file to write")->required();
+  return {cmd, [args] { return run_render(*args); }};
+}
+
+}  // namespace cagecheck::cli

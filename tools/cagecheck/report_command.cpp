@@ -1,0 +1,72 @@
+// `cagecheck report`: verify, the decentralized test, and one self-contained HTML page of both
+// (docs/rendering.md).
+#include "command.hpp"
+#include "enum_options.hpp"
+#include "exit_codes.hpp"
+#include "output_file.hpp"
+
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/render/html_report.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace cagecheck::cli {
+namespace {
+
+struct ReportArgs {
+  std::string scene;
+  VerifyOptions verify;
+  DecentralOptions decentral;
+  HtmlReportOptions options;
+  std::string output;
+};
+
+int run_report(ReportArgs args) {
+  check_output_file(args.output);
+  const Scene scene = load_scene_file(args.scene);
+  const VerifyReport verdict = cagecheck::verify(scene, args.verify);
+  const DecentralReport decentral = decentralized_test(scene, args.decentral);
+  if (args.options.scene_label.empty()) {
+    args.options.scene_label = std::filesystem::path(args.scene).filename().string();
+    if (!scene.name.empty()) args.options.scene_label = scene.name + " (" + args.options.scene_label + ")";
+  }
+  try {
+    write_file_atomically(args.output, html_report(scene, verdict, decentral, args.options));
+  } catch (const OutputError&) {
+    std::cerr << "verdict " << verdict_name(verdict.verdict) << " (the page was not written)\n";
+    throw;
+  }
+  std::cerr << "wrote " << args.output << " (verdict " << verdict_name(verdict.verdict) << ")\n";
+  return verdict_exit_code(verdict.verdict);
+}
+
+}  // namespace
+
+Command add_report_command(CLI::App& app) {
+  auto args = std::make_shared<ReportArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "report", "Verify, run the decentralized test, and write one self-contained HTML page (docs/rendering.md)");
+  cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
+  cmd->add_option("--max-slices", args->options.max_slices, "Slider positions at most (arcs are subsampled)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 2000));
+  cmd->add_option("--disc-vertices", args->options.disc_vertices, "Corners of the robots' inscribed polygons")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 4096));
+  cmd->add_option("--max-arcs", args->verify.max_arcs, "verify: refinement stops at this many arcs")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1 << 22));
+  cmd->add_option("--time-limit", args->verify.time_limit, "verify: seconds before answering undecided")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  add_variant_option(cmd, args->decentral.variant, "Decentralized variant: sampled or min-width");
+  cmd->add_option("--dtheta", args->decentral.dtheta_degrees, "Decentralized sample spacing (degrees)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 90.0));
+  cmd->add_option("-o,--output", args->output, "The HTML file to write")->required();
+  return {cmd, [args] { return run_report(*args); }};
+}
+
+}  // namespace cagecheck::cli
