@@ -27,6 +27,13 @@ add_library(cagecheck
   src/slice/window_clip.cpp
   src/slice/free_slice.cpp
   src/closure/escape_path.cpp
+  src/closure/arc_partition.cpp
+  src/closure/arc_slices.cpp
+  src/closure/arc_graph.cpp
+  src/closure/inner_start.cpp
+  src/closure/cage_bounds.cpp
+  src/closure/witness_building.cpp
+  src/closure/escape_shortcuts.cpp
   src/closure/certified_verifier.cpp
   src/closure/sampled_verifier.cpp
   src/closure/verify.cpp

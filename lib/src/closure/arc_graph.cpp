@@ -1,0 +1,116 @@
+#include "closure/arc_graph.hpp"
+
+#include <optional>
+
+namespace cagecheck::detail {
+
+std::set<std::size_t> ArcSearch::arcs() const {
+  std::set<std::size_t> out;
+  for (const ArcNode& n : nodes) {
+    if (n.arc != 0) out.insert(n.arc);
+  }
+  return out;
+}
+
+// Points shared by components of two neighbouring slices (one sweep of both boundaries).
+const std::vector<ArcLink>& ArcGraph::links(std::size_t a, std::size_t b, ArcModel model) {
+  const auto key = std::make_tuple(a, b, model);
+  if (auto it = links_.find(key); it != links_.end()) return it->second;
+  const ArcSlice& sa = slices_.slice(a, model);
+  const ArcSlice& sb = slices_.slice(b, model);
+  deadline_.check();
+  const CoverArrangement both(sa.boundary, sb.boundary, deadline_);
+  std::vector<ArcLink> out;
+  std::map<std::size_t, std::optional<std::size_t>> map_a, map_b;
+  std::set<std::pair<std::size_t, std::size_t>> seen;
+  for (const SharedPoint& sp : both.shared_points()) {
+    auto ca = map_a.find(sp.component0);
+    if (ca == map_a.end()) ca = map_a.emplace(sp.component0, sa.arrangement.component_at(sp.point)).first;
+    auto cb = map_b.find(sp.component1);
+    if (cb == map_b.end()) cb = map_b.emplace(sp.component1, sb.arrangement.component_at(sp.point)).first;
+    if (!ca->second || !cb->second) continue;
+    if (seen.insert({*ca->second, *cb->second}).second) out.push_back(ArcLink{*ca->second, *cb->second, sp.point});
+  }
+  return links_.emplace(key, std::move(out)).first->second;
+}
+
+ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, bool stop_at_escape) {
+  ArcSearch s;
+  s.model = model;
+  std::map<std::pair<std::size_t, std::size_t>, long> id;
+  auto visit = [&](std::size_t arc, std::size_t component, long parent, const KPoint& via) {
+    if (id.count({arc, component})) return;
+    id[{arc, component}] = static_cast<long>(s.nodes.size());
+    s.nodes.push_back(ArcNode{arc, component});
+    s.parent.push_back(parent);
+    s.via.push_back(via);
+    if (s.escaping_node < 0 && slices_.slice(arc, model).escaping[component]) {
+      s.escaping_node = static_cast<long>(s.nodes.size()) - 1;
+    }
+  };
+  if (const auto c = slices_.slice(0, model).arrangement.component_at(start)) {
+    visit(0, *c, -1, start);
+  } else if (model != ArcModel::Inner) {
+    // An isolated free start (a grasp at theta = 0): any motion starts by turning, inside the
+    // arcs that hold theta = 0.
+    for (std::size_t arc : {partition_.order().front(), partition_.order().back()}) {
+      if (const auto c2 = slices_.slice(arc, model).arrangement.component_at(start)) visit(arc, *c2, -1, start);
+    }
+  }
+  s.start_found = !s.nodes.empty();
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    if (stop_at_escape && s.escaping_node >= 0) break;
+    const ArcNode n = s.nodes[i];
+    for (std::size_t other : partition_.neighbours(n.arc)) {
+      const bool forward = n.arc < other;
+      const auto& ls = forward ? links(n.arc, other, model) : links(other, n.arc, model);
+      for (const ArcLink& l : ls) {
+        const std::size_t mine = forward ? l.from_component : l.to_component;
+        const std::size_t theirs = forward ? l.to_component : l.from_component;
+        if (mine == n.component) visit(other, theirs, static_cast<long>(i), l.point);
+      }
+    }
+  }
+  return s;
+}
+
+void ArcGraph::forget(const std::set<std::size_t>& arcs) {
+  for (auto it = links_.begin(); it != links_.end();) {
+    if (arcs.count(std::get<0>(it->first)) || arcs.count(std::get<1>(it->first))) {
+      it = links_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+std::set<std::size_t> ArcGraph::arcs_to_split(const ArcSearch& outer) {
+  std::set<std::size_t> out;
+  for (const ArcNode& n : outer.nodes) {
+    if (!slices_.slice(n.arc, ArcModel::Outer).escaping[n.component]) continue;
+    const std::vector<std::size_t> around = n.arc == 0 ? partition_.neighbours(0) : std::vector<std::size_t>{n.arc};
+    for (std::size_t r : around) {
+      out.insert(r);
+      for (std::size_t m : partition_.neighbours(r)) {
+        if (m != 0) out.insert(m);
+      }
+    }
+  }
+  out.erase(0);
+  return out;
+}
+
+std::set<std::size_t> ArcGraph::escaping_arcs(const ArcSearch& outer) {
+  std::set<std::size_t> out;
+  for (const ArcNode& n : outer.nodes) {
+    if (!slices_.slice(n.arc, ArcModel::Outer).escaping[n.component]) continue;
+    if (n.arc != 0) {
+      out.insert(n.arc);
+    } else {
+      for (std::size_t m : partition_.neighbours(0)) out.insert(m);
+    }
+  }
+  return out;
+}
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,72 @@
+// The graph of free components across neighbouring arcs, one per model (docs/theory.md, "The
+// graph, and the two proofs"): nodes are the components of every arc's slice, joined when two of
+// neighbouring arcs share a point. The outer graph proves cages, the inner graph escapes.
+#pragma once
+
+#include "closure/arc_slices.hpp"
+
+#include <map>
+#include <set>
+#include <tuple>
+#include <vector>
+
+namespace cagecheck::detail {
+
+/// A point shared by a component of arc `a` and one of arc `b` (a < b).
+struct ArcLink {
+  std::size_t from_component;
+  std::size_t to_component;
+  KPoint point;
+};
+
+/// A component of an arc's slice.
+struct ArcNode {
+  std::size_t arc;
+  std::size_t component;
+};
+
+/// A breadth-first search of one model's graph from the start's component.
+struct ArcSearch {
+  ArcModel model = ArcModel::Outer;
+  std::vector<ArcNode> nodes;
+  std::vector<long> parent;
+  std::vector<KPoint> via;  ///< the point shared with the parent (the start: the start point)
+  long escaping_node = -1;  ///< the first node found that is unbounded or reaches the threshold
+  bool start_found = false;
+
+  /// The arcs (not the start slice) of the nodes reached.
+  std::set<std::size_t> arcs() const;
+};
+
+class ArcGraph {
+ public:
+  ArcGraph(const ArcPartition& partition, ArcSlices& slices, const Deadline& deadline)
+      : partition_(partition), slices_(slices), deadline_(deadline) {}
+
+  /// The search of `model`'s graph from `start` (for the outer and window models, an isolated
+  /// free start at theta = 0 is looked for in the two arcs that hold theta = 0). Stops at the
+  /// first escaping node when `stop_at_escape`.
+  ArcSearch search(ArcModel model, const KPoint& start, bool stop_at_escape);
+
+  /// Forgets the links that name an arc of `arcs` (split, gone).
+  void forget(const std::set<std::size_t>& arcs);
+  /// Forgets every link (the disc polygons changed).
+  void clear() { links_.clear(); }
+
+  /// Where neither proof holds, the arcs that matter: those whose reached outer components
+  /// escape, with their neighbours (a passage to them may be what the inner graph lacks).
+  std::set<std::size_t> arcs_to_split(const ArcSearch& outer);
+  /// The arcs where the outer graph's start component escapes (the start slice stands for its
+  /// neighbours): where a motion may exist that no proof has settled.
+  std::set<std::size_t> escaping_arcs(const ArcSearch& outer);
+
+ private:
+  const std::vector<ArcLink>& links(std::size_t a, std::size_t b, ArcModel model);
+
+  const ArcPartition& partition_;
+  ArcSlices& slices_;
+  const Deadline& deadline_;
+  std::map<std::tuple<std::size_t, std::size_t, ArcModel>, std::vector<ArcLink>> links_;
+};
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,104 @@
+#include "closure/arc_partition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cagecheck::detail {
+
+const double kTwoPiUp = std::nextafter(2 * M_PI, std::numeric_limits<double>::infinity());
+
+namespace {
+// Slack added to delta so that the validator's own, tighter computation from the same angles
+// never exceeds the planner's epsilon.
+constexpr double kAngleSlack = 1e-12;
+}  // namespace
+
+ArcPartition::ArcPartition(const Rational& rho, int initial_arcs)
+    : rho_(rho), initial_arcs_(std::max(4, initial_arcs)) {
+  arcs_.emplace_back();  // the start slice: theta = 0 exactly, epsilon = 0
+}
+
+void ArcPartition::cover_circle() {
+  const int n = initial_arcs_;
+  for (int k = 0; k < n; ++k) add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n, 0);
+  index_positions();
+}
+
+// A new arc: its sample is the exact rotation with the smallest denominator within 1/64 of its
+// width from the middle (so inside it, and delta stays near half the width), and epsilon >= rho *
+// delta bounds how far any body point moves between the sample and any angle of the arc
+// (docs/theory.md, "Over every orientation", Lemma). Epsilon is taken from a bound on delta
+// common to the level, (1/2 + 1/64) of its nominal width with slack, so that all arcs of a level
+// model their robots with the same radii; the arc's own delta is checked against it and used
+// instead if larger.
+std::size_t ArcPartition::add_arc(double lo, double hi, int level) {
+  Arc a;
+  a.lo = lo;
+  a.hi = hi;
+  a.level = level;
+  const double width = hi - lo;
+  a.sample = rotation_near(lo + 0.5 * width, std::clamp(width / 64, 1e-15, 0.1));
+  const double nominal = kTwoPiUp / initial_arcs_ / std::ldexp(1.0, level);
+  const double level_delta = (0.5 + 1.0 / 64) * nominal * (1 + 1e-9) + kAngleSlack;
+  double delta = std::max(hi - a.sample.angle_lower, a.sample.angle_upper - lo);
+  delta = std::nextafter(delta + kAngleSlack, std::numeric_limits<double>::infinity());
+  a.epsilon = rho_ * Rational(std::max(delta, level_delta));
+  arcs_.push_back(std::move(a));
+  order_.push_back(arcs_.size() - 1);
+  std::sort(order_.begin(), order_.end(), [&](std::size_t x, std::size_t y) { return arcs_[x].lo < arcs_[y].lo; });
+  return arcs_.size() - 1;
+}
+
+void ArcPartition::split(const std::set<std::size_t>& ids) {
+  for (std::size_t id : ids) {
+    const double lo = arcs_[id].lo;
+    const double hi = arcs_[id].hi;
+    const int level = arcs_[id].level + 1;
+    order_.erase(std::find(order_.begin(), order_.end(), id));
+    const double mid = lo + 0.5 * (hi - lo);
+    add_arc(lo, mid, level);
+    add_arc(mid, hi, level);
+  }
+  index_positions();
+}
+
+void ArcPartition::index_positions() {
+  position_.clear();
+  for (std::size_t i = 0; i < order_.size(); ++i) position_[order_[i]] = i;
+}
+
+std::vector<std::size_t> ArcPartition::neighbours(std::size_t id) const {
+  const std::size_t n = order_.size();
+  if (id == 0) return {order_.front(), order_.back()};
+  const std::size_t p = position_.at(id);
+  std::vector<std::size_t> out{order_[(p + n - 1) % n], order_[(p + 1) % n]};
+  if (p == 0 || p + 1 == n) out.push_back(0);
+  return out;
+}
+
+std::vector<ArcSpan> ArcPartition::spans(const std::set<std::size_t>& reached,
+                                         const std::set<std::size_t>& unresolved) const {
+  std::vector<ArcSpan> out;
+  out.reserve(order_.size());
+  for (std::size_t id : order_) {
+    const Arc& a = arcs_[id];
+    out.push_back(ArcSpan{a.lo, a.hi, a.sample, reached.count(id) > 0, unresolved.count(id) > 0});
+  }
+  return out;
+}
+
+void ArcPartition::report_finest(VerifyReport& report) const {
+  double width = std::numeric_limits<double>::infinity();
+  Rational eps = 0;
+  for (std::size_t id : order_) {
+    if (arcs_[id].hi - arcs_[id].lo < width) {
+      width = arcs_[id].hi - arcs_[id].lo;
+      eps = arcs_[id].epsilon;
+    }
+  }
+  report.finest_arc = width;
+  report.finest_epsilon = to_double(eps);
+}
+
+}  // namespace cagecheck::detail

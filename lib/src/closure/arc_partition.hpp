@@ -1,0 +1,65 @@
+// The arcs that cover the circle of orientations (docs/theory.md, "Over every orientation"):
+// each with its exact sample rotation and the epsilon that bounds how far any body point moves
+// between the sample and any angle of the arc (the Lemma), kept in angular order with the start
+// slice (theta = 0 exactly, epsilon 0) as arc 0 beside them.
+#pragma once
+
+#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/geometry/rotation.hpp>
+
+#include <deque>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace cagecheck::detail {
+
+/// An upper bound of 2 pi: arcs cover [0, kTwoPiUp], which covers the circle.
+extern const double kTwoPiUp;
+
+/// An arc [lo, hi] with its exact sample, or the start slice (lo = hi = 0, epsilon 0).
+struct Arc {
+  double lo = 0;
+  double hi = 0;
+  int level = 0;  ///< arcs of one level share their width and epsilon, hence their robot shapes
+  ExactRotation sample;
+  Rational epsilon{0};
+};
+
+/// Arc ids are stable: an arc split is replaced by two new ids; id 0 is the start slice.
+class ArcPartition {
+ public:
+  /// `rho`: a rational upper bound of the object's radius about its reference point (with the
+  /// planner's slack); `initial_arcs` sets the width of level 0.
+  ArcPartition(const Rational& rho, int initial_arcs);
+
+  /// The first partition: `initial_arcs` arcs of level 0.
+  void cover_circle();
+  /// Halves each arc of `arcs` (their ids are retired; their halves get new ids).
+  void split(const std::set<std::size_t>& arcs);
+
+  const Arc& arc(std::size_t id) const { return arcs_[id]; }
+  /// The current arcs (without the start slice), by angle.
+  const std::vector<std::size_t>& order() const { return order_; }
+  std::size_t size() const { return order_.size(); }
+  /// The arcs beside `id`: its two neighbours, and the start slice for the first and last arcs
+  /// (the start slice's neighbours are the first and last arcs).
+  std::vector<std::size_t> neighbours(std::size_t id) const;
+
+  /// Every current arc as the report shows it.
+  std::vector<ArcSpan> spans(const std::set<std::size_t>& reached, const std::set<std::size_t>& unresolved = {}) const;
+  /// The finest arc's width and epsilon, into the report.
+  void report_finest(VerifyReport& report) const;
+
+ private:
+  std::size_t add_arc(double lo, double hi, int level);
+  void index_positions();
+
+  Rational rho_;
+  int initial_arcs_;
+  std::deque<Arc> arcs_;
+  std::vector<std::size_t> order_;
+  std::map<std::size_t, std::size_t> position_;
+};
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,83 @@
+#include "closure/arc_slices.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace cagecheck::detail {
+
+ArcSlices::ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition,
+                     const KPoint& start, const std::optional<FT>& threshold_squared, Deadline& deadline,
+                     int disc_vertices)
+    : builder_(builder), partition_(partition), start_(start), threshold_squared_(threshold_squared),
+      deadline_(deadline), disc_vertices_(disc_vertices) {
+  for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
+}
+
+const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
+  if (arc >= stored_.size()) stored_.resize(arc + 1);
+  Stored& s = stored_[arc];
+  if (s.disc_vertices != disc_vertices_) {
+    for (auto& one : s.slice) free_slice(one);
+    s.disc_vertices = disc_vertices_;
+  }
+  std::unique_ptr<ArcSlice>& kept = s.slice[static_cast<std::size_t>(model)];
+  if (!kept) {
+    deadline_.check();
+    // Robots placed with rounded vertices (rounded_shape.hpp): the exact placement's lazy
+    // vertices cost a third of a cage proof, and an arc's sets need only contain (outer) or
+    // lie in (inner) F(theta).
+    const Arc& a = partition_.arc(arc);
+    SliceModel m{model == ArcModel::Inner ? DiscBound::Circumscribed : DiscBound::Inscribed, a.epsilon,
+                 corners_for(a.epsilon, model), {}, true};
+    if (model == ArcModel::Window) m.window = window_;
+    auto data = std::make_unique<ArcSlice>(builder_.segments(a.sample, m, deadline_), deadline_);
+    data->boundary = data->arrangement.union_boundary();
+    data->components = data->arrangement.components(start_);
+    for (const ComponentSummary& c : data->components) {
+      data->escaping.push_back(c.unbounded || (threshold_squared_ && c.farthest_squared > *threshold_squared_));
+    }
+    alive_cells_ += cells(*data);
+    kept = std::move(data);
+    deadline_.set_reserve(alive_cells_ * teardown_seconds_per_cell_, teardown_seconds_per_cell_);
+  }
+  return *kept;
+}
+
+void ArcSlices::release(std::size_t arc) {
+  if (arc >= stored_.size()) return;
+  for (auto& s : stored_[arc].slice) free_slice(s);
+}
+
+double ArcSlices::cells(const ArcSlice& s) {
+  return static_cast<double>(s.arrangement.vertices() + s.arrangement.edges() + s.arrangement.faces());
+}
+
+// Frees a slice, measuring how long freeing takes per arrangement cell (for the reserve).
+void ArcSlices::free_slice(std::unique_ptr<ArcSlice>& s) {
+  if (!s) return;
+  const double n = cells(*s);
+  const auto t0 = std::chrono::steady_clock::now();
+  s.reset();
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  alive_cells_ -= n;
+  if (n > 10000) teardown_seconds_per_cell_ = std::max(0.5 * teardown_seconds_per_cell_, 1.5 * spent / n);
+  deadline_.set_reserve(alive_cells_ * teardown_seconds_per_cell_, teardown_seconds_per_cell_);
+}
+
+// Disc polygon corners for an arc: an inscribed (circumscribed) polygon of any size keeps the
+// outer (inner) set a superset (subset), so the count only sets how tight the models are. An
+// arc already gives away epsilon; corners beyond what keeps the polygon's own error
+// r (1 - cos(pi / m)) below epsilon / 8 for the largest modelled radius only add segments. A
+// power of two from 8 up to the current refinement's count (robot shapes are cached by it).
+int ArcSlices::corners_for(const Rational& epsilon, ArcModel model) const {
+  if (epsilon <= 0) return disc_vertices_;
+  const double e = to_double(epsilon);
+  const double r = model == ArcModel::Inner ? max_radius_ + e : max_radius_ - e;
+  if (r <= 0) return disc_vertices_;  // every robot shrunk away: nothing to draw
+  int m = 8;
+  while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;
+  return std::min(m, disc_vertices_);
+}
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,78 @@
+// The slices of every arc under the verifier's three models (docs/theory.md, "Over every
+// orientation" and "Cage window"), built on first use and kept until their arc is split or the
+// disc polygons are refined; the deadline keeps room for freeing what is kept.
+#pragma once
+
+#include "closure/arc_partition.hpp"
+#include "slice/cover_arrangement.hpp"
+#include "slice/deadline.hpp"
+#include "slice/slice_builder.hpp"
+#include "slice/window_clip.hpp"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace cagecheck::detail {
+
+/// Outer: robots shrunk by the arc's epsilon (inscribed polygons), obstacles eroded: a superset
+/// of the free set at every angle of the arc. Inner: robots grown (circumscribed), obstacles
+/// dilated: a subset. Window: the outer model with C-obstacles clipped to a box about the start.
+enum class ArcModel { Outer, Inner, Window };
+
+/// One slice under one model, with its components' summaries measured from the start.
+struct ArcSlice {
+  ArcSlice(const std::vector<BoundarySegment>& segments, const Deadline& deadline) : arrangement(segments, deadline) {}
+  CoverArrangement arrangement;
+  std::vector<BoundarySegment> boundary;
+  std::vector<ComponentSummary> components;
+  /// Per component: unbounded, or a point farther than the threshold from the start.
+  std::vector<char> escaping;
+};
+
+class ArcSlices {
+ public:
+  ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition, const KPoint& start,
+            const std::optional<FT>& threshold_squared, Deadline& deadline, int disc_vertices);
+
+  /// Arc `arc`'s slice under `model`, built if needed.
+  const ArcSlice& slice(std::size_t arc, ArcModel model);
+  /// Frees every slice of `arc` (an arc split is gone).
+  void release(std::size_t arc);
+
+  int disc_vertices() const { return disc_vertices_; }
+  /// Doubles the disc polygons' corners; every slice is rebuilt on its next use.
+  void double_disc_vertices() { disc_vertices_ *= 2; }
+  /// The largest robot radius (for the disc polygons' error).
+  double max_radius() const { return max_radius_; }
+  /// The box of the Window model (set before its first slice).
+  void set_window(const std::optional<Window>& window) { window_ = window; }
+
+ private:
+  static constexpr std::size_t kModels = 3;
+  struct Stored {
+    int disc_vertices = 0;
+    std::array<std::unique_ptr<ArcSlice>, kModels> slice;
+  };
+  int corners_for(const Rational& epsilon, ArcModel model) const;
+  void free_slice(std::unique_ptr<ArcSlice>& s);
+  static double cells(const ArcSlice& s);
+
+  const SliceBuilder& builder_;
+  const ArcPartition& partition_;
+  KPoint start_;
+  std::optional<FT> threshold_squared_;
+  Deadline& deadline_;
+  int disc_vertices_;
+  double max_radius_ = 0;
+  std::optional<Window> window_;
+  std::vector<Stored> stored_;
+  // Freeing the kept arrangements after a stop takes time too (a third of a second for 200,000
+  // vertices): the deadline keeps room for it, from their size and the rate measured whenever
+  // slices are freed during refinement.
+  double alive_cells_ = 0;
+  double teardown_seconds_per_cell_ = kFirstSecondsPerCell;
+};
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,22 @@
+// What a cage proof reports (docs/theory.md, "The graph, and the two proofs", "Closure" and
+// "Cage window"): the orientations the outer graph reaches (a full turn or [min, max]), the
+// displacement bounded above by the farthest vertex of the components reached and below by the
+// start slice's inner component; and the box of the windowed outer model.
+#pragma once
+
+#include "closure/arc_graph.hpp"
+
+#include <optional>
+
+namespace cagecheck::detail {
+
+/// The cage window's box: about the start, wider than the start's free component at theta = 0
+/// reaches (its inner bound) by a factor, and by rho / 4 for what turning may add; empty when
+/// that component is unbounded or missing. `half_width` receives the box's half-width.
+std::optional<Window> cage_window(ArcSlices& slices, const KPoint& start, const Rational& rho, double& half_width);
+
+/// `report` made the cage that the search `outer` (no escaping node) proves.
+VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, ArcSlices& slices,
+                         const KPoint& start, double window_half_width, VerifyReport report);
+
+}  // namespace cagecheck::detail

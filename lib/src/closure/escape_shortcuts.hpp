@@ -1,0 +1,46 @@
+// The escapes tried before any arc graph (docs/theory.md, "Straight slides" and "Turn, then
+// slide"): plans made in floating point, each candidate a witness that the validator checks
+// exactly. They decide nothing on their own; they only find easy escapes sooner.
+#pragma once
+
+#include "closure/witness_building.hpp"
+#include "closure/turn_plan.hpp"
+
+#include <functional>
+#include <optional>
+
+namespace cagecheck::detail {
+
+class EscapeShortcuts {
+ public:
+  /// `reach`: escape_reach of the scene; `straight_slides`: VerifyOptions::straight_slides.
+  EscapeShortcuts(const Scene& scene, const SliceBuilder& builder, LazyWitnessValidator& validator,
+                  const Deadline& deadline, const Rational& reach, const std::optional<FT>& threshold_squared,
+                  bool straight_slides);
+
+  /// The object slides straight out at its start orientation (one translation leg to beyond
+  /// the escape reach). For cages this costs the plan and a few translation tests.
+  std::optional<EscapeWitness> straight_slide();
+
+  /// The object turns in place at its start to one planned orientation, then slides straight
+  /// out or out through the exact slice there (inner model, `disc_vertices` corners). The
+  /// slice step is skipped when `start_slice_decides()` (the start slice's inner component
+  /// already escapes, or holds no start), asked only when the slides found nothing.
+  std::optional<EscapeWitness> turn_then_slide(int disc_vertices, const std::function<bool()>& start_slice_decides);
+
+ private:
+  std::optional<EscapeWitness> slid_out(const EscapeWitness& prefix);
+  std::optional<EscapeWitness> out_through_slice(EscapeWitness turned, int disc_vertices);
+  EscapeWitness turn_in_place(const TurnPlan& plan) const;
+
+  const Scene& scene_;
+  const SliceBuilder& builder_;
+  LazyWitnessValidator& validator_;
+  const Deadline& deadline_;
+  Rational reach_;
+  std::optional<FT> threshold_squared_;
+  bool straight_slides_;
+  KPoint start_;
+};
+
+}  // namespace cagecheck::detail
