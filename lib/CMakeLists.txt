@@ -64,6 +64,20 @@ add_library(cagecheck
   src/render/html_report.cpp
 )
 add_library(cagecheck::cagecheck ALIAS cagecheck)
+
+# The report page's style sheet and script live in files of their own; they are compiled in as
+# raw string literals (render/report_assets.hpp), and the build reconfigures when they change.
+file(READ src/render/report_page.css CAGECHECK_REPORT_STYLE)
+file(READ src/render/report_page.js CAGECHECK_REPORT_SCRIPT)
+foreach(asset IN ITEMS CAGECHECK_REPORT_STYLE CAGECHECK_REPORT_SCRIPT)
+  if(${asset} MATCHES "\\)cagecheck_asset\"" OR ${asset} MATCHES "@")
+    message(FATAL_ERROR "${asset}: a report asset may not hold ')cagecheck_asset\"' or '@'")
+  endif()
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             src/render/report_page.css src/render/report_page.js)
+configure_file(src/render/report_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.cpp @ONLY)
+target_sources(cagecheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.cpp)
 target_include_directories(cagecheck
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

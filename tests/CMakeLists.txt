@@ -82,6 +82,8 @@ if(TARGET cagecheck_cli)
   if(NOT CAGECHECK_PYTHON)
     find_program(CAGECHECK_PYTHON python3 REQUIRED)
   endif()
+  # Every function of lib/ and tools/cagecheck/ under 80 lines (docs/architecture.md).
+  add_test(NAME function_lengths COMMAND ${CAGECHECK_PYTHON} ${PROJECT_SOURCE_DIR}/tools/function_lengths.py)
   # Every command output quoted in README.md and docs/ is what the current build prints.
   add_test(NAME doc_quotes
            COMMAND ${CAGECHECK_PYTHON} ${PROJECT_SOURCE_DIR}/tools/doc_quotes.py --check

@@ -26,6 +26,7 @@ if [ "$mode" = test ]; then
     python3 chromium chromium-driver  # the picture tests and the browser test of `report`
     libompl-dev                       # the RRT-Connect baseline of tools/bench (docs/benchmarks.md)
     dpkg-dev file                     # cpack -G DEB and its test (docs/library.md)
+    universal-ctags clang-format      # the function-length and formatting checks (docs/architecture.md)
   )
 fi
 if ((list_only)); then

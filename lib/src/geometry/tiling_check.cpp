@@ -36,35 +36,17 @@ bool properly_cross(const Point2& a, const Point2& b, const Point2& c, const Poi
          geom::orientation(c, d, a) * geom::orientation(c, d, b) < 0;
 }
 
-}  // namespace
-
-std::string tiling_problem(const PolygonWithHoles& polygon, const std::vector<Ring>& triangles) {
-  std::vector<const Ring*> rings{&polygon.outer};
-  for (const Ring& h : polygon.holes) rings.push_back(&h);
-  std::set<Key> corners;
-  std::vector<Point2> vertices;
-  Rational polygon_twice_area = 0;
-  for (const Ring* r : rings) {
-    for (const Point2& p : *r) {
-      corners.insert({p.x, p.y});
-      vertices.push_back(p);
-    }
-    polygon_twice_area += geom::twice_signed_area(geom::oriented(*r, r == &polygon.outer));
-  }
-  std::vector<std::pair<Point2, Point2>> edges;
-  for (const Ring* r : rings) {
-    for (std::size_t i = 0; i < r->size(); ++i) edges.emplace_back((*r)[i], (*r)[(i + 1) % r->size()]);
-  }
-
-  Rational sum = 0;
-  std::vector<Box> boxes;
+// Each triangle on its own: three corners, counter-clockwise with positive area, corners at
+// polygon vertices, centroid inside. Adds twice its area to `twice_area` and its box to `boxes`.
+std::string triangle_problem(const PolygonWithHoles& polygon, const std::set<Key>& corners,
+                             const std::vector<Ring>& triangles, Rational& twice_area, std::vector<Box>& boxes) {
   for (std::size_t k = 0; k < triangles.size(); ++k) {
     const Ring& t = triangles[k];
     const std::string which = "triangle " + std::to_string(k);
     if (t.size() != 3) return which + " does not have 3 corners";
     const Rational a = geom::twice_signed_area(t);
     if (a <= 0) return which + " is not counter-clockwise with positive area";
-    sum += a;
+    twice_area += a;
     for (const Point2& p : t) {
       if (!corners.count({p.x, p.y})) return which + " has a corner that is not a polygon vertex";
     }
@@ -72,9 +54,11 @@ std::string tiling_problem(const PolygonWithHoles& polygon, const std::vector<Ri
     if (geom::side_of_polygon(centroid, polygon) != geom::Side::Inside) return which + " lies outside the polygon";
     boxes.push_back(box_of(t));
   }
-  if (sum != polygon_twice_area) return "the triangles' areas do not add up to the polygon's";
+  return {};
+}
 
-  // Pairwise tests, restricted to overlapping bounding boxes by sorting on x.
+// Pairwise tests, restricted to overlapping bounding boxes by sorting on x.
+std::string overlap_problem(const std::vector<Ring>& triangles, const std::vector<Box>& boxes) {
   std::vector<std::size_t> order(triangles.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t u, std::size_t v) { return boxes[u].x_min < boxes[v].x_min; });
@@ -87,11 +71,18 @@ std::string tiling_problem(const PolygonWithHoles& polygon, const std::vector<Ri
       }
     }
   }
-  // Polygon vertices and edges against triangles (the triangle then lies inside the polygon:
-  // its interior meets no boundary, and its centroid is inside). Vertices and edges are sorted
-  // on x so that each triangle meets only those in its x-range.
+  return {};
+}
+
+using Edge = std::pair<Point2, Point2>;
+
+// Polygon vertices and edges against triangles (the triangle then lies inside the polygon: its
+// interior meets no boundary, and its centroid is inside). Vertices and edges are sorted on x so
+// that each triangle meets only those in its x-range.
+std::string boundary_problem(const std::vector<Ring>& triangles, const std::vector<Box>& boxes,
+                             std::vector<Point2> vertices, std::vector<Edge> edges) {
   std::sort(vertices.begin(), vertices.end(), [](const Point2& u, const Point2& v) { return u.x < v.x; });
-  std::sort(edges.begin(), edges.end(), [](const auto& u, const auto& v) {
+  std::sort(edges.begin(), edges.end(), [](const Edge& u, const Edge& v) {
     return std::min(u.first.x, u.second.x) < std::min(v.first.x, v.second.x);
   });
   Rational widest = 0;
@@ -107,9 +98,8 @@ std::string tiling_problem(const PolygonWithHoles& polygon, const std::vector<Ri
       if (geom::side_of_ring(*v, t) != geom::Side::Outside) return "triangle " + std::to_string(k) + " contains a polygon vertex";
     }
     const Rational from = b.x_min - widest;
-    auto e = std::lower_bound(edges.begin(), edges.end(), from, [](const auto& u, const Rational& x) {
-      return std::min(u.first.x, u.second.x) < x;
-    });
+    auto e = std::lower_bound(edges.begin(), edges.end(), from,
+                              [](const Edge& u, const Rational& x) { return std::min(u.first.x, u.second.x) < x; });
     for (; e != edges.end() && std::min(e->first.x, e->second.x) <= b.x_max; ++e) {
       if (std::max(e->first.x, e->second.x) < b.x_min) continue;
       for (int i = 0; i < 3; ++i) {
@@ -118,6 +108,31 @@ std::string tiling_problem(const PolygonWithHoles& polygon, const std::vector<Ri
     }
   }
   return {};
+}
+
+}  // namespace
+
+std::string tiling_problem(const PolygonWithHoles& polygon, const std::vector<Ring>& triangles) {
+  std::vector<const Ring*> rings{&polygon.outer};
+  for (const Ring& h : polygon.holes) rings.push_back(&h);
+  std::set<Key> corners;
+  std::vector<Point2> vertices;
+  std::vector<Edge> edges;
+  Rational polygon_twice_area = 0;
+  for (const Ring* r : rings) {
+    for (const Point2& p : *r) {
+      corners.insert({p.x, p.y});
+      vertices.push_back(p);
+    }
+    for (std::size_t i = 0; i < r->size(); ++i) edges.emplace_back((*r)[i], (*r)[(i + 1) % r->size()]);
+    polygon_twice_area += geom::twice_signed_area(geom::oriented(*r, r == &polygon.outer));
+  }
+  Rational sum = 0;
+  std::vector<Box> boxes;
+  if (std::string p = triangle_problem(polygon, corners, triangles, sum, boxes); !p.empty()) return p;
+  if (sum != polygon_twice_area) return "the triangles' areas do not add up to the polygon's";
+  if (std::string p = overlap_problem(triangles, boxes); !p.empty()) return p;
+  return boundary_problem(triangles, boxes, std::move(vertices), std::move(edges));
 }
 
 }  // namespace cagecheck::detail

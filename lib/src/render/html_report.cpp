@@ -4,6 +4,7 @@
 #include <cagecheck/render/html_report.hpp>
 
 #include "render/picture_panels.hpp"
+#include "render/report_assets.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -221,215 +222,85 @@ std::string strip_chart(const DecentralReport& d) {
   return out + "\n</svg>\n";
 }
 
-const char* kStyle = R"(
-body { font-family: sans-serif; margin: 16px; color: #222; }
-h1 { font-size: 20px; margin: 0 0 8px 0; }
-.verdict { font-size: 22px; font-weight: bold; padding: 4px 10px; display: inline-block; border-radius: 4px; }
-.verdict.caged, .verdict.immobilized { background: #cdeccd; }
-.verdict.escapes { background: #f6c9c9; }
-.verdict.undecided, .verdict.invalid { background: #f4ecb0; }
-table.facts { border-collapse: collapse; margin: 8px 0; }
-table.facts th { text-align: left; padding: 2px 12px 2px 0; font-weight: normal; color: #555; }
-.views { display: flex; gap: 12px; flex-wrap: wrap; }
-.views figure { margin: 0; max-width: 460px; }
-.views figcaption { font-size: 12px; color: #444; }
-.controls { margin: 8px 0; }
-#theta-slider { width: 600px; }
-#slice-label, #slice-summary, #witness-label { font-size: 13px; }
-)";
 
-// The page's behaviour: the slider shows one slice and turns the object; Play animates the
-// witness by interpolating its poses (linear in position and angle, as the validator checks).
-const char* kScript = R"(
-(function () {
-  const data = JSON.parse(document.getElementById('report-data').textContent);
-  const slider = document.getElementById('theta-slider');
-  const label = document.getElementById('slice-label');
-  const summary = document.getElementById('slice-summary');
-  const slicesSvg = document.getElementById('slices');
-  const object = document.getElementById('object');
-  const w = data.world;
-  function px(x, y) { return [w.left + (x - w.xmin) * w.scale, w.top + (w.ymax - y) * w.scale]; }
-  function place(x, y, theta) {
-    const r = px(w.ref[0], w.ref[1]);
-    const p = px(x, y);
-    object.setAttribute('transform', 'translate(' + (p[0] - r[0]) + ' ' + (p[1] - r[1]) + ') rotate(' +
-      (-theta * 180 / Math.PI) + ' ' + r[0] + ' ' + r[1] + ')');
-  }
-  // One slice view at a time: `id` shown, `shown` recorded on the panel (the tests read it).
-  function display(id, shown, text, what) {
-    for (const g of slicesSvg.querySelectorAll('g.slice-view')) g.style.display = 'none';
-    document.getElementById(id).style.display = '';
-    slicesSvg.setAttribute('data-shown', shown);
-    label.textContent = text;
-    summary.textContent = what;
-  }
-  function show(k) {
-    const stop = data.stops[k];
-    display('slice-' + k, String(k), '\u03b8 = ' + stop.degrees.toFixed(3) + '\u00b0: ' + stop.label, stop.summary);
-    place(w.ref[0], w.ref[1], stop.theta);
-  }
-  slider.addEventListener('input', function () { stopAnimation(); show(Number(slider.value)); });
-  let playing = false, started = 0, offset = 0, frame = 0;
-  const poses = data.witness || [];
-  const timeSlider = document.getElementById('witness-time');
-  const playButton = document.getElementById('play');
-  const witnessLabel = document.getElementById('witness-label');
-  // Leg durations in proportion to the distance travelled by the object's farthest point.
-  const legs = [];
-  let total = 0;
-  for (let i = 0; i + 1 < poses.length; ++i) {
-    const a = poses[i], b = poses[i + 1];
-    const len = Math.hypot(b[0] - a[0], b[1] - a[1]) + w.rho * Math.abs(b[2] - a[2]) + 1e-12;
-    legs.push(len);
-    total += len;
-  }
-  function poseAt(s) {
-    let t = s * total;
-    for (let i = 0; i < legs.length; ++i) {
-      if (t <= legs[i] || i + 1 === legs.length) {
-        const u = Math.min(1, Math.max(0, t / legs[i]));
-        const a = poses[i], b = poses[i + 1];
-        return [a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2]), i];
-      }
-      t -= legs[i];
-    }
-    return poses[0].concat([0]);
-  }
-  const witnessSlices = data.witness_slices || [];
-  function followSlice(theta) {
-    if (!witnessSlices.length) return;
-    let best = 0, gap = Infinity;
-    for (let k = 0; k < witnessSlices.length; ++k) {
-      const d = Math.abs(witnessSlices[k].theta - theta);
-      if (d < gap) { gap = d; best = k; }
-    }
-    display('witness-slice-' + best, 'w' + best, '\u03b8 = ' + (witnessSlices[best].theta * 180 / Math.PI).toFixed(3) +
-      '\u00b0: the slice at the witness\'s orientation nearest its current one', witnessSlices[best].summary);
-  }
-  function showPose(s) {
-    const p = poseAt(s);
-    place(p[0], p[1], p[2]);
-    followSlice(p[2]);
-    witnessLabel.textContent = 'leg ' + (p[3] + 1) + ' of ' + legs.length + ', \u03b8 = ' +
-      (p[2] * 180 / Math.PI).toFixed(2) + '\u00b0';
-    if (timeSlider) timeSlider.value = String(Math.round(s * 1000));
-  }
-  function tick(now) {
-    if (!playing) return;
-    const s = Math.min(1, offset + (now - started) / data.animation_ms);
-    showPose(s);
-    if (s >= 1) { playing = false; playButton.textContent = 'Play'; offset = 0; return; }
-    frame = requestAnimationFrame(tick);
-  }
-  function stopAnimation() {
-    if (!playButton || !playing) return;
-    playing = false;
-    cancelAnimationFrame(frame);
-    playButton.textContent = 'Play';
-    offset = Number(timeSlider.value) / 1000;
-  }
-  if (playButton && poses.length > 1) {
-    playButton.addEventListener('click', function () {
-      if (playing) { stopAnimation(); return; }
-      playing = true;
-      playButton.textContent = 'Pause';
-      if (offset >= 1) offset = 0;
-      started = performance.now();
-      frame = requestAnimationFrame(tick);
-    });
-    timeSlider.addEventListener('input', function () {
-      stopAnimation();
-      offset = Number(timeSlider.value) / 1000;
-      showPose(offset);
-    });
-  }
-  show(Number(slider.value));
-})();
-)";
-
-}  // namespace
-
-std::string html_report(const Scene& scene, const VerifyReport& v, const DecentralReport& d,
-                        const HtmlReportOptions& options) {
-  const std::vector<SliderStop> stops = slider_stops(v, options.max_slices);
-  std::vector<SliceDrawing> slices;
-  slices.reserve(stops.size());
-  for (const SliderStop& s : stops)
-    slices.push_back(draw_slice(scene, s.rotation, options.disc_vertices));
-  const EscapeWitness* witness = v.verdict == Verdict::Escapes && v.witness ? &*v.witness : nullptr;
-  // The slice panel follows the witness animation: slices at the witness's own (exact) pose
-  // rotations, distinct ones, at most kWitnessSlices of them evenly chosen; the animation shows
-  // the one nearest the current angle.
+// The slice panel follows the witness animation: slices at the witness's own (exact) pose
+// rotations, distinct ones, at most kWitnessSlices of them evenly chosen; the animation shows
+// the one nearest the current angle.
+std::vector<std::size_t> witness_slice_poses(const EscapeWitness* witness) {
   constexpr std::size_t kWitnessSlices = 24;
-  std::vector<std::size_t> witness_poses;
-  if (witness) {
-    std::vector<std::size_t> distinct;
-    for (std::size_t i = 0; i < witness->poses.size(); ++i) {
-      if (distinct.empty() || witness->poses[i].theta != witness->poses[distinct.back()].theta) distinct.push_back(i);
-    }
-    const std::size_t count = std::min(distinct.size(), kWitnessSlices);
-    for (std::size_t k = 0; k < count; ++k) witness_poses.push_back(distinct[k * distinct.size() / count]);
+  std::vector<std::size_t> out;
+  if (!witness) return out;
+  std::vector<std::size_t> distinct;
+  for (std::size_t i = 0; i < witness->poses.size(); ++i) {
+    if (distinct.empty() || witness->poses[i].theta != witness->poses[distinct.back()].theta) distinct.push_back(i);
   }
-  std::vector<SliceDrawing> witness_slices;
-  for (std::size_t i : witness_poses) {
-    witness_slices.push_back(draw_slice(scene, witness->poses[i].rotation, options.disc_vertices));
-  }
-  std::vector<const SliceDrawing*> all;
-  for (const SliceDrawing& s : slices) all.push_back(&s);
-  for (const SliceDrawing& s : witness_slices) all.push_back(&s);
+  const std::size_t count = std::min(distinct.size(), kWitnessSlices);
+  for (std::size_t k = 0; k < count; ++k) out.push_back(distinct[k * distinct.size() / count]);
+  return out;
+}
 
-  const WorldGeometry world = world_geometry(scene);
-  const SvgPanel world_panel(world_box(world, witness), kMargin, kMargin, kSide);
-  bool threshold_shown = false;
-  const SvgPanel slice_panel(slice_box(all, scene, threshold_shown), kMargin, kMargin, kSide);
+std::string svg_open(const std::string& attributes) {
   const double panel_size = kSide + 2 * kMargin;
-  const std::string svg_open = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                               svg_number(panel_size) + "\" height=\"" + svg_number(panel_size) +
-                               "\" font-family=\"sans-serif\"";
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(panel_size) + "\" height=\"" +
+         svg_number(panel_size) + "\" font-family=\"sans-serif\" " + attributes + ">\n";
+}
 
-  std::string world_svg = svg_open + " id=\"world\">\n<defs>" + world_panel.clip_definition("world-clip") +
-                          "</defs>\n<g clip-path=\"url(#world-clip)\">\n" +
-                          orientation_limits_svg(world_panel, world, v) + world_fixed_svg(world_panel, world);
-  if (witness) world_svg += witness_path_svg(world_panel, *witness);
-  world_svg += object_svg(world_panel, world, "", "object");
-  world_svg += displacement_svg(world_panel, world, v);
-  world_svg += "</g>\n" + world_panel.frame() + world_panel.scale_bar() + "</svg>\n";
+std::string world_view(const SvgPanel& panel, const WorldGeometry& world, const VerifyReport& v,
+                       const EscapeWitness* witness) {
+  std::string svg = svg_open("id=\"world\"") + "<defs>" + panel.clip_definition("world-clip") +
+                    "</defs>\n<g clip-path=\"url(#world-clip)\">\n" + orientation_limits_svg(panel, world, v) +
+                    world_fixed_svg(panel, world);
+  if (witness) svg += witness_path_svg(panel, *witness);
+  svg += object_svg(panel, world, "", "object");
+  svg += displacement_svg(panel, world, v);
+  return svg + "</g>\n" + panel.frame() + panel.scale_bar() + "</svg>\n";
+}
 
-  std::string slices_svg = svg_open + " id=\"slices\" data-shown=\"0\">\n<defs>" +
-                           slice_panel.clip_definition("slice-clip") + "</defs>\n";
-  json stop_data = json::array();
+// The slice panel: one view per slice (the slider's, then the witness's), hidden but the first,
+// its start-component inset clipped on its own; with what the script shows beside each.
+struct SliceViews {
+  std::string svg;
+  json stops = json::array();
+  json witness_stops = json::array();
+};
+
+SliceViews slice_views(const SvgPanel& panel, const Scene& scene, bool threshold_shown,
+                       const std::vector<SliderStop>& stops, const std::vector<SliceDrawing>& slices,
+                       const EscapeWitness* witness, const std::vector<std::size_t>& witness_poses,
+                       const std::vector<SliceDrawing>& witness_slices) {
   const double inset = kSide / 3;
-  const auto inset_of = [&](const SliceDrawing& drawing, const std::string& clip) {
-    return start_inset_svg(slice_panel, drawing, scene, threshold_shown, kMargin + kSide - inset - 6, kMargin + 6, inset,
-                           clip);
-  };
-  // One view per slice, hidden but the first; its start-component inset clipped on its own.
-  const auto slice_view = [&](const std::string& classes, const std::string& id, bool hidden,
-                              const SliceDrawing& drawing, const std::string& inset_clip) {
+  const auto view = [&](const std::string& classes, const std::string& id, bool hidden, const SliceDrawing& drawing,
+                        const std::string& inset_clip) {
     return "<g class=\"" + classes + "\" id=\"" + id + "\"" + (hidden ? " style=\"display:none\"" : "") + ">\n" +
-           slice_svg(slice_panel, drawing, scene, threshold_shown, "slice-clip") + inset_of(drawing, inset_clip) +
+           slice_svg(panel, drawing, scene, threshold_shown, "slice-clip") +
+           start_inset_svg(panel, drawing, scene, threshold_shown, kMargin + kSide - inset - 6, kMargin + 6, inset,
+                           inset_clip) +
            "</g>\n";
   };
+  SliceViews out;
+  out.svg = svg_open("id=\"slices\" data-shown=\"0\"") + "<defs>" + panel.clip_definition("slice-clip") + "</defs>\n";
   for (std::size_t k = 0; k < slices.size(); ++k) {
-    slices_svg += slice_view("slice-view", "slice-" + std::to_string(k), k != 0, slices[k],
-                             "inset-clip-" + std::to_string(k));
+    out.svg += view("slice-view", "slice-" + std::to_string(k), k != 0, slices[k], "inset-clip-" + std::to_string(k));
     const double theta = stops[k].rotation.angle_estimate();
-    stop_data.push_back({{"theta", theta},
+    out.stops.push_back({{"theta", theta},
                          {"degrees", theta * 180 / M_PI},
                          {"label", stops[k].label},
                          {"summary", slice_summary(slices[k])}});
   }
-  json witness_stop_data = json::array();
   for (std::size_t k = 0; k < witness_slices.size(); ++k) {
-    slices_svg += slice_view("slice-view witness-slice", "witness-slice-" + std::to_string(k), true, witness_slices[k],
-                             "inset-clip-w" + std::to_string(k));
+    out.svg += view("slice-view witness-slice", "witness-slice-" + std::to_string(k), true, witness_slices[k],
+                    "inset-clip-w" + std::to_string(k));
     const double theta = witness->poses[witness_poses[k]].theta;
-    witness_stop_data.push_back({{"theta", theta}, {"summary", slice_summary(witness_slices[k])}});
+    out.witness_stops.push_back({{"theta", theta}, {"summary", slice_summary(witness_slices[k])}});
   }
-  slices_svg += slice_panel.frame() + slice_panel.scale_bar() + "</svg>\n";
+  out.svg += panel.frame() + panel.scale_bar() + "</svg>\n";
+  return out;
+}
 
-  json data{{"stops", stop_data},
+// What the script reads: the slider's stops, the world panel's mapping, the witness.
+json page_data(const SliceViews& views, const SvgPanel& world_panel, const WorldGeometry& world,
+               const EscapeWitness* witness) {
+  json data{{"stops", views.stops},
             {"animation_ms", 6000},
             {"world",
              {{"left", kMargin},
@@ -441,51 +312,45 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
               {"rho", world.rho}}}};
   if (witness) {
     json poses = json::array();
-    for (const WitnessPose& p : witness->poses)
-      poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
+    for (const WitnessPose& p : witness->poses) poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
     data["witness"] = poses;
-    data["witness_slices"] = witness_stop_data;
+    data["witness_slices"] = views.witness_stops;
   }
+  return data;
+}
 
-  const std::string title = options.scene_label.empty()
-                                ? (scene.name.empty() ? scene.source : scene.name)
-                                : options.scene_label;
-  const std::string verdict = verdict_name(v.verdict);
-  std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>cagecheck: " +
-      xml_escaped(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
-  html += "<h1>" + xml_escaped(title) + "</h1>\n";
-  html += "<p>Verdict: <span id=\"verdict\" class=\"verdict " + verdict + "\">" + verdict +
-          "</span></p>\n";
-  html += facts_table(scene, v);
-  html += "<div class=\"views\">\n<figure>" + world_svg +
-          "<figcaption>World: robots (numbered), obstacles, the object";
+std::string world_caption(const VerifyReport& v, bool witness) {
+  std::string html = "<figcaption>World: robots (numbered), obstacles, the object";
   if (witness) html += "; dashed red: the reference point's escape path";
-  if (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized) {
-    if (v.verdict == Verdict::Caged) {
-      html +=
-          "; green circles: upper (solid) and lower (dashed) bounds on how far the reference point "
-          "can move";
-      if (!v.full_turn) {
-        html += "; dashed brown outlines, behind the robots: the object turned to both ends of its reachable "
-                "orientations about its start (where it may turn, not where it may go)";
-      }
-    } else {
-      html += "; immobilized: the object cannot move at all";
+  if (v.verdict == Verdict::Caged) {
+    html +=
+        "; green circles: upper (solid) and lower (dashed) bounds on how far the reference point "
+        "can move";
+    if (!v.full_turn) {
+      html += "; dashed brown outlines, behind the robots: the object turned to both ends of its reachable "
+              "orientations about its start (where it may turn, not where it may go)";
     }
+  } else if (v.verdict == Verdict::Immobilized) {
+    html += "; immobilized: the object cannot move at all";
   }
-  html +=
-      ".</figcaption></figure>\n<figure>" + slices_svg +
-      "<figcaption>Slice of the reference point's free space at the slider's orientation; robots "
-      "as inscribed " +
-      std::to_string(options.disc_vertices) +
-      "-gons. Green: proven bounded within d; red: proven "
-      "unbounded or reaching past d; yellow: not decided at this resolution; grey: C-obstacles; "
-      "dashed purple: threshold circle.</figcaption></figure>\n</div>\n";
-  html +=
+  return html + ".</figcaption>";
+}
+
+std::string slice_caption(int disc_vertices) {
+  return "<figcaption>Slice of the reference point's free space at the slider's orientation; robots "
+         "as inscribed " +
+         std::to_string(disc_vertices) +
+         "-gons. Green: proven bounded within d; red: proven "
+         "unbounded or reaching past d; yellow: not decided at this resolution; grey: C-obstacles; "
+         "dashed purple: threshold circle.</figcaption>";
+}
+
+// The slider, the unresolved orientations of an undecided run, the witness's player.
+std::string controls_html(const VerifyReport& v, std::size_t slider_stops, bool witness) {
+  std::string html =
       "<div class=\"controls\"><label for=\"theta-slider\">orientation</label> <input "
       "type=\"range\" id=\"theta-slider\" min=\"0\" max=\"" +
-      std::to_string(slices.size() - 1) +
+      std::to_string(slider_stops - 1) +
       "\" value=\"0\" step=\"1\"><br><span id=\"slice-label\"></span><br><span "
       "id=\"slice-summary\"></span></div>\n";
   if (v.verdict == Verdict::Undecided) {
@@ -503,18 +368,61 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
         "min=\"0\" max=\"1000\" value=\"0\"> <span id=\"witness-label\">escape "
         "witness</span></div>\n";
   }
-  html +=
-      "<h2>Decentralized test (the paper's section 5)</h2>\n<p id=\"decentral-verdict\">Team "
-      "verdict: <b>" +
-      std::string(d.closed ? "closed" : "open") + "</b> (" +
-      (d.variant == DecentralVariant::Sampled
-           ? "sampled every " + number(d.dtheta_degrees) + "\xC2\xB0"
-           : std::string("min-width rule")) +
-      "). Each row is a neighbour pair in polar order; red marks the orientations where the pair's "
-      "C-obstacles do not meet.</p>\n";
-  html += strip_chart(d);
-  html += "<script type=\"application/json\" id=\"report-data\">" + data.dump() + "</script>\n";
-  html += std::string("<script>") + kScript + "</script>\n</body>\n</html>\n";
+  return html;
+}
+
+std::string decentral_html(const DecentralReport& d) {
+  return "<h2>Decentralized test (the paper's section 5)</h2>\n<p id=\"decentral-verdict\">Team "
+         "verdict: <b>" +
+         std::string(d.closed ? "closed" : "open") + "</b> (" +
+         (d.variant == DecentralVariant::Sampled ? "sampled every " + number(d.dtheta_degrees) + "\xC2\xB0"
+                                                 : std::string("min-width rule")) +
+         "). Each row is a neighbour pair in polar order; red marks the orientations where the pair's "
+         "C-obstacles do not meet.</p>\n" +
+         strip_chart(d);
+}
+
+}  // namespace
+
+std::string html_report(const Scene& scene, const VerifyReport& v, const DecentralReport& d,
+                        const HtmlReportOptions& options) {
+  const std::vector<SliderStop> stops = slider_stops(v, options.max_slices);
+  std::vector<SliceDrawing> slices;
+  slices.reserve(stops.size());
+  for (const SliderStop& s : stops) slices.push_back(draw_slice(scene, s.rotation, options.disc_vertices));
+  const EscapeWitness* witness = v.verdict == Verdict::Escapes && v.witness ? &*v.witness : nullptr;
+  const std::vector<std::size_t> witness_poses = witness_slice_poses(witness);
+  std::vector<SliceDrawing> witness_slices;
+  for (std::size_t i : witness_poses) {
+    witness_slices.push_back(draw_slice(scene, witness->poses[i].rotation, options.disc_vertices));
+  }
+  std::vector<const SliceDrawing*> all;
+  for (const SliceDrawing& s : slices) all.push_back(&s);
+  for (const SliceDrawing& s : witness_slices) all.push_back(&s);
+
+  const WorldGeometry world = world_geometry(scene);
+  const SvgPanel world_panel(world_box(world, witness), kMargin, kMargin, kSide);
+  bool threshold_shown = false;
+  const SvgPanel slice_panel(slice_box(all, scene, threshold_shown), kMargin, kMargin, kSide);
+  const SliceViews views =
+      slice_views(slice_panel, scene, threshold_shown, stops, slices, witness, witness_poses, witness_slices);
+
+  const std::string title = options.scene_label.empty() ? (scene.name.empty() ? scene.source : scene.name)
+                                                        : options.scene_label;
+  const std::string verdict = verdict_name(v.verdict);
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>cagecheck: " +
+                     xml_escaped(title) + "</title>\n<style>" + kReportStyle + "</style>\n</head>\n<body>\n";
+  html += "<h1>" + xml_escaped(title) + "</h1>\n";
+  html += "<p>Verdict: <span id=\"verdict\" class=\"verdict " + verdict + "\">" + verdict + "</span></p>\n";
+  html += facts_table(scene, v);
+  html += "<div class=\"views\">\n<figure>" + world_view(world_panel, world, v, witness) +
+          world_caption(v, witness != nullptr) + "</figure>\n<figure>" + views.svg +
+          slice_caption(options.disc_vertices) + "</figure>\n</div>\n";
+  html += controls_html(v, slices.size(), witness != nullptr);
+  html += decentral_html(d);
+  html += "<script type=\"application/json\" id=\"report-data\">" +
+          page_data(views, world_panel, world, witness).dump() + "</script>\n";
+  html += std::string("<script>") + kReportScript + "</script>\n</body>\n</html>\n";
   return html;
 }
 

@@ -43,22 +43,35 @@ const std::vector<Ring>& SliceBuilder::body_pieces() const {
   return *body_pieces_;
 }
 
+namespace {
+
+// Each C-obstacle (a set of regions with consistent labels) clipped to the model's window on its
+// own; where its position is degenerate for the clip, it stays whole, which is as valid.
+void append_shape(std::vector<BoundarySegment>& out, const std::vector<BoundarySegment>& shape,
+                  const SliceModel& model) {
+  if (model.disc == DiscBound::Inscribed && model.window) {
+    if (const auto clipped = clipped_to_window(shape, *model.window)) {
+      out.insert(out.end(), clipped->begin(), clipped->end());
+      return;
+    }
+  }
+  out.insert(out.end(), shape.begin(), shape.end());
+}
+
+}  // namespace
+
 std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation, const SliceModel& model,
                                                     const Deadline& deadline) const {
-  const bool outer = model.disc == DiscBound::Inscribed;
   std::vector<BoundarySegment> out;
-  // Each C-obstacle (a set of regions with consistent labels) clipped on its own; where its
-  // position is degenerate for the clip, it stays whole, which is as valid.
-  auto append = [&](const std::vector<BoundarySegment>& shape) {
-    if (outer && model.window) {
-      if (const auto clipped = clipped_to_window(shape, *model.window)) {
-        out.insert(out.end(), clipped->begin(), clipped->end());
-        return;
-      }
-    }
-    out.insert(out.end(), shape.begin(), shape.end());
-  };
-  // Obstacles: eroded (outer) or dilated (inner) by epsilon, then summed with -R A.
+  append_obstacles(out, rotation, model, deadline);
+  append_robots(out, rotation, model, deadline);
+  return out;
+}
+
+// Obstacles: eroded (outer) or dilated (inner) by epsilon, then summed with -R A.
+void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out, const ExactRotation& rotation,
+                                    const SliceModel& model, const Deadline& deadline) const {
+  const bool outer = model.disc == DiscBound::Inscribed;
   const int dilation_vertices = std::max(8, model.disc_vertices / 2);
   // -R A, for the obstacles only (robot shapes are cached at theta = 0 and placed below).
   const std::vector<ConvexPiece> reflected =
@@ -83,11 +96,16 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     } else {
       boundary = obstacle_shape_boundary(modelled, reflected, deadline);
     }
-    append(boundary);
+    append_shape(out, boundary, model);
   }
-  // Robots: one shape per modelled radius, placed at each centre with rounded vertices where the
-  // model allows it (rounded_shape.hpp), otherwise rotated exactly and translated (docs/theory.md,
-  // "Configuration space and slices").
+}
+
+// Robots: one shape per modelled radius, placed at each centre with rounded vertices where the
+// model allows it (rounded_shape.hpp), otherwise rotated exactly and translated (docs/theory.md,
+// "Configuration space and slices").
+void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactRotation& rotation,
+                                 const SliceModel& model, const Deadline& deadline) const {
+  const bool outer = model.disc == DiscBound::Inscribed;
   const FT c = to_ft(rotation.cos);
   const FT sn = to_ft(rotation.sin);
   const bool identity = rotation.cos == 1 && rotation.sin == 0;
@@ -112,7 +130,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
     if (rounded) {
       if (!shape.rounded) shape.rounded.emplace(shape.exact, to_double(margin));
       if (auto placed = shape.rounded->placed(rotation, robot.center)) {
-        append(*placed);
+        append_shape(out, *placed, model);
         continue;
       }
     }
@@ -127,9 +145,8 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
       }
       it = rotated_shape.emplace(radius, std::move(turned)).first;
     }
-    append(translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN));
+    append_shape(out, translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN), model);
   }
-  return out;
 }
 
 }  // namespace cagecheck::detail

@@ -60,6 +60,11 @@ class SliceBuilder {
   std::vector<Ring> body_triangles_;  // object in its body frame, reference at the origin
   mutable std::optional<std::vector<Ring>> body_pieces_;  // merged convex pieces, for sums
   const std::vector<Ring>& body_pieces() const;
+  // The two halves of segments(): obstacles (eroded or dilated, summed with -R A) and robots.
+  void append_obstacles(std::vector<BoundarySegment>& out, const ExactRotation& rotation, const SliceModel& model,
+                        const Deadline& deadline) const;
+  void append_robots(std::vector<BoundarySegment>& out, const ExactRotation& rotation, const SliceModel& model,
+                     const Deadline& deadline) const;
   std::vector<std::vector<Ring>> obstacle_triangles_;
   Rational rho_;
   // Robot shapes -A + P at theta = 0, by (radius, disc bound, corners). A shape at rotation R is

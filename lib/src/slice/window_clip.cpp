@@ -83,37 +83,42 @@ KPoint cut_point(const BoundarySegment& s, const FT& t, int edge, const Window& 
   }
 }
 
-}  // namespace
+// A crossing of a box edge: the point, and how the cover count changes there when walking the
+// box's boundary counter-clockwise.
+struct Crossing {
+  KPoint point;
+  int change;
+};
+using Crossings = std::array<std::vector<Crossing>, 4>;
 
-std::optional<std::vector<BoundarySegment>> clipped_to_window(const std::vector<BoundarySegment>& segments,
-                                                              const Window& w) {
-  const std::array<KPoint, 4> corners{KPoint(w.lo.x(), w.lo.y()), KPoint(w.hi.x(), w.lo.y()),
-                                      KPoint(w.hi.x(), w.hi.y()), KPoint(w.lo.x(), w.hi.y())};
+// Walking edge k (direction e) across a segment of direction d goes from its right to its left
+// iff cross(d, e) > 0, entering the regions on its left and leaving those on its right.
+int change_at(const BoundarySegment& s, int edge) {
+  const FT dx = s.target.x() - s.source.x(), dy = s.target.y() - s.source.y();
+  bool to_left = false;
+  switch (edge) {
+    case kBottom: to_left = dy < 0; break;
+    case kRight: to_left = dx > 0; break;
+    case kTop: to_left = dy > 0; break;
+    default: to_left = dx < 0; break;
+  }
+  return to_left ? s.left - s.right : s.right - s.left;
+}
+
+std::array<KPoint, 4> corners_of(const Window& w) {
+  return {KPoint(w.lo.x(), w.lo.y()), KPoint(w.hi.x(), w.lo.y()), KPoint(w.hi.x(), w.hi.y()),
+          KPoint(w.lo.x(), w.hi.y())};
+}
+
+// The parts of the segments inside the box into `out`, their cuts into `crossings`; false when
+// the shape is degenerate for the clip (an end on a box line, a corner on a segment).
+bool clip_segments(const std::vector<BoundarySegment>& segments, const Window& w, std::vector<BoundarySegment>& out,
+                   Crossings& crossings) {
+  const std::array<KPoint, 4> corners = corners_of(w);
   // Interval bounds of the box settle most segments without exact arithmetic: those strictly
   // outside (dropped) and strictly inside (kept as they are).
   const auto xlo = CGAL::to_interval(w.lo.x()), xhi = CGAL::to_interval(w.hi.x());
   const auto ylo = CGAL::to_interval(w.lo.y()), yhi = CGAL::to_interval(w.hi.y());
-  std::vector<BoundarySegment> out;
-  // Crossings of each box edge: the point and how the cover count changes there when walking the
-  // box's boundary counter-clockwise.
-  struct Crossing {
-    KPoint point;
-    int change;
-  };
-  std::array<std::vector<Crossing>, 4> crossings;
-  // Walking edge k (direction e) across a segment of direction d goes from its right to its left
-  // iff cross(d, e) > 0, entering the regions on its left and leaving those on its right.
-  auto change_at = [](const BoundarySegment& s, int edge) {
-    const FT dx = s.target.x() - s.source.x(), dy = s.target.y() - s.source.y();
-    bool to_left = false;
-    switch (edge) {
-      case kBottom: to_left = dy < 0; break;
-      case kRight: to_left = dx > 0; break;
-      case kTop: to_left = dy > 0; break;
-      default: to_left = dx < 0; break;
-    }
-    return to_left ? s.left - s.right : s.right - s.left;
-  };
   for (const BoundarySegment& s : segments) {
     const auto ax = CGAL::to_interval(s.source.x()), ay = CGAL::to_interval(s.source.y());
     const auto bx = CGAL::to_interval(s.target.x()), by = CGAL::to_interval(s.target.y());
@@ -126,10 +131,10 @@ std::optional<std::vector<BoundarySegment>> clipped_to_window(const std::vector<
     }
     const KPoint& a = s.source;
     const KPoint& b = s.target;
-    if (on_box_line(a, w) || on_box_line(b, w)) return std::nullopt;
+    if (on_box_line(a, w) || on_box_line(b, w)) return false;
     for (const KPoint& c : corners) {
       if (CGAL::orientation(a, b, c) == CGAL::COLLINEAR && CGAL::collinear_are_ordered_along_line(a, c, b)) {
-        return std::nullopt;
+        return false;
       }
     }
     const auto part = inside_part(s, w);
@@ -142,11 +147,18 @@ std::optional<std::vector<BoundarySegment>> clipped_to_window(const std::vector<
     if (part->edge0 >= 0) crossings[static_cast<std::size_t>(part->edge0)].push_back({from, change_at(s, part->edge0)});
     if (part->edge1 >= 0) crossings[static_cast<std::size_t>(part->edge1)].push_back({to, change_at(s, part->edge1)});
   }
-  // The box's edges, split at the crossings, counter-clockwise from the first corner: the count
-  // there by one exact ray count (no segment passes through a corner), then updated at each
-  // crossing. Each stretch with a positive count bounds the clipped regions on the box's side.
+  return true;
+}
+
+// The box's edges, split at the crossings, counter-clockwise from the first corner: the count
+// there by one exact ray count (no segment passes through a corner), then updated at each
+// crossing. Each stretch with a positive count bounds the clipped regions on the box's side.
+// False when the labels are inconsistent (a negative count, or a walk that does not close).
+bool add_box_edges(const std::vector<BoundarySegment>& segments, const Window& w, Crossings& crossings,
+                   std::vector<BoundarySegment>& out) {
+  const std::array<KPoint, 4> corners = corners_of(w);
   const std::optional<int> start = cover_at(corners[0], segments);
-  if (!start) return std::nullopt;
+  if (!start) return false;
   int count = *start;
   for (int k = 0; k < 4; ++k) {
     std::vector<Crossing>& points = crossings[static_cast<std::size_t>(k)];
@@ -162,13 +174,24 @@ std::optional<std::vector<BoundarySegment>> clipped_to_window(const std::vector<
     KPoint from = corners[static_cast<std::size_t>(k)];
     for (std::size_t i = 0; i <= points.size(); ++i) {
       const KPoint to = i < points.size() ? points[i].point : corners[static_cast<std::size_t>((k + 1) % 4)];
-      if (count < 0) return std::nullopt;  // inconsistent labels: leave the shape whole
+      if (count < 0) return false;
       if (count > 0 && from != to) out.push_back(BoundarySegment{from, to, count, 0});
       if (i < points.size()) count += points[i].change;
       from = to;
     }
   }
-  if (count != *start) return std::nullopt;  // the walk must close: a check on the labels
+  return count == *start;
+}
+
+}  // namespace
+
+std::optional<std::vector<BoundarySegment>> clipped_to_window(const std::vector<BoundarySegment>& segments,
+                                                              const Window& w) {
+  std::vector<BoundarySegment> out;
+  Crossings crossings;
+  if (!clip_segments(segments, w, out, crossings)) return std::nullopt;
+  // Inconsistent labels: leave the shape whole.
+  if (!add_box_edges(segments, w, crossings, out)) return std::nullopt;
   return out;
 }
 
