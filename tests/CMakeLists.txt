@@ -82,6 +82,8 @@ if(TARGET cagecheck_cli)
   if(NOT CAGECHECK_PYTHON)
     find_program(CAGECHECK_PYTHON python3 REQUIRED)
   endif()
+  # The code as the repository's .clang-format says (tools/format.sh).
+  add_test(NAME formatting COMMAND bash ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
   # Every function of lib/ and tools/cagecheck/ under 80 lines (docs/architecture.md).
   add_test(NAME function_lengths COMMAND ${CAGECHECK_PYTHON} ${PROJECT_SOURCE_DIR}/tools/function_lengths.py)
   # Every command output quoted in README.md and docs/ is what the current build prints.

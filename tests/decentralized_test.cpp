@@ -1,8 +1,8 @@
 // The paper's decentralized test (issue 4, first part): hand-checked neighbour pairs and teams.
 #include <cagecheck/decentral/crosscheck.hpp>
 #include <cagecheck/decentral/decentralized.hpp>
-#include <cagecheck/scene/generate.hpp>
 #include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/generate.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -15,19 +15,24 @@ namespace {
 // A square of side 2: A + (-A) is the square [-2, 2]^2, so the largest disc about the origin
 // inside it has radius w = 2 (the square's width).
 Scene two_robots(const std::string& second_centre) {
-  return parse_scene("object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}\nrobots:\n"
-                     "  - {center: [0, 0], radius: 0.5}\n  - {center: " + second_centre + ", radius: 0.5}\n",
-                     "pair.yaml");
+  return parse_scene(
+      "object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}\nrobots:\n"
+      "  - {center: [0, 0], radius: 0.5}\n  - {center: " +
+          second_centre + ", radius: 0.5}\n",
+      "pair.yaml");
 }
 
 }  // namespace
 
-TEST_CASE("a pair exactly as far apart as the square is wide is open only when aligned", "[decentral]") {
+TEST_CASE("a pair exactly as far apart as the square is wide is open only when aligned",
+          "[decentral]") {
   // d = (3, 0): at theta, R^T d = (3 cos, -3 sin) has distance 3 cos(theta) - 2 from [-2, 2]^2
   // (for |3 sin| <= 2), which is < 1 = r_i + r_j unless cos(theta) = 1: open exactly at the
   // multiples of 90 degrees (the gap equals the width: touching is free) and closed elsewhere.
-  const NeighbourPairTest test(two_robots("[3, 0]"), DecentralOptions{DecentralVariant::Sampled, 1.0});
-  const RobotView view{2, Robot{{0, 0}, Rational(1, 2)}, Robot{{3, 0}, Rational(1, 2)}, Robot{{3, 0}, Rational(1, 2)}};
+  const NeighbourPairTest test(two_robots("[3, 0]"),
+                               DecentralOptions{DecentralVariant::Sampled, 1.0});
+  const RobotView view{2, Robot{{0, 0}, Rational(1, 2)}, Robot{{3, 0}, Rational(1, 2)},
+                       Robot{{3, 0}, Rational(1, 2)}};
   const RobotResult r = test.evaluate(view);
   CHECK_FALSE(r.pair.closed);
   REQUIRE(r.pair.open_orientations.size() == 4);
@@ -40,13 +45,16 @@ TEST_CASE("the min-width gap rule is strict", "[decentral]") {
   const DecentralOptions rule{DecentralVariant::MinWidth, 1.0};
   const NeighbourPairTest test(two_robots("[3, 0]"), rule);
   // |d| = 3 = r_i + r_j + w: not narrower than the object, open.
-  CHECK_FALSE(test.evaluate(RobotView{2, Robot{{0, 0}, Rational(1, 2)}, Robot{{3, 0}, Rational(1, 2)},
-                                      Robot{{3, 0}, Rational(1, 2)}}).pair.closed);
+  CHECK_FALSE(test.evaluate(RobotView{2, Robot{{0, 0}, Rational(1, 2)},
+                                      Robot{{3, 0}, Rational(1, 2)}, Robot{{3, 0}, Rational(1, 2)}})
+                  .pair.closed);
   CHECK(test.evaluate(RobotView{2, Robot{{0, 0}, Rational(1, 2)}, Robot{{0, 0}, Rational(1, 2)},
-                                Robot{{Rational(29, 10), 0}, Rational(1, 2)}}).pair.closed);
+                                Robot{{Rational(29, 10), 0}, Rational(1, 2)}})
+            .pair.closed);
   // Not along an axis: |(2.1, 2.1)| = 2.97 < 3.
   CHECK(test.evaluate(RobotView{2, Robot{{0, 0}, Rational(1, 2)}, Robot{{0, 0}, Rational(1, 2)},
-                                Robot{{Rational(21, 10), Rational(21, 10)}, Rational(1, 2)}}).pair.closed);
+                                Robot{{Rational(21, 10), Rational(21, 10)}, Rational(1, 2)}})
+            .pair.closed);
 }
 
 TEST_CASE("condition (A) fails for a robot the object penetrates", "[decentral]") {
@@ -64,21 +72,25 @@ TEST_CASE("condition (A) fails for a robot the object penetrates", "[decentral]"
 }
 
 TEST_CASE("teams: robots in polar order, verdict from every pair", "[decentral]") {
-  const Scene four = load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/examples/square-four-robots.yaml");
+  const Scene four =
+      load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/examples/square-four-robots.yaml");
   const DecentralReport sampled = decentralized_test(four);
   REQUIRE(sampled.polar_order.size() == 4);
   // Robots at angles 0, 90, 180, 270 degrees in the file's order.
   CHECK(sampled.polar_order == std::vector<std::size_t>{0, 1, 2, 3});
   CHECK_FALSE(sampled.closed);  // the diagonal gaps open near 45 degrees
-  const Scene twenty = load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/paper/fig10-twenty-robots.yaml");
+  const Scene twenty =
+      load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/paper/fig10-twenty-robots.yaml");
   CHECK(decentralized_test(twenty).closed);
   CHECK(decentralized_test(twenty, DecentralOptions{DecentralVariant::MinWidth, 1.0}).closed);
 }
 
-TEST_CASE("a false closure of the sampled test: closed at every degree, yet the star escapes", "[decentral]") {
+TEST_CASE("a false closure of the sampled test: closed at every degree, yet the star escapes",
+          "[decentral]") {
   // verify proves this scene escapes (tests/verify_test.cpp); the decentralized test at 1 degree
   // says closed: the counterexample kind the cross-check is for.
-  const Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/examples/sampling-misses-escape.yaml");
+  const Scene scene =
+      load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/examples/sampling-misses-escape.yaml");
   CHECK(decentralized_test(scene).closed);
   CHECK_FALSE(decentralized_test(scene, DecentralOptions{DecentralVariant::MinWidth, 1.0}).closed);
 }
@@ -87,10 +99,12 @@ TEST_CASE("cross-check counts the kept counterexamples right", "[crosscheck]") {
   CrosscheckOptions options;
   options.verify.time_limit = 120;
   const std::string dir = std::string(CAGECHECK_DATA_DIR) + "/crosscheck/";
-  const CrosscheckRecord false_closure = crosscheck_scene(load_scene_file(dir + "false-closure-nonconvex-seed1-26.yaml"), options);
+  const CrosscheckRecord false_closure =
+      crosscheck_scene(load_scene_file(dir + "false-closure-nonconvex-seed1-26.yaml"), options);
   CHECK(false_closure.false_closure());
   CHECK_FALSE(false_closure.missed_closure());
-  const CrosscheckRecord missed = crosscheck_scene(load_scene_file(dir + "missed-closure-holed-seed1-21.yaml"), options);
+  const CrosscheckRecord missed =
+      crosscheck_scene(load_scene_file(dir + "missed-closure-holed-seed1-21.yaml"), options);
   CHECK(missed.missed_closure());
   ConfusionMatrix m;
   m.add(false_closure);
@@ -102,10 +116,12 @@ TEST_CASE("cross-check counts the kept counterexamples right", "[crosscheck]") {
 }
 
 TEST_CASE("a disagreement shrinks to the robots that matter", "[crosscheck][shrink]") {
-  Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/crosscheck/missed-closure-holed-seed1-21.yaml");
+  Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) +
+                                "/crosscheck/missed-closure-holed-seed1-21.yaml");
   const std::size_t kept = scene.robots.size();
   // Robots far away change neither verdict: shrinking removes them again.
-  for (int k = 0; k < 3; ++k) scene.robots.push_back(Robot{Point2{Rational(10 + 3 * k), Rational(-7)}, Rational(1, 2)});
+  for (int k = 0; k < 3; ++k)
+    scene.robots.push_back(Robot{Point2{Rational(10 + 3 * k), Rational(-7)}, Rational(1, 2)});
   CrosscheckOptions options;
   options.verify.time_limit = 60;
   const ShrunkDisagreement small = shrink_disagreement(scene, options);
@@ -159,32 +175,44 @@ TEST_CASE("the interval filter decides every sample as rationals alone do", "[de
 }
 
 TEST_CASE("the decentralized test's preconditions are checked exactly", "[decentral]") {
-  const auto met = [](const std::string& robots, const std::string& name, const std::string& extra = "") {
-    const Scene s = parse_scene("object:\n  vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]\n" + extra + "robots:\n" + robots, "p.yaml");
+  const auto met = [](const std::string& robots, const std::string& name,
+                      const std::string& extra = "") {
+    const Scene s = parse_scene(
+        "object:\n  vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]\n" + extra + "robots:\n" + robots,
+        "p.yaml");
     for (const DecentralPrecondition& p : decentral_preconditions(s)) {
       if (p.name == name) return p.met;
     }
     FAIL("no precondition " << name);
     return false;
   };
-  const std::string around = "  - {center: [3, 0], radius: 1}\n  - {center: [-2, 3], radius: 1}\n  - {center: [-2, -3], radius: 1}\n";
+  const std::string around =
+      "  - {center: [3, 0], radius: 1}\n  - {center: [-2, 3], radius: 1}\n  - {center: [-2, -3], "
+      "radius: 1}\n";
   CHECK(met(around, "surrounding"));
   CHECK(met(around, "three-robots"));
   CHECK(met(around, "no-obstacles"));
   // The reference exactly on the hull's boundary (between (3, 0) and (-3, 0)) is not surrounded.
-  CHECK_FALSE(met("  - {center: [3, 0], radius: 1}\n  - {center: [-3, 0], radius: 1}\n  - {center: [0, 3], radius: 1}\n",
-                  "surrounding"));
+  CHECK_FALSE(
+      met("  - {center: [3, 0], radius: 1}\n  - {center: [-3, 0], radius: 1}\n  - {center: [0, 3], "
+          "radius: 1}\n",
+          "surrounding"));
   // Two robots on one ray count as one direction.
-  CHECK_FALSE(met("  - {center: [3, 0], radius: 1}\n  - {center: [6, 0], radius: 1}\n  - {center: [0, 3], radius: 1}\n",
-                  "surrounding"));
-  CHECK_FALSE(met("  - {center: [3, 0], radius: 1}\n  - {center: [-3, 1], radius: 1}\n", "three-robots"));
+  CHECK_FALSE(
+      met("  - {center: [3, 0], radius: 1}\n  - {center: [6, 0], radius: 1}\n  - {center: [0, 3], "
+          "radius: 1}\n",
+          "surrounding"));
+  CHECK_FALSE(
+      met("  - {center: [3, 0], radius: 1}\n  - {center: [-3, 1], radius: 1}\n", "three-robots"));
   CHECK_FALSE(met(around, "no-obstacles", "obstacles:\n  - vertices: [[9,9],[10,9],[10,10]]\n"));
 }
 
 TEST_CASE("a robot inside the object's hole fails a precondition", "[decentral]") {
   const Scene s = parse_scene(
-      "object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n  holes: [[[-1,-1],[-1,1],[1,1],[1,-1]]]\n  reference: [0, 0]\n"
-      "robots:\n  - {center: [0, 0], radius: 0.5}\n  - {center: [5, 0], radius: 1}\n  - {center: [-4, 4], radius: 1}\n"
+      "object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n  holes: "
+      "[[[-1,-1],[-1,1],[1,1],[1,-1]]]\n  reference: [0, 0]\n"
+      "robots:\n  - {center: [0, 0], radius: 0.5}\n  - {center: [5, 0], radius: 1}\n  - {center: "
+      "[-4, 4], radius: 1}\n"
       "  - {center: [-4, -4], radius: 1}\n",
       "h.yaml");
   const DecentralReport r = decentralized_test(s);

@@ -17,7 +17,9 @@ int exact_orientation(const Point2& a, const Point2& b, const Point2& c) {
   return sgn(d);
 }
 
-Point2 point(double x, double y) { return Point2{Rational(x), Rational(y)}; }
+Point2 point(double x, double y) {
+  return Point2{Rational(x), Rational(y)};
+}
 
 // A rational with an odd denominator of up to `digits` digits near `value`: its double is never
 // exact, unlike the dyadic rationals that doubles convert to.
@@ -49,15 +51,16 @@ TEST_CASE("filtered orientation equals the exact sign", "[geometry][filter]") {
       // c on the line ab (as far as doubles can put it there), or nudged off it by a few ulps,
       // or by an exact rational amount far below any double's resolution.
       const double t = unit(random);
-      const double cx = to_double(a.x) + t * to_double(b.x - a.x), cy = to_double(a.y) + t * to_double(b.y - a.y);
-      for (const Point2& c : {point(cx, cy), point(std::nextafter(cx, 1e300), cy),
-                              Point2{a.x + Rational(t) * (b.x - a.x), a.y + Rational(t) * (b.y - a.y)},
-                              Point2{a.x + Rational(t) * (b.x - a.x) + tiny(),
-                                     a.y + Rational(t) * (b.y - a.y)},
-                              point(scale * unit(random), scale * unit(random))}) {
+      const double cx = to_double(a.x) + t * to_double(b.x - a.x),
+                   cy = to_double(a.y) + t * to_double(b.y - a.y);
+      for (const Point2& c :
+           {point(cx, cy), point(std::nextafter(cx, 1e300), cy),
+            Point2{a.x + Rational(t) * (b.x - a.x), a.y + Rational(t) * (b.y - a.y)},
+            Point2{a.x + Rational(t) * (b.x - a.x) + tiny(), a.y + Rational(t) * (b.y - a.y)},
+            point(scale * unit(random), scale * unit(random))}) {
         const int exact = exact_orientation(a, b, c);
-        if (exact == 0 || std::abs(to_double((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x))) <
-                              1e-10 * scale * scale) {
+        if (exact == 0 || std::abs(to_double((b.x - a.x) * (c.y - a.y) -
+                                             (b.y - a.y) * (c.x - a.x))) < 1e-10 * scale * scale) {
           ++near_collinear;
         }
         INFO("scale " << scale);
@@ -78,7 +81,8 @@ TEST_CASE("the classic failure of double orientation is decided exactly", "[geom
     for (int j = 0; j < 64; ++j) {
       const double px = 0.5 + i * u, py = 0.5 + j * u;
       const Point2 a = point(px, py);
-      const double naive = (to_double(b.x) - px) * (to_double(c.y) - py) - (to_double(b.y) - py) * (to_double(c.x) - px);
+      const double naive = (to_double(b.x) - px) * (to_double(c.y) - py) -
+                           (to_double(b.y) - py) * (to_double(c.x) - px);
       const int naive_sign = naive > 0 ? 1 : (naive < 0 ? -1 : 0);
       const int exact = exact_orientation(a, b, c);
       CHECK(geom::orientation(a, b, c) == exact);
@@ -109,23 +113,28 @@ TEST_CASE("quick_double errs by less than 3 * 2^-52 relative", "[geometry][filte
         REQUIRE(std::isfinite(d));
         const Rational error = abs(Rational(d) - q);
         INFO("scale " << scale << ", " << digits << " digits");
-        REQUIRE(error <= Rational(3) * Rational(std::ldexp(1.0, -52)) * abs(q) + Rational(std::ldexp(1.0, -1074)));
+        REQUIRE(error <= Rational(3) * Rational(std::ldexp(1.0, -52)) * abs(q) +
+                             Rational(std::ldexp(1.0, -1074)));
       }
     }
   }
 }
 
-TEST_CASE("filtered orientation is exact on odd denominators and repeated points", "[geometry][filter]") {
+TEST_CASE("filtered orientation is exact on odd denominators and repeated points",
+          "[geometry][filter]") {
   std::mt19937_64 random(20261214);
   std::uniform_real_distribution<double> unit(-1, 1);
   for (const double scale : {1e-100, 1e-3, 1.0, 1e8, 1e100}) {
     for (int k = 0; k < 200; ++k) {
-      const Point2 a{odd_near(scale * unit(random), random, 20), odd_near(scale * unit(random), random, 20)};
-      const Point2 b{odd_near(scale * unit(random), random, 25), odd_near(scale * unit(random), random, 25)};
+      const Point2 a{odd_near(scale * unit(random), random, 20),
+                     odd_near(scale * unit(random), random, 20)};
+      const Point2 b{odd_near(scale * unit(random), random, 25),
+                     odd_near(scale * unit(random), random, 25)};
       const Rational t = odd_near(unit(random), random, 12);
       const Point2 on{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};  // exactly on the line
       // One part in 10^30 off the line: far below what the converted doubles can resolve.
-      const Point2 off{on.x + abs(b.y - a.y) / Rational(mpz_class("1000000000000000000000000000000")), on.y};
+      const Point2 off{
+          on.x + abs(b.y - a.y) / Rational(mpz_class("1000000000000000000000000000000")), on.y};
       for (const Point2& c : {on, off, a, b}) {
         INFO("scale " << scale);
         REQUIRE(geom::orientation(a, b, c) == exact_orientation(a, b, c));
@@ -136,17 +145,21 @@ TEST_CASE("filtered orientation is exact on odd denominators and repeated points
   }
 }
 
-TEST_CASE("beyond_line culls only triangles farther than the clearance from the segment", "[geometry][filter]") {
+TEST_CASE("beyond_line culls only triangles farther than the clearance from the segment",
+          "[geometry][filter]") {
   std::mt19937_64 random(99);
   std::uniform_real_distribution<double> unit(-1, 1);
   int culled = 0, kept = 0;
   for (const double scale : {1e-6, 1.0, 1e6}) {
     for (int k = 0; k < 400; ++k) {
-      const Point2 p{odd_near(scale * unit(random), random, 18), odd_near(scale * unit(random), random, 18)};
-      const Point2 q{odd_near(scale * unit(random), random, 18), odd_near(scale * unit(random), random, 18)};
+      const Point2 p{odd_near(scale * unit(random), random, 18),
+                     odd_near(scale * unit(random), random, 18)};
+      const Point2 q{odd_near(scale * unit(random), random, 18),
+                     odd_near(scale * unit(random), random, 18)};
       Ring triangle;
       for (int i = 0; i < 3; ++i) {
-        triangle.push_back(Point2{odd_near(scale * unit(random), random, 18), odd_near(scale * unit(random), random, 18)});
+        triangle.push_back(Point2{odd_near(scale * unit(random), random, 18),
+                                  odd_near(scale * unit(random), random, 18)});
       }
       // The clearance is the exact distance from the line to the nearest corner, or a hair
       // below or above it: the cull must keep every triangle whose corner is within it.
@@ -163,8 +176,8 @@ TEST_CASE("beyond_line culls only triangles farther than the clearance from the 
         same_side = same_side && s == side && s != 0;
       }
       const double distance = std::sqrt(to_double(nearest));
-      for (const double clearance : {distance * (1 - 1e-6), std::nextafter(distance, 0.0), distance, distance * (1 + 1e-15),
-                                     distance * 0.5}) {
+      for (const double clearance : {distance * (1 - 1e-6), std::nextafter(distance, 0.0), distance,
+                                     distance * (1 + 1e-15), distance * 0.5}) {
         const bool cull = detail::beyond_line(p, q, triangle, clearance);
         if (cull) {
           ++culled;

@@ -9,11 +9,11 @@
 // (plain rationals, no arrangement) at exact rotations whose angle is certified inside the arc.
 #include "property_support.hpp"
 
-#include "slice/cover_arrangement.hpp"
 #include "geometry/eroded_triangle.hpp"
 #include "geometry/exact_bounds.hpp"
-#include "scene/penetration.hpp"
 #include "geometry/ring_geometry.hpp"
+#include "scene/penetration.hpp"
+#include "slice/cover_arrangement.hpp"
 #include "slice/slice_builder.hpp"
 
 #include <cagecheck/io/scene_file.hpp>
@@ -32,9 +32,9 @@ using cagecheck::testing::property;
 
 namespace {
 
-// An arc [lo, hi] with the sample and the epsilon of the Lemma of docs/theory.md, "Over every orientation", taken as small
-// as the Lemma allows (rho times the largest angle to the sample): the strictest test of both
-// models, since the verifier's own epsilon is at least this large.
+// An arc [lo, hi] with the sample and the epsilon of the Lemma of docs/theory.md, "Over every
+// orientation", taken as small as the Lemma allows (rho times the largest angle to the sample): the
+// strictest test of both models, since the verifier's own epsilon is at least this large.
 struct Arc {
   double lo = 0, hi = 0;
   ExactRotation sample;

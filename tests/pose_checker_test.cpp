@@ -16,7 +16,9 @@ using namespace cagecheck;
 
 namespace {
 
-Rational decimal(double v) { return *parse_exact_number(std::to_string(std::round(v * 1e6) / 1e6)).value; }
+Rational decimal(double v) {
+  return *parse_exact_number(std::to_string(std::round(v * 1e6) / 1e6)).value;
+}
 
 // The scene with its object (and reference point) moved by (dx, dy): the exact slice at
 // `rotation` then tests the object at that pose.
@@ -34,10 +36,12 @@ Scene moved(const Scene& scene, const Rational& dx, const Rational& dy) {
 
 }  // namespace
 
-TEST_CASE("the baselines' collision test agrees with the exact one away from contact", "[baseline]") {
-  const char* files[] = {"paper/fig11-four-robots-closed.yaml", "paper/fig11-four-robots-searching.yaml",
-                         "examples/bar-rotation-bounded.yaml", "examples/annulus-robot-in-hole.yaml",
-                         "examples/box-of-obstacles.json", "crosscheck/false-closure-nonconvex-seed1-26.yaml"};
+TEST_CASE("the baselines' collision test agrees with the exact one away from contact",
+          "[baseline]") {
+  const char* files[] = {
+      "paper/fig11-four-robots-closed.yaml", "paper/fig11-four-robots-searching.yaml",
+      "examples/bar-rotation-bounded.yaml",  "examples/annulus-robot-in-hole.yaml",
+      "examples/box-of-obstacles.json",      "crosscheck/false-closure-nonconvex-seed1-26.yaml"};
   std::mt19937 random(12345);
   for (const char* f : files) {
     const Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + f);
@@ -50,14 +54,16 @@ TEST_CASE("the baselines' collision test agrees with the exact one away from con
       const ExactRotation rotation = rotation_near(turn(random), 1e-9);
       const double theta = rotation.angle_estimate();
       const double x = to_double(scene.reference.x + dx), y = to_double(scene.reference.y + dy);
-      const bool exact_free = !compute_slice(moved(scene, dx, dy), rotation, SliceOptions{4, 4}).penetrating();
+      const bool exact_free =
+          !compute_slice(moved(scene, dx, dy), rotation, SliceOptions{4, 4}).penetrating();
       const bool checker_free = checker.free(x, y, theta);
       (exact_free ? free_poses : blocked_poses) += 1;
       if (exact_free == checker_free) continue;
       bool at_contact = false;
       for (double e : {-1e-6, 1e-6}) {
         at_contact = at_contact || checker.free(x + e, y, theta) == exact_free ||
-                     checker.free(x, y + e, theta) == exact_free || checker.free(x, y, theta + e) == exact_free;
+                     checker.free(x, y + e, theta) == exact_free ||
+                     checker.free(x, y, theta + e) == exact_free;
       }
       INFO(f << ": pose (" << x << ", " << y << ", " << theta << "), exact free " << exact_free);
       CHECK(at_contact);
@@ -80,7 +86,7 @@ obstacles:
                                   "contain.yaml");
   const bench::PoseChecker checker(scene);
   CHECK(checker.free(0, 0, 0));
-  CHECK_FALSE(checker.free(5.1, 5.1, 0));    // the small obstacle inside the object
+  CHECK_FALSE(checker.free(5.1, 5.1, 0));  // the small obstacle inside the object
   CHECK_FALSE(checker.free(5.1, 5.1, 0.7));
   CHECK_FALSE(checker.free(-15, -15, 0.2));  // the object inside the large obstacle
   CHECK(checker.free(7.5, 5.1, 0.0));        // beside the small obstacle, clear of it

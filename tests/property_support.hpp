@@ -3,16 +3,16 @@
 // the counts (100 for a long run, 0.5 under sanitizers), RC_PARAMS="seed=..." repeats a run.
 #pragma once
 
-#include <cagecheck/scene/generate.hpp>
 #include <cagecheck/geometry/rotation.hpp>
+#include <cagecheck/scene/generate.hpp>
 #include <cagecheck/scene/scene.hpp>
 
 #include <rapidcheck.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -22,7 +22,9 @@
 namespace cagecheck {
 
 // Shown by RapidCheck for a counterexample: the scene as a file that reproduces it.
-inline void showValue(const Scene& scene, std::ostream& os) { os << "\n" << scene_to_yaml(scene); }
+inline void showValue(const Scene& scene, std::ostream& os) {
+  os << "\n" << scene_to_yaml(scene);
+}
 
 }  // namespace cagecheck
 
@@ -41,18 +43,19 @@ inline double property_scale() {
 /// `discard_ratio`: how many discarded cases (RC_PRE) per success it may take before giving up,
 /// for properties about scenes that are rare among the generated ones (cages).
 template <typename Testable>
-void property(const std::string& description, int cases, Testable&& testable, int discard_ratio = 10) {
+void property(const std::string& description, int cases, Testable&& testable,
+              int discard_ratio = 10) {
   SECTION(description) {
     rc::detail::TestParams params = rc::detail::configuration().testParams;
     params.maxDiscardRatio = discard_ratio;
     const std::uint64_t base = params.seed;
     params.seed = base ^ std::hash<std::string>{}(description);
     params.maxSuccess = std::max(1, static_cast<int>(cases * property_scale()));
-    std::cout << "property \"" << description << "\": " << params.maxSuccess << " cases (RC_PARAMS=\"seed="
-              << base << "\" repeats them)" << std::endl;
-    const rc::detail::TestResult result = rc::detail::checkProperty(
-        rc::detail::toProperty(std::forward<Testable>(testable)), rc::detail::TestMetadata{description, description},
-        params);
+    std::cout << "property \"" << description << "\": " << params.maxSuccess
+              << " cases (RC_PARAMS=\"seed=" << base << "\" repeats them)" << std::endl;
+    const rc::detail::TestResult result =
+        rc::detail::checkProperty(rc::detail::toProperty(std::forward<Testable>(testable)),
+                                  rc::detail::TestMetadata{description, description}, params);
     std::ostringstream message;
     rc::detail::printResultMessage(result, message);
     std::cout << "  " << message.str() << std::endl;

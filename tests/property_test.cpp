@@ -3,10 +3,10 @@
 // cross-checks between verify, its witnesses, the independent validator and the slice.
 #include "property_support.hpp"
 
-#include <cagecheck/scene/generate.hpp>
-#include <cagecheck/io/scene_file.hpp>
-#include <cagecheck/slice/free_slice.hpp>
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/slice/free_slice.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
 
 #include <algorithm>
@@ -35,8 +35,12 @@ VerifyReport check(const Scene& scene, bool cage_window = true) {
   return r;
 }
 
-bool decided(Verdict v) { return v == Verdict::Caged || v == Verdict::Escapes || v == Verdict::Immobilized; }
-bool held(Verdict v) { return v == Verdict::Caged || v == Verdict::Immobilized; }
+bool decided(Verdict v) {
+  return v == Verdict::Caged || v == Verdict::Escapes || v == Verdict::Immobilized;
+}
+bool held(Verdict v) {
+  return v == Verdict::Caged || v == Verdict::Immobilized;
+}
 
 Point2 moved(const Point2& p, const Rational& c, const Rational& s, const Point2& t) {
   return Point2{c * p.x - s * p.y + t.x, s * p.x + c * p.y + t.y};
@@ -101,7 +105,8 @@ TEST_CASE("properties: invariance", "[property][invariance]") {
   property("an exact rigid motion leaves the verdict unchanged", 6, [] {
     const Scene scene = *generated_scenes();
     const ExactRotation r = cagecheck::testing::pythagorean_rotation();
-    const Point2 t{Rational(*rc::gen::inRange(-40, 41), 8), Rational(*rc::gen::inRange(-40, 41), 8)};
+    const Point2 t{Rational(*rc::gen::inRange(-40, 41), 8),
+                   Rational(*rc::gen::inRange(-40, 41), 8)};
     const Verdict before = check(scene).verdict;
     const Verdict after = check(rigidly_moved(scene, r, t)).verdict;
     RC_CLASSIFY(before == Verdict::Caged, "caged");
@@ -113,7 +118,8 @@ TEST_CASE("properties: invariance", "[property][invariance]") {
   property("an exact translation by up to 1e12 leaves verdict and arc count unchanged", 6, [] {
     const Scene scene = *generated_scenes();
     const Rational reach(mpz_class(std::to_string(*rc::gen::inRange<long>(1, 1000001)) + "000000"));
-    const Point2 t{reach * *rc::gen::inRange(-1000, 1001) / 1000, reach * *rc::gen::inRange(-1000, 1001) / 997};
+    const Point2 t{reach * *rc::gen::inRange(-1000, 1001) / 1000,
+                   reach * *rc::gen::inRange(-1000, 1001) / 997};
     const VerifyReport before = check(scene);
     const VerifyReport after = check(rigidly_moved(scene, identity_rotation(), t));
     RC_CLASSIFY(before.verdict == Verdict::Caged, "caged");
@@ -150,9 +156,10 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
     Scene more = scene;
     const double angle = *rc::gen::inRange(0, 360) * M_PI / 180;
     const double distance = *rc::gen::inRange(100, 450) / 100.0;  // mostly outside the object
-    more.robots.push_back(Robot{Point2{scene.reference.x + Rational(std::round(100 * distance * std::cos(angle)) / 100),
-                                       scene.reference.y + Rational(std::round(100 * distance * std::sin(angle)) / 100)},
-                                Rational(*rc::gen::inRange(5, 60), 100)});
+    more.robots.push_back(Robot{
+        Point2{scene.reference.x + Rational(std::round(100 * distance * std::cos(angle)) / 100),
+               scene.reference.y + Rational(std::round(100 * distance * std::sin(angle)) / 100)},
+        Rational(*rc::gen::inRange(5, 60), 100)});
     const Verdict before = check(scene).verdict;
     const Verdict after = check(more).verdict;  // invalid when the new robot overlaps the object
     RC_CLASSIFY(after == Verdict::Invalid, "new robot overlaps");
@@ -172,7 +179,8 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
     const Scene scene = *generated_scenes();
     RC_PRE(scene.robots.size() >= 2);
     Scene fewer = scene;
-    fewer.robots.erase(fewer.robots.begin() + static_cast<long>(*rc::gen::inRange<std::size_t>(0, scene.robots.size())));
+    fewer.robots.erase(fewer.robots.begin() +
+                       static_cast<long>(*rc::gen::inRange<std::size_t>(0, scene.robots.size())));
     const Verdict before = check(scene).verdict;
     const Verdict after = check(fewer).verdict;
     if (before == Verdict::Escapes) RC_ASSERT(!held(after));
@@ -180,46 +188,56 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
 }
 
 TEST_CASE("properties: soundness cross-checks", "[property][soundness]") {
-  property("every escape witness passes the validator, and fails it when nudged into a robot", 8, [] {
-    const Scene scene = *generated_scenes();
-    const VerifyReport r = check(scene);
-    RC_PRE(r.verdict == Verdict::Escapes);
-    RC_ASSERT(r.witness.has_value());
-    RC_ASSERT(validate_witness(scene, *r.witness, scene.threshold).valid);
-    // Put a robot's centre just inside the object at the last pose: that pose collides.
-    EscapeWitness bad = *r.witness;
-    WitnessPose& last = bad.poses.back();
-    const Point2 a = interior_offset(scene);
-    const Rational& c = last.rotation.cos;
-    const Rational& s = last.rotation.sin;
-    const Point2& centre = scene.robots[*rc::gen::inRange<std::size_t>(0, scene.robots.size())].center;
-    last.position = Point2{centre.x - (c * a.x - s * a.y), centre.y - (s * a.x + c * a.y)};
-    RC_ASSERT(!validate_witness(scene, bad, scene.threshold).valid);
-  });
-  property("a cage bounds the displacement, and a threshold beyond the bound keeps it", 8, [] {
-    const Scene scene = *generated_scenes();
-    const VerifyReport r = check(scene);
-    RC_PRE(r.verdict == Verdict::Caged);
-    RC_ASSERT(r.max_displacement_lower <= r.max_displacement_upper);
-    RC_ASSERT(r.orientation_min <= 0.0);
-    RC_ASSERT(r.orientation_max >= 0.0);
-    Scene with_threshold = scene;
-    with_threshold.threshold = Rational(r.max_displacement_upper) + Rational(1, 100);
-    RC_ASSERT(check(with_threshold).verdict != Verdict::Escapes);
-    // And the slice at the file's pose cannot be unbounded: the object does not even translate out.
-    const SliceReport start = compute_slice(scene, identity_rotation());
-    RC_ASSERT(start.bounded != Knowledge::No);
-  }, 100);  // cages are one scene in eight, fewer at a low arc limit (the sanitizer run)
-  property("the cage window proves only cages that whole slices prove too", 8, [] {
-    const Scene scene = *generated_scenes();
-    const VerifyReport windowed = check(scene, true);
-    RC_PRE(windowed.verdict == Verdict::Caged);
-    const VerifyReport whole = check(scene, false);
-    RC_ASSERT(whole.verdict != Verdict::Escapes);
-    // Both bound the same displacement from above; neither bound may undercut the other's lower one.
-    if (whole.verdict == Verdict::Caged) {
-      RC_ASSERT(windowed.max_displacement_upper >= whole.max_displacement_lower);
-      RC_ASSERT(whole.max_displacement_upper >= windowed.max_displacement_lower);
-    }
-  }, 100);
+  property("every escape witness passes the validator, and fails it when nudged into a robot", 8,
+           [] {
+             const Scene scene = *generated_scenes();
+             const VerifyReport r = check(scene);
+             RC_PRE(r.verdict == Verdict::Escapes);
+             RC_ASSERT(r.witness.has_value());
+             RC_ASSERT(validate_witness(scene, *r.witness, scene.threshold).valid);
+             // Put a robot's centre just inside the object at the last pose: that pose collides.
+             EscapeWitness bad = *r.witness;
+             WitnessPose& last = bad.poses.back();
+             const Point2 a = interior_offset(scene);
+             const Rational& c = last.rotation.cos;
+             const Rational& s = last.rotation.sin;
+             const Point2& centre =
+                 scene.robots[*rc::gen::inRange<std::size_t>(0, scene.robots.size())].center;
+             last.position = Point2{centre.x - (c * a.x - s * a.y), centre.y - (s * a.x + c * a.y)};
+             RC_ASSERT(!validate_witness(scene, bad, scene.threshold).valid);
+           });
+  property(
+      "a cage bounds the displacement, and a threshold beyond the bound keeps it", 8,
+      [] {
+        const Scene scene = *generated_scenes();
+        const VerifyReport r = check(scene);
+        RC_PRE(r.verdict == Verdict::Caged);
+        RC_ASSERT(r.max_displacement_lower <= r.max_displacement_upper);
+        RC_ASSERT(r.orientation_min <= 0.0);
+        RC_ASSERT(r.orientation_max >= 0.0);
+        Scene with_threshold = scene;
+        with_threshold.threshold = Rational(r.max_displacement_upper) + Rational(1, 100);
+        RC_ASSERT(check(with_threshold).verdict != Verdict::Escapes);
+        // And the slice at the file's pose cannot be unbounded: the object does not even translate
+        // out.
+        const SliceReport start = compute_slice(scene, identity_rotation());
+        RC_ASSERT(start.bounded != Knowledge::No);
+      },
+      100);  // cages are one scene in eight, fewer at a low arc limit (the sanitizer run)
+  property(
+      "the cage window proves only cages that whole slices prove too", 8,
+      [] {
+        const Scene scene = *generated_scenes();
+        const VerifyReport windowed = check(scene, true);
+        RC_PRE(windowed.verdict == Verdict::Caged);
+        const VerifyReport whole = check(scene, false);
+        RC_ASSERT(whole.verdict != Verdict::Escapes);
+        // Both bound the same displacement from above; neither bound may undercut the other's lower
+        // one.
+        if (whole.verdict == Verdict::Caged) {
+          RC_ASSERT(windowed.max_displacement_upper >= whole.max_displacement_lower);
+          RC_ASSERT(whole.max_displacement_upper >= windowed.max_displacement_lower);
+        }
+      },
+      100);
 }

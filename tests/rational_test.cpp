@@ -32,7 +32,8 @@ TEST_CASE("rationals p/q are read exactly", "[rational]") {
 }
 
 TEST_CASE("non-numbers are refused with a reason", "[rational]") {
-  for (const char* bad : {"", "abc", "1/0", "1/x", "0x10", "1e", "1e5.5", "--1", "1.2.3", "1 2", "/3", "1/-3"}) {
+  for (const char* bad :
+       {"", "abc", "1/0", "1/x", "0x10", "1e", "1e5.5", "--1", "1.2.3", "1 2", "/3", "1/-3"}) {
     INFO(bad);
     const auto parsed = parse_exact_number(bad);
     CHECK_FALSE(parsed.value.has_value());
@@ -58,7 +59,8 @@ TEST_CASE("huge exponents are refused instead of exhausting memory", "[rational]
 
 TEST_CASE("square-root bounds hold and are tight at any magnitude", "[rational][sqrt]") {
   // Issue 18: the bounds started from a double and iterated, which hung from 1e155 on.
-  std::vector<Rational> values{Rational(1, 3), Rational(2), Rational(10201, 100), Rational(1, 1000003)};
+  std::vector<Rational> values{Rational(1, 3), Rational(2), Rational(10201, 100),
+                               Rational(1, 1000003)};
   for (int e : {-900, -310, -155, -40, 40, 155, 310, 900}) {
     mpz_class p;
     mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(e)));

@@ -1,12 +1,12 @@
 // Pictures (issue 6): the slice drawn is the slice computed, and the SVG and HTML say what they
 // show. Areas are compared in doubles against the exact areas of the slice report: drawings are
 // doubles, the report is exact.
-#include <cagecheck/decentral/decentralized.hpp>
-#include <cagecheck/render/render_svg.hpp>
-#include <cagecheck/render/html_report.hpp>
-#include <cagecheck/io/scene_file.hpp>
-#include <cagecheck/render/slice_drawing.hpp>
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/render/html_report.hpp>
+#include <cagecheck/render/render_svg.hpp>
+#include <cagecheck/render/slice_drawing.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -165,7 +165,8 @@ TEST_CASE("the report draws rotation limits as outlines behind the robots, bound
   REQUIRE(object != std::string::npos);
   REQUIRE(bounds != std::string::npos);
   CHECK(limits < first_robot);  // behind the robots
-  CHECK(html.substr(limits, html.find("</g>", limits) - limits).find("fill=\"none\"") != std::string::npos);
+  CHECK(html.substr(limits, html.find("</g>", limits) - limits).find("fill=\"none\"") !=
+        std::string::npos);
   CHECK(object < bounds);  // the displacement circles above the object
   CHECK(html.find("dashed brown outlines, behind the robots") != std::string::npos);
   // The start component (0.28 wide in a panel of about 10) gets the inset `render` has.
@@ -197,7 +198,8 @@ TEST_CASE("an immobilized report claims no displacement; an undecided one marks 
   CHECK(undecided.find("unresolved: the proofs still disagree here") != std::string::npos);
 }
 
-TEST_CASE("an escape's report has slices at the witness's orientations for the animation", "[render]") {
+TEST_CASE("an escape's report has slices at the witness's orientations for the animation",
+          "[render]") {
   const Scene bar = load_scene_file(CAGECHECK_DATA_DIR "/examples/bar-must-rotate-to-escape.yaml");
   const VerifyReport v = verify(bar);
   REQUIRE(v.verdict == Verdict::Escapes);

@@ -8,9 +8,9 @@
 #include "pose_checker.hpp"
 #include "rrt_witness.hpp"
 
-#include <cagecheck/scene/generate.hpp>
-#include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/generate.hpp>
 
 #include <catch2/catch.hpp>
 

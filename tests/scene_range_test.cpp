@@ -3,11 +3,11 @@
 // number of arcs, wherever the scene is and whatever its unit; numbers outside the supported
 // range are refused with their place in the file; scenes at the edges of the range are verified,
 // sliced and tested without a crash.
-#include <cagecheck/decentral/decentralized.hpp>
-#include <cagecheck/scene/generate.hpp>
-#include <cagecheck/io/scene_file.hpp>
-#include <cagecheck/slice/free_slice.hpp>
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/slice/free_slice.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
 
 #include <catch2/catch.hpp>

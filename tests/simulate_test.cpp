@@ -22,11 +22,16 @@ robots: []
                      "star");
 }
 
-std::string temp_path(const std::string& name) { return std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/" + name; }
+std::string temp_path(const std::string& name) {
+  return std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/" + name;
+}
 
 }  // namespace
 
-TEST_CASE("eq. 5: no force at the desired separation, repulsion closer, attraction farther, none out of range", "[sim]") {
+TEST_CASE(
+    "eq. 5: no force at the desired separation, repulsion closer, attraction farther, none out of "
+    "range",
+    "[sim]") {
   const Vec2 i{0, 0};
   for (int k : {1, 2}) {
     INFO("k = " << k);
@@ -61,7 +66,9 @@ TEST_CASE("eq. 4 pulls to p_d with |p - p_d|^(2k) and vanishes there", "[sim]") 
   CHECK(zero.y == 0);
 }
 
-TEST_CASE("eq. 6 is perpendicular to eq. 4, of length beta_spin, counter-clockwise about the object", "[sim]") {
+TEST_CASE(
+    "eq. 6 is perpendicular to eq. 4, of length beta_spin, counter-clockwise about the object",
+    "[sim]") {
   // Robot outside its curve at bearing 0 (force inwards) and inside it (force outwards).
   for (const Vec2 p_d : {Vec2{1, 0}, Vec2{3, 0}}) {
     const Vec2 p{2, 0};
@@ -128,7 +135,8 @@ TEST_CASE("every frame of a simulation is a valid scene, on the 1e-6 grid", "[si
   // The robots came from the left and approached: the last frame is much nearer the object.
   const auto farthest = [](const Scene& s) {
     double d = 0;
-    for (const Robot& r : s.robots) d = std::max(d, std::hypot(to_double(r.center.x), to_double(r.center.y)));
+    for (const Robot& r : s.robots)
+      d = std::max(d, std::hypot(to_double(r.center.x), to_double(r.center.y)));
     return d;
   };
   CHECK(farthest(t.frames.back().scene) < 0.5 * farthest(t.frames.front().scene));
@@ -195,7 +203,8 @@ robots: [{center: [5, 5], radius: 0.2}]
   CHECK_THROWS_AS(simulate(l, SimOptions{}), std::invalid_argument);
 }
 
-TEST_CASE("four robots from the left search, close the cage, and carry the object to the goal", "[sim][slow]") {
+TEST_CASE("four robots from the left search, close the cage, and carry the object to the goal",
+          "[sim][slow]") {
   // The paper's Fig. 11 set-up: the exact closure test drives k_spin.
   SimOptions o;
   o.closure = ClosureTest::Exact;
@@ -203,7 +212,8 @@ TEST_CASE("four robots from the left search, close the cage, and carry the objec
   o.test_every = 40;
   o.goal = Vec2{4, 0};
   o.scatter = Scatter{4, 0.6, 1};
-  o.controller.sensor_range = 3.94;  // 1.5 P_d: the robots settle on one side first (docs/simulation.md)
+  o.controller.sensor_range =
+      3.94;  // 1.5 P_d: the robots settle on one side first (docs/simulation.md)
   // An arc limit keeps the test quick and, with no time limit to speak of, independent of the
   // machine's speed and load: near-critical tests end undecided (not closed) sooner.
   o.verify.max_arcs = 256;

@@ -28,7 +28,9 @@ using P2 = K::Point_2;
 using Polygon = CGAL::Polygon_2<K>;
 using PolygonWH = CGAL::Polygon_with_holes_2<K>;
 
-P2 point(const Rational& x, const Rational& y) { return P2(K::FT(x), K::FT(y)); }
+P2 point(const Rational& x, const Rational& y) {
+  return P2(K::FT(x), K::FT(y));
+}
 
 Polygon polygon_of(const Ring& ring, const Point2& minus) {
   Polygon p;
@@ -78,7 +80,8 @@ std::optional<Rational> free_area_at(const CGAL::Polygon_set_2<K>& obstacles, co
   std::vector<const Polygon*> inside;
   for (const PolygonWH& other : parts) {
     if (other.is_unbounded()) continue;
-    if (innermost->bounded_side(other.outer_boundary()[0]) == CGAL::ON_BOUNDED_SIDE) inside.push_back(&other.outer_boundary());
+    if (innermost->bounded_side(other.outer_boundary()[0]) == CGAL::ON_BOUNDED_SIDE)
+      inside.push_back(&other.outer_boundary());
   }
   for (const Polygon* q : inside) {
     const bool nested = std::any_of(inside.begin(), inside.end(), [&](const Polygon* o) {
@@ -90,7 +93,8 @@ std::optional<Rational> free_area_at(const CGAL::Polygon_set_2<K>& obstacles, co
 }
 
 // The C-obstacles of one slice model, built independently of cagecheck's slice code.
-std::optional<Rational> independent_free_area(const Scene& scene, const ExactRotation& r, int vertices, DiscBound bound) {
+std::optional<Rational> independent_free_area(const Scene& scene, const ExactRotation& r,
+                                              int vertices, DiscBound bound) {
   PolygonWH body(polygon_of(scene.object.outer, scene.reference));
   for (const Ring& h : scene.object.holes) {
     Polygon hole = polygon_of(h, scene.reference);
@@ -102,7 +106,8 @@ std::optional<Rational> independent_free_area(const Scene& scene, const ExactRot
   CGAL::Polygon_set_2<K> covered;
   std::vector<PolygonWH> sums;
   for (const Robot& robot : scene.robots) {
-    const Polygon disc = turned(polygon_of(disc_polygon(robot.radius, vertices, bound), Point2{0, 0}), r, false);
+    const Polygon disc =
+        turned(polygon_of(disc_polygon(robot.radius, vertices, bound), Point2{0, 0}), r, false);
     for (const Polygon& piece : reflected) sums.push_back(CGAL::minkowski_sum_2(piece, disc));
     for (PolygonWH& s : sums) {
       if (s.holes_begin() != s.holes_end()) throw std::logic_error("a convex sum with a hole");
@@ -112,7 +117,8 @@ std::optional<Rational> independent_free_area(const Scene& scene, const ExactRot
   }
   for (const Obstacle& o : scene.obstacles) {
     for (const Polygon& part : convex_pieces(PolygonWH(polygon_of(o.vertices, Point2{0, 0})))) {
-      for (const Polygon& piece : reflected) covered.join(CGAL::minkowski_sum_2(part, piece).outer_boundary());
+      for (const Polygon& piece : reflected)
+        covered.join(CGAL::minkowski_sum_2(part, piece).outer_boundary());
     }
   }
   return free_area_at(covered, point(scene.reference.x, scene.reference.y));
@@ -120,7 +126,8 @@ std::optional<Rational> independent_free_area(const Scene& scene, const ExactRot
 
 }  // namespace
 
-TEST_CASE("properties: the slice's free area equals an independent Boolean computation", "[property][area]") {
+TEST_CASE("properties: the slice's free area equals an independent Boolean computation",
+          "[property][area]") {
   property("free area at an exact orientation, both disc bounds", 20, [] {
     const Scene scene = *generated_scenes();
     const ExactRotation r = cagecheck::testing::pythagorean_rotation();
@@ -129,7 +136,8 @@ TEST_CASE("properties: the slice's free area equals an independent Boolean compu
     const SliceReport slice = compute_slice(scene, r, options);
     RC_PRE(!slice.penetrating());
     for (const SliceBound* bound : {&slice.outer, &slice.inner}) {
-      const std::optional<Rational> expected = independent_free_area(scene, r, bound->disc_vertices, bound->disc);
+      const std::optional<Rational> expected =
+          independent_free_area(scene, r, bound->disc_vertices, bound->disc);
       RC_CLASSIFY(expected.has_value(), "bounded");
       RC_ASSERT(bound->component.start_free);
       RC_ASSERT(bound->component.area.has_value() == expected.has_value());

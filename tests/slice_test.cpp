@@ -11,10 +11,13 @@ using cagecheck::test::kSquareInFour;
 
 namespace {
 
-Scene scene_from(const std::string& text) { return parse_scene(text, "test.yaml"); }
+Scene scene_from(const std::string& text) {
+  return parse_scene(text, "test.yaml");
+}
 
-SliceReport slice_at_zero(const Scene& scene) { return compute_slice(scene, identity_rotation()); }
-
+SliceReport slice_at_zero(const Scene& scene) {
+  return compute_slice(scene, identity_rotation());
+}
 
 // A 4x4 square annulus with a 2x2 hole and a robot of radius 1/2 at the centre of the hole: the
 // robot can sit anywhere in the hole shrunk by 1/2, so the reference point moves in
@@ -42,7 +45,8 @@ TEST_CASE("a convex object in a ring of four robots has a bounded slice", "[slic
 }
 
 TEST_CASE("two robots leave the slice unbounded", "[slice]") {
-  const SliceReport r = slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+  const SliceReport r =
+      slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
 robots:
   - {center: [2.2, 0], radius: 0.5}
   - {center: [-2.2, 0], radius: 0.5}
@@ -52,7 +56,8 @@ robots:
   CHECK_FALSE(r.inner.component.bounded);
 }
 
-TEST_CASE("a robot inside the hole of an annulus: holes survive the Minkowski sum", "[slice][holes]") {
+TEST_CASE("a robot inside the hole of an annulus: holes survive the Minkowski sum",
+          "[slice][holes]") {
   const Scene scene = scene_from(kAnnulus);
   const SliceReport r = slice_at_zero(scene);
   CHECK_FALSE(r.penetrating());
@@ -68,7 +73,8 @@ TEST_CASE("a robot inside the hole of an annulus: holes survive the Minkowski su
   CHECK(*turned.outer.component.area == 1);
 }
 
-TEST_CASE("threshold semantics on the annulus: farther than d means strictly", "[slice][threshold]") {
+TEST_CASE("threshold semantics on the annulus: farther than d means strictly",
+          "[slice][threshold]") {
   Scene scene = scene_from(kAnnulus);
   scene.threshold = Rational(7, 10);  // sqrt(1/2) = 0.7071... > 0.7
   CHECK(slice_at_zero(scene).reaches_threshold == Knowledge::Yes);
@@ -77,7 +83,8 @@ TEST_CASE("threshold semantics on the annulus: farther than d means strictly", "
 }
 
 TEST_CASE("a robot penetrating the object at its pose is reported", "[slice]") {
-  const SliceReport r = slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+  const SliceReport r =
+      slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
 robots:
   - {center: [1.2, 0], radius: 0.5}
   - {center: [-5, 0], radius: 0.5}
@@ -86,8 +93,10 @@ robots:
   CHECK(r.penetrations[0].element == "robots[0]");
 }
 
-TEST_CASE("touching is free: a robot exactly touching the object does not penetrate", "[slice][touching]") {
-  const SliceReport r = slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+TEST_CASE("touching is free: a robot exactly touching the object does not penetrate",
+          "[slice][touching]") {
+  const SliceReport r =
+      slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
 robots:
   - {center: [1.5, 0], radius: 0.5}
 )"));
@@ -100,8 +109,9 @@ robots:
 // through a slot |x| < w in the top wall (deep concavity). A robot of radius 1/2 sits in the
 // cavity; it leaves through the slot, and the object escapes, iff 2w >= 1 (touching is free).
 std::string slotted(const std::string& w) {
-  return "object:\n  vertices: [[-3,-3],[3,-3],[3,3],[" + w + ",3],[" + w + ",2],[2,2],[2,-2],[-2,-2],[-2,2],[-" +
-         w + ",2],[-" + w + ",3],[-3,3]]\nrobots:\n  - {center: [0, 0], radius: 0.5}\n";
+  return "object:\n  vertices: [[-3,-3],[3,-3],[3,3],[" + w + ",3],[" + w +
+         ",2],[2,2],[2,-2],[-2,-2],[-2,2],[-" + w + ",2],[-" + w +
+         ",3],[-3,3]]\nrobots:\n  - {center: [0, 0], radius: 0.5}\n";
 }
 
 TEST_CASE("a slot exactly as wide as the robot lets it through", "[slice][touching][concave]") {
@@ -121,7 +131,8 @@ TEST_CASE("a slot exactly as wide as the robot lets it through", "[slice][touchi
 TEST_CASE("obstacles alone can bound the slice", "[slice][obstacles]") {
   // A square of side 2 in a box whose inside is [-2,2]^2: the reference point moves in
   // [-1,1]^2, area 4, farthest squared distance 2.
-  const SliceReport r = slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+  const SliceReport r =
+      slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
 robots: []
 obstacles:
   - vertices: [[-3,-3],[3,-3],[3,-2],[-3,-2]]
@@ -136,7 +147,8 @@ obstacles:
 }
 
 TEST_CASE("an object overlapping an obstacle penetrates it", "[slice][obstacles]") {
-  const SliceReport r = slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
+  const SliceReport r =
+      slice_at_zero(scene_from(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
 robots: []
 obstacles:
   - vertices: [[0.5,-3],[3,-3],[3,3],[0.5,3]]
@@ -146,7 +158,8 @@ obstacles:
   CHECK(r.penetrations[0].element == "obstacles[0]");  // the second one only touches
 }
 
-TEST_CASE("a rigid translation of the whole scene leaves the exact area unchanged", "[slice][invariance]") {
+TEST_CASE("a rigid translation of the whole scene leaves the exact area unchanged",
+          "[slice][invariance]") {
   const Scene a = scene_from(kSquareInFour);
   const Scene b = scene_from(R"(object: {vertices: [[9,-8],[11,-8],[11,-6],[9,-6]]}
 robots:

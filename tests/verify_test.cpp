@@ -1,10 +1,10 @@
 // verify: each verdict on hand-checked scenes, threshold semantics, rotation, witnesses and the
 // validator, certified against sampled (issue 3, item 7).
-#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/verify_report.hpp>
 #include <cagecheck/io/witness_file.hpp>
-#include <cagecheck/io/scene_file.hpp>
-#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/scene/generate.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
 
 #include <catch2/catch.hpp>
@@ -29,7 +29,8 @@ VerifyReport run(const Scene& scene, std::optional<Rational> threshold = std::nu
 }
 
 double distance_from_start(const Scene& scene, const WitnessPose& pose) {
-  return std::hypot(to_double(pose.position.x - scene.reference.x), to_double(pose.position.y - scene.reference.y));
+  return std::hypot(to_double(pose.position.x - scene.reference.x),
+                    to_double(pose.position.y - scene.reference.y));
 }
 
 }  // namespace
@@ -59,7 +60,8 @@ TEST_CASE("annulus around a robot: escapes below sqrt(1/2)", "[verify][threshold
   CHECK_FALSE(validate_witness(scene, *r.witness, Rational(71, 100)).valid);
 }
 
-TEST_CASE("annulus around a robot: caged at 0.75, close above sqrt(1/2)", "[verify][threshold][slow]") {
+TEST_CASE("annulus around a robot: caged at 0.75, close above sqrt(1/2)",
+          "[verify][threshold][slow]") {
   const VerifyReport r = run(data_scene("examples/annulus-robot-in-hole.yaml"), Rational(3, 4));
   REQUIRE(r.verdict == Verdict::Caged);
   CHECK(r.max_displacement_upper <= 0.75);
@@ -83,7 +85,8 @@ TEST_CASE("two robots: the square escapes along a validated witness", "[verify][
   CHECK(validate_witness(scene, back, std::nullopt).valid);
 }
 
-TEST_CASE("a straight slide decides simple escapes without any slice, as the slices do", "[verify][witness]") {
+TEST_CASE("a straight slide decides simple escapes without any slice, as the slices do",
+          "[verify][witness]") {
   const Scene two = data_scene("examples/square-two-robots.yaml");
   const VerifyReport quick = run(two);
   REQUIRE(quick.verdict == Verdict::Escapes);
@@ -99,8 +102,9 @@ TEST_CASE("a straight slide decides simple escapes without any slice, as the sli
   CHECK(slow.reason.find("slides straight out") == std::string::npos);
   // Where no straight way out exists, the shortcut changes nothing: a cage stays a cage, and an
   // escape that needs a turn is still found by the turn in place.
-  for (const char* file : {"paper/fig11-four-robots-closed.yaml", "examples/bar-must-rotate-to-escape.yaml",
-                           "examples/annulus-robot-in-hole.yaml"}) {
+  for (const char* file :
+       {"paper/fig11-four-robots-closed.yaml", "examples/bar-must-rotate-to-escape.yaml",
+        "examples/annulus-robot-in-hole.yaml"}) {
     const Scene s = data_scene(file);
     INFO(file);
     const VerifyReport with = run(s);
@@ -154,18 +158,21 @@ TEST_CASE("the validator rejects tampered witnesses", "[witness][validator]") {
   }
 }
 
-TEST_CASE("the validator refuses a turn in place that sweeps through a robot", "[witness][validator]") {
+TEST_CASE("the validator refuses a turn in place that sweeps through a robot",
+          "[witness][validator]") {
   // A bar of length 4 with a robot just above one end: turning by 90 degrees in place hits it.
   const Scene scene = parse_scene(R"(object: {vertices: [[-2,-0.1],[2,-0.1],[2,0.1],[-2,0.1]]}
 robots:
   - {center: [1.5, 0.7], radius: 0.5}
-)", "bar.yaml");
+)",
+                                  "bar.yaml");
   EscapeWitness w;
   w.poses.push_back(WitnessPose{scene.reference, identity_rotation(), 0.0});
   const ExactRotation quarter = rotation_near(M_PI / 2, 1e-9);
   w.poses.push_back(WitnessPose{scene.reference, quarter, M_PI / 2});
   w.splits.push_back(M_PI / 4);
-  w.poses.push_back(WitnessPose{Point2{scene.reference.x + 100, scene.reference.y}, quarter, M_PI / 2});
+  w.poses.push_back(
+      WitnessPose{Point2{scene.reference.x + 100, scene.reference.y}, quarter, M_PI / 2});
   w.splits.push_back(std::nan(""));
   const WitnessCheck c = validate_witness(scene, w, std::nullopt);
   CHECK_FALSE(c.valid);
@@ -176,7 +183,8 @@ TEST_CASE("a robot penetrating the object at its pose makes the scene invalid", 
   const Scene scene = parse_scene(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
 robots:
   - {center: [1.2, 0], radius: 0.5}
-)", "p.yaml");
+)",
+                                  "p.yaml");
   const VerifyReport r = run(scene);
   CHECK(r.verdict == Verdict::Invalid);
   REQUIRE(r.penetrations.size() == 1);
@@ -207,7 +215,8 @@ TEST_CASE("a long object that escapes only by rotating first", "[verify][rotatio
   REQUIRE(r.witness);
   // It has to turn well away from lying flat before it gets out.
   double largest_turn = 0;
-  for (const WitnessPose& p : r.witness->poses) largest_turn = std::max(largest_turn, std::abs(p.theta));
+  for (const WitnessPose& p : r.witness->poses)
+    largest_turn = std::max(largest_turn, std::abs(p.theta));
   CHECK(largest_turn > 0.5);
   CHECK(validate_witness(scene, *r.witness, std::nullopt).valid);
   // The bar can turn in place at its start: the turn-then-slide plan proves the escape before
@@ -237,7 +246,8 @@ TEST_CASE("certified and sampled modes agree on clear cases", "[verify][sampled]
   CHECK(run(open).verdict == Verdict::Escapes);
 }
 
-TEST_CASE("sampled mode misses an escape between its samples that certified mode proves", "[verify][sampled][slow]") {
+TEST_CASE("sampled mode misses an escape between its samples that certified mode proves",
+          "[verify][sampled][slow]") {
   const Scene scene = data_scene("examples/sampling-misses-escape.yaml");
   VerifyOptions sampled;
   sampled.mode = VerifyMode::Sampled;
@@ -252,7 +262,8 @@ TEST_CASE("sampled mode misses an escape between its samples that certified mode
   CHECK(certified.reason.empty());
 }
 
-TEST_CASE("sampled mode may call a certified cage an escape: its links are not motions", "[verify][sampled]") {
+TEST_CASE("sampled mode may call a certified cage an escape: its links are not motions",
+          "[verify][sampled]") {
   // The bar's rotation is bounded well below 90 degrees (certified elsewhere in this file), but
   // with 4 samples its slice at 90 degrees overlaps the start's component and is unbounded:
   // sampled mode links them and answers escapes. Why "certified caged implies no sampled escape"
@@ -266,7 +277,8 @@ TEST_CASE("sampled mode may call a certified cage an escape: its links are not m
   CHECK(verify(scene, sampled).verdict == Verdict::ClosedAtSamples);
 }
 
-TEST_CASE("sampled claims have their own words and exit codes, never a proven verdict's", "[verify][sampled]") {
+TEST_CASE("sampled claims have their own words and exit codes, never a proven verdict's",
+          "[verify][sampled]") {
   // Issue 18: sampled mode exited 0, the code of a proven cage, for "closed at every sample".
   CHECK(std::string(verdict_name(Verdict::ClosedAtSamples)) == "closed-at-samples");
   CHECK(std::string(verdict_name(Verdict::OpenAtSamples)) == "open-at-samples");
@@ -279,14 +291,17 @@ TEST_CASE("sampled claims have their own words and exit codes, never a proven ve
                            "examples/bar-rotation-bounded.yaml"}) {
     const Verdict v = verify(data_scene(name), sampled).verdict;
     INFO(name << ": " << verdict_name(v));
-    CHECK((v == Verdict::ClosedAtSamples || v == Verdict::OpenAtSamples || v == Verdict::Undecided));
+    CHECK(
+        (v == Verdict::ClosedAtSamples || v == Verdict::OpenAtSamples || v == Verdict::Undecided));
   }
-  const std::string json = verify_report_json(verify(data_scene("paper/fig10-twenty-robots.yaml"), sampled));
+  const std::string json =
+      verify_report_json(verify(data_scene("paper/fig10-twenty-robots.yaml"), sampled));
   CHECK(json.find("\"verdict\": \"closed-at-samples\"") != std::string::npos);
   CHECK(json.find("\"certified\": false") != std::string::npos);
 }
 
-TEST_CASE("an object touching a robot escapes by first translating away from it", "[verify][witness][contact]") {
+TEST_CASE("an object touching a robot escapes by first translating away from it",
+          "[verify][witness][contact]") {
   // Issue 18: a turn at a contact needs clearance the object lacks, and the inner start slice
   // covers the start, so no escape from a contact could be proven.
   const Scene scene = data_scene("regression/contact-bar-must-rotate.yaml");
@@ -333,12 +348,14 @@ TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {
 TEST_CASE("the JSON report carries the contract keys", "[verify][report]") {
   const Scene scene = data_scene("examples/square-two-robots.yaml");
   const std::string json = verify_report_json(run(scene));
-  for (const char* key : {"\"verdict\": \"escapes\"", "\"reference\"", "\"arcs\"", "\"seconds\"", "\"witness\""}) {
+  for (const char* key :
+       {"\"verdict\": \"escapes\"", "\"reference\"", "\"arcs\"", "\"seconds\"", "\"witness\""}) {
     INFO(key);
     CHECK(json.find(key) != std::string::npos);
   }
   const std::string caged = verify_report_json(run(data_scene("paper/fig10-twenty-robots.yaml")));
-  for (const char* key : {"\"orientations\"", "\"full_turn\"", "\"max_displacement\"", "\"lower\"", "\"upper\""}) {
+  for (const char* key :
+       {"\"orientations\"", "\"full_turn\"", "\"max_displacement\"", "\"lower\"", "\"upper\""}) {
     INFO(key);
     CHECK(caged.find(key) != std::string::npos);
   }
@@ -351,7 +368,8 @@ TEST_CASE("six touching robots in form closure immobilize a square", "[verify][i
   CHECK(r.max_displacement_upper == 0.0);
 }
 
-TEST_CASE("an object that cannot translate but may turn is not called immobilized", "[verify][immobilized]") {
+TEST_CASE("an object that cannot translate but may turn is not called immobilized",
+          "[verify][immobilized]") {
   // Four robots at the side midpoints hold the square only to second order: caged, not proven
   // immobilized.
   const VerifyReport held = run(data_scene("examples/square-four-touching.yaml"));
@@ -364,7 +382,8 @@ TEST_CASE("an object that cannot translate but may turn is not called immobilize
   holes: [[[-1,-1],[1,-1],[1,1],[-1,1]]]
 robots:
   - {center: [0, 0], radius: 1}
-)", "spin.yaml");
+)",
+                                     "spin.yaml");
   const VerifyReport spins = run(spinning);
   CHECK(spins.verdict == Verdict::Caged);
   CHECK(spins.full_turn);
@@ -376,11 +395,13 @@ robots:
   - {center: [-0.5, 1.5], radius: 0.5}
   - {center: [-1.5, -0.5], radius: 0.5}
   - {center: [0.5, -1.5], radius: 0.5}
-)", "pinwheel.yaml");
+)",
+                                     "pinwheel.yaml");
   CHECK(run(pinwheel).verdict != Verdict::Immobilized);
 }
 
-TEST_CASE("a hexagon 1% narrower than the gaps escapes, 1% wider is caged", "[verify][decisive][slow]") {
+TEST_CASE("a hexagon 1% narrower than the gaps escapes, 1% wider is caged",
+          "[verify][decisive][slow]") {
   for (int n : {3, 6}) {
     INFO("n = " << n);
     const Scene open = hexagon_ring_scene(n, 1.01);
@@ -391,12 +412,14 @@ TEST_CASE("a hexagon 1% narrower than the gaps escapes, 1% wider is caged", "[ve
   }
 }
 
-TEST_CASE("the validator decides contact exactly: touching passes, 1e-13 closer does not", "[witness][validator]") {
+TEST_CASE("the validator decides contact exactly: touching passes, 1e-13 closer does not",
+          "[witness][validator]") {
   // The square [-1,1]^2 slides 100 units along +x under a robot (or over an obstacle's edge)
   // whose distance to the top edge is exactly r (touching: free) or 1e-13 less (a collision).
   // The validator's floating-point box cull must leave both to the exact test.
   auto slide = [](const std::string& extra) {
-    const Scene scene = parse_scene("object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}\n" + extra, "contact.yaml");
+    const Scene scene =
+        parse_scene("object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}\n" + extra, "contact.yaml");
     EscapeWitness w;
     w.poses.push_back(WitnessPose{scene.reference, identity_rotation(), 0.0});
     w.poses.push_back(WitnessPose{Point2{Rational(100), Rational(0)}, identity_rotation(), 0.0});
@@ -405,8 +428,12 @@ TEST_CASE("the validator decides contact exactly: touching passes, 1e-13 closer 
   };
   CHECK(slide("robots: [{center: [3, 1.5], radius: 0.5}]\n"));
   CHECK_FALSE(slide("robots: [{center: [3, 1.4999999999999], radius: 0.5}]\n"));
-  CHECK(slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: [[3,1],[5,1],[5,2],[3,2]]}]\n"));
-  CHECK_FALSE(slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: [[3,0.9999999999999],[5,0.9999999999999],[5,2],[3,2]]}]\n"));
+  CHECK(
+      slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: "
+            "[[3,1],[5,1],[5,2],[3,2]]}]\n"));
+  CHECK_FALSE(
+      slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: "
+            "[[3,0.9999999999999],[5,0.9999999999999],[5,2],[3,2]]}]\n"));
 }
 
 TEST_CASE("the cage window proves the cages whole slices prove, within a box", "[verify][window]") {
@@ -414,8 +441,9 @@ TEST_CASE("the cage window proves the cages whole slices prove, within a box", "
   whole.cage_window = false;
   whole.time_limit = 300;
   int windowed = 0;
-  for (const char* file : {"paper/fig10-twenty-robots.yaml", "paper/fig11-four-robots-closed.yaml",
-                           "examples/bar-rotation-bounded.yaml", "examples/square-four-touching.yaml"}) {
+  for (const char* file :
+       {"paper/fig10-twenty-robots.yaml", "paper/fig11-four-robots-closed.yaml",
+        "examples/bar-rotation-bounded.yaml", "examples/square-four-touching.yaml"}) {
     const Scene s = data_scene(file);
     INFO(file);
     const VerifyReport boxed = run(s);
@@ -433,13 +461,15 @@ TEST_CASE("the cage window proves the cages whole slices prove, within a box", "
   }
   CHECK(windowed >= 2);  // the window does prove formations around the object
   // Escapes are never proven caged by the window: everything outside the box counts as free.
-  for (const char* file : {"examples/bar-must-rotate-to-escape.yaml", "paper/fig11-four-robots-searching.yaml"}) {
+  for (const char* file :
+       {"examples/bar-must-rotate-to-escape.yaml", "paper/fig11-four-robots-searching.yaml"}) {
     INFO(file);
     CHECK(run(data_scene(file)).verdict == Verdict::Escapes);
   }
 }
 
-TEST_CASE("an object wedged so that only a turn releases it escapes by turning first", "[contact][slow]") {
+TEST_CASE("an object wedged so that only a turn releases it escapes by turning first",
+          "[contact][slow]") {
   // Issue 18, item 7: four contacts whose normals block every translation; a counter-clockwise
   // turn moves each apart. Undecided at 4096 arcs before the validator's exact contact rule.
   // About 10 s in Release (the first run refines to its arc limit before the turn is tried): a

@@ -1,8 +1,8 @@
 // The cage window (lib/src/window_clip.*, issue 7): C-obstacles clipped to a box must cover
 // exactly what they covered inside the box and nothing outside it, with labels the cover
 // arrangement accepts; degenerate positions are refused (the caller keeps the shape whole).
-#include "slice/cover_arrangement.hpp"
 #include "slice/window_clip.hpp"
+#include "slice/cover_arrangement.hpp"
 
 #include <CGAL/convex_hull_2.h>
 #include <catch2/catch.hpp>
@@ -13,11 +13,14 @@ using namespace cagecheck::detail;
 
 namespace {
 
-KPoint pt(long x, long y, long den = 1) { return KPoint(FT(x) / FT(den), FT(y) / FT(den)); }
+KPoint pt(long x, long y, long den = 1) {
+  return KPoint(FT(x) / FT(den), FT(y) / FT(den));
+}
 
 bool inside_convex(const ConvexPiece& piece, const KPoint& p) {
   for (std::size_t i = 0; i < piece.size(); ++i) {
-    if (CGAL::orientation(piece[i], piece[(i + 1) % piece.size()], p) != CGAL::LEFT_TURN) return false;
+    if (CGAL::orientation(piece[i], piece[(i + 1) % piece.size()], p) != CGAL::LEFT_TURN)
+      return false;
   }
   return true;
 }
@@ -44,7 +47,7 @@ TEST_CASE("a square clipped to a box covers their intersection only", "[window]"
   const Window w{pt(1, 1), pt(3, 3)};
   const auto clipped = clipped_to_window(square, w);
   REQUIRE(clipped);
-  const CoverArrangement a(*clipped);  // throws if the labels were inconsistent
+  const CoverArrangement a(*clipped);        // throws if the labels were inconsistent
   CHECK_FALSE(a.component_at(pt(3, 3, 2)));  // (1.5, 1.5): in both
   CHECK(a.component_at(pt(1, 1, 2)));        // (0.5, 0.5): in the square, outside the box
   CHECK(a.component_at(pt(5, 5, 2)));        // (2.5, 2.5): in the box, outside the square
@@ -67,17 +70,18 @@ TEST_CASE("a box inside a region is covered whole, a region outside the box vani
 TEST_CASE("degenerate positions are refused", "[window]") {
   std::vector<BoundarySegment> square;
   append_piece_boundary(ConvexPiece{pt(0, 0), pt(2, 0), pt(2, 2), pt(0, 2)}, square);
-  CHECK_FALSE(clipped_to_window(square, Window{pt(1, 1), pt(2, 3)}));   // an edge along x = 2
+  CHECK_FALSE(clipped_to_window(square, Window{pt(1, 1), pt(2, 3)}));  // an edge along x = 2
   std::vector<BoundarySegment> triangle;
   append_piece_boundary(ConvexPiece{pt(1, 1), pt(3, 0), pt(3, 2)}, triangle);
   CHECK_FALSE(clipped_to_window(triangle, Window{pt(1, -5), pt(2, 5)}));  // a corner on x = 1
   std::vector<BoundarySegment> diamond;
   append_piece_boundary(ConvexPiece{pt(0, -2), pt(2, 0), pt(0, 2), pt(-2, 0)}, diamond);
   CHECK_FALSE(clipped_to_window(diamond, Window{pt(1, 1), pt(3, 3)}));  // corner (1, 1) on an edge
-  CHECK(clipped_to_window(diamond, Window{pt(1, 1, 2), pt(3, 3)}));      // (1/2, 1/2) inside: fine
+  CHECK(clipped_to_window(diamond, Window{pt(1, 1, 2), pt(3, 3)}));     // (1/2, 1/2) inside: fine
 }
 
-TEST_CASE("clipped overlapping pieces cover the same points inside the box, none outside", "[window]") {
+TEST_CASE("clipped overlapping pieces cover the same points inside the box, none outside",
+          "[window]") {
   std::mt19937_64 random(20261213);
   std::uniform_int_distribution<long> coordinate(-500, 500);
   int checked = 0, covered_inside = 0, refused = 0;
@@ -90,7 +94,8 @@ TEST_CASE("clipped overlapping pieces cover the same points inside the box, none
       pieces.push_back(piece);
       append_piece_boundary(piece, segments);
     }
-    long a = coordinate(random), b = coordinate(random), c = coordinate(random), d = coordinate(random);
+    long a = coordinate(random), b = coordinate(random), c = coordinate(random),
+         d = coordinate(random);
     if (a == b || c == d) continue;
     const Window w{pt(std::min(a, b), std::min(c, d), 89), pt(std::max(a, b), std::max(c, d), 89)};
     const auto clipped = clipped_to_window(segments, w);

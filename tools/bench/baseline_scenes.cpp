@@ -1,7 +1,7 @@
 #include "baseline_scenes.hpp"
 
-#include <cagecheck/scene/generate.hpp>
 #include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/generate.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,9 @@ namespace cagecheck::bench {
 namespace {
 
 // A decimal with 4 places, read exactly: the scenes are what their text says.
-Rational exact4(double v) { return *parse_exact_number(std::to_string(std::round(v * 1e4) / 1e4)).value; }
+Rational exact4(double v) {
+  return *parse_exact_number(std::to_string(std::round(v * 1e4) / 1e4)).value;
+}
 
 Ring star(int vertices) {
   Ring ring;
@@ -40,27 +42,34 @@ Scene ring_of(int robots, int vertices, bool spread) {
   if (spread) ring = std::max(ring, (0.8 + 2 * radius) / (2 * half_chord));
   for (int k = 0; k < robots; ++k) {
     const double a = 2 * M_PI * k / robots + 0.05;
-    s.robots.push_back(Robot{Point2{exact4(ring * std::cos(a)), exact4(ring * std::sin(a))}, exact4(radius)});
+    s.robots.push_back(
+        Robot{Point2{exact4(ring * std::cos(a)), exact4(ring * std::sin(a))}, exact4(radius)});
   }
   return s;
 }
 
 }  // namespace
 
-Scene ring_scene(int robots, int vertices) { return ring_of(robots, vertices, false); }
+Scene ring_scene(int robots, int vertices) {
+  return ring_of(robots, vertices, false);
+}
 
-Scene spread_ring_scene(int robots, int vertices) { return ring_of(robots, vertices, true); }
+Scene spread_ring_scene(int robots, int vertices) {
+  return ring_of(robots, vertices, true);
+}
 
 Scene narrow_passage(double margin) {
   // Slot half-width h = (1 + margin) / 2 (robot diameter 1), written with 6 decimals, exactly.
   char h[32];
   std::snprintf(h, sizeof h, "%.6f", (1 + margin) / 2);
   const std::string H(h);
-  const std::string text = "object:\n  vertices: [[-2,-2],[2,-2],[2,-" + H + "],[1.5,-" + H +
-                           "],[1.5,-1.5],[-1.5,-1.5],[-1.5,1.5],[1.5,1.5],[1.5," + H + "],[2," + H +
-                           "],[2,2],[-2,2]]\n  reference: [0, 0]\nrobots:\n  - {center: [0, 0], radius: 0.5}\n";
+  const std::string text =
+      "object:\n  vertices: [[-2,-2],[2,-2],[2,-" + H + "],[1.5,-" + H +
+      "],[1.5,-1.5],[-1.5,-1.5],[-1.5,1.5],[1.5,1.5],[1.5," + H + "],[2," + H +
+      "],[2,2],[-2,2]]\n  reference: [0, 0]\nrobots:\n  - {center: [0, 0], radius: 0.5}\n";
   char name[64];
-  std::snprintf(name, sizeof name, "narrow passage, slot %.0f%% wider than the robot", margin * 100);
+  std::snprintf(name, sizeof name, "narrow passage, slot %.0f%% wider than the robot",
+                margin * 100);
   Scene s = parse_scene(text, name);
   s.name = name;
   return s;

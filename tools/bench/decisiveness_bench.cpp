@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   std::cout << "Gap between neighbouring robots as a ratio of the hexagon's width; expected: caged "
                "below 1, escapes above. Time limit "
             << time_limit << " s, default limits otherwise.\n\n";
-  std::cout << "| n | 0.99: verdict | arcs | s | 1.01: verdict | arcs | s |\n|---|---|---|---|---|---|---|\n";
+  std::cout << "| n | 0.99: verdict | arcs | s | 1.01: verdict | arcs | s "
+               "|\n|---|---|---|---|---|---|---|\n";
   std::vector<int> ns;
   for (int n = 3; n <= 20; ++n) ns.push_back(n);
   if (quick) ns = {3, 6};
@@ -47,9 +48,11 @@ int main(int argc, char** argv) {
     const VerifyReport in = verify(hexagon_ring_scene(n, 0.99), o);
     const VerifyReport out = verify(hexagon_ring_scene(n, 1.01), o);
     wrong += (in.verdict == Verdict::Escapes) + (out.verdict == Verdict::Caged);
-    std::cout << "| " << n << " | " << verdict_name(in.verdict) << " | " << in.arcs << " | " << fmt(in.seconds) << " | "
-              << verdict_name(out.verdict) << " | " << out.arcs << " | " << fmt(out.seconds) << " |\n";
-    std::cerr << "n = " << n << ": " << verdict_name(in.verdict) << ", " << verdict_name(out.verdict) << "\n";
+    std::cout << "| " << n << " | " << verdict_name(in.verdict) << " | " << in.arcs << " | "
+              << fmt(in.seconds) << " | " << verdict_name(out.verdict) << " | " << out.arcs << " | "
+              << fmt(out.seconds) << " |\n";
+    std::cerr << "n = " << n << ": " << verdict_name(in.verdict) << ", "
+              << verdict_name(out.verdict) << "\n";
   }
   std::cout << "\nWrong verdicts (caged above 1 or escapes below 1): " << wrong << "\n";
   if (quick) return 0;
@@ -62,8 +65,9 @@ int main(int argc, char** argv) {
         VerifyOptions o;
         o.time_limit = time_limit;
         const VerifyReport r = verify(hexagon_ring_scene(n, ratio), o);
-        std::cout << "| " << n << " | " << fmt(ratio, 3) << " | " << verdict_name(r.verdict) << " | " << r.arcs << " | "
-                  << r.disc_vertices << " | " << fmt(r.seconds) << " |\n";
+        std::cout << "| " << n << " | " << fmt(ratio, 3) << " | " << verdict_name(r.verdict)
+                  << " | " << r.arcs << " | " << r.disc_vertices << " | " << fmt(r.seconds)
+                  << " |\n";
         std::cerr << "n = " << n << " ratio " << ratio << ": " << verdict_name(r.verdict) << "\n";
       }
     }

@@ -15,7 +15,9 @@ GridResult grid_flood_fill(const PoseChecker& checker, int nxy, int nt) {
   const double step = 2 * half / nxy;
   const std::size_t n = static_cast<std::size_t>(nxy) * nxy * nt;
   out.cells = n;
-  auto index = [&](int i, int j, int k) { return (static_cast<std::size_t>(k) * nxy + j) * nxy + i; };
+  auto index = [&](int i, int j, int k) {
+    return (static_cast<std::size_t>(k) * nxy + j) * nxy + i;
+  };
   auto centre = [&](int i) { return -half + (i + 0.5) * step; };
   // Cells are tested lazily, when the fill reaches them: 0 untested, 1 free, 2 blocked.
   std::vector<unsigned char> state(n, 0);
@@ -33,7 +35,8 @@ GridResult grid_flood_fill(const PoseChecker& checker, int nxy, int nt) {
   seen[queue.front()] = 1;  // the start pose itself is free (scene validity)
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const std::size_t c = queue[q];
-    const int i = static_cast<int>(c % nxy), j = static_cast<int>((c / nxy) % nxy), k = static_cast<int>(c / (static_cast<std::size_t>(nxy) * nxy));
+    const int i = static_cast<int>(c % nxy), j = static_cast<int>((c / nxy) % nxy),
+              k = static_cast<int>(c / (static_cast<std::size_t>(nxy) * nxy));
     if (std::hypot(centre(i), centre(j)) > reach) {
       out.escapes = true;
       break;

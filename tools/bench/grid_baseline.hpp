@@ -13,9 +13,9 @@ namespace cagecheck::bench {
 
 struct GridResult {
   bool escapes = false;
-  std::size_t cells = 0;        ///< cells in the grid
-  std::size_t free_cells = 0;   ///< cells tested free
-  std::size_t reached = 0;      ///< cells reached by the fill
+  std::size_t cells = 0;       ///< cells in the grid
+  std::size_t free_cells = 0;  ///< cells tested free
+  std::size_t reached = 0;     ///< cells reached by the fill
   double seconds = 0;
 };
 

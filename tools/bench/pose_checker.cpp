@@ -6,7 +6,9 @@
 namespace cagecheck::bench {
 namespace {
 
-Vec2 d(const Point2& p) { return Vec2{to_double(p.x), to_double(p.y)}; }
+Vec2 d(const Point2& p) {
+  return Vec2{to_double(p.x), to_double(p.y)};
+}
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -27,7 +29,8 @@ bool inside(const Vec2& p, const std::vector<std::vector<Vec2>>& rings) {
     for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
       const Vec2& a = ring[i];
       const Vec2& b = ring[j];
-      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+        in = !in;
     }
   }
   return in;
@@ -41,7 +44,8 @@ bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& e) 
 
 }  // namespace
 
-PoseChecker::PoseChecker(const Scene& scene, double clearance) : reference_(d(scene.reference)), clearance_(clearance) {
+PoseChecker::PoseChecker(const Scene& scene, double clearance)
+    : reference_(d(scene.reference)), clearance_(clearance) {
   auto body = [&](const Ring& ring) {
     std::vector<Vec2> out;
     for (const Point2& p : ring) {
@@ -55,14 +59,16 @@ PoseChecker::PoseChecker(const Scene& scene, double clearance) : reference_(d(sc
   for (const Ring& h : scene.object.holes) object_.push_back(body(h));
   for (const Robot& r : scene.robots) {
     robots_.push_back({d(r.center), to_double(r.radius)});
-    clutter_ = std::max(clutter_, std::hypot(robots_.back().first.x - reference_.x, robots_.back().first.y - reference_.y) +
+    clutter_ = std::max(clutter_, std::hypot(robots_.back().first.x - reference_.x,
+                                             robots_.back().first.y - reference_.y) +
                                       robots_.back().second);
   }
   for (const Obstacle& o : scene.obstacles) {
     std::vector<Vec2> ring;
     for (const Point2& p : o.vertices) {
       ring.push_back(d(p));
-      clutter_ = std::max(clutter_, std::hypot(ring.back().x - reference_.x, ring.back().y - reference_.y));
+      clutter_ = std::max(clutter_,
+                          std::hypot(ring.back().x - reference_.x, ring.back().y - reference_.y));
     }
     obstacles_.push_back(ring);
   }
@@ -79,7 +85,8 @@ bool PoseChecker::free(double x, double y, double theta) const {
     if (inside(q, object_)) return false;
     for (const auto& ring : object_) {
       for (std::size_t i = 0; i < ring.size(); ++i) {
-        if (segment_distance(q, ring[i], ring[(i + 1) % ring.size()]) < r + clearance_) return false;
+        if (segment_distance(q, ring[i], ring[(i + 1) % ring.size()]) < r + clearance_)
+          return false;
       }
     }
   }
@@ -100,8 +107,9 @@ bool PoseChecker::free(double x, double y, double theta) const {
           const Vec2& c = o[j];
           const Vec2& e = o[(j + 1) % o.size()];
           if (segments_cross(a, b, c, e)) return false;
-          if (clearance_ > 0 && std::min({segment_distance(a, c, e), segment_distance(b, c, e), segment_distance(c, a, b),
-                                          segment_distance(e, a, b)}) < clearance_) {
+          if (clearance_ > 0 &&
+              std::min({segment_distance(a, c, e), segment_distance(b, c, e),
+                        segment_distance(c, a, b), segment_distance(e, a, b)}) < clearance_) {
             return false;
           }
         }
@@ -111,11 +119,13 @@ bool PoseChecker::free(double x, double y, double theta) const {
     // strictly inside; vertices and edge midpoints of both are tested (boundaries that only
     // touch put these points on the other's boundary, where the crossing test may go either
     // way: rounding at contact, which the baselines accept).
-    auto holds_point_of = [](const std::vector<std::vector<Vec2>>& container, const std::vector<Vec2>& ring) {
+    auto holds_point_of = [](const std::vector<std::vector<Vec2>>& container,
+                             const std::vector<Vec2>& ring) {
       for (std::size_t i = 0; i < ring.size(); ++i) {
         const Vec2& a = ring[i];
         const Vec2& b = ring[(i + 1) % ring.size()];
-        if (inside(a, container) || inside(Vec2{(a.x + b.x) / 2, (a.y + b.y) / 2}, container)) return true;
+        if (inside(a, container) || inside(Vec2{(a.x + b.x) / 2, (a.y + b.y) / 2}, container))
+          return true;
       }
       return false;
     };

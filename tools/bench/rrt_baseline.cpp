@@ -70,7 +70,8 @@ RrtResult rrt_connect_escape(const PoseChecker& checker, double budget, std::uin
   start->setY(p0.y);
   start->setYaw(0);
   setup.setStartState(start);
-  setup.setGoal(std::make_shared<EscapeRegion>(setup.getSpaceInformation(), p0, checker.escape_radius()));
+  setup.setGoal(
+      std::make_shared<EscapeRegion>(setup.getSpaceInformation(), p0, checker.escape_radius()));
   setup.setPlanner(std::make_shared<og::RRTConnect>(setup.getSpaceInformation()));
   const auto started = std::chrono::steady_clock::now();
   setup.setup();
@@ -84,7 +85,8 @@ RrtResult rrt_connect_escape(const PoseChecker& checker, double budget, std::uin
     double previous = 0;
     for (std::size_t i = 0; i < path.getStateCount(); ++i) {
       const auto* p = path.getState(i)->as<ob::SE2StateSpace::StateType>();
-      const double theta = i == 0 ? p->getYaw() : previous + std::remainder(p->getYaw() - previous, 2 * M_PI);
+      const double theta =
+          i == 0 ? p->getYaw() : previous + std::remainder(p->getYaw() - previous, 2 * M_PI);
       out.path.push_back(PlannedPose{p->getX(), p->getY(), theta});
       previous = theta;
     }

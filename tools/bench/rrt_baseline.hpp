@@ -18,8 +18,8 @@ struct PlannedPose {
 };
 
 struct RrtResult {
-  bool found = false;  ///< a path to a pose beyond the escape radius, within the budget
-  double seconds = 0;  ///< time to the first path, or the budget spent
+  bool found = false;             ///< a path to a pose beyond the escape radius, within the budget
+  double seconds = 0;             ///< time to the first path, or the budget spent
   std::vector<PlannedPose> path;  ///< found: the path's states, from the start (angles unwrapped)
 };
 

@@ -42,14 +42,16 @@ Measurement measure_once(const Scene& scene, const VerifyOptions& options, doubl
     close(fd[0]);
     const VerifyReport r = verify(scene, options);
     char line[256];
-    const int n = std::snprintf(line, sizeof line, "%s %zu %.9f", verdict_name(r.verdict), r.arcs, r.seconds);
+    const int n =
+        std::snprintf(line, sizeof line, "%s %zu %.9f", verdict_name(r.verdict), r.arcs, r.seconds);
     if (write(fd[1], line, static_cast<std::size_t>(n)) != n) _exit(1);
     _exit(0);
   }
   close(fd[1]);
   char buffer[256] = {};
   std::size_t got = 0;
-  for (ssize_t k; (k = read(fd[0], buffer + got, sizeof buffer - 1 - got)) > 0;) got += static_cast<std::size_t>(k);
+  for (ssize_t k; (k = read(fd[0], buffer + got, sizeof buffer - 1 - got)) > 0;)
+    got += static_cast<std::size_t>(k);
   close(fd[0]);
   int status = 0;
   rusage usage{};
@@ -68,7 +70,8 @@ Measurement measure_once(const Scene& scene, const VerifyOptions& options, doubl
 Measurement measure(const Scene& scene, const VerifyOptions& options, double size) {
   std::vector<Measurement> runs;
   for (int k = 0; k < 3; ++k) runs.push_back(measure_once(scene, options, size));
-  std::sort(runs.begin(), runs.end(), [](const Measurement& a, const Measurement& b) { return a.seconds < b.seconds; });
+  std::sort(runs.begin(), runs.end(),
+            [](const Measurement& a, const Measurement& b) { return a.seconds < b.seconds; });
   return runs[1];
 }
 
@@ -110,22 +113,33 @@ void plot(const std::vector<Measurement>& ms, const std::string& xlabel, const s
     ymax = std::max(ymax, m.seconds);
   }
   const double lx0 = std::log10(xmin), lx1 = std::log10(xmax);
-  const double ly0 = std::floor(std::log10(std::max(ymin, 1e-4))), ly1 = std::ceil(std::log10(std::max(ymax, 1e-4)) + 1e-9);
-  auto X = [&](double x) { return left + (std::log10(x) - lx0) / std::max(lx1 - lx0, 1e-9) * (w - left - right); };
-  auto Y = [&](double y) { return h - bottom - (std::log10(std::max(y, 1e-4)) - ly0) / std::max(ly1 - ly0, 1e-9) * (h - top - bottom); };
+  const double ly0 = std::floor(std::log10(std::max(ymin, 1e-4))),
+               ly1 = std::ceil(std::log10(std::max(ymax, 1e-4)) + 1e-9);
+  auto X = [&](double x) {
+    return left + (std::log10(x) - lx0) / std::max(lx1 - lx0, 1e-9) * (w - left - right);
+  };
+  auto Y = [&](double y) {
+    return h - bottom -
+           (std::log10(std::max(y, 1e-4)) - ly0) / std::max(ly1 - ly0, 1e-9) * (h - top - bottom);
+  };
   std::ofstream out(file);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
-      << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
-  out << "<path d=\"M" << left << " " << top << "V" << h - bottom << "H" << w - right << "\" fill=\"none\" stroke=\"#333\"/>\n";
+      << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" "
+         "fill=\"#fff\"/>\n";
+  out << "<path d=\"M" << left << " " << top << "V" << h - bottom << "H" << w - right
+      << "\" fill=\"none\" stroke=\"#333\"/>\n";
   for (double e = ly0; e <= ly1 + 1e-9; e += 1) {
     const double y = Y(std::pow(10, e));
-    out << "<text x=\"" << left - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">" << std::pow(10, e) << " s</text>"
+    out << "<text x=\"" << left - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">"
+        << std::pow(10, e) << " s</text>"
         << "<path d=\"M" << left << " " << y << "H" << w - right << "\" stroke=\"#ddd\"/>\n";
   }
   for (const Measurement& m : ms) {
-    out << "<text x=\"" << X(m.size) << "\" y=\"" << h - bottom + 14 << "\" text-anchor=\"middle\">" << m.size << "</text>\n";
+    out << "<text x=\"" << X(m.size) << "\" y=\"" << h - bottom + 14 << "\" text-anchor=\"middle\">"
+        << m.size << "</text>\n";
   }
-  out << "<text x=\"" << (left + w - right) / 2 << "\" y=\"" << h - 8 << "\" text-anchor=\"middle\">" << xlabel << " (log scale)</text>\n";
+  out << "<text x=\"" << (left + w - right) / 2 << "\" y=\"" << h - 8
+      << "\" text-anchor=\"middle\">" << xlabel << " (log scale)</text>\n";
   // n log n through the first point, for comparison.
   std::string ref, pts;
   const Measurement& f = ms.front();
@@ -136,19 +150,26 @@ void plot(const std::vector<Measurement>& ms, const std::string& xlabel, const s
   }
   out << "<path d=\"" << ref << "\" fill=\"none\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
   out << "<path d=\"" << pts << "\" fill=\"none\" stroke=\"#2a62b8\" stroke-width=\"2\"/>\n";
-  for (const Measurement& m : ms) out << "<circle cx=\"" << X(m.size) << "\" cy=\"" << Y(m.seconds) << "\" r=\"3\" fill=\"#2a62b8\"/>\n";
-  out << "<text x=\"" << left + 8 << "\" y=\"" << top + 10 << "\" fill=\"#2a62b8\">certified verify</text>"
-      << "<text x=\"" << left + 8 << "\" y=\"" << top + 24 << "\" fill=\"#777\">n log n through the first point</text>\n</svg>\n";
+  for (const Measurement& m : ms)
+    out << "<circle cx=\"" << X(m.size) << "\" cy=\"" << Y(m.seconds)
+        << "\" r=\"3\" fill=\"#2a62b8\"/>\n";
+  out << "<text x=\"" << left + 8 << "\" y=\"" << top + 10
+      << "\" fill=\"#2a62b8\">certified verify</text>"
+      << "<text x=\"" << left + 8 << "\" y=\"" << top + 24
+      << "\" fill=\"#777\">n log n through the first point</text>\n</svg>\n";
 }
 
-void table(const std::string& title, const std::string& column, const std::vector<Measurement>& ms) {
-  std::cout << "| " << column << " | verdict | arcs | seconds | peak MiB |\n|---|---|---|---|---|\n";
+void table(const std::string& title, const std::string& column,
+           const std::vector<Measurement>& ms) {
+  std::cout << "| " << column
+            << " | verdict | arcs | seconds | peak MiB |\n|---|---|---|---|---|\n";
   for (const Measurement& m : ms) {
-    std::cout << "| " << m.size << " | " << m.verdict << " | " << m.arcs << " | " << fmt(m.seconds) << " | "
-              << fmt(m.peak_mib, 1) << " |\n";
+    std::cout << "| " << m.size << " | " << m.verdict << " | " << m.arcs << " | " << fmt(m.seconds)
+              << " | " << fmt(m.peak_mib, 1) << " |\n";
   }
-  std::cout << "\nFitted exponent (" << title << "): time " << fmt(slope(ms, false), 2) << ", peak memory "
-            << fmt(slope(ms, true), 2) << " (n log n fitted at the same sizes: " << fmt(n_log_n_slope(ms), 2) << ")\n\n";
+  std::cout << "\nFitted exponent (" << title << "): time " << fmt(slope(ms, false), 2)
+            << ", peak memory " << fmt(slope(ms, true), 2)
+            << " (n log n fitted at the same sizes: " << fmt(n_log_n_slope(ms), 2) << ")\n\n";
 }
 
 }  // namespace
@@ -159,13 +180,15 @@ int main(int argc, char** argv) {
   bool quick = false;
   double time_limit = 300;
   app.add_option("--plots", plots, "Directory for the SVG plots (none when empty)");
-  app.add_option("--time-limit", time_limit, "verify's time limit per measurement")->capture_default_str();
+  app.add_option("--time-limit", time_limit, "verify's time limit per measurement")
+      ->capture_default_str();
   app.add_flag("--quick", quick, "Small sizes only");
   CLI11_PARSE(app, argc, argv);
   VerifyOptions options;
   options.time_limit = time_limit;
 
-  std::vector<int> robots{4, 8, 16, 32, 64, 128}, vertices{8, 16, 32, 64, 128, 256, 512}, arcs{32, 64, 128, 256, 512};
+  std::vector<int> robots{4, 8, 16, 32, 64, 128}, vertices{8, 16, 32, 64, 128, 256, 512},
+      arcs{32, 64, 128, 256, 512};
   if (quick) {
     robots = {4, 8, 16};
     vertices = {8, 16, 32};
@@ -189,12 +212,16 @@ int main(int argc, char** argv) {
     std::cerr << "arcs " << a << ": " << by_arcs.back().seconds << " s\n";
   }
   std::cout << "### Scaling\n\nRings of equal robots around a star-shaped object (`ring_scene` in "
-            << "`tools/bench/baseline_scenes.cpp`), certified verify with default options; each measurement the median of three runs, each in its "
+            << "`tools/bench/baseline_scenes.cpp`), certified verify with default options; each "
+               "measurement the median of three runs, each in its "
             << "own process (seconds and peak resident memory of the median run, jemalloc).\n\n";
-  std::cout << "Robots, around a 16-vertex star, on a ring that stays clear of the star (from 64 robots on, "
-               "neighbouring robots overlap: every robot's C-obstacle meets nearly every other's):\n\n";
+  std::cout
+      << "Robots, around a 16-vertex star, on a ring that stays clear of the star (from 64 robots "
+         "on, "
+         "neighbouring robots overlap: every robot's C-obstacle meets nearly every other's):\n\n";
   table("robots", "robots", by_robots);
-  std::cout << "Robots, around a 16-vertex star, spread so that neighbours keep a gap of 0.8 (`spread_ring_scene`: from 16 "
+  std::cout << "Robots, around a 16-vertex star, spread so that neighbours keep a gap of 0.8 "
+               "(`spread_ring_scene`: from 16 "
                "robots on the ring widens where `ring_scene` would narrow the gaps):\n\n";
   table("robots, spread", "robots", by_spread_robots);
   std::cout << "Object vertices, 8 robots:\n\n";
@@ -206,7 +233,8 @@ int main(int argc, char** argv) {
     plot(by_spread_robots, "robots (spread)", plots + "/scaling-robots-spread.svg");
     plot(by_vertices, "object vertices", plots + "/scaling-vertices.svg");
     plot(by_arcs, "initial arcs", plots + "/scaling-arcs.svg");
-    std::cout << "![time against robots](images/scaling-robots.svg) ![time against robots, spread](images/scaling-robots-spread.svg) "
+    std::cout << "![time against robots](images/scaling-robots.svg) ![time against robots, "
+                 "spread](images/scaling-robots-spread.svg) "
                  "![time against vertices](images/scaling-vertices.svg) "
                  "![time against arcs](images/scaling-arcs.svg)\n\n";
   }

@@ -40,8 +40,9 @@ Row measure(const std::string& name, const Scene& scene, double time_limit) {
   s.mode = VerifyMode::Sampled;
   s.slices = 360;
   Row row{name, verify(scene, c), verify(scene, s)};
-  std::cerr << name << ": " << verdict_name(row.certified.verdict) << " " << fmt(row.certified.seconds) << " s, sampled "
-            << verdict_name(row.sampled.verdict) << " " << fmt(row.sampled.seconds) << " s\n";
+  std::cerr << name << ": " << verdict_name(row.certified.verdict) << " "
+            << fmt(row.certified.seconds) << " s, sampled " << verdict_name(row.sampled.verdict)
+            << " " << fmt(row.sampled.seconds) << " s\n";
   return row;
 }
 
@@ -51,7 +52,10 @@ double growth(const std::vector<double>& size, const std::vector<double>& second
   const double n = static_cast<double>(size.size());
   for (std::size_t i = 0; i < size.size(); ++i) {
     const double x = std::log(size[i]), y = std::log(seconds[i]);
-    sx += x; sy += y; sxx += x * x; sxy += x * y;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
   }
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
@@ -83,25 +87,36 @@ int main(int argc, char** argv) {
   std::vector<double> by_robots_n, by_robots_t, by_vertices_n, by_vertices_t;
   for (int n : robot_counts) {
     for (int v : vertex_counts) {
-      Row r = measure("ring of " + std::to_string(n) + " around a " + std::to_string(v) + "-vertex star",
-                      ring_scene(n, v), time_limit);
-      if (v == vertex_counts.front()) { by_robots_n.push_back(n); by_robots_t.push_back(r.certified.seconds); }
-      if (n == robot_counts[1]) { by_vertices_n.push_back(v); by_vertices_t.push_back(r.certified.seconds); }
+      Row r = measure(
+          "ring of " + std::to_string(n) + " around a " + std::to_string(v) + "-vertex star",
+          ring_scene(n, v), time_limit);
+      if (v == vertex_counts.front()) {
+        by_robots_n.push_back(n);
+        by_robots_t.push_back(r.certified.seconds);
+      }
+      if (n == robot_counts[1]) {
+        by_vertices_n.push_back(v);
+        by_vertices_t.push_back(r.certified.seconds);
+      }
       rows.push_back(std::move(r));
     }
   }
   std::cout << "### Time per verdict\n\n";
-  std::cout << "| scene | certified verdict | arcs | certified s | sampled (360) verdict | sampled s | certified / sampled |\n";
+  std::cout << "| scene | certified verdict | arcs | certified s | sampled (360) verdict | sampled "
+               "s | certified / sampled |\n";
   std::cout << "|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
-    std::cout << "| " << r.name << " | " << verdict_name(r.certified.verdict) << " | " << r.certified.arcs << " | "
-              << fmt(r.certified.seconds) << " | " << verdict_name(r.sampled.verdict) << " | " << fmt(r.sampled.seconds)
-              << " | " << fmt(r.certified.seconds / std::max(1e-9, r.sampled.seconds), 2) << " |\n";
+    std::cout << "| " << r.name << " | " << verdict_name(r.certified.verdict) << " | "
+              << r.certified.arcs << " | " << fmt(r.certified.seconds) << " | "
+              << verdict_name(r.sampled.verdict) << " | " << fmt(r.sampled.seconds) << " | "
+              << fmt(r.certified.seconds / std::max(1e-9, r.sampled.seconds), 2) << " |\n";
   }
   std::cout << "\n### Growth\n\n";
   std::cout << "Fitted exponent of certified time against size (least squares on log-log):\n\n";
-  std::cout << "- robots (" << vertex_counts.front() << "-vertex star): " << fmt(growth(by_robots_n, by_robots_t), 2) << "\n";
-  std::cout << "- object vertices (" << robot_counts[1] << " robots): " << fmt(growth(by_vertices_n, by_vertices_t), 2) << "\n";
+  std::cout << "- robots (" << vertex_counts.front()
+            << "-vertex star): " << fmt(growth(by_robots_n, by_robots_t), 2) << "\n";
+  std::cout << "- object vertices (" << robot_counts[1]
+            << " robots): " << fmt(growth(by_vertices_n, by_vertices_t), 2) << "\n";
 
   // Cost against arcs: the same scene, forced through more arcs.
   std::cout << "\n| initial arcs (fig10, certified) | arcs used | seconds |\n|---|---|---|\n";

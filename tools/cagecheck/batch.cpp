@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -18,7 +18,9 @@ namespace cagecheck::cli {
 namespace {
 
 volatile sig_atomic_t interrupted = 0;
-void on_interrupt(int) { interrupted = 1; }
+void on_interrupt(int) {
+  interrupted = 1;
+}
 
 using Work = std::function<std::string(std::size_t)>;
 using OnResult = std::function<void(std::size_t, const std::string&)>;
@@ -89,7 +91,8 @@ class WorkerPool {
 
   void start_worker() {
     int up[2], down[2];
-    if (pipe(up) != 0 || pipe(down) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    if (pipe(up) != 0 || pipe(down) != 0)
+      throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
     if (pid == 0) {

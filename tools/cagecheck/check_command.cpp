@@ -19,9 +19,9 @@ int run_check(const std::string& path) {
     for (const std::string& p : problems) std::cerr << "error: " << path << ": " << p << "\n";
     return kExitInvalidInput;
   }
-  std::cout << path << ": valid scene: object with " << scene.object.outer.size() << " vertices and "
-            << scene.object.holes.size() << " hole(s), " << scene.robots.size() << " robot(s), "
-            << scene.obstacles.size() << " obstacle(s), threshold "
+  std::cout << path << ": valid scene: object with " << scene.object.outer.size()
+            << " vertices and " << scene.object.holes.size() << " hole(s), " << scene.robots.size()
+            << " robot(s), " << scene.obstacles.size() << " obstacle(s), threshold "
             << (scene.threshold ? to_string(*scene.threshold) : std::string("inf")) << "\n";
   return kExitOk;
 }

@@ -61,9 +61,10 @@ std::string check_one(std::size_t k, const CrosscheckArgs& args) {
   const std::size_t i = args.generate.empty() ? k : static_cast<std::size_t>(args.first) + k;
   try {
     const auto& families = generator_families();
-    const std::string family = args.generate == "all" ? families[i % families.size()] : args.generate;
-    const Scene scene =
-        args.generate.empty() ? load_scene_file(args.scenes[i]) : generate_scene(family, args.seed, i);
+    const std::string family =
+        args.generate == "all" ? families[i % families.size()] : args.generate;
+    const Scene scene = args.generate.empty() ? load_scene_file(args.scenes[i])
+                                              : generate_scene(family, args.seed, i);
     const CrosscheckRecord r = crosscheck_scene(scene, args.options);
     const std::string name = args.generate.empty() ? args.scenes[i] : r.name;
     const bool keep = !args.save_dir.empty() || !args.render_dir.empty();
@@ -84,7 +85,8 @@ int run_crosscheck(CrosscheckArgs args) {
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   if (!args.save_dir.empty()) make_output_directory(args.save_dir);
   if (!args.render_dir.empty()) make_output_directory(args.render_dir);
-  const std::size_t count = args.generate.empty() ? args.scenes.size() : static_cast<std::size_t>(args.count);
+  const std::size_t count =
+      args.generate.empty() ? args.scenes.size() : static_cast<std::size_t>(args.count);
   CrosscheckTally tally;
   const std::size_t done = run_batch(
       count, args.jobs, [&](std::size_t k) { return check_one(k, args); },
@@ -106,7 +108,8 @@ int run_crosscheck(CrosscheckArgs args) {
 
 Command add_crosscheck_command(CLI::App& app) {
   auto args = std::make_shared<CrosscheckArgs>();
-  CLI::App* cmd = app.add_subcommand("crosscheck", "The decentralized test against verify, over many scenes");
+  CLI::App* cmd =
+      app.add_subcommand("crosscheck", "The decentralized test against verify, over many scenes");
   std::vector<std::string> family_names = generator_families();
   family_names.push_back("all");
   cmd->add_option("scenes", args->scenes, "Scene files");
@@ -117,17 +120,22 @@ Command add_crosscheck_command(CLI::App& app) {
   cmd->add_option("--first", args->first, "Number of the first generated scene (to split a run)")
       ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "Worker processes (default: all cores)");
-  cmd->add_option("--save-disagreements", args->save_dir, "Write every disagreement here as a scene file");
+  cmd->add_option("--save-disagreements", args->save_dir,
+                  "Write every disagreement here as a scene file");
   cmd->add_option("--render", args->render_dir, "Draw every disagreement here as an SVG picture");
   cmd->add_flag("--json", args->json, "JSON lines: one per scene, then a summary");
   cmd->add_flag("!--no-shrink", args->shrink, "Save disagreements as found, not shrunk");
-  add_variant_option(cmd, args->options.decentral.variant, "Decentralized variant: sampled or min-width");
-  cmd->add_option("--dtheta", args->options.decentral.dtheta_degrees, "Decentralized sample spacing (degrees)")
+  add_variant_option(cmd, args->options.decentral.variant,
+                     "Decentralized variant: sampled or min-width");
+  cmd->add_option("--dtheta", args->options.decentral.dtheta_degrees,
+                  "Decentralized sample spacing (degrees)")
       ->capture_default_str();
-  cmd->add_option("--time-limit", args->options.verify.time_limit, "verify's time limit per scene (seconds)")
+  cmd->add_option("--time-limit", args->options.verify.time_limit,
+                  "verify's time limit per scene (seconds)")
       ->capture_default_str();
-  cmd->add_option("--max-arcs", args->options.verify.max_arcs,
-                  "verify's arc limit per scene (a limit that does not depend on the machine's speed)")
+  cmd->add_option(
+         "--max-arcs", args->options.verify.max_arcs,
+         "verify's arc limit per scene (a limit that does not depend on the machine's speed)")
       ->capture_default_str()
       ->check(CLI::Range(4, 4194304));
   return {cmd, [args] { return run_crosscheck(*args); }};

@@ -23,8 +23,9 @@ int run_decentral(const DecentralArgs& args) {
   if (!args.output.empty()) check_output_file(args.output);
   const Scene scene = load_scene_file(args.scene);
   const DecentralReport report = decentralized_test(scene, args.options);
-  write_or_print(args.json ? decentral_report_json(report)
-                           : "scene               " + scene.source + "\n" + decentral_report_text(report),
+  write_or_print(args.json
+                     ? decentral_report_json(report)
+                     : "scene               " + scene.source + "\n" + decentral_report_text(report),
                  args.output);
   return report.closed ? kExitOk : 1;
 }
@@ -33,10 +34,11 @@ int run_decentral(const DecentralArgs& args) {
 
 Command add_decentral_command(CLI::App& app) {
   auto args = std::make_shared<DecentralArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("decentral", "The paper's decentralized neighbour-pair test (not a proof; docs/theory.md)");
+  CLI::App* cmd = app.add_subcommand(
+      "decentral", "The paper's decentralized neighbour-pair test (not a proof; docs/theory.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
-  add_variant_option(cmd, args->options.variant, "sampled (every --dtheta) or min-width (gap rule)");
+  add_variant_option(cmd, args->options.variant,
+                     "sampled (every --dtheta) or min-width (gap rule)");
   cmd->add_option("--dtheta", args->options.dtheta_degrees, "Sample spacing in degrees")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 90.0));

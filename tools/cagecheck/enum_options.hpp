@@ -13,7 +13,8 @@
 namespace cagecheck::cli {
 
 /// --variant: sampled or min-width (the decentralized test's two variants).
-CLI::Option* add_variant_option(CLI::App* command, DecentralVariant& variant, const std::string& help);
+CLI::Option* add_variant_option(CLI::App* command, DecentralVariant& variant,
+                                const std::string& help);
 /// --mode: certified or sampled.
 CLI::Option* add_mode_option(CLI::App* command, VerifyMode& mode, const std::string& help);
 /// --closure: exact (verify) or decentral.

@@ -28,8 +28,8 @@ int run_generate(const GenerateArgs& args) {
   for (std::uint64_t i = args.first; i < args.first + args.count; ++i) {
     const std::string family = args.family == "all" ? families[i % families.size()] : args.family;
     char name[64];
-    std::snprintf(name, sizeof name, "%s-%llu-%05llu.yaml", family.c_str(), static_cast<unsigned long long>(args.seed),
-                  static_cast<unsigned long long>(i));
+    std::snprintf(name, sizeof name, "%s-%llu-%05llu.yaml", family.c_str(),
+                  static_cast<unsigned long long>(args.seed), static_cast<unsigned long long>(i));
     write_file_atomically((std::filesystem::path(args.out) / name).string(),
                           scene_to_yaml(generate_scene(family, args.seed, i)));
   }
@@ -41,17 +41,23 @@ int run_generate(const GenerateArgs& args) {
 
 Command add_generate_command(CLI::App& app) {
   auto args = std::make_shared<GenerateArgs>();
-  CLI::App* cmd = app.add_subcommand("generate", "Write seeded, reproducible scenes of a family (docs/generator.md)");
+  CLI::App* cmd = app.add_subcommand(
+      "generate", "Write seeded, reproducible scenes of a family (docs/generator.md)");
   std::vector<std::string> family_names = generator_families();
   family_names.push_back("all");
-  cmd->add_option("--family", args->family, "ring, star, nonconvex, holed, mixed, obstacles, thin, or all")
+  cmd->add_option("--family", args->family,
+                  "ring, star, nonconvex, holed, mixed, obstacles, thin, or all")
       ->required()
       ->check(CLI::IsMember(family_names));
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
-  cmd->add_option("--count", args->count, "Number of scenes")->capture_default_str()->check(CLI::Range(1, 10000000));
-  cmd->add_option("--first", args->first, "Index of the first scene (as a property or crosscheck names it)")
+  cmd->add_option("--count", args->count, "Number of scenes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  cmd->add_option("--first", args->first,
+                  "Index of the first scene (as a property or crosscheck names it)")
       ->capture_default_str();
-  cmd->add_option("--out", args->out, "Directory for the scene files (created if missing)")->required();
+  cmd->add_option("--out", args->out, "Directory for the scene files (created if missing)")
+      ->required();
   return {cmd, [args] { return run_generate(*args); }};
 }
 

@@ -35,8 +35,8 @@ int run_render(const RenderArgs& args) {
   if (args.frame >= 0) {
     const Trajectory t = load_trajectory_file(args.scene);
     if (static_cast<std::size_t>(args.frame) >= t.frames.size()) {
-      std::cerr << "cagecheck render: --frame " << args.frame << ": " << args.scene << " has " << t.frames.size()
-                << " frames\n";
+      std::cerr << "cagecheck render: --frame " << args.frame << ": " << args.scene << " has "
+                << t.frames.size() << " frames\n";
       return kExitUsage;
     }
     scene = t.frames[static_cast<std::size_t>(args.frame)].scene;
@@ -57,18 +57,21 @@ int run_render(const RenderArgs& args) {
 
 Command add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("render", "Draw the world beside the slice at one orientation as SVG (docs/rendering.md)");
-  cmd->add_option("scene", args->scene, "Scene file (YAML or JSON), or a trajectory with --frame")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Draw the world beside the slice at one orientation as SVG (docs/rendering.md)");
+  cmd->add_option("scene", args->scene, "Scene file (YAML or JSON), or a trajectory with --frame")
+      ->required();
   cmd->add_option("--frame", args->frame, "Draw this frame of a trajectory file (from simulate)")
       ->check(CLI::Range(0, 100000000));
-  cmd->add_option("--theta", args->theta, "Orientation in degrees relative to the file's pose (exact text)")
+  cmd->add_option("--theta", args->theta,
+                  "Orientation in degrees relative to the file's pose (exact text)")
       ->capture_default_str();
   cmd->add_option("--angle-tolerance", args->angle_tolerance,
                   "Largest distance in radians between the requested and the exact rotation")
       ->capture_default_str()
       ->check(CLI::Range(1e-15, 0.1));
-  cmd->add_option("--disc-vertices", args->options.disc_vertices, "Corners of the robots' inscribed polygons")
+  cmd->add_option("--disc-vertices", args->options.disc_vertices,
+                  "Corners of the robots' inscribed polygons")
       ->capture_default_str()
       ->check(CLI::Range(4, 4096));
   cmd->add_option("--size", args->options.panel_pixels, "Width of each panel in pixels")

@@ -30,7 +30,8 @@ int run_report(ReportArgs args) {
   const DecentralReport decentral = decentralized_test(scene, args.decentral);
   if (args.options.scene_label.empty()) {
     args.options.scene_label = std::filesystem::path(args.scene).filename().string();
-    if (!scene.name.empty()) args.options.scene_label = scene.name + " (" + args.options.scene_label + ")";
+    if (!scene.name.empty())
+      args.options.scene_label = scene.name + " (" + args.options.scene_label + ")";
   }
   try {
     write_file_atomically(args.output, html_report(scene, verdict, decentral, args.options));
@@ -46,23 +47,28 @@ int run_report(ReportArgs args) {
 
 Command add_report_command(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "report", "Verify, run the decentralized test, and write one self-contained HTML page (docs/rendering.md)");
+  CLI::App* cmd = app.add_subcommand("report",
+                                     "Verify, run the decentralized test, and write one "
+                                     "self-contained HTML page (docs/rendering.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
-  cmd->add_option("--max-slices", args->options.max_slices, "Slider positions at most (arcs are subsampled)")
+  cmd->add_option("--max-slices", args->options.max_slices,
+                  "Slider positions at most (arcs are subsampled)")
       ->capture_default_str()
       ->check(CLI::Range(2, 2000));
-  cmd->add_option("--disc-vertices", args->options.disc_vertices, "Corners of the robots' inscribed polygons")
+  cmd->add_option("--disc-vertices", args->options.disc_vertices,
+                  "Corners of the robots' inscribed polygons")
       ->capture_default_str()
       ->check(CLI::Range(4, 4096));
   cmd->add_option("--max-arcs", args->verify.max_arcs, "verify: refinement stops at this many arcs")
       ->capture_default_str()
       ->check(CLI::Range(4, 1 << 22));
-  cmd->add_option("--time-limit", args->verify.time_limit, "verify: seconds before answering undecided")
+  cmd->add_option("--time-limit", args->verify.time_limit,
+                  "verify: seconds before answering undecided")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e7));
   add_variant_option(cmd, args->decentral.variant, "Decentralized variant: sampled or min-width");
-  cmd->add_option("--dtheta", args->decentral.dtheta_degrees, "Decentralized sample spacing (degrees)")
+  cmd->add_option("--dtheta", args->decentral.dtheta_degrees,
+                  "Decentralized sample spacing (degrees)")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 90.0));
   cmd->add_option("-o,--output", args->output, "The HTML file to write")->required();

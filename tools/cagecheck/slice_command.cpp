@@ -33,8 +33,8 @@ int run_slice(const SliceArgs& args) {
   // Degrees to radians: the target is only an aim; the rotation actually used is exact and its
   // angle is bounded rigorously in the report.
   const double radians = std::remainder(to_double(*theta.value), 360.0) * M_PI / 180.0;
-  const SliceReport report =
-      compute_slice_near(scene, *theta.value == 0 ? 0.0 : radians, args.angle_tolerance, args.options);
+  const SliceReport report = compute_slice_near(scene, *theta.value == 0 ? 0.0 : radians,
+                                                args.angle_tolerance, args.options);
   write_or_print(args.json ? slice_report_json(report)
                            : "scene            " + scene.source + "\n" + slice_report_text(report),
                  args.output);
@@ -45,8 +45,8 @@ int run_slice(const SliceArgs& args) {
 
 Command add_slice_command(CLI::App& app) {
   auto args = std::make_shared<SliceArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("slice", "Exact free space of the reference point at one orientation (docs/theory.md)");
+  CLI::App* cmd = app.add_subcommand(
+      "slice", "Exact free space of the reference point at one orientation (docs/theory.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
   cmd->add_option("--theta", args->theta,
                   "Orientation in degrees relative to the file's pose (exact text: 30, 12.5, 1/3)")
@@ -56,7 +56,8 @@ Command add_slice_command(CLI::App& app) {
                   "Largest distance in radians between the requested and the exact rotation")
       ->capture_default_str()
       ->check(CLI::Range(1e-15, 0.1));
-  cmd->add_option("--disc-vertices", args->options.disc_vertices, "Corners of the first disc polygons")
+  cmd->add_option("--disc-vertices", args->options.disc_vertices,
+                  "Corners of the first disc polygons")
       ->capture_default_str()
       ->check(CLI::Range(4, 1 << 16));
   cmd->add_option("--max-disc-vertices", args->options.max_disc_vertices,

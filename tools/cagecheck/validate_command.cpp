@@ -35,7 +35,8 @@ int run_validate(const ValidateArgs& args) {
   if (given && given->value) d = *given->value;
   const WitnessCheck check = validate_witness(scene, witness, d);
   if (check.valid) {
-    std::cout << "valid: the witness is a collision-free escape (" << witness.poses.size() << " poses)\n";
+    std::cout << "valid: the witness is a collision-free escape (" << witness.poses.size()
+              << " poses)\n";
     return kExitOk;
   }
   std::cout << "rejected: " << check.problem << "\n";
@@ -46,10 +47,12 @@ int run_validate(const ValidateArgs& args) {
 
 Command add_validate_command(CLI::App& app) {
   auto args = std::make_shared<ValidateArgs>();
-  CLI::App* cmd = app.add_subcommand("validate", "Check an escape witness file with the independent validator");
+  CLI::App* cmd =
+      app.add_subcommand("validate", "Check an escape witness file with the independent validator");
   cmd->add_option("scene", args->scene, "Scene file")->required();
   cmd->add_option("witness", args->witness, "Witness file written by verify --witness")->required();
-  cmd->add_option("--threshold", args->threshold, "Escape distance d (overrides the scene's; inf for infinity)");
+  cmd->add_option("--threshold", args->threshold,
+                  "Escape distance d (overrides the scene's; inf for infinity)");
   return {cmd, [args] { return run_validate(*args); }};
 }
 

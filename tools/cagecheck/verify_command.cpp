@@ -51,7 +51,8 @@ int run_verify(VerifyArgs args) {
         witness_failure = e;
       }
     } else {
-      std::cerr << "cagecheck verify: no witness to write (verdict " << verdict_name(report.verdict) << ")\n";
+      std::cerr << "cagecheck verify: no witness to write (verdict " << verdict_name(report.verdict)
+                << ")\n";
     }
   }
   write_or_print(args.json ? verify_report_json(report)
@@ -66,10 +67,12 @@ int run_verify(VerifyArgs args) {
 Command add_verify_command(CLI::App& app) {
   auto args = std::make_shared<VerifyArgs>();
   VerifyOptions& o = args->options;
-  CLI::App* cmd = app.add_subcommand("verify", "Is the object caged? Certified over every orientation (docs/theory.md)");
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "Is the object caged? Certified over every orientation (docs/theory.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
   cmd->add_flag("--json", args->json, "Print the report as JSON");
-  cmd->add_option("--threshold", args->threshold, "Escape distance d (overrides the scene's; inf for infinity)");
+  cmd->add_option("--threshold", args->threshold,
+                  "Escape distance d (overrides the scene's; inf for infinity)");
   add_mode_option(cmd, o.mode, "certified (proofs) or sampled (the paper's Prop. 2 at samples)");
   cmd->add_option("--slices", o.slices, "Sampled mode: number of sample orientations")
       ->capture_default_str()
@@ -86,7 +89,8 @@ Command add_verify_command(CLI::App& app) {
   cmd->add_option("--disc-vertices", o.disc_vertices, "Corners of the first disc polygons")
       ->capture_default_str()
       ->check(CLI::Range(8, 1 << 16));
-  cmd->add_option("--max-disc-vertices", o.max_disc_vertices, "Disc polygons are refined up to this")
+  cmd->add_option("--max-disc-vertices", o.max_disc_vertices,
+                  "Disc polygons are refined up to this")
       ->capture_default_str()
       ->check(CLI::Range(8, 1 << 16));
   cmd->add_option("--witness", args->witness, "Write the escape witness (exact) to this file");

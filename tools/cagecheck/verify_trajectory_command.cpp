@@ -30,13 +30,15 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   std::vector<FrameVerdict> verdicts(t.frames.size());
   auto work = [&](std::size_t k) {
-    return frame_verdict_json(k, frame_verdict(t.frames[k], verify(t.frames[k].scene, args.verify)));
+    return frame_verdict_json(k,
+                              frame_verdict(t.frames[k], verify(t.frames[k].scene, args.verify)));
   };
-  const std::size_t done = run_batch(t.frames.size(), args.jobs, work, [&](std::size_t k, const std::string& line) {
-    verdicts[k] = frame_verdict_from_json(line);
-  });
+  const std::size_t done = run_batch(
+      t.frames.size(), args.jobs, work,
+      [&](std::size_t k, const std::string& line) { verdicts[k] = frame_verdict_from_json(line); });
   if (done < t.frames.size()) {
-    std::cerr << "cagecheck verify-trajectory: interrupted after " << done << " of " << t.frames.size() << " frames\n";
+    std::cerr << "cagecheck verify-trajectory: interrupted after " << done << " of "
+              << t.frames.size() << " frames\n";
     return 130;
   }
   const TrajectoryCheck check = check_trajectory(t, verdicts);
@@ -50,11 +52,14 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
 
 Command add_verify_trajectory_command(CLI::App& app) {
   auto args = std::make_shared<VerifyTrajectoryArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "verify-trajectory", "Verify closure at every frame of a trajectory; report where it is lost (docs/simulation.md)");
-  cmd->add_option("trajectory", args->trajectory, "Trajectory file written by simulate")->required();
+  CLI::App* cmd = app.add_subcommand("verify-trajectory",
+                                     "Verify closure at every frame of a trajectory; report where "
+                                     "it is lost (docs/simulation.md)");
+  cmd->add_option("trajectory", args->trajectory, "Trajectory file written by simulate")
+      ->required();
   cmd->add_option("--jobs", args->jobs, "Worker processes (default: all cores)");
-  cmd->add_option("--time-limit", args->verify.time_limit, "verify's time limit per frame (seconds)")
+  cmd->add_option("--time-limit", args->verify.time_limit,
+                  "verify's time limit per frame (seconds)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--max-arcs", args->verify.max_arcs, "verify's arc limit per frame")

@@ -25,11 +25,14 @@ const std::vector<ArcLink>& ArcGraph::links(std::size_t a, std::size_t b, ArcMod
   std::set<std::pair<std::size_t, std::size_t>> seen;
   for (const SharedPoint& sp : both.shared_points()) {
     auto ca = map_a.find(sp.component0);
-    if (ca == map_a.end()) ca = map_a.emplace(sp.component0, sa.arrangement.component_at(sp.point)).first;
+    if (ca == map_a.end())
+      ca = map_a.emplace(sp.component0, sa.arrangement.component_at(sp.point)).first;
     auto cb = map_b.find(sp.component1);
-    if (cb == map_b.end()) cb = map_b.emplace(sp.component1, sb.arrangement.component_at(sp.point)).first;
+    if (cb == map_b.end())
+      cb = map_b.emplace(sp.component1, sb.arrangement.component_at(sp.point)).first;
     if (!ca->second || !cb->second) continue;
-    if (seen.insert({*ca->second, *cb->second}).second) out.push_back(ArcLink{*ca->second, *cb->second, sp.point});
+    if (seen.insert({*ca->second, *cb->second}).second)
+      out.push_back(ArcLink{*ca->second, *cb->second, sp.point});
   }
   return links_.emplace(key, std::move(out)).first->second;
 }
@@ -54,7 +57,8 @@ ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, bool stop_at_esc
     // An isolated free start (a grasp at theta = 0): any motion starts by turning, inside the
     // arcs that hold theta = 0.
     for (std::size_t arc : {partition_.order().front(), partition_.order().back()}) {
-      if (const auto c2 = slices_.slice(arc, model).arrangement.component_at(start)) visit(arc, *c2, -1, start);
+      if (const auto c2 = slices_.slice(arc, model).arrangement.component_at(start))
+        visit(arc, *c2, -1, start);
     }
   }
   s.start_found = !s.nodes.empty();
@@ -88,7 +92,8 @@ std::set<std::size_t> ArcGraph::arcs_to_split(const ArcSearch& outer) {
   std::set<std::size_t> out;
   for (const ArcNode& n : outer.nodes) {
     if (!slices_.slice(n.arc, ArcModel::Outer).escaping[n.component]) continue;
-    const std::vector<std::size_t> around = n.arc == 0 ? partition_.neighbours(0) : std::vector<std::size_t>{n.arc};
+    const std::vector<std::size_t> around =
+        n.arc == 0 ? partition_.neighbours(0) : std::vector<std::size_t>{n.arc};
     for (std::size_t r : around) {
       out.insert(r);
       for (std::size_t m : partition_.neighbours(r)) {

@@ -21,7 +21,8 @@ ArcPartition::ArcPartition(const Rational& rho, int initial_arcs)
 
 void ArcPartition::cover_circle() {
   const int n = initial_arcs_;
-  for (int k = 0; k < n; ++k) add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n, 0);
+  for (int k = 0; k < n; ++k)
+    add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n, 0);
   index_positions();
 }
 
@@ -46,7 +47,8 @@ std::size_t ArcPartition::add_arc(double lo, double hi, int level) {
   a.epsilon = rho_ * Rational(std::max(delta, level_delta));
   arcs_.push_back(std::move(a));
   order_.push_back(arcs_.size() - 1);
-  std::sort(order_.begin(), order_.end(), [&](std::size_t x, std::size_t y) { return arcs_[x].lo < arcs_[y].lo; });
+  std::sort(order_.begin(), order_.end(),
+            [&](std::size_t x, std::size_t y) { return arcs_[x].lo < arcs_[y].lo; });
   return arcs_.size() - 1;
 }
 

@@ -47,7 +47,8 @@ class ArcPartition {
   std::vector<std::size_t> neighbours(std::size_t id) const;
 
   /// Every current arc as the report shows it.
-  std::vector<ArcSpan> spans(const std::set<std::size_t>& reached, const std::set<std::size_t>& unresolved = {}) const;
+  std::vector<ArcSpan> spans(const std::set<std::size_t>& reached,
+                             const std::set<std::size_t>& unresolved = {}) const;
   /// The finest arc's width and epsilon, into the report.
   void report_finest(VerifyReport& report) const;
 

@@ -7,10 +7,14 @@
 namespace cagecheck::detail {
 
 ArcSlices::ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition,
-                     const KPoint& start, const std::optional<FT>& threshold_squared, Deadline& deadline,
-                     int disc_vertices)
-    : builder_(builder), partition_(partition), start_(start), threshold_squared_(threshold_squared),
-      deadline_(deadline), disc_vertices_(disc_vertices) {
+                     const KPoint& start, const std::optional<FT>& threshold_squared,
+                     Deadline& deadline, int disc_vertices)
+    : builder_(builder),
+      partition_(partition),
+      start_(start),
+      threshold_squared_(threshold_squared),
+      deadline_(deadline),
+      disc_vertices_(disc_vertices) {
   for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
 }
 
@@ -28,14 +32,18 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
     // vertices cost a third of a cage proof, and an arc's sets need only contain (outer) or
     // lie in (inner) F(theta).
     const Arc& a = partition_.arc(arc);
-    SliceModel m{model == ArcModel::Inner ? DiscBound::Circumscribed : DiscBound::Inscribed, a.epsilon,
-                 corners_for(a.epsilon, model), {}, true};
+    SliceModel m{model == ArcModel::Inner ? DiscBound::Circumscribed : DiscBound::Inscribed,
+                 a.epsilon,
+                 corners_for(a.epsilon, model),
+                 {},
+                 true};
     if (model == ArcModel::Window) m.window = window_;
     auto data = std::make_unique<ArcSlice>(builder_.segments(a.sample, m, deadline_), deadline_);
     data->boundary = data->arrangement.union_boundary();
     data->components = data->arrangement.components(start_);
     for (const ComponentSummary& c : data->components) {
-      data->escaping.push_back(c.unbounded || (threshold_squared_ && c.farthest_squared > *threshold_squared_));
+      data->escaping.push_back(c.unbounded ||
+                               (threshold_squared_ && c.farthest_squared > *threshold_squared_));
     }
     alive_cells_ += cells(*data);
     kept = std::move(data);
@@ -50,7 +58,8 @@ void ArcSlices::release(std::size_t arc) {
 }
 
 double ArcSlices::cells(const ArcSlice& s) {
-  return static_cast<double>(s.arrangement.vertices() + s.arrangement.edges() + s.arrangement.faces());
+  return static_cast<double>(s.arrangement.vertices() + s.arrangement.edges() +
+                             s.arrangement.faces());
 }
 
 // Frees a slice, measuring how long freeing takes per arrangement cell (for the reserve).
@@ -61,7 +70,8 @@ void ArcSlices::free_slice(std::unique_ptr<ArcSlice>& s) {
   s.reset();
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   alive_cells_ -= n;
-  if (n > 10000) teardown_seconds_per_cell_ = std::max(0.5 * teardown_seconds_per_cell_, 1.5 * spent / n);
+  if (n > 10000)
+    teardown_seconds_per_cell_ = std::max(0.5 * teardown_seconds_per_cell_, 1.5 * spent / n);
   deadline_.set_reserve(alive_cells_ * teardown_seconds_per_cell_, teardown_seconds_per_cell_);
 }
 

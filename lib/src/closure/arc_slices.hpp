@@ -23,7 +23,8 @@ enum class ArcModel { Outer, Inner, Window };
 
 /// One slice under one model, with its components' summaries measured from the start.
 struct ArcSlice {
-  ArcSlice(const std::vector<BoundarySegment>& segments, const Deadline& deadline) : arrangement(segments, deadline) {}
+  ArcSlice(const std::vector<BoundarySegment>& segments, const Deadline& deadline)
+      : arrangement(segments, deadline) {}
   CoverArrangement arrangement;
   std::vector<BoundarySegment> boundary;
   std::vector<ComponentSummary> components;
@@ -33,8 +34,9 @@ struct ArcSlice {
 
 class ArcSlices {
  public:
-  ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition, const KPoint& start,
-            const std::optional<FT>& threshold_squared, Deadline& deadline, int disc_vertices);
+  ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition,
+            const KPoint& start, const std::optional<FT>& threshold_squared, Deadline& deadline,
+            int disc_vertices);
 
   /// Arc `arc`'s slice under `model`, built if needed.
   const ArcSlice& slice(std::size_t arc, ArcModel model);

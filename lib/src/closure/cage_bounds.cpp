@@ -17,7 +17,8 @@ double upward(const Rational& x) {
 }
 
 // The reached arcs form one cyclic run holding the first and last arcs: its two ends.
-void orientation_range(const std::set<std::size_t>& reached, const ArcPartition& partition, VerifyReport& report) {
+void orientation_range(const std::set<std::size_t>& reached, const ArcPartition& partition,
+                       VerifyReport& report) {
   const std::vector<std::size_t>& order = partition.order();
   const std::size_t n = order.size();
   std::size_t e = 0;
@@ -25,8 +26,8 @@ void orientation_range(const std::set<std::size_t>& reached, const ArcPartition&
   std::size_t b = n - 1;
   while (b > 0 && reached.count(order[b - 1])) --b;
   report.orientation_max = partition.arc(order[e]).hi;
-  report.orientation_min =
-      std::nextafter(partition.arc(order[b]).lo - kTwoPiUp, -std::numeric_limits<double>::infinity());
+  report.orientation_min = std::nextafter(partition.arc(order[b]).lo - kTwoPiUp,
+                                          -std::numeric_limits<double>::infinity());
 }
 
 }  // namespace
@@ -35,7 +36,8 @@ void orientation_range(const std::set<std::size_t>& reached, const ArcPartition&
 // proves nothing, and whole slices decide. Its lines are at multiples of 2^-20 (doubles, exact in
 // interval arithmetic, so that the arrangement compares points cut at the box without exact
 // fallbacks), rounded outwards.
-std::optional<Window> cage_window(ArcSlices& slices, const KPoint& p0, const Rational& rho, double& half_width) {
+std::optional<Window> cage_window(ArcSlices& slices, const KPoint& p0, const Rational& rho,
+                                  double& half_width) {
   const ArcSlice& start = slices.slice(0, ArcModel::Inner);
   const auto c = start.arrangement.component_at(p0);
   if (!c || start.components[*c].unbounded) return std::nullopt;
@@ -48,7 +50,8 @@ std::optional<Window> cage_window(ArcSlices& slices, const KPoint& p0, const Rat
   auto up = [](double v) { return std::ceil(v * kGrid) / kGrid; };
   const Window w{KPoint(down(x - half), down(y - half)), KPoint(up(x + half), up(y + half))};
   // The box must hold the start strictly inside (rounding only widens it; checked exactly).
-  if (!(w.lo.x() < p0.x() && p0.x() < w.hi.x() && w.lo.y() < p0.y() && p0.y() < w.hi.y())) return std::nullopt;
+  if (!(w.lo.x() < p0.x() && p0.x() < w.hi.x() && w.lo.y() < p0.y() && p0.y() < w.hi.y()))
+    return std::nullopt;
   half_width = half;
   return w;
 }
@@ -80,7 +83,8 @@ VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, 
   // the proof.
   FT near = 0;
   const ArcSlice& inner_start = slices.slice(0, ArcModel::Inner);
-  if (const auto c = inner_start.arrangement.component_at(p0)) near = inner_start.components[*c].farthest_squared;
+  if (const auto c = inner_start.arrangement.component_at(p0))
+    near = inner_start.components[*c].farthest_squared;
   report.max_displacement_lower = to_double(sqrt_lower(to_rational(near)));
   if (report.max_displacement_lower > 0) {
     report.max_displacement_lower = std::nextafter(report.max_displacement_lower, 0.0);
@@ -89,8 +93,9 @@ VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, 
   // (a disc in a square hole spins), so it is not called immobilized: only the first-order
   // test in verify() proves that.
   if (!slices.slice(0, outer.model).arrangement.component_at(p0)) {
-    report.reason = "at its pose the object cannot translate (the start is an isolated point of the "
-                    "theta = 0 slice); the orientations it can reach are bounded as reported";
+    report.reason =
+        "at its pose the object cannot translate (the start is an isolated point of the "
+        "theta = 0 slice); the orientations it can reach are bounded as reported";
   }
   return report;
 }

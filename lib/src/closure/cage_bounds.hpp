@@ -13,7 +13,8 @@ namespace cagecheck::detail {
 /// The cage window's box: about the start, wider than the start's free component at theta = 0
 /// reaches (its inner bound) by a factor, and by rho / 4 for what turning may add; empty when
 /// that component is unbounded or missing. `half_width` receives the box's half-width.
-std::optional<Window> cage_window(ArcSlices& slices, const KPoint& start, const Rational& rho, double& half_width);
+std::optional<Window> cage_window(ArcSlices& slices, const KPoint& start, const Rational& rho,
+                                  double& half_width);
 
 /// `report` made the cage that the search `outer` (no escaping node) proves.
 VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, ArcSlices& slices,

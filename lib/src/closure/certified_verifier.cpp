@@ -20,16 +20,26 @@ const Rational kRhoSlack(1000000001, 1000000000);
 
 class CertifiedVerifier {
  public:
-  CertifiedVerifier(const Scene& scene, const VerifyOptions& options, const std::optional<Rational>& threshold,
+  CertifiedVerifier(const Scene& scene, const VerifyOptions& options,
+                    const std::optional<Rational>& threshold,
                     std::chrono::steady_clock::time_point started)
-      : scene_(scene), options_(options), threshold_(threshold), deadline_(started, options.time_limit),
-        builder_(scene), p0_(to_kernel(scene.reference)),
-        threshold_squared_(threshold ? std::optional<FT>(to_ft(*threshold * *threshold)) : std::nullopt),
+      : scene_(scene),
+        options_(options),
+        threshold_(threshold),
+        deadline_(started, options.time_limit),
+        builder_(scene),
+        p0_(to_kernel(scene.reference)),
+        threshold_squared_(threshold ? std::optional<FT>(to_ft(*threshold * *threshold))
+                                     : std::nullopt),
         partition_(builder_.rho() * kRhoSlack, options.initial_arcs),
-        slices_(scene, builder_, partition_, p0_, threshold_squared_, deadline_, std::max(8, options.disc_vertices)),
-        graph_(partition_, slices_, deadline_), validator_(scene, threshold),
-        reach_(escape_reach(scene, builder_.rho(), threshold)), inner_start_(scene, builder_.rho(), deadline_),
-        shortcuts_(scene, builder_, validator_, deadline_, reach_, threshold_squared_, options.straight_slides) {}
+        slices_(scene, builder_, partition_, p0_, threshold_squared_, deadline_,
+                std::max(8, options.disc_vertices)),
+        graph_(partition_, slices_, deadline_),
+        validator_(scene, threshold),
+        reach_(escape_reach(scene, builder_.rho(), threshold)),
+        inner_start_(scene, builder_.rho(), deadline_),
+        shortcuts_(scene, builder_, validator_, deadline_, reach_, threshold_squared_,
+                   options.straight_slides) {}
 
   VerifyReport run() {
     VerifyReport report;
@@ -39,7 +49,8 @@ class CertifiedVerifier {
     try {
       if (auto w = shortcuts_.straight_slide()) {
         report.disc_vertices = slices_.disc_vertices();
-        report.reason = "found without any slice: the object slides straight out at its start orientation";
+        report.reason =
+            "found without any slice: the object slides straight out at its start orientation";
         return escaped(std::move(*w), report);
       }
       // The first partition, made only now: its exact sample rotations cost more than a
@@ -51,12 +62,15 @@ class CertifiedVerifier {
         if (first) {
           if (auto w = turn_then_slide()) {
             report.arcs = 0;  // no arc graph was needed
-            report.reason = "found without the arc graph: the object turns in place at its start, then slides "
-                            "out at one exact orientation";
+            report.reason =
+                "found without the arc graph: the object turns in place at its start, then slides "
+                "out at one exact orientation";
             return escaped(std::move(*w), report);
           }
           // The cage window's box, once, from the start slice's inner component (needed next).
-          if (options_.cage_window) slices_.set_window(window_ = cage_window(slices_, p0_, builder_.rho(), window_half_width_));
+          if (options_.cage_window)
+            slices_.set_window(window_ =
+                                   cage_window(slices_, p0_, builder_.rho(), window_half_width_));
         }
         if (std::optional<VerifyReport> done = round(first, report)) return *done;
       }
@@ -135,7 +149,8 @@ class CertifiedVerifier {
       return "arc limit of " + std::to_string(options_.max_arcs) + " reached";
     }
     double widest_split = 0;
-    for (std::size_t a : arcs) widest_split = std::max(widest_split, partition_.arc(a).hi - partition_.arc(a).lo);
+    for (std::size_t a : arcs)
+      widest_split = std::max(widest_split, partition_.arc(a).hi - partition_.arc(a).lo);
     if (widest_split < 1e-9) return "orientation resolution limit (arcs of 1e-9 rad) reached";
     // The split arcs are gone: free their slices and the links that name them.
     for (std::size_t a : arcs) slices_.release(a);
@@ -152,16 +167,17 @@ class CertifiedVerifier {
     return {};
   }
 
-  VerifyReport undecided_at_limit(const std::string& limit, const ArcSearch& inner, const ArcSearch& outer,
-                                  VerifyReport report) {
+  VerifyReport undecided_at_limit(const std::string& limit, const ArcSearch& inner,
+                                  const ArcSearch& outer, VerifyReport report) {
     report.verdict = Verdict::Undecided;
     report.reason = limit;
     if (!inner.start_found) {
       report.start_in_contact = true;
-      report.reason += "; the object touches a robot or obstacle at its pose and no translation "
-                       "away from the contacts was found, so the inner bound cannot start there (a first "
-                       "turn out of the contacts is tried next; contacts with obstacles are not released "
-                       "by turning)";
+      report.reason +=
+          "; the object touches a robot or obstacle at its pose and no translation "
+          "away from the contacts was found, so the inner bound cannot start there (a first "
+          "turn out of the contacts is tried next; contacts with obstacles are not released "
+          "by turning)";
     }
     partition_.report_finest(report);
     report.arc_spans = partition_.spans({}, graph_.escaping_arcs(outer));
@@ -169,7 +185,8 @@ class CertifiedVerifier {
   }
 
   VerifyReport caged(ArcSearch outer, const VerifyReport& report) {
-    return cage_report(tightened(std::move(outer)), partition_, slices_, p0_, window_half_width_, report);
+    return cage_report(tightened(std::move(outer)), partition_, slices_, p0_, window_half_width_,
+                       report);
   }
 
   // A rotation-bounded cage's orientation range is only as fine as its extreme arcs: split the
@@ -200,8 +217,9 @@ class CertifiedVerifier {
   // The escape witness along the inner graph's path, validated before it is reported.
   VerifyReport escapes(const ArcSearch& inner, VerifyReport report) {
     report.arc_spans = partition_.spans({});
-    const EscapeWitness w = shortened(
-        witness_along(inner, partition_, slices_, scene_, inner_start_.release(), reach_, deadline_), validator_.get());
+    const EscapeWitness w = shortened(witness_along(inner, partition_, slices_, scene_,
+                                                    inner_start_.release(), reach_, deadline_),
+                                      validator_.get());
     const WitnessCheck check = validator_.get().check(w);
     if (!check.valid) {
       report.verdict = Verdict::Undecided;

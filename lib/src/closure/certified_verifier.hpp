@@ -1,6 +1,6 @@
-// The certified verifier (docs/theory.md, "Over every orientation"): arcs covering the circle, conservative outer and
-// inner slices per arc, the graph of components across neighbouring arcs, closure and escape
-// proofs, adaptive refinement. Internal; reached through cagecheck::verify.
+// The certified verifier (docs/theory.md, "Over every orientation"): arcs covering the circle,
+// conservative outer and inner slices per arc, the graph of components across neighbouring arcs,
+// closure and escape proofs, adaptive refinement. Internal; reached through cagecheck::verify.
 #pragma once
 
 #include "slice/deadline.hpp"

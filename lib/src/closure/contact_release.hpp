@@ -6,8 +6,8 @@
 // and the point it reaches are checked exactly by the verifier.
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
 #include <cagecheck/geometry/vec2.hpp>
+#include <cagecheck/scene/scene.hpp>
 
 #include <vector>
 

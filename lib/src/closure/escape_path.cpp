@@ -11,7 +11,8 @@
 namespace cagecheck::detail {
 namespace {
 
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<Kernel, CGAL::Default, CGAL::Exact_predicates_tag>;
+using CDT =
+    CGAL::Constrained_Delaunay_triangulation_2<Kernel, CGAL::Default, CGAL::Exact_predicates_tag>;
 using VertexH = CDT::Vertex_handle;
 using FaceH = CDT::Face_handle;
 
@@ -24,21 +25,29 @@ struct Cell {
   FaceH face;
 };
 
-Cell vertex_cell(VertexH v) { return Cell{CellKind::Vertex, v, {}, {}}; }
-Cell edge_cell(VertexH a, VertexH b) { return Cell{CellKind::Edge, a, b, {}}; }
-Cell triangle_cell(FaceH f) { return Cell{CellKind::Triangle, {}, {}, f}; }
+Cell vertex_cell(VertexH v) {
+  return Cell{CellKind::Vertex, v, {}, {}};
+}
+Cell edge_cell(VertexH a, VertexH b) {
+  return Cell{CellKind::Edge, a, b, {}};
+}
+Cell triangle_cell(FaceH f) {
+  return Cell{CellKind::Triangle, {}, {}, f};
+}
 
 using CellKey = std::tuple<CellKind, const void*, const void*>;
 
 CellKey key_of(const Cell& c) {
   switch (c.kind) {
-    case CellKind::Vertex: return {c.kind, &*c.a, nullptr};
+    case CellKind::Vertex:
+      return {c.kind, &*c.a, nullptr};
     case CellKind::Edge: {
       const void* x = &*c.a;
       const void* y = &*c.b;
       return {c.kind, std::min(x, y), std::max(x, y)};
     }
-    case CellKind::Triangle: break;
+    case CellKind::Triangle:
+      break;
   }
   return {c.kind, &*c.face, nullptr};
 }
@@ -46,7 +55,8 @@ CellKey key_of(const Cell& c) {
 KPoint representative(const Cell& c) {
   if (c.kind == CellKind::Vertex) return c.a->point();
   if (c.kind == CellKind::Edge) return CGAL::midpoint(c.a->point(), c.b->point());
-  return CGAL::centroid(c.face->vertex(0)->point(), c.face->vertex(1)->point(), c.face->vertex(2)->point());
+  return CGAL::centroid(c.face->vertex(0)->point(), c.face->vertex(1)->point(),
+                        c.face->vertex(2)->point());
 }
 
 // The constrained triangulation of one slice's arrangement inside a box, with which of its cells
@@ -57,14 +67,16 @@ class CellSearch {
       : arrangement_(arrangement), component_(component), deadline_(deadline) {}
 
   // Every arrangement edge a constraint, the box's corners, and the two ends of the path.
-  void triangulate(const KPoint& from, const KPoint& to, const KPoint& centre, const FT& half_size) {
+  void triangulate(const KPoint& from, const KPoint& to, const KPoint& centre,
+                   const FT& half_size) {
     for (const ArrangementEdge& e : arrangement_.edges_of_layer0()) {
       tick();
       cdt_.insert_constraint(e.source, e.target);
     }
     const FT x0 = centre.x() - half_size, x1 = centre.x() + half_size;
     const FT y0 = centre.y() - half_size, y1 = centre.y() + half_size;
-    for (const KPoint& corner : {KPoint(x0, y0), KPoint(x1, y0), KPoint(x1, y1), KPoint(x0, y1)}) cdt_.insert(corner);
+    for (const KPoint& corner : {KPoint(x0, y0), KPoint(x1, y0), KPoint(x1, y1), KPoint(x0, y1)})
+      cdt_.insert(corner);
     start_ = cdt_.insert(from);
     goal_ = cdt_.insert(to);
     label_regions();
@@ -119,7 +131,9 @@ class CellSearch {
         stack.pop_back();
         for (int i = 0; i < 3; ++i) {
           const FaceH h = g->neighbor(i);
-          if (cdt_.is_infinite(h) || cdt_.is_constrained(std::make_pair(g, i)) || region_of_.count(&*h)) continue;
+          if (cdt_.is_infinite(h) || cdt_.is_constrained(std::make_pair(g, i)) ||
+              region_of_.count(&*h))
+            continue;
           region_of_.emplace(&*h, r);
           stack.push_back(h);
         }
@@ -135,7 +149,8 @@ class CellSearch {
 
   bool face_free(const FaceH& f) {
     const std::size_t r = static_cast<std::size_t>(region_of_.at(&*f));
-    if (region_free_[r] < 0) region_free_[r] = in_component(representative(triangle_cell(region_face_[r])));
+    if (region_free_[r] < 0)
+      region_free_[r] = in_component(representative(triangle_cell(region_face_[r])));
     return region_free_[r] == 1;
   }
 
@@ -218,7 +233,8 @@ class CellSearch {
 std::optional<std::vector<KPoint>> path_in_component(const CoverArrangement& arrangement,
                                                      std::size_t component, const KPoint& from,
                                                      const KPoint& to, const KPoint& centre,
-                                                     const FT& half_size, const Deadline& deadline) {
+                                                     const FT& half_size,
+                                                     const Deadline& deadline) {
   CellSearch search(arrangement, component, deadline);
   search.triangulate(from, to, centre, half_size);
   return search.path();

@@ -1,5 +1,6 @@
 // A path inside one free component of a slice, for the translation legs of an escape witness
-// (docs/theory.md, "Over every orientation": "inside a component the object translates at the sample").
+// (docs/theory.md, "Over every orientation": "inside a component the object translates at the
+// sample").
 #pragma once
 
 #include "slice/cover_arrangement.hpp"
@@ -19,6 +20,7 @@ namespace cagecheck::detail {
 std::optional<std::vector<KPoint>> path_in_component(const CoverArrangement& arrangement,
                                                      std::size_t component, const KPoint& from,
                                                      const KPoint& to, const KPoint& centre,
-                                                     const FT& half_size, const Deadline& deadline = {});
+                                                     const FT& half_size,
+                                                     const Deadline& deadline = {});
 
 }  // namespace cagecheck::detail

@@ -7,11 +7,18 @@
 
 namespace cagecheck::detail {
 
-EscapeShortcuts::EscapeShortcuts(const Scene& scene, const SliceBuilder& builder, LazyWitnessValidator& validator,
-                                 const Deadline& deadline, const Rational& reach,
-                                 const std::optional<FT>& threshold_squared, bool straight_slides)
-    : scene_(scene), builder_(builder), validator_(validator), deadline_(deadline), reach_(reach),
-      threshold_squared_(threshold_squared), straight_slides_(straight_slides), start_(to_kernel(scene.reference)) {}
+EscapeShortcuts::EscapeShortcuts(const Scene& scene, const SliceBuilder& builder,
+                                 LazyWitnessValidator& validator, const Deadline& deadline,
+                                 const Rational& reach, const std::optional<FT>& threshold_squared,
+                                 bool straight_slides)
+    : scene_(scene),
+      builder_(builder),
+      validator_(validator),
+      deadline_(deadline),
+      reach_(reach),
+      threshold_squared_(threshold_squared),
+      straight_slides_(straight_slides),
+      start_(to_kernel(scene.reference)) {}
 
 std::optional<EscapeWitness> EscapeShortcuts::straight_slide() {
   if (!straight_slides_) return std::nullopt;
@@ -25,13 +32,15 @@ std::optional<EscapeWitness> EscapeShortcuts::straight_slide() {
 std::optional<EscapeWitness> EscapeShortcuts::slid_out(const EscapeWitness& prefix) {
   constexpr int kSlidePlans = 4;
   const WitnessPose& last = prefix.poses.back();
-  for (const SlidePlan& plan : plan_slides(scene_, last.rotation.angle_estimate(), to_double(reach_), kSlidePlans)) {
+  for (const SlidePlan& plan :
+       plan_slides(scene_, last.rotation.angle_estimate(), to_double(reach_), kSlidePlans)) {
     deadline_.check();
     // Scaled by the larger coordinate, the exact direction is at least 1 long: the end is at
     // least `reach` from the start.
     const Rational ux(plan.x), uy(plan.y);
     const Rational scale = std::max(abs(ux), abs(uy));
-    const Point2 end{scene_.reference.x + reach_ * ux / scale, scene_.reference.y + reach_ * uy / scale};
+    const Point2 end{scene_.reference.x + reach_ * ux / scale,
+                     scene_.reference.y + reach_ * uy / scale};
     // The slide's own leg first (the cheap part; the turn before it is the same for every
     // direction), then the whole witness.
     if (!validator_.get().translation_clear(last.rotation, last.position, end)) continue;
@@ -45,8 +54,8 @@ std::optional<EscapeWitness> EscapeShortcuts::slid_out(const EscapeWitness& pref
 
 // One slice per plan instead of every arc refined until the inner graph connects; a plan that
 // fails costs only its slice.
-std::optional<EscapeWitness> EscapeShortcuts::turn_then_slide(int disc_vertices,
-                                                              const std::function<bool()>& start_slice_decides) {
+std::optional<EscapeWitness> EscapeShortcuts::turn_then_slide(
+    int disc_vertices, const std::function<bool()>& start_slice_decides) {
   const std::vector<TurnPlan> plans = plan_turns(scene_, 3, deadline_);
   // Straight slides after each turn first: no slice at all.
   if (straight_slides_) {
@@ -65,20 +74,24 @@ std::optional<EscapeWitness> EscapeShortcuts::turn_then_slide(int disc_vertices,
 
 // After the turn, out through the exact slice at the turned orientation, if the start lies in
 // an escaping component there and the whole witness validates.
-std::optional<EscapeWitness> EscapeShortcuts::out_through_slice(EscapeWitness w, int disc_vertices) {
+std::optional<EscapeWitness> EscapeShortcuts::out_through_slice(EscapeWitness w,
+                                                                int disc_vertices) {
   const ExactRotation target = w.poses.back().rotation;
   const double previous = w.poses.back().theta;
   const CoverArrangement arrangement(
-      builder_.segments(target, SliceModel{DiscBound::Circumscribed, Rational(0), disc_vertices, {}}, deadline_),
+      builder_.segments(
+          target, SliceModel{DiscBound::Circumscribed, Rational(0), disc_vertices, {}}, deadline_),
       deadline_);
   const auto component = arrangement.component_at(start_);
   if (!component) return std::nullopt;
   const ComponentSummary summary = arrangement.components(start_)[*component];
-  if (!summary.unbounded && !(threshold_squared_ && summary.farthest_squared > *threshold_squared_)) return std::nullopt;
+  if (!summary.unbounded && !(threshold_squared_ && summary.farthest_squared > *threshold_squared_))
+    return std::nullopt;
   const FT far = far_distance(arrangement, reach_, start_);
-  const KPoint goal =
-      summary.unbounded ? KPoint(start_.x() + far, start_.y()) : arrangement.farthest_vertex(*component, start_);
-  const auto waypoints = path_in_component(arrangement, *component, start_, goal, start_, far + 2, deadline_);
+  const KPoint goal = summary.unbounded ? KPoint(start_.x() + far, start_.y())
+                                        : arrangement.farthest_vertex(*component, start_);
+  const auto waypoints =
+      path_in_component(arrangement, *component, start_, goal, start_, far + 2, deadline_);
   if (!waypoints) return std::nullopt;
   for (std::size_t i = 1; i < waypoints->size(); ++i) {
     w.poses.push_back(WitnessPose{to_point((*waypoints)[i]), target, previous});

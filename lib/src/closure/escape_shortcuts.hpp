@@ -3,8 +3,8 @@
 // exactly. They decide nothing on their own; they only find easy escapes sooner.
 #pragma once
 
-#include "closure/witness_building.hpp"
 #include "closure/turn_plan.hpp"
+#include "closure/witness_building.hpp"
 
 #include <functional>
 #include <optional>
@@ -15,8 +15,8 @@ class EscapeShortcuts {
  public:
   /// `reach`: escape_reach of the scene; `straight_slides`: VerifyOptions::straight_slides.
   EscapeShortcuts(const Scene& scene, const SliceBuilder& builder, LazyWitnessValidator& validator,
-                  const Deadline& deadline, const Rational& reach, const std::optional<FT>& threshold_squared,
-                  bool straight_slides);
+                  const Deadline& deadline, const Rational& reach,
+                  const std::optional<FT>& threshold_squared, bool straight_slides);
 
   /// The object slides straight out at its start orientation (one translation leg to beyond
   /// the escape reach). For cages this costs the plan and a few translation tests.
@@ -26,7 +26,8 @@ class EscapeShortcuts {
   /// out or out through the exact slice there (inner model, `disc_vertices` corners). The
   /// slice step is skipped when `start_slice_decides()` (the start slice's inner component
   /// already escapes, or holds no start), asked only when the slides found nothing.
-  std::optional<EscapeWitness> turn_then_slide(int disc_vertices, const std::function<bool()>& start_slice_decides);
+  std::optional<EscapeWitness> turn_then_slide(int disc_vertices,
+                                               const std::function<bool()>& start_slice_decides);
 
  private:
   std::optional<EscapeWitness> slid_out(const EscapeWitness& prefix);

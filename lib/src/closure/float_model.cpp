@@ -7,7 +7,9 @@
 namespace cagecheck::detail {
 namespace {
 
-Vec to_vec(const Point2& p) { return {to_double(p.x), to_double(p.y)}; }
+Vec to_vec(const Point2& p) {
+  return {to_double(p.x), to_double(p.y)};
+}
 
 }  // namespace
 
@@ -28,9 +30,11 @@ Vec closest_on_segment(Vec p, Vec a, Vec b) {
 double segment_distance(Vec a, Vec b, Vec c, Vec d) {
   const double abc = cross(b - a, c - a), abd = cross(b - a, d - a);
   const double cda = cross(d - c, a - c), cdb = cross(d - c, b - c);
-  if (((abc > 0 && abd < 0) || (abc < 0 && abd > 0)) && ((cda > 0 && cdb < 0) || (cda < 0 && cdb > 0))) return 0;
-  return std::min({distance_to_segment(a, c, d), distance_to_segment(b, c, d), distance_to_segment(c, a, b),
-                   distance_to_segment(d, a, b)});
+  if (((abc > 0 && abd < 0) || (abc < 0 && abd > 0)) &&
+      ((cda > 0 && cdb < 0) || (cda < 0 && cdb > 0)))
+    return 0;
+  return std::min({distance_to_segment(a, c, d), distance_to_segment(b, c, d),
+                   distance_to_segment(c, a, b), distance_to_segment(d, a, b)});
 }
 
 bool inside_ring(Vec p, const std::vector<Vec>& ring) {
@@ -54,7 +58,8 @@ double FloatModel::distance_to_object(Vec p) const {
   if (inside_object(p)) return -1;
   double best = HUGE_VAL;
   for (const auto& ring : rings) {
-    for (std::size_t i = 0; i < ring.size(); ++i) best = std::min(best, distance_to_segment(p, ring[i], ring[(i + 1) % ring.size()]));
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      best = std::min(best, distance_to_segment(p, ring[i], ring[(i + 1) % ring.size()]));
   }
   return best;
 }
@@ -62,7 +67,8 @@ double FloatModel::distance_to_object(Vec p) const {
 // Robots and obstacles are turned back into the body frame instead of turning the object.
 double FloatModel::clearance(double angle) const {
   double c = HUGE_VAL;
-  for (std::size_t i = 0; i < centres.size(); ++i) c = std::min(c, distance_to_object(rotated(centres[i], -angle)) - radii[i]);
+  for (std::size_t i = 0; i < centres.size(); ++i)
+    c = std::min(c, distance_to_object(rotated(centres[i], -angle)) - radii[i]);
   for (const auto& o : obstacles) {
     std::vector<Vec> turned;
     for (const Vec& v : o) turned.push_back(rotated(v, -angle));
@@ -72,7 +78,8 @@ double FloatModel::clearance(double angle) const {
     }
     for (std::size_t i = 0; i < turned.size(); ++i) {
       for (const auto& ring : rings) {
-        for (const Vec& v : ring) c = std::min(c, distance_to_segment(v, turned[i], turned[(i + 1) % turned.size()]));
+        for (const Vec& v : ring)
+          c = std::min(c, distance_to_segment(v, turned[i], turned[(i + 1) % turned.size()]));
       }
     }
   }

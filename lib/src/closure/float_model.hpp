@@ -1,11 +1,11 @@
 // The scene about the object's start in doubles, for the planners that propose escape
 // witnesses (turn_plan, straight_slide), and the few floating-point predicates they and the
-// simulation (potential_fields, simulate) share. Only plans come from here: every witness is validated
-// exactly before it counts (docs/theory.md, "Exactness": doubles never decide a verdict).
+// simulation (potential_fields, simulate) share. Only plans come from here: every witness is
+// validated exactly before it counts (docs/theory.md, "Exactness": doubles never decide a verdict).
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
 #include <cagecheck/geometry/vec2.hpp>
+#include <cagecheck/scene/scene.hpp>
 
 #include <cmath>
 #include <vector>

@@ -11,11 +11,15 @@ namespace {
 
 using Row = std::array<Rational, 3>;
 
-Row minus(const Row& a, const Row& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Row minus(const Row& a, const Row& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 Row cross(const Row& a, const Row& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-Rational dot(const Row& a, const Row& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Rational dot(const Row& a, const Row& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // The origin is strictly inside the convex hull of the rows: every plane through three rows that
 // has all rows on one side has the origin strictly on that side too, and such planes exist.
@@ -63,7 +67,8 @@ bool first_order_immobilized(const Scene& scene) {
   std::vector<std::vector<CertifiedBox>> edge_boxes;
   for (const Ring* ring : rings) {
     edge_boxes.emplace_back();
-    for (std::size_t e = 0; e < ring->size(); ++e) edge_boxes.back().push_back(box_of((*ring)[e], (*ring)[(e + 1) % ring->size()]));
+    for (std::size_t e = 0; e < ring->size(); ++e)
+      edge_boxes.back().push_back(box_of((*ring)[e], (*ring)[(e + 1) % ring->size()]));
   }
   std::vector<Row> rows;
   for (const Robot& robot : scene.robots) {
@@ -80,7 +85,8 @@ bool first_order_immobilized(const Scene& scene) {
         // The closest point of the edge: the contact (a vertex contact appears for both edges,
         // with the same row, which changes nothing).
         const Rational dx = b.x - a.x, dy = b.y - a.y;
-        Rational t = ((robot.center.x - a.x) * dx + (robot.center.y - a.y) * dy) / (dx * dx + dy * dy);
+        Rational t =
+            ((robot.center.x - a.x) * dx + (robot.center.y - a.y) * dy) / (dx * dx + dy * dy);
         if (t < 0) t = 0;
         if (t > 1) t = 1;
         const Point2 q{a.x + t * dx, a.y + t * dy};

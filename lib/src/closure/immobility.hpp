@@ -1,5 +1,6 @@
 // First-order immobility (form closure) of the object by touching robots: a proof that the
-// free configurations around the pose are the pose alone (docs/theory.md, "What the answers mean", `immobilized`).
+// free configurations around the pose are the pose alone (docs/theory.md, "What the answers mean",
+// `immobilized`).
 #pragma once
 
 #include <cagecheck/scene/scene.hpp>

@@ -1,8 +1,8 @@
 #include "closure/sampled_verifier.hpp"
 
 #include "closure/certified_verifier.hpp"
-#include "slice/cover_arrangement.hpp"
 #include "geometry/exact_bounds.hpp"
+#include "slice/cover_arrangement.hpp"
 #include "slice/slice_builder.hpp"
 
 #include <cmath>
@@ -24,11 +24,15 @@ struct Sample {
 
 class Sampler {
  public:
-  Sampler(const Scene& scene, const VerifyOptions& options, const std::optional<Rational>& threshold,
-          std::chrono::steady_clock::time_point started)
-      : options_(options), started_(started), deadline_(started, options.time_limit), builder_(scene),
+  Sampler(const Scene& scene, const VerifyOptions& options,
+          const std::optional<Rational>& threshold, std::chrono::steady_clock::time_point started)
+      : options_(options),
+        started_(started),
+        deadline_(started, options.time_limit),
+        builder_(scene),
         p0_(to_kernel(scene.reference)),
-        count_(std::max(2, options.slices)), samples_(static_cast<std::size_t>(count_)) {
+        count_(std::max(2, options.slices)),
+        samples_(static_cast<std::size_t>(count_)) {
     if (threshold) threshold_squared_ = to_ft(*threshold * *threshold);
   }
 
@@ -53,7 +57,8 @@ class Sampler {
       for (int k = 1; k <= count_ && !current.empty(); ++k) {
         for (std::size_t c : current) {
           const ComponentSummary& s = sample(index(direction * (k - 1))).components[c];
-          if (s.unbounded || (threshold_squared_ && s.farthest_squared > *threshold_squared_)) escaped = true;
+          if (s.unbounded || (threshold_squared_ && s.farthest_squared > *threshold_squared_))
+            escaped = true;
           far = std::max(far, s.farthest_squared);
         }
         if (escaped) break;
@@ -88,15 +93,20 @@ class Sampler {
   int count_;
   std::vector<Sample> samples_;
 
-  std::size_t index(int k) const { return static_cast<std::size_t>(((k % count_) + count_) % count_); }
+  std::size_t index(int k) const {
+    return static_cast<std::size_t>(((k % count_) + count_) % count_);
+  }
 
   const Sample& sample(std::size_t k) {
     Sample& s = samples_[k];
     if (!s.arrangement) {
       deadline_.check();
-      s.rotation = k == 0 ? identity_rotation() : rotation_near(2 * M_PI * static_cast<double>(k) / count_, 1e-9);
+      s.rotation = k == 0 ? identity_rotation()
+                          : rotation_near(2 * M_PI * static_cast<double>(k) / count_, 1e-9);
       s.arrangement = std::make_unique<CoverArrangement>(
-          builder_.segments(s.rotation, SliceModel{DiscBound::Inscribed, 0, kDiscVertices, {}}, deadline_), deadline_);
+          builder_.segments(s.rotation, SliceModel{DiscBound::Inscribed, 0, kDiscVertices, {}},
+                            deadline_),
+          deadline_);
       s.boundary = s.arrangement->union_boundary();
       s.components = s.arrangement->components(p0_);
     }
@@ -104,7 +114,8 @@ class Sampler {
   }
 
   // Components of slice b that overlap one of `from` (components of slice a).
-  std::set<std::size_t> overlapping(std::size_t a, std::size_t b, const std::set<std::size_t>& from) {
+  std::set<std::size_t> overlapping(std::size_t a, std::size_t b,
+                                    const std::set<std::size_t>& from) {
     const Sample& sa = sample(a);
     const Sample& sb = sample(b);
     const CoverArrangement both(sa.boundary, sb.boundary, deadline_);

@@ -21,7 +21,8 @@ double sweep_clearance(const FloatModel& m, Vec u, double length, double enough_
   auto object_distance = [&](Vec a, Vec b) {
     double d = HUGE_VAL;
     for (const auto& ring : m.rings) {
-      for (std::size_t i = 0; i < ring.size(); ++i) d = std::min(d, segment_distance(a, b, ring[i], ring[(i + 1) % ring.size()]));
+      for (std::size_t i = 0; i < ring.size(); ++i)
+        d = std::min(d, segment_distance(a, b, ring[i], ring[(i + 1) % ring.size()]));
     }
     return d;
   };
@@ -41,7 +42,8 @@ double sweep_clearance(const FloatModel& m, Vec u, double length, double enough_
     if (c <= enough_below) break;
     for (const Vec& w : o) c = std::min(c, object_distance(w, w + back));
     for (const Vec& v : m.rings[0]) {
-      for (std::size_t i = 0; i < o.size(); ++i) c = std::min(c, segment_distance(v, v - back, o[i], o[(i + 1) % o.size()]));
+      for (std::size_t i = 0; i < o.size(); ++i)
+        c = std::min(c, segment_distance(v, v - back, o[i], o[(i + 1) % o.size()]));
     }
   }
   return c;
@@ -60,7 +62,8 @@ std::vector<double> candidate_angles(const FloatModel& m) {
       edges.push_back({std::hypot(d.x, d.y), std::atan2(d.y, d.x)});
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.length > b.length; });
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& a, const Edge& b) { return a.length > b.length; });
   if (edges.size() > kEdgeDirections) edges.resize(kEdgeDirections);
   for (const Edge& e : edges) {
     angles.push_back(e.angle);
@@ -72,7 +75,8 @@ std::vector<double> candidate_angles(const FloatModel& m) {
   }
   std::sort(robots.begin(), robots.end());
   for (std::size_t k = 0; k < robots.size(); ++k) {
-    const double a = robots[k], b = k + 1 < robots.size() ? robots[k + 1] : robots.front() + 2 * M_PI;
+    const double a = robots[k],
+                 b = k + 1 < robots.size() ? robots[k + 1] : robots.front() + 2 * M_PI;
     angles.push_back(robots.size() == 1 ? a + M_PI : 0.5 * (a + b));
   }
   return angles;
@@ -95,8 +99,10 @@ std::vector<SlidePlan> plan_slides(const Scene& scene, double angle, double leng
     const Vec world = rotated(u, angle);
     if (c > 0) plans.push_back(SlidePlan{world.x, world.y, c});
   }
-  std::sort(plans.begin(), plans.end(), [](const SlidePlan& a, const SlidePlan& b) { return a.clearance > b.clearance; });
-  if (plans.size() > static_cast<std::size_t>(max_plans)) plans.resize(static_cast<std::size_t>(max_plans));
+  std::sort(plans.begin(), plans.end(),
+            [](const SlidePlan& a, const SlidePlan& b) { return a.clearance > b.clearance; });
+  if (plans.size() > static_cast<std::size_t>(max_plans))
+    plans.resize(static_cast<std::size_t>(max_plans));
   return plans;
 }
 

@@ -37,7 +37,8 @@ double best_gap(const FloatModel& m, double angle, const std::vector<Chord>& cho
   const double c = std::cos(angle), s = std::sin(angle);
   double best = -HUGE_VAL;
   for (const Chord& chord : chords) {
-    const Vec u{c * chord.direction.x + s * chord.direction.y, -s * chord.direction.x + c * chord.direction.y};
+    const Vec u{c * chord.direction.x + s * chord.direction.y,
+                -s * chord.direction.x + c * chord.direction.y};
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (const Vec& v : m.rings[0]) {
       lo = std::min(lo, dot(u, v));
@@ -101,12 +102,15 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadli
     }
   }
   // The widest gaps first, at least 5 degrees apart.
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.gap > b.gap; });
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.gap > b.gap; });
   std::vector<TurnPlan> plans;
   std::vector<double> chosen;
   for (const Candidate& c : candidates) {
     if (static_cast<int>(plans.size()) >= max_plans) break;
-    if (std::any_of(chosen.begin(), chosen.end(), [&](double a) { return std::abs(a - c.angle) < 5 * kDegree; })) continue;
+    if (std::any_of(chosen.begin(), chosen.end(),
+                    [&](double a) { return std::abs(a - c.angle) < 5 * kDegree; }))
+      continue;
     chosen.push_back(c.angle);
     TurnPlan plan;
     for (double a : turns[static_cast<std::size_t>(c.direction)]) {

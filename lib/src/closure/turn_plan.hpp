@@ -1,7 +1,8 @@
 // A plan, in floating point, for the simplest escapes that need a turn: the object turns in place
 // at its start to one orientation and slides out between two robots from there. Only a plan: the
 // verifier builds the exact slice at that orientation and the witness, and the independent
-// validator decides (docs/theory.md, "Over every orientation"). Doubles never decide a verdict here.
+// validator decides (docs/theory.md, "Over every orientation"). Doubles never decide a verdict
+// here.
 #pragma once
 
 #include "slice/deadline.hpp"

@@ -1,15 +1,16 @@
-// verify(): the checks common to both modes, then the mode itself (docs/theory.md, "What the answers mean").
+// verify(): the checks common to both modes, then the mode itself (docs/theory.md, "What the
+// answers mean").
 #include <cagecheck/closure/verify.hpp>
 
 #include "closure/certified_verifier.hpp"
 #include "closure/immobility.hpp"
-#include "scene/penetration.hpp"
-#include "geometry/exact_bounds.hpp"
 #include "closure/sampled_verifier.hpp"
 #include "closure/scene_frame.hpp"
-#include "slice/slice_builder.hpp"
-#include "scene/supported_range.hpp"
 #include "closure/turn_out_of_contact.hpp"
+#include "geometry/exact_bounds.hpp"
+#include "scene/penetration.hpp"
+#include "scene/supported_range.hpp"
+#include "slice/slice_builder.hpp"
 #include "witness/witness_end.hpp"
 
 #include <limits>
@@ -18,20 +19,27 @@ namespace cagecheck {
 
 const char* verdict_name(Verdict verdict) {
   switch (verdict) {
-    case Verdict::Caged: return "caged";
-    case Verdict::Escapes: return "escapes";
-    case Verdict::Invalid: return "invalid";
-    case Verdict::Undecided: return "undecided";
-    case Verdict::Immobilized: return "immobilized";
-    case Verdict::ClosedAtSamples: return "closed-at-samples";
-    case Verdict::OpenAtSamples: return "open-at-samples";
+    case Verdict::Caged:
+      return "caged";
+    case Verdict::Escapes:
+      return "escapes";
+    case Verdict::Invalid:
+      return "invalid";
+    case Verdict::Undecided:
+      return "undecided";
+    case Verdict::Immobilized:
+      return "immobilized";
+    case Verdict::ClosedAtSamples:
+      return "closed-at-samples";
+    case Verdict::OpenAtSamples:
+      return "open-at-samples";
   }
   return "undecided";
 }
 
 std::optional<Verdict> verdict_from_name(const std::string& name) {
-  for (const Verdict v : {Verdict::Caged, Verdict::Escapes, Verdict::Invalid, Verdict::Undecided, Verdict::Immobilized,
-                          Verdict::ClosedAtSamples, Verdict::OpenAtSamples}) {
+  for (const Verdict v : {Verdict::Caged, Verdict::Escapes, Verdict::Invalid, Verdict::Undecided,
+                          Verdict::Immobilized, Verdict::ClosedAtSamples, Verdict::OpenAtSamples}) {
     if (name == verdict_name(v)) return v;
   }
   return std::nullopt;
@@ -39,13 +47,20 @@ std::optional<Verdict> verdict_from_name(const std::string& name) {
 
 int verdict_exit_code(Verdict verdict) {
   switch (verdict) {
-    case Verdict::Caged: return 0;
-    case Verdict::Escapes: return 1;
-    case Verdict::Invalid: return 2;
-    case Verdict::Undecided: return 3;
-    case Verdict::Immobilized: return 4;
-    case Verdict::ClosedAtSamples: return 5;
-    case Verdict::OpenAtSamples: return 6;
+    case Verdict::Caged:
+      return 0;
+    case Verdict::Escapes:
+      return 1;
+    case Verdict::Invalid:
+      return 2;
+    case Verdict::Undecided:
+      return 3;
+    case Verdict::Immobilized:
+      return 4;
+    case Verdict::ClosedAtSamples:
+      return 5;
+    case Verdict::OpenAtSamples:
+      return 6;
   }
   return 3;
 }
@@ -57,7 +72,8 @@ namespace {
 // infinity in all but name: beyond M + rho the object translates away freely (docs/theory.md,
 // "Escape"), so reaching past such a threshold is escaping, and a cage never reaches that far.
 // Dropping it keeps the verifiers' far points near the scene instead of at the threshold.
-std::optional<Rational> effective_threshold(const Scene& local, const std::optional<Rational>& threshold,
+std::optional<Rational> effective_threshold(const Scene& local,
+                                            const std::optional<Rational>& threshold,
                                             const detail::SceneFrame& frame) {
   if (!threshold) return std::nullopt;
   const Rational d = *threshold / frame.unit();
@@ -65,10 +81,13 @@ std::optional<Rational> effective_threshold(const Scene& local, const std::optio
   for (const Point2& p : local.object.outer) rho2 = std::max(rho2, Rational(p.x * p.x + p.y * p.y));
   Rational reach = 0;
   for (const Robot& r : local.robots) {
-    reach = std::max(reach, Rational(detail::sqrt_upper(r.center.x * r.center.x + r.center.y * r.center.y) + r.radius));
+    reach = std::max(
+        reach,
+        Rational(detail::sqrt_upper(r.center.x * r.center.x + r.center.y * r.center.y) + r.radius));
   }
   for (const Obstacle& o : local.obstacles) {
-    for (const Point2& p : o.vertices) reach = std::max(reach, detail::sqrt_upper(p.x * p.x + p.y * p.y));
+    for (const Point2& p : o.vertices)
+      reach = std::max(reach, detail::sqrt_upper(p.x * p.x + p.y * p.y));
   }
   reach += detail::sqrt_upper(rho2);
   if (d >= reach) return std::nullopt;
@@ -85,15 +104,16 @@ void reach_past(EscapeWitness& w, const Point2& start, const Rational& threshold
   const Rational norm = std::max(abs(v.x), abs(v.y));  // |v| >= norm
   if (norm == 0 || v.x * v.x + v.y * v.y > threshold * threshold) return;
   const Rational k = threshold / norm + 1;  // |k v| >= k norm > threshold
-  w.poses.push_back(WitnessPose{Point2{start.x + k * v.x, start.y + k * v.y}, last.rotation, last.theta});
+  w.poses.push_back(
+      WitnessPose{Point2{start.x + k * v.x, start.y + k * v.y}, last.rotation, last.theta});
   w.splits.push_back(std::numeric_limits<double>::quiet_NaN());
 }
 
 // A report made in the scene's frame, in world terms: lengths scaled back (rounded outwards),
 // the witness moved back and validated again against the scene as given, by the independent
 // validator (what is reported must hold for the file, not only for its image).
-VerifyReport in_world(VerifyReport report, const Scene& scene, const std::optional<Rational>& threshold,
-                      const detail::SceneFrame& frame) {
+VerifyReport in_world(VerifyReport report, const Scene& scene,
+                      const std::optional<Rational>& threshold, const detail::SceneFrame& frame) {
   report.reference = scene.reference;
   report.threshold = threshold;
   report.max_displacement_lower = frame.length_down(report.max_displacement_lower);
@@ -107,8 +127,9 @@ VerifyReport in_world(VerifyReport report, const Scene& scene, const std::option
     const WitnessCheck check = validator.check(*report.witness);
     if (!check.valid) {
       report.verdict = Verdict::Undecided;
-      report.reason = "internal error: the escape witness failed validation in the scene's own coordinates (" +
-                      check.problem + "); please report this scene";
+      report.reason =
+          "internal error: the escape witness failed validation in the scene's own coordinates (" +
+          check.problem + "); please report this scene";
       report.witness.reset();
     } else {
       detail::end_at_first_escape(*report.witness, validator);
@@ -132,7 +153,8 @@ std::vector<std::string> invalid_scene_problems(const Scene& scene) {
   }
   std::vector<std::string> out;
   for (const Penetration& p : penetrations_at_pose(scene)) {
-    out.push_back(p.element + ": overlaps the object at its pose (touching is allowed, overlap is not)");
+    out.push_back(p.element +
+                  ": overlaps the object at its pose (touching is allowed, overlap is not)");
   }
   return out;
 }
@@ -152,7 +174,8 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     report.verdict = Verdict::Invalid;
     report.reason = "outside the supported range: " + problem;
     report.scene_name = scene.name;
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return report;
   }
   report.penetrations = penetrations_at_pose(scene);
@@ -175,7 +198,8 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     if (options.mode == VerifyMode::Certified) {
       report = detail::verify_certified(local, options, local_threshold, started);
       if (report.verdict == Verdict::Undecided && report.start_in_contact) {
-        if (auto turned = detail::verify_after_turning(local, options, local_threshold, started)) report = std::move(*turned);
+        if (auto turned = detail::verify_after_turning(local, options, local_threshold, started))
+          report = std::move(*turned);
       }
     } else {
       try {
@@ -188,7 +212,8 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     report = in_world(std::move(report), scene, threshold, frame);
   }
   report.scene_name = scene.name;
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }
 

@@ -9,7 +9,8 @@
 
 namespace cagecheck::detail {
 
-Rational escape_reach(const Scene& scene, const Rational& rho, const std::optional<Rational>& threshold) {
+Rational escape_reach(const Scene& scene, const Rational& rho,
+                      const std::optional<Rational>& threshold) {
   Rational reach = rho + 1;
   for (const Robot& r : scene.robots) {
     const Rational dx = r.center.x - scene.reference.x, dy = r.center.y - scene.reference.y;
@@ -47,7 +48,9 @@ EscapeWitness shortened(const EscapeWitness& w, const WitnessValidator& validato
     std::size_t end = i + 1;  // the run of translation legs i .. end-1
     while (end + 1 < w.poses.size() && !std::isfinite(w.splits[end])) ++end;
     std::size_t j = end;
-    while (j > i + 1 && !validator.translation_clear(w.poses[i].rotation, w.poses[i].position, w.poses[j].position)) --j;
+    while (j > i + 1 && !validator.translation_clear(w.poses[i].rotation, w.poses[i].position,
+                                                     w.poses[j].position))
+      --j;
     out.poses.push_back(w.poses[j]);
     out.splits.push_back(w.splits[i]);
     i = j;
@@ -60,9 +63,14 @@ namespace {
 // The poses of one path being built: translations inside an inner component, turns between arcs.
 class PathBuilder {
  public:
-  PathBuilder(const ArcPartition& partition, ArcSlices& slices, const KPoint& start, const Rational& reach,
-              const Deadline& deadline)
-      : partition_(partition), slices_(slices), start_(start), reach_(reach), deadline_(deadline), at_(start) {}
+  PathBuilder(const ArcPartition& partition, ArcSlices& slices, const KPoint& start,
+              const Rational& reach, const Deadline& deadline)
+      : partition_(partition),
+        slices_(slices),
+        start_(start),
+        reach_(reach),
+        deadline_(deadline),
+        at_(start) {}
 
   void begin(const Scene& scene, const std::optional<Point2>& release) {
     w_.poses.push_back(WitnessPose{scene.reference, identity_rotation(), 0.0});
@@ -77,10 +85,12 @@ class PathBuilder {
   void translate(std::size_t arc, std::size_t component, const KPoint& to) {
     const CoverArrangement& arrangement = slices_.slice(arc, ArcModel::Inner).arrangement;
     const FT half = far_distance(arrangement, reach_, start_) + 2;
-    const auto waypoints = path_in_component(arrangement, component, at_, to, start_, half, deadline_);
+    const auto waypoints =
+        path_in_component(arrangement, component, at_, to, start_, half, deadline_);
     if (!waypoints) throw std::logic_error("no path inside an inner component");
     for (std::size_t i = 1; i < waypoints->size(); ++i) {
-      w_.poses.push_back(WitnessPose{to_point((*waypoints)[i]), partition_.arc(arc).sample, theta_});
+      w_.poses.push_back(
+          WitnessPose{to_point((*waypoints)[i]), partition_.arc(arc).sample, theta_});
       w_.splits.push_back(std::nan(""));
     }
     at_ = to;
@@ -114,7 +124,9 @@ class PathBuilder {
   EscapeWitness take() { return std::move(w_); }
 
  private:
-  double estimate(std::size_t arc) const { return arc == 0 ? 0.0 : partition_.arc(arc).sample.angle_estimate(); }
+  double estimate(std::size_t arc) const {
+    return arc == 0 ? 0.0 : partition_.arc(arc).sample.angle_estimate();
+  }
 
   const ArcPartition& partition_;
   ArcSlices& slices_;
@@ -128,11 +140,13 @@ class PathBuilder {
 
 }  // namespace
 
-EscapeWitness witness_along(const ArcSearch& inner, const ArcPartition& partition, ArcSlices& slices,
-                            const Scene& scene, const std::optional<Point2>& release, const Rational& reach,
+EscapeWitness witness_along(const ArcSearch& inner, const ArcPartition& partition,
+                            ArcSlices& slices, const Scene& scene,
+                            const std::optional<Point2>& release, const Rational& reach,
                             const Deadline& deadline) {
   std::vector<long> chain;
-  for (long n = inner.escaping_node; n >= 0; n = inner.parent[static_cast<std::size_t>(n)]) chain.push_back(n);
+  for (long n = inner.escaping_node; n >= 0; n = inner.parent[static_cast<std::size_t>(n)])
+    chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   PathBuilder path(partition, slices, to_kernel(scene.reference), reach, deadline);
   path.begin(scene, release);

@@ -31,7 +31,8 @@ class LazyWitnessValidator {
 
 /// Radius, about the start, beyond which no robot or obstacle is met even by the object
 /// (reach > M + rho), and beyond the threshold: a pose this far out ends an escape witness.
-Rational escape_reach(const Scene& scene, const Rational& rho, const std::optional<Rational>& threshold);
+Rational escape_reach(const Scene& scene, const Rational& rho,
+                      const std::optional<Rational>& threshold);
 
 /// The escape reach, and beyond every vertex of the arrangement (the slice's path planner works
 /// inside a box of this half-width).
@@ -45,8 +46,9 @@ EscapeWitness shortened(const EscapeWitness& witness, const WitnessValidator& va
 /// The poses along the inner search's path from the start to its escaping node (not yet
 /// shortened or validated). `release`: the first translation away from contacts at the start,
 /// if the inner graph starts there.
-EscapeWitness witness_along(const ArcSearch& inner, const ArcPartition& partition, ArcSlices& slices,
-                            const Scene& scene, const std::optional<Point2>& release, const Rational& reach,
+EscapeWitness witness_along(const ArcSearch& inner, const ArcPartition& partition,
+                            ArcSlices& slices, const Scene& scene,
+                            const std::optional<Point2>& release, const Rational& reach,
                             const Deadline& deadline);
 
 }  // namespace cagecheck::detail

@@ -50,7 +50,8 @@ int column(Verdict v) {
 }
 }  // namespace
 
-ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks) {
+ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptions& options,
+                                       int max_checks) {
   return shrink_disagreement(scene, crosscheck_scene(scene, options), options, max_checks);
 }
 
@@ -63,7 +64,8 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecor
   int checks = 0;
   auto still = [&](const Scene& candidate) {
     ++checks;
-    std::optional<CrosscheckRecord> r = record_of(candidate, options, wanted == Disagreement::FalseClosure);
+    std::optional<CrosscheckRecord> r =
+        record_of(candidate, options, wanted == Disagreement::FalseClosure);
     if (!r || kind_of(*r) != wanted) return false;
     best_record = std::move(*r);
     return true;
@@ -96,11 +98,15 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecor
   };
   while (progress && checks < max_checks) {
     progress = false;
-    remove_while_still([](Scene& s) -> auto& { return s.robots; }, 2, any_scene);
-    // Walls next: the decentralized test never sees them (docs/theory.md, "The paper's decentralized test"), so a wall that
-    // the disagreement does not need is only clutter in the saved scene.
-    remove_while_still([](Scene& s) -> auto& { return s.obstacles; }, 0, any_scene);
-    remove_while_still([](Scene& s) -> auto& { return s.object.outer; }, 3, simple_object);
+    remove_while_still(
+        [](Scene & s) -> auto& { return s.robots; }, 2, any_scene);
+    // Walls next: the decentralized test never sees them (docs/theory.md, "The paper's
+    // decentralized test"), so a wall that the disagreement does not need is only clutter in the
+    // saved scene.
+    remove_while_still(
+        [](Scene & s) -> auto& { return s.obstacles; }, 0, any_scene);
+    remove_while_still(
+        [](Scene & s) -> auto& { return s.object.outer; }, 3, simple_object);
   }
   best.name = scene.name.empty() ? "shrunk" : scene.name + " (shrunk)";
   best_record.name = best.name;
@@ -111,21 +117,26 @@ std::string disagreement_kind(const CrosscheckRecord& r) {
   return r.false_closure() ? "false-closure" : r.missed_closure() ? "missed-closure" : "";
 }
 
-std::optional<KeptDisagreement> keep_disagreement(std::size_t index, const Scene& scene, const CrosscheckRecord& r,
+std::optional<KeptDisagreement> keep_disagreement(std::size_t index, const Scene& scene,
+                                                  const CrosscheckRecord& r,
                                                   const CrosscheckOptions& options, bool shrink) {
   const std::string kind = disagreement_kind(r);
   if (kind.empty()) return std::nullopt;
   // Kept shrunk to the fewest robots and object vertices that still disagree.
-  ShrunkDisagreement shrunk = shrink ? shrink_disagreement(scene, r, options) : ShrunkDisagreement{scene, r};
+  ShrunkDisagreement shrunk =
+      shrink ? shrink_disagreement(scene, r, options) : ShrunkDisagreement{scene, r};
   shrunk.scene.expected_verdict = verdict_name(shrunk.record.exact.verdict);
   char base[64];
   std::snprintf(base, sizeof base, "%s-%05zu", kind.c_str(), index);
-  const std::string verdicts = std::string("decentralized test ") + (r.decentral_closed ? "closed" : "open") +
-                               ", exact verdict " + verdict_name(r.exact.verdict);
+  const std::string verdicts = std::string("decentralized test ") +
+                               (r.decentral_closed ? "closed" : "open") + ", exact verdict " +
+                               verdict_name(r.exact.verdict);
   return KeptDisagreement{kind, base, verdicts, std::move(shrunk.scene), std::move(shrunk.record)};
 }
 
-void ConfusionMatrix::add(const CrosscheckRecord& r) { ++count[r.decentral_closed ? 0 : 1][static_cast<std::size_t>(column(r.exact.verdict))]; }
+void ConfusionMatrix::add(const CrosscheckRecord& r) {
+  ++count[r.decentral_closed ? 0 : 1][static_cast<std::size_t>(column(r.exact.verdict))];
+}
 
 long ConfusionMatrix::total() const {
   long t = 0;
@@ -144,12 +155,16 @@ std::string ConfusionMatrix::text() const {
     return std::string(b);
   };
   s << "                         exact caged        exact escapes      exact undecided\n";
-  s << "decentralized closed  " << cell(count[0][0]) << "  " << cell(count[0][1]) << "  " << cell(count[0][2]) << "\n";
-  s << "decentralized open    " << cell(count[1][0]) << "  " << cell(count[1][1]) << "  " << cell(count[1][2]) << "\n";
+  s << "decentralized closed  " << cell(count[0][0]) << "  " << cell(count[0][1]) << "  "
+    << cell(count[0][2]) << "\n";
+  s << "decentralized open    " << cell(count[1][0]) << "  " << cell(count[1][1]) << "  "
+    << cell(count[1][2]) << "\n";
   const long decided_escape = count[0][1] + count[1][1];
   const long decided_caged = count[0][0] + count[1][0];
   char b[200];
-  std::snprintf(b, sizeof b, "false closures: %ld of %ld escaping scenes; missed closures: %ld of %ld caged scenes; %ld scenes\n",
+  std::snprintf(b, sizeof b,
+                "false closures: %ld of %ld escaping scenes; missed closures: %ld of %ld caged "
+                "scenes; %ld scenes\n",
                 count[0][1], decided_escape, count[1][0], decided_caged, total());
   s << b;
   return s.str();

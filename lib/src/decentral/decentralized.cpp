@@ -1,13 +1,14 @@
-// The paper's decentralized test (docs/theory.md, "The paper's decentralized test"). A + (-A) is built once per object as the
-// union of convex sums of its triangles (cannot lose holes); each pair test is then a point-to-
-// set distance at one exact rotation: C-obstacles of robots i and j (open) intersect at R iff
-// c_j - c_i is in R(A + (-A)) + int D(r_i + r_j), iff dist(R^T (c_j - c_i), A + (-A)) < r_i + r_j.
+// The paper's decentralized test (docs/theory.md, "The paper's decentralized test"). A + (-A) is
+// built once per object as the union of convex sums of its triangles (cannot lose holes); each pair
+// test is then a point-to- set distance at one exact rotation: C-obstacles of robots i and j (open)
+// intersect at R iff c_j - c_i is in R(A + (-A)) + int D(r_i + r_j), iff dist(R^T (c_j - c_i), A +
+// (-A)) < r_i + r_j.
 #include <cagecheck/decentral/decentralized.hpp>
 
 #include "geometry/convex_pieces.hpp"
-#include "slice/cover_arrangement.hpp"
 #include "geometry/interval_filter.hpp"
 #include "geometry/ring_geometry.hpp"
+#include "slice/cover_arrangement.hpp"
 
 #include <cagecheck/geometry/rotation.hpp>
 
@@ -19,11 +20,11 @@ namespace cagecheck {
 
 struct NeighbourPairTest::Impl {
   DecentralOptions options;
-  PolygonWithHoles body;   // the object in its body frame
+  PolygonWithHoles body;  // the object in its body frame
   Point2 reference;
   std::unique_ptr<detail::CoverArrangement> difference;  // A + (-A), as a covered region
-  std::vector<std::pair<Point2, Point2>> boundary;      // its boundary, exact
-  Rational min_width_squared;                           // w^2: squared distance 0 -> boundary
+  std::vector<std::pair<Point2, Point2>> boundary;       // its boundary, exact
+  Rational min_width_squared;                            // w^2: squared distance 0 -> boundary
   std::vector<ExactRotation> samples;
   std::vector<std::pair<detail::Interval, detail::Interval>> sample_intervals;  // cos, sin
   detail::IntervalRegion region;  // the boundary of A + (-A), for the filter
@@ -32,15 +33,16 @@ struct NeighbourPairTest::Impl {
   // decides when its enclosures are clear: a boundary point nearer than the reach proves it
   // closed (the closure of the set is nearer still); a boundary farther than the reach leaves
   // inside (closed) or outside (open), told by crossing parity. Otherwise rationals decide.
-  bool closed_at(std::size_t k, const Point2& d, const detail::IntervalPoint& di, const Rational& reach_squared,
-                 const detail::Interval& reach_squared_i) const {
+  bool closed_at(std::size_t k, const Point2& d, const detail::IntervalPoint& di,
+                 const Rational& reach_squared, const detail::Interval& reach_squared_i) const {
     const ExactRotation& r = samples[k];
     if (options.interval_filter) {
       const auto& [c, s] = sample_intervals[k];
       const detail::IntervalPoint u{c * di.x + s * di.y, c * di.y - s * di.x};
       if (const std::optional<bool> near = detail::nearer_than(u, region, reach_squared_i)) {
         if (*near) return true;
-        if (const std::optional<bool> covered = detail::covered_by_parity(u, region)) return *covered;
+        if (const std::optional<bool> covered = detail::covered_by_parity(u, region))
+          return *covered;
       }
     }
     // R^T d, exact: R is orthogonal and rational.
@@ -87,8 +89,9 @@ NeighbourPairTest::NeighbourPairTest(const Scene& scene, const DecentralOptions&
   m.difference = std::make_unique<detail::CoverArrangement>(outline);
   for (const auto& s : outline) {
     m.boundary.emplace_back(detail::to_point(s.source), detail::to_point(s.target));
-    const std::pair<detail::IntervalPoint, detail::IntervalPoint> edge{detail::to_interval(m.boundary.back().first),
-                                                                        detail::to_interval(m.boundary.back().second)};
+    const std::pair<detail::IntervalPoint, detail::IntervalPoint> edge{
+        detail::to_interval(m.boundary.back().first),
+        detail::to_interval(m.boundary.back().second)};
     m.region.edges.push_back(edge);
     if (s.left != s.right) m.region.separating.push_back(edge);
   }
@@ -102,13 +105,16 @@ NeighbourPairTest::NeighbourPairTest(const Scene& scene, const DecentralOptions&
     const int count = std::max(1, static_cast<int>(std::floor(2 * M_PI / step + 1e-9)));
     m.samples.push_back(identity_rotation());
     for (int k = 1; k < count; ++k) m.samples.push_back(rotation_near(k * step, 1e-9));
-    for (const ExactRotation& r : m.samples) m.sample_intervals.emplace_back(detail::to_interval(r.cos), detail::to_interval(r.sin));
+    for (const ExactRotation& r : m.samples)
+      m.sample_intervals.emplace_back(detail::to_interval(r.cos), detail::to_interval(r.sin));
   }
 }
 
 NeighbourPairTest::~NeighbourPairTest() = default;
 
-double NeighbourPairTest::min_width() const { return std::sqrt(to_double(impl_->min_width_squared)); }
+double NeighbourPairTest::min_width() const {
+  return std::sqrt(to_double(impl_->min_width_squared));
+}
 
 RobotResult NeighbourPairTest::evaluate(const RobotView& view) const {
   const Impl& m = *impl_;
@@ -120,7 +126,8 @@ RobotResult NeighbourPairTest::evaluate(const RobotView& view) const {
   const Rational r2 = view.self.radius * view.self.radius;
   const auto consider = [&](const Ring& ring) {
     for (std::size_t i = 0; i < ring.size() && clear; ++i) {
-      if (geom::squared_distance_to_segment(c, ring[i], ring[(i + 1) % ring.size()]) < r2) clear = false;
+      if (geom::squared_distance_to_segment(c, ring[i], ring[(i + 1) % ring.size()]) < r2)
+        clear = false;
     }
   };
   consider(m.body.outer);
@@ -128,7 +135,8 @@ RobotResult NeighbourPairTest::evaluate(const RobotView& view) const {
   out.clear_of_object = clear;
 
   // (B): the C-obstacles of this robot and its successor intersect.
-  const Point2 d{view.successor.center.x - view.self.center.x, view.successor.center.y - view.self.center.y};
+  const Point2 d{view.successor.center.x - view.self.center.x,
+                 view.successor.center.y - view.self.center.y};
   const Rational reach = view.self.radius + view.successor.radius;
   out.pair.closed = true;
   if (m.options.variant == DecentralVariant::MinWidth) {
@@ -147,7 +155,6 @@ RobotResult NeighbourPairTest::evaluate(const RobotView& view) const {
   return out;
 }
 
-
 DecentralReport decentralized_test(const Scene& scene, const DecentralOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   DecentralReport report;
@@ -159,22 +166,25 @@ DecentralReport decentralized_test(const Scene& scene, const DecentralOptions& o
   const std::size_t n = scene.robots.size();
   report.polar_order.resize(n);
   for (std::size_t i = 0; i < n; ++i) report.polar_order[i] = i;
-  std::stable_sort(report.polar_order.begin(), report.polar_order.end(), [&](std::size_t a, std::size_t b) {
-    return geom::polar_less(scene.reference, scene.robots[a].center, scene.robots[b].center);
-  });
+  std::stable_sort(
+      report.polar_order.begin(), report.polar_order.end(), [&](std::size_t a, std::size_t b) {
+        return geom::polar_less(scene.reference, scene.robots[a].center, scene.robots[b].center);
+      });
   report.closed = n >= 2;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t self = report.polar_order[k];
     const std::size_t pred = report.polar_order[(k + n - 1) % n];
     const std::size_t succ = report.polar_order[(k + 1) % n];
-    RobotResult r = test.evaluate(RobotView{n, scene.robots[self], scene.robots[pred], scene.robots[succ]});
+    RobotResult r =
+        test.evaluate(RobotView{n, scene.robots[self], scene.robots[pred], scene.robots[succ]});
     r.robot = self;
     r.pair.robot = self;
     r.pair.successor = succ;
     report.closed = report.closed && r.clear_of_object && r.pair.closed;
     report.robots.push_back(std::move(r));
   }
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }
 

@@ -1,10 +1,11 @@
 // A cheap cull before exact tests: axis-parallel boxes in doubles that contain the exact sets
-// they stand for. quick_double errs by less than 3 * 2^-52 relative (or 2^-1074 absolute); every bound is widened by 1e-12
-// relative (and 1e-300 absolute), and a gap must exceed the clearance by 1e-9 relative to count,
-// margins many orders above the rounding of the few operations involved. So "boxes apart" proves
-// that the exact sets are farther apart than the clearance along x or y, hence in distance: the
-// cull only skips exact tests whose answer is "clear", it never decides "not clear" (used by the
-// witness validator and the penetration test; docs/theory.md, "Exactness": doubles never decide).
+// they stand for. quick_double errs by less than 3 * 2^-52 relative (or 2^-1074 absolute); every
+// bound is widened by 1e-12 relative (and 1e-300 absolute), and a gap must exceed the clearance by
+// 1e-9 relative to count, margins many orders above the rounding of the few operations involved. So
+// "boxes apart" proves that the exact sets are farther apart than the clearance along x or y, hence
+// in distance: the cull only skips exact tests whose answer is "clear", it never decides "not
+// clear" (used by the witness validator and the penetration test; docs/theory.md, "Exactness":
+// doubles never decide).
 #pragma once
 
 #include "geometry/quick_double.hpp"
@@ -51,7 +52,8 @@ inline bool apart(const CertifiedBox& a, const CertifiedBox& b, double clearance
     const double gap = lo - hi;
     return gap > clearance + 1e-9 * (1 + std::fabs(lo) + std::fabs(hi) + clearance);
   };
-  return beyond(a.xlo, b.xhi) || beyond(b.xlo, a.xhi) || beyond(a.ylo, b.yhi) || beyond(b.ylo, a.yhi);
+  return beyond(a.xlo, b.xhi) || beyond(b.xlo, a.xhi) || beyond(a.ylo, b.yhi) ||
+         beyond(b.ylo, a.yhi);
 }
 
 /// The convex ring lies strictly on one side of the line through p and q, farther from it than
@@ -65,7 +67,8 @@ inline bool beyond_line(const Point2& p, const Point2& q, const Ring& convex, do
   const double px = quick_double(p.x), py = quick_double(p.y);
   const double qx = quick_double(q.x), qy = quick_double(q.y);
   double s = std::max({std::fabs(px), std::fabs(py), std::fabs(qx), std::fabs(qy)});
-  for (const Point2& w : convex) s = std::max({s, std::fabs(quick_double(w.x)), std::fabs(quick_double(w.y))});
+  for (const Point2& w : convex)
+    s = std::max({s, std::fabs(quick_double(w.x)), std::fabs(quick_double(w.y))});
   if (!(s >= 1e-140 && s <= 1e140)) return false;
   const double dx = qx - px, dy = qy - py;
   const double error = 80 * 0x1p-52 * s * s;
@@ -82,6 +85,8 @@ inline bool beyond_line(const Point2& p, const Point2& q, const Ring& convex, do
 
 /// An upper bound on a nonnegative rational, for clearances (the cull must not under-estimate
 /// them).
-inline double upper(const Rational& v) { return quick_double(v) * (1 + 1e-12) + 1e-300; }
+inline double upper(const Rational& v) {
+  return quick_double(v) * (1 + 1e-12) + 1e-300;
+}
 
 }  // namespace cagecheck::detail

@@ -1,5 +1,5 @@
-// The exact kernel used by every verdict-deciding construction (docs/theory.md, "Exactness"), and the
-// conversions between the library's Rational values and kernel numbers. Internal header.
+// The exact kernel used by every verdict-deciding construction (docs/theory.md, "Exactness"), and
+// the conversions between the library's Rational values and kernel numbers. Internal header.
 #pragma once
 
 #include <cagecheck/geometry/polygon.hpp>
@@ -20,11 +20,19 @@ static_assert(std::is_same_v<FT::Exact_type, mpq_class>,
               "cagecheck expects CGAL's exact rational type to be GMP's mpq_class "
               "(define CGAL_USE_GMPXX)");
 
-inline FT to_ft(const Rational& r) { return FT(r); }
+inline FT to_ft(const Rational& r) {
+  return FT(r);
+}
 // A copy, never a reference: lazy numbers hand out temporaries (CGAL-NOTES pitfall 2).
-inline Rational to_rational(const FT& x) { return Rational(x.exact()); }
-inline KPoint to_kernel(const Point2& p) { return KPoint(to_ft(p.x), to_ft(p.y)); }
-inline Point2 to_point(const KPoint& p) { return Point2{to_rational(p.x()), to_rational(p.y())}; }
+inline Rational to_rational(const FT& x) {
+  return Rational(x.exact());
+}
+inline KPoint to_kernel(const Point2& p) {
+  return KPoint(to_ft(p.x), to_ft(p.y));
+}
+inline Point2 to_point(const KPoint& p) {
+  return Point2{to_rational(p.x()), to_rational(p.y())};
+}
 
 inline std::vector<KPoint> to_kernel(const Ring& ring) {
   std::vector<KPoint> out;

@@ -1,4 +1,5 @@
-// Inscribed and circumscribed rational polygons of a disc (docs/theory.md, "Configuration space and slices").
+// Inscribed and circumscribed rational polygons of a disc (docs/theory.md, "Configuration space and
+// slices").
 #include <cagecheck/geometry/disc_polygon.hpp>
 #include <cagecheck/geometry/rotation.hpp>
 

@@ -1,8 +1,8 @@
-// A cheap double approximation of a rational for floating-point filters (docs/theory.md, "Exactness":
-// the filter only finds the exact sign sooner; where its bound does not decide, rationals do).
-// mpq_get_d divides the numerator by the denominator in multiple precision, which dominated the
-// profiles of small escapes (issue 7); converting both parts first and dividing in double costs
-// a fraction of that.
+// A cheap double approximation of a rational for floating-point filters (docs/theory.md,
+// "Exactness": the filter only finds the exact sign sooner; where its bound does not decide,
+// rationals do). mpq_get_d divides the numerator by the denominator in multiple precision, which
+// dominated the profiles of small escapes (issue 7); converting both parts first and dividing in
+// double costs a fraction of that.
 #pragma once
 
 #include <cagecheck/geometry/rational.hpp>

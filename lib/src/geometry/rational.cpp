@@ -1,4 +1,5 @@
-// Exact parsing of scene numbers (docs/theory.md, "Exactness": "0.1 is 1/10, never through a double").
+// Exact parsing of scene numbers (docs/theory.md, "Exactness": "0.1 is 1/10, never through a
+// double").
 #include <cagecheck/geometry/rational.hpp>
 
 #include <algorithm>
@@ -54,13 +55,15 @@ std::optional<mpz_class> parse_integer(std::string_view s) {
 }  // namespace
 
 ParsedNumber parse_exact_number(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+    text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    text.remove_suffix(1);
   if (text.empty()) return failure("expected a number, found an empty value");
 
   const std::string low = lower(text);
-  for (const char* word : {".inf", "+.inf", "-.inf", "inf", "+inf", "-inf", "infinity",
-                           "+infinity", "-infinity", ".nan", "nan"}) {
+  for (const char* word : {".inf", "+.inf", "-.inf", "inf", "+inf", "-inf", "infinity", "+infinity",
+                           "-infinity", ".nan", "nan"}) {
     if (low == word) return failure(quoted(text) + " is not a finite number", true);
   }
 
@@ -69,7 +72,8 @@ ParsedNumber parse_exact_number(std::string_view text) {
     const auto num = parse_integer(text.substr(0, slash));
     const std::string_view den_text = text.substr(slash + 1);
     if (!num || !all_digits(den_text)) {
-      return failure(quoted(text) + " is not a number (rationals are written p/q with integers p and q)");
+      return failure(quoted(text) +
+                     " is not a number (rationals are written p/q with integers p and q)");
     }
     const mpz_class den(std::string(den_text), 10);
     if (den == 0) return failure(quoted(text) + " divides by zero");
@@ -127,8 +131,12 @@ ParsedNumber parse_exact_number(std::string_view text) {
   return ParsedNumber{value, {}, false};
 }
 
-std::string to_string(const Rational& value) { return value.get_str(); }
+std::string to_string(const Rational& value) {
+  return value.get_str();
+}
 
-double to_double(const Rational& value) { return value.get_d(); }
+double to_double(const Rational& value) {
+  return value.get_d();
+}
 
 }  // namespace cagecheck

@@ -14,7 +14,9 @@ Rational cross(const Point2& a, const Point2& b, const Point2& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
-int sign(const Rational& v) { return sgn(v); }
+int sign(const Rational& v) {
+  return sgn(v);
+}
 
 // c lies on the closed segment [a, b], given that a, b, c are collinear.
 bool on_collinear_segment(const Point2& a, const Point2& b, const Point2& c) {
@@ -24,8 +26,8 @@ bool on_collinear_segment(const Point2& a, const Point2& b, const Point2& c) {
 
 }  // namespace
 
-std::optional<std::pair<int, int>> first_touching_edges(
-    const Ring& a, const Ring& b, const std::function<bool(int, int)>& skip) {
+std::optional<std::pair<int, int>> first_touching_edges(const Ring& a, const Ring& b,
+                                                        const std::function<bool(int, int)>& skip) {
   // Edges of both rings sorted by their smallest x; each edge is tested only against the edges
   // that start (in x) before it ends, in both directions between the rings.
   struct Edge {
@@ -44,7 +46,8 @@ std::optional<std::pair<int, int>> first_touching_edges(
   add(a);
   const bool same = &a == &b;
   if (!same) add(b);
-  std::sort(edges.begin(), edges.end(), [](const Edge& u, const Edge& v) { return u.x_min < v.x_min; });
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& u, const Edge& v) { return u.x_min < v.x_min; });
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const Edge& e = edges[k];
     for (std::size_t l = k + 1; l < edges.size() && edges[l].x_min <= e.x_max; ++l) {
@@ -74,7 +77,9 @@ std::optional<std::pair<int, int>> first_touching_edges(
 // bound; outside, and whenever the determinant is within the bound, the exact rationals decide.
 bool polar_less(const Point2& p, const Point2& a, const Point2& b) {
   const Rational ax = a.x - p.x, ay = a.y - p.y, bx = b.x - p.x, by = b.y - p.y;
-  const auto upper = [](const Rational& x, const Rational& y) { return y > 0 || (y == 0 && x >= 0); };
+  const auto upper = [](const Rational& x, const Rational& y) {
+    return y > 0 || (y == 0 && x >= 0);
+  };
   const bool ua = upper(ax, ay), ub = upper(bx, by);
   if (ua != ub) return ua;
   const Rational cross = ax * by - ay * bx;
@@ -88,9 +93,11 @@ int orientation(const Point2& a, const Point2& b, const Point2& c) {
   // determinant.
   if (a == b || b == c || a == c) return 0;
   using detail::quick_double;
-  const double ax = quick_double(a.x), ay = quick_double(a.y), bx = quick_double(b.x), by = quick_double(b.y);
+  const double ax = quick_double(a.x), ay = quick_double(a.y), bx = quick_double(b.x),
+               by = quick_double(b.y);
   const double cx = quick_double(c.x), cy = quick_double(c.y);
-  const double s = std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by), std::fabs(cx), std::fabs(cy)});
+  const double s = std::max(
+      {std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by), std::fabs(cx), std::fabs(cy)});
   if (s >= 1e-140 && s <= 1e140) {
     const double det = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
     const double bound = 80 * 0x1p-52 * s * s;
@@ -209,10 +216,11 @@ std::optional<RingDefect> ring_defect(const Ring& ring) {
     }
   }
   // Non-adjacent edges: only pairs whose x-ranges overlap can touch (sweep over sorted edges).
-  const auto pair = first_touching_edges(ring, ring, [n](int i, int j) {
-    return i == j || (i + 1) % n == j || (j + 1) % n == i;
-  });
-  if (pair) return RingDefect{Kind::SelfIntersection, std::min(pair->first, pair->second), std::max(pair->first, pair->second)};
+  const auto pair = first_touching_edges(
+      ring, ring, [n](int i, int j) { return i == j || (i + 1) % n == j || (j + 1) % n == i; });
+  if (pair)
+    return RingDefect{Kind::SelfIntersection, std::min(pair->first, pair->second),
+                      std::max(pair->first, pair->second)};
   // A simple polygon that is not degenerate has nonzero area; keep the check as a guard.
   if (twice_signed_area(ring) == 0) return RingDefect{Kind::ZeroArea, -1, -1};
   return std::nullopt;

@@ -90,7 +90,9 @@ Point2 ExactRotation::apply(const Point2& v) const {
   return Point2{cos * v.x - sin * v.y, sin * v.x + cos * v.y};
 }
 
-ExactRotation identity_rotation() { return ExactRotation{}; }
+ExactRotation identity_rotation() {
+  return ExactRotation{};
+}
 
 double angle_error_bound(const ExactRotation& rotation, double radians) {
   // Doubles are exact in 160-bit MPFR numbers; only the subtractions round (upward).

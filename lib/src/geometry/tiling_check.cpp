@@ -39,7 +39,8 @@ bool properly_cross(const Point2& a, const Point2& b, const Point2& c, const Poi
 // Each triangle on its own: three corners, counter-clockwise with positive area, corners at
 // polygon vertices, centroid inside. Adds twice its area to `twice_area` and its box to `boxes`.
 std::string triangle_problem(const PolygonWithHoles& polygon, const std::set<Key>& corners,
-                             const std::vector<Ring>& triangles, Rational& twice_area, std::vector<Box>& boxes) {
+                             const std::vector<Ring>& triangles, Rational& twice_area,
+                             std::vector<Box>& boxes) {
   for (std::size_t k = 0; k < triangles.size(); ++k) {
     const Ring& t = triangles[k];
     const std::string which = "triangle " + std::to_string(k);
@@ -51,7 +52,8 @@ std::string triangle_problem(const PolygonWithHoles& polygon, const std::set<Key
       if (!corners.count({p.x, p.y})) return which + " has a corner that is not a polygon vertex";
     }
     const Point2 centroid{(t[0].x + t[1].x + t[2].x) / 3, (t[0].y + t[1].y + t[2].y) / 3};
-    if (geom::side_of_polygon(centroid, polygon) != geom::Side::Inside) return which + " lies outside the polygon";
+    if (geom::side_of_polygon(centroid, polygon) != geom::Side::Inside)
+      return which + " lies outside the polygon";
     boxes.push_back(box_of(t));
   }
   return {};
@@ -61,9 +63,11 @@ std::string triangle_problem(const PolygonWithHoles& polygon, const std::set<Key
 std::string overlap_problem(const std::vector<Ring>& triangles, const std::vector<Box>& boxes) {
   std::vector<std::size_t> order(triangles.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t u, std::size_t v) { return boxes[u].x_min < boxes[v].x_min; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t u, std::size_t v) { return boxes[u].x_min < boxes[v].x_min; });
   for (std::size_t i = 0; i < order.size(); ++i) {
-    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].x_min <= boxes[order[i]].x_max; ++j) {
+    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].x_min <= boxes[order[i]].x_max;
+         ++j) {
       const std::size_t u = order[i];
       const std::size_t v = order[j];
       if (boxes_meet(boxes[u], boxes[v]) && convex_interiors_overlap(triangles[u], triangles[v])) {
@@ -81,7 +85,8 @@ using Edge = std::pair<Point2, Point2>;
 // that each triangle meets only those in its x-range.
 std::string boundary_problem(const std::vector<Ring>& triangles, const std::vector<Box>& boxes,
                              std::vector<Point2> vertices, std::vector<Edge> edges) {
-  std::sort(vertices.begin(), vertices.end(), [](const Point2& u, const Point2& v) { return u.x < v.x; });
+  std::sort(vertices.begin(), vertices.end(),
+            [](const Point2& u, const Point2& v) { return u.x < v.x; });
   std::sort(edges.begin(), edges.end(), [](const Edge& u, const Edge& v) {
     return std::min(u.first.x, u.second.x) < std::min(v.first.x, v.second.x);
   });
@@ -95,15 +100,18 @@ std::string boundary_problem(const std::vector<Ring>& triangles, const std::vect
     for (; v != vertices.end() && v->x <= b.x_max; ++v) {
       if (v->y < b.y_min || v->y > b.y_max) continue;
       if (*v == t[0] || *v == t[1] || *v == t[2]) continue;
-      if (geom::side_of_ring(*v, t) != geom::Side::Outside) return "triangle " + std::to_string(k) + " contains a polygon vertex";
+      if (geom::side_of_ring(*v, t) != geom::Side::Outside)
+        return "triangle " + std::to_string(k) + " contains a polygon vertex";
     }
     const Rational from = b.x_min - widest;
-    auto e = std::lower_bound(edges.begin(), edges.end(), from,
-                              [](const Edge& u, const Rational& x) { return std::min(u.first.x, u.second.x) < x; });
+    auto e = std::lower_bound(
+        edges.begin(), edges.end(), from,
+        [](const Edge& u, const Rational& x) { return std::min(u.first.x, u.second.x) < x; });
     for (; e != edges.end() && std::min(e->first.x, e->second.x) <= b.x_max; ++e) {
       if (std::max(e->first.x, e->second.x) < b.x_min) continue;
       for (int i = 0; i < 3; ++i) {
-        if (properly_cross(t[i], t[(i + 1) % 3], e->first, e->second)) return "triangle " + std::to_string(k) + " crosses the polygon boundary";
+        if (properly_cross(t[i], t[(i + 1) % 3], e->first, e->second))
+          return "triangle " + std::to_string(k) + " crosses the polygon boundary";
       }
     }
   }
@@ -124,12 +132,14 @@ std::string tiling_problem(const PolygonWithHoles& polygon, const std::vector<Ri
       corners.insert({p.x, p.y});
       vertices.push_back(p);
     }
-    for (std::size_t i = 0; i < r->size(); ++i) edges.emplace_back((*r)[i], (*r)[(i + 1) % r->size()]);
+    for (std::size_t i = 0; i < r->size(); ++i)
+      edges.emplace_back((*r)[i], (*r)[(i + 1) % r->size()]);
     polygon_twice_area += geom::twice_signed_area(geom::oriented(*r, r == &polygon.outer));
   }
   Rational sum = 0;
   std::vector<Box> boxes;
-  if (std::string p = triangle_problem(polygon, corners, triangles, sum, boxes); !p.empty()) return p;
+  if (std::string p = triangle_problem(polygon, corners, triangles, sum, boxes); !p.empty())
+    return p;
   if (sum != polygon_twice_area) return "the triangles' areas do not add up to the polygon's";
   if (std::string p = overlap_problem(triangles, boxes); !p.empty()) return p;
   return boundary_problem(triangles, boxes, std::move(vertices), std::move(edges));

@@ -15,14 +15,17 @@ namespace {
 using nlohmann::json;
 
 json matrix_json(const ConfusionMatrix& m) {
-  return {{"decentral_closed", {{"caged", m.count[0][0]}, {"escapes", m.count[0][1]}, {"undecided", m.count[0][2]}}},
-          {"decentral_open", {{"caged", m.count[1][0]}, {"escapes", m.count[1][1]}, {"undecided", m.count[1][2]}}}};
+  return {{"decentral_closed",
+           {{"caged", m.count[0][0]}, {"escapes", m.count[0][1]}, {"undecided", m.count[0][2]}}},
+          {"decentral_open",
+           {{"caged", m.count[1][0]}, {"escapes", m.count[1][1]}, {"undecided", m.count[1][2]}}}};
 }
 
 }  // namespace
 
-std::string crosscheck_line_json(std::size_t index, const std::string& name, const CrosscheckRecord& r,
-                                 const KeptDisagreement* kept, const KeptFiles& files) {
+std::string crosscheck_line_json(std::size_t index, const std::string& name,
+                                 const CrosscheckRecord& r, const KeptDisagreement* kept,
+                                 const KeptFiles& files) {
   json line{{"index", index}};
   line["name"] = name;
   line["decentral"] = r.decentral_closed ? "closed" : "open";
@@ -48,14 +51,16 @@ std::string crosscheck_error_line_json(std::size_t index, const std::string& wha
 }
 
 std::string disagreement_scene_file(const KeptDisagreement& kept) {
-  return "# " + kept.kind + ": " + kept.verdicts + " (cagecheck crosscheck)\n" + scene_to_yaml(kept.scene);
+  return "# " + kept.kind + ": " + kept.verdicts + " (cagecheck crosscheck)\n" +
+         scene_to_yaml(kept.scene);
 }
 
 std::string disagreement_picture(const KeptDisagreement& kept) {
   PictureOptions picture;
   picture.caption = {kept.kind + ": " + kept.verdicts,
                      "shrunk to " + std::to_string(kept.scene.robots.size()) + " robots and " +
-                         std::to_string(kept.scene.object.outer.size()) + " object vertices; shown at the start pose"};
+                         std::to_string(kept.scene.object.outer.size()) +
+                         " object vertices; shown at the start pose"};
   if (kept.record.exact.witness) picture.witness = *kept.record.exact.witness;
   return render_svg(kept.scene, identity_rotation(), picture);
 }
@@ -68,17 +73,20 @@ std::optional<std::string> CrosscheckTally::add_line(const std::string& text) {
   }
   CrosscheckRecord r;
   r.decentral_closed = line["decentral"] == "closed";
-  r.exact.verdict = verdict_from_name(line["exact"].get<std::string>()).value_or(Verdict::Undecided);
+  r.exact.verdict =
+      verdict_from_name(line["exact"].get<std::string>()).value_or(Verdict::Undecided);
   const bool met = line.value("preconditions_met", true);
   (met ? inside_ : outside_).add(r);
   if (!line["disagreement"].is_null()) {
-    disagreements_.push_back(line["disagreement"].get<std::string>() + ": " + line["name"].get<std::string>() +
+    disagreements_.push_back(line["disagreement"].get<std::string>() + ": " +
+                             line["name"].get<std::string>() +
                              (met ? "" : " (outside the test's preconditions)"));
   }
   return std::nullopt;
 }
 
-std::string CrosscheckTally::summary_json(std::size_t scenes, std::size_t first, std::size_t finished) const {
+std::string CrosscheckTally::summary_json(std::size_t scenes, std::size_t first,
+                                          std::size_t finished) const {
   json summary = matrix_json(inside_);
   summary["scenes"] = scenes;
   summary["first"] = first;
@@ -92,9 +100,11 @@ std::string CrosscheckTally::summary_json(std::size_t scenes, std::size_t first,
 
 std::string CrosscheckTally::text() const {
   std::ostringstream out;
-  out << "scenes meeting the decentralized test's preconditions: " << inside_.total() << "\n" << inside_.text();
+  out << "scenes meeting the decentralized test's preconditions: " << inside_.total() << "\n"
+      << inside_.text();
   if (outside_.total() > 0) {
-    out << "scenes outside its preconditions (fewer than three robots, robots not all around the object, a "
+    out << "scenes outside its preconditions (fewer than three robots, robots not all around the "
+           "object, a "
            "robot in a hole, or obstacles): "
         << outside_.total() << "\n"
         << outside_.text();

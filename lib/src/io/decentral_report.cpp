@@ -3,8 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace cagecheck {
@@ -29,7 +29,8 @@ std::string decentral_report_json(const DecentralReport& r) {
       {"preconditions_met", r.preconditions_met()},
       {"preconditions", preconditions},
       {"variant", r.variant == DecentralVariant::Sampled ? "sampled" : "min-width"},
-      {"dtheta_degrees", r.variant == DecentralVariant::Sampled ? nlohmann::json(r.dtheta_degrees) : nlohmann::json(nullptr)},
+      {"dtheta_degrees", r.variant == DecentralVariant::Sampled ? nlohmann::json(r.dtheta_degrees)
+                                                                : nlohmann::json(nullptr)},
       {"min_width", r.min_width},
       {"polar_order", r.polar_order},
       {"robots", robots},
@@ -40,11 +41,13 @@ std::string decentral_report_json(const DecentralReport& r) {
 std::string decentral_report_text(const DecentralReport& r) {
   std::ostringstream s;
   s << "decentralized test  " << (r.closed ? "closed" : "open") << " ("
-    << (r.variant == DecentralVariant::Sampled ? "sampled every " + std::to_string(r.dtheta_degrees) + " deg"
-                                                : std::string("min-width gap rule"))
+    << (r.variant == DecentralVariant::Sampled
+            ? "sampled every " + std::to_string(r.dtheta_degrees) + " deg"
+            : std::string("min-width gap rule"))
     << "; not a proof: compare with verify)\n";
   if (r.preconditions_met()) {
-    s << "  preconditions    met (at least three robots around the object, none in a hole, no obstacles)\n";
+    s << "  preconditions    met (at least three robots around the object, none in a hole, no "
+         "obstacles)\n";
   } else {
     s << "  preconditions    NOT MET: the test's answer means little for this scene\n";
     for (const DecentralPrecondition& p : r.preconditions) {
@@ -55,15 +58,16 @@ std::string decentral_report_text(const DecentralReport& r) {
   // Columns padded to the widest robot name, so that they line up past robots[9].
   std::size_t widest = 0;
   for (const RobotResult& x : r.robots) {
-    widest = std::max({widest, std::to_string(x.robot).size(), std::to_string(x.pair.successor).size()});
+    widest =
+        std::max({widest, std::to_string(x.robot).size(), std::to_string(x.pair.successor).size()});
   }
   const auto name = [widest](std::size_t i) {
     const std::string n = "robots[" + std::to_string(i) + "]";
     return n + std::string(widest + 8 - n.size(), ' ');
   };
   for (const RobotResult& x : r.robots) {
-    s << "  " << name(x.robot) << "  (A) " << (x.clear_of_object ? "clear,      " : "PENETRATED, ") << "pair with "
-      << name(x.pair.successor) << " " << (x.pair.closed ? "closed" : "open");
+    s << "  " << name(x.robot) << "  (A) " << (x.clear_of_object ? "clear,      " : "PENETRATED, ")
+      << "pair with " << name(x.pair.successor) << " " << (x.pair.closed ? "closed" : "open");
     if (!x.pair.open_orientations.empty()) {
       s << " at " << x.pair.open_orientations.size() << " sample(s), first "
         << x.pair.open_orientations.front() * 180 / M_PI << " deg";

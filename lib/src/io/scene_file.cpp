@@ -4,10 +4,10 @@
 #include <cagecheck/io/scene_file.hpp>
 
 #include "geometry/ring_geometry.hpp"
-#include "scene/supported_range.hpp"
 #include "io/json_syntax.hpp"
-#include "io/text_file.hpp"
 #include "io/scene_node.hpp"
+#include "io/text_file.hpp"
+#include "scene/supported_range.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -21,8 +21,10 @@ namespace cagecheck {
 SceneError::SceneError(std::string file, int line, int column, std::string element,
                        std::string message)
     // Line 0: a problem with the file as a whole (it cannot be opened, is too large), no place.
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : std::string()) + ": " +
-                         (element.empty() ? std::string() : element + ": ") + message),
+    : std::runtime_error(
+          file +
+          (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : std::string()) +
+          ": " + (element.empty() ? std::string() : element + ": ") + message),
       file_(std::move(file)),
       line_(line),
       column_(column),
@@ -47,11 +49,16 @@ bool is_positive_infinity(std::string text) {
 
 std::string kind_of(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -75,30 +82,40 @@ class SceneReader {
   }
 
   Scene read(const YAML::Node& root) {
-    if (root.IsNull()) fail(root.Mark(), "", "the scene is empty: expected a mapping with 'object' and 'robots'");
+    if (root.IsNull())
+      fail(root.Mark(), "", "the scene is empty: expected a mapping with 'object' and 'robots'");
     if (!root.IsMap()) fail(root.Mark(), "", "the scene must be a mapping, found " + kind_of(root));
-    const auto keys = check_keys(root, "", {"version", "name", "description", "object", "robots",
-                                            "obstacles", "threshold", "expected_verdict"});
+    const auto keys = check_keys(root, "",
+                                 {"version", "name", "description", "object", "robots", "obstacles",
+                                  "threshold", "expected_verdict"});
     Scene scene;
     scene.source = file_;
     if (keys.count("version")) {
       const YAML::Node v = root["version"];
       const Rational version = number(v, "version");
-      if (version != 1) fail(v.Mark(), "version", "unsupported scene format version " + to_string(version) + " (this cagecheck reads version 1)");
+      if (version != 1)
+        fail(v.Mark(), "version",
+             "unsupported scene format version " + to_string(version) +
+                 " (this cagecheck reads version 1)");
     }
     if (keys.count("name")) scene.name = text(root["name"], "name");
     if (keys.count("description")) (void)text(root["description"], "description");
     if (keys.count("expected_verdict")) {
       const YAML::Node v = root["expected_verdict"];
       scene.expected_verdict = text(v, "expected_verdict");
-      const std::vector<std::string> verdicts{"caged", "escapes", "invalid", "undecided", "immobilized"};
+      const std::vector<std::string> verdicts{"caged", "escapes", "invalid", "undecided",
+                                              "immobilized"};
       if (std::find(verdicts.begin(), verdicts.end(), scene.expected_verdict) == verdicts.end()) {
-        fail(v.Mark(), "expected_verdict", "expected one of caged, escapes, invalid, undecided, immobilized, found '" + scene.expected_verdict + "'");
+        fail(v.Mark(), "expected_verdict",
+             "expected one of caged, escapes, invalid, undecided, immobilized, found '" +
+                 scene.expected_verdict + "'");
       }
     }
     if (!keys.count("object")) fail(root.Mark(), "", "missing required key 'object'");
     read_object(root["object"], scene);
-    if (!keys.count("robots")) fail(root.Mark(), "", "missing required key 'robots' (write 'robots: []' for a scene with obstacles only)");
+    if (!keys.count("robots"))
+      fail(root.Mark(), "",
+           "missing required key 'robots' (write 'robots: []' for a scene with obstacles only)");
     read_robots(root["robots"], scene);
     if (keys.count("obstacles")) read_obstacles(root["obstacles"], scene);
     if (keys.count("threshold")) {
@@ -107,11 +124,15 @@ class SceneReader {
         const ParsedNumber parsed = parse_number(t, "threshold");
         if (parsed.non_finite) {
           if (!is_positive_infinity(t.Scalar())) {
-            fail(t.Mark(), "threshold", "the threshold must be positive or .inf, found '" + t.Scalar() + "'");
+            fail(t.Mark(), "threshold",
+                 "the threshold must be positive or .inf, found '" + t.Scalar() + "'");
           }
         } else {
-          if (*parsed.value <= 0) fail(t.Mark(), "threshold", "the threshold must be positive, found " + to_string(*parsed.value));
-          if (const auto problem = detail::magnitude_problem(*parsed.value)) fail(t.Mark(), "threshold", *problem);
+          if (*parsed.value <= 0)
+            fail(t.Mark(), "threshold",
+                 "the threshold must be positive, found " + to_string(*parsed.value));
+          if (const auto problem = detail::magnitude_problem(*parsed.value))
+            fail(t.Mark(), "threshold", *problem);
           scene.threshold = *parsed.value;
         }
       }
@@ -127,7 +148,8 @@ class SceneReader {
     std::set<std::string> seen;
     for (auto it = map.begin(); it != map.end(); ++it) {
       const YAML::Node key = it->first;
-      if (!key.IsScalar()) fail(key.Mark(), path, "keys must be plain names, found " + kind_of(key));
+      if (!key.IsScalar())
+        fail(key.Mark(), path, "keys must be plain names, found " + kind_of(key));
       const std::string name = key.Scalar();
       const std::string where = path.empty() ? name : path + "." + name;
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
@@ -157,22 +179,27 @@ class SceneReader {
   Rational number(const YAML::Node& node, const std::string& path) const {
     const ParsedNumber parsed = parse_number(node, path);
     if (parsed.non_finite) fail(node.Mark(), path, parsed.problem);
-    if (const auto problem = detail::magnitude_problem(*parsed.value)) fail(node.Mark(), path, *problem);
+    if (const auto problem = detail::magnitude_problem(*parsed.value))
+      fail(node.Mark(), path, *problem);
     return *parsed.value;
   }
 
   Point2 point(const YAML::Node& node, const std::string& path) const {
     if (!node.IsSequence() || node.size() != 2) {
-      fail(node.Mark(), path, "expected a point [x, y], found " + kind_of(node) +
-                                  (node.IsSequence() ? " of " + std::to_string(node.size()) + " items" : ""));
+      fail(node.Mark(), path,
+           "expected a point [x, y], found " + kind_of(node) +
+               (node.IsSequence() ? " of " + std::to_string(node.size()) + " items" : ""));
     }
     return Point2{number(node[0], path + "[0]"), number(node[1], path + "[1]")};
   }
 
   RingText ring(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsSequence()) fail(node.Mark(), path, "expected a list of vertices [[x, y], ...], found " + kind_of(node));
+    if (!node.IsSequence())
+      fail(node.Mark(), path, "expected a list of vertices [[x, y], ...], found " + kind_of(node));
     if (node.size() > kMaxRingVertices) {
-      fail(node.Mark(), path, "more than " + std::to_string(kMaxRingVertices) + " vertices (" + std::to_string(node.size()) + ")");
+      fail(node.Mark(), path,
+           "more than " + std::to_string(kMaxRingVertices) + " vertices (" +
+               std::to_string(node.size()) + ")");
     }
     RingText out;
     out.mark = node.Mark();
@@ -209,8 +236,8 @@ class SceneReader {
         const std::size_t b2 = index[(defect->second + 1) % n];
         fail(raw.marks[b], raw.path + "[" + std::to_string(b) + "]",
              "the polygon intersects itself: its edge from vertex " + std::to_string(a) + " to " +
-                 std::to_string(a2) + " touches its edge from vertex " + std::to_string(b) + " to " +
-                 std::to_string(b2));
+                 std::to_string(a2) + " touches its edge from vertex " + std::to_string(b) +
+                 " to " + std::to_string(b2));
       }
       fail(raw.mark, raw.path, defect->describe());
     }
@@ -218,24 +245,29 @@ class SceneReader {
   }
 
   void read_object(const YAML::Node& node, Scene& scene) const {
-    if (!node.IsMap()) fail(node.Mark(), "object", "expected a mapping with 'vertices', found " + kind_of(node));
+    if (!node.IsMap())
+      fail(node.Mark(), "object", "expected a mapping with 'vertices', found " + kind_of(node));
     const auto keys = check_keys(node, "object", {"vertices", "holes", "reference"});
     if (!keys.count("vertices")) fail(node.Mark(), "object", "missing required key 'vertices'");
     const RingText outer_text = ring(node["vertices"], "object.vertices");
     scene.object.outer = simple_ring(outer_text, true);
     if (keys.count("holes")) {
       const YAML::Node holes = node["holes"];
-      if (!holes.IsSequence()) fail(holes.Mark(), "object.holes", "expected a list of rings, found " + kind_of(holes));
-      if (holes.size() > kMaxHoles) fail(holes.Mark(), "object.holes", "more than " + std::to_string(kMaxHoles) + " holes");
+      if (!holes.IsSequence())
+        fail(holes.Mark(), "object.holes", "expected a list of rings, found " + kind_of(holes));
+      if (holes.size() > kMaxHoles)
+        fail(holes.Mark(), "object.holes", "more than " + std::to_string(kMaxHoles) + " holes");
       std::vector<RingText> texts;
       for (std::size_t i = 0; i < holes.size(); ++i) {
         texts.push_back(ring(holes[i], "object.holes[" + std::to_string(i) + "]"));
         const Ring hole = simple_ring(texts.back(), false);
         if (const auto touch = geom::rings_touch(hole, scene.object.outer)) {
-          fail(texts.back().mark, texts.back().path, "the hole touches or crosses the object's outer boundary");
+          fail(texts.back().mark, texts.back().path,
+               "the hole touches or crosses the object's outer boundary");
         }
         if (geom::side_of_ring(hole.front(), scene.object.outer) != geom::Side::Inside) {
-          fail(texts.back().mark, texts.back().path, "the hole lies outside the object's outer boundary");
+          fail(texts.back().mark, texts.back().path,
+               "the hole lies outside the object's outer boundary");
         }
         for (std::size_t j = 0; j < scene.object.holes.size(); ++j) {
           const Ring& other = scene.object.holes[j];
@@ -259,18 +291,24 @@ class SceneReader {
 
   void read_robots(const YAML::Node& node, Scene& scene) const {
     if (node.IsNull()) return;
-    if (!node.IsSequence()) fail(node.Mark(), "robots", "expected a list of robots, found " + kind_of(node));
-    if (node.size() > kMaxRobots) fail(node.Mark(), "robots", "more than " + std::to_string(kMaxRobots) + " robots");
+    if (!node.IsSequence())
+      fail(node.Mark(), "robots", "expected a list of robots, found " + kind_of(node));
+    if (node.size() > kMaxRobots)
+      fail(node.Mark(), "robots", "more than " + std::to_string(kMaxRobots) + " robots");
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string path = "robots[" + std::to_string(i) + "]";
       const YAML::Node r = node[i];
-      if (!r.IsMap()) fail(r.Mark(), path, "expected {center: [x, y], radius: r}, found " + kind_of(r));
+      if (!r.IsMap())
+        fail(r.Mark(), path, "expected {center: [x, y], radius: r}, found " + kind_of(r));
       const auto keys = check_keys(r, path, {"center", "radius"});
       if (!keys.count("center")) fail(r.Mark(), path, "missing required key 'center'");
       if (!keys.count("radius")) fail(r.Mark(), path, "missing required key 'radius'");
       Robot robot{point(r["center"], path + ".center"), number(r["radius"], path + ".radius")};
-      if (robot.radius <= 0) fail(r["radius"].Mark(), path + ".radius", "the radius must be positive, found " + to_string(robot.radius));
-      if (const auto problem = detail::robot_range_problem(robot, scene.reference, detail::object_extent(scene))) {
+      if (robot.radius <= 0)
+        fail(r["radius"].Mark(), path + ".radius",
+             "the radius must be positive, found " + to_string(robot.radius));
+      if (const auto problem =
+              detail::robot_range_problem(robot, scene.reference, detail::object_extent(scene))) {
         fail(r.Mark(), path, *problem);
       }
       scene.robots.push_back(robot);
@@ -279,18 +317,22 @@ class SceneReader {
 
   void read_obstacles(const YAML::Node& node, Scene& scene) const {
     if (node.IsNull()) return;
-    if (!node.IsSequence()) fail(node.Mark(), "obstacles", "expected a list of obstacles, found " + kind_of(node));
-    if (node.size() > kMaxObstacles) fail(node.Mark(), "obstacles", "more than " + std::to_string(kMaxObstacles) + " obstacles");
+    if (!node.IsSequence())
+      fail(node.Mark(), "obstacles", "expected a list of obstacles, found " + kind_of(node));
+    if (node.size() > kMaxObstacles)
+      fail(node.Mark(), "obstacles", "more than " + std::to_string(kMaxObstacles) + " obstacles");
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string path = "obstacles[" + std::to_string(i) + "]";
       const YAML::Node o = node[i];
-      if (!o.IsMap()) fail(o.Mark(), path, "expected {vertices: [[x, y], ...]}, found " + kind_of(o));
+      if (!o.IsMap())
+        fail(o.Mark(), path, "expected {vertices: [[x, y], ...]}, found " + kind_of(o));
       const auto keys = check_keys(o, path, {"vertices"});
       if (!keys.count("vertices")) fail(o.Mark(), path, "missing required key 'vertices'");
       const RingText vertices = ring(o["vertices"], path + ".vertices");
       const Rational extent = detail::object_extent(scene);
       for (std::size_t k = 0; k < vertices.vertices.size(); ++k) {
-        if (const auto problem = detail::vertex_range_problem(vertices.vertices[k], scene.reference, extent)) {
+        if (const auto problem =
+                detail::vertex_range_problem(vertices.vertices[k], scene.reference, extent)) {
           fail(vertices.marks[k], vertices.path + "[" + std::to_string(k) + "]", *problem);
         }
       }
@@ -330,7 +372,8 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
     return SceneReader(source_name).read(root);
   } catch (const YAML::Exception& e) {
     // yaml-cpp raises for aliases to undefined anchors and similar oddities during traversal.
-    throw SceneError(source_name, e.mark.line + 1, e.mark.column + 1, "", "unreadable scene: " + e.msg);
+    throw SceneError(source_name, e.mark.line + 1, e.mark.column + 1, "",
+                     "unreadable scene: " + e.msg);
   }
 }
 

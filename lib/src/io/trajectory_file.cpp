@@ -1,9 +1,9 @@
 // Trajectory files (docs/simulation.md): a YAML stream of a header document and one document per
 // frame; each frame holds its scene in the scene format, read by the scene reader itself.
-#include <cagecheck/scene/generate.hpp>
 #include <cagecheck/io/scene_file.hpp>
-#include <cagecheck/sim/simulate.hpp>
 #include <cagecheck/io/trajectory_file.hpp>
+#include <cagecheck/scene/generate.hpp>
+#include <cagecheck/sim/simulate.hpp>
 
 #include "io/scene_node.hpp"
 #include "io/text_file.hpp"
@@ -38,9 +38,11 @@ class TrajectoryReader {
  public:
   explicit TrajectoryReader(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& element, const std::string& message) const {
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& element,
+                         const std::string& message) const {
     const YAML::Mark m = node.Mark();
-    throw SceneError(file_, m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1, element, message);
+    throw SceneError(file_, m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1, element,
+                     message);
   }
 
   void keys(const YAML::Node& node, const std::string& where, const std::set<std::string>& allowed,
@@ -79,23 +81,30 @@ class TrajectoryReader {
   }
 
   Trajectory read(const std::vector<YAML::Node>& docs) const {
-    if (docs.empty() || docs[0].IsNull()) throw SceneError(file_, 1, 1, "", "empty: expected a trajectory header");
+    if (docs.empty() || docs[0].IsNull())
+      throw SceneError(file_, 1, 1, "", "empty: expected a trajectory header");
     const YAML::Node& h = docs[0];
     // A scene given where a trajectory belongs: say so, rather than name its first unknown key.
     if (h.IsMap() && h["object"] && !h["format"]) {
-      throw SceneError(file_, 0, 0, "",
-                       "this is a scene file, not a trajectory (trajectories are written by cagecheck simulate; "
-                       "a scene is drawn by render without --frame and verified by verify)");
+      throw SceneError(
+          file_, 0, 0, "",
+          "this is a scene file, not a trajectory (trajectories are written by cagecheck simulate; "
+          "a scene is drawn by render without --frame and verified by verify)");
     }
-    keys(h, "header", {"format", "version", "source", "closure", "dt", "steps", "test_every", "goal", "separation",
-                       "sensor_range", "controller"},
+    keys(h, "header",
+         {"format", "version", "source", "closure", "dt", "steps", "test_every", "goal",
+          "separation", "sensor_range", "controller"},
          {"format", "version", "closure", "dt"});
-    if (text(h["format"], "format") != kFormat) fail(h["format"], "format", std::string("expected '") + kFormat + "'");
-    if (integer(h["version"], "version") != 1) fail(h["version"], "version", "unsupported trajectory version (this cagecheck reads version 1)");
+    if (text(h["format"], "format") != kFormat)
+      fail(h["format"], "format", std::string("expected '") + kFormat + "'");
+    if (integer(h["version"], "version") != 1)
+      fail(h["version"], "version",
+           "unsupported trajectory version (this cagecheck reads version 1)");
     Trajectory t;
     if (h["source"]) t.source = text(h["source"], "source");
     const std::string closure = text(h["closure"], "closure");
-    if (closure != "exact" && closure != "decentral") fail(h["closure"], "closure", "expected exact or decentral");
+    if (closure != "exact" && closure != "decentral")
+      fail(h["closure"], "closure", "expected exact or decentral");
     t.options.closure = closure == "exact" ? ClosureTest::Exact : ClosureTest::Decentral;
     t.options.dt = real(h["dt"], "dt");
     if (h["steps"]) t.options.steps = integer(h["steps"], "steps");
@@ -107,51 +116,65 @@ class TrajectoryReader {
       if (!g.IsSequence() || g.size() != 2) fail(g, "goal", "expected [x, y]");
       t.options.goal = Vec2{real(g[0], "goal[0]"), real(g[1], "goal[1]")};
     }
-    if (h["controller"]) {
-      const YAML::Node c = h["controller"];
-      keys(c, "controller", {"k", "standoff", "sensor_range", "beta_spin", "max_speed", "transport_speed", "gain"}, {});
-      ControllerParams& p = t.options.controller;
-      if (c["k"]) p.k = integer(c["k"], "controller.k");
-      if (c["standoff"]) p.standoff = real(c["standoff"], "controller.standoff");
-      if (c["sensor_range"]) p.sensor_range = real(c["sensor_range"], "controller.sensor_range");
-      if (c["beta_spin"]) p.beta_spin = real(c["beta_spin"], "controller.beta_spin");
-      if (c["max_speed"]) p.max_speed = real(c["max_speed"], "controller.max_speed");
-      if (c["transport_speed"]) p.transport_speed = real(c["transport_speed"], "controller.transport_speed");
-      if (c["gain"]) p.gain = real(c["gain"], "controller.gain");
-    }
+    if (h["controller"]) t.options.controller = controller(h["controller"]);
     for (std::size_t d = 1; d < docs.size(); ++d) {
-      const YAML::Node& f = docs[d];
-      const std::string where = "frame document " + std::to_string(d);
-      if (f.IsNull()) continue;  // a trailing '---'
-      keys(f, where, {"frame", "step", "time", "phase", "spinning", "test_says", "scene"}, {"step", "phase", "scene"});
-      SimFrame frame;
-      frame.step = integer(f["step"], where + ".step");
-      if (f["time"]) frame.time = real(f["time"], where + ".time");
-      const auto phase = phase_from_name(text(f["phase"], where + ".phase"));
-      if (!phase) fail(f["phase"], where + ".phase", "expected approach, search, closed, transport or arrived");
-      frame.phase = *phase;
-      if (f["test_says"]) frame.test_says = text(f["test_says"], where + ".test_says");
-      try {
-        frame.scene = detail::scene_from_node(f["scene"], file_);
-      } catch (const SceneError& e) {
-        throw SceneError(e.file(), e.line(), e.column(), where + ".scene" + (e.element().empty() ? "" : "." + e.element()), e.message());
-      }
-      frame.spinning.assign(frame.scene.robots.size(), false);
-      if (f["spinning"]) {
-        const YAML::Node s = f["spinning"];
-        if (!s.IsSequence()) fail(s, where + ".spinning", "expected a list of robot indices");
-        for (std::size_t k = 0; k < s.size(); ++k) {
-          const int i = integer(s[k], where + ".spinning[" + std::to_string(k) + "]");
-          if (i < 0 || static_cast<std::size_t>(i) >= frame.spinning.size()) fail(s[k], where + ".spinning", "no robot " + std::to_string(i));
-          frame.spinning[static_cast<std::size_t>(i)] = true;
-        }
-      }
-      t.frames.push_back(std::move(frame));
+      if (docs[d].IsNull()) continue;  // a trailing '---'
+      t.frames.push_back(frame_document(docs[d], d));
     }
     return t;
   }
 
  private:
+  ControllerParams controller(const YAML::Node& c) const {
+    ControllerParams p;
+    keys(c, "controller",
+         {"k", "standoff", "sensor_range", "beta_spin", "max_speed", "transport_speed", "gain"},
+         {});
+    if (c["k"]) p.k = integer(c["k"], "controller.k");
+    if (c["standoff"]) p.standoff = real(c["standoff"], "controller.standoff");
+    if (c["sensor_range"]) p.sensor_range = real(c["sensor_range"], "controller.sensor_range");
+    if (c["beta_spin"]) p.beta_spin = real(c["beta_spin"], "controller.beta_spin");
+    if (c["max_speed"]) p.max_speed = real(c["max_speed"], "controller.max_speed");
+    if (c["transport_speed"])
+      p.transport_speed = real(c["transport_speed"], "controller.transport_speed");
+    if (c["gain"]) p.gain = real(c["gain"], "controller.gain");
+    return p;
+  }
+
+  // Frame document `d` (numbered from the header, 0).
+  SimFrame frame_document(const YAML::Node& f, std::size_t d) const {
+    const std::string where = "frame document " + std::to_string(d);
+    keys(f, where, {"frame", "step", "time", "phase", "spinning", "test_says", "scene"},
+         {"step", "phase", "scene"});
+    SimFrame frame;
+    frame.step = integer(f["step"], where + ".step");
+    if (f["time"]) frame.time = real(f["time"], where + ".time");
+    const auto phase = phase_from_name(text(f["phase"], where + ".phase"));
+    if (!phase)
+      fail(f["phase"], where + ".phase", "expected approach, search, closed, transport or arrived");
+    frame.phase = *phase;
+    if (f["test_says"]) frame.test_says = text(f["test_says"], where + ".test_says");
+    try {
+      frame.scene = detail::scene_from_node(f["scene"], file_);
+    } catch (const SceneError& e) {
+      throw SceneError(e.file(), e.line(), e.column(),
+                       where + ".scene" + (e.element().empty() ? "" : "." + e.element()),
+                       e.message());
+    }
+    frame.spinning.assign(frame.scene.robots.size(), false);
+    if (f["spinning"]) {
+      const YAML::Node s = f["spinning"];
+      if (!s.IsSequence()) fail(s, where + ".spinning", "expected a list of robot indices");
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        const int i = integer(s[k], where + ".spinning[" + std::to_string(k) + "]");
+        if (i < 0 || static_cast<std::size_t>(i) >= frame.spinning.size())
+          fail(s[k], where + ".spinning", "no robot " + std::to_string(i));
+        frame.spinning[static_cast<std::size_t>(i)] = true;
+      }
+    }
+    return frame;
+  }
+
   std::string file_;
 };
 
@@ -164,19 +187,22 @@ std::string trajectory_to_yaml(const Trajectory& t) {
   out << "# cagecheck trajectory (docs/simulation.md): a header, then one document per frame\n";
   out << "format: " << kFormat << "\nversion: 1\n";
   if (!t.source.empty()) out << "source: " << quoted(t.source) << "\n";
-  out << "closure: " << closure_test_name(o.closure) << "\ndt: " << number(o.dt) << "\nsteps: " << o.steps
-      << "\ntest_every: " << o.test_every << "\n";
+  out << "closure: " << closure_test_name(o.closure) << "\ndt: " << number(o.dt)
+      << "\nsteps: " << o.steps << "\ntest_every: " << o.test_every << "\n";
   if (o.goal) out << "goal: [" << number(o.goal->x) << ", " << number(o.goal->y) << "]\n";
-  out << "separation: " << number(t.separation) << "\nsensor_range: " << number(t.sensor_range) << "\n";
-  out << "controller: {k: " << c.k << ", standoff: " << number(c.standoff) << ", sensor_range: " << number(c.sensor_range)
-      << ", beta_spin: " << number(c.beta_spin) << ", max_speed: " << number(c.max_speed)
-      << ", transport_speed: " << number(c.transport_speed) << ", gain: " << number(c.gain) << "}\n";
+  out << "separation: " << number(t.separation) << "\nsensor_range: " << number(t.sensor_range)
+      << "\n";
+  out << "controller: {k: " << c.k << ", standoff: " << number(c.standoff)
+      << ", sensor_range: " << number(c.sensor_range) << ", beta_spin: " << number(c.beta_spin)
+      << ", max_speed: " << number(c.max_speed)
+      << ", transport_speed: " << number(c.transport_speed) << ", gain: " << number(c.gain)
+      << "}\n";
   for (std::size_t k = 0; k < t.frames.size(); ++k) {
     const SimFrame& f = t.frames[k];
     char time[32];
     std::snprintf(time, sizeof time, "%.12g", f.time);  // step * dt, without its rounding noise
-    out << "---\nframe: " << k << "\nstep: " << f.step << "\ntime: " << time << "\nphase: " << phase_name(f.phase)
-        << "\n";
+    out << "---\nframe: " << k << "\nstep: " << f.step << "\ntime: " << time
+        << "\nphase: " << phase_name(f.phase) << "\n";
     out << "spinning: [";
     bool first = true;
     for (std::size_t i = 0; i < f.spinning.size(); ++i) {
@@ -204,7 +230,8 @@ Trajectory load_trajectory_file(const std::string& path) {
   try {
     return TrajectoryReader(path).read(docs);
   } catch (const YAML::Exception& e) {
-    throw SceneError(path, e.mark.line + 1, e.mark.column + 1, "", "unreadable trajectory: " + e.msg);
+    throw SceneError(path, e.mark.line + 1, e.mark.column + 1, "",
+                     "unreadable trajectory: " + e.msg);
   }
 }
 

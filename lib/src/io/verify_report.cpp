@@ -21,7 +21,8 @@ std::string fixed(double v, int digits = 6) {
 
 json witness_poses(const EscapeWitness& w) {
   json poses = json::array();
-  for (const WitnessPose& p : w.poses) poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
+  for (const WitnessPose& p : w.poses)
+    poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
   return poses;
 }
 
@@ -43,9 +44,12 @@ std::string verify_report_json(const VerifyReport& r) {
     for (const Penetration& x : r.penetrations) p.push_back(x.element);
     doc["penetrates"] = p;
   }
-  if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized || r.verdict == Verdict::ClosedAtSamples) {
-    doc["orientations"] = {{"full_turn", r.full_turn}, {"min", r.orientation_min}, {"max", r.orientation_max}};
-    doc["max_displacement"] = {{"lower", r.max_displacement_lower}, {"upper", r.max_displacement_upper}};
+  if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized ||
+      r.verdict == Verdict::ClosedAtSamples) {
+    doc["orientations"] = {
+        {"full_turn", r.full_turn}, {"min", r.orientation_min}, {"max", r.orientation_max}};
+    doc["max_displacement"] = {{"lower", r.max_displacement_lower},
+                               {"upper", r.max_displacement_upper}};
     if (r.cage_window > 0) doc["cage_window"] = r.cage_window;
   }
   if (r.verdict == Verdict::Escapes && r.witness) doc["witness"] = witness_poses(*r.witness);
@@ -63,7 +67,8 @@ std::string verify_report_text(const VerifyReport& r) {
   if (r.mode == VerifyMode::Sampled) s << " (sampled mode: a claim about the samples, not a proof)";
   s << "\n";
   if (!r.reason.empty()) s << "  reason         " << r.reason << "\n";
-  s << "  reference      (" << fixed(to_double(r.reference.x), 10) << ", " << fixed(to_double(r.reference.y), 10) << ")\n";
+  s << "  reference      (" << fixed(to_double(r.reference.x), 10) << ", "
+    << fixed(to_double(r.reference.y), 10) << ")\n";
   s << "  threshold      " << (r.threshold ? to_string(*r.threshold) : std::string("inf")) << "\n";
   if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized) {
     if (r.full_turn) {
@@ -88,14 +93,15 @@ std::string verify_report_text(const VerifyReport& r) {
   if (r.verdict == Verdict::Escapes && r.witness) {
     const WitnessPose& last = r.witness->poses.back();
     s << "  witness        " << r.witness->poses.size() << " poses, validated; ends at ("
-      << fixed(to_double(last.position.x)) << ", " << fixed(to_double(last.position.y)) << ") turned "
-      << fixed(last.theta * 180 / M_PI) << " deg\n";
+      << fixed(to_double(last.position.x)) << ", " << fixed(to_double(last.position.y))
+      << ") turned " << fixed(last.theta * 180 / M_PI) << " deg\n";
   }
   if (r.verdict == Verdict::Undecided) {
-    s << "  finest arc     " << fixed(r.finest_arc * 180 / M_PI) << " deg (epsilon " << fixed(r.finest_epsilon) << ")\n";
+    s << "  finest arc     " << fixed(r.finest_arc * 180 / M_PI) << " deg (epsilon "
+      << fixed(r.finest_epsilon) << ")\n";
   }
-  s << "  arcs           " << r.arcs << (r.mode == VerifyMode::Sampled ? " sample slices" : "") << ", disc polygons of "
-    << r.disc_vertices << " corners\n";
+  s << "  arcs           " << r.arcs << (r.mode == VerifyMode::Sampled ? " sample slices" : "")
+    << ", disc polygons of " << r.disc_vertices << " corners\n";
   s << "  time           " << fixed(r.seconds, 3) << " s\n";
   return s.str();
 }

@@ -52,7 +52,8 @@ std::vector<SliderStop> slider_stops(const VerifyReport& v, int max_slices) {
       std::string label = "sample of arc [" + degrees(a.lo) + ", " + degrees(a.hi) + "]";
       if (v.verdict == Verdict::Caged)
         label += a.reached ? ", reached from the start" : ", not reached from the start";
-      if (v.verdict == Verdict::Undecided && a.unresolved) label += ", unresolved: the proofs still disagree here";
+      if (v.verdict == Verdict::Undecided && a.unresolved)
+        label += ", unresolved: the proofs still disagree here";
       stops.push_back({a.sample, label});
     }
     if (count < n)
@@ -100,14 +101,15 @@ std::string unresolved_bar(const VerifyReport& v) {
   const auto ranges = unresolved_ranges(v);
   if (ranges.empty()) return {};
   const double width = 600, height = 10;
-  std::string out = "<svg id=\"unresolved-bar\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(width) +
-                    "\" height=\"" + svg_number(height + 14) + "\" font-family=\"sans-serif\" font-size=\"10\">";
-  out += "<rect x=\"0\" y=\"0\" width=\"" + svg_number(width) + "\" height=\"" + svg_number(height) +
-         "\" fill=\"#e8e8e8\"/>";
+  std::string out = "<svg id=\"unresolved-bar\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+                    svg_number(width) + "\" height=\"" + svg_number(height + 14) +
+                    "\" font-family=\"sans-serif\" font-size=\"10\">";
+  out += "<rect x=\"0\" y=\"0\" width=\"" + svg_number(width) + "\" height=\"" +
+         svg_number(height) + "\" fill=\"#e8e8e8\"/>";
   for (const auto& [lo, hi] : ranges) {
-    out += "<rect class=\"unresolved\" x=\"" + svg_number(lo / (2 * M_PI) * width) + "\" y=\"0\" width=\"" +
-           svg_number(std::max(1.0, (hi - lo) / (2 * M_PI) * width)) + "\" height=\"" + svg_number(height) +
-           "\" fill=\"#e0c000\"/>";
+    out += "<rect class=\"unresolved\" x=\"" + svg_number(lo / (2 * M_PI) * width) +
+           "\" y=\"0\" width=\"" + svg_number(std::max(1.0, (hi - lo) / (2 * M_PI) * width)) +
+           "\" height=\"" + svg_number(height) + "\" fill=\"#e0c000\"/>";
   }
   for (int deg = 0; deg <= 360; deg += 90) {
     const char* anchor = deg == 0 ? "start" : deg == 360 ? "end" : "middle";
@@ -133,16 +135,19 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
                                                               ", " + degrees(v.orientation_max) +
                                                               "] (rigorous outer bound)"});
     if (v.verdict == Verdict::Immobilized) {
-      rows.push_back({"largest displacement", "none: the touching robots leave the object no motion at all"});
+      rows.push_back(
+          {"largest displacement", "none: the touching robots leave the object no motion at all"});
     } else {
-      rows.push_back({"largest displacement", "between " + number(v.max_displacement_lower) + " and " +
-                                                  number(v.max_displacement_upper)});
+      rows.push_back({"largest displacement", "between " + number(v.max_displacement_lower) +
+                                                  " and " + number(v.max_displacement_upper)});
     }
   }
   if (v.verdict == Verdict::Undecided) {
     const std::string arcs = unresolved_text(v);
     rows.push_back({"unresolved orientations",
-                    arcs.empty() ? "not known (the run stopped before its last arc graph was searched)" : arcs});
+                    arcs.empty()
+                        ? "not known (the run stopped before its last arc graph was searched)"
+                        : arcs});
   }
   if (v.verdict == Verdict::Escapes && v.witness) {
     rows.push_back({"escape witness", std::to_string(v.witness->poses.size()) +
@@ -158,26 +163,30 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
 
 // Caged: the reachable orientations as outlines of the object at both ends of the range, drawn
 // behind the robots (a filled copy over a robot looked like a penetration).
-std::string orientation_limits_svg(const SvgPanel& panel, const WorldGeometry& world, const VerifyReport& v) {
+std::string orientation_limits_svg(const SvgPanel& panel, const WorldGeometry& world,
+                                   const VerifyReport& v) {
   if (v.verdict != Verdict::Caged || v.full_turn) return {};
   std::string out = "<g class=\"orientation-limits\">";
   for (double t : {v.orientation_min, v.orientation_max}) {
     out += "<path d=\"" + panel.path_data(world.object) + "\" transform=\"" +
            object_transform(panel, world, world.reference, t) +
-           "\" fill=\"none\" fill-rule=\"evenodd\" stroke=\"#8a5a12\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>";
+           "\" fill=\"none\" fill-rule=\"evenodd\" stroke=\"#8a5a12\" stroke-width=\"1\" "
+           "stroke-dasharray=\"4 3\"/>";
   }
   return out + "</g>\n";
 }
 
 // Caged: the displacement bounds as circles about the start, above the object.
-std::string displacement_svg(const SvgPanel& panel, const WorldGeometry& world, const VerifyReport& v) {
+std::string displacement_svg(const SvgPanel& panel, const WorldGeometry& world,
+                             const VerifyReport& v) {
   if (v.verdict != Verdict::Caged) return {};
   std::string out = "<g class=\"cage-evidence\">";
   out += panel.circle(world.reference, v.max_displacement_upper,
                       "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1.5\"");
   if (v.max_displacement_lower > 0) {
-    out += panel.circle(world.reference, v.max_displacement_lower,
-                        "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
+    out += panel.circle(
+        world.reference, v.max_displacement_lower,
+        "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
   }
   return out + "</g>\n";
 }
@@ -222,7 +231,6 @@ std::string strip_chart(const DecentralReport& d) {
   return out + "\n</svg>\n";
 }
 
-
 // The slice panel follows the witness animation: slices at the witness's own (exact) pose
 // rotations, distinct ones, at most kWitnessSlices of them evenly chosen; the animation shows
 // the one nearest the current angle.
@@ -232,7 +240,8 @@ std::vector<std::size_t> witness_slice_poses(const EscapeWitness* witness) {
   if (!witness) return out;
   std::vector<std::size_t> distinct;
   for (std::size_t i = 0; i < witness->poses.size(); ++i) {
-    if (distinct.empty() || witness->poses[i].theta != witness->poses[distinct.back()].theta) distinct.push_back(i);
+    if (distinct.empty() || witness->poses[i].theta != witness->poses[distinct.back()].theta)
+      distinct.push_back(i);
   }
   const std::size_t count = std::min(distinct.size(), kWitnessSlices);
   for (std::size_t k = 0; k < count; ++k) out.push_back(distinct[k * distinct.size() / count]);
@@ -241,15 +250,16 @@ std::vector<std::size_t> witness_slice_poses(const EscapeWitness* witness) {
 
 std::string svg_open(const std::string& attributes) {
   const double panel_size = kSide + 2 * kMargin;
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(panel_size) + "\" height=\"" +
-         svg_number(panel_size) + "\" font-family=\"sans-serif\" " + attributes + ">\n";
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(panel_size) +
+         "\" height=\"" + svg_number(panel_size) + "\" font-family=\"sans-serif\" " + attributes +
+         ">\n";
 }
 
 std::string world_view(const SvgPanel& panel, const WorldGeometry& world, const VerifyReport& v,
                        const EscapeWitness* witness) {
   std::string svg = svg_open("id=\"world\"") + "<defs>" + panel.clip_definition("world-clip") +
-                    "</defs>\n<g clip-path=\"url(#world-clip)\">\n" + orientation_limits_svg(panel, world, v) +
-                    world_fixed_svg(panel, world);
+                    "</defs>\n<g clip-path=\"url(#world-clip)\">\n" +
+                    orientation_limits_svg(panel, world, v) + world_fixed_svg(panel, world);
   if (witness) svg += witness_path_svg(panel, *witness);
   svg += object_svg(panel, world, "", "object");
   svg += displacement_svg(panel, world, v);
@@ -265,22 +275,26 @@ struct SliceViews {
 };
 
 SliceViews slice_views(const SvgPanel& panel, const Scene& scene, bool threshold_shown,
-                       const std::vector<SliderStop>& stops, const std::vector<SliceDrawing>& slices,
-                       const EscapeWitness* witness, const std::vector<std::size_t>& witness_poses,
+                       const std::vector<SliderStop>& stops,
+                       const std::vector<SliceDrawing>& slices, const EscapeWitness* witness,
+                       const std::vector<std::size_t>& witness_poses,
                        const std::vector<SliceDrawing>& witness_slices) {
   const double inset = kSide / 3;
-  const auto view = [&](const std::string& classes, const std::string& id, bool hidden, const SliceDrawing& drawing,
-                        const std::string& inset_clip) {
-    return "<g class=\"" + classes + "\" id=\"" + id + "\"" + (hidden ? " style=\"display:none\"" : "") + ">\n" +
+  const auto view = [&](const std::string& classes, const std::string& id, bool hidden,
+                        const SliceDrawing& drawing, const std::string& inset_clip) {
+    return "<g class=\"" + classes + "\" id=\"" + id + "\"" +
+           (hidden ? " style=\"display:none\"" : "") + ">\n" +
            slice_svg(panel, drawing, scene, threshold_shown, "slice-clip") +
-           start_inset_svg(panel, drawing, scene, threshold_shown, kMargin + kSide - inset - 6, kMargin + 6, inset,
-                           inset_clip) +
+           start_inset_svg(panel, drawing, scene, threshold_shown, kMargin + kSide - inset - 6,
+                           kMargin + 6, inset, inset_clip) +
            "</g>\n";
   };
   SliceViews out;
-  out.svg = svg_open("id=\"slices\" data-shown=\"0\"") + "<defs>" + panel.clip_definition("slice-clip") + "</defs>\n";
+  out.svg = svg_open("id=\"slices\" data-shown=\"0\"") + "<defs>" +
+            panel.clip_definition("slice-clip") + "</defs>\n";
   for (std::size_t k = 0; k < slices.size(); ++k) {
-    out.svg += view("slice-view", "slice-" + std::to_string(k), k != 0, slices[k], "inset-clip-" + std::to_string(k));
+    out.svg += view("slice-view", "slice-" + std::to_string(k), k != 0, slices[k],
+                    "inset-clip-" + std::to_string(k));
     const double theta = stops[k].rotation.angle_estimate();
     out.stops.push_back({{"theta", theta},
                          {"degrees", theta * 180 / M_PI},
@@ -288,8 +302,8 @@ SliceViews slice_views(const SvgPanel& panel, const Scene& scene, bool threshold
                          {"summary", slice_summary(slices[k])}});
   }
   for (std::size_t k = 0; k < witness_slices.size(); ++k) {
-    out.svg += view("slice-view witness-slice", "witness-slice-" + std::to_string(k), true, witness_slices[k],
-                    "inset-clip-w" + std::to_string(k));
+    out.svg += view("slice-view witness-slice", "witness-slice-" + std::to_string(k), true,
+                    witness_slices[k], "inset-clip-w" + std::to_string(k));
     const double theta = witness->poses[witness_poses[k]].theta;
     out.witness_stops.push_back({{"theta", theta}, {"summary", slice_summary(witness_slices[k])}});
   }
@@ -312,7 +326,8 @@ json page_data(const SliceViews& views, const SvgPanel& world_panel, const World
               {"rho", world.rho}}}};
   if (witness) {
     json poses = json::array();
-    for (const WitnessPose& p : witness->poses) poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
+    for (const WitnessPose& p : witness->poses)
+      poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
     data["witness"] = poses;
     data["witness_slices"] = views.witness_stops;
   }
@@ -327,8 +342,10 @@ std::string world_caption(const VerifyReport& v, bool witness) {
         "; green circles: upper (solid) and lower (dashed) bounds on how far the reference point "
         "can move";
     if (!v.full_turn) {
-      html += "; dashed brown outlines, behind the robots: the object turned to both ends of its reachable "
-              "orientations about its start (where it may turn, not where it may go)";
+      html +=
+          "; dashed brown outlines, behind the robots: the object turned to both ends of its "
+          "reachable "
+          "orientations about its start (where it may turn, not where it may go)";
     }
   } else if (v.verdict == Verdict::Immobilized) {
     html += "; immobilized: the object cannot move at all";
@@ -337,7 +354,8 @@ std::string world_caption(const VerifyReport& v, bool witness) {
 }
 
 std::string slice_caption(int disc_vertices) {
-  return "<figcaption>Slice of the reference point's free space at the slider's orientation; robots "
+  return "<figcaption>Slice of the reference point's free space at the slider's orientation; "
+         "robots "
          "as inscribed " +
          std::to_string(disc_vertices) +
          "-gons. Green: proven bounded within d; red: proven "
@@ -355,9 +373,11 @@ std::string controls_html(const VerifyReport& v, std::size_t slider_stops, bool 
       "id=\"slice-summary\"></span></div>\n";
   if (v.verdict == Verdict::Undecided) {
     const std::string bar = unresolved_bar(v);
-    html += bar.empty() ? "<p id=\"unresolved\">Unresolved orientations: not known (the run stopped before its last "
+    html += bar.empty() ? "<p id=\"unresolved\">Unresolved orientations: not known (the run "
+                          "stopped before its last "
                           "arc graph was searched).</p>\n"
-                        : "<p id=\"unresolved\">Unresolved orientations (yellow): the outer bound lets the object "
+                        : "<p id=\"unresolved\">Unresolved orientations (yellow): the outer bound "
+                          "lets the object "
                           "escape there and no escape is proven yet.<br>" +
                               bar + "</p>\n";
   }
@@ -375,9 +395,11 @@ std::string decentral_html(const DecentralReport& d) {
   return "<h2>Decentralized test (the paper's section 5)</h2>\n<p id=\"decentral-verdict\">Team "
          "verdict: <b>" +
          std::string(d.closed ? "closed" : "open") + "</b> (" +
-         (d.variant == DecentralVariant::Sampled ? "sampled every " + number(d.dtheta_degrees) + "\xC2\xB0"
-                                                 : std::string("min-width rule")) +
-         "). Each row is a neighbour pair in polar order; red marks the orientations where the pair's "
+         (d.variant == DecentralVariant::Sampled
+              ? "sampled every " + number(d.dtheta_degrees) + "\xC2\xB0"
+              : std::string("min-width rule")) +
+         "). Each row is a neighbour pair in polar order; red marks the orientations where the "
+         "pair's "
          "C-obstacles do not meet.</p>\n" +
          strip_chart(d);
 }
@@ -389,7 +411,8 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
   const std::vector<SliderStop> stops = slider_stops(v, options.max_slices);
   std::vector<SliceDrawing> slices;
   slices.reserve(stops.size());
-  for (const SliderStop& s : stops) slices.push_back(draw_slice(scene, s.rotation, options.disc_vertices));
+  for (const SliderStop& s : stops)
+    slices.push_back(draw_slice(scene, s.rotation, options.disc_vertices));
   const EscapeWitness* witness = v.verdict == Verdict::Escapes && v.witness ? &*v.witness : nullptr;
   const std::vector<std::size_t> witness_poses = witness_slice_poses(witness);
   std::vector<SliceDrawing> witness_slices;
@@ -404,16 +427,19 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
   const SvgPanel world_panel(world_box(world, witness), kMargin, kMargin, kSide);
   bool threshold_shown = false;
   const SvgPanel slice_panel(slice_box(all, scene, threshold_shown), kMargin, kMargin, kSide);
-  const SliceViews views =
-      slice_views(slice_panel, scene, threshold_shown, stops, slices, witness, witness_poses, witness_slices);
+  const SliceViews views = slice_views(slice_panel, scene, threshold_shown, stops, slices, witness,
+                                       witness_poses, witness_slices);
 
-  const std::string title = options.scene_label.empty() ? (scene.name.empty() ? scene.source : scene.name)
-                                                        : options.scene_label;
+  const std::string title = options.scene_label.empty()
+                                ? (scene.name.empty() ? scene.source : scene.name)
+                                : options.scene_label;
   const std::string verdict = verdict_name(v.verdict);
-  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>cagecheck: " +
-                     xml_escaped(title) + "</title>\n<style>" + kReportStyle + "</style>\n</head>\n<body>\n";
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>cagecheck: " +
+      xml_escaped(title) + "</title>\n<style>" + kReportStyle + "</style>\n</head>\n<body>\n";
   html += "<h1>" + xml_escaped(title) + "</h1>\n";
-  html += "<p>Verdict: <span id=\"verdict\" class=\"verdict " + verdict + "\">" + verdict + "</span></p>\n";
+  html += "<p>Verdict: <span id=\"verdict\" class=\"verdict " + verdict + "\">" + verdict +
+          "</span></p>\n";
   html += facts_table(scene, v);
   html += "<div class=\"views\">\n<figure>" + world_view(world_panel, world, v, witness) +
           world_caption(v, witness != nullptr) + "</figure>\n<figure>" + views.svg +

@@ -271,22 +271,26 @@ std::string legend_svg(double left, double top, double width, double& height) {
 }
 
 std::string start_inset_svg(const SvgPanel& panel, const SliceDrawing& slice, const Scene& scene,
-                            bool threshold_shown, double x, double y, double size, const std::string& clip_id) {
+                            bool threshold_shown, double x, double y, double size,
+                            const std::string& clip_id) {
   const DrawBox component = start_component_box(slice, scene);
   const double extent = std::max(component.width(), component.height());
   // Too small to see, but not a point: a degenerate component (an immobilized start) has nothing
   // to magnify.
-  if (component.empty() || extent >= 0.08 * panel.box().width() || extent <= 1e-6 * panel.box().width()) return {};
+  if (component.empty() || extent >= 0.08 * panel.box().width() ||
+      extent <= 1e-6 * panel.box().width())
+    return {};
   const DrawBox zoomed = component.squared(0.6);
   const SvgPanel inset(zoomed, x, y, size);
   char factor[32];
   std::snprintf(factor, sizeof factor, "zoom x%.0f", panel.box().width() / zoomed.width());
   std::string out = "<g class=\"inset\"><defs>" + inset.clip_definition(clip_id) + "</defs>";
-  out += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(size) +
-         "\" height=\"" + svg_number(size) + "\" fill=\"#fff\"/>\n";
-  out += slice_svg(inset, slice, scene, threshold_shown, clip_id) + inset.frame() + inset.scale_bar();
-  out += "<text x=\"" + svg_number(x + 6) + "\" y=\"" + svg_number(y + 12) + "\" font-size=\"10\">" + factor +
-         "</text></g>\n";
+  out += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" +
+         svg_number(size) + "\" height=\"" + svg_number(size) + "\" fill=\"#fff\"/>\n";
+  out +=
+      slice_svg(inset, slice, scene, threshold_shown, clip_id) + inset.frame() + inset.scale_bar();
+  out += "<text x=\"" + svg_number(x + 6) + "\" y=\"" + svg_number(y + 12) +
+         "\" font-size=\"10\">" + factor + "</text></g>\n";
   return out;
 }
 

@@ -4,8 +4,8 @@
 
 #include "render/svg_canvas.hpp"
 
-#include <cagecheck/scene/scene.hpp>
 #include <cagecheck/render/slice_drawing.hpp>
+#include <cagecheck/scene/scene.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
 
 #include <string>
@@ -58,7 +58,8 @@ std::string slice_svg(const SvgPanel& panel, const SliceDrawing& slice, const Sc
 /// magnified, in a white square of `size` pixels at (x, y), with its zoom factor; empty when the
 /// component is large enough or unbounded. `clip_id` must be unique in the document.
 std::string start_inset_svg(const SvgPanel& panel, const SliceDrawing& slice, const Scene& scene,
-                            bool threshold_shown, double x, double y, double size, const std::string& clip_id);
+                            bool threshold_shown, double x, double y, double size,
+                            const std::string& clip_id);
 
 /// One line saying what the slice proves, e.g. "bounded, stays within d" (for captions).
 std::string slice_summary(const SliceDrawing& slice);

@@ -75,8 +75,8 @@ std::string render_svg(const Scene& scene, const ExactRotation& rotation,
   out += slice_panel.frame() + slice_panel.scale_bar();
   // A start component too small to see gets an inset, magnified, in the panel's upper right.
   const double inset = side / 3;
-  out += start_inset_svg(slice_panel, slice, scene, threshold_shown, 2 * margin + 2 * side - inset - 6, header + 6,
-                         inset, "inset-clip");
+  out += start_inset_svg(slice_panel, slice, scene, threshold_shown,
+                         2 * margin + 2 * side - inset - 6, header + 6, inset, "inset-clip");
   std::string note = slice_summary(slice);
   if (scene.threshold && !threshold_shown)
     note += "; the threshold circle lies outside the picture";

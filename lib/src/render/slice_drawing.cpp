@@ -1,6 +1,6 @@
 // Slice geometry for pictures: the outer bound's arrangement at one exact rotation, read out as
-// faces, slits and boundary in doubles (drawing only; docs/theory.md, "Exactness" keeps doubles out of
-// decisions, and nothing here feeds back into a verdict).
+// faces, slits and boundary in doubles (drawing only; docs/theory.md, "Exactness" keeps doubles out
+// of decisions, and nothing here feeds back into a verdict).
 #include <cagecheck/render/slice_drawing.hpp>
 
 #include "slice/free_slice_outer.hpp"

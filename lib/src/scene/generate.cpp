@@ -2,16 +2,16 @@
 // rounded to 4 decimals and held exactly, and the exact penetration test vets the result.
 #include <cagecheck/scene/generate.hpp>
 
-#include "scene/penetration.hpp"
-#include "geometry/ring_geometry.hpp"
 #include "geometry/convex_pieces.hpp"
+#include "geometry/ring_geometry.hpp"
+#include "scene/penetration.hpp"
 
 #include <cagecheck/geometry/rotation.hpp>
 
 #include <cmath>
 #include <sstream>
-#include <tuple>
 #include <stdexcept>
+#include <tuple>
 
 namespace cagecheck {
 namespace {
@@ -20,11 +20,16 @@ namespace {
 class Stream {
  public:
   Stream(std::uint64_t seed, std::uint64_t index, std::uint64_t family) {
-    std::uint64_t x = seed * 0x9E3779B97F4A7C15ull ^ (index + 0x632BE59BD9B4E019ull) ^ (family << 48);
+    std::uint64_t x =
+        seed * 0x9E3779B97F4A7C15ull ^ (index + 0x632BE59BD9B4E019ull) ^ (family << 48);
     for (auto& s : state_) s = splitmix(x);
   }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  int integer(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1)); }
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53;
+  }
+  int integer(int lo, int hi) {
+    return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1));
+  }
 
  private:
   std::uint64_t state_[4];
@@ -88,13 +93,14 @@ Shape star_shape(Stream& rng) {
 Shape nonconvex_shape(Stream& rng) {
   const int kind = rng.integer(0, 2);
   const double t = rng.uniform(0.25, 0.5);  // wall thickness
-  if (kind == 0) {  // L
+  if (kind == 0) {                          // L
     return {{-1, -1}, {1, -1}, {1, -1 + 2 * t}, {-1 + 2 * t, -1 + 2 * t}, {-1 + 2 * t, 1}, {-1, 1}};
   }
   if (kind == 1) {  // C: a square ring opened on the right
     const double gap = rng.uniform(0.3, 0.8);
-    return {{-1, -1}, {1, -1}, {1, -gap / 2}, {1 - t, -gap / 2}, {1 - t, -1 + t}, {-1 + t, -1 + t},
-            {-1 + t, 1 - t}, {1 - t, 1 - t}, {1 - t, gap / 2}, {1, gap / 2}, {1, 1}, {-1, 1}};
+    return {{-1, -1},         {1, -1},          {1, -gap / 2},   {1 - t, -gap / 2},
+            {1 - t, -1 + t},  {-1 + t, -1 + t}, {-1 + t, 1 - t}, {1 - t, 1 - t},
+            {1 - t, gap / 2}, {1, gap / 2},     {1, 1},          {-1, 1}};
   }
   // Comb: a bar (y from -0.6 to -0.6 + t) with 2..4 teeth of width w up to y = 0.8.
   const int teeth = rng.integer(2, 4);
@@ -151,18 +157,23 @@ void add_ring(Scene& scene, Stream& rng, int n, double width, double reach, bool
     const double r = mixed_radii ? rng.uniform(0.6, 1.4) * base : base;
     const double a = turn + 2 * M_PI * (k + rng.uniform(-0.1, 0.1)) / n;
     const double d = ring * rng.uniform(0.97, 1.03);
-    scene.robots.push_back(Robot{Point2{exact4(d * std::cos(a)), exact4(d * std::sin(a))}, exact4(r)});
+    scene.robots.push_back(
+        Robot{Point2{exact4(d * std::cos(a)), exact4(d * std::sin(a))}, exact4(r)});
   }
 }
 
 // Regular k-gon of circumradius r about (cx, cy), first corner at angle `phase`.
 Shape regular_polygon(int k, double r, double phase, double cx = 0, double cy = 0) {
   Shape s;
-  for (int i = 0; i < k; ++i) s.emplace_back(cx + r * std::cos(phase + 2 * M_PI * i / k), cy + r * std::sin(phase + 2 * M_PI * i / k));
+  for (int i = 0; i < k; ++i)
+    s.emplace_back(cx + r * std::cos(phase + 2 * M_PI * i / k),
+                   cy + r * std::sin(phase + 2 * M_PI * i / k));
   return s;
 }
 
-Shape rectangle(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+Shape rectangle(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
 
 // Two robots beyond `reach` of the origin, at random angles: they block nothing the scene's
 // obstacles do not already block (the family is about thin obstacles; two keep every scene
@@ -171,7 +182,8 @@ void add_far_robots(Scene& scene, Stream& rng, double reach) {
   for (int k = 0; k < 2; ++k) {
     const double r = rng.uniform(0.2, 0.5);
     const double a = rng.uniform(0, 2 * M_PI), d = reach + r + rng.uniform(0.2, 1.0);
-    scene.robots.push_back(Robot{Point2{exact4(d * std::cos(a)), exact4(d * std::sin(a))}, exact4(r)});
+    scene.robots.push_back(
+        Robot{Point2{exact4(d * std::cos(a)), exact4(d * std::sin(a))}, exact4(r)});
   }
 }
 
@@ -184,76 +196,102 @@ void add_far_robots(Scene& scene, Stream& rng, double reach) {
 // - peg: a plate with a regular polygonal hole around a fixed regular polygonal peg, and a
 //   threshold: turning about the peg moves the reference point, which may lie off the hole;
 // - bars: a convex object among two to four robots and one to three thin bars.
+Scene keyhole_scene(Stream& rng, Scene scene) {
+  const double plate = rng.uniform(2, 4), h = rng.uniform(0.6, 1.2), w = rng.uniform(0.08, 0.4);
+  const double t = rng.uniform(0.02, 0.3), half = rng.uniform(0.55, 0.98) * h;
+  // The whole keyhole turned by a random angle, so that its edges are not axis-parallel.
+  const double turn = rng.uniform(0, 2 * M_PI), c = std::cos(turn), sn = std::sin(turn);
+  auto turned = [&](Shape shape) {
+    for (auto& [x, y] : shape) std::tie(x, y) = std::make_pair(c * x - sn * y, sn * x + c * y);
+    return shape;
+  };
+  scene.object.outer = to_ring(turned({{-plate, -plate},
+                                       {plate, -plate},
+                                       {plate, plate},
+                                       {w / 2, plate},
+                                       {w / 2, h},
+                                       {h, h},
+                                       {h, -h},
+                                       {-h, -h},
+                                       {-h, h},
+                                       {-w / 2, h},
+                                       {-w / 2, plate},
+                                       {-plate, plate}}));
+  const double dx = rng.uniform(-0.5, 0.5) * (h - half), dy = rng.uniform(-0.5, 0.5) * (h - t / 2);
+  scene.obstacles.push_back(
+      Obstacle{to_ring(turned(rectangle(dx - half, dy - t / 2, dx + half, dy + t / 2)))});
+  scene.reference = Point2{0, 0};
+  add_far_robots(scene, rng, plate * std::sqrt(2.0) + h);
+  scene.name += " keyhole";
+  return scene;
+}
+
+Scene peg_scene(Stream& rng, Scene scene) {
+  const double plate = rng.uniform(2, 6);
+  const int k = rng.integer(3, 6), m = rng.integer(3, 6);
+  const double hole = rng.uniform(0.8, 1.5), inradius = hole * std::cos(M_PI / k);
+  double peg = rng.uniform(0.5, 1.05) * inradius;
+  const double hole_phase = rng.uniform(0, 2 * M_PI), peg_phase = rng.uniform(0, 2 * M_PI);
+  scene.object.outer = to_ring(rectangle(-plate, -plate, plate, plate));
+  scene.object.holes.push_back(
+      geom::oriented(to_ring(regular_polygon(k, hole, hole_phase)), false));
+  // The peg must lie in the hole at the pose: shrink it until it does (checked exactly).
+  const std::vector<Ring> plate_triangles = detail::triangulate(scene.object);
+  for (int attempt = 0;; ++attempt) {
+    const Ring ring = to_ring(regular_polygon(m, peg, peg_phase));
+    const std::vector<std::vector<Ring>> peg_triangles{detail::triangulate({ring, {}})};
+    Scene probe = scene;
+    probe.obstacles = {Obstacle{ring}};
+    probe.robots.clear();
+    if (detail::penetrations_at(probe, plate_triangles, peg_triangles, identity_rotation(),
+                                Point2{0, 0})
+            .empty()) {
+      scene.obstacles.push_back(Obstacle{ring});
+      break;
+    }
+    if (attempt == 50) throw std::logic_error("generate_scene: could not fit the peg in the hole");
+    peg *= 0.95;
+  }
+  const double a = rng.uniform(0, 2 * M_PI), off = rng.uniform(0, 1.5);
+  scene.reference = Point2{exact4(off * std::cos(a)), exact4(off * std::sin(a))};
+  scene.threshold = exact4(rng.uniform(0.2, 2.5));
+  add_far_robots(scene, rng, plate * std::sqrt(2.0) + off);
+  scene.name += " peg";
+  return scene;
+}
+
+Scene bars_scene(Stream& rng, Scene scene) {
+  Shape shape = convex_shape(rng);
+  const double scale = rng.uniform(0.8, 1.5);
+  for (auto& [x, y] : shape) {
+    x *= scale;
+    y *= scale;
+  }
+  scene.object.outer = to_ring(shape);
+  scene.reference = geom::area_centroid(scene.object);
+  const auto [width, radius] = width_and_radius(shape);
+  add_ring(scene, rng, rng.integer(2, 4), width, radius, false);
+  const int bars = rng.integer(1, 3);
+  for (int b = 0; b < bars; ++b) {
+    const double a = rng.uniform(0, 2 * M_PI), d = radius + rng.uniform(0.02, 0.4);
+    const double len = rng.uniform(0.5, 2.5), thick = rng.uniform(0.005, 0.06);
+    const double cx = d * std::cos(a), cy = d * std::sin(a), ux = -std::sin(a), uy = std::cos(a);
+    const double nx = std::cos(a), ny = std::sin(a);
+    scene.obstacles.push_back(
+        Obstacle{to_ring({{cx - ux * len / 2, cy - uy * len / 2},
+                          {cx + ux * len / 2, cy + uy * len / 2},
+                          {cx + ux * len / 2 + nx * thick, cy + uy * len / 2 + ny * thick},
+                          {cx - ux * len / 2 + nx * thick, cy - uy * len / 2 + ny * thick}})});
+  }
+  scene.name += " bars";
+  return scene;
+}
+
 Scene thin_scene(Stream& rng, Scene scene) {
   const int kind = rng.integer(0, 2);
-  if (kind == 0) {
-    const double plate = rng.uniform(2, 4), h = rng.uniform(0.6, 1.2), w = rng.uniform(0.08, 0.4);
-    const double t = rng.uniform(0.02, 0.3), half = rng.uniform(0.55, 0.98) * h;
-    // The whole keyhole turned by a random angle, so that its edges are not axis-parallel.
-    const double turn = rng.uniform(0, 2 * M_PI), c = std::cos(turn), sn = std::sin(turn);
-    auto turned = [&](Shape shape) {
-      for (auto& [x, y] : shape) std::tie(x, y) = std::make_pair(c * x - sn * y, sn * x + c * y);
-      return shape;
-    };
-    scene.object.outer = to_ring(turned({{-plate, -plate}, {plate, -plate}, {plate, plate}, {w / 2, plate}, {w / 2, h},
-                                         {h, h}, {h, -h}, {-h, -h}, {-h, h}, {-w / 2, h}, {-w / 2, plate}, {-plate, plate}}));
-    const double dx = rng.uniform(-0.5, 0.5) * (h - half), dy = rng.uniform(-0.5, 0.5) * (h - t / 2);
-    scene.obstacles.push_back(Obstacle{to_ring(turned(rectangle(dx - half, dy - t / 2, dx + half, dy + t / 2)))});
-    scene.reference = Point2{0, 0};
-    add_far_robots(scene, rng, plate * std::sqrt(2.0) + h);
-    scene.name += " keyhole";
-  } else if (kind == 1) {
-    const double plate = rng.uniform(2, 6);
-    const int k = rng.integer(3, 6), m = rng.integer(3, 6);
-    const double hole = rng.uniform(0.8, 1.5), inradius = hole * std::cos(M_PI / k);
-    double peg = rng.uniform(0.5, 1.05) * inradius;
-    const double hole_phase = rng.uniform(0, 2 * M_PI), peg_phase = rng.uniform(0, 2 * M_PI);
-    scene.object.outer = to_ring(rectangle(-plate, -plate, plate, plate));
-    scene.object.holes.push_back(geom::oriented(to_ring(regular_polygon(k, hole, hole_phase)), false));
-    // The peg must lie in the hole at the pose: shrink it until it does (checked exactly).
-    const std::vector<Ring> plate_triangles = detail::triangulate(scene.object);
-    for (int attempt = 0;; ++attempt) {
-      const Ring ring = to_ring(regular_polygon(m, peg, peg_phase));
-      const std::vector<std::vector<Ring>> peg_triangles{detail::triangulate({ring, {}})};
-      Scene probe = scene;
-      probe.obstacles = {Obstacle{ring}};
-      probe.robots.clear();
-      if (detail::penetrations_at(probe, plate_triangles, peg_triangles, identity_rotation(), Point2{0, 0}).empty()) {
-        scene.obstacles.push_back(Obstacle{ring});
-        break;
-      }
-      if (attempt == 50) throw std::logic_error("generate_scene: could not fit the peg in the hole");
-      peg *= 0.95;
-    }
-    const double a = rng.uniform(0, 2 * M_PI), off = rng.uniform(0, 1.5);
-    scene.reference = Point2{exact4(off * std::cos(a)), exact4(off * std::sin(a))};
-    scene.threshold = exact4(rng.uniform(0.2, 2.5));
-    add_far_robots(scene, rng, plate * std::sqrt(2.0) + off);
-    scene.name += " peg";
-  } else {
-    Shape shape = convex_shape(rng);
-    const double scale = rng.uniform(0.8, 1.5);
-    for (auto& [x, y] : shape) {
-      x *= scale;
-      y *= scale;
-    }
-    scene.object.outer = to_ring(shape);
-    scene.reference = geom::area_centroid(scene.object);
-    const auto [width, radius] = width_and_radius(shape);
-    add_ring(scene, rng, rng.integer(2, 4), width, radius, false);
-    const int bars = rng.integer(1, 3);
-    for (int b = 0; b < bars; ++b) {
-      const double a = rng.uniform(0, 2 * M_PI), d = radius + rng.uniform(0.02, 0.4);
-      const double len = rng.uniform(0.5, 2.5), thick = rng.uniform(0.005, 0.06);
-      const double cx = d * std::cos(a), cy = d * std::sin(a), ux = -std::sin(a), uy = std::cos(a);
-      const double nx = std::cos(a), ny = std::sin(a);
-      scene.obstacles.push_back(Obstacle{to_ring({{cx - ux * len / 2, cy - uy * len / 2},
-                                                  {cx + ux * len / 2, cy + uy * len / 2},
-                                                  {cx + ux * len / 2 + nx * thick, cy + uy * len / 2 + ny * thick},
-                                                  {cx - ux * len / 2 + nx * thick, cy - uy * len / 2 + ny * thick}})});
-    }
-    scene.name += " bars";
-  }
+  scene = kind == 0   ? keyhole_scene(rng, std::move(scene))
+          : kind == 1 ? peg_scene(rng, std::move(scene))
+                      : bars_scene(rng, std::move(scene));
   scene.reference_given = true;
   return scene;
 }
@@ -265,8 +303,10 @@ Scene vetted(Scene scene) {
   const std::vector<Ring> body_triangles = detail::triangulate(body);
   for (int attempt = 0; attempt < 50; ++attempt) {
     std::vector<std::vector<Ring>> obstacle_triangles;
-    for (const Obstacle& o : scene.obstacles) obstacle_triangles.push_back(detail::triangulate({o.vertices, {}}));
-    const auto hits = detail::penetrations_at(scene, body_triangles, obstacle_triangles, identity_rotation(), scene.reference);
+    for (const Obstacle& o : scene.obstacles)
+      obstacle_triangles.push_back(detail::triangulate({o.vertices, {}}));
+    const auto hits = detail::penetrations_at(scene, body_triangles, obstacle_triangles,
+                                              identity_rotation(), scene.reference);
     if (hits.empty()) return scene;
     for (const Penetration& p : hits) {
       const std::size_t i = std::stoul(p.element.substr(p.element.find('[') + 1));
@@ -281,7 +321,8 @@ Scene vetted(Scene scene) {
         }
       } else {
         for (Point2& v : scene.obstacles[i].vertices) {
-          v = Point2{scene.reference.x + grow * (v.x - scene.reference.x), scene.reference.y + grow * (v.y - scene.reference.y)};
+          v = Point2{scene.reference.x + grow * (v.x - scene.reference.x),
+                     scene.reference.y + grow * (v.y - scene.reference.y)};
         }
       }
     }
@@ -292,7 +333,8 @@ Scene vetted(Scene scene) {
 }  // namespace
 
 const std::vector<std::string>& generator_families() {
-  static const std::vector<std::string> families{"ring", "star", "nonconvex", "holed", "mixed", "obstacles", "thin"};
+  static const std::vector<std::string> families{"ring",  "star",      "nonconvex", "holed",
+                                                 "mixed", "obstacles", "thin"};
   return families;
 }
 
@@ -304,7 +346,9 @@ Scene generate_scene(const std::string& family, std::uint64_t seed, std::uint64_
   Scene scene;
   scene.name = family + " seed " + std::to_string(seed) + " #" + std::to_string(index);
   if (family == "thin") return vetted(thin_scene(rng, std::move(scene)));
-  Shape shape = family == "star" ? star_shape(rng) : family == "nonconvex" ? nonconvex_shape(rng) : convex_shape(rng);
+  Shape shape = family == "star"        ? star_shape(rng)
+                : family == "nonconvex" ? nonconvex_shape(rng)
+                                        : convex_shape(rng);
   // A holed object needs room for its hole about the origin: redraw thin convex shapes.
   while (family == "holed" && inradius(shape) < 0.4) shape = convex_shape(rng);
   const double scale = rng.uniform(0.8, 1.5);
@@ -317,7 +361,8 @@ Scene generate_scene(const std::string& family, std::uint64_t seed, std::uint64_
     const double h = rng.uniform(0.5, 0.85) * inradius(shape);  // shape already scaled
     const int k = rng.integer(3, 6);
     Shape hole;
-    for (int i = 0; i < k; ++i) hole.emplace_back(h * std::cos(2 * M_PI * i / k), h * std::sin(2 * M_PI * i / k));
+    for (int i = 0; i < k; ++i)
+      hole.emplace_back(h * std::cos(2 * M_PI * i / k), h * std::sin(2 * M_PI * i / k));
     scene.object.holes.push_back(geom::oriented(to_ring(hole), false));
   }
   scene.reference = geom::area_centroid(scene.object);
@@ -353,15 +398,20 @@ Scene hexagon_ring_scene(int robots, double gap_ratio) {
     return r;
   };
   Scene s;
-  for (int k = 0; k < 6; ++k) s.object.outer.push_back(Point2{exact6(std::cos(M_PI / 3 * k)), exact6(std::sin(M_PI / 3 * k))});
+  for (int k = 0; k < 6; ++k)
+    s.object.outer.push_back(
+        Point2{exact6(std::cos(M_PI / 3 * k)), exact6(std::sin(M_PI / 3 * k))});
   s.reference = Point2{0, 0};
   s.reference_given = true;
-  const double ring = std::max((gap_ratio * std::sqrt(3.0) + 1.0) / (2 * std::sin(M_PI / robots)), 1.51);
+  const double ring =
+      std::max((gap_ratio * std::sqrt(3.0) + 1.0) / (2 * std::sin(M_PI / robots)), 1.51);
   for (int k = 0; k < robots; ++k) {
     const double a = 2 * M_PI * k / robots + 0.05;
-    s.robots.push_back(Robot{Point2{exact6(ring * std::cos(a)), exact6(ring * std::sin(a))}, Rational(1, 2)});
+    s.robots.push_back(
+        Robot{Point2{exact6(ring * std::cos(a)), exact6(ring * std::sin(a))}, Rational(1, 2)});
   }
-  s.name = "hexagon in " + std::to_string(robots) + " robots, gap/width " + std::to_string(gap_ratio);
+  s.name =
+      "hexagon in " + std::to_string(robots) + " robots, gap/width " + std::to_string(gap_ratio);
   return s;
 }
 
@@ -371,8 +421,14 @@ namespace {
 std::string exact_text(const Rational& v) {
   mpz_class den = v.get_den();
   int twos = 0, fives = 0;
-  while (mpz_divisible_ui_p(den.get_mpz_t(), 2)) { den /= 2; ++twos; }
-  while (mpz_divisible_ui_p(den.get_mpz_t(), 5)) { den /= 5; ++fives; }
+  while (mpz_divisible_ui_p(den.get_mpz_t(), 2)) {
+    den /= 2;
+    ++twos;
+  }
+  while (mpz_divisible_ui_p(den.get_mpz_t(), 5)) {
+    den /= 5;
+    ++fives;
+  }
   if (den != 1) {
     std::string quoted = "\"";  // appended, not concatenated: GCC 12 warns falsely on the latter
     quoted += v.get_str();
@@ -427,7 +483,8 @@ std::string scene_to_yaml(const Scene& scene) {
     }
     out << "\"\n";
   }
-  if (!scene.expected_verdict.empty()) out << "expected_verdict: " << scene.expected_verdict << "\n";
+  if (!scene.expected_verdict.empty())
+    out << "expected_verdict: " << scene.expected_verdict << "\n";
   out << "object:\n  vertices: " << ring_text(scene.object.outer) << "\n";
   if (!scene.object.holes.empty()) {
     out << "  holes:\n";
@@ -435,10 +492,12 @@ std::string scene_to_yaml(const Scene& scene) {
   }
   out << "  reference: " << point_text(scene.reference) << "\n";
   out << "robots:" << (scene.robots.empty() ? " []" : "") << "\n";
-  for (const Robot& r : scene.robots) out << "  - {center: " << point_text(r.center) << ", radius: " << exact_text(r.radius) << "}\n";
+  for (const Robot& r : scene.robots)
+    out << "  - {center: " << point_text(r.center) << ", radius: " << exact_text(r.radius) << "}\n";
   if (!scene.obstacles.empty()) {
     out << "obstacles:\n";
-    for (const Obstacle& o : scene.obstacles) out << "  - vertices: " << ring_text(o.vertices) << "\n";
+    for (const Obstacle& o : scene.obstacles)
+      out << "  - vertices: " << ring_text(o.vertices) << "\n";
   }
   if (scene.threshold) out << "threshold: " << exact_text(*scene.threshold) << "\n";
   return out.str();

@@ -7,7 +7,8 @@
 
 namespace cagecheck::detail {
 
-std::vector<Penetration> penetrations_at(const Scene& scene, const std::vector<Ring>& body_triangles,
+std::vector<Penetration> penetrations_at(const Scene& scene,
+                                         const std::vector<Ring>& body_triangles,
                                          const std::vector<std::vector<Ring>>& obstacle_triangles,
                                          const ExactRotation& rotation, const Point2& position) {
   const std::vector<Ring> object = placed(body_triangles, rotation, position);

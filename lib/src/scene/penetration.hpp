@@ -13,7 +13,8 @@ namespace cagecheck::detail {
 /// Robots and obstacles whose interiors the object overlaps with its reference point at
 /// `position` and orientation `rotation`. `body_triangles` tile the object in its body frame
 /// (reference point at the origin); `obstacle_triangles[j]` tile obstacle j.
-std::vector<Penetration> penetrations_at(const Scene& scene, const std::vector<Ring>& body_triangles,
+std::vector<Penetration> penetrations_at(const Scene& scene,
+                                         const std::vector<Ring>& body_triangles,
                                          const std::vector<std::vector<Ring>>& obstacle_triangles,
                                          const ExactRotation& rotation, const Point2& position);
 

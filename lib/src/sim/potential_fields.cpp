@@ -31,7 +31,8 @@ Vec2 spin_force(Vec2 approach, Vec2 from_centre, double beta_spin) {
   return (beta_spin / n) * t;
 }
 
-StandoffCurve::StandoffCurve(const std::vector<Vec2>& outer, double offset) : outer_(outer), offset_(offset) {
+StandoffCurve::StandoffCurve(const std::vector<Vec2>& outer, double offset)
+    : outer_(outer), offset_(offset) {
   for (const Vec2& v : outer_) reach_ = std::max(reach_, norm(v));
   reach_ += offset_ + 1;
   constexpr int kSamples = 1440;
@@ -45,7 +46,8 @@ StandoffCurve::StandoffCurve(const std::vector<Vec2>& outer, double offset) : ou
 
 double StandoffCurve::signed_distance(Vec2 p) const {
   double d = HUGE_VAL;
-  for (std::size_t i = 0; i < outer_.size(); ++i) d = std::min(d, detail::distance_to_segment(p, outer_[i], outer_[(i + 1) % outer_.size()]));
+  for (std::size_t i = 0; i < outer_.size(); ++i)
+    d = std::min(d, detail::distance_to_segment(p, outer_[i], outer_[(i + 1) % outer_.size()]));
   return detail::inside_ring(p, outer_) ? -d : d;
 }
 

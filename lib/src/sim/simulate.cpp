@@ -18,18 +18,25 @@
 namespace cagecheck {
 namespace {
 
-constexpr double kGrid = 1e6;          // positions are multiples of 1 / kGrid
+constexpr double kGrid = 1e6;            // positions are multiples of 1 / kGrid
 constexpr double kContactMargin = 1e-5;  // clearance kept between robots and the object
 constexpr double kFormationGain = 2.0;   // transport: how fast robots return to their offsets
 
-double on_grid(double v) { return std::round(v * kGrid) / kGrid; }
-Vec2 on_grid(Vec2 v) { return {on_grid(v.x), on_grid(v.y)}; }
+double on_grid(double v) {
+  return std::round(v * kGrid) / kGrid;
+}
+Vec2 on_grid(Vec2 v) {
+  return {on_grid(v.x), on_grid(v.y)};
+}
 Rational exact(double v) {
-  Rational q(mpz_class(static_cast<long>(std::llround(v * kGrid))), mpz_class(static_cast<long>(kGrid)));
+  Rational q(mpz_class(static_cast<long>(std::llround(v * kGrid))),
+             mpz_class(static_cast<long>(kGrid)));
   q.canonicalize();
   return q;
 }
-Vec2 to_vec(const Point2& p) { return {to_double(p.x), to_double(p.y)}; }
+Vec2 to_vec(const Point2& p) {
+  return {to_double(p.x), to_double(p.y)};
+}
 
 // Nearest point of the object's outer boundary to p, and whether p is inside the object.
 struct Nearest {
@@ -67,10 +74,13 @@ class Simulation {
     const ControllerParams& c = options.controller;
     if (c.k < 1) throw std::invalid_argument("the exponent k must be at least 1");
     if (!(options.dt > 0) || options.steps < 0 || options.test_every < 1)
-      throw std::invalid_argument("dt must be positive, steps non-negative and test_every at least 1");
+      throw std::invalid_argument(
+          "dt must be positive, steps non-negative and test_every at least 1");
     if (!(c.gain > 0)) throw std::invalid_argument("the fields' gain must be positive");
-    if (!(c.max_speed > 0) || c.beta_spin < 0 || c.standoff < 0 || c.sensor_range < 0 || c.transport_speed < 0)
-      throw std::invalid_argument("speeds, beta_spin, standoff and sensor range must be non-negative (max speed positive)");
+    if (!(c.max_speed > 0) || c.beta_spin < 0 || c.standoff < 0 || c.sensor_range < 0 ||
+        c.transport_speed < 0)
+      throw std::invalid_argument(
+          "speeds, beta_spin, standoff and sensor range must be non-negative (max speed positive)");
     // The curve of desired points needs rays from the centre that leave the object once: the
     // reference point must lie in the object's kernel (the paper's star-shaped assumption).
     const Ring& outer = start.object.outer;
@@ -78,7 +88,9 @@ class Simulation {
     for (std::size_t i = 0; i < outer.size(); ++i) {
       const int side = geom::orientation(outer[i], outer[(i + 1) % outer.size()], start.reference);
       if ((ccw ? side : -side) < 0)
-        throw std::invalid_argument("the object is not star-shaped about its reference point (the controllers' curve p_d needs it)");
+        throw std::invalid_argument(
+            "the object is not star-shaped about its reference point (the controllers' curve p_d "
+            "needs it)");
     }
     centre0_ = to_vec(start.reference);
     for (const Point2& p : outer) body_.push_back(to_vec(p) - centre0_);
@@ -90,12 +102,14 @@ class Simulation {
         radii_.push_back(r.radius);
       }
     }
-    if (positions_.empty()) throw std::invalid_argument("the scene has no robots to simulate (give robots or --scatter)");
+    if (positions_.empty())
+      throw std::invalid_argument("the scene has no robots to simulate (give robots or --scatter)");
     spinning_.assign(positions_.size(), false);
     const double n = static_cast<double>(positions_.size());
     for (const Rational& r : radii_) {
       const double radius = to_double(r);
-      if (!curves_.count(radius)) curves_.emplace(radius, StandoffCurve(body_, radius + c.standoff));
+      if (!curves_.count(radius))
+        curves_.emplace(radius, StandoffCurve(body_, radius + c.standoff));
     }
     // P_d = S(p_d) / n (section 2.2); with mixed radii, the mean of the robots' curves.
     for (const Rational& r : radii_) separation_ += curves_.at(to_double(r)).length() / n / n;
@@ -125,15 +139,19 @@ class Simulation {
   void scatter(const Scatter& s) {
     // Uniformly in a box left of the object (Fig. 10: "starting from random positions on the
     // left side of the field"), robots not overlapping each other; deterministic for the seed.
-    if (s.count < 1 || !(s.radius > 0)) throw std::invalid_argument("scatter needs a positive count and radius");
+    if (s.count < 1 || !(s.radius > 0))
+      throw std::invalid_argument("scatter needs a positive count and radius");
     double rho = 0;
     for (const Vec2& v : body_) rho = std::max(rho, norm(v));
-    const double side = std::max(4 * rho, 2 * s.radius * std::sqrt(static_cast<double>(s.count)) * 3);
+    const double side =
+        std::max(4 * rho, 2 * s.radius * std::sqrt(static_cast<double>(s.count)) * 3);
     const double right = centre0_.x - 2 * rho - 2 * s.radius;
     std::uint64_t state = s.seed;
     for (int placed = 0, tries = 0; placed < s.count; ++tries) {
-      if (tries > 100000) throw std::invalid_argument("cannot scatter that many robots without overlaps");
-      const Vec2 p = on_grid(Vec2{uniform(state, right - side, right), uniform(state, centre0_.y - side / 2, centre0_.y + side / 2)});
+      if (tries > 100000)
+        throw std::invalid_argument("cannot scatter that many robots without overlaps");
+      const Vec2 p = on_grid(Vec2{uniform(state, right - side, right),
+                                  uniform(state, centre0_.y - side / 2, centre0_.y + side / 2)});
       bool free = true;
       for (const Vec2& q : positions_) free = free && norm(p - q) > 2 * s.radius + kContactMargin;
       if (!free) continue;
@@ -193,7 +211,8 @@ class Simulation {
       }
     }
     const std::vector<Vec2> before = positions_;
-    for (std::size_t i = 0; i < positions_.size(); ++i) positions_[i] = positions_[i] + options_.dt * u[i];
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+      positions_[i] = positions_[i] + options_.dt * u[i];
     resolve_contacts(before);
   }
 
@@ -267,9 +286,58 @@ class Simulation {
     s.reference = Point2{start_.reference.x + dx, start_.reference.y + dy};
     s.reference_given = true;
     s.robots.clear();
-    for (std::size_t i = 0; i < positions_.size(); ++i) s.robots.push_back(Robot{Point2{exact(positions_[i].x), exact(positions_[i].y)}, radii_[i]});
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+      s.robots.push_back(Robot{Point2{exact(positions_[i].x), exact(positions_[i].y)}, radii_[i]});
     s.expected_verdict.clear();
     return s;
+  }
+
+  // The fastest robot's speed as moved since the previous test (not per step: a robot pressed into
+  // a corner or between neighbours jitters in place); infinite at the first test.
+  double speed_since_last_test(int step) {
+    double fastest = HUGE_VAL;
+    if (!last_tested_.empty() && step > last_test_step_) {
+      fastest = 0;
+      for (std::size_t i = 0; i < positions_.size(); ++i)
+        fastest = std::max(fastest, norm(positions_[i] - last_tested_[i]) /
+                                        ((step - last_test_step_) * options_.dt));
+    }
+    last_tested_ = positions_;
+    last_test_step_ = step;
+    return fastest;
+  }
+
+  // The phase the closure test's answer leads to (docs/simulation.md).
+  void advance_phase(bool closed, double fastest) {
+    switch (phase_) {
+      case SimPhase::Approach:
+        // The paper's step (a) runs to its end before the test is used (Fig. 3): the test
+        // assumes a closed chain of robots around the object, which scattered robots are not.
+        if (fastest < options_.settle_speed) phase_ = closed ? SimPhase::Closed : SimPhase::Search;
+        break;
+      case SimPhase::Search:
+        if (closed) phase_ = SimPhase::Closed;
+        break;
+      case SimPhase::Closed:
+        if (!closed) {
+          phase_ = SimPhase::Search;
+        } else if (options_.goal) {
+          phase_ = SimPhase::Transport;
+          formation_centre_ = centre();
+          offsets_.clear();
+          for (const Vec2& p : positions_) offsets_.push_back(p - formation_centre_);
+        }
+        break;
+      case SimPhase::Transport:
+        if (!closed) {
+          phase_ = SimPhase::Search;
+        } else if (norm(*options_.goal - centre()) <= options_.goal_tolerance) {
+          phase_ = SimPhase::Arrived;
+        }
+        break;
+      case SimPhase::Arrived:
+        break;
+    }
   }
 
   // The controller's closure test on the current state, the phase it leads to, and the frame.
@@ -298,44 +366,7 @@ class Simulation {
         open_here[self.robot] = !(self.clear_of_object && self.pair.closed && before.pair.closed);
       }
     }
-    // Speed as moved since the previous test (not per step: a robot pressed into a corner or
-    // between neighbours jitters in place).
-    double fastest = HUGE_VAL;
-    if (!last_tested_.empty() && step > last_test_step_) {
-      fastest = 0;
-      for (std::size_t i = 0; i < positions_.size(); ++i)
-        fastest = std::max(fastest, norm(positions_[i] - last_tested_[i]) / ((step - last_test_step_) * options_.dt));
-    }
-    last_tested_ = positions_;
-    last_test_step_ = step;
-    switch (phase_) {
-      case SimPhase::Approach:
-        // The paper's step (a) runs to its end before the test is used (Fig. 3): the test
-        // assumes a closed chain of robots around the object, which scattered robots are not.
-        if (fastest < options_.settle_speed) phase_ = closed ? SimPhase::Closed : SimPhase::Search;
-        break;
-      case SimPhase::Search:
-        if (closed) phase_ = SimPhase::Closed;
-        break;
-      case SimPhase::Closed:
-        if (!closed) {
-          phase_ = SimPhase::Search;
-        } else if (options_.goal) {
-          phase_ = SimPhase::Transport;
-          formation_centre_ = centre();
-          offsets_.clear();
-          for (const Vec2& p : positions_) offsets_.push_back(p - formation_centre_);
-        }
-        break;
-      case SimPhase::Transport:
-        if (!closed) {
-          phase_ = SimPhase::Search;
-        } else if (norm(*options_.goal - centre()) <= options_.goal_tolerance) {
-          phase_ = SimPhase::Arrived;
-        }
-        break;
-      case SimPhase::Arrived: break;
-    }
+    advance_phase(closed, speed_since_last_test(step));
     if (phase_ == SimPhase::Search) {
       spinning_ = open_here;
     } else {
@@ -345,8 +376,10 @@ class Simulation {
     frame.spinning = spinning_;
     // Named for pictures and messages: which run, which moment.
     char when[96];
-    std::snprintf(when, sizeof when, "step %d (t = %.2f), %s", step, frame.time, phase_name(phase_));
-    frame.scene.name = (start_.name.empty() ? std::string("simulation") : start_.name) + ", " + when;
+    std::snprintf(when, sizeof when, "step %d (t = %.2f), %s", step, frame.time,
+                  phase_name(phase_));
+    frame.scene.name =
+        (start_.name.empty() ? std::string("simulation") : start_.name) + ", " + when;
     return frame;
   }
 
@@ -363,7 +396,7 @@ class Simulation {
   double separation_ = 0;
   double sensor_range_ = 0;
   Vec2 displacement_;
-  Vec2 formation_centre_;     // transport: the formation's virtual centre
+  Vec2 formation_centre_;      // transport: the formation's virtual centre
   std::vector<Vec2> offsets_;  // transport: each robot's place relative to it
   SimPhase phase_ = SimPhase::Approach;
 };
@@ -372,25 +405,34 @@ class Simulation {
 
 const char* phase_name(SimPhase phase) {
   switch (phase) {
-    case SimPhase::Approach: return "approach";
-    case SimPhase::Search: return "search";
-    case SimPhase::Closed: return "closed";
-    case SimPhase::Transport: return "transport";
-    case SimPhase::Arrived: return "arrived";
+    case SimPhase::Approach:
+      return "approach";
+    case SimPhase::Search:
+      return "search";
+    case SimPhase::Closed:
+      return "closed";
+    case SimPhase::Transport:
+      return "transport";
+    case SimPhase::Arrived:
+      return "arrived";
   }
   return "approach";
 }
 
 std::optional<SimPhase> phase_from_name(std::string_view name) {
-  for (SimPhase p : {SimPhase::Approach, SimPhase::Search, SimPhase::Closed, SimPhase::Transport, SimPhase::Arrived}) {
+  for (SimPhase p : {SimPhase::Approach, SimPhase::Search, SimPhase::Closed, SimPhase::Transport,
+                     SimPhase::Arrived}) {
     if (name == phase_name(p)) return p;
   }
   return std::nullopt;
 }
 
-const char* closure_test_name(ClosureTest test) { return test == ClosureTest::Exact ? "exact" : "decentral"; }
+const char* closure_test_name(ClosureTest test) {
+  return test == ClosureTest::Exact ? "exact" : "decentral";
+}
 
-Trajectory simulate(const Scene& start, const SimOptions& options, const std::function<void(int)>& progress) {
+Trajectory simulate(const Scene& start, const SimOptions& options,
+                    const std::function<void(int)>& progress) {
   return Simulation(start, options).run(progress);
 }
 

@@ -21,7 +21,9 @@ bool controller_closed(SimPhase phase) {
 
 }  // namespace
 
-bool proves_closure(Verdict verdict) { return verdict == Verdict::Caged || verdict == Verdict::Immobilized; }
+bool proves_closure(Verdict verdict) {
+  return verdict == Verdict::Caged || verdict == Verdict::Immobilized;
+}
 
 FrameVerdict frame_verdict(const SimFrame& frame, const VerifyReport& report) {
   FrameVerdict v{report.verdict, report.seconds, report.arcs, report.reason, ""};
@@ -30,11 +32,13 @@ FrameVerdict frame_verdict(const SimFrame& frame, const VerifyReport& report) {
     const Point2& start = frame.scene.reference;
     double farthest = 0, turn = 0;
     for (const WitnessPose& p : report.witness->poses) {
-      farthest = std::max(farthest, std::hypot(to_double(p.position.x - start.x), to_double(p.position.y - start.y)));
+      farthest = std::max(farthest, std::hypot(to_double(p.position.x - start.x),
+                                               to_double(p.position.y - start.y)));
       turn = std::max(turn, std::abs(p.theta));
     }
     v.escape = std::to_string(report.witness->poses.size() - 1) + " legs, turning up to " +
-               fixed(turn * 180 / M_PI, 1) + " deg, out to " + fixed(farthest, 3) + " from the start";
+               fixed(turn * 180 / M_PI, 1) + " deg, out to " + fixed(farthest, 3) +
+               " from the start";
   }
   return v;
 }
@@ -42,7 +46,9 @@ FrameVerdict frame_verdict(const SimFrame& frame, const VerifyReport& report) {
 std::optional<std::size_t> first_said_closed(const Trajectory& t) {
   for (std::size_t k = 0; k < t.frames.size(); ++k) {
     const std::string& says = t.frames[k].test_says;
-    if (says == "closed" || says == verdict_name(Verdict::Caged) || says == verdict_name(Verdict::Immobilized)) return k;
+    if (says == "closed" || says == verdict_name(Verdict::Caged) ||
+        says == verdict_name(Verdict::Immobilized))
+      return k;
   }
   return std::nullopt;
 }
@@ -55,7 +61,8 @@ std::optional<std::size_t> first_acted_closed(const Trajectory& t) {
   return std::nullopt;
 }
 
-TrajectoryCheck check_trajectory(const Trajectory& trajectory, const std::vector<FrameVerdict>& verdicts) {
+TrajectoryCheck check_trajectory(const Trajectory& trajectory,
+                                 const std::vector<FrameVerdict>& verdicts) {
   if (verdicts.size() != trajectory.frames.size()) {
     throw std::invalid_argument("check_trajectory: one verdict per frame");
   }
@@ -66,7 +73,8 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, const std::vector
     const Verdict v = verdicts[k].verdict;
     const bool proven = proves_closure(v);
     if (proven && !c.first_caged) c.first_caged = k;
-    if (!proven && c.first_caged) (v == Verdict::Escapes || v == Verdict::Invalid ? c.lost : c.unproven).push_back(k);
+    if (!proven && c.first_caged)
+      (v == Verdict::Escapes || v == Verdict::Invalid ? c.lost : c.unproven).push_back(k);
     if (!proven && controller_closed(trajectory.frames[k].phase)) c.claimed_not_proven.push_back(k);
   }
   return c;

@@ -3,7 +3,8 @@
 namespace cagecheck::detail {
 namespace {
 
-std::vector<BoundarySegment> union_of_pieces(const std::vector<ConvexPiece>& pieces, const Deadline& deadline) {
+std::vector<BoundarySegment> union_of_pieces(const std::vector<ConvexPiece>& pieces,
+                                             const Deadline& deadline) {
   std::vector<BoundarySegment> segments;
   for (const ConvexPiece& p : pieces) append_piece_boundary(p, segments);
   if (pieces.size() == 1) return segments;  // one convex piece is its own boundary

@@ -1,5 +1,6 @@
-// C-obstacles of robots and obstacles at one exact orientation (docs/theory.md, "Configuration space and slices"):
-// robot i: c_i + (-R A) + D(r_i), obstacle j: O_j + (-R A), with A in its body frame.
+// C-obstacles of robots and obstacles at one exact orientation (docs/theory.md, "Configuration
+// space and slices"): robot i: c_i + (-R A) + D(r_i), obstacle j: O_j + (-R A), with A in its body
+// frame.
 #pragma once
 
 #include "geometry/convex_pieces.hpp"

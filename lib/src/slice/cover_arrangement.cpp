@@ -54,7 +54,9 @@ using VertexH = Arrangement::Vertex_const_handle;
 
 class UnionFind {
  public:
-  explicit UnionFind(std::size_t n = 0) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  explicit UnionFind(std::size_t n = 0) : parent_(n) {
+    std::iota(parent_.begin(), parent_.end(), 0);
+  }
   std::size_t find(std::size_t x) const {
     while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
     return x;
@@ -113,11 +115,17 @@ struct CoverArrangement::Impl {
   std::size_t vertex_node(VertexH v) const {
     return face_handle.size() + edge_handle.size() + static_cast<std::size_t>(v->data());
   }
-  std::size_t node_count() const { return face_handle.size() + edge_handle.size() + vertex_handle.size(); }
+  std::size_t node_count() const {
+    return face_handle.size() + edge_handle.size() + vertex_handle.size();
+  }
 
   // Faces on the left and right of the edge directed lexicographically.
-  static FaceH lex_left(HalfedgeH h) { return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->face() : h->twin()->face(); }
-  static FaceH lex_right(HalfedgeH h) { return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->twin()->face() : h->face(); }
+  static FaceH lex_left(HalfedgeH h) {
+    return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->face() : h->twin()->face();
+  }
+  static FaceH lex_right(HalfedgeH h) {
+    return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->twin()->face() : h->face();
+  }
 
   void index_cells() {
     int i = 0;
@@ -182,9 +190,9 @@ struct CoverArrangement::Impl {
   }
 
   // An edge is free iff no region contains it in its interior: the regions covering its left
-  // face are exactly those bounded by it on the left (docs/theory.md, "Configuration space and slices", touching is free).
-  // A free face's boundary is free and a free edge's endpoints are free, so the free cells of
-  // positive dimension are joined along these incidences.
+  // face are exactly those bounded by it on the left (docs/theory.md, "Configuration space and
+  // slices", touching is free). A free face's boundary is free and a free edge's endpoints are
+  // free, so the free cells of positive dimension are joined along these incidences.
   void label_and_connect(int l) {
     Layer& layer = layers[l];
     layer.edge_free.assign(edge_handle.size(), 0);
@@ -212,7 +220,8 @@ struct CoverArrangement::Impl {
     layer.component_of_root.assign(node_count(), -1);
     auto note = [&](std::size_t node) {
       const std::size_t r = layer.cells.find(node);
-      if (layer.component_of_root[r] < 0) layer.component_of_root[r] = static_cast<long>(layer.component_count++);
+      if (layer.component_of_root[r] < 0)
+        layer.component_of_root[r] = static_cast<long>(layer.component_count++);
     };
     // Number the unbounded component first so that its id is stable (0).
     note(face_node(arrangement.unbounded_face()));
@@ -246,13 +255,15 @@ struct CoverArrangement::Impl {
   }
 };
 
-CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0, const Deadline& deadline)
+CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0,
+                                   const Deadline& deadline)
     : impl_(std::make_unique<Impl>()) {
   build(layer0, {}, 1, deadline);
 }
 
 CoverArrangement::CoverArrangement(const std::vector<BoundarySegment>& layer0,
-                                   const std::vector<BoundarySegment>& layer1, const Deadline& deadline)
+                                   const std::vector<BoundarySegment>& layer1,
+                                   const Deadline& deadline)
     : impl_(std::make_unique<Impl>()) {
   build(layer0, layer1, 2, deadline);
 }
@@ -340,7 +351,8 @@ class StoppableSweep : public CGAL::Ss2::Surface_sweep_2<StoppableVisitor> {
 }  // namespace
 
 void CoverArrangement::build(const std::vector<BoundarySegment>& layer0,
-                             const std::vector<BoundarySegment>& layer1, int layers, const Deadline& deadline) {
+                             const std::vector<BoundarySegment>& layer1, int layers,
+                             const Deadline& deadline) {
   impl_->layer_count = layers;
   std::vector<Traits::X_monotone_curve_2> curves;
   curves.reserve(layer0.size() + layer1.size());
@@ -364,8 +376,10 @@ void CoverArrangement::build(const std::vector<BoundarySegment>& layer0,
     sweep.run(curves.begin(), curves.end());
   }
   impl_->deadline = &deadline;
-  impl_->pending_cells = 2.0 * static_cast<double>(curves.size()) + static_cast<double>(
-      impl_->arrangement.number_of_vertices() + impl_->arrangement.number_of_edges() + impl_->arrangement.number_of_faces());
+  impl_->pending_cells = 2.0 * static_cast<double>(curves.size()) +
+                         static_cast<double>(impl_->arrangement.number_of_vertices() +
+                                             impl_->arrangement.number_of_edges() +
+                                             impl_->arrangement.number_of_faces());
   deadline.check(impl_->pending_cells);
   impl_->index_cells();
   for (int l = 0; l < impl_->layer_count; ++l) {
@@ -396,7 +410,9 @@ std::vector<BoundarySegment> CoverArrangement::union_boundary() const {
   return out;
 }
 
-std::size_t CoverArrangement::component_count() const { return impl_->layers[0].component_count; }
+std::size_t CoverArrangement::component_count() const {
+  return impl_->layers[0].component_count;
+}
 std::size_t CoverArrangement::component_count_layer1() const {
   return impl_->layer_count > 1 ? impl_->layers[1].component_count : 0;
 }
@@ -530,7 +546,8 @@ std::vector<ArrangementEdge> CoverArrangement::edges_of_layer0() const {
   out.reserve(impl_->edge_handle.size());
   for (std::size_t i = 0; i < impl_->edge_handle.size(); ++i) {
     const auto h = impl_->edge_handle[i];
-    out.push_back(ArrangementEdge{h->source()->point(), h->target()->point(), impl_->layers[0].edge_free[i] != 0});
+    out.push_back(ArrangementEdge{h->source()->point(), h->target()->point(),
+                                  impl_->layers[0].edge_free[i] != 0});
   }
   return out;
 }
@@ -562,8 +579,10 @@ std::vector<ArrangementFace> CoverArrangement::faces_of_layer0() const {
     drawn.covered = layer.face_count[f] > 0;
     drawn.unbounded = face->is_unbounded();
     if (!drawn.covered) drawn.component = m.component_of_node(0, f);
-    for (auto it = face->outer_ccbs_begin(); it != face->outer_ccbs_end(); ++it) drawn.cycles.push_back(cycle(*it));
-    for (auto it = face->inner_ccbs_begin(); it != face->inner_ccbs_end(); ++it) drawn.cycles.push_back(cycle(*it));
+    for (auto it = face->outer_ccbs_begin(); it != face->outer_ccbs_end(); ++it)
+      drawn.cycles.push_back(cycle(*it));
+    for (auto it = face->inner_ccbs_begin(); it != face->inner_ccbs_end(); ++it)
+      drawn.cycles.push_back(cycle(*it));
     out.push_back(std::move(drawn));
   }
   return out;
@@ -576,14 +595,23 @@ std::vector<FreeSlit> CoverArrangement::free_slits_of_layer0() const {
   for (std::size_t i = 0; i < m.edge_handle.size(); ++i) {
     if (!layer.edge_free[i]) continue;
     const auto h = m.edge_handle[i];
-    if (layer.face_count[m.face_node(h->face())] == 0 || layer.face_count[m.face_node(h->twin()->face())] == 0) continue;
-    out.push_back(FreeSlit{h->source()->point(), h->target()->point(), *m.component_of_node(0, m.edge_node(h))});
+    if (layer.face_count[m.face_node(h->face())] == 0 ||
+        layer.face_count[m.face_node(h->twin()->face())] == 0)
+      continue;
+    out.push_back(FreeSlit{h->source()->point(), h->target()->point(),
+                           *m.component_of_node(0, m.edge_node(h))});
   }
   return out;
 }
 
-std::size_t CoverArrangement::vertices() const { return impl_->arrangement.number_of_vertices(); }
-std::size_t CoverArrangement::edges() const { return impl_->arrangement.number_of_edges(); }
-std::size_t CoverArrangement::faces() const { return impl_->arrangement.number_of_faces(); }
+std::size_t CoverArrangement::vertices() const {
+  return impl_->arrangement.number_of_vertices();
+}
+std::size_t CoverArrangement::edges() const {
+  return impl_->arrangement.number_of_edges();
+}
+std::size_t CoverArrangement::faces() const {
+  return impl_->arrangement.number_of_faces();
+}
 
 }  // namespace cagecheck::detail

@@ -1,7 +1,7 @@
 // The arrangement of the boundaries of open regions, with each face's cover count and the free
-// cells and their connectivity (docs/theory.md, "Configuration space and slices"). Touching is free: an edge or vertex lying
-// on region boundaries but inside none is free even when every face around it is covered, and
-// connectivity follows it.
+// cells and their connectivity (docs/theory.md, "Configuration space and slices"). Touching is
+// free: an edge or vertex lying on region boundaries but inside none is free even when every face
+// around it is covered, and connectivity follows it.
 //
 // An arrangement has one or two layers: each segment belongs to one layer, and cover counts,
 // free cells and components are kept per layer. Two layers in one sweep give the overlay of two
@@ -81,7 +81,8 @@ class CoverArrangement {
   /// Throws std::logic_error if the labels are inconsistent (the input is not a set of region
   /// boundaries).
   /// The sweep and the labelling check `deadline` as they go (throwing TimeLimitReached).
-  explicit CoverArrangement(const std::vector<BoundarySegment>& layer0, const Deadline& deadline = {});
+  explicit CoverArrangement(const std::vector<BoundarySegment>& layer0,
+                            const Deadline& deadline = {});
   /// Two layers (either may be empty: a slice with nothing in it).
   CoverArrangement(const std::vector<BoundarySegment>& layer0,
                    const std::vector<BoundarySegment>& layer1, const Deadline& deadline = {});

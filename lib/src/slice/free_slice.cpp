@@ -1,9 +1,10 @@
-// One slice (docs/theory.md, "Configuration space and slices"): the free set of the reference point at a fixed exact
-// orientation, bounded from outside (inscribed disc polygons) and inside (circumscribed).
+// One slice (docs/theory.md, "Configuration space and slices"): the free set of the reference point
+// at a fixed exact orientation, bounded from outside (inscribed disc polygons) and inside
+// (circumscribed).
 #include <cagecheck/slice/free_slice.hpp>
 
-#include "slice/free_slice_outer.hpp"
 #include "scene/penetration.hpp"
+#include "slice/free_slice_outer.hpp"
 #include "slice/slice_builder.hpp"
 
 #include <chrono>
@@ -14,7 +15,9 @@ namespace {
 
 using namespace detail;
 
-Knowledge known(bool yes, bool no) { return yes ? Knowledge::Yes : (no ? Knowledge::No : Knowledge::Unknown); }
+Knowledge known(bool yes, bool no) {
+  return yes ? Knowledge::Yes : (no ? Knowledge::No : Knowledge::Unknown);
+}
 
 // The start's component in one bound. `start_free_exactly` lets an isolated free start (a vertex
 // with no free edge) count as the component {start}; it is false for the inner bound, whose
@@ -56,9 +59,8 @@ SliceBound compute_bound(const SliceBuilder& builder, const ExactRotation& rotat
   bound.disc_vertices = disc_vertices;
   // The inner bound's start is free only if the arrangement says so: an exactly touching start
   // is covered by a circumscribed polygon, and the inner set must stay inside the exact one.
-  bound.component = start_component(arrangement, start,
-                                    disc == DiscBound::Inscribed && start_free_exactly,
-                                    threshold_squared);
+  bound.component = start_component(
+      arrangement, start, disc == DiscBound::Inscribed && start_free_exactly, threshold_squared);
   bound.arrangement_vertices = arrangement.vertices();
   bound.arrangement_edges = arrangement.edges();
   bound.arrangement_faces = arrangement.faces();
@@ -69,8 +71,8 @@ SliceBound compute_bound(const SliceBuilder& builder, const ExactRotation& rotat
 
 // The refinement loop of compute_slice; `keep_outer`, when given, receives the last outer
 // arrangement.
-SliceReport slice_report(const Scene& scene, const ExactRotation& rotation, const SliceOptions& options,
-                         std::optional<CoverArrangement>* keep_outer) {
+SliceReport slice_report(const Scene& scene, const ExactRotation& rotation,
+                         const SliceOptions& options, std::optional<CoverArrangement>* keep_outer) {
   const auto started = std::chrono::steady_clock::now();
   SliceReport report;
   report.rotation = rotation;
@@ -80,8 +82,8 @@ SliceReport slice_report(const Scene& scene, const ExactRotation& rotation, cons
   report.threshold = scene.threshold;
 
   const SliceBuilder builder(scene);
-  report.penetrations = penetrations_at(scene, builder.body_triangles(), builder.obstacle_triangles(),
-                                        rotation, scene.reference);
+  report.penetrations = penetrations_at(scene, builder.body_triangles(),
+                                        builder.obstacle_triangles(), rotation, scene.reference);
   const KPoint start = to_kernel(scene.reference);
   std::optional<FT> threshold_squared;
   if (scene.threshold) threshold_squared = to_ft(*scene.threshold * *scene.threshold);
@@ -96,8 +98,8 @@ SliceReport slice_report(const Scene& scene, const ExactRotation& rotation, cons
     // inner component (inside the exact one) unbounded => exact unbounded; outer component
     // (containing the exact one) bounded => exact bounded. Same for reaching the threshold.
     report.bounded = known(out.start_free && out.bounded, in.start_free && !in.bounded);
-    report.reaches_threshold = known(in.start_free && in.reaches_threshold,
-                                     out.start_free && !out.reaches_threshold);
+    report.reaches_threshold =
+        known(in.start_free && in.reaches_threshold, out.start_free && !out.reaches_threshold);
     const bool decided =
         report.bounded != Knowledge::Unknown && report.reaches_threshold != Knowledge::Unknown;
     if (report.penetrating() || decided || m * 2 > options.max_disc_vertices) break;
@@ -132,7 +134,8 @@ SliceWithArrangement compute_slice_keeping_outer(const Scene& scene, const Exact
 
 SliceReport compute_slice_near(const Scene& scene, double radians, double tolerance,
                                const SliceOptions& options) {
-  const ExactRotation rotation = radians == 0.0 ? identity_rotation() : rotation_near(radians, tolerance);
+  const ExactRotation rotation =
+      radians == 0.0 ? identity_rotation() : rotation_near(radians, tolerance);
   SliceReport report = compute_slice(scene, rotation, options);
   report.requested_radians = radians;
   report.angle_error = angle_error_bound(rotation, radians);

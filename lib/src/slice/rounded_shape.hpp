@@ -3,13 +3,13 @@
 // Placing the exact shape (rotating and translating its rational vertices) gives every vertex
 // twice as a lazy expression, and the sweep compares equal endpoints by evaluating both exactly:
 // that was a third of a cage proof's profile. An arc's outer and inner sets only have to be a
-// superset and a subset of F(theta) (docs/theory.md, "Over every orientation"), so the shape may move by a small
-// amount `e` if its radius leaves room for it: a shape built for radius r - epsilon - margin and
-// moved by at most e < margin cos(pi / k) stays inside the one for r - epsilon (an inscribed
-// k-gon of radius s grown by d lies inside the one of radius s + d / cos(pi / k)), and one built
-// for r + epsilon + margin, moved by at most e < margin, still holds the one for r + epsilon (a
-// circumscribed polygon of radius s shrunk by d is the one of radius s - d). Both need the
-// moved segments to keep the exact shape's topology: every segment pair without a common
+// superset and a subset of F(theta) (docs/theory.md, "Over every orientation"), so the shape may
+// move by a small amount `e` if its radius leaves room for it: a shape built for radius r - epsilon
+// - margin and moved by at most e < margin cos(pi / k) stays inside the one for r - epsilon (an
+// inscribed k-gon of radius s grown by d lies inside the one of radius s + d / cos(pi / k)), and
+// one built for r + epsilon + margin, moved by at most e < margin, still holds the one for r +
+// epsilon (a circumscribed polygon of radius s shrunk by d is the one of radius s - d). Both need
+// the moved segments to keep the exact shape's topology: every segment pair without a common
 // endpoint, and every endpoint and segment not incident to it, stays farther apart than 2 e, so
 // moving each vertex straight to its new place never makes segments meet (the labels, and so
 // the cover counts, stay valid). The vertices land on doubles, which the arrangement's interval

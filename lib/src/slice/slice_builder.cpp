@@ -1,9 +1,9 @@
 #include "slice/slice_builder.hpp"
 
-#include "slice/cobstacle.hpp"
 #include "geometry/eroded_triangle.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "geometry/ring_geometry.hpp"
+#include "slice/cobstacle.hpp"
 
 #include <cmath>
 #include <map>
@@ -12,9 +12,11 @@ namespace cagecheck::detail {
 SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
   const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
   body_triangles_ = triangulate(body);
-  for (const Obstacle& o : scene.obstacles) obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
+  for (const Obstacle& o : scene.obstacles)
+    obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
   Rational max_squared = 0;
-  for (const Point2& p : body.outer) max_squared = std::max(max_squared, Rational(p.x * p.x + p.y * p.y));
+  for (const Point2& p : body.outer)
+    max_squared = std::max(max_squared, Rational(p.x * p.x + p.y * p.y));
   rho_ = sqrt_upper(max_squared);
 }
 
@@ -24,8 +26,8 @@ Rational SliceBuilder::rounding_margin(const Robot& robot) const {
   // (rounded_shape.hpp checks each vertex against it). Per robot, so that a far robot does not
   // widen the margin of the near ones (which would shrink them out of the outer model), and
   // in powers of two, so that robots of one radius and class share their shapes.
-  const double reach = 1 + to_double(rho_) + std::fabs(to_double(robot.center.x)) + std::fabs(to_double(robot.center.y)) +
-                       to_double(robot.radius);
+  const double reach = 1 + to_double(rho_) + std::fabs(to_double(robot.center.x)) +
+                       std::fabs(to_double(robot.center.y)) + to_double(robot.radius);
   int exponent = 0;
   std::frexp(reach, &exponent);  // reach < 2^exponent
   Rational margin(1);
@@ -60,7 +62,8 @@ void append_shape(std::vector<BoundarySegment>& out, const std::vector<BoundaryS
 
 }  // namespace
 
-std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation, const SliceModel& model,
+std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation,
+                                                    const SliceModel& model,
                                                     const Deadline& deadline) const {
   std::vector<BoundarySegment> out;
   append_obstacles(out, rotation, model, deadline);
@@ -69,13 +72,15 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
 }
 
 // Obstacles: eroded (outer) or dilated (inner) by epsilon, then summed with -R A.
-void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out, const ExactRotation& rotation,
-                                    const SliceModel& model, const Deadline& deadline) const {
+void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
+                                    const ExactRotation& rotation, const SliceModel& model,
+                                    const Deadline& deadline) const {
   const bool outer = model.disc == DiscBound::Inscribed;
   const int dilation_vertices = std::max(8, model.disc_vertices / 2);
   // -R A, for the obstacles only (robot shapes are cached at theta = 0 and placed below).
-  const std::vector<ConvexPiece> reflected =
-      obstacle_triangles_.empty() ? std::vector<ConvexPiece>{} : reflected_rotated(body_pieces(), rotation);
+  const std::vector<ConvexPiece> reflected = obstacle_triangles_.empty()
+                                                 ? std::vector<ConvexPiece>{}
+                                                 : reflected_rotated(body_pieces(), rotation);
   for (const auto& triangles : obstacle_triangles_) {
     deadline.check();
     std::vector<Ring> modelled;
@@ -89,7 +94,8 @@ void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out, const Exa
     if (modelled.empty()) continue;
     std::vector<BoundarySegment> boundary;
     if (!outer && model.epsilon > 0) {
-      const ConvexPiece grow = to_kernel(disc_polygon(model.epsilon, dilation_vertices, DiscBound::Circumscribed));
+      const ConvexPiece grow =
+          to_kernel(disc_polygon(model.epsilon, dilation_vertices, DiscBound::Circumscribed));
       std::vector<ConvexPiece> grown;
       for (const ConvexPiece& s : reflected) grown.push_back(convex_sum(s, grow));
       boundary = obstacle_shape_boundary(modelled, grown, deadline);
@@ -109,7 +115,9 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
   const FT c = to_ft(rotation.cos);
   const FT sn = to_ft(rotation.sin);
   const bool identity = rotation.cos == 1 && rotation.sin == 0;
-  auto turn = [&](const KPoint& p) { return KPoint(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()); };
+  auto turn = [&](const KPoint& p) {
+    return KPoint(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
+  };
   const bool rounded = model.rounded_robots && model.epsilon > 0;
   std::map<Rational, std::vector<BoundarySegment>> rotated_shape;
   for (const Robot& robot : scene_.robots) {
@@ -121,10 +129,14 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
     const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
     auto cached = shapes_.find(key);
     if (cached == shapes_.end()) {
-      cached = shapes_.emplace(key, RobotShape{robot_shape_boundary(reflected_rotated(body_pieces(), identity_rotation()),
-                                                                    disc_polygon(radius, model.disc_vertices, model.disc), deadline),
-                                               std::nullopt})
-                   .first;
+      cached =
+          shapes_
+              .emplace(key, RobotShape{robot_shape_boundary(
+                                           reflected_rotated(body_pieces(), identity_rotation()),
+                                           disc_polygon(radius, model.disc_vertices, model.disc),
+                                           deadline),
+                                       std::nullopt})
+              .first;
     }
     RobotShape& shape = cached->second;
     if (rounded) {

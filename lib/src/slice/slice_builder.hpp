@@ -18,7 +18,8 @@
 namespace cagecheck::detail {
 
 /// How robots and obstacles are modelled in a slice that must hold for every orientation of an
-/// arc around the sample (docs/theory.md, "Over every orientation", Lemma: points move at most epsilon):
+/// arc around the sample (docs/theory.md, "Over every orientation", Lemma: points move at most
+/// epsilon):
 /// - outer (Inscribed): robots of radius r - epsilon as inscribed polygons (dropped when
 ///   r <= epsilon), obstacles eroded by epsilon: a free set containing F(theta);
 /// - inner (Circumscribed): robots of radius r + epsilon as circumscribed polygons, obstacles
@@ -61,10 +62,10 @@ class SliceBuilder {
   mutable std::optional<std::vector<Ring>> body_pieces_;  // merged convex pieces, for sums
   const std::vector<Ring>& body_pieces() const;
   // The two halves of segments(): obstacles (eroded or dilated, summed with -R A) and robots.
-  void append_obstacles(std::vector<BoundarySegment>& out, const ExactRotation& rotation, const SliceModel& model,
-                        const Deadline& deadline) const;
-  void append_robots(std::vector<BoundarySegment>& out, const ExactRotation& rotation, const SliceModel& model,
-                     const Deadline& deadline) const;
+  void append_obstacles(std::vector<BoundarySegment>& out, const ExactRotation& rotation,
+                        const SliceModel& model, const Deadline& deadline) const;
+  void append_robots(std::vector<BoundarySegment>& out, const ExactRotation& rotation,
+                     const SliceModel& model, const Deadline& deadline) const;
   std::vector<std::vector<Ring>> obstacle_triangles_;
   Rational rho_;
   // Robot shapes -A + P at theta = 0, by (radius, disc bound, corners). A shape at rotation R is

@@ -76,10 +76,14 @@ std::optional<InsidePart> inside_part(const BoundarySegment& s, const Window& w)
 KPoint cut_point(const BoundarySegment& s, const FT& t, int edge, const Window& w) {
   const KPoint& a = s.source;
   switch (edge) {
-    case kLeft: return KPoint(w.lo.x(), a.y() + t * (s.target.y() - a.y()));
-    case kRight: return KPoint(w.hi.x(), a.y() + t * (s.target.y() - a.y()));
-    case kBottom: return KPoint(a.x() + t * (s.target.x() - a.x()), w.lo.y());
-    default: return KPoint(a.x() + t * (s.target.x() - a.x()), w.hi.y());
+    case kLeft:
+      return KPoint(w.lo.x(), a.y() + t * (s.target.y() - a.y()));
+    case kRight:
+      return KPoint(w.hi.x(), a.y() + t * (s.target.y() - a.y()));
+    case kBottom:
+      return KPoint(a.x() + t * (s.target.x() - a.x()), w.lo.y());
+    default:
+      return KPoint(a.x() + t * (s.target.x() - a.x()), w.hi.y());
   }
 }
 
@@ -97,10 +101,18 @@ int change_at(const BoundarySegment& s, int edge) {
   const FT dx = s.target.x() - s.source.x(), dy = s.target.y() - s.source.y();
   bool to_left = false;
   switch (edge) {
-    case kBottom: to_left = dy < 0; break;
-    case kRight: to_left = dx > 0; break;
-    case kTop: to_left = dy > 0; break;
-    default: to_left = dx < 0; break;
+    case kBottom:
+      to_left = dy < 0;
+      break;
+    case kRight:
+      to_left = dx > 0;
+      break;
+    case kTop:
+      to_left = dy > 0;
+      break;
+    default:
+      to_left = dx < 0;
+      break;
   }
   return to_left ? s.left - s.right : s.right - s.left;
 }
@@ -112,8 +124,8 @@ std::array<KPoint, 4> corners_of(const Window& w) {
 
 // The parts of the segments inside the box into `out`, their cuts into `crossings`; false when
 // the shape is degenerate for the clip (an end on a box line, a corner on a segment).
-bool clip_segments(const std::vector<BoundarySegment>& segments, const Window& w, std::vector<BoundarySegment>& out,
-                   Crossings& crossings) {
+bool clip_segments(const std::vector<BoundarySegment>& segments, const Window& w,
+                   std::vector<BoundarySegment>& out, Crossings& crossings) {
   const std::array<KPoint, 4> corners = corners_of(w);
   // Interval bounds of the box settle most segments without exact arithmetic: those strictly
   // outside (dropped) and strictly inside (kept as they are).
@@ -124,7 +136,8 @@ bool clip_segments(const std::vector<BoundarySegment>& segments, const Window& w
     const auto bx = CGAL::to_interval(s.target.x()), by = CGAL::to_interval(s.target.y());
     const double x_min = std::min(ax.first, bx.first), x_max = std::max(ax.second, bx.second);
     const double y_min = std::min(ay.first, by.first), y_max = std::max(ay.second, by.second);
-    if (x_max < xlo.first || x_min > xhi.second || y_max < ylo.first || y_min > yhi.second) continue;
+    if (x_max < xlo.first || x_min > xhi.second || y_max < ylo.first || y_min > yhi.second)
+      continue;
     if (x_min > xlo.second && x_max < xhi.first && y_min > ylo.second && y_max < yhi.first) {
       out.push_back(s);
       continue;
@@ -133,7 +146,8 @@ bool clip_segments(const std::vector<BoundarySegment>& segments, const Window& w
     const KPoint& b = s.target;
     if (on_box_line(a, w) || on_box_line(b, w)) return false;
     for (const KPoint& c : corners) {
-      if (CGAL::orientation(a, b, c) == CGAL::COLLINEAR && CGAL::collinear_are_ordered_along_line(a, c, b)) {
+      if (CGAL::orientation(a, b, c) == CGAL::COLLINEAR &&
+          CGAL::collinear_are_ordered_along_line(a, c, b)) {
         return false;
       }
     }
@@ -144,8 +158,10 @@ bool clip_segments(const std::vector<BoundarySegment>& segments, const Window& w
     out.push_back(BoundarySegment{from, to, s.left, s.right});
     // With no end on a box line and no corner on the segment, a cut end is a transversal
     // crossing of one edge's interior (the segment is not parallel to that edge).
-    if (part->edge0 >= 0) crossings[static_cast<std::size_t>(part->edge0)].push_back({from, change_at(s, part->edge0)});
-    if (part->edge1 >= 0) crossings[static_cast<std::size_t>(part->edge1)].push_back({to, change_at(s, part->edge1)});
+    if (part->edge0 >= 0)
+      crossings[static_cast<std::size_t>(part->edge0)].push_back({from, change_at(s, part->edge0)});
+    if (part->edge1 >= 0)
+      crossings[static_cast<std::size_t>(part->edge1)].push_back({to, change_at(s, part->edge1)});
   }
   return true;
 }
@@ -154,8 +170,8 @@ bool clip_segments(const std::vector<BoundarySegment>& segments, const Window& w
 // there by one exact ray count (no segment passes through a corner), then updated at each
 // crossing. Each stretch with a positive count bounds the clipped regions on the box's side.
 // False when the labels are inconsistent (a negative count, or a walk that does not close).
-bool add_box_edges(const std::vector<BoundarySegment>& segments, const Window& w, Crossings& crossings,
-                   std::vector<BoundarySegment>& out) {
+bool add_box_edges(const std::vector<BoundarySegment>& segments, const Window& w,
+                   Crossings& crossings, std::vector<BoundarySegment>& out) {
   const std::array<KPoint, 4> corners = corners_of(w);
   const std::optional<int> start = cover_at(corners[0], segments);
   if (!start) return false;
@@ -164,16 +180,21 @@ bool add_box_edges(const std::vector<BoundarySegment>& segments, const Window& w
     std::vector<Crossing>& points = crossings[static_cast<std::size_t>(k)];
     auto along = [k](const Crossing& u, const Crossing& v) {
       switch (k) {
-        case kBottom: return u.point.x() < v.point.x();
-        case kRight: return u.point.y() < v.point.y();
-        case kTop: return u.point.x() > v.point.x();
-        default: return u.point.y() > v.point.y();
+        case kBottom:
+          return u.point.x() < v.point.x();
+        case kRight:
+          return u.point.y() < v.point.y();
+        case kTop:
+          return u.point.x() > v.point.x();
+        default:
+          return u.point.y() > v.point.y();
       }
     };
     std::sort(points.begin(), points.end(), along);
     KPoint from = corners[static_cast<std::size_t>(k)];
     for (std::size_t i = 0; i <= points.size(); ++i) {
-      const KPoint to = i < points.size() ? points[i].point : corners[static_cast<std::size_t>((k + 1) % 4)];
+      const KPoint to =
+          i < points.size() ? points[i].point : corners[static_cast<std::size_t>((k + 1) % 4)];
       if (count < 0) return false;
       if (count > 0 && from != to) out.push_back(BoundarySegment{from, to, count, 0});
       if (i < points.size()) count += points[i].change;
@@ -185,8 +206,8 @@ bool add_box_edges(const std::vector<BoundarySegment>& segments, const Window& w
 
 }  // namespace
 
-std::optional<std::vector<BoundarySegment>> clipped_to_window(const std::vector<BoundarySegment>& segments,
-                                                              const Window& w) {
+std::optional<std::vector<BoundarySegment>> clipped_to_window(
+    const std::vector<BoundarySegment>& segments, const Window& w) {
   std::vector<BoundarySegment> out;
   Crossings crossings;
   if (!clip_segments(segments, w, out, crossings)) return std::nullopt;

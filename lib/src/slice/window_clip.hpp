@@ -1,8 +1,8 @@
-// Clipping a slice's C-obstacles to a box about the start (docs/theory.md, "Over every orientation"). An outer set
-// only has to contain the free set F(theta) of every orientation of its arc; declaring
-// everything outside a box free keeps it a superset, so the part of each C-obstacle inside the
-// box is enough for a cage proof as long as the start's component stays inside the box (one
-// that reaches the box's edge joins the outside, is unbounded, and proves nothing). For a
+// Clipping a slice's C-obstacles to a box about the start (docs/theory.md, "Over every
+// orientation"). An outer set only has to contain the free set F(theta) of every orientation of its
+// arc; declaring everything outside a box free keeps it a superset, so the part of each C-obstacle
+// inside the box is enough for a cage proof as long as the start's component stays inside the box
+// (one that reaches the box's edge joins the outside, is unbounded, and proves nothing). For a
 // formation around the object the box holds a small part of every C-obstacle, and the slices
 // and their links shrink accordingly (issue 7: cages were dominated by arrangement building).
 #pragma once
@@ -27,7 +27,7 @@ struct Window {
 /// describes a subset of the regions. nullopt when a segment ends on a line of the box or
 /// passes through a corner (positions where crossings are not transversal): keeping the
 /// segments whole is then the caller's valid choice.
-std::optional<std::vector<BoundarySegment>> clipped_to_window(const std::vector<BoundarySegment>& segments,
-                                                              const Window& window);
+std::optional<std::vector<BoundarySegment>> clipped_to_window(
+    const std::vector<BoundarySegment>& segments, const Window& window);
 
 }  // namespace cagecheck::detail

@@ -1,15 +1,15 @@
-// The independent witness validator (docs/theory.md, "Over every orientation"): plain rationals and MPFR, no
-// arrangements, no Minkowski sums. It must accept only motions that are really free; it shares
-// with the planner nothing but the scene and the triangulation, which it checks itself.
+// The independent witness validator (docs/theory.md, "Over every orientation"): plain rationals and
+// MPFR, no arrangements, no Minkowski sums. It must accept only motions that are really free; it
+// shares with the planner nothing but the scene and the triangulation, which it checks itself.
 #include <cagecheck/witness/witness_validator.hpp>
 
 #include "geometry/certified_box.hpp"
-#include "witness/contact_turn.hpp"
+#include "geometry/convex_overlap.hpp"
 #include "geometry/convex_pieces.hpp"
 #include "geometry/exact_bounds.hpp"
-#include "geometry/convex_overlap.hpp"
 #include "geometry/ring_geometry.hpp"
 #include "geometry/tiling_check.hpp"
+#include "witness/contact_turn.hpp"
 
 #include <mpfr.h>
 
@@ -25,14 +25,15 @@ using detail::apart;
 using detail::box_of;
 using detail::CertifiedBox;
 using detail::convex_interiors_overlap;
-using detail::upper;
 using detail::squared_distance_to_triangle;
+using detail::upper;
 using geom::orientation;
 using geom::segments_intersect;
 using geom::squared_distance_to_segment;
 
 // Squared distance between two closed segments.
-Rational segment_segment_squared(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+Rational segment_segment_squared(const Point2& a, const Point2& b, const Point2& c,
+                                 const Point2& d) {
   if (segments_intersect(a, b, c, d)) return Rational(0);
   return std::min({squared_distance_to_segment(a, c, d), squared_distance_to_segment(b, c, d),
                    squared_distance_to_segment(c, a, b), squared_distance_to_segment(d, a, b)});
@@ -42,19 +43,22 @@ Rational segment_segment_squared(const Point2& a, const Point2& b, const Point2&
 Rational segment_triangle_squared(const Point2& a, const Point2& b, const Ring& t) {
   if (geom::side_of_ring(a, t) != geom::Side::Outside) return Rational(0);
   Rational best = segment_segment_squared(a, b, t[0], t[1]);
-  for (int i = 1; i < 3; ++i) best = std::min(best, segment_segment_squared(a, b, t[i], t[(i + 1) % 3]));
+  for (int i = 1; i < 3; ++i)
+    best = std::min(best, segment_segment_squared(a, b, t[i], t[(i + 1) % 3]));
   return best;
 }
 
 // Squared distance between two closed convex polygons.
 Rational polygon_polygon_squared(const Ring& p, const Ring& q) {
-  if (geom::side_of_ring(p[0], q) != geom::Side::Outside || geom::side_of_ring(q[0], p) != geom::Side::Outside) {
+  if (geom::side_of_ring(p[0], q) != geom::Side::Outside ||
+      geom::side_of_ring(q[0], p) != geom::Side::Outside) {
     return Rational(0);
   }
   Rational best = -1;
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t j = 0; j < q.size(); ++j) {
-      const Rational d = segment_segment_squared(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()]);
+      const Rational d =
+          segment_segment_squared(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()]);
       if (best < 0 || d < best) best = d;
     }
   }
@@ -127,7 +131,6 @@ Rational angle_distance_upper(double phi, const Big& lo, const Big& hi) {
   return q;
 }
 
-
 }  // namespace
 
 struct WitnessValidator::Impl {
@@ -143,7 +146,8 @@ struct WitnessValidator::Impl {
       obstacle_boxes_.emplace_back();
       for (const Ring& t : obstacles_.back()) obstacle_boxes_.back().push_back(box_of(t));
       const std::string p = detail::tiling_problem(o, obstacles_.back());
-      if (!p.empty()) problem_ = "the triangulation of obstacles[" + std::to_string(j) + "] is wrong: " + p;
+      if (!p.empty())
+        problem_ = "the triangulation of obstacles[" + std::to_string(j) + "] is wrong: " + p;
     }
     Rational rho2 = 0;
     for (const Point2& p : body.outer) rho2 = std::max(rho2, Rational(p.x * p.x + p.y * p.y));
@@ -159,13 +163,16 @@ struct WitnessValidator::Impl {
   WitnessCheck check_path(const EscapeWitness& w) const {
     if (!problem_.empty()) return fail(problem_);
     if (w.poses.empty()) return fail("the witness has no poses");
-    if (w.splits.size() + 1 != w.poses.size()) return fail("the witness needs one split entry per leg");
+    if (w.splits.size() + 1 != w.poses.size())
+      return fail("the witness needs one split entry per leg");
     const WitnessPose& first = w.poses.front();
-    if (!(first.position == scene_.reference) || first.rotation.cos != 1 || first.rotation.sin != 0 || first.theta != 0) {
+    if (!(first.position == scene_.reference) || first.rotation.cos != 1 ||
+        first.rotation.sin != 0 || first.theta != 0) {
       return fail("the witness does not start at the file's pose");
     }
     for (const WitnessPose& p : w.poses) {
-      if (p.rotation.cos * p.rotation.cos + p.rotation.sin * p.rotation.sin != 1) return fail("a pose's rotation is not exact");
+      if (p.rotation.cos * p.rotation.cos + p.rotation.sin * p.rotation.sin != 1)
+        return fail("a pose's rotation is not exact");
     }
     PoseMemo memo(w.poses.size());
     for (std::size_t i = 0; i + 1 < w.poses.size(); ++i) {
@@ -240,7 +247,8 @@ struct WitnessValidator::Impl {
   }
 
   // The object placed at `from` translates to `to`.
-  std::string check_translation(const PlacedObject& placed, const Point2& from, const Point2& to) const {
+  std::string check_translation(const PlacedObject& placed, const Point2& from,
+                                const Point2& to) const {
     const std::vector<Ring>& object = placed.triangles;
     const std::vector<CertifiedBox>& boxes = placed.boxes;
     const Point2 v{to.x - from.x, to.y - from.y};
@@ -252,7 +260,9 @@ struct WitnessValidator::Impl {
       const CertifiedBox path = box_of(back, robot.center);
       const double radius = upper(robot.radius);
       for (std::size_t k = 0; k < object.size(); ++k) {
-        if (apart(boxes[k], path, radius) || detail::beyond_line(back, robot.center, object[k], radius)) continue;
+        if (apart(boxes[k], path, radius) ||
+            detail::beyond_line(back, robot.center, object[k], radius))
+          continue;
         if (segment_triangle_squared(back, robot.center, object[k]) < robot.radius * robot.radius) {
           return "the translation brings the object into robots[" + std::to_string(i) + "]";
         }
@@ -280,7 +290,8 @@ struct WitnessValidator::Impl {
     const WitnessPose& b = w.poses[i + 1];
     const AngleEnclosure& angle_a = angle_of(a, i, memo);
     const AngleEnclosure& angle_b = angle_of(b, i + 1, memo);
-    if (!angle_a.matches || !angle_b.matches) return "an angle label does not match its exact rotation";
+    if (!angle_a.matches || !angle_b.matches)
+      return "an angle label does not match its exact rotation";
     // Every angle between the two lies within |split - angle(R_a)| of angle(R_a) on one side of
     // the split and within |angle(R_b) - split| of angle(R_b) on the other.
     const double split = w.splits[i];
@@ -306,8 +317,10 @@ struct WitnessValidator::Impl {
       const Robot& robot = scene_.robots[k];
       const Point2 v{robot.center.x - a.position.x, robot.center.y - a.position.y};
       // The centre in the body frame of pose a: R_a^T (c - p).
-      const Point2 centre{a.rotation.cos * v.x + a.rotation.sin * v.y, -a.rotation.sin * v.x + a.rotation.cos * v.y};
-      if (exact_turn_usable && detail::turn_keeps_clear(body_, centre, robot.radius, turn)) continue;
+      const Point2 centre{a.rotation.cos * v.x + a.rotation.sin * v.y,
+                          -a.rotation.sin * v.x + a.rotation.cos * v.y};
+      if (exact_turn_usable && detail::turn_keeps_clear(body_, centre, robot.radius, turn))
+        continue;
       return "turning in place brings the object into robots[" + std::to_string(k) + "]";
     }
     return {};
@@ -334,8 +347,10 @@ struct WitnessValidator::Impl {
           if (apart(placed.boxes[k], obstacle_boxes_[j][m], eps_up)) continue;
           const Ring& t = object[k];
           const Ring& o = obstacles_[j][m];
-          const bool clash = eps == 0 ? convex_interiors_overlap(t, o) : polygon_polygon_squared(t, o) < eps * eps;
-          if (clash) return "turning in place brings the object into obstacles[" + std::to_string(j) + "]";
+          const bool clash =
+              eps == 0 ? convex_interiors_overlap(t, o) : polygon_polygon_squared(t, o) < eps * eps;
+          if (clash)
+            return "turning in place brings the object into obstacles[" + std::to_string(j) + "]";
         }
       }
     }
@@ -373,16 +388,23 @@ struct WitnessValidator::Impl {
 WitnessValidator::WitnessValidator(const Scene& scene, const std::optional<Rational>& threshold)
     : impl_(std::make_unique<Impl>(scene, threshold)) {}
 
-bool WitnessValidator::ends_escape(const WitnessPose& pose) const { return impl_->check_end(pose).valid; }
+bool WitnessValidator::ends_escape(const WitnessPose& pose) const {
+  return impl_->check_end(pose).valid;
+}
 
-WitnessCheck WitnessValidator::check_path(const EscapeWitness& witness) const { return impl_->check_path(witness); }
+WitnessCheck WitnessValidator::check_path(const EscapeWitness& witness) const {
+  return impl_->check_path(witness);
+}
 WitnessValidator::~WitnessValidator() = default;
 
-WitnessCheck WitnessValidator::check(const EscapeWitness& witness) const { return impl_->check(witness); }
+WitnessCheck WitnessValidator::check(const EscapeWitness& witness) const {
+  return impl_->check(witness);
+}
 
 bool WitnessValidator::translation_clear(const ExactRotation& rotation, const Point2& from,
                                          const Point2& to) const {
-  return impl_->problem_.empty() && impl_->check_translation(impl_->place(rotation, from), from, to).empty();
+  return impl_->problem_.empty() &&
+         impl_->check_translation(impl_->place(rotation, from), from, to).empty();
 }
 
 WitnessCheck validate_witness(const Scene& scene, const EscapeWitness& witness,

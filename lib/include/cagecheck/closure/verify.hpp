@@ -1,4 +1,5 @@
-// Object closure over every orientation: `cagecheck verify` (docs/theory.md, "What the answers mean" and "Over every orientation").
+// Object closure over every orientation: `cagecheck verify` (docs/theory.md, "What the answers
+// mean" and "Over every orientation").
 #pragma once
 
 #include <cagecheck/geometry/rotation.hpp>
@@ -17,7 +18,15 @@ namespace cagecheck {
 /// of their own: closed-at-samples 5 (the start's component is bounded, or stays within the
 /// threshold, at every sample it is tracked through) and open-at-samples 6 (a tracked component
 /// escapes at a sample; the links between samples are overlaps, not motions).
-enum class Verdict { Caged, Escapes, Invalid, Undecided, Immobilized, ClosedAtSamples, OpenAtSamples };
+enum class Verdict {
+  Caged,
+  Escapes,
+  Invalid,
+  Undecided,
+  Immobilized,
+  ClosedAtSamples,
+  OpenAtSamples
+};
 
 /// `certified` proves its answers for every orientation; `sampled` is the paper's Proposition 2
 /// taken literally (slices every 360/K degrees) and proves nothing between samples.
@@ -40,8 +49,8 @@ struct VerifyOptions {
   bool straight_slides = true;
   /// certified mode: first try to prove a cage from C-obstacles clipped to a box about the start
   /// (everything outside it counted free: still a superset of the free space, docs/theory.md,
-  /// "Over every orientation"), falling back to whole slices when the start's component reaches the box. Off:
-  /// whole slices only (for measuring it and for testing).
+  /// "Over every orientation"), falling back to whole slices when the start's component reaches the
+  /// box. Off: whole slices only (for measuring it and for testing).
   bool cage_window = true;
 };
 

@@ -1,8 +1,9 @@
-// Cross-check of the decentralized test against the exact verifier (docs/theory.md, "The paper's decentralized test").
+// Cross-check of the decentralized test against the exact verifier (docs/theory.md, "The paper's
+// decentralized test").
 #pragma once
 
-#include <cagecheck/decentral/decentralized.hpp>
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
 
 #include <array>
 #include <optional>
@@ -33,7 +34,8 @@ struct CrosscheckRecord {
   /// Disagreements: a closure claimed where the object escapes (dangerous), or a cage missed.
   bool false_closure() const { return decentral_closed && exact.verdict == Verdict::Escapes; }
   bool missed_closure() const {
-    return !decentral_closed && (exact.verdict == Verdict::Caged || exact.verdict == Verdict::Immobilized);
+    return !decentral_closed &&
+           (exact.verdict == Verdict::Caged || exact.verdict == Verdict::Immobilized);
   }
 };
 
@@ -49,7 +51,8 @@ struct ShrunkDisagreement {
   Scene scene;
   CrosscheckRecord record;  ///< both answers for `scene` (from the last accepted check)
 };
-ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptions& options, int max_checks = 200);
+ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckOptions& options,
+                                       int max_checks = 200);
 /// The same, for a scene whose record (crosscheck_scene with the same options) is known.
 ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecord& record,
                                        const CrosscheckOptions& options, int max_checks = 200);
@@ -60,10 +63,10 @@ std::string disagreement_kind(const CrosscheckRecord& record);
 /// A disagreement as it is kept: shrunk (or not) with its answers, named by its kind and scene
 /// number, its expected verdict set to the exact one.
 struct KeptDisagreement {
-  std::string kind;       ///< disagreement_kind of the scene as found
-  std::string base_name;  ///< `false-closure-00042`
-  std::string verdicts;   ///< both answers of the scene as found, in words
-  Scene scene;            ///< the scene kept (shrunk unless asked not to)
+  std::string kind;         ///< disagreement_kind of the scene as found
+  std::string base_name;    ///< `false-closure-00042`
+  std::string verdicts;     ///< both answers of the scene as found, in words
+  Scene scene;              ///< the scene kept (shrunk unless asked not to)
   CrosscheckRecord record;  ///< both answers for `scene`
 };
 

@@ -1,5 +1,5 @@
-// The paper's decentralized neighbour-pair test (docs/theory.md, "The paper's decentralized test"; the paper's section 5,
-// steps (A) and (B)), computed per robot from what a robot has on board.
+// The paper's decentralized neighbour-pair test (docs/theory.md, "The paper's decentralized test";
+// the paper's section 5, steps (A) and (B)), computed per robot from what a robot has on board.
 #pragma once
 
 #include <cagecheck/scene/scene.hpp>
@@ -56,7 +56,7 @@ struct RobotResult {
 /// object and knows nothing of obstacles), checked exactly on the scene. Where one fails, the
 /// test's answer carries no meaning: `decentral` says so and `crosscheck` counts such scenes apart.
 struct DecentralPrecondition {
-  std::string name;    ///< "three-robots", "surrounding", "no-robot-in-hole", "no-obstacles"
+  std::string name;  ///< "three-robots", "surrounding", "no-robot-in-hole", "no-obstacles"
   bool met = false;
   std::string reason;  ///< what fails (or holds), in words
 };

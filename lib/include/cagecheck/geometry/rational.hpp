@@ -20,7 +20,7 @@ inline constexpr long kMaxDecimalExponent = 1000;
 /// Result of reading a number from text: the value, or why the text is not an exact number.
 struct ParsedNumber {
   std::optional<Rational> value;
-  std::string problem;  ///< empty when `value` holds; otherwise a sentence for the user
+  std::string problem;      ///< empty when `value` holds; otherwise a sentence for the user
   bool non_finite = false;  ///< the text was an infinity or NaN (`.inf`, `.nan`, `inf`)
 };
 

@@ -1,8 +1,8 @@
 // Exact rational rotations with rigorously bounded angles (docs/theory.md, "Exactness").
 #pragma once
 
-#include <cagecheck/geometry/rational.hpp>
 #include <cagecheck/geometry/polygon.hpp>
+#include <cagecheck/geometry/rational.hpp>
 
 namespace cagecheck {
 

@@ -19,8 +19,9 @@ struct KeptFiles {
 
 /// Scene number `index`'s line: name, both answers, verify's seconds and arcs (reason when
 /// undecided), the disagreement's kind or null, and for a kept disagreement its size and files.
-std::string crosscheck_line_json(std::size_t index, const std::string& name, const CrosscheckRecord& record,
-                                 const KeptDisagreement* kept, const KeptFiles& files);
+std::string crosscheck_line_json(std::size_t index, const std::string& name,
+                                 const CrosscheckRecord& record, const KeptDisagreement* kept,
+                                 const KeptFiles& files);
 /// The line of a scene that could not be read or checked.
 std::string crosscheck_error_line_json(std::size_t index, const std::string& what);
 

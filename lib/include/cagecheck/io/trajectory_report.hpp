@@ -15,8 +15,10 @@ FrameVerdict frame_verdict_from_json(const std::string& line);
 
 /// The whole report; `path` names the trajectory file.
 std::string trajectory_check_json(const std::string& path, const Trajectory& trajectory,
-                                  const std::vector<FrameVerdict>& verdicts, const TrajectoryCheck& check);
+                                  const std::vector<FrameVerdict>& verdicts,
+                                  const TrajectoryCheck& check);
 std::string trajectory_check_text(const std::string& path, const Trajectory& trajectory,
-                                  const std::vector<FrameVerdict>& verdicts, const TrajectoryCheck& check);
+                                  const std::vector<FrameVerdict>& verdicts,
+                                  const TrajectoryCheck& check);
 
 }  // namespace cagecheck

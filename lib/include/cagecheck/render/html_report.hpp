@@ -10,7 +10,6 @@
 
 namespace cagecheck {
 
-
 /// Options of `report`; each maps to one CLI flag (docs/cli.md).
 struct HtmlReportOptions {
   int max_slices = 72;      ///< at most this many slider positions (arcs are subsampled evenly)

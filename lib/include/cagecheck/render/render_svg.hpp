@@ -2,10 +2,10 @@
 // beside one configuration-space slice, and a self-contained HTML report of a verdict.
 #pragma once
 
+#include <cagecheck/closure/verify.hpp>
 #include <cagecheck/decentral/decentralized.hpp>
 #include <cagecheck/geometry/rotation.hpp>
 #include <cagecheck/scene/scene.hpp>
-#include <cagecheck/closure/verify.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
 
 #include <optional>

@@ -1,6 +1,7 @@
 // The geometry of one slice, for pictures (docs/rendering.md). Computed from the same exact
-// arrangement of C-obstacle boundaries that `slice` and `verify` build (docs/theory.md, "Configuration space and slices"),
-// then converted to doubles: drawing coordinates never decide anything.
+// arrangement of C-obstacle boundaries that `slice` and `verify` build (docs/theory.md,
+// "Configuration space and slices"), then converted to doubles: drawing coordinates never decide
+// anything.
 #pragma once
 
 #include <cagecheck/geometry/rotation.hpp>

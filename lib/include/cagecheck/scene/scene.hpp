@@ -1,4 +1,5 @@
-// The scene model: object, disc robots, obstacles, threshold (docs/theory.md, "What the answers mean").
+// The scene model: object, disc robots, obstacles, threshold (docs/theory.md, "What the answers
+// mean").
 #pragma once
 
 #include <cagecheck/geometry/polygon.hpp>
@@ -29,8 +30,8 @@ struct Penetration {
 
 /// Everything a closure question needs, in world coordinates at the object's current pose.
 struct Scene {
-  PolygonWithHoles object;  ///< the object at its current pose (theta = 0)
-  Point2 reference;         ///< the object's reference point p0: rotation is about it
+  PolygonWithHoles object;       ///< the object at its current pose (theta = 0)
+  Point2 reference;              ///< the object's reference point p0: rotation is about it
   bool reference_given = false;  ///< false: `reference` is the area centroid
   std::vector<Robot> robots;
   std::vector<Obstacle> obstacles;
@@ -38,7 +39,7 @@ struct Scene {
   std::string name;                   ///< optional label from the file
   /// Optional: the verdict `cagecheck verify` must give (regression scenes); empty if absent.
   std::string expected_verdict;
-  std::string source;                 ///< where the scene came from (file path), for messages
+  std::string source;  ///< where the scene came from (file path), for messages
 };
 
 }  // namespace cagecheck

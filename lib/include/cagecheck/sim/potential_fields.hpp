@@ -3,13 +3,12 @@
 // simulation records is converted to an exact scene and verified on its own.
 #pragma once
 
-#include <cagecheck/scene/scene.hpp>
 #include <cagecheck/geometry/vec2.hpp>
+#include <cagecheck/scene/scene.hpp>
 
 #include <vector>
 
 namespace cagecheck {
-
 
 /// Eq. (4), the approach field: beta_obj = -|p - p_d|^(2k-1) (p - p_d), pulling the robot at `p`
 /// to its desired point `p_d` on the object's standoff curve. k >= 1.

@@ -6,10 +6,10 @@
 // verifier (docs/simulation.md).
 #pragma once
 
-#include <cagecheck/decentral/decentralized.hpp>
-#include <cagecheck/sim/potential_fields.hpp>
-#include <cagecheck/scene/scene.hpp>
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/sim/potential_fields.hpp>
 
 #include <cstdint>
 #include <functional>
@@ -34,11 +34,11 @@ const char* closure_test_name(ClosureTest test);
 
 /// Parameters of eqs. (4)-(6) and the robots' limits.
 struct ControllerParams {
-  int k = 1;                     ///< exponent of eqs. (4) and (5), k >= 1
-  double standoff = 0.05;        ///< p_d lies this far beyond a robot's radius from the object
-  double sensor_range = 0;       ///< L_sen of eq. (5); 0: P_d (the least that sees neighbours at P_d)
-  double beta_spin = 0.3;        ///< |beta_spin| of eq. (6)
-  double max_speed = 1.0;        ///< |u| is clipped to this
+  int k = 1;                ///< exponent of eqs. (4) and (5), k >= 1
+  double standoff = 0.05;   ///< p_d lies this far beyond a robot's radius from the object
+  double sensor_range = 0;  ///< L_sen of eq. (5); 0: P_d (the least that sees neighbours at P_d)
+  double beta_spin = 0.3;   ///< |beta_spin| of eq. (6)
+  double max_speed = 1.0;   ///< |u| is clipped to this
   double transport_speed = 0.2;  ///< the formation's common velocity towards the goal
   /// Multiplies eqs. (4) and (5) (the paper's u = beta_i has none; 1 is the paper's). Both are
   /// homogeneous of degree 2k in length, so on small scenes they are weak: the gain sets their
@@ -55,13 +55,13 @@ struct Scatter {
 
 struct SimOptions {
   ControllerParams controller;
-  std::optional<Vec2> goal;     ///< transport target of the object's reference point
+  std::optional<Vec2> goal;  ///< transport target of the object's reference point
   std::optional<Scatter> scatter;
   int steps = 3000;
   double dt = 0.01;
   ClosureTest closure = ClosureTest::Exact;
-  int test_every = 10;          ///< the closure test runs, and a frame is recorded, every N steps
-  double settle_speed = 0.02;   ///< approach ends (search starts) when every robot is this slow
+  int test_every = 10;         ///< the closure test runs, and a frame is recorded, every N steps
+  double settle_speed = 0.02;  ///< approach ends (search starts) when every robot is this slow
   double goal_tolerance = 0.05;
   /// For the exact closure test: 30 s, half of one verify's default, since the test runs every
   /// test_every steps and a simulation holds many of them.
@@ -70,7 +70,7 @@ struct SimOptions {
     o.time_limit = 30;
     return o;
   }();
-  DecentralOptions decentral;   ///< for the decentralized closure test
+  DecentralOptions decentral;  ///< for the decentralized closure test
 };
 
 /// One recorded frame: the exact scene as simulated, the phase, which robots spin, and what the
@@ -86,10 +86,10 @@ struct SimFrame {
 };
 
 struct Trajectory {
-  std::string source;           ///< the start scene's file
+  std::string source;  ///< the start scene's file
   SimOptions options;
-  double separation = 0;        ///< P_d = S(p_d) / n used by eq. (5)
-  double sensor_range = 0;      ///< L_sen used
+  double separation = 0;    ///< P_d = S(p_d) / n used by eq. (5)
+  double sensor_range = 0;  ///< L_sen used
   std::vector<SimFrame> frames;
 };
 

@@ -41,7 +41,8 @@ struct TrajectoryCheck {
 };
 
 /// `verdicts[k]` is frame k's. Throws std::invalid_argument when the sizes differ.
-TrajectoryCheck check_trajectory(const Trajectory& trajectory, const std::vector<FrameVerdict>& verdicts);
+TrajectoryCheck check_trajectory(const Trajectory& trajectory,
+                                 const std::vector<FrameVerdict>& verdicts);
 
 /// The first frame whose closure test said closed (the frames record what the controllers'
 /// test said: "closed", or caged or immobilized for the exact test).

@@ -1,4 +1,5 @@
-// One exact slice of the object's configuration space at a fixed orientation (docs/theory.md, "Configuration space and slices").
+// One exact slice of the object's configuration space at a fixed orientation (docs/theory.md,
+// "Configuration space and slices").
 #pragma once
 
 #include <cagecheck/geometry/disc_polygon.hpp>
