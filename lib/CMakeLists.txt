@@ -36,6 +36,7 @@ add_library(cagecheck
   src/closure/escape_shortcuts.cpp
   src/closure/certified_verifier.cpp
   src/closure/sampled_verifier.cpp
+  src/closure/verdict.cpp
   src/closure/verify.cpp
   src/decentral/decentralized.cpp
   src/decentral/decentral_preconditions.cpp

@@ -212,11 +212,12 @@ TEST_CASE("properties: soundness cross-checks", "[property][soundness]") {
         const Scene scene = *generated_scenes();
         const VerifyReport r = check(scene);
         RC_PRE(r.verdict == Verdict::Caged);
-        RC_ASSERT(r.max_displacement_lower <= r.max_displacement_upper);
-        RC_ASSERT(r.orientation_min <= 0.0);
-        RC_ASSERT(r.orientation_max >= 0.0);
+        RC_ASSERT(r.cage.value().max_displacement_lower <= r.cage.value().max_displacement_upper);
+        RC_ASSERT(r.cage.value().orientation_min <= 0.0);
+        RC_ASSERT(r.cage.value().orientation_max >= 0.0);
         Scene with_threshold = scene;
-        with_threshold.threshold = Rational(r.max_displacement_upper) + Rational(1, 100);
+        with_threshold.threshold =
+            Rational(r.cage.value().max_displacement_upper) + Rational(1, 100);
         RC_ASSERT(check(with_threshold).verdict != Verdict::Escapes);
         // And the slice at the file's pose cannot be unbounded: the object does not even translate
         // out.
@@ -235,8 +236,10 @@ TEST_CASE("properties: soundness cross-checks", "[property][soundness]") {
         // Both bound the same displacement from above; neither bound may undercut the other's lower
         // one.
         if (whole.verdict == Verdict::Caged) {
-          RC_ASSERT(windowed.max_displacement_upper >= whole.max_displacement_lower);
-          RC_ASSERT(whole.max_displacement_upper >= windowed.max_displacement_lower);
+          RC_ASSERT(windowed.cage.value().max_displacement_upper >=
+                    whole.cage.value().max_displacement_lower);
+          RC_ASSERT(whole.cage.value().max_displacement_upper >=
+                    windowed.cage.value().max_displacement_lower);
         }
       },
       100);

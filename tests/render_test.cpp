@@ -155,7 +155,7 @@ TEST_CASE("the report draws rotation limits as outlines behind the robots, bound
   const Scene bar = load_scene_file(CAGECHECK_DATA_DIR "/examples/bar-rotation-bounded.yaml");
   const VerifyReport v = verify(bar);
   REQUIRE(v.verdict == Verdict::Caged);
-  REQUIRE_FALSE(v.full_turn);
+  REQUIRE_FALSE(v.cage.value().full_turn);
   const std::string html = html_report(bar, v, decentralized_test(bar));
   const std::size_t limits = html.find("class=\"orientation-limits\"");
   const std::size_t first_robot = html.find("<circle", limits);

@@ -78,11 +78,11 @@ TEST_CASE("a cage shifted by 1e9 or scaled by 1e-9 is the same cage, in as many 
     CHECK(r.verdict == Verdict::Caged);
     CHECK(r.arcs == base.arcs);
     // The displacement bounds scale along, up to their rounding to doubles.
-    CHECK(r.max_displacement_upper ==
-          Approx(to_double(k) * base.max_displacement_upper).epsilon(1e-12));
-    CHECK(r.max_displacement_lower ==
-          Approx(to_double(k) * base.max_displacement_lower).epsilon(1e-12));
-    CHECK(r.full_turn == base.full_turn);
+    CHECK(r.cage.value().max_displacement_upper ==
+          Approx(to_double(k) * base.cage.value().max_displacement_upper).epsilon(1e-12));
+    CHECK(r.cage.value().max_displacement_lower ==
+          Approx(to_double(k) * base.cage.value().max_displacement_lower).epsilon(1e-12));
+    CHECK(r.cage.value().full_turn == base.cage.value().full_turn);
   }
 }
 

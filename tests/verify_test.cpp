@@ -23,7 +23,7 @@ VerifyReport run(const Scene& scene, std::optional<Rational> threshold = std::nu
                  VerifyMode mode = VerifyMode::Certified) {
   VerifyOptions options;
   options.mode = mode;
-  options.threshold = threshold;
+  if (threshold) options.threshold = Threshold{threshold};
   options.time_limit = 300;
   return verify(scene, options);
 }
@@ -41,10 +41,10 @@ TEST_CASE("annulus around a robot: caged for thresholds above sqrt(1/2)", "[veri
   const Scene scene = data_scene("examples/annulus-robot-in-hole.yaml");
   const VerifyReport far = run(scene, Rational(1));
   REQUIRE(far.verdict == Verdict::Caged);
-  CHECK(far.full_turn);
-  CHECK(far.max_displacement_lower <= std::sqrt(0.5));
-  CHECK(far.max_displacement_upper >= std::sqrt(0.5));
-  CHECK(far.max_displacement_upper <= 1.0);
+  CHECK(far.cage.value().full_turn);
+  CHECK(far.cage.value().max_displacement_lower <= std::sqrt(0.5));
+  CHECK(far.cage.value().max_displacement_upper >= std::sqrt(0.5));
+  CHECK(far.cage.value().max_displacement_upper <= 1.0);
   // With no threshold the object is caged too (it cannot reach infinity).
   CHECK(run(scene).verdict == Verdict::Caged);
 }
@@ -64,7 +64,7 @@ TEST_CASE("annulus around a robot: caged at 0.75, close above sqrt(1/2)",
           "[verify][threshold][slow]") {
   const VerifyReport r = run(data_scene("examples/annulus-robot-in-hole.yaml"), Rational(3, 4));
   REQUIRE(r.verdict == Verdict::Caged);
-  CHECK(r.max_displacement_upper <= 0.75);
+  CHECK(r.cage.value().max_displacement_upper <= 0.75);
 }
 
 TEST_CASE("two robots: the square escapes along a validated witness", "[verify][witness]") {
@@ -195,17 +195,17 @@ robots:
 TEST_CASE("a cage in which the object spins freely", "[verify][rotation]") {
   const VerifyReport r = run(data_scene("paper/fig10-twenty-robots.yaml"));
   REQUIRE(r.verdict == Verdict::Caged);
-  CHECK(r.full_turn);
+  CHECK(r.cage.value().full_turn);
 }
 
 TEST_CASE("a cage that bounds the rotation", "[verify][rotation]") {
   const VerifyReport r = run(data_scene("examples/bar-rotation-bounded.yaml"));
   REQUIRE(r.verdict == Verdict::Caged);
-  CHECK_FALSE(r.full_turn);
-  CHECK(r.orientation_min < 0);
-  CHECK(r.orientation_max > 0);
-  CHECK(r.orientation_max < 0.2);  // a few degrees, as the robots allow
-  CHECK(r.orientation_min > -0.2);
+  CHECK_FALSE(r.cage.value().full_turn);
+  CHECK(r.cage.value().orientation_min < 0);
+  CHECK(r.cage.value().orientation_max > 0);
+  CHECK(r.cage.value().orientation_max < 0.2);  // a few degrees, as the robots allow
+  CHECK(r.cage.value().orientation_min > -0.2);
 }
 
 TEST_CASE("a long object that escapes only by rotating first", "[verify][rotation][witness]") {
@@ -331,14 +331,14 @@ TEST_CASE("an object touching a robot escapes by first translating away from it"
 TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {
   const Scene scene = data_scene("examples/annulus-robot-in-hole.yaml");
   VerifyOptions few;
-  few.threshold = Rational(3, 4);
+  few.threshold = Threshold{Rational(3, 4)};
   few.max_arcs = 40;
   const VerifyReport r = verify(scene, few);
   CHECK(r.verdict == Verdict::Undecided);
   CHECK(r.reason.find("arc limit") != std::string::npos);
-  CHECK(r.finest_arc > 0);
+  CHECK(r.unresolved.value().finest_arc > 0);
   VerifyOptions hurried;
-  hurried.threshold = Rational(3, 4);
+  hurried.threshold = Threshold{Rational(3, 4)};
   hurried.time_limit = 0;
   const VerifyReport t = verify(scene, hurried);
   CHECK(t.verdict == Verdict::Undecided);
@@ -365,7 +365,7 @@ TEST_CASE("six touching robots in form closure immobilize a square", "[verify][i
   const VerifyReport r = run(data_scene("examples/square-form-closure.yaml"));
   CHECK(r.verdict == Verdict::Immobilized);
   CHECK(verdict_exit_code(r.verdict) == 4);
-  CHECK(r.max_displacement_upper == 0.0);
+  CHECK(r.cage.value().max_displacement_upper == 0.0);
 }
 
 TEST_CASE("an object that cannot translate but may turn is not called immobilized",
@@ -386,7 +386,7 @@ robots:
                                      "spin.yaml");
   const VerifyReport spins = run(spinning);
   CHECK(spins.verdict == Verdict::Caged);
-  CHECK(spins.full_turn);
+  CHECK(spins.cage.value().full_turn);
   // A pinwheel of four contacts whose moments all have one sign lets the square turn one way:
   // no first-order immobility.
   const Scene pinwheel = parse_scene(R"(object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}
@@ -450,13 +450,14 @@ TEST_CASE("the cage window proves the cages whole slices prove, within a box", "
     const VerifyReport plain = verify(s, whole);
     REQUIRE(boxed.verdict == Verdict::Caged);
     REQUIRE(plain.verdict == Verdict::Caged);
-    CHECK(plain.cage_window == 0);
+    CHECK(plain.cage.value().window == 0);
     // Both are upper bounds on the same displacement, the start slice gives both lower bounds.
-    CHECK(boxed.max_displacement_lower == plain.max_displacement_lower);
-    CHECK(boxed.max_displacement_upper >= boxed.max_displacement_lower);
-    if (boxed.cage_window > 0) {
+    CHECK(boxed.cage.value().max_displacement_lower == plain.cage.value().max_displacement_lower);
+    CHECK(boxed.cage.value().max_displacement_upper >= boxed.cage.value().max_displacement_lower);
+    if (boxed.cage.value().window > 0) {
       ++windowed;
-      CHECK(boxed.max_displacement_upper < boxed.cage_window * std::sqrt(2.0));  // inside the box
+      CHECK(boxed.cage.value().max_displacement_upper <
+            boxed.cage.value().window * std::sqrt(2.0));  // inside the box
     }
   }
   CHECK(windowed >= 2);  // the window does prove formations around the object

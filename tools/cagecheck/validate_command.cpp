@@ -19,7 +19,7 @@ struct ValidateArgs {
 };
 
 int run_validate(const ValidateArgs& args) {
-  std::optional<ThresholdOption> given;
+  std::optional<Threshold> given;
   if (!args.threshold.empty()) {
     std::string problem;
     given = parse_threshold_option(args.threshold, problem);
@@ -31,8 +31,7 @@ int run_validate(const ValidateArgs& args) {
   const Scene scene = load_scene_file(args.scene);
   const EscapeWitness witness = load_witness_file(args.witness);
   std::optional<Rational> d = scene.threshold;
-  if (given && given->infinite) d.reset();
-  if (given && given->value) d = *given->value;
+  if (given) d = given->distance;
   const WitnessCheck check = validate_witness(scene, witness, d);
   if (check.valid) {
     std::cout << "valid: the witness is a collision-free escape (" << witness.poses.size()

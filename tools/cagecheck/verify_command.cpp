@@ -28,13 +28,11 @@ struct VerifyArgs {
 int run_verify(VerifyArgs args) {
   if (!args.threshold.empty()) {
     std::string problem;
-    const auto t = parse_threshold_option(args.threshold, problem);
-    if (!t) {
+    args.options.threshold = parse_threshold_option(args.threshold, problem);
+    if (!args.options.threshold) {
       std::cerr << "cagecheck verify: " << problem << "\n";
       return kExitUsage;
     }
-    args.options.threshold_infinite = t->infinite;
-    if (t->value) args.options.threshold = *t->value;
   }
   for (const std::string& path : {args.witness, args.output}) {
     if (!path.empty()) check_output_file(path);

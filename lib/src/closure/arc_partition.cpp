@@ -90,7 +90,7 @@ std::vector<ArcSpan> ArcPartition::spans(const std::set<std::size_t>& reached,
   return out;
 }
 
-void ArcPartition::report_finest(VerifyReport& report) const {
+Unresolved ArcPartition::finest() const {
   double width = std::numeric_limits<double>::infinity();
   Rational eps = 0;
   for (std::size_t id : order_) {
@@ -99,8 +99,7 @@ void ArcPartition::report_finest(VerifyReport& report) const {
       eps = arcs_[id].epsilon;
     }
   }
-  report.finest_arc = width;
-  report.finest_epsilon = to_double(eps);
+  return Unresolved{width, to_double(eps), false};
 }
 
 }  // namespace cagecheck::detail

@@ -4,7 +4,7 @@
 // slice (theta = 0 exactly, epsilon 0) as arc 0 beside them.
 #pragma once
 
-#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/closure/verdict.hpp>
 #include <cagecheck/geometry/rotation.hpp>
 
 #include <deque>
@@ -49,8 +49,8 @@ class ArcPartition {
   /// Every current arc as the report shows it.
   std::vector<ArcSpan> spans(const std::set<std::size_t>& reached,
                              const std::set<std::size_t>& unresolved = {}) const;
-  /// The finest arc's width and epsilon, into the report.
-  void report_finest(VerifyReport& report) const;
+  /// The finest arc's width and epsilon (what an undecided run reports).
+  Unresolved finest() const;
 
  private:
   std::size_t add_arc(double lo, double hi, int level);

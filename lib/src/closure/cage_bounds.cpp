@@ -18,7 +18,7 @@ double upward(const Rational& x) {
 
 // The reached arcs form one cyclic run holding the first and last arcs: its two ends.
 void orientation_range(const std::set<std::size_t>& reached, const ArcPartition& partition,
-                       VerifyReport& report) {
+                       CageBounds& report) {
   const std::vector<std::size_t>& order = partition.order();
   const std::size_t n = order.size();
   std::size_t e = 0;
@@ -64,20 +64,21 @@ VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, 
   report.verdict = Verdict::Caged;
   report.arcs = partition.size();
   report.disc_vertices = slices.disc_vertices();
-  report.full_turn = reached.size() == partition.size();
-  if (outer.model == ArcModel::Window) report.cage_window = window_half_width;
   report.arc_spans = partition.spans(reached);
-  if (!report.full_turn) {
-    orientation_range(reached, partition, report);
+  CageBounds& cage = report.cage.emplace();
+  cage.full_turn = reached.size() == partition.size();
+  if (outer.model == ArcModel::Window) cage.window = window_half_width;
+  if (!cage.full_turn) {
+    orientation_range(reached, partition, cage);
   } else {
-    report.orientation_min = -M_PI;
-    report.orientation_max = M_PI;
+    cage.orientation_min = -M_PI;
+    cage.orientation_max = M_PI;
   }
   FT far = 0;
   for (const ArcNode& n : outer.nodes) {
     far = std::max(far, slices.slice(n.arc, outer.model).components[n.component].farthest_squared);
   }
-  report.max_displacement_upper = upward(sqrt_upper(to_rational(far)));
+  cage.max_displacement_upper = upward(sqrt_upper(to_rational(far)));
   // The lower bound from the start slice's inner component alone (every point of it is reached
   // by translating at theta = 0): searching the whole inner graph would cost as much again as
   // the proof.
@@ -85,9 +86,9 @@ VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, 
   const ArcSlice& inner_start = slices.slice(0, ArcModel::Inner);
   if (const auto c = inner_start.arrangement.component_at(p0))
     near = inner_start.components[*c].farthest_squared;
-  report.max_displacement_lower = to_double(sqrt_lower(to_rational(near)));
-  if (report.max_displacement_lower > 0) {
-    report.max_displacement_lower = std::nextafter(report.max_displacement_lower, 0.0);
+  cage.max_displacement_lower = to_double(sqrt_lower(to_rational(near)));
+  if (cage.max_displacement_lower > 0) {
+    cage.max_displacement_lower = std::nextafter(cage.max_displacement_lower, 0.0);
   }
   // An isolated start at theta = 0 means the object cannot translate there; it may still turn
   // (a disc in a square hole spins), so it is not called immobilized: only the first-order

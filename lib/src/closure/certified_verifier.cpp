@@ -78,7 +78,7 @@ class CertifiedVerifier {
       report.verdict = Verdict::Undecided;
       report.reason = "time limit of " + std::to_string(options_.time_limit) + " s reached";
       report.arcs = partition_.size();
-      partition_.report_finest(report);
+      report.unresolved = partition_.finest();
       report.arc_spans = partition_.spans({});
       return report;
     }
@@ -171,15 +171,15 @@ class CertifiedVerifier {
                                   const ArcSearch& outer, VerifyReport report) {
     report.verdict = Verdict::Undecided;
     report.reason = limit;
+    report.unresolved = partition_.finest();
     if (!inner.start_found) {
-      report.start_in_contact = true;
+      report.unresolved->start_in_contact = true;
       report.reason +=
           "; the object touches a robot or obstacle at its pose and no translation "
           "away from the contacts was found, so the inner bound cannot start there (a first "
           "turn out of the contacts is tried next; contacts with obstacles are not released "
           "by turning)";
     }
-    partition_.report_finest(report);
     report.arc_spans = partition_.spans({}, graph_.escaping_arcs(outer));
     return report;
   }

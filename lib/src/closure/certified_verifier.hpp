@@ -5,7 +5,8 @@
 
 #include "slice/deadline.hpp"
 
-#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/closure/verdict.hpp>
+#include <cagecheck/closure/verify_options.hpp>
 
 #include <chrono>
 

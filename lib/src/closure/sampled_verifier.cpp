@@ -1,8 +1,8 @@
 #include "closure/sampled_verifier.hpp"
 
-#include "closure/certified_verifier.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "slice/cover_arrangement.hpp"
+#include "slice/deadline.hpp"
 #include "slice/slice_builder.hpp"
 
 #include <cmath>
@@ -74,11 +74,12 @@ class Sampler {
     }
     report.verdict = Verdict::ClosedAtSamples;  // nothing is known between the samples
     const double step = 2 * M_PI / count_;
-    report.full_turn = reached_forward == count_ || reached_backward == count_;
-    report.orientation_max = report.full_turn ? M_PI : reached_forward * step;
-    report.orientation_min = report.full_turn ? -M_PI : -reached_backward * step;
-    report.max_displacement_upper = std::sqrt(to_double(to_rational(far)));
-    report.max_displacement_lower = report.max_displacement_upper;
+    CageBounds& seen = report.cage.emplace();  // what the samples saw, no bound on the motion
+    seen.full_turn = reached_forward == count_ || reached_backward == count_;
+    seen.orientation_max = seen.full_turn ? M_PI : reached_forward * step;
+    seen.orientation_min = seen.full_turn ? -M_PI : -reached_backward * step;
+    seen.max_displacement_upper = std::sqrt(to_double(to_rational(far)));
+    seen.max_displacement_lower = seen.max_displacement_upper;
     return report;
   }
 

@@ -3,7 +3,8 @@
 // theta- of the paper's Fig. 9. It proves nothing between samples. Internal.
 #pragma once
 
-#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/closure/verdict.hpp>
+#include <cagecheck/closure/verify_options.hpp>
 
 #include <chrono>
 

@@ -17,54 +17,6 @@
 
 namespace cagecheck {
 
-const char* verdict_name(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::Caged:
-      return "caged";
-    case Verdict::Escapes:
-      return "escapes";
-    case Verdict::Invalid:
-      return "invalid";
-    case Verdict::Undecided:
-      return "undecided";
-    case Verdict::Immobilized:
-      return "immobilized";
-    case Verdict::ClosedAtSamples:
-      return "closed-at-samples";
-    case Verdict::OpenAtSamples:
-      return "open-at-samples";
-  }
-  return "undecided";
-}
-
-std::optional<Verdict> verdict_from_name(const std::string& name) {
-  for (const Verdict v : {Verdict::Caged, Verdict::Escapes, Verdict::Invalid, Verdict::Undecided,
-                          Verdict::Immobilized, Verdict::ClosedAtSamples, Verdict::OpenAtSamples}) {
-    if (name == verdict_name(v)) return v;
-  }
-  return std::nullopt;
-}
-
-int verdict_exit_code(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::Caged:
-      return 0;
-    case Verdict::Escapes:
-      return 1;
-    case Verdict::Invalid:
-      return 2;
-    case Verdict::Undecided:
-      return 3;
-    case Verdict::Immobilized:
-      return 4;
-    case Verdict::ClosedAtSamples:
-      return 5;
-    case Verdict::OpenAtSamples:
-      return 6;
-  }
-  return 3;
-}
-
 namespace {
 
 // The threshold in the scene's frame. One at or beyond M + rho (M: the radius about the start
@@ -116,10 +68,13 @@ VerifyReport in_world(VerifyReport report, const Scene& scene,
                       const std::optional<Rational>& threshold, const detail::SceneFrame& frame) {
   report.reference = scene.reference;
   report.threshold = threshold;
-  report.max_displacement_lower = frame.length_down(report.max_displacement_lower);
-  report.max_displacement_upper = frame.length_up(report.max_displacement_upper);
-  report.cage_window = frame.length_up(report.cage_window);
-  report.finest_epsilon = frame.length_up(report.finest_epsilon);
+  if (report.cage) {
+    report.cage->max_displacement_lower = frame.length_down(report.cage->max_displacement_lower);
+    report.cage->max_displacement_upper = frame.length_up(report.cage->max_displacement_upper);
+    report.cage->window = frame.length_up(report.cage->window);
+  }
+  if (report.unresolved)
+    report.unresolved->finest_epsilon = frame.length_up(report.unresolved->finest_epsilon);
   if (report.witness) {
     report.witness = frame.to_world(std::move(*report.witness));
     if (threshold) reach_past(*report.witness, scene.reference, *threshold);
@@ -136,6 +91,18 @@ VerifyReport in_world(VerifyReport report, const Scene& scene,
     }
   }
   return report;
+}
+
+// Each verdict carries its own part of the report (verdict.hpp): an undecided run stopped
+// anywhere gets its (possibly empty) Unresolved; a cage without its bounds is a bug.
+void carry_evidence(VerifyReport& report) {
+  if (report.verdict != Verdict::Escapes) report.witness.reset();
+  if (report.verdict == Verdict::Undecided && !report.unresolved) report.unresolved.emplace();
+  if (report.verdict != Verdict::Undecided) report.unresolved.reset();
+  const bool bounded = report.verdict == Verdict::Caged || report.verdict == Verdict::Immobilized ||
+                       report.verdict == Verdict::ClosedAtSamples;
+  if (bounded && !report.cage) throw std::logic_error("verify: a cage verdict without its bounds");
+  if (!bounded) report.cage.reset();
 }
 
 // What the object overlaps at its pose (exact).
@@ -162,8 +129,7 @@ std::vector<std::string> invalid_scene_problems(const Scene& scene) {
 VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   std::optional<Rational> threshold = scene.threshold;
-  if (options.threshold) threshold = options.threshold;
-  if (options.threshold_infinite) threshold.reset();
+  if (options.threshold) threshold = options.threshold->distance;
 
   VerifyReport report;
   report.mode = options.mode;
@@ -188,6 +154,7 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     // The touching robots hold the object to first order: no motion at all, so no escape.
     report.verdict = Verdict::Immobilized;
     report.reason = "the touching robots immobilize the object to first order (form closure)";
+    report.cage = CageBounds{};  // no orientation but the start's, no displacement
   } else {
     // The verifiers work in the scene's own frame (scene_frame.hpp): reference point at the
     // origin, lengths in units of the object's extent, so that no double they use depends on
@@ -197,7 +164,8 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     const std::optional<Rational> local_threshold = effective_threshold(local, threshold, frame);
     if (options.mode == VerifyMode::Certified) {
       report = detail::verify_certified(local, options, local_threshold, started);
-      if (report.verdict == Verdict::Undecided && report.start_in_contact) {
+      if (report.verdict == Verdict::Undecided && report.unresolved &&
+          report.unresolved->start_in_contact) {
         if (auto turned = detail::verify_after_turning(local, options, local_threshold, started))
           report = std::move(*turned);
       }
@@ -211,6 +179,7 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     }
     report = in_world(std::move(report), scene, threshold, frame);
   }
+  carry_evidence(report);
   report.scene_name = scene.name;
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -44,18 +44,17 @@ std::string verify_report_json(const VerifyReport& r) {
     for (const Penetration& x : r.penetrations) p.push_back(x.element);
     doc["penetrates"] = p;
   }
-  if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized ||
-      r.verdict == Verdict::ClosedAtSamples) {
+  if (const auto& c = r.cage) {
     doc["orientations"] = {
-        {"full_turn", r.full_turn}, {"min", r.orientation_min}, {"max", r.orientation_max}};
-    doc["max_displacement"] = {{"lower", r.max_displacement_lower},
-                               {"upper", r.max_displacement_upper}};
-    if (r.cage_window > 0) doc["cage_window"] = r.cage_window;
+        {"full_turn", c->full_turn}, {"min", c->orientation_min}, {"max", c->orientation_max}};
+    doc["max_displacement"] = {{"lower", c->max_displacement_lower},
+                               {"upper", c->max_displacement_upper}};
+    if (c->window > 0) doc["cage_window"] = c->window;
   }
   if (r.verdict == Verdict::Escapes && r.witness) doc["witness"] = witness_poses(*r.witness);
-  if (r.verdict == Verdict::Undecided) {
-    doc["finest_arc"] = r.finest_arc;
-    doc["finest_epsilon"] = r.finest_epsilon;
+  if (const auto& u = r.unresolved) {
+    doc["finest_arc"] = u->finest_arc;
+    doc["finest_epsilon"] = u->finest_epsilon;
   }
   return doc.dump(2) + "\n";
 }
@@ -70,25 +69,26 @@ std::string verify_report_text(const VerifyReport& r) {
   s << "  reference      (" << fixed(to_double(r.reference.x), 10) << ", "
     << fixed(to_double(r.reference.y), 10) << ")\n";
   s << "  threshold      " << (r.threshold ? to_string(*r.threshold) : std::string("inf")) << "\n";
-  if (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized) {
-    if (r.full_turn) {
+  const CageBounds c = r.cage.value_or(CageBounds{});
+  if (r.cage && (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized)) {
+    if (c.full_turn) {
       s << "  orientations   the object may turn a full circle\n";
     } else {
-      s << "  orientations   within [" << fixed(r.orientation_min * 180 / M_PI) << ", "
-        << fixed(r.orientation_max * 180 / M_PI) << "] deg of the file's pose\n";
+      s << "  orientations   within [" << fixed(c.orientation_min * 180 / M_PI) << ", "
+        << fixed(c.orientation_max * 180 / M_PI) << "] deg of the file's pose\n";
     }
-    s << "  displacement   the reference point can move at most " << fixed(r.max_displacement_upper)
-      << " (and at least " << fixed(r.max_displacement_lower) << ")\n";
+    s << "  displacement   the reference point can move at most " << fixed(c.max_displacement_upper)
+      << " (and at least " << fixed(c.max_displacement_lower) << ")\n";
   }
-  if (r.verdict == Verdict::ClosedAtSamples) {
+  if (r.cage && r.verdict == Verdict::ClosedAtSamples) {
     // What the samples saw, no bound on the motion: nothing is known between them.
-    if (r.full_turn) {
+    if (c.full_turn) {
       s << "  orientations   tracked through every sample\n";
     } else {
-      s << "  orientations   tracked from " << fixed(r.orientation_min * 180 / M_PI) << " to "
-        << fixed(r.orientation_max * 180 / M_PI) << " deg, then no overlap with the next sample\n";
+      s << "  orientations   tracked from " << fixed(c.orientation_min * 180 / M_PI) << " to "
+        << fixed(c.orientation_max * 180 / M_PI) << " deg, then no overlap with the next sample\n";
     }
-    s << "  displacement   at most " << fixed(r.max_displacement_upper) << " at the samples\n";
+    s << "  displacement   at most " << fixed(c.max_displacement_upper) << " at the samples\n";
   }
   if (r.verdict == Verdict::Escapes && r.witness) {
     const WitnessPose& last = r.witness->poses.back();
@@ -96,9 +96,9 @@ std::string verify_report_text(const VerifyReport& r) {
       << fixed(to_double(last.position.x)) << ", " << fixed(to_double(last.position.y))
       << ") turned " << fixed(last.theta * 180 / M_PI) << " deg\n";
   }
-  if (r.verdict == Verdict::Undecided) {
-    s << "  finest arc     " << fixed(r.finest_arc * 180 / M_PI) << " deg (epsilon "
-      << fixed(r.finest_epsilon) << ")\n";
+  if (const auto& u = r.unresolved) {
+    s << "  finest arc     " << fixed(u->finest_arc * 180 / M_PI) << " deg (epsilon "
+      << fixed(u->finest_epsilon) << ")\n";
   }
   s << "  arcs           " << r.arcs << (r.mode == VerifyMode::Sampled ? " sample slices" : "")
     << ", disc polygons of " << r.disc_vertices << " corners\n";

@@ -129,17 +129,18 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
   rows.push_back({"robots", std::to_string(scene.robots.size())});
   rows.push_back({"arcs", std::to_string(v.arcs)});
   rows.push_back({"seconds", number(v.seconds)});
-  if (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized) {
-    rows.push_back({"orientations reached", v.full_turn ? "every orientation (full turn)"
-                                                        : "within [" + degrees(v.orientation_min) +
-                                                              ", " + degrees(v.orientation_max) +
-                                                              "] (rigorous outer bound)"});
+  if (const auto& c = v.cage;
+      c && (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized)) {
+    rows.push_back({"orientations reached",
+                    c->full_turn ? "every orientation (full turn)"
+                                 : "within [" + degrees(c->orientation_min) + ", " +
+                                       degrees(c->orientation_max) + "] (rigorous outer bound)"});
     if (v.verdict == Verdict::Immobilized) {
       rows.push_back(
           {"largest displacement", "none: the touching robots leave the object no motion at all"});
     } else {
-      rows.push_back({"largest displacement", "between " + number(v.max_displacement_lower) +
-                                                  " and " + number(v.max_displacement_upper)});
+      rows.push_back({"largest displacement", "between " + number(c->max_displacement_lower) +
+                                                  " and " + number(c->max_displacement_upper)});
     }
   }
   if (v.verdict == Verdict::Undecided) {
@@ -153,7 +154,7 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
     rows.push_back({"escape witness", std::to_string(v.witness->poses.size()) +
                                           " poses, checked by the independent validator"});
   }
-  if (v.verdict == Verdict::Undecided) rows.push_back({"finest arc", degrees(v.finest_arc)});
+  if (v.unresolved) rows.push_back({"finest arc", degrees(v.unresolved->finest_arc)});
   if (!v.reason.empty()) rows.push_back({"note", v.reason});
   std::string out = "<table class=\"facts\">\n";
   for (const auto& [k, value] : rows)
@@ -165,9 +166,9 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
 // behind the robots (a filled copy over a robot looked like a penetration).
 std::string orientation_limits_svg(const SvgPanel& panel, const WorldGeometry& world,
                                    const VerifyReport& v) {
-  if (v.verdict != Verdict::Caged || v.full_turn) return {};
+  if (v.verdict != Verdict::Caged || !v.cage || v.cage->full_turn) return {};
   std::string out = "<g class=\"orientation-limits\">";
-  for (double t : {v.orientation_min, v.orientation_max}) {
+  for (double t : {v.cage->orientation_min, v.cage->orientation_max}) {
     out += "<path d=\"" + panel.path_data(world.object) + "\" transform=\"" +
            object_transform(panel, world, world.reference, t) +
            "\" fill=\"none\" fill-rule=\"evenodd\" stroke=\"#8a5a12\" stroke-width=\"1\" "
@@ -179,13 +180,14 @@ std::string orientation_limits_svg(const SvgPanel& panel, const WorldGeometry& w
 // Caged: the displacement bounds as circles about the start, above the object.
 std::string displacement_svg(const SvgPanel& panel, const WorldGeometry& world,
                              const VerifyReport& v) {
-  if (v.verdict != Verdict::Caged) return {};
+  if (v.verdict != Verdict::Caged || !v.cage) return {};
+  const CageBounds& c = *v.cage;
   std::string out = "<g class=\"cage-evidence\">";
-  out += panel.circle(world.reference, v.max_displacement_upper,
+  out += panel.circle(world.reference, c.max_displacement_upper,
                       "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1.5\"");
-  if (v.max_displacement_lower > 0) {
+  if (c.max_displacement_lower > 0) {
     out += panel.circle(
-        world.reference, v.max_displacement_lower,
+        world.reference, c.max_displacement_lower,
         "fill=\"none\" stroke=\"#1e7b1e\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
   }
   return out + "</g>\n";
@@ -341,7 +343,7 @@ std::string world_caption(const VerifyReport& v, bool witness) {
     html +=
         "; green circles: upper (solid) and lower (dashed) bounds on how far the reference point "
         "can move";
-    if (!v.full_turn) {
+    if (v.cage && !v.cage->full_turn) {
       html +=
           "; dashed brown outlines, behind the robots: the object turned to both ends of its "
           "reachable "

@@ -1,0 +1,111 @@
+// What `verify` answers and the evidence each answer carries (docs/theory.md, "What the answers
+// mean"; the report's keys in docs/cli.md). Below the verifiers: they fill it, the reports
+// print it.
+#pragma once
+
+#include <cagecheck/geometry/rotation.hpp>
+#include <cagecheck/scene/scene.hpp>
+#include <cagecheck/witness/witness_validator.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cagecheck {
+
+/// The answer (docs/cli.md, "Exit codes"): caged 0, escapes 1, invalid 2, undecided 3,
+/// immobilized 4. Sampled mode proves nothing between its samples, so its two claims have words
+/// of their own: closed-at-samples 5 (the start's component is bounded, or stays within the
+/// threshold, at every sample it is tracked through) and open-at-samples 6 (a tracked component
+/// escapes at a sample; the links between samples are overlaps, not motions).
+enum class Verdict {
+  Caged,
+  Escapes,
+  Invalid,
+  Undecided,
+  Immobilized,
+  ClosedAtSamples,
+  OpenAtSamples
+};
+
+/// `certified` proves its answers for every orientation; `sampled` is the paper's Proposition 2
+/// taken literally (slices every 360/K degrees) and proves nothing between samples.
+enum class VerifyMode { Certified, Sampled };
+
+/// One arc of the certified mode's final partition of the circle (radians, relative to the file's
+/// pose, in [0, 2 pi]): its sample is `sample`, an exact rotation with an angle near the middle.
+struct ArcSpan {
+  double lo = 0.0;
+  double hi = 0.0;
+  ExactRotation sample;
+  bool reached = false;  ///< caged: the start's component in the outer graph reaches this arc
+  /// undecided at an arc or resolution limit: the outer graph lets the start's component escape
+  /// at this arc, and no escape is proven there: the orientations still unresolved
+  bool unresolved = false;
+};
+
+/// caged and immobilized (and closed-at-samples, where they bound only what the samples saw):
+/// the motions from the start that the proof allows.
+struct CageBounds {
+  /// Reachable orientations, radians relative to the file's pose, rigorous outer bounds: a full
+  /// turn, or [orientation_min, orientation_max].
+  bool full_turn = false;
+  double orientation_min = 0.0;
+  double orientation_max = 0.0;
+  /// How far the reference point can move: at least `lower`, at most `upper`.
+  double max_displacement_lower = 0.0;
+  double max_displacement_upper = 0.0;
+  /// caged: half-width of the box about the start that the proof was made in (C-obstacles
+  /// clipped to it, everything outside counted free; VerifyOptions::cage_window); 0 when whole
+  /// slices made it.
+  double window = 0.0;
+};
+
+/// undecided: how far the proofs got before a limit stopped them.
+struct Unresolved {
+  /// The width of the finest arc (radians) and its epsilon bound, a measure of how close to
+  /// critical the scene is (the proofs still disagree at this resolution).
+  double finest_arc = 0.0;
+  double finest_epsilon = 0.0;
+  /// The object touches a robot or obstacle at its pose and no translation away from the
+  /// contacts was found (verify then tries a first turn out of the contact).
+  bool start_in_contact = false;
+};
+
+/// What `verify` found, with its evidence: each verdict carries its own part — `cage` for
+/// caged, immobilized and closed-at-samples, `witness` for escapes, `unresolved` for undecided,
+/// `penetrations` for invalid — and the others are empty.
+struct VerifyReport {
+  std::string scene_name;  ///< the scene's `name`, if it has one
+  Verdict verdict = Verdict::Undecided;
+  VerifyMode mode = VerifyMode::Certified;
+  Point2 reference;
+  std::optional<Rational> threshold;  ///< the threshold used; empty for infinity
+  std::size_t arcs = 0;               ///< arcs (certified) or sample slices (sampled) used
+  int disc_vertices = 0;              ///< disc polygon corners at the last refinement (arcs with a
+                                      ///< large epsilon use fewer, docs/theory.md)
+  double seconds = 0.0;
+  /// Why undecided or invalid; how an escape was found without the arc graph; what sampled
+  /// mode does not prove; for a cage whose start cannot translate, that it cannot.
+  std::string reason;
+
+  std::vector<Penetration> penetrations;  ///< invalid: what the object overlaps at its pose
+  std::optional<CageBounds> cage;
+  std::optional<EscapeWitness> witness;  ///< escapes: the validated escape path
+  std::optional<Unresolved> unresolved;
+
+  /// Certified mode, when an arc graph was built: the final arcs by angle (for pictures).
+  std::vector<ArcSpan> arc_spans;
+};
+
+/// Lower-case name of a verdict: "caged", "escapes", "invalid", "undecided", "immobilized",
+/// "closed-at-samples", "open-at-samples".
+const char* verdict_name(Verdict verdict);
+
+/// The verdict of a name of verdict_name; empty for any other text.
+std::optional<Verdict> verdict_from_name(const std::string& name);
+
+/// The CLI exit code of a verdict.
+int verdict_exit_code(Verdict verdict);
+
+}  // namespace cagecheck

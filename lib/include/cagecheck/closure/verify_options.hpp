@@ -1,0 +1,37 @@
+// The options of `verify` (docs/cli.md, each maps to one flag of `cagecheck verify`).
+#pragma once
+
+#include <cagecheck/closure/verdict.hpp>
+#include <cagecheck/geometry/rational.hpp>
+
+#include <optional>
+
+namespace cagecheck {
+
+/// An escape distance d: a positive rational, or infinity (the object must get arbitrarily far).
+struct Threshold {
+  std::optional<Rational> distance;  ///< empty: infinity
+};
+
+/// Options of `verify`; each maps to one CLI flag (docs/cli.md).
+struct VerifyOptions {
+  VerifyMode mode = VerifyMode::Certified;
+  std::optional<Threshold> threshold;  ///< overrides the scene's threshold when set
+  int slices = 360;                   ///< sampled mode: number of sample orientations K
+  int initial_arcs = 32;              ///< certified mode: arcs of the first partition
+  int max_arcs = 4096;                ///< certified mode: refinement stops here
+  double time_limit = 60.0;           ///< seconds; then `undecided`
+  int disc_vertices = 32;             ///< corners of the first disc polygons
+  int max_disc_vertices = 256;        ///< the disc polygons are refined up to this many corners
+  /// certified mode: first try to slide the object straight out at its start orientation (a
+  /// floating-point plan, validated exactly like every witness). Off: the slices alone decide,
+  /// as before this shortcut existed (for measuring it and for testing the slice search).
+  bool straight_slides = true;
+  /// certified mode: first try to prove a cage from C-obstacles clipped to a box about the start
+  /// (everything outside it counted free: still a superset of the free space, docs/theory.md,
+  /// "Over every orientation"), falling back to whole slices when the start's component reaches the
+  /// box. Off: whole slices only (for measuring it and for testing).
+  bool cage_window = true;
+};
+
+}  // namespace cagecheck
