@@ -53,7 +53,7 @@ if(CAGECHECK_BUILD_TESTS)
 endif()
 
 # `cpack -G DEB` in the build directory: one Debian package with the CLI, the library, its
-# headers, CMake package and pkg-config file (docs/library.md; tested by tests/package_test.sh).
+# headers, CMake package and pkg-config file (docs/library.md; tested by tests/install/package_test.sh).
 set(CPACK_PACKAGE_NAME cagecheck)
 set(CPACK_PACKAGE_VENDOR "cagecheck")
 set(CPACK_PACKAGE_CONTACT "cagecheck maintainers <cagecheck@localhost>")

@@ -1,36 +1,41 @@
 include(Catch)
+# One test file per module, in the library's rooms (tests/<room>/<module>_test.cpp); shared
+# helpers in tests/support/.
 add_executable(cagecheck_tests
-  main_test.cpp
-  rational_test.cpp
-  scene_io_test.cpp
-  geometry_primitives_test.cpp
-  slice_test.cpp
-  verify_test.cpp
-  decentralized_test.cpp
-  generate_test.cpp
-  property_test.cpp
-  slice_area_test.cpp
-  render_test.cpp
-  filtered_predicates_test.cpp
-  window_clip_test.cpp
-  rounded_shape_test.cpp
-  convex_pieces_test.cpp
-  model_containment_test.cpp
-  scene_range_test.cpp
-  simulate_test.cpp
-  time_limit_test.cpp
-  witness_end_test.cpp
-  contact_turn_test.cpp
-  progress_line_test.cpp ../tools/cagecheck/progress_line.cpp
+  support/main_test.cpp
+  geometry/rational_test.cpp
+  geometry/ring_geometry_test.cpp
+  geometry/filtered_predicates_test.cpp
+  geometry/convex_pieces_test.cpp
+  scene/generate_test.cpp
+  scene/supported_range_test.cpp
+  io/scene_file_test.cpp
+  slice/free_slice_test.cpp
+  slice/slice_area_test.cpp
+  slice/window_clip_test.cpp
+  slice/rounded_shape_test.cpp
+  slice/model_containment_test.cpp
+  slice/deadline_test.cpp
+  closure/verify_test.cpp
+  closure/verify_properties_test.cpp
+  witness/witness_validator_test.cpp
+  witness/contact_turn_test.cpp
+  witness/witness_end_test.cpp
+  decentral/decentralized_test.cpp
+  decentral/crosscheck_test.cpp
+  render/render_test.cpp
+  sim/simulate_test.cpp
+  cli/progress_line_test.cpp ../tools/cagecheck/progress_line.cpp
 )
+target_include_directories(cagecheck_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 # The baselines' collision test (tools/bench) is checked against the exact one when it is built.
 if(TARGET cagecheck_baselines)
-  target_sources(cagecheck_tests PRIVATE pose_checker_test.cpp)
+  target_sources(cagecheck_tests PRIVATE bench/pose_checker_test.cpp)
   target_link_libraries(cagecheck_tests PRIVATE cagecheck_baselines)
 endif()
 # RRT-Connect's witnesses against verify's cages (issue 18), when OMPL is there.
 if(TARGET cagecheck_rrt)
-  target_sources(cagecheck_tests PRIVATE rrt_witness_test.cpp)
+  target_sources(cagecheck_tests PRIVATE closure/rrt_witness_test.cpp)
   target_link_libraries(cagecheck_tests PRIVATE cagecheck_rrt)
 endif()
 target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)
@@ -47,31 +52,31 @@ set_tests_properties(slow_unit_tests PROPERTIES LABELS slow)
 
 if(TARGET cagecheck_cli)
   add_test(NAME cli_end_to_end
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:cagecheck_cli>
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME new_user_end_to_end
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/new_user_test.sh $<TARGET_FILE:cagecheck_cli>
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/new_user_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME regression_corpus
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.sh $<TARGET_FILE:cagecheck_cli>
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/regression_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME determinism
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:cagecheck_cli>
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME simulation_end_to_end
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli_test.sh $<TARGET_FILE:cagecheck_cli>
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_cli_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME render_end_to_end
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh $<TARGET_FILE:cagecheck_cli>
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   # The installed library and the Debian package, as their users meet them (docs/library.md).
   # Not under the sanitizers: a user's program is not built with them.
   if(NOT CAGECHECK_SANITIZE)
     add_test(NAME install_and_consume
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
                      ${PROJECT_SOURCE_DIR}/data)
     add_test(NAME debian_package
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR}
                      ${PROJECT_SOURCE_DIR}/data)
     # Both install the build tree (install_manifest.txt is the build directory's).
     set_tests_properties(install_and_consume debian_package PROPERTIES RESOURCE_LOCK build_tree_install)
@@ -92,7 +97,7 @@ if(TARGET cagecheck_cli)
                    --cli $<TARGET_FILE:cagecheck_cli>)
   # Skipped (exit 77) with a message when Chromium or ChromeDriver is missing.
   add_test(NAME browser_report
-           COMMAND ${CAGECHECK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:cagecheck_cli>
+           COMMAND ${CAGECHECK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render/browser_test.py $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(browser_report PROPERTIES SKIP_RETURN_CODE 77)
   # Pictures repeat paths the [render] unit tests cover, on inputs much slower under sanitizers.

@@ -2,7 +2,7 @@
 
 # The baselines of issue 7: OMPL's RRT-Connect (Debian libompl-dev) and a grid flood fill, with a
 # floating-point collision test of their own (checked against the exact one by
-# tests/pose_checker_test.cpp).
+# tests/bench/pose_checker_test.cpp).
 add_library(cagecheck_baselines STATIC pose_checker.cpp grid_baseline.cpp baseline_scenes.cpp)
 target_compile_options(cagecheck_baselines PRIVATE -Wall -Wextra)
 target_include_directories(cagecheck_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,12 +17,12 @@ struct Threshold {
 struct VerifyOptions {
   VerifyMode mode = VerifyMode::Certified;
   std::optional<Threshold> threshold;  ///< overrides the scene's threshold when set
-  int slices = 360;                   ///< sampled mode: number of sample orientations K
-  int initial_arcs = 32;              ///< certified mode: arcs of the first partition
-  int max_arcs = 4096;                ///< certified mode: refinement stops here
-  double time_limit = 60.0;           ///< seconds; then `undecided`
-  int disc_vertices = 32;             ///< corners of the first disc polygons
-  int max_disc_vertices = 256;        ///< the disc polygons are refined up to this many corners
+  int slices = 360;                    ///< sampled mode: number of sample orientations K
+  int initial_arcs = 32;               ///< certified mode: arcs of the first partition
+  int max_arcs = 4096;                 ///< certified mode: refinement stops here
+  double time_limit = 60.0;            ///< seconds; then `undecided`
+  int disc_vertices = 32;              ///< corners of the first disc polygons
+  int max_disc_vertices = 256;         ///< the disc polygons are refined up to this many corners
   /// certified mode: first try to slide the object straight out at its start orientation (a
   /// floating-point plan, validated exactly like every witness). Off: the slices alone decide,
   /// as before this shortcut existed (for measuring it and for testing the slice search).

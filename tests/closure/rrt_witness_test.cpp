@@ -3,7 +3,7 @@
 // (tools/bench/rrt_witness.*); any that passes the validator proves an escape, so `verify` must
 // never call that scene caged. The thin-obstacle scenes at coarse arcs are where a wrong outer
 // model once did (data/regression/keyhole-plate.yaml).
-#include "property_support.hpp"
+#include "support/property_support.hpp"
 
 #include "pose_checker.hpp"
 #include "rrt_witness.hpp"

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The installed library as its users meet it (docs/library.md): `cmake --install` into a fresh
-# prefix, then tests/consumer built against that prefix alone, by find_package (and refused for
+# prefix, then tests/install/consumer built against that prefix alone, by find_package (and refused for
 # a version it does not satisfy) and by pkg-config, and run on bundled scenes.
-#   tests/install_test.sh BUILD_DIR DATA_DIR
+#   tests/install/install_test.sh BUILD_DIR DATA_DIR
 set -uo pipefail
 build=$1
 data=$2
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/tally.sh"
+source "$here/../support/tally.sh"
 prefix=$work/prefix
 
 if cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1; then ok; else bad "cmake --install"; cat "$work/install.log"; fi

@@ -1,6 +1,6 @@
 // The progress line's rate and time left come from a moving window (issue 19, item 15: the
 // simulation's ETA jumped from 0m04s to 5m35s when its steps got slower).
-#include "../tools/cagecheck/progress_line.hpp"
+#include "tools/cagecheck/progress_line.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // decomposition, minkowski_sum_2 of convex pieces and Boolean set operations (Polygon_set_2) on
 // the same robot and obstacle polygons, none of which cagecheck's slice code uses. The free
 // component holding the start must have exactly the same area.
-#include "property_support.hpp"
+#include "support/property_support.hpp"
 
 #include <cagecheck/geometry/disc_polygon.hpp>
 #include <cagecheck/slice/free_slice.hpp>

@@ -7,7 +7,7 @@
 set -uo pipefail
 cli=$1
 data=$2
-source "$(dirname "${BASH_SOURCE[0]}")/tally.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../support/tally.sh"
 # Well-formed XML (the SVG) or, for the page, well-formed enough that an XML parser reads its SVG.
 well_formed() { python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' "$1" 2>> "$work/err.txt"; }
 

@@ -12,15 +12,14 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/data_scene.hpp"
+
 #include <algorithm>
 
 using namespace cagecheck;
+using cagecheck::test::data_scene;
 
 namespace {
-
-Scene data_scene(const std::string& relative) {
-  return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + relative);
-}
 
 Rational ten_to(int exponent) {
   mpz_class p;

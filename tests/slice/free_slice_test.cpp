@@ -4,7 +4,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "hand_checked_scenes.hpp"
+#include "support/hand_checked_scenes.hpp"
 
 using namespace cagecheck;
 using cagecheck::test::kSquareInFour;

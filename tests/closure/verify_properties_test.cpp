@@ -1,7 +1,7 @@
 // Properties a wrong verdict would break (issue 5, docs/testing.md): invariance under exact rigid
 // motions, scaling, robot order and polygon orientation; monotonicity in the robots; soundness
 // cross-checks between verify, its witnesses, the independent validator and the slice.
-#include "property_support.hpp"
+#include "support/property_support.hpp"
 
 #include <cagecheck/closure/verify.hpp>
 #include <cagecheck/io/scene_file.hpp>
@@ -108,9 +108,11 @@ TEST_CASE("properties: invariance", "[property][invariance]") {
     const Point2 t{Rational(*rc::gen::inRange(-40, 41), 8),
                    Rational(*rc::gen::inRange(-40, 41), 8)};
     const Verdict before = check(scene).verdict;
+    RC_PRE(decided(before));
     const Verdict after = check(rigidly_moved(scene, r, t)).verdict;
+    RC_PRE(decided(after));  // a limit met by the moved scene only: nothing to compare
     RC_CLASSIFY(before == Verdict::Caged, "caged");
-    if (decided(before) && decided(after)) RC_ASSERT(before == after);
+    RC_ASSERT(before == after);
   });
   // Verify works in the scene's own frame (reference at the origin, the object's extent as unit):
   // where the scene lies and its unit change no number it computes with, so not even the arc
@@ -144,9 +146,11 @@ TEST_CASE("properties: invariance", "[property][invariance]") {
     const Scene scene = *generated_scenes();
     const Scene other = reordered(scene, *rc::gen::arbitrary<std::uint64_t>());
     const Verdict before = check(scene).verdict;
+    RC_PRE(decided(before));
     const Verdict after = check(other).verdict;
+    RC_PRE(decided(after));
     RC_CLASSIFY(before == Verdict::Caged, "caged");
-    if (decided(before) && decided(after)) RC_ASSERT(before == after);
+    RC_ASSERT(before == after);
   });
 }
 
@@ -160,20 +164,20 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
         Point2{scene.reference.x + Rational(std::round(100 * distance * std::cos(angle)) / 100),
                scene.reference.y + Rational(std::round(100 * distance * std::sin(angle)) / 100)},
         Rational(*rc::gen::inRange(5, 60), 100)});
-    const Verdict before = check(scene).verdict;
+    RC_PRE(held(check(scene).verdict));
     const Verdict after = check(more).verdict;  // invalid when the new robot overlaps the object
     RC_CLASSIFY(after == Verdict::Invalid, "new robot overlaps");
-    if (held(before)) RC_ASSERT(after != Verdict::Escapes);
+    RC_ASSERT(after != Verdict::Escapes);
   });
   property("growing a robot never frees a caged object", 6, [] {
     const Scene scene = *generated_scenes();
     Scene grown = scene;
     const std::size_t i = *rc::gen::inRange<std::size_t>(0, scene.robots.size());
     grown.robots[i].radius += Rational(*rc::gen::inRange(1, 30), 100);
-    const Verdict before = check(scene).verdict;
+    RC_PRE(held(check(scene).verdict));
     const Verdict after = check(grown).verdict;
     RC_CLASSIFY(after == Verdict::Invalid, "grown robot overlaps");
-    if (held(before)) RC_ASSERT(after != Verdict::Escapes);
+    RC_ASSERT(after != Verdict::Escapes);
   });
   property("removing a robot never cages an escaping object", 6, [] {
     const Scene scene = *generated_scenes();
@@ -181,9 +185,8 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
     Scene fewer = scene;
     fewer.robots.erase(fewer.robots.begin() +
                        static_cast<long>(*rc::gen::inRange<std::size_t>(0, scene.robots.size())));
-    const Verdict before = check(scene).verdict;
-    const Verdict after = check(fewer).verdict;
-    if (before == Verdict::Escapes) RC_ASSERT(!held(after));
+    RC_PRE(check(scene).verdict == Verdict::Escapes);
+    RC_ASSERT(!held(check(fewer).verdict));
   });
 }
 

@@ -1,5 +1,5 @@
 # A project of a library user: it knows cagecheck only as an installed package (built by
-# tests/install_test.sh against `cmake --install`'s tree, never against the source tree).
+# tests/install/install_test.sh against `cmake --install`'s tree, never against the source tree).
 cmake_minimum_required(VERSION 3.25)
 project(cagecheck_consumer LANGUAGES CXX)
 # The version asked for: 0.1 by default; the install test asks for others too.

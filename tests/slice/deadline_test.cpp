@@ -3,8 +3,8 @@
 // TimeLimitReached and frees all it made (the sanitizer run's leak check fails otherwise: a stop
 // once leaked the sweep's records, 230 MB on 400,000 segments); a build whose deadline comes one
 // look later completes with the result of a build without deadline.
-#include "slice/cover_arrangement.hpp"
 #include "slice/deadline.hpp"
+#include "slice/cover_arrangement.hpp"
 
 #include <CGAL/convex_hull_2.h>
 #include <catch2/catch.hpp>

@@ -3,19 +3,19 @@
 # installed by dpkg into a fresh root whose package database is empty, its `cagecheck verify`
 # run there on bundled scenes, and every shared library that binary loads checked to come from a
 # package the .deb depends on (so apt, installing it on a clean Debian 12, brings them all).
-#   tests/package_test.sh BUILD_DIR DATA_DIR
+#   tests/install/package_test.sh BUILD_DIR DATA_DIR
 set -uo pipefail
 build=$1
 data=$2
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/tally.sh"
+source "$here/../support/tally.sh"
 
 if (cd "$build" && cpack -G DEB -B "$work/pkg") >"$work/cpack.log" 2>&1; then ok; else bad "cpack -G DEB"; cat "$work/cpack.log"; fi
 deb=$(ls "$work"/pkg/cagecheck_*.deb 2>/dev/null | head -1)
 if [ -n "$deb" ]; then ok; else bad "no cagecheck_*.deb written"; tally package_test; exit 1; fi
 field() { dpkg-deb -f "$deb" "$1"; }
 if [ "$(field Package)" = cagecheck ]; then ok; else bad "Package: $(field Package)"; fi
-version=$(sed -n 's/^project(cagecheck VERSION \([0-9.]*\).*/\1/p' "$here/../CMakeLists.txt")
+version=$(sed -n 's/^project(cagecheck VERSION \([0-9.]*\).*/\1/p' "$here/../../CMakeLists.txt")
 if [ "$(field Version)" = "$version" ]; then ok; else bad "Version $(field Version), project() says $version"; fi
 depends=$(field Depends)
 

@@ -59,6 +59,12 @@ void property(const std::string& description, int cases, Testable&& testable,
     std::ostringstream message;
     rc::detail::printResultMessage(result, message);
     std::cout << "  " << message.str() << std::endl;
+    // What was really checked: cases that met every precondition (RC_PRE discards the others;
+    // a property that discards too many gives up, and fails).
+    if (result.template is<rc::detail::SuccessResult>()) {
+      std::cout << "  checked " << result.template get<rc::detail::SuccessResult>().numSuccess
+                << " cases that met the preconditions" << std::endl;
+    }
     INFO(message.str());
     CHECK(result.template is<rc::detail::SuccessResult>());
   }

@@ -95,60 +95,6 @@ TEST_CASE("a false closure of the sampled test: closed at every degree, yet the 
   CHECK_FALSE(decentralized_test(scene, DecentralOptions{DecentralVariant::MinWidth, 1.0}).closed);
 }
 
-TEST_CASE("cross-check counts the kept counterexamples right", "[crosscheck]") {
-  CrosscheckOptions options;
-  options.verify.time_limit = 120;
-  const std::string dir = std::string(CAGECHECK_DATA_DIR) + "/crosscheck/";
-  const CrosscheckRecord false_closure =
-      crosscheck_scene(load_scene_file(dir + "false-closure-nonconvex-seed1-26.yaml"), options);
-  CHECK(false_closure.false_closure());
-  CHECK_FALSE(false_closure.missed_closure());
-  const CrosscheckRecord missed =
-      crosscheck_scene(load_scene_file(dir + "missed-closure-holed-seed1-21.yaml"), options);
-  CHECK(missed.missed_closure());
-  ConfusionMatrix m;
-  m.add(false_closure);
-  m.add(missed);
-  CHECK(m.count[0][1] == 1);  // decentralized closed, exact escapes
-  CHECK(m.count[1][0] == 1);  // decentralized open, exact caged
-  CHECK(m.total() == 2);
-  CHECK(m.text().find("false closures: 1 of 1") != std::string::npos);
-}
-
-TEST_CASE("a disagreement shrinks to the robots that matter", "[crosscheck][shrink]") {
-  Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) +
-                                "/crosscheck/missed-closure-holed-seed1-21.yaml");
-  const std::size_t kept = scene.robots.size();
-  // Robots far away change neither verdict: shrinking removes them again.
-  for (int k = 0; k < 3; ++k)
-    scene.robots.push_back(Robot{Point2{Rational(10 + 3 * k), Rational(-7)}, Rational(1, 2)});
-  CrosscheckOptions options;
-  options.verify.time_limit = 60;
-  const ShrunkDisagreement small = shrink_disagreement(scene, options);
-  CHECK(small.scene.robots.size() <= kept);
-  CHECK(small.record.missed_closure());
-  CHECK(crosscheck_scene(small.scene, options).missed_closure());
-}
-
-TEST_CASE("a disagreement shrinks to the walls that matter", "[crosscheck][shrink]") {
-  // Two robots and two walls cage the pentagon, and the test cannot see the walls; a third wall
-  // far away changes neither verdict, so shrinking removes it and keeps the two that make the cage.
-  const std::string file = "/crosscheck/missed-closure-obstacles-seed1-89.yaml";
-  Scene scene = load_scene_file(std::string(CAGECHECK_DATA_DIR) + file);
-  REQUIRE(scene.obstacles.size() == 2);
-  const Ring far_wall{Point2{Rational(20), Rational(20)}, Point2{Rational(21), Rational(20)},
-                      Point2{Rational(21), Rational(21)}, Point2{Rational(20), Rational(21)}};
-  scene.obstacles.insert(scene.obstacles.begin(), Obstacle{far_wall});
-  CrosscheckOptions options;
-  options.verify.time_limit = 60;
-  const ShrunkDisagreement small = shrink_disagreement(scene, options);
-  CHECK(small.record.missed_closure());
-  CHECK(small.scene.robots.size() == 2);
-  REQUIRE(small.scene.obstacles.size() == 2);
-  CHECK(small.scene.obstacles[0].vertices.front().x < Rational(20));
-  CHECK(small.scene.obstacles[1].vertices.front().x < Rational(20));
-}
-
 TEST_CASE("the interval filter decides every sample as rationals alone do", "[decentral][filter]") {
   // The filter only skips the rational computation where certified enclosures are clear, so
   // every robot's open orientations must come out identical, on every family (holed and

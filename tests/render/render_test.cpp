@@ -10,7 +10,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "hand_checked_scenes.hpp"
+#include "support/hand_checked_scenes.hpp"
 
 #include <cmath>
 #include <string>

@@ -9,7 +9,7 @@ set -uo pipefail
 cli=$1
 data=$2
 root=$(cd "$data/.." && pwd)
-source "$(dirname "${BASH_SOURCE[0]}")/tally.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../support/tally.sh"
 expect() {  # expect CODE PATTERN FILE DESCRIPTION
   if [ "$code" -eq "$1" ] && grep -q -- "$2" "$3"; then ok; else bad "$4: exit $code, $(head -c 400 "$3")"; fi
 }

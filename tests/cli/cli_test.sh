@@ -5,7 +5,7 @@
 set -uo pipefail
 cli=$1
 data=$2
-source "$(dirname "${BASH_SOURCE[0]}")/tally.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../support/tally.sh"
 
 # Every valid scene: text and JSON reports, exit 0.
 while IFS= read -r scene; do
@@ -33,7 +33,7 @@ for scene in "$data"/invalid/*.yaml "$data"/invalid/*.json; do
   done
 done
 
-# Verdicts of the scenes that name one: tests/regression_test.sh (ctest: regression_corpus).
+# Verdicts of the scenes that name one: tests/cli/regression_test.sh (ctest: regression_corpus).
 
 # crosscheck: the kept counterexamples.
 # Saved as found (--no-shrink): shrinking is tested in decentralized_test.cpp, and takes long here.
@@ -44,7 +44,7 @@ if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --no-shrink --save-disag
    [ "$(grep -c "^  false-closure: " "$work/cross.txt")" -eq "$false_count" ] &&
    [ "$(grep -c "^  missed-closure: " "$work/cross.txt")" -eq "$missed_count" ] &&
    [ "$(ls "$work"/dis/false-closure-*.yaml | wc -l)" -eq "$false_count" ]; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
-# The same results whatever --jobs: tests/determinism_test.sh.
+# The same results whatever --jobs: tests/cli/determinism_test.sh.
 
 # Sampled mode's claims have their own words and exit codes (5, 6), never a proof's (0, 1).
 "$cli" verify "$data/examples/sampling-misses-escape.yaml" --mode sampled --slices 72 > "$work/s.txt" 2>&1; code=$?

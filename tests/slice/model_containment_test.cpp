@@ -7,7 +7,7 @@
 // point that is free at some theta of the arc but covered in the outer slice, or free in the inner
 // slice but covered at some theta. Membership in F(theta) is decided by the penetration test
 // (plain rationals, no arrangement) at exact rotations whose angle is certified inside the arc.
-#include "property_support.hpp"
+#include "support/property_support.hpp"
 
 #include "geometry/eroded_triangle.hpp"
 #include "geometry/exact_bounds.hpp"
