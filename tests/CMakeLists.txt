@@ -89,6 +89,8 @@ if(TARGET cagecheck_cli)
   endif()
   # The code as the repository's .clang-format says (tools/format.sh).
   add_test(NAME formatting COMMAND bash ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
+  # No room of the library includes a room above it (docs/architecture.md).
+  add_test(NAME room_arrows COMMAND ${CAGECHECK_PYTHON} ${PROJECT_SOURCE_DIR}/tools/room_arrows.py)
   # Every function of lib/ and tools/cagecheck/ under 80 lines (docs/architecture.md).
   add_test(NAME function_lengths COMMAND ${CAGECHECK_PYTHON} ${PROJECT_SOURCE_DIR}/tools/function_lengths.py)
   # Every command output quoted in README.md and docs/ is what the current build prints.
