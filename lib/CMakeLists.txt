@@ -14,6 +14,7 @@ add_library(cagecheck
   src/closure/scene_frame.cpp
   src/scene/supported_range.cpp
   src/geometry/tiling_check.cpp
+  src/geometry/triangulate.cpp
   src/closure/immobility.cpp
   src/witness/witness_validator.cpp
   src/witness/contact_turn.cpp

@@ -7,6 +7,7 @@ add_executable(cagecheck_tests
   geometry/ring_geometry_test.cpp
   geometry/filtered_predicates_test.cpp
   geometry/convex_pieces_test.cpp
+  geometry/triangulate_test.cpp
   scene/generate_test.cpp
   scene/supported_range_test.cpp
   io/scene_file_test.cpp

@@ -5,10 +5,10 @@
 
 #include "geometry/certified_box.hpp"
 #include "geometry/convex_overlap.hpp"
-#include "geometry/convex_pieces.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "geometry/ring_geometry.hpp"
 #include "geometry/tiling_check.hpp"
+#include "geometry/triangulate.hpp"
 #include "witness/contact_turn.hpp"
 
 #include <mpfr.h>
@@ -137,12 +137,23 @@ struct WitnessValidator::Impl {
   Impl(const Scene& scene, const std::optional<Rational>& threshold)
       : scene_(scene), threshold_(threshold) {
     const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
-    body_ = detail::triangulate(body);
-    problem_ = detail::tiling_problem(body, body_);
+    // The validator's own triangulation (no CGAL), checked before use: a polygon it cannot
+    // triangulate, or triangles that do not tile it, make every witness fail, never pass.
+    try {
+      body_ = detail::ear_clipped_triangles(body);
+      problem_ = detail::tiling_problem(body, body_);
+    } catch (const std::runtime_error& e) {
+      problem_ = e.what();
+    }
     if (!problem_.empty()) problem_ = "the object's triangulation is wrong: " + problem_;
     for (std::size_t j = 0; j < scene.obstacles.size() && problem_.empty(); ++j) {
       const PolygonWithHoles o{scene.obstacles[j].vertices, {}};
-      obstacles_.push_back(detail::triangulate(o));
+      try {
+        obstacles_.push_back(detail::ear_clipped_triangles(o));
+      } catch (const std::runtime_error& e) {
+        problem_ = "obstacles[" + std::to_string(j) + "]: " + e.what();
+        break;
+      }
       obstacle_boxes_.emplace_back();
       for (const Ring& t : obstacles_.back()) obstacle_boxes_.back().push_back(box_of(t));
       const std::string p = detail::tiling_problem(o, obstacles_.back());
