@@ -155,30 +155,38 @@ TEST_CASE("properties: invariance", "[property][invariance]") {
 }
 
 TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") {
-  property("adding a robot never frees a caged object", 6, [] {
-    const Scene scene = *generated_scenes();
-    Scene more = scene;
-    const double angle = *rc::gen::inRange(0, 360) * M_PI / 180;
-    const double distance = *rc::gen::inRange(100, 450) / 100.0;  // mostly outside the object
-    more.robots.push_back(Robot{
-        Point2{scene.reference.x + Rational(std::round(100 * distance * std::cos(angle)) / 100),
-               scene.reference.y + Rational(std::round(100 * distance * std::sin(angle)) / 100)},
-        Rational(*rc::gen::inRange(5, 60), 100)});
-    RC_PRE(held(check(scene).verdict));
-    const Verdict after = check(more).verdict;  // invalid when the new robot overlaps the object
-    RC_CLASSIFY(after == Verdict::Invalid, "new robot overlaps");
-    RC_ASSERT(after != Verdict::Escapes);
-  });
-  property("growing a robot never frees a caged object", 6, [] {
-    const Scene scene = *generated_scenes();
-    Scene grown = scene;
-    const std::size_t i = *rc::gen::inRange<std::size_t>(0, scene.robots.size());
-    grown.robots[i].radius += Rational(*rc::gen::inRange(1, 30), 100);
-    RC_PRE(held(check(scene).verdict));
-    const Verdict after = check(grown).verdict;
-    RC_CLASSIFY(after == Verdict::Invalid, "grown robot overlaps");
-    RC_ASSERT(after != Verdict::Escapes);
-  });
+  property(
+      "adding a robot never frees a caged object", 6,
+      [] {
+        const Scene scene = *generated_scenes();
+        Scene more = scene;
+        const double angle = *rc::gen::inRange(0, 360) * M_PI / 180;
+        const double distance = *rc::gen::inRange(100, 450) / 100.0;  // mostly outside the object
+        more.robots.push_back(Robot{
+            Point2{
+                scene.reference.x + Rational(std::round(100 * distance * std::cos(angle)) / 100),
+                scene.reference.y + Rational(std::round(100 * distance * std::sin(angle)) / 100)},
+            Rational(*rc::gen::inRange(5, 60), 100)});
+        RC_PRE(held(check(scene).verdict));
+        const Verdict after =
+            check(more).verdict;  // invalid when the new robot overlaps the object
+        RC_CLASSIFY(after == Verdict::Invalid, "new robot overlaps");
+        RC_ASSERT(after != Verdict::Escapes);
+      },
+      100);  // cages are one scene in eight, fewer at a low arc limit (the sanitizer run)
+  property(
+      "growing a robot never frees a caged object", 6,
+      [] {
+        const Scene scene = *generated_scenes();
+        Scene grown = scene;
+        const std::size_t i = *rc::gen::inRange<std::size_t>(0, scene.robots.size());
+        grown.robots[i].radius += Rational(*rc::gen::inRange(1, 30), 100);
+        RC_PRE(held(check(scene).verdict));
+        const Verdict after = check(grown).verdict;
+        RC_CLASSIFY(after == Verdict::Invalid, "grown robot overlaps");
+        RC_ASSERT(after != Verdict::Escapes);
+      },
+      100);  // cages are one scene in eight, fewer at a low arc limit (the sanitizer run)
   property("removing a robot never cages an escaping object", 6, [] {
     const Scene scene = *generated_scenes();
     RC_PRE(scene.robots.size() >= 2);

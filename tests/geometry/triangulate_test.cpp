@@ -32,14 +32,32 @@ void check_tiles(const PolygonWithHoles& polygon) {
 }  // namespace
 
 TEST_CASE("ear clipping tiles hand-made degenerate polygons", "[triangulate]") {
-  SECTION("a square") { check_tiles({ring({{0, 0}, {2, 0}, {2, 2}, {0, 2}}), {}}); }
+  SECTION("a square") {
+    check_tiles({ring({{0, 0}, {2, 0}, {2, 2}, {0, 2}}), {}});
+  }
   SECTION("collinear vertices along an edge") {
     check_tiles({ring({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 3}, {0, 3}}), {}});
   }
-  SECTION("a clockwise outer ring") { check_tiles({ring({{0, 0}, {0, 2}, {2, 2}, {2, 0}}), {}}); }
+  SECTION("a clockwise outer ring") {
+    check_tiles({ring({{0, 0}, {0, 2}, {2, 2}, {2, 0}}), {}});
+  }
   SECTION("a comb: many reflex vertices") {
-    check_tiles({ring({{0, 0}, {7, 0}, {7, 3}, {6, 3}, {6, 1}, {5, 1}, {5, 3}, {4, 3}, {4, 1}, {3, 1},
-                       {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}),
+    check_tiles({ring({{0, 0},
+                       {7, 0},
+                       {7, 3},
+                       {6, 3},
+                       {6, 1},
+                       {5, 1},
+                       {5, 3},
+                       {4, 3},
+                       {4, 1},
+                       {3, 1},
+                       {3, 3},
+                       {2, 3},
+                       {2, 1},
+                       {1, 1},
+                       {1, 3},
+                       {0, 3}}),
                  {}});
   }
   SECTION("a square hole") {
@@ -59,11 +77,13 @@ TEST_CASE("ear clipping tiles hand-made degenerate polygons", "[triangulate]") {
                   ring({{9, 2}, {9, 3}, {10, 3}, {10, 2}})}});
   }
   SECTION("a reflex outer vertex hiding the ray's hit") {
-    check_tiles({ring({{0, 0}, {10, 0}, {10, 10}, {5, 6}, {0, 10}}), {ring({{2, 4}, {2, 5}, {3, 5}, {3, 4}})}});
+    check_tiles({ring({{0, 0}, {10, 0}, {10, 10}, {5, 6}, {0, 10}}),
+                 {ring({{2, 4}, {2, 5}, {3, 5}, {3, 4}})}});
   }
 }
 
-TEST_CASE("ear clipping tiles every object and obstacle of generated scenes", "[triangulate][slow]") {
+TEST_CASE("ear clipping tiles every object and obstacle of generated scenes",
+          "[triangulate][slow]") {
   for (const std::string& family : generator_families()) {
     for (std::uint64_t i = 0; i < 150; ++i) {
       const Scene scene = generate_scene(family, 5, i);

@@ -17,7 +17,8 @@ using geom::orientation;
 std::size_t rightmost(const Ring& ring) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < ring.size(); ++i) {
-    if (ring[i].x > ring[best].x || (ring[i].x == ring[best].x && ring[i].y > ring[best].y)) best = i;
+    if (ring[i].x > ring[best].x || (ring[i].x == ring[best].x && ring[i].y > ring[best].y))
+      best = i;
   }
   return best;
 }
@@ -40,7 +41,8 @@ std::optional<RayHit> first_hit(const std::vector<Point2>& chain, const Point2& 
   const std::size_t n = chain.size();
   auto offer = [&](const Rational& x, std::size_t vertex, bool at_vertex) {
     if (x < m.x) return;
-    if (!best || x < best->x || (x == best->x && at_vertex && !best->at_vertex)) best = RayHit{x, vertex, at_vertex};
+    if (!best || x < best->x || (x == best->x && at_vertex && !best->at_vertex))
+      best = RayHit{x, vertex, at_vertex};
   };
   for (std::size_t i = 0; i < n; ++i) {
     const Point2& a = chain[i];
@@ -85,8 +87,12 @@ std::size_t visible_vertex(const std::vector<Point2>& chain, const Point2& m) {
 }
 
 // Strictly left of the line a -> b, or on it.
-bool left(const Point2& a, const Point2& b, const Point2& c) { return orientation(a, b, c) > 0; }
-bool left_on(const Point2& a, const Point2& b, const Point2& c) { return orientation(a, b, c) >= 0; }
+bool left(const Point2& a, const Point2& b, const Point2& c) {
+  return orientation(a, b, c) > 0;
+}
+bool left_on(const Point2& a, const Point2& b, const Point2& c) {
+  return orientation(a, b, c) >= 0;
+}
 
 // A segment from chain vertex k towards `to` starts into the polygon's interior: `to` lies in
 // the corner's cone (O'Rourke's InCone; for a vertex that bridges make appear twice, each copy
@@ -137,7 +143,8 @@ bool is_ear(const std::vector<Point2>& v, std::size_t k) {
 
 // The segment a-b properly crosses c-d (at one point interior to both).
 bool properly_cross(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  return orientation(a, b, c) * orientation(a, b, d) < 0 && orientation(c, d, a) * orientation(c, d, b) < 0;
+  return orientation(a, b, c) * orientation(a, b, d) < 0 &&
+         orientation(c, d, a) * orientation(c, d, b) < 0;
 }
 
 // p on the closed segment a-b.
@@ -175,7 +182,8 @@ std::vector<Ring> split_at_diagonal(const std::vector<Point2>& chain) {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 2; j < n; ++j) {
       if ((j + 1) % n == i || !is_diagonal(chain, i, j)) continue;
-      std::vector<Point2> first(chain.begin() + static_cast<long>(i), chain.begin() + static_cast<long>(j) + 1);
+      std::vector<Point2> first(chain.begin() + static_cast<long>(i),
+                                chain.begin() + static_cast<long>(j) + 1);
       std::vector<Point2> second(chain.begin() + static_cast<long>(j), chain.end());
       second.insert(second.end(), chain.begin(), chain.begin() + static_cast<long>(i) + 1);
       std::vector<Ring> out = clip_ears(std::move(first));
@@ -218,12 +226,12 @@ std::vector<Ring> ear_clipped_triangles(const PolygonWithHoles& polygon) {
   for (const Ring& h : polygon.holes) holes.push_back(geom::oriented(h, false));
   // Holes from the rightmost first, so that each bridge meets only the outer ring and holes
   // already spliced (the ray from a hole's rightmost vertex goes right, past no other hole).
-  std::sort(holes.begin(), holes.end(), [](const Ring& a, const Ring& b) {
-    return a[rightmost(a)].x > b[rightmost(b)].x;
-  });
+  std::sort(holes.begin(), holes.end(),
+            [](const Ring& a, const Ring& b) { return a[rightmost(a)].x > b[rightmost(b)].x; });
   for (const Ring& h : holes) splice_hole(chain, h);
   std::vector<Ring> out = clip_ears(std::move(chain));
-  if (out.empty()) throw std::runtime_error("triangulate: no triangles for a polygon of nonzero area");
+  if (out.empty())
+    throw std::runtime_error("triangulate: no triangles for a polygon of nonzero area");
   return out;
 }
 
