@@ -52,9 +52,11 @@ add_library(cagecheck
   src/io/trajectory_file.cpp
   src/io/trajectory_report.cpp
   src/io/crosscheck_report.cpp
+  src/io/margin_report.cpp
   src/geometry/interval_filter.cpp
   src/scene/generate.cpp
   src/decentral/crosscheck.cpp
+  src/quality/robustness_margin.cpp
   src/io/slice_report.cpp
   src/io/verify_report.cpp
   src/io/witness_file.cpp

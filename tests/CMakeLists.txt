@@ -24,6 +24,7 @@ add_executable(cagecheck_tests
   witness/witness_end_test.cpp
   decentral/decentralized_test.cpp
   decentral/crosscheck_test.cpp
+  quality/robustness_margin_test.cpp
   render/render_test.cpp
   sim/simulate_test.cpp
   cli/progress_line_test.cpp ../tools/cagecheck/progress_line.cpp

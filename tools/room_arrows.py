@@ -13,7 +13,9 @@ import os
 import re
 import sys
 
-ROOMS = ["geometry", "scene", "witness", "slice", "closure", "decentral", "sim", "render", "io"]
+ROOMS = [
+    "geometry", "scene", "witness", "slice", "closure", "decentral", "quality", "sim", "render", "io"
+]
 INCLUDE = re.compile(r'#include [<"](?:cagecheck/)?([a-z_]+)/')
 
 

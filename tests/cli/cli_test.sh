@@ -63,6 +63,13 @@ if [ $code -eq 64 ]; then ok; else bad "unknown command: exit code $code, expect
 "$cli" slice "$work/nope.yaml" 2> "$work/err.txt" > /dev/null; code=$?
 if [ $code -eq 2 ] && grep -q "nope.yaml: cannot open the file: No such file or directory" "$work/err.txt"; then ok; else bad "missing file: exit $code"; fi
 
+# margin: a scene that escapes has no margin (exit 1); a cage gets its proven lower bound as JSON.
+"$cli" margin "$data/examples/square-two-robots.yaml" --steps 2 > "$work/margin.txt" 2>&1; code=$?
+if [ $code -eq 1 ] && grep -q 'no cage to measure' "$work/margin.txt"; then ok; else bad "margin on an escape: exit $code"; fi
+"$cli" margin "$data/examples/annulus-robot-in-hole.yaml" --steps 2 --json --max-arcs 256 > "$work/margin.json" 2>&1; code=$?
+if [ $code -eq 0 ] && grep -q '"exact": "3/8"' "$work/margin.json" && grep -q '"upper": null' "$work/margin.json"; then ok
+else bad "margin --json on the annulus: exit $code $(cat "$work/margin.json")"; fi
+
 # --version is the project's version in CMakeLists.txt.
 version=$(sed -n 's/^project(cagecheck VERSION \([0-9.]*\).*/\1/p' "$data/../CMakeLists.txt")
 if [ -n "$version" ] && [ "$("$cli" --version)" = "cagecheck $version" ]; then ok; else bad "--version: $("$cli" --version), CMakeLists.txt says $version"; fi

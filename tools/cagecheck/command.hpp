@@ -25,5 +25,6 @@ Command add_report_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
 Command add_verify_trajectory_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
+Command add_margin_command(CLI::App& app);
 
 }  // namespace cagecheck::cli

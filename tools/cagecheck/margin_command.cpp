@@ -1,0 +1,67 @@
+// `cagecheck margin`: how far the robots may drift before the object gets out, as a certified
+// bracket (docs/theory.md, "How good is a cage: the robustness margin").
+#include "command.hpp"
+#include "exit_codes.hpp"
+#include "output_file.hpp"
+
+#include <cagecheck/io/margin_report.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/generate.hpp>
+
+#include <memory>
+
+namespace cagecheck::cli {
+namespace {
+
+struct MarginArgs {
+  std::string scene;
+  MarginOptions options;
+  bool json = false;
+  std::string breaking;
+  std::string output;
+};
+
+int run_margin(const MarginArgs& args) {
+  for (const std::string& path : {args.breaking, args.output}) {
+    if (!path.empty()) check_output_file(path);
+  }
+  const Scene scene = load_scene_file(args.scene);
+  const MarginReport report = robustness_margin(scene, args.options);
+  if (!args.breaking.empty() && report.breaking) {
+    write_file_atomically(args.breaking, "# a perturbation of " + scene.source +
+                                             " with every robot moved by at most " + to_string(*report.upper) +
+                                             " that escapes (cagecheck margin)\n" + scene_to_yaml(*report.breaking));
+  }
+  write_or_print(args.json ? margin_report_json(report)
+                           : "scene            " + scene.source + "\n" + margin_report_text(report),
+                 args.output);
+  if (report.lower) return kExitOk;
+  return report.verdict == Verdict::Escapes ? 1 : 3;
+}
+
+}  // namespace
+
+Command add_margin_command(CLI::App& app) {
+  auto args = std::make_shared<MarginArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "margin", "How far the robots may drift before the object gets out: a certified bracket (docs/theory.md)");
+  cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
+  cmd->add_option("--steps", args->options.steps, "Bisection steps of each bound")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 60));
+  cmd->add_option("--time-limit", args->options.verify.time_limit, "verify's time limit per scene tried (seconds)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--max-arcs", args->options.verify.max_arcs, "verify's arc limit per scene tried")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1 << 22));
+  cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole search")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--breaking", args->breaking, "Write the breaking perturbation, when found, as a scene file");
+  cmd->add_flag("--json", args->json, "Print the report as JSON");
+  cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
+  return {cmd, [args] { return run_margin(*args); }};
+}
+
+}  // namespace cagecheck::cli
