@@ -8,7 +8,9 @@ if ! command -v clang-format >/dev/null; then
   echo "tools/format.sh: clang-format is needed (Debian package clang-format)" >&2
   exit 2
 fi
-mapfile -t files < <(git ls-files '*.cpp' '*.hpp' 2>/dev/null || find lib tools tests -name '*.cpp' -o -name '*.hpp')
+# Tracked files and new ones not yet added (a check before `git add` must see them too).
+mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' 2>/dev/null ||
+  find lib tools tests -name '*.cpp' -o -name '*.hpp')
 if [ "${1:-}" = --check ]; then
   bad=()
   for f in "${files[@]}"; do

@@ -2,7 +2,8 @@
 // robot of radius 1/2 in its 2x2 hole. The object spins, so its reference point reaches the disc
 // of radius sqrt(2) (1/2 + s) about the robot when the robot is shrunk by s, and |c| + sqrt(2)/2
 // when the robot's centre is moved to c: with threshold 3/4, every shrink up to
-// 3/(4 sqrt 2) - 1/2 = 0.0303 keeps the cage and every move beyond 3/4 - sqrt(2)/2 = 0.0429 breaks it.
+// 3/(4 sqrt 2) - 1/2 = 0.0303 keeps the cage and every move beyond 3/4 - sqrt(2)/2 = 0.0429 breaks
+// it.
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/quality/robustness_margin.hpp>
 

@@ -28,9 +28,10 @@ int run_margin(const MarginArgs& args) {
   const Scene scene = load_scene_file(args.scene);
   const MarginReport report = robustness_margin(scene, args.options);
   if (!args.breaking.empty() && report.breaking) {
-    write_file_atomically(args.breaking, "# a perturbation of " + scene.source +
-                                             " with every robot moved by at most " + to_string(*report.upper) +
-                                             " that escapes (cagecheck margin)\n" + scene_to_yaml(*report.breaking));
+    write_file_atomically(
+        args.breaking, "# a perturbation of " + scene.source +
+                           " with every robot moved by at most " + to_string(*report.upper) +
+                           " that escapes (cagecheck margin)\n" + scene_to_yaml(*report.breaking));
   }
   write_or_print(args.json ? margin_report_json(report)
                            : "scene            " + scene.source + "\n" + margin_report_text(report),
@@ -43,13 +44,15 @@ int run_margin(const MarginArgs& args) {
 
 Command add_margin_command(CLI::App& app) {
   auto args = std::make_shared<MarginArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "margin", "How far the robots may drift before the object gets out: a certified bracket (docs/theory.md)");
+  CLI::App* cmd = app.add_subcommand("margin",
+                                     "How far the robots may drift before the object gets out: a "
+                                     "certified bracket (docs/theory.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
   cmd->add_option("--steps", args->options.steps, "Bisection steps of each bound")
       ->capture_default_str()
       ->check(CLI::Range(1, 60));
-  cmd->add_option("--time-limit", args->options.verify.time_limit, "verify's time limit per scene tried (seconds)")
+  cmd->add_option("--time-limit", args->options.verify.time_limit,
+                  "verify's time limit per scene tried (seconds)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--max-arcs", args->options.verify.max_arcs, "verify's arc limit per scene tried")
@@ -58,7 +61,8 @@ Command add_margin_command(CLI::App& app) {
   cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole search")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e7));
-  cmd->add_option("--breaking", args->breaking, "Write the breaking perturbation, when found, as a scene file");
+  cmd->add_option("--breaking", args->breaking,
+                  "Write the breaking perturbation, when found, as a scene file");
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_margin(*args); }};

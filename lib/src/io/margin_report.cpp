@@ -31,7 +31,8 @@ std::string margin_report_json(const MarginReport& r) {
            {"upper", bound(r.upper)},
            {"verifies", r.verifies},
            {"seconds", r.seconds}};
-  if (r.lower && r.upper && *r.upper > 0) doc["relative_width"] = to_double((*r.upper - *r.lower) / *r.upper);
+  if (r.lower && r.upper && *r.upper > 0)
+    doc["relative_width"] = to_double((*r.upper - *r.lower) / *r.upper);
   if (!r.note.empty()) doc["note"] = r.note;
   return doc.dump(2) + "\n";
 }
@@ -46,10 +47,12 @@ std::string margin_report_text(const MarginReport& r) {
   }
   if (r.upper) {
     s << "  margin at most  " << number(to_double(*r.upper)) << " (exact " << to_string(*r.upper)
-      << "): robots moved by no more than it let the object escape (proven, with a validated witness)\n";
+      << "): robots moved by no more than it let the object escape (proven, with a validated "
+         "witness)\n";
   }
   if (r.lower && r.upper && *r.upper > 0) {
-    s << "  bracket width   " << number(100 * to_double((*r.upper - *r.lower) / *r.upper)) << "% of the upper bound\n";
+    s << "  bracket width   " << number(100 * to_double((*r.upper - *r.lower) / *r.upper))
+      << "% of the upper bound\n";
   }
   if (!r.note.empty()) s << "  note            " << r.note << "\n";
   s << "  verifies        " << r.verifies << " in " << number(r.seconds) << " s\n";

@@ -11,7 +11,9 @@
 namespace cagecheck {
 namespace {
 
-bool proves_cage(Verdict v) { return v == Verdict::Caged || v == Verdict::Immobilized; }
+bool proves_cage(Verdict v) {
+  return v == Verdict::Caged || v == Verdict::Immobilized;
+}
 
 // A rational vector of length at most 1 near the direction (x, y): doubles only choose it, its
 // length is checked exactly.
@@ -19,7 +21,8 @@ Point2 unit_direction(double x, double y) {
   const double n = std::hypot(x, y);
   if (!(n > 0)) return Point2{Rational(1), Rational(0)};
   constexpr double kGrid = 1048576;
-  Point2 u{Rational(std::round(x / n * kGrid) / kGrid), Rational(std::round(y / n * kGrid) / kGrid)};
+  Point2 u{Rational(std::round(x / n * kGrid) / kGrid),
+           Rational(std::round(y / n * kGrid) / kGrid)};
   const Rational shrink(1048575, 1048576);
   while (u.x * u.x + u.y * u.y > 1) u = Point2{u.x * shrink, u.y * shrink};
   return u;
@@ -31,7 +34,8 @@ using Directions = std::vector<Point2>;
 Scene moved(const Scene& scene, const Directions& d, const Rational& delta) {
   Scene out = scene;
   for (std::size_t i = 0; i < out.robots.size(); ++i) {
-    out.robots[i].center = Point2{out.robots[i].center.x + delta * d[i].x, out.robots[i].center.y + delta * d[i].y};
+    out.robots[i].center =
+        Point2{out.robots[i].center.x + delta * d[i].x, out.robots[i].center.y + delta * d[i].y};
   }
   return out;
 }
@@ -43,7 +47,8 @@ std::vector<Directions> candidate_perturbations(const Scene& scene) {
   std::vector<Directions> out;
   Directions outward;
   for (const Robot& r : scene.robots) {
-    outward.push_back(unit_direction(to_double(r.center.x - scene.reference.x), to_double(r.center.y - scene.reference.y)));
+    outward.push_back(unit_direction(to_double(r.center.x - scene.reference.x),
+                                     to_double(r.center.y - scene.reference.y)));
   }
   out.push_back(outward);
   for (std::size_t i = 0; i < n; ++i) {
@@ -67,8 +72,8 @@ class MarginSearch {
     if (!proves_cage(start.verdict)) {
       report_.note = start.verdict == Verdict::Escapes
                          ? "the object escapes: there is no cage to measure"
-                         : "the scene itself is not proven caged (" + std::string(verdict_name(start.verdict)) +
-                               "): no lower bound";
+                         : "the scene itself is not proven caged (" +
+                               std::string(verdict_name(start.verdict)) + "): no lower bound";
       return finish();
     }
     report_.lower = Rational(0);
@@ -85,11 +90,13 @@ class MarginSearch {
   }
 
   bool out_of_time() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() > options_.time_budget;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >
+           options_.time_budget;
   }
 
   MarginReport finish() {
-    report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    report_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     return report_;
   }
 
@@ -108,7 +115,8 @@ class MarginSearch {
     Rational lo = 0, hi = largest;
     for (int step = 0; step < options_.steps; ++step) {
       if (out_of_time()) {
-        report_.note = "the time budget ended the bisection after " + std::to_string(step) + " steps";
+        report_.note =
+            "the time budget ended the bisection after " + std::to_string(step) + " steps";
         break;
       }
       const Rational mid = (lo + hi) / 2;
@@ -125,8 +133,9 @@ class MarginSearch {
   }
 
   // The first perturbation of candidate_perturbations() that escapes at delta, if any.
-  std::optional<std::size_t> breaking_at(const std::vector<Directions>& candidates, const Rational& delta,
-                                         std::size_t first = 0, std::size_t count = SIZE_MAX) {
+  std::optional<std::size_t> breaking_at(const std::vector<Directions>& candidates,
+                                         const Rational& delta, std::size_t first = 0,
+                                         std::size_t count = SIZE_MAX) {
     for (std::size_t c = first; c < candidates.size() && c - first < count; ++c) {
       if (out_of_time()) return std::nullopt;
       const Scene s = moved(scene_, candidates[c], delta);
@@ -150,15 +159,17 @@ class MarginSearch {
     for (const Robot& r : scene_.robots) largest = std::max(largest, r.radius);
     Rational below = *report_.lower;
     std::optional<std::size_t> found;
-    for (Rational delta = std::max(unproven, Rational(largest / 1024)); delta <= 2 * largest; delta *= 2) {
+    for (Rational delta = std::max(unproven, Rational(largest / 1024)); delta <= 2 * largest;
+         delta *= 2) {
       if ((found = breaking_at(candidates, delta))) break;
       below = delta;
       if (out_of_time()) break;
     }
     if (!found) {
-      report_.note = out_of_time() ? "the time budget ended the search for a breaking perturbation"
-                                   : "no breaking perturbation found (every robot moved up to twice the "
-                                     "largest radius, outwards or alone in eight directions)";
+      report_.note = out_of_time()
+                         ? "the time budget ended the search for a breaking perturbation"
+                         : "no breaking perturbation found (every robot moved up to twice the "
+                           "largest radius, outwards or alone in eight directions)";
       return;
     }
     Rational above = *report_.upper;
