@@ -14,6 +14,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/data_scene.hpp"
+
 #include <cmath>
 
 using namespace cagecheck;
@@ -21,10 +23,6 @@ using namespace cagecheck::bench;
 using cagecheck::testing::property;
 
 namespace {
-
-Scene read(const std::string& name) {
-  return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + name);
-}
 
 // The first validated RRT witness over a few seeds.
 std::optional<EscapeWitness> rrt_witness(const Scene& scene, double clearance, double budget,
@@ -55,7 +53,7 @@ TEST_CASE("RRT-Connect's paths become validated witnesses on the escapes of issu
         {"regression/thin-seed18-14612-triangle-peg.yaml", 0.02},
         {"examples/bar-must-rotate-to-escape.yaml", 0.02}}) {
     INFO(name);
-    const Scene scene = read(name);
+    const Scene scene = cagecheck::test::data_scene(name);
     const std::optional<EscapeWitness> w = rrt_witness(scene, clearance, 20, 3);
     REQUIRE(w.has_value());
     CHECK(validate_witness(scene, *w, scene.threshold).valid);
@@ -67,7 +65,7 @@ TEST_CASE("RRT-Connect's paths become validated witnesses on the escapes of issu
 
 TEST_CASE("a witness from a path through a robot fails validation", "[rrt][witness]") {
   // The converter checks nothing: a straight path through a robot must be caught by the validator.
-  const Scene scene = read("examples/square-four-robots.yaml");
+  const Scene scene = cagecheck::test::data_scene("examples/square-four-robots.yaml");
   const std::vector<PlannedPose> path{{0, 0, 0}, {5, 0, 0}};
   const EscapeWitness w = witness_from_path(scene, path, 0.1, 0.01);
   CHECK(w.poses.size() > 10);

@@ -38,9 +38,6 @@ VerifyReport check(const Scene& scene, bool cage_window = true) {
 bool decided(Verdict v) {
   return v == Verdict::Caged || v == Verdict::Escapes || v == Verdict::Immobilized;
 }
-bool held(Verdict v) {
-  return v == Verdict::Caged || v == Verdict::Immobilized;
-}
 
 Point2 moved(const Point2& p, const Rational& c, const Rational& s, const Point2& t) {
   return Point2{c * p.x - s * p.y + t.x, s * p.x + c * p.y + t.y};
@@ -167,7 +164,7 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
                 scene.reference.x + Rational(std::round(100 * distance * std::cos(angle)) / 100),
                 scene.reference.y + Rational(std::round(100 * distance * std::sin(angle)) / 100)},
             Rational(*rc::gen::inRange(5, 60), 100)});
-        RC_PRE(held(check(scene).verdict));
+        RC_PRE(proves_closure(check(scene).verdict));
         const Verdict after =
             check(more).verdict;  // invalid when the new robot overlaps the object
         RC_CLASSIFY(after == Verdict::Invalid, "new robot overlaps");
@@ -181,7 +178,7 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
         Scene grown = scene;
         const std::size_t i = *rc::gen::inRange<std::size_t>(0, scene.robots.size());
         grown.robots[i].radius += Rational(*rc::gen::inRange(1, 30), 100);
-        RC_PRE(held(check(scene).verdict));
+        RC_PRE(proves_closure(check(scene).verdict));
         const Verdict after = check(grown).verdict;
         RC_CLASSIFY(after == Verdict::Invalid, "grown robot overlaps");
         RC_ASSERT(after != Verdict::Escapes);
@@ -194,7 +191,7 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
     fewer.robots.erase(fewer.robots.begin() +
                        static_cast<long>(*rc::gen::inRange<std::size_t>(0, scene.robots.size())));
     RC_PRE(check(scene).verdict == Verdict::Escapes);
-    RC_ASSERT(!held(check(fewer).verdict));
+    RC_ASSERT(!proves_closure(check(fewer).verdict));
   });
 }
 

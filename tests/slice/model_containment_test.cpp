@@ -20,6 +20,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/data_scene.hpp"
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -168,10 +170,6 @@ std::string check_scene(const Scene& scene, std::mt19937_64& random, int arcs, i
   return problem;
 }
 
-Scene read(const std::string& name) {
-  return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + name);
-}
-
 bool inside_eroded(const Ring& t, const Rational& epsilon, const Point2& p) {
   // Every edge line of t at least epsilon away, on the inside: the epsilon-disc about p lies in t.
   for (int i = 0; i < 3; ++i) {
@@ -247,7 +245,7 @@ TEST_CASE("the models contain and lie in F(theta) on the thin-obstacle scenes of
   for (const char* name : {"regression/keyhole-plate.yaml", "regression/peg-in-square-hole.yaml",
                            "regression/peg-in-square-hole-decidable.yaml"}) {
     INFO(name);
-    CHECK(check_scene(read(name), random, 6, 120, tally).empty());
+    CHECK(check_scene(cagecheck::test::data_scene(name), random, 6, 120, tally).empty());
   }
   CHECK(tally.outer_checked > 2000);
   CHECK(tally.inner_checked > 500);

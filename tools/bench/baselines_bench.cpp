@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
   std::vector<int> wrong(grid_sizes.size(), 0);
   int decided = 0;
   for (const Row& r : rows) {
-    const bool caged = r.exact.verdict == Verdict::Caged || r.exact.verdict == Verdict::Immobilized;
+    const bool caged = proves_closure(r.exact.verdict);
     const bool escapes = r.exact.verdict == Verdict::Escapes;
     if (caged || escapes) ++decided;
     std::cout << "| " << r.name << " | " << verdict_name(r.exact.verdict) << " |";

@@ -31,6 +31,10 @@ std::optional<Verdict> verdict_from_name(const std::string& name) {
   return std::nullopt;
 }
 
+bool proves_closure(Verdict verdict) {
+  return verdict == Verdict::Caged || verdict == Verdict::Immobilized;
+}
+
 int verdict_exit_code(Verdict verdict) {
   switch (verdict) {
     case Verdict::Caged:

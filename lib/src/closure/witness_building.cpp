@@ -84,7 +84,13 @@ class PathBuilder {
   // Inside `component` of `arc`'s inner slice, from where the path is to `to`.
   void translate(std::size_t arc, std::size_t component, const KPoint& to) {
     const CoverArrangement& arrangement = slices_.slice(arc, ArcModel::Inner).arrangement;
-    const FT half = far_distance(arrangement, reach_, start_) + 2;
+    translate(arc, component, to, far_distance(arrangement, reach_, start_));
+  }
+
+  // The same, `far` being far_distance of that slice (the planner's box has half-width far + 2).
+  void translate(std::size_t arc, std::size_t component, const KPoint& to, const FT& far) {
+    const CoverArrangement& arrangement = slices_.slice(arc, ArcModel::Inner).arrangement;
+    const FT half = far + 2;
     const auto waypoints =
         path_in_component(arrangement, component, at_, to, start_, half, deadline_);
     if (!waypoints) throw std::logic_error("no path inside an inner component");
@@ -118,7 +124,7 @@ class PathBuilder {
     const KPoint target = last.components[component].unbounded
                               ? KPoint(start_.x() + far, start_.y())
                               : last.arrangement.farthest_vertex(component, start_);
-    translate(arc, component, target);
+    translate(arc, component, target, far);
   }
 
   EscapeWitness take() { return std::move(w_); }

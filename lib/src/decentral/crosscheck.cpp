@@ -44,7 +44,7 @@ Disagreement kind_of(const CrosscheckRecord& r) {
 }
 
 int column(Verdict v) {
-  if (v == Verdict::Caged || v == Verdict::Immobilized) return 0;
+  if (proves_closure(v)) return 0;
   if (v == Verdict::Escapes) return 1;
   return 2;
 }

@@ -70,7 +70,7 @@ std::string verify_report_text(const VerifyReport& r) {
     << fixed(to_double(r.reference.y), 10) << ")\n";
   s << "  threshold      " << (r.threshold ? to_string(*r.threshold) : std::string("inf")) << "\n";
   const CageBounds c = r.cage.value_or(CageBounds{});
-  if (r.cage && (r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized)) {
+  if (r.cage && proves_closure(r.verdict)) {
     if (c.full_turn) {
       s << "  orientations   the object may turn a full circle\n";
     } else {

@@ -11,10 +11,6 @@
 namespace cagecheck {
 namespace {
 
-bool proves_cage(Verdict v) {
-  return v == Verdict::Caged || v == Verdict::Immobilized;
-}
-
 // A rational vector of length at most 1 near the direction (x, y): doubles only choose it, its
 // length is checked exactly.
 Point2 unit_direction(double x, double y) {
@@ -69,7 +65,7 @@ class MarginSearch {
   MarginReport run() {
     const VerifyReport start = check(scene_);
     report_.verdict = start.verdict;
-    if (!proves_cage(start.verdict)) {
+    if (!proves_closure(start.verdict)) {
       report_.note = start.verdict == Verdict::Escapes
                          ? "the object escapes: there is no cage to measure"
                          : "the scene itself is not proven caged (" +
@@ -94,6 +90,12 @@ class MarginSearch {
            options_.time_budget;
   }
 
+  Rational largest_radius() const {
+    Rational largest = 0;
+    for (const Robot& r : scene_.robots) largest = std::max(largest, r.radius);
+    return largest;
+  }
+
   MarginReport finish() {
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -103,10 +105,10 @@ class MarginSearch {
   // Bisection between 0 (the scene's own cage) and the largest radius (every robot dropped);
   // returns the smallest shrink not proven to keep the cage.
   Rational lower_bound() {
-    Rational largest = 0;
-    for (const Robot& r : scene_.robots) largest = std::max(largest, r.radius);
+    const Rational largest = largest_radius();
     if (largest == 0) return largest;
-    if (const VerifyReport all = check(shrunk_robots(scene_, largest)); proves_cage(all.verdict)) {
+    if (const VerifyReport all = check(shrunk_robots(scene_, largest));
+        proves_closure(all.verdict)) {
       report_.lower = largest;
       report_.lower_proof = all;
       report_.note = "every robot may be dropped: the obstacles alone cage the object";
@@ -121,7 +123,7 @@ class MarginSearch {
       }
       const Rational mid = (lo + hi) / 2;
       const VerifyReport r = check(shrunk_robots(scene_, mid));
-      if (proves_cage(r.verdict)) {
+      if (proves_closure(r.verdict)) {
         lo = mid;
         report_.lower_proof = r;
       } else {
@@ -139,8 +141,7 @@ class MarginSearch {
     for (std::size_t c = first; c < candidates.size() && c - first < count; ++c) {
       if (out_of_time()) return std::nullopt;
       const Scene s = moved(scene_, candidates[c], delta);
-      if (!invalid_scene_problems(s).empty()) continue;  // a robot moved into the object
-      const VerifyReport r = check(s);
+      const VerifyReport r = check(s);  // invalid when a robot moved into the object
       if (r.verdict == Verdict::Escapes && r.witness) {
         report_.upper = delta;
         report_.breaking = s;
@@ -155,8 +156,7 @@ class MarginSearch {
   // largest radius; the first that escapes is then bisected down (its own directions only).
   void upper_bound(const Rational& unproven) {
     const std::vector<Directions> candidates = candidate_perturbations(scene_);
-    Rational largest = 0;
-    for (const Robot& r : scene_.robots) largest = std::max(largest, r.radius);
+    const Rational largest = largest_radius();
     Rational below = *report_.lower;
     std::optional<std::size_t> found;
     for (Rational delta = std::max(unproven, Rational(largest / 1024)); delta <= 2 * largest;

@@ -129,8 +129,7 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
   rows.push_back({"robots", std::to_string(scene.robots.size())});
   rows.push_back({"arcs", std::to_string(v.arcs)});
   rows.push_back({"seconds", number(v.seconds)});
-  if (const auto& c = v.cage;
-      c && (v.verdict == Verdict::Caged || v.verdict == Verdict::Immobilized)) {
+  if (const auto& c = v.cage; c && proves_closure(v.verdict)) {
     rows.push_back({"orientations reached",
                     c->full_turn ? "every orientation (full turn)"
                                  : "within [" + degrees(c->orientation_min) + ", " +

@@ -351,7 +351,7 @@ class Simulation {
     if (options_.closure == ClosureTest::Exact) {
       const VerifyReport r = verify(frame.scene, options_.verify);
       frame.test_says = verdict_name(r.verdict);
-      closed = r.verdict == Verdict::Caged || r.verdict == Verdict::Immobilized;
+      closed = proves_closure(r.verdict);
       open_here.assign(positions_.size(), !closed);
     } else {
       const DecentralReport r = decentralized_test(frame.scene, options_.decentral);

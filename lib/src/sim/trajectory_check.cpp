@@ -21,10 +21,6 @@ bool controller_closed(SimPhase phase) {
 
 }  // namespace
 
-bool proves_closure(Verdict verdict) {
-  return verdict == Verdict::Caged || verdict == Verdict::Immobilized;
-}
-
 FrameVerdict frame_verdict(const SimFrame& frame, const VerifyReport& report) {
   FrameVerdict v{report.verdict, report.seconds, report.arcs, report.reason, ""};
   if (report.witness) {

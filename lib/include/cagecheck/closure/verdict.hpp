@@ -105,6 +105,9 @@ const char* verdict_name(Verdict verdict);
 /// The verdict of a name of verdict_name; empty for any other text.
 std::optional<Verdict> verdict_from_name(const std::string& name);
 
+/// Caged or immobilized: closure proven.
+bool proves_closure(Verdict verdict);
+
 /// The CLI exit code of a verdict.
 int verdict_exit_code(Verdict verdict);
 

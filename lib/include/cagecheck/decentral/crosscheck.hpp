@@ -33,10 +33,7 @@ struct CrosscheckRecord {
   VerifyReport exact;
   /// Disagreements: a closure claimed where the object escapes (dangerous), or a cage missed.
   bool false_closure() const { return decentral_closed && exact.verdict == Verdict::Escapes; }
-  bool missed_closure() const {
-    return !decentral_closed &&
-           (exact.verdict == Verdict::Caged || exact.verdict == Verdict::Immobilized);
-  }
+  bool missed_closure() const { return !decentral_closed && proves_closure(exact.verdict); }
 };
 
 CrosscheckRecord crosscheck_scene(const Scene& scene, const CrosscheckOptions& options);

@@ -51,7 +51,4 @@ std::optional<std::size_t> first_said_closed(const Trajectory& trajectory);
 /// the paper's step (a) runs to its end first, so this may come later than first_said_closed.
 std::optional<std::size_t> first_acted_closed(const Trajectory& trajectory);
 
-/// Caged or immobilized: closure proven.
-bool proves_closure(Verdict verdict);
-
 }  // namespace cagecheck
