@@ -10,6 +10,8 @@ add_library(cagecheck
   src/scene/penetration.cpp
   src/geometry/convex_overlap.cpp
   src/geometry/exact_bounds.cpp
+  src/geometry/convex_clip.cpp
+  src/geometry/eroded_polygon.cpp
   src/geometry/eroded_triangle.cpp
   src/closure/scene_frame.cpp
   src/scene/supported_range.cpp
@@ -27,6 +29,7 @@ add_library(cagecheck
   src/slice/slice_builder.cpp
   src/slice/window_clip.cpp
   src/slice/free_slice.cpp
+  src/closure/energy_ceiling.cpp
   src/closure/escape_path.cpp
   src/closure/arc_partition.cpp
   src/closure/arc_slices.cpp
@@ -48,15 +51,19 @@ add_library(cagecheck
   src/closure/straight_slide.cpp
   src/sim/potential_fields.cpp
   src/sim/simulate.cpp
+  src/sim/interval_check.cpp
   src/sim/trajectory_check.cpp
   src/io/trajectory_file.cpp
   src/io/trajectory_report.cpp
   src/io/crosscheck_report.cpp
+  src/io/energy_report.cpp
   src/io/margin_report.cpp
   src/geometry/interval_filter.cpp
   src/scene/generate.cpp
   src/decentral/crosscheck.cpp
+  src/quality/escape_energy.cpp
   src/quality/robustness_margin.cpp
+  src/quality/tightest_pose.cpp
   src/io/slice_report.cpp
   src/io/verify_report.cpp
   src/io/witness_file.cpp

@@ -8,6 +8,7 @@ add_executable(cagecheck_tests
   geometry/filtered_predicates_test.cpp
   geometry/convex_pieces_test.cpp
   geometry/triangulate_test.cpp
+  geometry/eroded_polygon_test.cpp
   scene/generate_test.cpp
   scene/supported_range_test.cpp
   io/scene_file_test.cpp
@@ -25,8 +26,11 @@ add_executable(cagecheck_tests
   decentral/decentralized_test.cpp
   decentral/crosscheck_test.cpp
   quality/robustness_margin_test.cpp
+  quality/margin_properties_test.cpp
+  quality/escape_energy_test.cpp
   render/render_test.cpp
   sim/simulate_test.cpp
+  sim/interval_check_test.cpp
   cli/progress_line_test.cpp ../tools/cagecheck/progress_line.cpp
 )
 target_include_directories(cagecheck_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
@@ -37,7 +41,7 @@ if(TARGET cagecheck_baselines)
 endif()
 # RRT-Connect's witnesses against verify's cages (issue 18), when OMPL is there.
 if(TARGET cagecheck_rrt)
-  target_sources(cagecheck_tests PRIVATE closure/rrt_witness_test.cpp)
+  target_sources(cagecheck_tests PRIVATE closure/rrt_witness_test.cpp quality/energy_rrt_test.cpp)
   target_link_libraries(cagecheck_tests PRIVATE cagecheck_rrt)
 endif()
 target_compile_options(cagecheck_tests PRIVATE -Wall -Wextra)

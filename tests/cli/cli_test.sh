@@ -65,7 +65,13 @@ if [ $code -eq 2 ] && grep -q "nope.yaml: cannot open the file: No such file or 
 
 # margin: a scene that escapes has no margin (exit 1); a cage gets its proven lower bound as JSON.
 "$cli" margin "$data/examples/square-two-robots.yaml" --steps 2 > "$work/margin.txt" 2>&1; code=$?
-if [ $code -eq 1 ] && grep -q 'no cage to measure' "$work/margin.txt"; then ok; else bad "margin on an escape: exit $code"; fi
+if [ $code -eq 1 ] && grep -q 'no cage to measure' "$work/margin.txt" && grep -q 'clearance at least' "$work/margin.txt"; then ok; else bad "margin on an escape: exit $code"; fi
+"$cli" margin "$data/examples/box-of-obstacles.json" --obstacles --steps 3 --json > "$work/margin-walls.json" 2>&1; code=$?
+if [ $code -eq 0 ] && grep -q '"obstacles": true' "$work/margin-walls.json" && grep -q '"exact": "3/8"' "$work/margin-walls.json"; then ok
+else bad "margin --obstacles on the box: exit $code $(cat "$work/margin-walls.json")"; fi
+"$cli" margin "$data/examples/annulus-robot-in-hole.yaml" --steps 2 --per-robot --max-arcs 256 > "$work/margin-robots.txt" 2>&1; code=$?
+if [ $code -eq 0 ] && grep -q 'robots\[0\] *essential' "$work/margin-robots.txt"; then ok
+else bad "margin --per-robot on the annulus: exit $code $(cat "$work/margin-robots.txt")"; fi
 "$cli" margin "$data/examples/annulus-robot-in-hole.yaml" --steps 2 --json --max-arcs 256 > "$work/margin.json" 2>&1; code=$?
 if [ $code -eq 0 ] && grep -q '"exact": "3/8"' "$work/margin.json" && grep -q '"upper": null' "$work/margin.json"; then ok
 else bad "margin --json on the annulus: exit $code $(cat "$work/margin.json")"; fi

@@ -46,6 +46,26 @@ PY
 "$cli" verify-trajectory "$work/t.traj" --jobs 1 > "$work/v.txt"
 grep -q "^frame  step" "$work/v.txt" || fail "verify-trajectory text: no frame table"
 
+# --continuous: every interval but after the last frame proven, not proven or lost; lost exactly
+# where its first frame escapes; the fraction of time proven between 0 and 1.
+"$cli" verify-trajectory "$work/t.traj" --jobs 2 --continuous --json -o "$work/c.json" 2> "$work/err.txt"
+code=$?
+case $code in 0 | 1 | 3) ;; *) fail "verify-trajectory --continuous exit $code: $(cat "$work/err.txt")" ;; esac
+python3 - "$work/c.json" <<'PY' || fail "verify-trajectory --continuous JSON"
+import json, sys
+j = json.load(open(sys.argv[1])); f = j["per_frame"]
+assert "interval" not in f[-1]
+for k in range(len(f) - 1):
+    i = f[k]["interval"]
+    assert i["verdict"] in ("caged throughout", "not proven", "lost"), i
+    assert (i["verdict"] == "lost") == (f[k]["verdict"] in ("escapes", "invalid")), (k, i)
+    assert i["drift_recorded"] and float(i["drift"]["value"]) >= 0
+c = j["continuous"]
+assert 0 <= c["time_proven"] <= c["time_total"] and abs(c["time_total"] - (f[-1]["time"] - f[0]["time"])) < 1e-9
+PY
+"$cli" verify-trajectory "$work/t.traj" --jobs 2 --continuous > "$work/c.txt"
+grep -q "caged throughout .* of the trajectory" "$work/c.txt" || fail "verify-trajectory --continuous text: no summary"
+
 # A frame drawn.
 "$cli" render "$work/t.traj" --frame 3 -o "$work/f3.svg" 2> /dev/null || fail "render --frame"
 python3 -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$work/f3.svg" || fail "render --frame: not XML"

@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace cagecheck;
 
 namespace {
@@ -79,4 +81,113 @@ TEST_CASE("with threshold 3/4 the bracket holds the hand-checked margins", "[mar
   const Point2 c = r.breaking->robots[0].center;
   CHECK(c.x * c.x + c.y * c.y <= hi * hi);
   CHECK(validate_witness(*r.breaking, *r.witness, r.breaking->threshold).valid);
+}
+
+namespace {
+
+// A square of side 2 (width 2) in a ring of four unit robots at distance 5/2: adjacent robots
+// leave a gap of 5/2 sqrt 2 - 2 between their discs, and the square passes a gap between two
+// discs exactly when the gap is at least its width (Strang's slit argument; touching allowed).
+// Shrinking every robot by delta widens each gap by 2 delta, and moving two neighbours apart by
+// delta each does the same: both margins are m = 1 - (5/4 sqrt 2 - 1) = 2 - 5/4 sqrt 2 = 0.2322.
+Scene ring_of_four() {
+  return parse_scene(
+      "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\n"
+      "robots:\n  - {center: [\"5/2\", 0], radius: 1}\n  - {center: [0, \"5/2\"], radius: 1}\n"
+      "  - {center: [\"-5/2\", 0], radius: 1}\n  - {center: [0, \"-5/2\"], radius: 1}\n",
+      "ring.yaml");
+}
+
+// m <= x, exactly: 2 - x <= 5/4 sqrt 2, both sides positive.
+bool at_least_ring_margin(const Rational& x) {
+  const Rational a = (2 - x) / Rational(5, 4);
+  return x >= 2 || a * a <= 2;
+}
+
+}  // namespace
+
+TEST_CASE("a ring of four: the bracket holds 2 - 5/4 sqrt 2 within 5%", "[margin]") {
+  MarginOptions o;
+  o.verify.max_arcs = 1024;
+  o.verify.time_limit = 120;
+  const MarginReport r = robustness_margin(ring_of_four(), o);
+  REQUIRE(r.lower);
+  REQUIRE(r.upper);
+  CHECK_FALSE(at_least_ring_margin(*r.lower));
+  CHECK(at_least_ring_margin(*r.upper));
+  CHECK(to_double((*r.upper - *r.lower) / *r.upper) <= 0.05);
+  // The breaking perturbation moves two neighbours apart by at most `upper` each.
+  REQUIRE(r.breaking);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Point2 a = ring_of_four().robots[i].center, b = r.breaking->robots[i].center;
+    CHECK((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) <= *r.upper * *r.upper);
+  }
+  CHECK(validate_witness(*r.breaking, *r.witness, r.breaking->threshold).valid);
+  // It gives first at 45 degrees to the gap, the square's sides parallel to its way out.
+  REQUIRE(r.critical);
+  CHECK(std::fmod(r.critical->theta * 180 / M_PI + 1, 90.0) == Approx(46.0).margin(1.0));
+}
+
+TEST_CASE("one robot of the ring alone may drift twice the common margin", "[margin][slow]") {
+  MarginOptions o;
+  o.verify.max_arcs = 1024;
+  o.verify.time_limit = 20;
+  o.tolerance = 0.25;  // a wide bracket: near the critical margin each verify is slow
+  o.per_robot = true;
+  const MarginReport r = robustness_margin(ring_of_four(), o);
+  REQUIRE(r.robots.size() == 4);
+  for (const RobotMargin& m : r.robots) {
+    CHECK(m.without == Verdict::Escapes);  // each robot is essential
+    REQUIRE(m.lower);
+    REQUIRE(m.upper);
+    // Shrinking one robot widens its two gaps by delta each: its own margin is 2 m.
+    CHECK_FALSE(at_least_ring_margin(*m.lower / 2));
+    CHECK(at_least_ring_margin(*m.upper / 2));
+  }
+}
+
+TEST_CASE("walls that may be off: the square in a box keeps its cage up to sqrt 2 - 1",
+          "[margin]") {
+  // A square of side 2 in a 4x4 box of walls 1 thick, threshold 2: with the walls eroded by
+  // delta its reference point reaches sqrt 2 (1 + delta), beyond 2 exactly when
+  // delta > sqrt 2 - 1 = 0.4142.
+  const Scene box = parse_scene(
+      "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\nrobots: []\nobstacles:\n"
+      "  - vertices: [[-3, -3], [3, -3], [3, -2], [-3, -2]]\n"
+      "  - vertices: [[-3, 2], [3, 2], [3, 3], [-3, 3]]\n"
+      "  - vertices: [[-3, -2], [-2, -2], [-2, 2], [-3, 2]]\n"
+      "  - vertices: [[2, -2], [3, -2], [3, 2], [2, 2]]\nthreshold: 2\n",
+      "box.yaml");
+  MarginOptions o;
+  o.obstacles = true;
+  o.verify.max_arcs = 1024;
+  const MarginReport r = robustness_margin(box, o);
+  REQUIRE(r.lower);
+  CHECK(2 * (1 + *r.lower) * (1 + *r.lower) <= 4);
+  CHECK(to_double(*r.lower) >= 0.95 * 0.41421);
+  CHECK(r.obstacles);
+  CHECK_FALSE(r.upper);  // no robots to move
+  // Without --obstacles the walls are exact, and the box without robots cages whatever robots
+  // there are not: the lower bound is the largest shrink there is (none).
+  o.obstacles = false;
+  CHECK(*robustness_margin(box, o).lower == 0);
+}
+
+TEST_CASE("an escape between two robots keeps its clearance until they touch the square",
+          "[margin]") {
+  // Robots of radius 1/2 at (+-2.2, 0) leave 0.7 to the square's sides: grown by up to 0.7 the
+  // square still slides out along y (touching allowed), grown by more a robot overlaps it.
+  const Scene s = parse_scene(
+      "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\nrobots:\n"
+      "  - {center: [2.2, 0], radius: 0.5}\n  - {center: [-2.2, 0], radius: 0.5}\n",
+      "two.yaml");
+  const MarginReport r = robustness_margin(s, quick(20));
+  REQUIRE(r.clearance);
+  CHECK(r.clearance->lower <= Rational(7, 10));
+  REQUIRE(r.clearance->upper);
+  CHECK(*r.clearance->upper >= Rational(7, 10));
+  CHECK(r.clearance->upper_verdict == Verdict::Invalid);
+  CHECK(to_double((*r.clearance->upper - r.clearance->lower) / *r.clearance->upper) <= 0.05);
+  CHECK(validate_witness(grown_robots(s, r.clearance->lower), r.clearance->witness, std::nullopt)
+            .valid);
 }

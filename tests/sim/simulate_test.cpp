@@ -142,6 +142,33 @@ TEST_CASE("every frame of a simulation is a valid scene, on the 1e-6 grid", "[si
   CHECK(farthest(t.frames.back().scene) < 0.5 * farthest(t.frames.front().scene));
 }
 
+TEST_CASE("each frame records how far every robot got since the frame before", "[sim]") {
+  SimOptions o;
+  o.closure = ClosureTest::Decentral;
+  o.steps = 400;
+  o.test_every = 50;
+  o.scatter = Scatter{6, 0.3, 5};
+  const Trajectory t = simulate(star_alone(), o);
+  REQUIRE(t.frames.size() == 9);
+  CHECK(t.frames[0].drift.empty());
+  bool some_beyond_the_end = false;
+  for (std::size_t k = 1; k < t.frames.size(); ++k) {
+    REQUIRE(t.frames[k].drift.size() == 6);
+    for (std::size_t i = 0; i < 6; ++i) {
+      // The drift covers at least the move from frame to frame (the last step's end), and at most
+      // what the speed limit allows in 50 steps (plus the contact moves, small here).
+      const Point2 a = t.frames[k - 1].scene.robots[i].center;
+      const Point2 b = t.frames[k].scene.robots[i].center;
+      const Rational d = t.frames[k].drift[i];
+      CHECK(d * d >= (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+      CHECK(to_double(d) <= 50 * o.dt * o.controller.max_speed + 0.01);
+      const double end = std::hypot(to_double(b.x - a.x), to_double(b.y - a.y));
+      some_beyond_the_end = some_beyond_the_end || to_double(d) > end + 1e-4;
+    }
+  }
+  (void)some_beyond_the_end;  // robots that turn back between frames; not every run has them
+}
+
 TEST_CASE("trajectory files round-trip and name the line of a bad frame", "[sim]") {
   SimOptions o;
   o.closure = ClosureTest::Decentral;
@@ -168,6 +195,21 @@ TEST_CASE("trajectory files round-trip and name the line of a bad frame", "[sim]
     REQUIRE(back.frames[k].scene.robots.size() == t.frames[k].scene.robots.size());
     for (std::size_t i = 0; i < t.frames[k].scene.robots.size(); ++i) {
       CHECK(back.frames[k].scene.robots[i].center == t.frames[k].scene.robots[i].center);
+    }
+    CHECK(back.frames[k].drift == t.frames[k].drift);
+  }
+  {
+    // A drift list of the wrong length is refused, naming the element.
+    std::string bad = trajectory_to_yaml(t);
+    const std::size_t at = bad.find("drift: [");
+    REQUIRE(at != std::string::npos);
+    bad.replace(at, 8, "drift: [\"1/2\", ");
+    std::ofstream(path) << bad;
+    try {
+      (void)load_trajectory_file(path);
+      FAIL("a drift list of the wrong length was accepted");
+    } catch (const SceneError& e) {
+      CHECK(e.element().find("frame document 2.drift") != std::string::npos);
     }
   }
   // A robot's radius made negative in the second frame: the error names that line and element.

@@ -21,6 +21,11 @@ std::string exit_codes_help(const std::string& command) {
         "  1  the object escapes: there is no cage to measure",
         "  2  malformed or unreadable input",
         "  3  the scene itself is not proven caged: no lower bound"}},
+      {"energy",
+       {"  0  a bracket on the escape energy proven (or it is 0, or infinite: the object is caged)",
+        "  2  malformed or unreadable input, or the object overlaps a robot or obstacle at its "
+        "pose",
+        "  3  the scene itself is undecided, or no bracket within the limits"}},
       {"report",
        {"  0  caged", "  1  escapes", "  2  invalid scene or unwritable output", "  3  undecided",
         "  4  immobilized"}},

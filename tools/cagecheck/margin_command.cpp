@@ -33,10 +33,11 @@ int run_margin(const MarginArgs& args) {
                            " with every robot moved by at most " + to_string(*report.upper) +
                            " that escapes (cagecheck margin)\n" + scene_to_yaml(*report.breaking));
   }
-  write_or_print(args.json ? margin_report_json(report)
+  write_or_print(args.json ? margin_report_json(report, scene)
                            : "scene            " + scene.source + "\n" + margin_report_text(report),
                  args.output);
   if (report.lower) return kExitOk;
+  // An escape is the scene's own verdict; its clearance is extra (exit 1 either way).
   return report.verdict == Verdict::Escapes ? 1 : 3;
 }
 
@@ -48,7 +49,11 @@ Command add_margin_command(CLI::App& app) {
                                      "How far the robots may drift before the object gets out: a "
                                      "certified bracket (docs/theory.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
-  cmd->add_option("--steps", args->options.steps, "Bisection steps of each bound")
+  cmd->add_option("--tolerance", args->options.tolerance,
+                  "Stop each bisection when its bracket is this narrow, relative to its upper end")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--steps", args->options.steps, "At most this many bisection steps per bound")
       ->capture_default_str()
       ->check(CLI::Range(1, 60));
   cmd->add_option("--time-limit", args->options.verify.time_limit,
@@ -61,6 +66,10 @@ Command add_margin_command(CLI::App& app) {
   cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole search")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e7));
+  cmd->add_flag("--obstacles", args->options.obstacles,
+                "Obstacles may be off by the margin too (the lower bound erodes them by it)");
+  cmd->add_flag("--per-robot", args->options.per_robot,
+                "Also each robot: is it essential (verdict without it), and its own margin");
   cmd->add_option("--breaking", args->breaking,
                   "Write the breaking perturbation, when found, as a scene file");
   cmd->add_flag("--json", args->json, "Print the report as JSON");

@@ -20,6 +20,7 @@ struct VerifyTrajectoryArgs {
   std::string trajectory;
   int jobs = 0;
   VerifyOptions verify;
+  bool continuous = false;
   bool json = false;
   std::string output;
 };
@@ -30,8 +31,10 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   std::vector<FrameVerdict> verdicts(t.frames.size());
   auto work = [&](std::size_t k) {
-    return frame_verdict_json(k,
-                              frame_verdict(t.frames[k], verify(t.frames[k].scene, args.verify)));
+    FrameVerdict v = frame_verdict(t.frames[k], verify(t.frames[k].scene, args.verify));
+    if (args.continuous && k + 1 < t.frames.size())
+      v.interval = check_interval(t, k, v.verdict, args.verify);
+    return frame_verdict_json(k, v);
   };
   const std::size_t done = run_batch(
       t.frames.size(), args.jobs, work,
@@ -65,6 +68,9 @@ Command add_verify_trajectory_command(CLI::App& app) {
   cmd->add_option("--max-arcs", args->verify.max_arcs, "verify's arc limit per frame")
       ->capture_default_str()
       ->check(CLI::Range(4, 1 << 22));
+  cmd->add_flag("--continuous", args->continuous,
+                "Also prove each interval between frames: frame k with every radius reduced by the "
+                "robots' drift until frame k + 1");
   cmd->add_flag("--json", args->json, "Print the result as JSON");
   cmd->add_option("-o,--output", args->output, "Write the result to this file instead of stdout");
   return {cmd, [args] { return run_verify_trajectory(*args); }};

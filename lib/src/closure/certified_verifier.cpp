@@ -5,6 +5,7 @@
 
 #include "closure/arc_graph.hpp"
 #include "closure/cage_bounds.hpp"
+#include "closure/energy_ceiling.hpp"
 #include "closure/escape_shortcuts.hpp"
 #include "closure/inner_start.hpp"
 #include "closure/witness_building.hpp"
@@ -27,7 +28,8 @@ class CertifiedVerifier {
         options_(options),
         threshold_(threshold),
         deadline_(started, options.time_limit),
-        builder_(scene),
+        builder_(scene, options.ceiling ? ceiling_region(scene, *options.ceiling, threshold)
+                                        : std::nullopt),
         p0_(to_kernel(scene.reference)),
         threshold_squared_(threshold ? std::optional<FT>(to_ft(*threshold * *threshold))
                                      : std::nullopt),

@@ -3,6 +3,7 @@
 #include <cagecheck/closure/verify.hpp>
 
 #include "closure/certified_verifier.hpp"
+#include "closure/energy_ceiling.hpp"
 #include "closure/immobility.hpp"
 #include "closure/sampled_verifier.hpp"
 #include "closure/scene_frame.hpp"
@@ -163,12 +164,19 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
     const Scene local = frame.local(scene);
     const std::optional<Rational> local_threshold = effective_threshold(local, threshold, frame);
     if (options.mode == VerifyMode::Certified) {
-      report = detail::verify_certified(local, options, local_threshold, started);
+      VerifyOptions o = options;
+      if (o.ceiling) {
+        o.ceiling = detail::local_ceiling(frame, *o.ceiling);
+        o.straight_slides = false;  // the slide plans do not know the ceiling
+      }
+      report = detail::verify_certified(local, o, local_threshold, started);
       if (report.verdict == Verdict::Undecided && report.unresolved &&
           report.unresolved->start_in_contact) {
-        if (auto turned = detail::verify_after_turning(local, options, local_threshold, started))
+        if (auto turned = detail::verify_after_turning(local, o, local_threshold, started))
           report = std::move(*turned);
       }
+    } else if (options.ceiling) {
+      throw std::invalid_argument("verify: a ceiling needs certified mode");
     } else {
       try {
         report = detail::verify_sampled(local, options, local_threshold, started);

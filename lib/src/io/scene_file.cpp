@@ -247,7 +247,8 @@ class SceneReader {
   void read_object(const YAML::Node& node, Scene& scene) const {
     if (!node.IsMap())
       fail(node.Mark(), "object", "expected a mapping with 'vertices', found " + kind_of(node));
-    const auto keys = check_keys(node, "object", {"vertices", "holes", "reference"});
+    const auto keys =
+        check_keys(node, "object", {"vertices", "holes", "reference", "center_of_mass"});
     if (!keys.count("vertices")) fail(node.Mark(), "object", "missing required key 'vertices'");
     const RingText outer_text = ring(node["vertices"], "object.vertices");
     scene.object.outer = simple_ring(outer_text, true);
@@ -287,6 +288,8 @@ class SceneReader {
     } else {
       scene.reference = geom::area_centroid(scene.object);
     }
+    if (keys.count("center_of_mass"))
+      scene.center_of_mass = point(node["center_of_mass"], "object.center_of_mass");
   }
 
   void read_robots(const YAML::Node& node, Scene& scene) const {

@@ -144,7 +144,7 @@ class TrajectoryReader {
   // Frame document `d` (numbered from the header, 0).
   SimFrame frame_document(const YAML::Node& f, std::size_t d) const {
     const std::string where = "frame document " + std::to_string(d);
-    keys(f, where, {"frame", "step", "time", "phase", "spinning", "test_says", "scene"},
+    keys(f, where, {"frame", "step", "time", "phase", "spinning", "test_says", "drift", "scene"},
          {"step", "phase", "scene"});
     SimFrame frame;
     frame.step = integer(f["step"], where + ".step");
@@ -172,7 +172,25 @@ class TrajectoryReader {
         frame.spinning[static_cast<std::size_t>(i)] = true;
       }
     }
+    if (f["drift"]) frame.drift = drift(f["drift"], where + ".drift", frame.scene.robots.size());
     return frame;
+  }
+
+  // One exact non-negative number per robot.
+  std::vector<Rational> drift(const YAML::Node& d, const std::string& where,
+                              std::size_t robots) const {
+    if (!d.IsSequence() || d.size() != robots)
+      fail(d, where, "expected one number per robot (" + std::to_string(robots) + ")");
+    std::vector<Rational> out;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const std::string element = where + "[" + std::to_string(i) + "]";
+      if (!d[i].IsScalar()) fail(d[i], element, "expected a number");
+      const ParsedNumber n = parse_exact_number(d[i].Scalar());
+      if (!n.value) fail(d[i], element, n.problem);
+      if (*n.value < 0) fail(d[i], element, "a drift cannot be negative");
+      out.push_back(*n.value);
+    }
+    return out;
   }
 
   std::string file_;
@@ -212,6 +230,12 @@ std::string trajectory_to_yaml(const Trajectory& t) {
     }
     out << "]\n";
     if (!f.test_says.empty()) out << "test_says: " << f.test_says << "\n";
+    if (!f.drift.empty()) {
+      out << "drift: [";
+      for (std::size_t i = 0; i < f.drift.size(); ++i)
+        out << (i ? ", " : "") << quoted(to_string(f.drift[i]));
+      out << "]\n";
+    }
     out << "scene:\n";
     std::istringstream scene(scene_to_yaml(f.scene));
     for (std::string line; std::getline(scene, line);) out << "  " << line << "\n";

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -12,12 +13,91 @@ namespace {
 
 using nlohmann::json;
 
+json exact(const Rational& v) {
+  return json{{"exact", to_string(v)}, {"value", to_double(v)}};
+}
+
+json interval_json(const IntervalCheck& c) {
+  return {{"verdict", interval_verdict_name(c.verdict)},
+          {"drift", exact(c.drift)},
+          {"drift_recorded", c.drift_recorded},
+          {"shrunk_verdict", verdict_name(c.shrunk)},
+          {"margin_lower", c.margin_lower ? exact(*c.margin_lower) : json(nullptr)},
+          {"seconds", c.seconds}};
+}
+
+Rational exact_from(const json& j) {
+  const ParsedNumber n = parse_exact_number(j.at("exact").get<std::string>());
+  if (!n.value) throw std::runtime_error("frame verdict: not an exact number: " + j.dump());
+  return *n.value;
+}
+
+IntervalCheck interval_from_json(const json& j) {
+  IntervalCheck c;
+  const auto verdict = interval_verdict_from_name(j.at("verdict").get<std::string>());
+  const auto shrunk = verdict_from_name(j.at("shrunk_verdict").get<std::string>());
+  if (!verdict || !shrunk) throw std::runtime_error("frame verdict: bad interval " + j.dump());
+  c.verdict = *verdict;
+  c.shrunk = *shrunk;
+  c.drift = exact_from(j.at("drift"));
+  c.drift_recorded = j.at("drift_recorded").get<bool>();
+  if (!j.at("margin_lower").is_null()) c.margin_lower = exact_from(j.at("margin_lower"));
+  c.seconds = j.at("seconds").get<double>();
+  return c;
+}
+
 json frame_json(std::size_t k, const FrameVerdict& v) {
   json line{
       {"frame", k}, {"verdict", verdict_name(v.verdict)}, {"seconds", v.seconds}, {"arcs", v.arcs}};
   if (!v.reason.empty()) line["reason"] = v.reason;
   if (!v.escape.empty()) line["escape"] = v.escape;
+  if (v.interval) line["interval"] = interval_json(*v.interval);
   return line;
+}
+
+std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+// The table's last column with --continuous: what holds until the next frame.
+std::string interval_cell(const FrameVerdict& v) {
+  if (!v.interval) return "";
+  const IntervalCheck& c = *v.interval;
+  std::string cell = std::string("  ") + interval_verdict_name(c.verdict);
+  if (c.verdict != IntervalVerdict::Lost) cell += " (drift " + short_number(to_double(c.drift));
+  if (c.margin_lower) cell += ", margin " + short_number(to_double(*c.margin_lower));
+  if (c.verdict != IntervalVerdict::Lost) cell += ")";
+  return cell;
+}
+
+void continuous_text(std::ostringstream& out, const TrajectoryCheck& c,
+                     const std::vector<FrameVerdict>& verdicts) {
+  if (!c.continuous) return;
+  const auto percent = [](double part, double whole) {
+    return whole > 0 ? short_number(100 * part / whole) + "%" : std::string("-");
+  };
+  out << "caged throughout " << short_number(c.time_proven) << " of " << short_number(c.time_total)
+      << " time units between frames: " << percent(c.time_proven, c.time_total)
+      << " of the trajectory, " << percent(c.time_proven, c.time_after_first)
+      << " after closure was first proven\n";
+  for (std::size_t k : c.intervals_not_proven) {
+    const IntervalCheck& i = *verdicts[k].interval;
+    out << "interval " << k << "-" << k + 1 << " " << interval_verdict_name(i.verdict);
+    if (i.margin_lower)
+      out << " (margin at least " << short_number(to_double(*i.margin_lower)) << " < drift "
+          << short_number(to_double(i.drift)) << ")";
+    else if (i.verdict == IntervalVerdict::NotProven)
+      out << " (frame " << k << " itself not proven caged)";
+    out << "\n";
+  }
+  bool assumed = false;
+  for (const FrameVerdict& v : verdicts)
+    assumed = assumed || (v.interval && !v.interval->drift_recorded);
+  if (assumed)
+    out << "the file records no drift between frames: robots assumed to move straight from "
+           "frame to frame\n";
 }
 
 void frame_lists_text(std::ostringstream& out, const Trajectory& t,
@@ -46,9 +126,14 @@ FrameVerdict frame_verdict_from_json(const std::string& text) {
   const std::optional<Verdict> verdict = verdict_from_name(line.at("verdict").get<std::string>());
   if (!verdict)
     throw std::runtime_error("frame verdict: unknown verdict " + line.at("verdict").dump());
-  return FrameVerdict{*verdict, line.at("seconds").get<double>(),
-                      line.at("arcs").get<std::size_t>(), line.value("reason", std::string()),
-                      line.value("escape", std::string())};
+  FrameVerdict v{*verdict,
+                 line.at("seconds").get<double>(),
+                 line.at("arcs").get<std::size_t>(),
+                 line.value("reason", std::string()),
+                 line.value("escape", std::string()),
+                 std::nullopt};
+  if (line.contains("interval")) v.interval = interval_from_json(line.at("interval"));
+  return v;
 }
 
 std::string trajectory_check_json(const std::string& path, const Trajectory& t,
@@ -61,6 +146,13 @@ std::string trajectory_check_json(const std::string& path, const Trajectory& t,
          {"unproven_frames", c.unproven},
          {"claimed_not_proven_frames", c.claimed_not_proven},
          {"holds", c.exit_code() == 0}};
+  if (c.continuous) {
+    j["continuous"] = {{"time_proven", c.time_proven},
+                       {"time_total", c.time_total},
+                       {"time_after_first", c.time_after_first},
+                       {"fraction_proven", c.time_total > 0 ? c.time_proven / c.time_total : 0.0},
+                       {"intervals_not_proven", c.intervals_not_proven}};
+  }
   json frames = json::array();
   for (std::size_t k = 0; k < t.frames.size(); ++k) {
     json f = frame_json(k, verdicts[k]);
@@ -80,13 +172,20 @@ std::string trajectory_check_text(const std::string& path, const Trajectory& t,
   std::ostringstream out;
   out << "trajectory       " << path << " (" << t.frames.size() << " frames, closure test "
       << closure_test_name(t.options.closure) << ")\n";
-  out << "frame  step    time  phase      test says   exact verdict\n";
+  out << "frame  step    time  phase      test says   exact verdict"
+      << (c.continuous ? "  until the next frame" : "") << "\n";
   for (std::size_t k = 0; k < t.frames.size(); ++k) {
     const SimFrame& f = t.frames[k];
     char row[160];
     std::snprintf(row, sizeof row, "%5zu %5d %7.2f  %-9s  %-10s  %s", k, f.step, f.time,
                   phase_name(f.phase), f.test_says.c_str(), verdict_name(verdicts[k].verdict));
-    out << row << "\n";
+    std::string line = row;
+    if (c.continuous) {
+      line.resize(std::max<std::size_t>(line.size(), 61), ' ');
+      line += interval_cell(verdicts[k]);
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out << line << "\n";
   }
   if (c.first_caged) {
     out << "closure first proven at frame " << *c.first_caged << " (step "
@@ -95,8 +194,11 @@ std::string trajectory_check_text(const std::string& path, const Trajectory& t,
   } else {
     out << "closure never proven\n";
   }
-  if (c.holds()) out << "closure holds at every later frame\n";
+  if (c.holds())
+    out << "closure holds at every later frame" << (c.continuous ? " and between them" : "")
+        << "\n";
   frame_lists_text(out, t, verdicts, c);
+  continuous_text(out, c, verdicts);
   if (!c.claimed_not_proven.empty()) {
     out << "the controller's test said closed but verify did not prove it at "
         << c.claimed_not_proven.size() << " frame(s), first " << c.claimed_not_proven.front()

@@ -1,7 +1,11 @@
 // The robustness margin of a cage (docs/theory.md, "How good is a cage: the robustness margin"):
 // a lower bound proven by certified verify on the scene with every robot shrunk (bisection), an
-// upper bound by a concrete perturbation that certified verify proves escaping.
+// upper bound by a concrete perturbation that certified verify proves escaping; per robot, the
+// same with one robot; for an escape, its clearance by growing the robots.
 #include <cagecheck/quality/robustness_margin.hpp>
+
+#include "geometry/eroded_polygon.hpp"
+#include "quality/tightest_pose.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -36,26 +40,98 @@ Scene moved(const Scene& scene, const Directions& d, const Rational& delta) {
   return out;
 }
 
-// The perturbations tried for an upper bound, the likeliest first: every robot moved straight
-// away from the reference point, then each robot alone in one of eight directions.
-std::vector<Directions> candidate_perturbations(const Scene& scene) {
+Point2 outward(const Scene& scene, const Robot& r) {
+  return unit_direction(to_double(r.center.x - scene.reference.x),
+                        to_double(r.center.y - scene.reference.y));
+}
+
+// Robot i alone moved: straight away from the reference point, then in eight directions.
+void append_single_moves(std::vector<Directions>& out, const Scene& scene, std::size_t i) {
   const std::size_t n = scene.robots.size();
-  std::vector<Directions> out;
-  Directions outward;
-  for (const Robot& r : scene.robots) {
-    outward.push_back(unit_direction(to_double(r.center.x - scene.reference.x),
-                                     to_double(r.center.y - scene.reference.y)));
+  Directions away(n, Point2{Rational(0), Rational(0)});
+  away[i] = outward(scene, scene.robots[i]);
+  out.push_back(away);
+  for (int k = 0; k < 8; ++k) {
+    Directions one(n, Point2{Rational(0), Rational(0)});
+    one[i] = unit_direction(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
+    out.push_back(one);
   }
-  out.push_back(outward);
+}
+
+// Each robot with its two nearest neighbours, pairs moved straight apart, the narrowest gap
+// between discs last: widening a gap by 2 delta takes both its robots moved by delta, the
+// cheapest break of a ring whose widest gap is too narrow for the object.
+void append_pair_moves(std::vector<Directions>& out, const Scene& scene) {
+  const std::size_t n = scene.robots.size();
+  struct Pair {
+    double gap;
+    std::size_t i, j;
+  };
+  std::vector<Pair> pairs;
+  const auto gap = [&](std::size_t i, std::size_t j) {
+    const Robot& a = scene.robots[i];
+    const Robot& b = scene.robots[j];
+    return std::hypot(to_double(a.center.x - b.center.x), to_double(a.center.y - b.center.y)) -
+           to_double(a.radius + b.radius);
+  };
   for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 8; ++k) {
-      Directions one(n, Point2{Rational(0), Rational(0)});
-      one[i] = unit_direction(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
-      out.push_back(one);
+    std::vector<std::size_t> others;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i) others.push_back(j);
+    std::sort(others.begin(), others.end(),
+              [&](std::size_t a, std::size_t b) { return gap(i, a) < gap(i, b); });
+    for (std::size_t k = 0; k < std::min<std::size_t>(2, others.size()); ++k) {
+      const std::size_t j = others[k];
+      if (std::none_of(pairs.begin(), pairs.end(), [&](const Pair& p) {
+            return (p.i == i && p.j == j) || (p.i == j && p.j == i);
+          }))
+        pairs.push_back(Pair{gap(i, j), i, j});
     }
   }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.gap > b.gap; });
+  for (const Pair& p : pairs) {
+    Directions d(n, Point2{Rational(0), Rational(0)});
+    const Point2& a = scene.robots[p.i].center;
+    const Point2& b = scene.robots[p.j].center;
+    d[p.i] = unit_direction(to_double(a.x - b.x), to_double(a.y - b.y));
+    d[p.j] = Point2{-d[p.i].x, -d[p.i].y};
+    out.push_back(d);
+  }
+}
+
+// The perturbations tried for an upper bound, the likeliest first: neighbours moved apart
+// (widest gap first), every robot moved straight away from the reference point, then each
+// robot alone.
+std::vector<Directions> candidate_perturbations(const Scene& scene) {
+  std::vector<Directions> out;
+  append_pair_moves(out, scene);
+  Directions all;
+  for (const Robot& r : scene.robots) all.push_back(outward(scene, r));
+  out.push_back(all);
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) append_single_moves(out, scene, i);
   return out;
 }
+
+// Half the smaller side of the obstacle's bounding box: eroded by more, nothing is left of it.
+Rational obstacle_reach(const Obstacle& o) {
+  Rational xmin = o.vertices[0].x, xmax = xmin, ymin = o.vertices[0].y, ymax = ymin;
+  for (const Point2& p : o.vertices) {
+    xmin = std::min(xmin, p.x);
+    xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y);
+    ymax = std::max(ymax, p.y);
+  }
+  return std::min(xmax - xmin, ymax - ymin) / 2;
+}
+
+// A bracket of bisection: `lo` proven (by `proof`), `hi` not; `failure` is verify's answer at
+// the smallest `hi` tried, if one was.
+struct ShrinkBracket {
+  Rational lo, hi;
+  VerifyReport proof;
+  std::optional<VerifyReport> failure;
+  Rational failure_at{0};
+};
 
 class MarginSearch {
  public:
@@ -65,17 +141,22 @@ class MarginSearch {
   MarginReport run() {
     const VerifyReport start = check(scene_);
     report_.verdict = start.verdict;
-    if (!proves_closure(start.verdict)) {
-      report_.note = start.verdict == Verdict::Escapes
-                         ? "the object escapes: there is no cage to measure"
-                         : "the scene itself is not proven caged (" +
-                               std::string(verdict_name(start.verdict)) + "): no lower bound";
+    report_.obstacles = options_.obstacles;
+    if (start.verdict == Verdict::Escapes && start.witness) {
+      report_.note = "the object escapes: there is no cage to measure";
+      escape_clearance(*start.witness);
       return finish();
     }
-    report_.lower = Rational(0);
-    report_.lower_proof = start;
-    const Rational unproven = lower_bound();
-    if (report_.note.empty() && !scene_.robots.empty()) upper_bound(unproven);
+    if (!proves_closure(start.verdict)) {
+      report_.note = "the scene itself is not proven caged (" +
+                     std::string(verdict_name(start.verdict)) + "): no lower bound";
+      return finish();
+    }
+    common_margin(start);
+    if (options_.per_robot) {
+      for (std::size_t i = 0; i < scene_.robots.size(); ++i)
+        report_.robots.push_back(robot_margin(i));
+    }
     return finish();
   }
 
@@ -90,9 +171,24 @@ class MarginSearch {
            options_.time_budget;
   }
 
+  // The bracket [lo, hi] is within the tolerance, relative to hi.
+  bool narrow(const Rational& lo, const Rational& hi) const {
+    return hi <= 0 || to_double((hi - lo) / hi) <= options_.tolerance;
+  }
+
   Rational largest_radius() const {
     Rational largest = 0;
     for (const Robot& r : scene_.robots) largest = std::max(largest, r.radius);
+    return largest;
+  }
+
+  // The shrink beyond which nothing changes: every robot dropped (and every obstacle eroded
+  // away when they shrink too).
+  Rational largest_shrink() const {
+    Rational largest = largest_radius();
+    if (options_.obstacles) {
+      for (const Obstacle& o : scene_.obstacles) largest = std::max(largest, obstacle_reach(o));
+    }
     return largest;
   }
 
@@ -102,85 +198,190 @@ class MarginSearch {
     return report_;
   }
 
-  // Bisection between 0 (the scene's own cage) and the largest radius (every robot dropped);
-  // returns the smallest shrink not proven to keep the cage.
-  Rational lower_bound() {
-    const Rational largest = largest_radius();
-    if (largest == 0) return largest;
-    if (const VerifyReport all = check(shrunk_robots(scene_, largest));
-        proves_closure(all.verdict)) {
-      report_.lower = largest;
-      report_.lower_proof = all;
-      report_.note = "every robot may be dropped: the obstacles alone cage the object";
-      return largest;
-    }
-    Rational lo = 0, hi = largest;
-    for (int step = 0; step < options_.steps; ++step) {
+  // Bisection of the shrink `what` between `lo` (proven by `proof`) and `hi` (not proven, or
+  // not tried yet: then tried first).
+  ShrinkBracket bisect(const Shrink& what, const Rational& lo, const Rational& hi,
+                       const VerifyReport& proof) {
+    ShrinkBracket b{lo, hi, proof, std::nullopt};
+    for (int step = 0; step < options_.steps && !narrow(b.lo, b.hi); ++step) {
       if (out_of_time()) {
-        report_.note =
-            "the time budget ended the bisection after " + std::to_string(step) + " steps";
+        report_.note = "the time budget ended a bisection after " + std::to_string(step) + " steps";
         break;
       }
-      const Rational mid = (lo + hi) / 2;
-      const VerifyReport r = check(shrunk_robots(scene_, mid));
+      const Rational mid = (b.lo + b.hi) / 2;
+      VerifyReport r = check(shrunk_scene(scene_, mid, what));
       if (proves_closure(r.verdict)) {
-        lo = mid;
-        report_.lower_proof = r;
+        b.lo = mid;
+        b.proof = std::move(r);
       } else {
-        hi = mid;
+        b.hi = mid;
+        b.failure = std::move(r);
+        b.failure_at = mid;
       }
     }
-    report_.lower = lo;
-    return hi;
+    return b;
   }
 
-  // The first perturbation of candidate_perturbations() that escapes at delta, if any.
-  std::optional<std::size_t> breaking_at(const std::vector<Directions>& candidates,
-                                         const Rational& delta, std::size_t first = 0,
-                                         std::size_t count = SIZE_MAX) {
+  void common_margin(const VerifyReport& start) {
+    report_.lower = Rational(0);
+    report_.lower_proof = start;
+    const Rational largest = largest_shrink();
+    if (largest == 0) return;
+    const Shrink what{std::nullopt, options_.obstacles};
+    if (VerifyReport all = check(shrunk_scene(scene_, largest, what));
+        proves_closure(all.verdict)) {
+      report_.lower = largest;
+      report_.lower_proof = std::move(all);
+      report_.note = options_.obstacles
+                         ? "every robot may be dropped and every obstacle eroded away"
+                         : "every robot may be dropped: the obstacles alone cage the object";
+      return;
+    }
+    const ShrinkBracket b = bisect(what, Rational(0), largest, start);
+    report_.lower = b.lo;
+    report_.lower_proof = b.proof;
+    if (b.failure && b.failure->witness) {
+      const Scene failed = shrunk_scene(scene_, b.failure_at, what);
+      if (!failed.robots.empty()) {
+        CriticalOrientation c = detail::tightest_pose(failed, *b.failure->witness);
+        c.shrink = b.failure_at;
+        report_.critical = c;
+      }
+    }
+    if (scene_.robots.empty()) {
+      report_.note = "no robots to move: no breaking perturbation tried";
+    } else if (report_.note.empty()) {
+      const auto found =
+          upper_bound(candidate_perturbations(scene_), std::max(b.hi, Rational(largest / 1024)),
+                      *report_.lower, largest_radius());
+      if (found) {
+        report_.upper = found->delta;
+        report_.breaking = found->scene;
+        report_.witness = found->witness;
+      }
+    }
+  }
+
+  struct Breaking {
+    Rational delta;
+    Scene scene;
+    EscapeWitness witness;
+  };
+
+  // The first of `candidates[first, first + count)` that escapes at delta, if any.
+  std::optional<std::pair<std::size_t, Breaking>> breaking_at(
+      const std::vector<Directions>& candidates, const Rational& delta, std::size_t first = 0,
+      std::size_t count = SIZE_MAX) {
     for (std::size_t c = first; c < candidates.size() && c - first < count; ++c) {
       if (out_of_time()) return std::nullopt;
-      const Scene s = moved(scene_, candidates[c], delta);
-      const VerifyReport r = check(s);  // invalid when a robot moved into the object
-      if (r.verdict == Verdict::Escapes && r.witness) {
-        report_.upper = delta;
-        report_.breaking = s;
-        report_.witness = r.witness;
-        return c;
-      }
+      Scene s = moved(scene_, candidates[c], delta);
+      VerifyReport r = check(s);  // invalid when a robot moved into the object
+      if (r.verdict == Verdict::Escapes && r.witness)
+        return std::pair{c, Breaking{delta, std::move(s), std::move(*r.witness)}};
     }
     return std::nullopt;
   }
 
-  // Perturbations of growing size from the first shrink not proven, doubling up to twice the
-  // largest radius; the first that escapes is then bisected down (its own directions only).
-  void upper_bound(const Rational& unproven) {
-    const std::vector<Directions> candidates = candidate_perturbations(scene_);
-    const Rational largest = largest_radius();
-    Rational below = *report_.lower;
-    std::optional<std::size_t> found;
-    for (Rational delta = std::max(unproven, Rational(largest / 1024)); delta <= 2 * largest;
-         delta *= 2) {
+  // Perturbations of growing size from `from`, doubling up to twice `radius`; the first that
+  // escapes is then bisected down towards `proven` (its own directions only).
+  std::optional<Breaking> upper_bound(const std::vector<Directions>& candidates,
+                                      const Rational& from, const Rational& proven,
+                                      const Rational& radius) {
+    Rational below = proven;
+    std::optional<std::pair<std::size_t, Breaking>> found;
+    for (Rational delta = from; delta <= 2 * radius; delta *= 2) {
       if ((found = breaking_at(candidates, delta))) break;
       below = delta;
       if (out_of_time()) break;
     }
     if (!found) {
-      report_.note = out_of_time()
-                         ? "the time budget ended the search for a breaking perturbation"
-                         : "no breaking perturbation found (every robot moved up to twice the "
-                           "largest radius, outwards or alone in eight directions)";
-      return;
+      if (report_.note.empty()) {
+        report_.note = out_of_time()
+                           ? "the time budget ended the search for a breaking perturbation"
+                           : "no breaking perturbation found (robots moved up to twice the "
+                             "largest radius: neighbours apart, all outwards, or each alone in "
+                             "eight directions)";
+      }
+      return std::nullopt;
     }
-    Rational above = *report_.upper;
-    for (int step = 0; step < options_.steps && !out_of_time(); ++step) {
-      const Rational mid = (below + above) / 2;
-      if (breaking_at(candidates, mid, *found, 1)) {
-        above = mid;
+    Breaking best = std::move(found->second);
+    for (int step = 0; step < options_.steps && !narrow(proven, best.delta) && !out_of_time();
+         ++step) {
+      const Rational mid = (below + best.delta) / 2;
+      if (auto closer = breaking_at(candidates, mid, found->first, 1)) {
+        best = std::move(closer->second);
       } else {
         below = mid;
       }
     }
+    return best;
+  }
+
+  // Robot i: the cage without it, then (when it is needed) its own margin, from the common one.
+  RobotMargin robot_margin(std::size_t i) {
+    RobotMargin m;
+    m.robot = i;
+    if (out_of_time()) return m;
+    const Rational radius = scene_.robots[i].radius;
+    const Shrink what{i, false};
+    VerifyReport without = check(shrunk_scene(scene_, radius, what));
+    m.without = without.verdict;
+    if (proves_closure(without.verdict)) return m;
+    const ShrinkBracket b = bisect(what, *report_.lower, radius, report_.lower_proof);
+    m.lower = b.lo;
+    std::vector<Directions> alone;
+    append_single_moves(alone, scene_, i);
+    if (const auto found =
+            upper_bound(alone, std::max(b.hi, Rational(radius / 1024)), b.lo, radius))
+      m.upper = found->delta;
+    return m;
+  }
+
+  // For an escape: robots grown by doubling sizes until the escape is no longer proven, then
+  // bisected; the upper end only where verify proves that no escape is left.
+  void escape_clearance(const EscapeWitness& own) {
+    EscapeClearance c;
+    c.witness = own;
+    const Rational largest = largest_radius();
+    if (largest == 0) {
+      report_.clearance = c;
+      return;
+    }
+    Rational hi = largest / 64;
+    std::optional<Rational> failed;
+    for (int doubling = 0; doubling < 40 && !out_of_time(); ++doubling, hi *= 2) {
+      if (!escapes_grown(hi, c)) {
+        failed = hi;
+        break;
+      }
+    }
+    if (failed) {
+      for (int step = 0; step < options_.steps && !narrow(c.lower, *failed) && !out_of_time();
+           ++step) {
+        const Rational mid = (c.lower + *failed) / 2;
+        if (!escapes_grown(mid, c)) failed = mid;
+      }
+    }
+    report_.clearance = c;
+  }
+
+  // Whether the robots grown by `delta` still let the object escape (proven); records the
+  // proof in `c`, or the proof that nothing escapes.
+  bool escapes_grown(const Rational& delta, EscapeClearance& c) {
+    VerifyReport r = check(grown_robots(scene_, delta));
+    if (r.verdict == Verdict::Escapes && r.witness) {
+      if (delta > c.lower) {
+        c.lower = delta;
+        c.witness = std::move(*r.witness);
+      }
+      return true;
+    }
+    const bool pinned = r.verdict == Verdict::Invalid && !r.penetrations.empty();
+    if ((proves_closure(r.verdict) || pinned) && (!c.upper || delta < *c.upper)) {
+      c.upper = delta;
+      c.upper_verdict = r.verdict;
+    }
+    return false;
   }
 
   const Scene& scene_;
@@ -192,11 +393,33 @@ class MarginSearch {
 }  // namespace
 
 Scene shrunk_robots(const Scene& scene, const Rational& delta) {
+  return shrunk_scene(scene, delta, Shrink{});
+}
+
+Scene shrunk_scene(const Scene& scene, const Rational& delta, const Shrink& what) {
   Scene out = scene;
   out.robots.clear();
-  for (const Robot& r : scene.robots) {
-    if (r.radius > delta) out.robots.push_back(Robot{r.center, r.radius - delta});
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    const Robot& r = scene.robots[i];
+    if (what.only_robot && *what.only_robot != i) {
+      out.robots.push_back(r);
+    } else if (r.radius > delta) {
+      out.robots.push_back(Robot{r.center, r.radius - delta});
+    }
   }
+  if (what.obstacles && delta > 0) {
+    out.obstacles.clear();
+    for (const Obstacle& o : scene.obstacles) {
+      for (Ring& piece : detail::eroded_pieces(o.vertices, delta))
+        out.obstacles.push_back(Obstacle{std::move(piece)});
+    }
+  }
+  return out;
+}
+
+Scene grown_robots(const Scene& scene, const Rational& delta) {
+  Scene out = scene;
+  for (Robot& r : out.robots) r.radius += delta;
   return out;
 }
 

@@ -491,6 +491,8 @@ std::string scene_to_yaml(const Scene& scene) {
     for (const Ring& h : scene.object.holes) out << "    - " << ring_text(h) << "\n";
   }
   out << "  reference: " << point_text(scene.reference) << "\n";
+  if (scene.center_of_mass)
+    out << "  center_of_mass: " << point_text(*scene.center_of_mass) << "\n";
   out << "robots:" << (scene.robots.empty() ? " []" : "") << "\n";
   for (const Robot& r : scene.robots)
     out << "  - {center: " << point_text(r.center) << ", radius: " << exact_text(r.radius) << "}\n";

@@ -106,6 +106,9 @@ std::string range_problem(const Scene& scene) {
     }
   }
   if (auto p = point(scene.reference, "object.reference"); !p.empty()) return p;
+  if (scene.center_of_mass) {
+    if (auto p = point(*scene.center_of_mass, "object.center_of_mass"); !p.empty()) return p;
+  }
   const Rational extent = object_extent(scene);
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const std::string path = "robots[" + std::to_string(i) + "]";

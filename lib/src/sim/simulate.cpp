@@ -7,6 +7,7 @@
 #include <cagecheck/sim/simulate.hpp>
 
 #include "closure/float_model.hpp"
+#include "geometry/exact_bounds.hpp"
 #include "geometry/ring_geometry.hpp"
 
 #include <algorithm>
@@ -127,9 +128,11 @@ class Simulation {
     for (int step = 0;; ++step) {
       if (step % options_.test_every == 0 || step == options_.steps) {
         t.frames.push_back(test_and_record(step));
+        start_drift();
         if (phase_ == SimPhase::Arrived || step == options_.steps) break;
       }
       advance();
+      track_drift();
       if (progress) progress(step + 1);
     }
     return t;
@@ -340,9 +343,30 @@ class Simulation {
     }
   }
 
+  // Drift since the last frame: every state is on the grid, so its distance from the frame's
+  // place is computed exactly, squared; the frame keeps a rational upper bound on its root.
+  void start_drift() {
+    drift_from_.clear();
+    for (const Vec2& p : positions_) drift_from_.push_back(Point2{exact(p.x), exact(p.y)});
+    drift_squared_.assign(positions_.size(), Rational(0));
+  }
+  void track_drift() {
+    for (std::size_t i = 0; i < positions_.size(); ++i) {
+      const Rational dx = exact(positions_[i].x) - drift_from_[i].x;
+      const Rational dy = exact(positions_[i].y) - drift_from_[i].y;
+      drift_squared_[i] = std::max(drift_squared_[i], Rational(dx * dx + dy * dy));
+    }
+  }
+  std::vector<Rational> drift_since_last_frame() const {
+    std::vector<Rational> out;
+    for (const Rational& d2 : drift_squared_) out.push_back(detail::sqrt_upper(d2));
+    return out;
+  }
+
   // The controller's closure test on the current state, the phase it leads to, and the frame.
   SimFrame test_and_record(int step) {
     SimFrame frame;
+    if (step > 0) frame.drift = drift_since_last_frame();
     frame.step = step;
     frame.time = step * options_.dt;
     frame.scene = exact_scene();
@@ -388,6 +412,8 @@ class Simulation {
   Vec2 centre0_;
   std::vector<Vec2> body_;  // the object's outer ring relative to its reference point
   std::vector<Vec2> positions_;
+  std::vector<Point2> drift_from_;       // robot centres at the last frame, exact
+  std::vector<Rational> drift_squared_;  // the farthest each got from there since, squared
   std::vector<Rational> radii_;
   std::vector<bool> spinning_;
   std::vector<Vec2> last_tested_;  // positions at the previous closure test

@@ -19,10 +19,29 @@ bool controller_closed(SimPhase phase) {
   return phase == SimPhase::Closed || phase == SimPhase::Transport || phase == SimPhase::Arrived;
 }
 
+// The time each interval covers, proven or not, from the intervals' verdicts (continuous only).
+void add_intervals(TrajectoryCheck& c, const Trajectory& t,
+                   const std::vector<FrameVerdict>& verdicts) {
+  const std::size_t n = verdicts.size();
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (!verdicts[k].interval) continue;
+    c.continuous = true;
+    const double span = t.frames[k + 1].time - t.frames[k].time;
+    c.time_total += span;
+    const bool after = c.first_caged && k >= *c.first_caged;
+    if (after) c.time_after_first += span;
+    if (verdicts[k].interval->verdict == IntervalVerdict::CagedThroughout) {
+      c.time_proven += span;
+    } else if (after) {
+      c.intervals_not_proven.push_back(k);
+    }
+  }
+}
+
 }  // namespace
 
 FrameVerdict frame_verdict(const SimFrame& frame, const VerifyReport& report) {
-  FrameVerdict v{report.verdict, report.seconds, report.arcs, report.reason, ""};
+  FrameVerdict v{report.verdict, report.seconds, report.arcs, report.reason, "", std::nullopt};
   if (report.witness) {
     // How the object gets out, in a few words: the farthest the reference point goes, turns.
     const Point2& start = frame.scene.reference;
@@ -73,6 +92,7 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory,
       (v == Verdict::Escapes || v == Verdict::Invalid ? c.lost : c.unproven).push_back(k);
     if (!proven && controller_closed(trajectory.frames[k].phase)) c.claimed_not_proven.push_back(k);
   }
+  add_intervals(c, trajectory, verdicts);
   return c;
 }
 

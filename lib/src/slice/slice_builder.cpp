@@ -9,7 +9,8 @@
 #include <map>
 
 namespace cagecheck::detail {
-SliceBuilder::SliceBuilder(const Scene& scene) : scene_(scene) {
+SliceBuilder::SliceBuilder(const Scene& scene, std::optional<Ring> forbidden)
+    : scene_(scene), forbidden_(std::move(forbidden)) {
   const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
   body_triangles_ = triangulate(body);
   for (const Obstacle& o : scene.obstacles)
@@ -68,6 +69,12 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
   std::vector<BoundarySegment> out;
   append_obstacles(out, rotation, model, deadline);
   append_robots(out, rotation, model, deadline);
+  if (forbidden_) {
+    // The same set at every orientation and under every model: it is exact.
+    std::vector<BoundarySegment> region;
+    append_piece_boundary(to_kernel(*forbidden_), region);
+    append_shape(out, region, model);
+  }
   return out;
 }
 

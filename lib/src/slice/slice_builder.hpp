@@ -40,7 +40,9 @@ struct SliceModel {
 
 class SliceBuilder {
  public:
-  explicit SliceBuilder(const Scene& scene);
+  /// `forbidden`: a convex counter-clockwise region of the reference point's plane forbidden in
+  /// every slice under every model (the energy ceiling, VerifyOptions::ceiling), or none.
+  explicit SliceBuilder(const Scene& scene, std::optional<Ring> forbidden = std::nullopt);
 
   /// All C-obstacle boundary segments of the slice at `rotation` under `model`; `deadline` is
   /// checked between robots and obstacles.
@@ -58,6 +60,7 @@ class SliceBuilder {
 
  private:
   const Scene& scene_;
+  std::optional<Ring> forbidden_;
   std::vector<Ring> body_triangles_;  // object in its body frame, reference at the origin
   mutable std::optional<std::vector<Ring>> body_pieces_;  // merged convex pieces, for sums
   const std::vector<Ring>& body_pieces() const;

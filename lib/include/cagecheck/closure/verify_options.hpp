@@ -13,6 +13,15 @@ struct Threshold {
   std::optional<Rational> distance;  ///< empty: infinity
 };
 
+/// A ceiling on the object's reference point, for escape energy (docs/theory.md, "Escape
+/// energy"): poses with `up . p > level` (p the reference point, world coordinates) count as
+/// forbidden in every slice, so a cage proven under it bounds every motion that stays at or below
+/// it. Certified mode only; it turns the straight-slide shortcuts off (they do not know it).
+struct Ceiling {
+  Point2 up;
+  Rational level;
+};
+
 /// Options of `verify`; each maps to one CLI flag (docs/cli.md).
 struct VerifyOptions {
   VerifyMode mode = VerifyMode::Certified;
@@ -32,6 +41,8 @@ struct VerifyOptions {
   /// "Over every orientation"), falling back to whole slices when the start's component reaches the
   /// box. Off: whole slices only (for measuring it and for testing).
   bool cage_window = true;
+  /// No CLI flag: `cagecheck energy` sets it.
+  std::optional<Ceiling> ceiling;
 };
 
 }  // namespace cagecheck

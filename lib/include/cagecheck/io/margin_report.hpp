@@ -7,7 +7,8 @@
 
 namespace cagecheck {
 
-std::string margin_report_json(const MarginReport& report);
+/// `scene`: the scene measured (for the breaking perturbation as displacements).
+std::string margin_report_json(const MarginReport& report, const Scene& scene);
 std::string margin_report_text(const MarginReport& report);
 
 }  // namespace cagecheck

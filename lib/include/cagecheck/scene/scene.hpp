@@ -33,6 +33,9 @@ struct Scene {
   PolygonWithHoles object;       ///< the object at its current pose (theta = 0)
   Point2 reference;              ///< the object's reference point p0: rotation is about it
   bool reference_given = false;  ///< false: `reference` is the area centroid
+  /// The object's centre of mass at its pose, for escape energy (`cagecheck energy`); empty: the
+  /// area centroid (uniform density).
+  std::optional<Point2> center_of_mass;
   std::vector<Robot> robots;
   std::vector<Obstacle> obstacles;
   std::optional<Rational> threshold;  ///< escape distance d; empty means infinity

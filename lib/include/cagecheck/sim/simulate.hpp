@@ -83,6 +83,11 @@ struct SimFrame {
   Scene scene;
   std::vector<bool> spinning;
   std::string test_says;
+  /// Per robot: a rational upper bound on the farthest its centre got from its place at the
+  /// previous frame, over every simulated step since (robots move in straight segments between
+  /// steps, so the farthest point of each segment is an end). Empty for the first frame, and in
+  /// trajectory files written before it was recorded. `verify-trajectory --continuous` uses it.
+  std::vector<Rational> drift;
 };
 
 struct Trajectory {

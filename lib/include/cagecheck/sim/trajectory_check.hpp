@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/sim/interval_check.hpp>
 #include <cagecheck/sim/simulate.hpp>
 
 #include <optional>
@@ -20,6 +21,8 @@ struct FrameVerdict {
   std::string reason;  ///< verify's reason, when it gave one
   /// For an escape: how the object gets out (legs, the largest turn, how far out the path goes).
   std::string escape;
+  /// `--continuous`, every frame but the last: the interval from it to the next frame.
+  std::optional<IntervalCheck> interval;
 };
 
 /// The frame's verdict from verify's report on the frame's scene.
@@ -34,9 +37,20 @@ struct TrajectoryCheck {
   /// verify did not prove caged.
   std::vector<std::size_t> claimed_not_proven;
 
-  /// Closure proven and held at every later frame.
-  bool holds() const { return first_caged && lost.empty() && unproven.empty(); }
-  /// verify-trajectory's exit code: 1 lost, 3 never proven or not proven at some frame, else 0.
+  /// `--continuous`: intervals checked, and after the first proven frame, the intervals (by
+  /// their first frame) not proven caged throughout.
+  bool continuous = false;
+  std::vector<std::size_t> intervals_not_proven;
+  /// `--continuous`: time covered by intervals caged throughout, the trajectory's time (first
+  /// frame to last) and its time from the first proven frame on.
+  double time_proven = 0, time_total = 0, time_after_first = 0;
+
+  /// Closure proven and held at every later frame (and, continuous, every later interval).
+  bool holds() const {
+    return first_caged && lost.empty() && unproven.empty() && intervals_not_proven.empty();
+  }
+  /// verify-trajectory's exit code: 1 lost, 3 never proven or not proven at some frame (or
+  /// interval), else 0.
   int exit_code() const { return !lost.empty() ? 1 : holds() ? 0 : 3; }
 };
 

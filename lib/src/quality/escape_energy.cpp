@@ -1,0 +1,186 @@
+// The escape energy (docs/theory.md, "Escape energy"): the lower bound proven by certified
+// verify with a ceiling on the centre of mass (bisection), the upper bound by validated escapes
+// measured at their highest pose.
+#include <cagecheck/quality/escape_energy.hpp>
+
+#include "geometry/exact_bounds.hpp"
+#include "geometry/ring_geometry.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace cagecheck {
+namespace {
+
+Rational dot(const Point2& a, const Point2& b) {
+  return a.x * b.x + a.y * b.y;
+}
+
+class EnergySearch {
+ public:
+  EnergySearch(const Scene& scene, const EnergyOptions& options)
+      : scene_(centered_on_mass(scene)),
+        options_(options),
+        up_{-options.gravity.x, -options.gravity.y},
+        start_height_(dot(up_, scene_.reference)),
+        started_(std::chrono::steady_clock::now()) {
+    const Rational g2 = dot(up_, up_);
+    report_.gravity_upper = detail::sqrt_upper(g2);
+    report_.gravity_lower = detail::sqrt_lower(g2);
+    report_.center_of_mass = scene_.reference;
+  }
+
+  EnergyReport run() {
+    VerifyReport start = check(scene_, std::nullopt);
+    report_.verdict = start.verdict;
+    if (proves_closure(start.verdict)) {
+      report_.infinite = true;
+      report_.note = "the object is caged: no escape at any energy";
+      return finish();
+    }
+    if (start.verdict != Verdict::Escapes || !start.witness) {
+      report_.note = "the scene itself is not decided (" +
+                     std::string(verdict_name(start.verdict)) + "): no bracket";
+      return finish();
+    }
+    report_.lower = Rational(0);
+    take_upper(std::move(*start.witness));
+    if (*report_.upper > 0) level_slide();
+    if (*report_.upper == 0) {
+      report_.zero = true;
+      return finish();
+    }
+    bisect();
+    return finish();
+  }
+
+ private:
+  VerifyReport check(const Scene& s, const std::optional<Rational>& rise) {
+    ++report_.verifies;
+    VerifyOptions o = options_.verify;
+    if (rise) o.ceiling = Ceiling{up_, start_height_ + *rise};
+    return verify(s, o);
+  }
+
+  bool out_of_time() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >
+           options_.time_budget;
+  }
+
+  EnergyReport finish() {
+    report_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    return report_;
+  }
+
+  void take_upper(EscapeWitness w) {
+    const Rational rise = witness_rise(w, up_);
+    if (report_.upper && rise >= *report_.upper) return;
+    report_.upper = rise;
+    report_.peak = 0;
+    for (std::size_t i = 0; i < w.poses.size(); ++i) {
+      if (dot(up_, w.poses[i].position) - start_height_ == rise) {
+        report_.peak = i;
+        break;
+      }
+    }
+    report_.witness = std::move(w);
+  }
+
+  // A slide level with the start, perpendicular to gravity, either way, far past everything:
+  // an escape that never rises (E* = 0) when the validator accepts it.
+  void level_slide() {
+    const WitnessValidator validator(scene_, scene_.threshold);
+    Rational far = 1;
+    const Point2& p0 = scene_.reference;
+    const auto grow = [&](const Point2& p, const Rational& r) {
+      far = std::max(far, Rational(abs(p.x - p0.x) + abs(p.y - p0.y) + r));
+    };
+    for (const Robot& r : scene_.robots) grow(r.center, r.radius);
+    for (const Obstacle& o : scene_.obstacles) {
+      for (const Point2& p : o.vertices) grow(p, Rational(0));
+    }
+    for (const Point2& p : scene_.object.outer) grow(p, Rational(0));
+    if (scene_.threshold) far += *scene_.threshold;
+    far *= 4;
+    const Point2 side{-up_.y, up_.x};
+    const Rational k = far / (abs(side.x) + abs(side.y));  // |k side| >= far / sqrt 2 * 2
+    for (const int sign : {1, -1}) {
+      EscapeWitness w;
+      w.poses.push_back(WitnessPose{p0, identity_rotation(), 0.0});
+      w.poses.push_back(WitnessPose{Point2{p0.x + sign * k * side.x, p0.y + sign * k * side.y},
+                                    identity_rotation(), 0.0});
+      w.splits.push_back(std::numeric_limits<double>::quiet_NaN());
+      if (validator.check(w).valid) {
+        take_upper(std::move(w));
+        report_.note = "the object slides out level with its start: it escapes without rising";
+        return;
+      }
+    }
+  }
+
+  bool narrow() const {
+    return *report_.upper <= 0 ||
+           to_double((*report_.upper - *report_.lower) / *report_.upper) <= options_.tolerance;
+  }
+
+  // Between the proven lower bound and `probe` (at most the best escape's rise): a cage under
+  // the ceiling raises the lower bound, an escape under it may lower the upper bound, anything
+  // else only moves the probe down.
+  void bisect() {
+    Rational probe = *report_.upper;
+    for (int step = 0; step < options_.steps && !narrow(); ++step) {
+      if (out_of_time()) {
+        report_.note =
+            "the time budget ended the bisection after " + std::to_string(step) + " steps";
+        return;
+      }
+      const Rational mid = (*report_.lower + probe) / 2;
+      VerifyReport r = check(scene_, mid);
+      if (proves_closure(r.verdict)) {
+        report_.lower = mid;
+      } else {
+        if (r.verdict == Verdict::Escapes && r.witness) take_upper(std::move(*r.witness));
+        probe = std::min(mid, *report_.upper);
+      }
+      if (probe <= *report_.lower) break;
+    }
+  }
+
+  Scene scene_;
+  EnergyOptions options_;
+  Point2 up_;
+  Rational start_height_;
+  std::chrono::steady_clock::time_point started_;
+  EnergyReport report_;
+};
+
+}  // namespace
+
+Scene centered_on_mass(const Scene& scene) {
+  Scene out = scene;
+  out.reference = scene.center_of_mass ? *scene.center_of_mass : geom::area_centroid(scene.object);
+  out.reference_given = true;
+  out.center_of_mass.reset();
+  return out;
+}
+
+Rational witness_rise(const EscapeWitness& witness, const Point2& up) {
+  if (witness.poses.empty()) return Rational(0);
+  const Rational h0 = dot(up, witness.poses.front().position);
+  Rational rise = 0;
+  for (const WitnessPose& p : witness.poses)
+    rise = std::max(rise, Rational(dot(up, p.position) - h0));
+  return rise;
+}
+
+EnergyReport escape_energy(const Scene& scene, const EnergyOptions& options) {
+  if (options.gravity.x == 0 && options.gravity.y == 0)
+    throw std::invalid_argument("energy: gravity must not be zero");
+  return EnergySearch(scene, options).run();
+}
+
+}  // namespace cagecheck

@@ -1,0 +1,104 @@
+// The escape energy (quality/escape_energy), hand-checked: a unit square resting in a U of walls
+// two high needs its centre of mass lifted by exactly 2 to get over a wall (it must cross the
+// wall's top face, as wide as itself, lying flat on it); on a floor with no wall on one side it
+// slides out level (E* = 0); caged, no energy frees it. The ceiling's lower bound must hold
+// against an escape RRT-Connect finds on its own (tests/closure/rrt_witness_test.cpp's planner).
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/quality/escape_energy.hpp>
+
+#include <catch2/catch.hpp>
+
+#include "support/data_scene.hpp"
+
+using namespace cagecheck;
+
+namespace {
+
+Scene u_of_walls(const std::string& height) {
+  return parse_scene(
+      "object:\n  vertices: [[-0.5, 0], [0.5, 0], [0.5, 1], [-0.5, 1]]\nrobots: []\nobstacles:\n"
+      "  - vertices: [[-3, -1], [3, -1], [3, 0], [-3, 0]]\n"
+      "  - vertices: [[-3, 0], [-2, 0], [-2, " +
+          height + "], [-3, " + height +
+          "]]\n"
+          "  - vertices: [[2, 0], [3, 0], [3, " +
+          height + "], [2, " + height + "]]\n",
+      "u.yaml");
+}
+
+}  // namespace
+
+TEST_CASE("a square in a U of walls two high needs a rise of 2 to get out", "[energy]") {
+  const Scene u = u_of_walls("2");
+  const EnergyReport r = escape_energy(u);
+  CHECK(r.verdict == Verdict::Escapes);
+  CHECK(r.center_of_mass == Point2{Rational(0), Rational(1, 2)});
+  REQUIRE(r.lower);
+  REQUIRE(r.upper);
+  CHECK(*r.lower <= 2);
+  CHECK(*r.upper >= 2);
+  CHECK(to_double((*r.upper - *r.lower) / *r.upper) <= 0.05);
+  // The upper bound is the rise of a witness the validator accepts, its peak at `peak`.
+  REQUIRE(r.witness);
+  const Scene centered = centered_on_mass(u);
+  CHECK(validate_witness(centered, *r.witness, centered.threshold).valid);
+  CHECK(witness_rise(*r.witness, Point2{Rational(0), Rational(1)}) == *r.upper);
+  CHECK(r.witness->poses[r.peak].position.y - Rational(1, 2) == *r.upper);
+  // Gravity's length scales the energies (per unit mass), not the heights.
+  EnergyOptions strong;
+  strong.gravity = Point2{Rational(0), Rational(-981, 100)};
+  const EnergyReport s = escape_energy(u, strong);
+  REQUIRE(s.lower);
+  REQUIRE(s.upper);
+  CHECK(*s.lower <= Rational(981, 50));
+  CHECK(*s.upper >= Rational(981, 50));
+}
+
+TEST_CASE("gravity sideways: the square slides out of the U's open top level with its start",
+          "[energy]") {
+  EnergyOptions o;
+  o.gravity = Point2{Rational(-1), Rational(0)};  // pulls along -x: up is +x
+  const EnergyReport r = escape_energy(u_of_walls("2"), o);
+  // Out of the top (along y, level in x) without moving in +x: E* = 0.
+  CHECK(r.zero);
+  CHECK(*r.upper == 0);
+}
+
+TEST_CASE("a square on a floor open to one side escapes without rising", "[energy]") {
+  const Scene floor = parse_scene(
+      "object:\n  vertices: [[-0.5, 0], [0.5, 0], [0.5, 1], [-0.5, 1]]\nrobots: []\nobstacles:\n"
+      "  - vertices: [[-3, -1], [3, -1], [3, 0], [-3, 0]]\n"
+      "  - vertices: [[-3, 0], [-2, 0], [-2, 2], [-3, 2]]\n",
+      "floor.yaml");
+  const EnergyReport r = escape_energy(floor);
+  CHECK(r.zero);
+  REQUIRE(r.upper);
+  CHECK(*r.upper == 0);
+  CHECK(*r.lower == 0);
+}
+
+TEST_CASE("a caged object needs infinite energy; zero gravity is refused", "[energy]") {
+  const EnergyReport r = escape_energy(test::data_scene("examples/annulus-robot-in-hole.yaml"));
+  CHECK(r.infinite);
+  CHECK_FALSE(r.upper);
+  EnergyOptions none;
+  none.gravity = Point2{Rational(0), Rational(0)};
+  CHECK_THROWS_AS(escape_energy(test::data_scene("examples/square-two-robots.yaml"), none),
+                  std::invalid_argument);
+}
+
+TEST_CASE("a centre of mass given in the file is where the energy is measured", "[energy]") {
+  // The same U, its centre of mass given 1/4 above the centroid (a top-heavy square): rolled
+  // over in the U (a rise of about 0.15 over a corner), it lies on the wall with its centre of
+  // mass 1/4 above the wall's top instead of 3/4: a rise of 3/2, not 2, so the lower bound must
+  // stay at or below 3/2, and the search finds an escape below 2.
+  Scene u = u_of_walls("2");
+  u.center_of_mass = Point2{Rational(0), Rational(3, 4)};
+  const EnergyReport r = escape_energy(u);
+  CHECK(r.center_of_mass == Point2{Rational(0), Rational(3, 4)});
+  REQUIRE(r.lower);
+  REQUIRE(r.upper);
+  CHECK(*r.lower <= Rational(3, 2));
+  CHECK(*r.upper < 2);
+  CHECK(to_double((*r.upper - *r.lower) / *r.upper) <= 0.05);
+}

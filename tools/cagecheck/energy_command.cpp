@@ -1,0 +1,108 @@
+// `cagecheck energy`: how much energy the object needs to escape under gravity, as a certified
+// bracket (docs/theory.md, "Escape energy").
+#include "command.hpp"
+#include "exit_codes.hpp"
+#include "output_file.hpp"
+
+#include <cagecheck/io/energy_report.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/io/witness_file.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace cagecheck::cli {
+namespace {
+
+struct EnergyArgs {
+  std::string scene;
+  std::string gravity = "0,-1";
+  std::string mass;
+  EnergyOptions options;
+  bool json = false;
+  std::string witness;
+  std::string output;
+};
+
+// "X,Y" read exactly, as scene numbers are.
+std::optional<Point2> exact_pair(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos) return std::nullopt;
+  const ParsedNumber x = parse_exact_number(text.substr(0, comma));
+  const ParsedNumber y = parse_exact_number(text.substr(comma + 1));
+  if (!x.value || !y.value) return std::nullopt;
+  return Point2{*x.value, *y.value};
+}
+
+int run_energy(EnergyArgs args) {
+  const std::optional<Point2> g = exact_pair(args.gravity);
+  if (!g || (g->x == 0 && g->y == 0)) {
+    std::cerr << "cagecheck energy: --gravity: expected GX,GY (two numbers, not both zero), found '"
+              << args.gravity << "'\n";
+    return kExitUsage;
+  }
+  args.options.gravity = *g;
+  std::optional<Rational> mass;
+  if (!args.mass.empty()) {
+    const ParsedNumber m = parse_exact_number(args.mass);
+    if (!m.value || *m.value <= 0) {
+      std::cerr << "cagecheck energy: --mass: expected a positive number, found '" << args.mass
+                << "'\n";
+      return kExitUsage;
+    }
+    mass = *m.value;
+  }
+  for (const std::string& path : {args.witness, args.output}) {
+    if (!path.empty()) check_output_file(path);
+  }
+  const Scene scene = load_scene_file(args.scene);
+  const EnergyReport report = escape_energy(scene, args.options);
+  if (!args.witness.empty() && report.witness)
+    write_file_atomically(args.witness, witness_json(*report.witness));
+  write_or_print(args.json
+                     ? energy_report_json(report, mass)
+                     : "scene            " + scene.source + "\n" + energy_report_text(report, mass),
+                 args.output);
+  if (report.infinite || report.zero || (report.lower && report.upper)) return kExitOk;
+  return report.verdict == Verdict::Invalid ? kExitInvalidInput : 3;
+}
+
+}  // namespace
+
+Command add_energy_command(CLI::App& app) {
+  auto args = std::make_shared<EnergyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "energy",
+      "How much energy the object needs to escape under gravity: a certified bracket "
+      "(docs/theory.md)");
+  cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
+  cmd->add_option("--gravity", args->gravity,
+                  "The gravity vector GX,GY (exact numbers; its length scales the energies)")
+      ->capture_default_str();
+  cmd->add_option("--mass", args->mass, "The object's mass, to print energies in joules");
+  cmd->add_option("--tolerance", args->options.tolerance,
+                  "Stop when the bracket is this narrow, relative to its upper end")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--steps", args->options.steps, "At most this many bisection steps")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 60));
+  cmd->add_option("--time-limit", args->options.verify.time_limit,
+                  "verify's time limit per ceiling tried (seconds)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--max-arcs", args->options.verify.max_arcs, "verify's arc limit per ceiling")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1 << 22));
+  cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole search")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--witness", args->witness,
+                  "Write the escape that gives the upper bound as a witness file (its scene is "
+                  "the file's, with the reference point at the center of mass)");
+  cmd->add_flag("--json", args->json, "Print the report as JSON");
+  cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
+  return {cmd, [args] { return run_energy(*args); }};
+}
+
+}  // namespace cagecheck::cli
