@@ -25,8 +25,8 @@
 #include <cagecheck/render/slice_drawing.hpp>
 #include <cagecheck/scene/generate.hpp>
 #include <cagecheck/scene/scene.hpp>
-#include <cagecheck/sim/potential_fields.hpp>
 #include <cagecheck/sim/interval_check.hpp>
+#include <cagecheck/sim/potential_fields.hpp>
 #include <cagecheck/sim/simulate.hpp>
 #include <cagecheck/sim/trajectory_check.hpp>
 #include <cagecheck/slice/free_slice.hpp>
