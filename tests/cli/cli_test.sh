@@ -69,6 +69,15 @@ if [ $code -eq 1 ] && grep -q 'no cage to measure' "$work/margin.txt" && grep -q
 "$cli" margin "$data/examples/box-of-obstacles.json" --obstacles --steps 3 --json > "$work/margin-walls.json" 2>&1; code=$?
 if [ $code -eq 0 ] && grep -q '"obstacles": true' "$work/margin-walls.json" && grep -q '"exact": "3/8"' "$work/margin-walls.json"; then ok
 else bad "margin --obstacles on the box: exit $code $(cat "$work/margin-walls.json")"; fi
+# margin and energy pictures: well-formed SVG with what they promise (the energy's highest pose).
+"$cli" margin "$data/examples/square-ring-of-four.yaml" --tolerance 0.5 --max-arcs 256 --svg-lower "$work/lower.svg" --svg-breaking "$work/breaking.svg" > /dev/null 2>&1; code=$?
+if [ $code -eq 0 ] && python3 -c "import xml.dom.minidom,sys; [xml.dom.minidom.parse(f) for f in sys.argv[1:]]" "$work/lower.svg" "$work/breaking.svg" && grep -q 'witness-path' "$work/breaking.svg"; then ok
+else bad "margin --svg-lower/--svg-breaking: exit $code"; fi
+"$cli" energy "$data/examples/square-in-a-well.yaml" --svg "$work/energy.svg" --json > "$work/energy.json" 2>&1; code=$?
+if [ $code -eq 0 ] && python3 -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$work/energy.svg" && grep -q 'highest pose: rise 2.0' "$work/energy.svg" && grep -q '"witness_peak"' "$work/energy.json"; then ok
+else bad "energy --svg on the well: exit $code $(cat "$work/energy.json")"; fi
+"$cli" energy "$data/examples/square-in-a-well.yaml" --gravity 0,0 > /dev/null 2>&1; code=$?
+if [ $code -eq 64 ]; then ok; else bad "energy --gravity 0,0: exit $code, expected 64"; fi
 "$cli" margin "$data/examples/annulus-robot-in-hole.yaml" --steps 2 --per-robot --max-arcs 256 > "$work/margin-robots.txt" 2>&1; code=$?
 if [ $code -eq 0 ] && grep -q 'robots\[0\] *essential' "$work/margin-robots.txt"; then ok
 else bad "margin --per-robot on the annulus: exit $code $(cat "$work/margin-robots.txt")"; fi

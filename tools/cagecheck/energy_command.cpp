@@ -7,7 +7,9 @@
 #include <cagecheck/io/energy_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/witness_file.hpp>
+#include <cagecheck/render/render_svg.hpp>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -21,6 +23,7 @@ struct EnergyArgs {
   EnergyOptions options;
   bool json = false;
   std::string witness;
+  std::string svg;
   std::string output;
 };
 
@@ -52,13 +55,26 @@ int run_energy(EnergyArgs args) {
     }
     mass = *m.value;
   }
-  for (const std::string& path : {args.witness, args.output}) {
+  for (const std::string& path : {args.witness, args.svg, args.output}) {
     if (!path.empty()) check_output_file(path);
   }
   const Scene scene = load_scene_file(args.scene);
   const EnergyReport report = escape_energy(scene, args.options);
   if (!args.witness.empty() && report.witness)
     write_file_atomically(args.witness, witness_json(*report.witness));
+  if (!args.svg.empty() && report.witness) {
+    // The escape that gives the upper bound, its highest pose outlined.
+    PictureOptions o;
+    o.caption = {"the escape whose highest pose gives the upper bound (pose " +
+                     std::to_string(report.peak) + ")",
+                 "reference point moved to the center of mass"};
+    o.witness = report.witness;
+    o.highlight_pose = report.peak;
+    char rise[64];
+    std::snprintf(rise, sizeof rise, "highest pose: rise %.4g", to_double(*report.upper));
+    o.highlight_label = rise;
+    write_file_atomically(args.svg, render_svg(centered_on_mass(scene), identity_rotation(), o));
+  }
   write_or_print(args.json
                      ? energy_report_json(report, mass)
                      : "scene            " + scene.source + "\n" + energy_report_text(report, mass),
@@ -100,6 +116,8 @@ Command add_energy_command(CLI::App& app) {
   cmd->add_option("--witness", args->witness,
                   "Write the escape that gives the upper bound as a witness file (its scene is "
                   "the file's, with the reference point at the center of mass)");
+  cmd->add_option("--svg", args->svg,
+                  "Draw that escape, its highest pose outlined, as SVG (when there is one)");
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_energy(*args); }};

@@ -6,6 +6,7 @@
 
 #include <cagecheck/io/margin_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/render/render_svg.hpp>
 #include <cagecheck/scene/generate.hpp>
 
 #include <memory>
@@ -18,11 +19,37 @@ struct MarginArgs {
   MarginOptions options;
   bool json = false;
   std::string breaking;
+  std::string svg_lower;
+  std::string svg_breaking;
   std::string output;
 };
 
+// The pictures: the scene shrunk by the lower bound (proven caged) and the breaking
+// perturbation with its escape.
+void write_pictures(const MarginArgs& args, const Scene& scene, const MarginReport& report) {
+  if (!args.svg_lower.empty() && report.lower) {
+    PictureOptions o;
+    o.caption = {"margin at least " + to_string(*report.lower) +
+                     ": every robot radius reduced by it" +
+                     (report.obstacles ? " and every obstacle eroded by it" : "") +
+                     " (drawn), the object is proven caged",
+                 "verdict of that scene: " + std::string(verdict_name(report.lower_proof.verdict))};
+    Shrink what;
+    what.obstacles = report.obstacles;
+    write_file_atomically(args.svg_lower, render_svg(shrunk_scene(scene, *report.lower, what),
+                                                     identity_rotation(), o));
+  }
+  if (!args.svg_breaking.empty() && report.breaking) {
+    PictureOptions o;
+    o.caption = {"a breaking perturbation: robots moved by at most " + to_string(*report.upper),
+                 "the object escapes along the dashed path (validated)"};
+    o.witness = report.witness;
+    write_file_atomically(args.svg_breaking, render_svg(*report.breaking, identity_rotation(), o));
+  }
+}
+
 int run_margin(const MarginArgs& args) {
-  for (const std::string& path : {args.breaking, args.output}) {
+  for (const std::string& path : {args.breaking, args.svg_lower, args.svg_breaking, args.output}) {
     if (!path.empty()) check_output_file(path);
   }
   const Scene scene = load_scene_file(args.scene);
@@ -33,6 +60,7 @@ int run_margin(const MarginArgs& args) {
                            " with every robot moved by at most " + to_string(*report.upper) +
                            " that escapes (cagecheck margin)\n" + scene_to_yaml(*report.breaking));
   }
+  write_pictures(args, scene, report);
   write_or_print(args.json ? margin_report_json(report, scene)
                            : "scene            " + scene.source + "\n" + margin_report_text(report),
                  args.output);
@@ -72,6 +100,10 @@ Command add_margin_command(CLI::App& app) {
                 "Also each robot: is it essential (verdict without it), and its own margin");
   cmd->add_option("--breaking", args->breaking,
                   "Write the breaking perturbation, when found, as a scene file");
+  cmd->add_option("--svg-lower", args->svg_lower,
+                  "Draw the scene shrunk by the lower bound (proven caged) as SVG");
+  cmd->add_option("--svg-breaking", args->svg_breaking,
+                  "Draw the breaking perturbation and its escape as SVG, when found");
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_margin(*args); }};

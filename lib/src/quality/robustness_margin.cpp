@@ -101,13 +101,16 @@ void append_pair_moves(std::vector<Directions>& out, const Scene& scene) {
 
 // The perturbations tried for an upper bound, the likeliest first: neighbours moved apart
 // (widest gap first), every robot moved straight away from the reference point, then each
-// robot alone.
-std::vector<Directions> candidate_perturbations(const Scene& scene) {
+// robot alone. `first_round`: only the pairs and the outward move (a few candidates: near the
+// critical margin each verify is slow, and trying every robot alone at every size first cost a ring
+// of six 90 verifies); otherwise every candidate.
+std::vector<Directions> candidate_perturbations(const Scene& scene, bool first_round) {
   std::vector<Directions> out;
   append_pair_moves(out, scene);
   Directions all;
   for (const Robot& r : scene.robots) all.push_back(outward(scene, r));
   out.push_back(all);
+  if (first_round) return out;
   for (std::size_t i = 0; i < scene.robots.size(); ++i) append_single_moves(out, scene, i);
   return out;
 }
@@ -131,6 +134,7 @@ struct ShrinkBracket {
   VerifyReport proof;
   std::optional<VerifyReport> failure;
   Rational failure_at{0};
+  std::optional<Rational> escaped_at;  ///< the smallest shrink proven escaping, if any was
 };
 
 class MarginSearch {
@@ -202,7 +206,7 @@ class MarginSearch {
   // not tried yet: then tried first).
   ShrinkBracket bisect(const Shrink& what, const Rational& lo, const Rational& hi,
                        const VerifyReport& proof) {
-    ShrinkBracket b{lo, hi, proof, std::nullopt};
+    ShrinkBracket b{lo, hi, proof, std::nullopt, Rational(0), std::nullopt};
     for (int step = 0; step < options_.steps && !narrow(b.lo, b.hi); ++step) {
       if (out_of_time()) {
         report_.note = "the time budget ended a bisection after " + std::to_string(step) + " steps";
@@ -215,6 +219,7 @@ class MarginSearch {
         b.proof = std::move(r);
       } else {
         b.hi = mid;
+        if (r.verdict == Verdict::Escapes) b.escaped_at = mid;
         b.failure = std::move(r);
         b.failure_at = mid;
       }
@@ -251,9 +256,17 @@ class MarginSearch {
     if (scene_.robots.empty()) {
       report_.note = "no robots to move: no breaking perturbation tried";
     } else if (report_.note.empty()) {
-      const auto found =
-          upper_bound(candidate_perturbations(scene_), std::max(b.hi, Rational(largest / 1024)),
-                      *report_.lower, largest_radius());
+      // From the smallest shrink proven escaping: below it (an undecided shrink near the
+      // critical margin) the perturbations of that size are near critical too, and each of
+      // their verifies would spend its whole time limit.
+      const Rational from = std::max(b.escaped_at.value_or(b.hi), Rational(largest / 1024));
+      auto found = upper_bound(candidate_perturbations(scene_, true), from, *report_.lower,
+                               largest_radius());
+      if (!found && !out_of_time()) {
+        report_.note.clear();
+        found = upper_bound(candidate_perturbations(scene_, false), from, *report_.lower,
+                            largest_radius());
+      }
       if (found) {
         report_.upper = found->delta;
         report_.breaking = found->scene;
@@ -331,8 +344,8 @@ class MarginSearch {
     m.lower = b.lo;
     std::vector<Directions> alone;
     append_single_moves(alone, scene_, i);
-    if (const auto found =
-            upper_bound(alone, std::max(b.hi, Rational(radius / 1024)), b.lo, radius))
+    if (const auto found = upper_bound(
+            alone, std::max(b.escaped_at.value_or(b.hi), Rational(radius / 1024)), b.lo, radius))
       m.upper = found->delta;
     return m;
   }

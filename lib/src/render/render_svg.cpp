@@ -10,6 +10,44 @@ namespace cagecheck {
 
 using namespace detail;
 
+namespace {
+
+// The witness pose `options.highlight_pose`, outlined, with its label on the side with more room
+// (left of it when it lies right of `middle`, the panel's middle in pixels).
+std::string highlight_svg(const SvgPanel& panel, const WorldGeometry& world,
+                          const EscapeWitness* witness, const PictureOptions& options,
+                          double middle) {
+  if (!witness || !options.highlight_pose || *options.highlight_pose >= witness->poses.size())
+    return "";
+  const WitnessPose& peak = witness->poses[*options.highlight_pose];
+  const DrawPoint at{to_double(peak.position.x), to_double(peak.position.y)};
+  std::string out =
+      "<g class=\"highlight\" opacity=\"0.6\">" +
+      object_svg(panel, world, object_transform(panel, world, at, peak.theta), "highlight-pose") +
+      "</g>\n";
+  const DrawPoint label = panel.pixel(at);
+  const bool left = label.x > middle;
+  out += "<text x=\"" + svg_number(label.x + (left ? -8 : 8)) + "\" y=\"" +
+         svg_number(label.y - 12) + "\" font-size=\"12\" fill=\"#b00\" text-anchor=\"" +
+         (left ? "end" : "start") + "\">" + xml_escaped(options.highlight_label) + "</text>\n";
+  return out;
+}
+
+// The witness's path and its last pose, faded.
+std::string witness_svg(const SvgPanel& panel, const WorldGeometry& world,
+                        const EscapeWitness& witness) {
+  const WitnessPose& last = witness.poses.back();
+  return witness_path_svg(panel, witness) + "<g opacity=\"0.45\">" +
+         object_svg(
+             panel, world,
+             object_transform(panel, world,
+                              {to_double(last.position.x), to_double(last.position.y)}, last.theta),
+             "") +
+         "</g>\n";
+}
+
+}  // namespace
+
 std::string render_svg(const Scene& scene, const ExactRotation& rotation,
                        const PictureOptions& options) {
   const SliceDrawing slice = draw_slice(scene, rotation, options.disc_vertices);
@@ -55,17 +93,8 @@ std::string render_svg(const Scene& scene, const ExactRotation& rotation,
 
   out +=
       "<g class=\"world\" clip-path=\"url(#world-clip)\">\n" + world_fixed_svg(world_panel, world);
-  if (witness) {
-    out += witness_path_svg(world_panel, *witness);
-    const WitnessPose& last = witness->poses.back();
-    out += "<g opacity=\"0.45\">" +
-           object_svg(world_panel, world,
-                      object_transform(world_panel, world,
-                                       {to_double(last.position.x), to_double(last.position.y)},
-                                       last.theta),
-                      "") +
-           "</g>\n";
-  }
+  if (witness) out += witness_svg(world_panel, world, *witness);
+  out += highlight_svg(world_panel, world, witness, options, margin + side / 2);
   out += object_svg(world_panel, world,
                     object_transform(world_panel, world, world.reference, theta), "object");
   out += "</g>\n" + world_panel.frame() + world_panel.scale_bar();

@@ -21,6 +21,10 @@ struct PictureOptions {
   std::vector<std::string> caption;  ///< extra lines under the title (e.g. both verdicts)
   /// Drawn in the world view when given: the reference point's path and the object's last pose.
   std::optional<EscapeWitness> witness;
+  /// With a witness: one of its poses drawn too, outlined, with `highlight_label` beside it
+  /// (energy's highest pose).
+  std::optional<std::size_t> highlight_pose;
+  std::string highlight_label;
 };
 
 /// The world (object at `rotation` about its reference point, robots, obstacles, reference
