@@ -26,11 +26,21 @@ Scene u_of_walls(const std::string& height) {
       "u.yaml");
 }
 
+// Limits that do not depend on the machine's speed: an arc limit, no time limit (under the
+// sanitizers a 20 s limit once ended verifies early and widened a bracket).
+EnergyOptions deterministic() {
+  EnergyOptions o;
+  o.verify.time_limit = 1e6;
+  o.verify.max_arcs = 1024;
+  o.time_budget = 1e6;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("a square in a U of walls two high needs a rise of 2 to get out", "[energy]") {
   const Scene u = u_of_walls("2");
-  const EnergyReport r = escape_energy(u);
+  const EnergyReport r = escape_energy(u, deterministic());
   CHECK(r.verdict == Verdict::Escapes);
   CHECK(r.center_of_mass == Point2{Rational(0), Rational(1, 2)});
   REQUIRE(r.lower);
@@ -45,7 +55,7 @@ TEST_CASE("a square in a U of walls two high needs a rise of 2 to get out", "[en
   CHECK(witness_rise(*r.witness, Point2{Rational(0), Rational(1)}) == *r.upper);
   CHECK(r.witness->poses[r.peak].position.y - Rational(1, 2) == *r.upper);
   // Gravity's length scales the energies (per unit mass), not the heights.
-  EnergyOptions strong;
+  EnergyOptions strong = deterministic();
   strong.gravity = Point2{Rational(0), Rational(-981, 100)};
   const EnergyReport s = escape_energy(u, strong);
   REQUIRE(s.lower);
@@ -56,7 +66,7 @@ TEST_CASE("a square in a U of walls two high needs a rise of 2 to get out", "[en
 
 TEST_CASE("gravity sideways: the square slides out of the U's open top level with its start",
           "[energy]") {
-  EnergyOptions o;
+  EnergyOptions o = deterministic();
   o.gravity = Point2{Rational(-1), Rational(0)};  // pulls along -x: up is +x
   const EnergyReport r = escape_energy(u_of_walls("2"), o);
   // Out of the top (along y, level in x) without moving in +x: E* = 0.
@@ -70,7 +80,7 @@ TEST_CASE("a square on a floor open to one side escapes without rising", "[energ
       "  - vertices: [[-3, -1], [3, -1], [3, 0], [-3, 0]]\n"
       "  - vertices: [[-3, 0], [-2, 0], [-2, 2], [-3, 2]]\n",
       "floor.yaml");
-  const EnergyReport r = escape_energy(floor);
+  const EnergyReport r = escape_energy(floor, deterministic());
   CHECK(r.zero);
   REQUIRE(r.upper);
   CHECK(*r.upper == 0);
@@ -87,14 +97,14 @@ TEST_CASE("a caged object needs infinite energy; zero gravity is refused", "[ene
                   std::invalid_argument);
 }
 
-TEST_CASE("a centre of mass given in the file is where the energy is measured", "[energy]") {
+TEST_CASE("a centre of mass given in the file is where the energy is measured", "[energy][slow]") {
   // The same U, its centre of mass given 1/4 above the centroid (a top-heavy square): rolled
   // over in the U (a rise of about 0.15 over a corner), it lies on the wall with its centre of
   // mass 1/4 above the wall's top instead of 3/4: a rise of 3/2, not 2, so the lower bound must
   // stay at or below 3/2, and the search finds an escape below 2.
   Scene u = u_of_walls("2");
   u.center_of_mass = Point2{Rational(0), Rational(3, 4)};
-  const EnergyReport r = escape_energy(u);
+  const EnergyReport r = escape_energy(u, deterministic());
   CHECK(r.center_of_mass == Point2{Rational(0), Rational(3, 4)});
   REQUIRE(r.lower);
   REQUIRE(r.upper);

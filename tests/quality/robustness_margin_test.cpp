@@ -28,7 +28,8 @@ MarginOptions quick(int steps) {
   MarginOptions o;
   o.steps = steps;
   o.verify.max_arcs = 512;
-  o.verify.time_limit = 120;
+  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
+  o.time_budget = 1e6;
   return o;
 }
 
@@ -109,7 +110,8 @@ bool at_least_ring_margin(const Rational& x) {
 TEST_CASE("a ring of four: the bracket holds 2 - 5/4 sqrt 2 within 5%", "[margin]") {
   MarginOptions o;
   o.verify.max_arcs = 1024;
-  o.verify.time_limit = 120;
+  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
+  o.time_budget = 1e6;
   const MarginReport r = robustness_margin(ring_of_four(), o);
   REQUIRE(r.lower);
   REQUIRE(r.upper);
@@ -131,7 +133,8 @@ TEST_CASE("a ring of four: the bracket holds 2 - 5/4 sqrt 2 within 5%", "[margin
 TEST_CASE("one robot of the ring alone may drift twice the common margin", "[margin][slow]") {
   MarginOptions o;
   o.verify.max_arcs = 1024;
-  o.verify.time_limit = 20;
+  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
+  o.time_budget = 1e6;
   o.tolerance = 0.25;  // a wide bracket: near the critical margin each verify is slow
   o.per_robot = true;
   const MarginReport r = robustness_margin(ring_of_four(), o);
@@ -161,6 +164,8 @@ TEST_CASE("walls that may be off: the square in a box keeps its cage up to sqrt 
   MarginOptions o;
   o.obstacles = true;
   o.verify.max_arcs = 1024;
+  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
+  o.time_budget = 1e6;
   const MarginReport r = robustness_margin(box, o);
   REQUIRE(r.lower);
   CHECK(2 * (1 + *r.lower) * (1 + *r.lower) <= 4);

@@ -39,7 +39,7 @@ SimFrame frame(const Scene& s, double time, std::vector<Rational> drift) {
 VerifyOptions limits() {
   VerifyOptions o;
   o.max_arcs = 1024;
-  o.time_limit = 60;
+  o.time_limit = 1e6;  // the arc limit decides, not the machine's speed
   return o;
 }
 

@@ -318,7 +318,12 @@ class MarginSearch {
       return std::nullopt;
     }
     Breaking best = std::move(found->second);
-    for (int step = 0; step < options_.steps && !narrow(proven, best.delta) && !out_of_time();
+    // Until the bracket is within the tolerance, or the bisection itself is within a quarter of
+    // it: then the lower bound makes the width, and each further probe near the critical
+    // margin would spend its whole time limit for nothing.
+    for (int step = 0;
+         step < options_.steps && !narrow(proven, best.delta) &&
+         to_double((best.delta - below) / best.delta) > options_.tolerance / 4 && !out_of_time();
          ++step) {
       const Rational mid = (below + best.delta) / 2;
       if (auto closer = breaking_at(candidates, mid, found->first, 1)) {
