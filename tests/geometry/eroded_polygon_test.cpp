@@ -2,6 +2,7 @@
 // lies inside the polygon at distance at least delta from each of its edges (checked exactly,
 // squared distances to segments), and the pieces keep most of the exact erosion's area.
 #include "geometry/eroded_polygon.hpp"
+#include "geometry/ring_geometry.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -50,10 +51,7 @@ void check_inside_erosion(const std::vector<Ring>& pieces, const Ring& polygon,
 }
 
 Rational area(const Ring& r) {
-  Rational sum = 0;
-  for (std::size_t i = 0; i < r.size(); ++i)
-    sum += r[i].x * r[(i + 1) % r.size()].y - r[i].y * r[(i + 1) % r.size()].x;
-  return sum / 2;
+  return geom::twice_signed_area(r) / 2;
 }
 
 }  // namespace

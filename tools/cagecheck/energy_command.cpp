@@ -3,6 +3,7 @@
 #include "command.hpp"
 #include "exit_codes.hpp"
 #include "output_file.hpp"
+#include "search_options.hpp"
 
 #include <cagecheck/io/energy_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
@@ -96,23 +97,10 @@ Command add_energy_command(CLI::App& app) {
                   "The gravity vector GX,GY (exact numbers; its length scales the energies)")
       ->capture_default_str();
   cmd->add_option("--mass", args->mass, "The object's mass, to print energies in joules");
-  cmd->add_option("--tolerance", args->options.tolerance,
-                  "Stop when the bracket is this narrow, relative to its upper end")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--steps", args->options.steps, "At most this many bisection steps")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 60));
-  cmd->add_option("--time-limit", args->options.verify.time_limit,
-                  "verify's time limit per ceiling tried (seconds)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e7));
-  cmd->add_option("--max-arcs", args->options.verify.max_arcs, "verify's arc limit per ceiling")
-      ->capture_default_str()
-      ->check(CLI::Range(4, 1 << 22));
-  cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole search")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e7));
+  EnergyOptions& e = args->options;
+  add_search_options(cmd, {e.tolerance, e.steps, e.verify, e.time_budget,
+                           "Stop when the bracket is this narrow, relative to its upper end",
+                           "At most this many bisection steps", "ceiling tried", "ceiling"});
   cmd->add_option("--witness", args->witness,
                   "Write the escape that gives the upper bound as a witness file (its scene is "
                   "the file's, with the reference point at the center of mass)");

@@ -3,6 +3,7 @@
 #include "command.hpp"
 #include "exit_codes.hpp"
 #include "output_file.hpp"
+#include "search_options.hpp"
 
 #include <cagecheck/io/margin_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
@@ -77,23 +78,12 @@ Command add_margin_command(CLI::App& app) {
                                      "How far the robots may drift before the object gets out: a "
                                      "certified bracket (docs/theory.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
-  cmd->add_option("--tolerance", args->options.tolerance,
-                  "Stop each bisection when its bracket is this narrow, relative to its upper end")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--steps", args->options.steps, "At most this many bisection steps per bound")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 60));
-  cmd->add_option("--time-limit", args->options.verify.time_limit,
-                  "verify's time limit per scene tried (seconds)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e7));
-  cmd->add_option("--max-arcs", args->options.verify.max_arcs, "verify's arc limit per scene tried")
-      ->capture_default_str()
-      ->check(CLI::Range(4, 1 << 22));
-  cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole search")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e7));
+  MarginOptions& m = args->options;
+  add_search_options(cmd,
+                     {m.tolerance, m.steps, m.verify, m.time_budget,
+                      "Stop each bisection when its bracket is this narrow, relative to its "
+                      "upper end",
+                      "At most this many bisection steps per bound", "scene tried", "scene tried"});
   cmd->add_flag("--obstacles", args->options.obstacles,
                 "Obstacles may be off by the margin too (the lower bound erodes them by it)");
   cmd->add_flag("--per-robot", args->options.per_robot,

@@ -1,6 +1,7 @@
 #include "closure/energy_ceiling.hpp"
 
 #include "geometry/convex_clip.hpp"
+#include "geometry/ring_geometry.hpp"
 
 #include <algorithm>
 
@@ -29,7 +30,7 @@ std::optional<Ring> ceiling_region(const Scene& scene, const Ceiling& ceiling,
       {p0.x - m, p0.y - m}, {p0.x + m, p0.y - m}, {p0.x + m, p0.y + m}, {p0.x - m, p0.y + m}};
   // Above the ceiling: up . p >= level, that is -up . p <= -level.
   const Ring above = clipped_convex(box, HalfPlane{-ceiling.up.x, -ceiling.up.y, -ceiling.level});
-  if (above.size() < 3 || twice_area(above) <= 0) return std::nullopt;
+  if (above.size() < 3 || geom::twice_signed_area(above) <= 0) return std::nullopt;
   return above;
 }
 

@@ -23,14 +23,4 @@ Ring clipped_convex(const Ring& ring, const HalfPlane& h) {
   return out;
 }
 
-Rational twice_area(const Ring& ring) {
-  Rational sum = 0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2& p = ring[i];
-    const Point2& q = ring[(i + 1) % ring.size()];
-    sum += p.x * q.y - p.y * q.x;
-  }
-  return sum;
-}
-
 }  // namespace cagecheck::detail

@@ -16,7 +16,4 @@ struct HalfPlane {
 /// fewer than three corners when little or nothing is left.
 Ring clipped_convex(const Ring& ring, const HalfPlane& h);
 
-/// Twice the signed area of a ring (positive counter-clockwise).
-Rational twice_area(const Ring& ring);
-
 }  // namespace cagecheck::detail

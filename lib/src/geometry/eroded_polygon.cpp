@@ -3,6 +3,7 @@
 #include "geometry/convex_clip.hpp"
 #include "geometry/convex_pieces.hpp"
 #include "geometry/exact_bounds.hpp"
+#include "geometry/ring_geometry.hpp"
 #include "geometry/triangulate.hpp"
 
 namespace cagecheck::detail {
@@ -21,7 +22,7 @@ std::optional<Ring> eroded_convex(const Ring& convex, const Rational& delta) {
     out =
         clipped_convex(out, HalfPlane{a, b, a * p.x + b * p.y - delta * sqrt_upper(a * a + b * b)});
   }
-  if (out.size() < 3 || twice_area(out) <= 0) return std::nullopt;
+  if (out.size() < 3 || geom::twice_signed_area(out) <= 0) return std::nullopt;
   return out;
 }
 

@@ -2,6 +2,8 @@
 // (a lower bound down, an upper bound up); the JSON keys are a contract.
 #include <cagecheck/io/energy_report.hpp>
 
+#include "io/report_numbers.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -13,11 +15,8 @@ namespace {
 
 using nlohmann::json;
 
-std::string number(double v) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+using detail::exact_json;
+using detail::short_number;
 
 // The height of a rise, rounded outwards: below for a lower bound, above for an upper one.
 double height(const EnergyReport& r, const Rational& rise, bool lower) {
@@ -28,9 +27,8 @@ double height(const EnergyReport& r, const Rational& rise, bool lower) {
 json bound(const EnergyReport& r, const std::optional<Rational>& v, bool lower,
            const std::optional<Rational>& mass) {
   if (!v) return nullptr;
-  json b{{"per_unit_mass", {{"exact", to_string(*v)}, {"value", to_double(*v)}}},
-         {"height", *v == 0 ? 0.0 : height(r, *v, lower)}};
-  if (mass) b["joules"] = {{"exact", to_string(*mass * *v)}, {"value", to_double(*mass * *v)}};
+  json b{{"per_unit_mass", exact_json(*v)}, {"height", *v == 0 ? 0.0 : height(r, *v, lower)}};
+  if (mass) b["joules"] = exact_json(*mass * *v);
   return b;
 }
 
@@ -44,10 +42,10 @@ json peak(const EnergyReport& r) {
 
 std::string energy_text(const EnergyReport& r, const Rational& v, bool lower,
                         const std::optional<Rational>& mass) {
-  std::string s = "height " + number(v == 0 ? 0.0 : height(r, v, lower)) +
-                  ", energy per unit mass " + number(to_double(v)) + " (exact " + to_string(v) +
-                  ")";
-  if (mass) s += ", " + number(to_double(*mass * v)) + " J";
+  std::string s = "height " + short_number(v == 0 ? 0.0 : height(r, v, lower)) +
+                  ", energy per unit mass " + short_number(to_double(v)) + " (exact " +
+                  to_string(v) + ")";
+  if (mass) s += ", " + short_number(to_double(*mass * v)) + " J";
   return s;
 }
 
@@ -86,11 +84,11 @@ std::string energy_report_text(const EnergyReport& r, const std::optional<Ration
       << ": a validated escape whose highest pose (pose " << r.peak << ") is that high\n";
   }
   if (r.lower && r.upper && *r.upper > 0) {
-    s << "  bracket width   " << number(100 * to_double((*r.upper - *r.lower) / *r.upper))
+    s << "  bracket width   " << short_number(100 * to_double((*r.upper - *r.lower) / *r.upper))
       << "% of the upper bound\n";
   }
   if (!r.note.empty()) s << "  note            " << r.note << "\n";
-  s << "  verifies        " << r.verifies << " in " << number(r.seconds) << " s\n";
+  s << "  verifies        " << r.verifies << " in " << short_number(r.seconds) << " s\n";
   return s.str();
 }
 

@@ -2,6 +2,8 @@
 // JSON keys are a contract.
 #include <cagecheck/io/margin_report.hpp>
 
+#include "io/report_numbers.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -13,19 +15,15 @@ namespace {
 
 using nlohmann::json;
 
-json bound(const std::optional<Rational>& v) {
-  if (!v) return nullptr;
-  return json{{"exact", to_string(*v)}, {"value", to_double(*v)}};
-}
+using detail::exact_json;
+using detail::short_number;
 
-std::string number(double v) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
+json bound(const std::optional<Rational>& v) {
+  return v ? exact_json(*v) : json(nullptr);
 }
 
 std::string exact_number(const Rational& v) {
-  return number(to_double(v)) + " (exact " + to_string(v) + ")";
+  return short_number(to_double(v)) + " (exact " + to_string(v) + ")";
 }
 
 double degrees(double radians) {
@@ -101,8 +99,8 @@ void robots_text(std::ostringstream& s, const MarginReport& r) {
     } else {
       s << "not known to be essential (without it: " << verdict_name(m.without) << ")";
     }
-    if (m.lower) s << "; alone it may drift at least " << number(to_double(*m.lower));
-    if (m.upper) s << ", at most " << number(to_double(*m.upper));
+    if (m.lower) s << "; alone it may drift at least " << short_number(to_double(*m.lower));
+    if (m.upper) s << ", at most " << short_number(to_double(*m.upper));
     s << "\n";
   }
 }
@@ -136,19 +134,19 @@ std::string margin_report_text(const MarginReport& r) {
          "witness)\n";
   }
   if (r.lower && r.upper && *r.upper > 0) {
-    s << "  bracket width   " << number(100 * to_double((*r.upper - *r.lower) / *r.upper))
+    s << "  bracket width   " << short_number(100 * to_double((*r.upper - *r.lower) / *r.upper))
       << "% of the upper bound\n";
   }
   if (r.critical) {
-    s << "  critical        the cage shrunk by " << number(to_double(r.critical->shrink))
-      << " gives first at orientation " << number(degrees(r.critical->theta))
+    s << "  critical        the cage shrunk by " << short_number(to_double(r.critical->shrink))
+      << " gives first at orientation " << short_number(degrees(r.critical->theta))
       << " deg, where its escape passes " << r.critical->element << " at about "
-      << number(r.critical->clearance) << "\n";
+      << short_number(r.critical->clearance) << "\n";
   }
   robots_text(s, r);
   if (r.clearance) clearance_text(s, *r.clearance);
   if (!r.note.empty()) s << "  note            " << r.note << "\n";
-  s << "  verifies        " << r.verifies << " in " << number(r.seconds) << " s\n";
+  s << "  verifies        " << r.verifies << " in " << short_number(r.seconds) << " s\n";
   return s.str();
 }
 

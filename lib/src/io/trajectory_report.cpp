@@ -1,6 +1,8 @@
 // verify-trajectory's report (docs/simulation.md). The JSON keys are a contract.
 #include <cagecheck/io/trajectory_report.hpp>
 
+#include "io/report_numbers.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -13,16 +15,14 @@ namespace {
 
 using nlohmann::json;
 
-json exact(const Rational& v) {
-  return json{{"exact", to_string(v)}, {"value", to_double(v)}};
-}
+using detail::exact_json;
 
 json interval_json(const IntervalCheck& c) {
   return {{"verdict", interval_verdict_name(c.verdict)},
-          {"drift", exact(c.drift)},
+          {"drift", exact_json(c.drift)},
           {"drift_recorded", c.drift_recorded},
           {"shrunk_verdict", verdict_name(c.shrunk)},
-          {"margin_lower", c.margin_lower ? exact(*c.margin_lower) : json(nullptr)},
+          {"margin_lower", c.margin_lower ? exact_json(*c.margin_lower) : json(nullptr)},
           {"seconds", c.seconds}};
 }
 
@@ -55,10 +55,9 @@ json frame_json(std::size_t k, const FrameVerdict& v) {
   return line;
 }
 
+// Four significant digits: the table's cells and the summary are read, not parsed.
 std::string short_number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
+  return detail::short_number(v, 4);
 }
 
 // The table's last column with --continuous: what holds until the next frame.

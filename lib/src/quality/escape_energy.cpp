@@ -19,6 +19,18 @@ Rational dot(const Point2& a, const Point2& b) {
   return a.x * b.x + a.y * b.y;
 }
 
+// The witness's highest rise of up . p above its first pose, and the first pose that reaches it.
+std::pair<Rational, std::size_t> highest_pose(const EscapeWitness& witness, const Point2& up) {
+  if (witness.poses.empty()) return {Rational(0), 0};
+  const Rational h0 = dot(up, witness.poses.front().position);
+  std::pair<Rational, std::size_t> best{Rational(0), 0};
+  for (std::size_t i = 0; i < witness.poses.size(); ++i) {
+    const Rational rise = dot(up, witness.poses[i].position) - h0;
+    if (rise > best.first) best = {rise, i};
+  }
+  return best;
+}
+
 class EnergySearch {
  public:
   EnergySearch(const Scene& scene, const EnergyOptions& options)
@@ -77,16 +89,10 @@ class EnergySearch {
   }
 
   void take_upper(EscapeWitness w) {
-    const Rational rise = witness_rise(w, up_);
+    const auto [rise, pose] = highest_pose(w, up_);
     if (report_.upper && rise >= *report_.upper) return;
     report_.upper = rise;
-    report_.peak = 0;
-    for (std::size_t i = 0; i < w.poses.size(); ++i) {
-      if (dot(up_, w.poses[i].position) - start_height_ == rise) {
-        report_.peak = i;
-        break;
-      }
-    }
+    report_.peak = pose;
     report_.witness = std::move(w);
   }
 
@@ -169,12 +175,7 @@ Scene centered_on_mass(const Scene& scene) {
 }
 
 Rational witness_rise(const EscapeWitness& witness, const Point2& up) {
-  if (witness.poses.empty()) return Rational(0);
-  const Rational h0 = dot(up, witness.poses.front().position);
-  Rational rise = 0;
-  for (const WitnessPose& p : witness.poses)
-    rise = std::max(rise, Rational(dot(up, p.position) - h0));
-  return rise;
+  return highest_pose(witness, up).first;
 }
 
 EnergyReport escape_energy(const Scene& scene, const EnergyOptions& options) {

@@ -1,0 +1,26 @@
+// Numbers in reports (docs/cli.md): exact rationals as {exact, value} in JSON, decimals of a few
+// significant digits in text (for reading only, never for a verdict).
+#pragma once
+
+#include <cagecheck/geometry/rational.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <string>
+
+namespace cagecheck::detail {
+
+/// {"exact": "p/q", "value": nearest double}.
+inline nlohmann::json exact_json(const Rational& v) {
+  return {{"exact", to_string(v)}, {"value", to_double(v)}};
+}
+
+/// `v` with `digits` significant digits (printf's %g).
+inline std::string short_number(double v, int digits = 6) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+}  // namespace cagecheck::detail
