@@ -73,6 +73,9 @@ add_library(cagecheck
   src/render/picture_panels.cpp
   src/render/render_svg.cpp
   src/render/html_report.cpp
+  src/render/quality_pictures.cpp
+  src/render/report_sections.cpp
+  src/render/trajectory_page.cpp
 )
 add_library(cagecheck::cagecheck ALIAS cagecheck)
 

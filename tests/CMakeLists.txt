@@ -29,6 +29,7 @@ add_executable(cagecheck_tests
   quality/margin_properties_test.cpp
   quality/escape_energy_test.cpp
   render/render_test.cpp
+  render/quality_pictures_test.cpp
   sim/simulate_test.cpp
   sim/interval_check_test.cpp
   cli/progress_line_test.cpp ../tools/cagecheck/progress_line.cpp

@@ -38,6 +38,16 @@ check_report "$data/paper/fig11-four-robots-closed.yaml" 0 caged
 check_report "$data/examples/bar-must-rotate-to-escape.yaml" 1 escapes
 if grep -q 'id="play"' "$work/r.html"; then ok; else bad "escape report without a play button"; fi
 
+# report --margin, --gravity (issue 21): their sections and pictures, inline; the verdict's exit
+# code still; a bad gravity is a usage error with no page.
+"$cli" report "$data/examples/square-ring-of-four.yaml" --max-slices 4 --margin -o "$work/m.html" 2> "$work/err.txt"; code=$?
+if [ $code -eq 0 ] && grep -q '<h2>Robustness margin</h2>' "$work/m.html" && grep -q 'id="margin-lower"' "$work/m.html" &&
+   grep -q 'class="outline"' "$work/m.html" && ! grep -q '<?xml' "$work/m.html"; then ok; else bad "report --margin: exit $code $(cat "$work/err.txt")"; fi
+"$cli" report "$data/examples/square-in-a-well.yaml" --max-slices 4 --gravity 0,-1 -o "$work/e.html" 2> "$work/err.txt"; code=$?
+if [ $code -eq 1 ] && grep -q '<h2>Escape energy</h2>' "$work/e.html" && grep -q 'id="energy-highlight-pose"' "$work/e.html"; then ok; else bad "report --gravity: exit $code $(cat "$work/err.txt")"; fi
+"$cli" report "$data/examples/square-in-a-well.yaml" --gravity 0,0 -o "$work/g.html" 2> "$work/err.txt"; code=$?
+if [ $code -eq 64 ] && [ ! -e "$work/g.html" ] && grep -q -- "--gravity: expected GX,GY" "$work/err.txt"; then ok; else bad "report --gravity 0,0: exit $code"; fi
+
 # A bad --theta is a usage error with no picture.
 "$cli" render "$data/paper/fig11-four-robots-closed.yaml" --theta abc -o "$work/t.svg" 2> /dev/null; code=$?
 if [ $code -eq 64 ] && [ ! -e "$work/t.svg" ]; then ok; else bad "render --theta abc: exit $code"; fi

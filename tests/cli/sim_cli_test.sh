@@ -63,7 +63,12 @@ for k in range(len(f) - 1):
 c = j["continuous"]
 assert 0 <= c["time_proven"] <= c["time_total"] and abs(c["time_total"] - (f[-1]["time"] - f[0]["time"])) < 1e-9
 PY
-"$cli" verify-trajectory "$work/t.traj" --jobs 2 --continuous > "$work/c.txt"
+"$cli" verify-trajectory "$work/t.traj" --jobs 2 --continuous --report "$work/c.html" > "$work/c.txt"
+# --report: the page with one mark per frame and one bar per interval (issue 21).
+frames=$(python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["per_frame"]))' "$work/c.json")
+[ "$(grep -o '<rect class="frame"' "$work/c.html" | wc -l)" -eq "$frames" ] || fail "verify-trajectory --report: not one mark per frame"
+[ "$(grep -o '<rect class="interval"' "$work/c.html" | wc -l)" -eq $((frames - 1)) ] ||
+  fail "verify-trajectory --report: not one bar per interval"
 grep -q "caged throughout .* of the trajectory" "$work/c.txt" || fail "verify-trajectory --continuous text: no summary"
 
 # A frame drawn.

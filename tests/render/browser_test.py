@@ -3,7 +3,8 @@
 through ChromeDriver (W3C WebDriver over HTTP, Python's standard library only), moves the
 orientation slider with the keyboard as a user would, and checks from the page's DOM and from
 screenshots that the slice shown changed and that the verdict is shown; then plays the escape
-witness and checks that the object moved.
+witness and checks that the object moved; then the same on a page with the escape-energy
+section, whose picture must not move.
 
 Usage: browser_test.py CAGECHECK_BINARY DATA_DIR
 Exits 77 (ctest: skipped) with a message when Chromium or ChromeDriver is not installed
@@ -122,6 +123,8 @@ def main():
     work = tempfile.mkdtemp()
     page = os.path.join(work, "report.html")
     scene = os.path.join(data, "examples", "bar-must-rotate-to-escape.yaml")
+    well = os.path.join(data, "examples", "square-in-a-well.yaml")
+    energy_page = os.path.join(work, "energy.html")
     code = subprocess.run([cli, "report", scene, "--max-slices", "12", "-o", page]).returncode
     check(code == 1, f"report exits with the verdict's code (1, escapes): {code}")
     port = free_port()
@@ -175,6 +178,21 @@ def main():
         paused = driver.attribute(obj, "transform")
         time.sleep(0.5)
         check(driver.attribute(obj, "transform") == paused, "Pause stops the animation")
+
+        # A page with the escape-energy section (issue 21): its picture's ids are its own, so
+        # Play still moves the world view's object and never the section's.
+        code = subprocess.run([cli, "report", well, "--max-slices", "4", "--gravity", "0,-1",
+                               "-o", energy_page]).returncode
+        check(code == 1, f"report --gravity exits with the verdict's code (1, escapes): {code}")
+        driver.call("POST", driver.s("/url"), {"url": "file://" + energy_page})
+        obj = driver.find("#object")
+        pictured = driver.find("#energy-object")
+        at_start, pictured_start = driver.attribute(obj, "transform"), driver.attribute(pictured, "transform")
+        driver.call("POST", driver.s(f"/element/{driver.find('#play')}/click"), {})
+        time.sleep(1.5)
+        check(driver.attribute(obj, "transform") != at_start, "with the energy section, Play moves the object")
+        check(driver.attribute(pictured, "transform") == pictured_start,
+              "the energy section's picture stays as drawn")
     finally:
         if driver.session:
             try:

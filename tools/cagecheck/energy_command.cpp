@@ -2,15 +2,15 @@
 // bracket (docs/theory.md, "Escape energy").
 #include "command.hpp"
 #include "exit_codes.hpp"
+#include "gravity_option.hpp"
 #include "output_file.hpp"
 #include "search_options.hpp"
 
 #include <cagecheck/io/energy_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/witness_file.hpp>
-#include <cagecheck/render/render_svg.hpp>
+#include <cagecheck/render/quality_pictures.hpp>
 
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -28,34 +28,16 @@ struct EnergyArgs {
   std::string output;
 };
 
-// "X,Y" read exactly, as scene numbers are.
-std::optional<Point2> exact_pair(const std::string& text) {
-  const std::size_t comma = text.find(',');
-  if (comma == std::string::npos) return std::nullopt;
-  const ParsedNumber x = parse_exact_number(text.substr(0, comma));
-  const ParsedNumber y = parse_exact_number(text.substr(comma + 1));
-  if (!x.value || !y.value) return std::nullopt;
-  return Point2{*x.value, *y.value};
-}
-
 int run_energy(EnergyArgs args) {
-  const std::optional<Point2> g = exact_pair(args.gravity);
-  if (!g || (g->x == 0 && g->y == 0)) {
-    std::cerr << "cagecheck energy: --gravity: expected GX,GY (two numbers, not both zero), found '"
-              << args.gravity << "'\n";
+  std::string problem;
+  const std::optional<Point2> g = parse_gravity_option(args.gravity, problem);
+  std::optional<Rational> mass;
+  if (g && !args.mass.empty()) mass = parse_mass_option(args.mass, problem);
+  if (!g || (!args.mass.empty() && !mass)) {
+    std::cerr << "cagecheck energy: " << problem << "\n";
     return kExitUsage;
   }
   args.options.gravity = *g;
-  std::optional<Rational> mass;
-  if (!args.mass.empty()) {
-    const ParsedNumber m = parse_exact_number(args.mass);
-    if (!m.value || *m.value <= 0) {
-      std::cerr << "cagecheck energy: --mass: expected a positive number, found '" << args.mass
-                << "'\n";
-      return kExitUsage;
-    }
-    mass = *m.value;
-  }
   for (const std::string& path : {args.witness, args.svg, args.output}) {
     if (!path.empty()) check_output_file(path);
   }
@@ -63,19 +45,8 @@ int run_energy(EnergyArgs args) {
   const EnergyReport report = escape_energy(scene, args.options);
   if (!args.witness.empty() && report.witness)
     write_file_atomically(args.witness, witness_json(*report.witness));
-  if (!args.svg.empty() && report.witness) {
-    // The escape that gives the upper bound, its highest pose outlined.
-    PictureOptions o;
-    o.caption = {"the escape whose highest pose gives the upper bound (pose " +
-                     std::to_string(report.peak) + ")",
-                 "reference point moved to the center of mass"};
-    o.witness = report.witness;
-    o.highlight_pose = report.peak;
-    char rise[64];
-    std::snprintf(rise, sizeof rise, "highest pose: rise %.4g", to_double(*report.upper));
-    o.highlight_label = rise;
-    write_file_atomically(args.svg, render_svg(centered_on_mass(scene), identity_rotation(), o));
-  }
+  if (!args.svg.empty() && report.witness)
+    write_file_atomically(args.svg, energy_escape_svg(scene, report));
   write_or_print(args.json
                      ? energy_report_json(report, mass)
                      : "scene            " + scene.source + "\n" + energy_report_text(report, mass),

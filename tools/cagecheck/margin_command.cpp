@@ -7,7 +7,7 @@
 
 #include <cagecheck/io/margin_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
-#include <cagecheck/render/render_svg.hpp>
+#include <cagecheck/render/quality_pictures.hpp>
 #include <cagecheck/scene/generate.hpp>
 
 #include <memory>
@@ -28,25 +28,10 @@ struct MarginArgs {
 // The pictures: the scene shrunk by the lower bound (proven caged) and the breaking
 // perturbation with its escape.
 void write_pictures(const MarginArgs& args, const Scene& scene, const MarginReport& report) {
-  if (!args.svg_lower.empty() && report.lower) {
-    PictureOptions o;
-    o.caption = {"margin at least " + to_string(*report.lower) +
-                     ": every robot radius reduced by it" +
-                     (report.obstacles ? " and every obstacle eroded by it" : "") +
-                     " (drawn), the object is proven caged",
-                 "verdict of that scene: " + std::string(verdict_name(report.lower_proof.verdict))};
-    Shrink what;
-    what.obstacles = report.obstacles;
-    write_file_atomically(args.svg_lower, render_svg(shrunk_scene(scene, *report.lower, what),
-                                                     identity_rotation(), o));
-  }
-  if (!args.svg_breaking.empty() && report.breaking) {
-    PictureOptions o;
-    o.caption = {"a breaking perturbation: robots moved by at most " + to_string(*report.upper),
-                 "the object escapes along the dashed path (validated)"};
-    o.witness = report.witness;
-    write_file_atomically(args.svg_breaking, render_svg(*report.breaking, identity_rotation(), o));
-  }
+  if (!args.svg_lower.empty() && report.lower)
+    write_file_atomically(args.svg_lower, margin_lower_svg(scene, report));
+  if (!args.svg_breaking.empty() && report.breaking)
+    write_file_atomically(args.svg_breaking, margin_breaking_svg(scene, report));
 }
 
 int run_margin(const MarginArgs& args) {

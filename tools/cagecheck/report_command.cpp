@@ -3,6 +3,7 @@
 #include "command.hpp"
 #include "enum_options.hpp"
 #include "exit_codes.hpp"
+#include "gravity_option.hpp"
 #include "output_file.hpp"
 
 #include <cagecheck/io/scene_file.hpp>
@@ -20,21 +21,47 @@ struct ReportArgs {
   VerifyOptions verify;
   DecentralOptions decentral;
   HtmlReportOptions options;
+  bool margin = false;
+  std::string gravity;
   std::string output;
 };
 
+// The quality sections asked for, each at its own command's defaults (`margin`, `energy`).
+ReportQuality quality_measures(const ReportArgs& args, const Scene& scene,
+                               const std::optional<Point2>& gravity) {
+  ReportQuality quality;
+  if (args.margin) quality.margin = robustness_margin(scene);
+  if (gravity) {
+    EnergyOptions e;
+    e.gravity = *gravity;
+    quality.energy = escape_energy(scene, e);
+  }
+  return quality;
+}
+
 int run_report(ReportArgs args) {
+  std::optional<Point2> gravity;
+  if (!args.gravity.empty()) {
+    std::string problem;
+    gravity = parse_gravity_option(args.gravity, problem);
+    if (!gravity) {
+      std::cerr << "cagecheck report: " << problem << "\n";
+      return kExitUsage;
+    }
+  }
   check_output_file(args.output);
   const Scene scene = load_scene_file(args.scene);
   const VerifyReport verdict = cagecheck::verify(scene, args.verify);
   const DecentralReport decentral = decentralized_test(scene, args.decentral);
+  const ReportQuality quality = quality_measures(args, scene, gravity);
   if (args.options.scene_label.empty()) {
     args.options.scene_label = std::filesystem::path(args.scene).filename().string();
     if (!scene.name.empty())
       args.options.scene_label = scene.name + " (" + args.options.scene_label + ")";
   }
   try {
-    write_file_atomically(args.output, html_report(scene, verdict, decentral, args.options));
+    write_file_atomically(args.output,
+                          html_report(scene, verdict, decentral, args.options, quality));
   } catch (const OutputError&) {
     std::cerr << "verdict " << verdict_name(verdict.verdict) << " (the page was not written)\n";
     throw;
@@ -71,6 +98,12 @@ Command add_report_command(CLI::App& app) {
                   "Decentralized sample spacing (degrees)")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 90.0));
+  cmd->add_flag("--margin", args->margin,
+                "Add the robustness margin: its bracket, the shrunk scene and the breaking "
+                "perturbation (as `margin` at its defaults)");
+  cmd->add_option("--gravity", args->gravity,
+                  "Add the escape energy under the gravity vector GX,GY (as `energy` at its "
+                  "defaults)");
   cmd->add_option("-o,--output", args->output, "The HTML file to write")->required();
   return {cmd, [args] { return run_report(*args); }};
 }

@@ -7,6 +7,7 @@
 
 #include <cagecheck/io/trajectory_file.hpp>
 #include <cagecheck/io/trajectory_report.hpp>
+#include <cagecheck/render/trajectory_page.hpp>
 
 #include <unistd.h>
 
@@ -22,11 +23,14 @@ struct VerifyTrajectoryArgs {
   VerifyOptions verify;
   bool continuous = false;
   bool json = false;
+  std::string report;
   std::string output;
 };
 
 int run_verify_trajectory(VerifyTrajectoryArgs args) {
-  if (!args.output.empty()) check_output_file(args.output);
+  for (const std::string& path : {args.report, args.output}) {
+    if (!path.empty()) check_output_file(path);
+  }
   const Trajectory t = load_trajectory_file(args.trajectory);
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   std::vector<FrameVerdict> verdicts(t.frames.size());
@@ -45,6 +49,9 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
     return 130;
   }
   const TrajectoryCheck check = check_trajectory(t, verdicts);
+  if (!args.report.empty()) {
+    write_file_atomically(args.report, trajectory_report_html(args.trajectory, t, verdicts, check));
+  }
   write_or_print(args.json ? trajectory_check_json(args.trajectory, t, verdicts, check)
                            : trajectory_check_text(args.trajectory, t, verdicts, check),
                  args.output);
@@ -71,6 +78,9 @@ Command add_verify_trajectory_command(CLI::App& app) {
   cmd->add_flag("--continuous", args->continuous,
                 "Also prove each interval between frames: frame k with every radius reduced by the "
                 "robots' drift until frame k + 1");
+  cmd->add_option("--report", args->report,
+                  "Also write one self-contained HTML page: the frames and intervals as a strip "
+                  "over time");
   cmd->add_flag("--json", args->json, "Print the result as JSON");
   cmd->add_option("-o,--output", args->output, "Write the result to this file instead of stdout");
   return {cmd, [args] { return run_verify_trajectory(*args); }};

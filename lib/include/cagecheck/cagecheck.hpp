@@ -21,8 +21,10 @@
 #include <cagecheck/quality/escape_energy.hpp>
 #include <cagecheck/quality/robustness_margin.hpp>
 #include <cagecheck/render/html_report.hpp>
+#include <cagecheck/render/quality_pictures.hpp>
 #include <cagecheck/render/render_svg.hpp>
 #include <cagecheck/render/slice_drawing.hpp>
+#include <cagecheck/render/trajectory_page.hpp>
 #include <cagecheck/scene/generate.hpp>
 #include <cagecheck/scene/scene.hpp>
 #include <cagecheck/sim/interval_check.hpp>

@@ -5,6 +5,7 @@
 
 #include "render/picture_panels.hpp"
 #include "render/report_assets.hpp"
+#include "render/report_sections.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -120,7 +121,7 @@ std::string unresolved_bar(const VerifyReport& v) {
 }
 
 std::string facts_table(const Scene& scene, const VerifyReport& v) {
-  std::vector<std::pair<std::string, std::string>> rows;
+  FactRows rows;
   rows.push_back(
       {"mode", v.mode == VerifyMode::Certified
                    ? "certified (proof over every orientation)"
@@ -155,10 +156,7 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
   }
   if (v.unresolved) rows.push_back({"finest arc", degrees(v.unresolved->finest_arc)});
   if (!v.reason.empty()) rows.push_back({"note", v.reason});
-  std::string out = "<table class=\"facts\">\n";
-  for (const auto& [k, value] : rows)
-    out += "<tr><th>" + xml_escaped(k) + "</th><td>" + xml_escaped(value) + "</td></tr>\n";
-  return out + "</table>\n";
+  return facts_html(rows);
 }
 
 // Caged: the reachable orientations as outlines of the object at both ends of the range, drawn
@@ -408,7 +406,7 @@ std::string decentral_html(const DecentralReport& d) {
 }  // namespace
 
 std::string html_report(const Scene& scene, const VerifyReport& v, const DecentralReport& d,
-                        const HtmlReportOptions& options) {
+                        const HtmlReportOptions& options, const ReportQuality& quality) {
   const std::vector<SliderStop> stops = slider_stops(v, options.max_slices);
   std::vector<SliceDrawing> slices;
   slices.reserve(stops.size());
@@ -446,6 +444,8 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
           world_caption(v, witness != nullptr) + "</figure>\n<figure>" + views.svg +
           slice_caption(options.disc_vertices) + "</figure>\n</div>\n";
   html += controls_html(v, slices.size(), witness != nullptr);
+  if (quality.margin) html += margin_section(scene, *quality.margin);
+  if (quality.energy) html += energy_section(scene, *quality.energy);
   html += decentral_html(d);
   html += "<script type=\"application/json\" id=\"report-data\">" +
           page_data(views, world_panel, world, witness).dump() + "</script>\n";

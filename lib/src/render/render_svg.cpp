@@ -21,15 +21,26 @@ std::string highlight_svg(const SvgPanel& panel, const WorldGeometry& world,
     return "";
   const WitnessPose& peak = witness->poses[*options.highlight_pose];
   const DrawPoint at{to_double(peak.position.x), to_double(peak.position.y)};
-  std::string out =
-      "<g class=\"highlight\" opacity=\"0.6\">" +
-      object_svg(panel, world, object_transform(panel, world, at, peak.theta), "highlight-pose") +
-      "</g>\n";
+  std::string out = "<g class=\"highlight\" opacity=\"0.6\">" +
+                    object_svg(panel, world, object_transform(panel, world, at, peak.theta),
+                               options.id_prefix + "highlight-pose") +
+                    "</g>\n";
   const DrawPoint label = panel.pixel(at);
   const bool left = label.x > middle;
   out += "<text x=\"" + svg_number(label.x + (left ? -8 : 8)) + "\" y=\"" +
          svg_number(label.y - 12) + "\" font-size=\"12\" fill=\"#b00\" text-anchor=\"" +
          (left ? "end" : "start") + "\">" + xml_escaped(options.highlight_label) + "</text>\n";
+  return out;
+}
+
+// Robots as dashed circles, no fill (where the file puts them, beside a shrunk or moved copy).
+std::string outlines_svg(const SvgPanel& panel, const std::vector<Robot>& robots) {
+  std::string out;
+  for (const Robot& r : robots) {
+    out += panel.circle({to_double(r.center.x), to_double(r.center.y)}, to_double(r.radius),
+                        "class=\"outline\" fill=\"none\" stroke=\"#1f3f73\" stroke-width=\"1\" "
+                        "stroke-dasharray=\"4 3\"");
+  }
   return out;
 }
 
@@ -75,8 +86,9 @@ std::string render_svg(const Scene& scene, const ExactRotation& rotation,
          svg_number(height) + "\" viewBox=\"0 0 " + svg_number(width) + " " + svg_number(height) +
          "\" font-family=\"sans-serif\">\n";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
-  out += "<defs>" + slice_panel.clip_definition("slice-clip") +
-         world_panel.clip_definition("world-clip") + "</defs>\n";
+  const std::string& id = options.id_prefix;
+  out += "<defs>" + slice_panel.clip_definition(id + "slice-clip") +
+         world_panel.clip_definition(id + "world-clip") + "</defs>\n";
   const std::string title = scene.name.empty() ? scene.source : scene.name;
   out += "<text x=\"" + svg_number(margin) + "\" y=\"22\" font-size=\"16\" font-weight=\"bold\">" +
          xml_escaped(title) + "</text>\n";
@@ -91,21 +103,22 @@ std::string render_svg(const Scene& scene, const ExactRotation& rotation,
   out += "<text x=\"" + svg_number(2 * margin + side) + "\" y=\"" + svg_number(header - 6) +
          "\" font-size=\"12\">slice of the reference point's free space at " + angle + "</text>\n";
 
-  out +=
-      "<g class=\"world\" clip-path=\"url(#world-clip)\">\n" + world_fixed_svg(world_panel, world);
+  out += "<g class=\"world\" clip-path=\"url(#" + id + "world-clip)\">\n" +
+         world_fixed_svg(world_panel, world);
+  out += outlines_svg(world_panel, options.outlines);
   if (witness) out += witness_svg(world_panel, world, *witness);
   out += highlight_svg(world_panel, world, witness, options, margin + side / 2);
   out += object_svg(world_panel, world,
-                    object_transform(world_panel, world, world.reference, theta), "object");
+                    object_transform(world_panel, world, world.reference, theta), id + "object");
   out += "</g>\n" + world_panel.frame() + world_panel.scale_bar();
 
   out += "<g class=\"slice\">\n" +
-         slice_svg(slice_panel, slice, scene, threshold_shown, "slice-clip") + "</g>\n";
+         slice_svg(slice_panel, slice, scene, threshold_shown, id + "slice-clip") + "</g>\n";
   out += slice_panel.frame() + slice_panel.scale_bar();
   // A start component too small to see gets an inset, magnified, in the panel's upper right.
   const double inset = side / 3;
   out += start_inset_svg(slice_panel, slice, scene, threshold_shown,
-                         2 * margin + 2 * side - inset - 6, header + 6, inset, "inset-clip");
+                         2 * margin + 2 * side - inset - 6, header + 6, inset, id + "inset-clip");
   std::string note = slice_summary(slice);
   if (scene.threshold && !threshold_shown)
     note += "; the threshold circle lies outside the picture";

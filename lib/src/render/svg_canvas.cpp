@@ -37,6 +37,12 @@ std::string svg_number(double v) {
   return s;
 }
 
+std::string short_number(double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
 std::string xml_escaped(const std::string& text) {
   std::string out;
   for (char c : text) {

@@ -24,6 +24,8 @@ struct DrawBox {
 
 /// A number for SVG attributes: two decimals, no trailing zeros.
 std::string svg_number(double v);
+/// A figure for captions and tables: four significant digits ("0.2266").
+std::string short_number(double v);
 /// Text content with &, <, > and quotes escaped.
 std::string xml_escaped(const std::string& text);
 

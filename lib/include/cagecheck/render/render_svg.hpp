@@ -25,6 +25,11 @@ struct PictureOptions {
   /// (energy's highest pose).
   std::optional<std::size_t> highlight_pose;
   std::string highlight_label;
+  /// Drawn as dashed circles in the world view: the robots as the file places them, beside a
+  /// shrunk or perturbed copy (margin's pictures).
+  std::vector<Robot> outlines;
+  /// Put before every id in the picture, so that several pictures can share one HTML page.
+  std::string id_prefix;
 };
 
 /// The world (object at `rotation` about its reference point, robots, obstacles, reference
