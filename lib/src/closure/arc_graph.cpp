@@ -37,7 +37,7 @@ const std::vector<ArcLink>& ArcGraph::links(std::size_t a, std::size_t b, ArcMod
   return links_.emplace(key, std::move(out)).first->second;
 }
 
-ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, bool stop_at_escape) {
+ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, Extent extent) {
   ArcSearch s;
   s.model = model;
   std::map<std::pair<std::size_t, std::size_t>, long> id;
@@ -63,8 +63,9 @@ ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, bool stop_at_esc
   }
   s.start_found = !s.nodes.empty();
   for (std::size_t i = 0; i < s.nodes.size(); ++i) {
-    if (stop_at_escape && s.escaping_node >= 0) break;
+    if (extent == Extent::FirstEscape && s.escaping_node >= 0) break;
     const ArcNode n = s.nodes[i];
+    if (extent == Extent::Leaks && slices_.slice(n.arc, model).escaping[n.component]) continue;
     for (std::size_t other : partition_.neighbours(n.arc)) {
       const bool forward = n.arc < other;
       const auto& ls = forward ? links(n.arc, other, model) : links(other, n.arc, model);
@@ -88,20 +89,63 @@ void ArcGraph::forget(const std::set<std::size_t>& arcs) {
   }
 }
 
-std::set<std::size_t> ArcGraph::arcs_to_split(const ArcSearch& outer) {
+void ArcGraph::add_with_neighbours(std::size_t arc, std::set<std::size_t>& out) const {
+  // The start slice stands for the two arcs that hold theta = 0.
+  const std::vector<std::size_t> around =
+      arc == 0 ? partition_.neighbours(0) : std::vector<std::size_t>{arc};
+  for (std::size_t r : around) {
+    out.insert(r);
+    for (std::size_t m : partition_.neighbours(r)) {
+      if (m != 0) out.insert(m);
+    }
+  }
+}
+
+bool ArcGraph::escaping(const ArcNode& n) {
+  return slices_.slice(n.arc, ArcModel::Outer).escaping[n.component] != 0;
+}
+
+std::set<std::size_t> ArcGraph::leak_arcs(const ArcSearch& outer) {
   std::set<std::size_t> out;
+  std::set<std::size_t> reached, bounded;
   for (const ArcNode& n : outer.nodes) {
-    if (!slices_.slice(n.arc, ArcModel::Outer).escaping[n.component]) continue;
-    const std::vector<std::size_t> around =
-        n.arc == 0 ? partition_.neighbours(0) : std::vector<std::size_t>{n.arc};
-    for (std::size_t r : around) {
-      out.insert(r);
-      for (std::size_t m : partition_.neighbours(r)) {
-        if (m != 0) out.insert(m);
+    reached.insert(n.arc);
+    if (!escaping(n)) bounded.insert(n.arc);
+  }
+  for (std::size_t arc : reached) {
+    if (!bounded.count(arc)) add_with_neighbours(arc, out);
+  }
+  for (const ArcNode& n : outer.nodes) {
+    if (escaping(n)) continue;
+    for (std::size_t other : partition_.neighbours(n.arc)) {
+      const bool forward = n.arc < other;
+      for (const ArcLink& l :
+           forward ? links(n.arc, other, ArcModel::Outer) : links(other, n.arc, ArcModel::Outer)) {
+        const std::size_t mine = forward ? l.from_component : l.to_component;
+        const std::size_t theirs = forward ? l.to_component : l.from_component;
+        if (mine == n.component && escaping(ArcNode{other, theirs})) {
+          add_with_neighbours(n.arc, out);
+          add_with_neighbours(other, out);
+        }
       }
     }
   }
-  out.erase(0);
+  return out;
+}
+
+void ArcGraph::add_lagging_arcs(const ArcSearch& outer, const ArcSearch& inner,
+                                std::set<std::size_t>& arcs) {
+  const std::set<std::size_t> inner_reached = inner.arcs();
+  for (const ArcNode& n : outer.nodes) {
+    if (n.arc != 0 && !escaping(n) && !inner_reached.count(n.arc)) add_with_neighbours(n.arc, arcs);
+  }
+}
+
+std::set<std::size_t> ArcGraph::arcs_to_split(const ArcSearch& outer) {
+  std::set<std::size_t> out;
+  for (const ArcNode& n : outer.nodes) {
+    if (escaping(n)) add_with_neighbours(n.arc, out);
+  }
   return out;
 }
 

@@ -90,6 +90,12 @@ std::vector<ArcSpan> ArcPartition::spans(const std::set<std::size_t>& reached,
   return out;
 }
 
+double ArcPartition::width(const std::set<std::size_t>& arcs) const {
+  double total = 0;
+  for (std::size_t id : arcs) total += arcs_[id].hi - arcs_[id].lo;
+  return total;
+}
+
 Unresolved ArcPartition::finest() const {
   double width = std::numeric_limits<double>::infinity();
   Rational eps = 0;

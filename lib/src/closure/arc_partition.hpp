@@ -49,6 +49,8 @@ class ArcPartition {
   /// Every current arc as the report shows it.
   std::vector<ArcSpan> spans(const std::set<std::size_t>& reached,
                              const std::set<std::size_t>& unresolved = {}) const;
+  /// The total width of `arcs` (radians; the start slice counts nothing).
+  double width(const std::set<std::size_t>& arcs) const;
   /// The finest arc's width and epsilon (what an undecided run reports).
   Unresolved finest() const;
 

@@ -8,23 +8,20 @@ namespace cagecheck::detail {
 
 ArcSlices::ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition,
                      const KPoint& start, const std::optional<FT>& threshold_squared,
-                     Deadline& deadline, int disc_vertices)
+                     Deadline& deadline, int disc_vertices, int max_corners)
     : builder_(builder),
       partition_(partition),
       start_(start),
       threshold_squared_(threshold_squared),
       deadline_(deadline),
-      disc_vertices_(disc_vertices) {
+      disc_vertices_(disc_vertices),
+      max_corners_(std::max(disc_vertices, max_corners)) {
   for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
 }
 
 const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
   if (arc >= stored_.size()) stored_.resize(arc + 1);
   Stored& s = stored_[arc];
-  if (s.disc_vertices != disc_vertices_) {
-    for (auto& one : s.slice) free_slice(one);
-    s.disc_vertices = disc_vertices_;
-  }
   std::unique_ptr<ArcSlice>& kept = s.slice[static_cast<std::size_t>(model)];
   if (!kept) {
     deadline_.check();
@@ -32,11 +29,13 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
     // vertices cost a third of a cage proof, and an arc's sets need only contain (outer) or
     // lie in (inner) F(theta).
     const Arc& a = partition_.arc(arc);
+    const int corners = corners_for(a.epsilon, model);
     SliceModel m{model == ArcModel::Inner ? DiscBound::Circumscribed : DiscBound::Inscribed,
                  a.epsilon,
-                 corners_for(a.epsilon, model),
+                 corners,
                  {},
                  true};
+    s.corners[static_cast<std::size_t>(model)] = corners;
     if (model == ArcModel::Window) m.window = window_;
     auto data = std::make_unique<ArcSlice>(builder_.segments(a.sample, m, deadline_), deadline_);
     data->boundary = data->arrangement.union_boundary();
@@ -50,6 +49,23 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
     deadline_.set_reserve(alive_cells_ * teardown_seconds_per_cell_, teardown_seconds_per_cell_);
   }
   return *kept;
+}
+
+std::set<std::size_t> ArcSlices::double_disc_vertices() {
+  disc_vertices_ *= 2;
+  std::set<std::size_t> changed;
+  for (std::size_t arc = 0; arc < stored_.size(); ++arc) {
+    Stored& s = stored_[arc];
+    for (std::size_t model = 0; model < kModels; ++model) {
+      if (!s.slice[model]) continue;
+      const Rational& epsilon = partition_.arc(arc).epsilon;
+      if (corners_for(epsilon, static_cast<ArcModel>(model)) != s.corners[model]) {
+        free_slice(s.slice[model]);
+        changed.insert(arc);
+      }
+    }
+  }
+  return changed;
 }
 
 void ArcSlices::release(std::size_t arc) {
@@ -79,15 +95,16 @@ void ArcSlices::free_slice(std::unique_ptr<ArcSlice>& s) {
 // outer (inner) set a superset (subset), so the count only sets how tight the models are. An
 // arc already gives away epsilon; corners beyond what keeps the polygon's own error
 // r (1 - cos(pi / m)) below epsilon / 8 for the largest modelled radius only add segments. A
-// power of two from 8 up to the current refinement's count (robot shapes are cached by it).
+// power of two from 8 up to the largest count allowed (robot shapes are cached by it), chosen
+// by the arc's own epsilon: refining the start slice's polygons rebuilds no arc's slices.
 int ArcSlices::corners_for(const Rational& epsilon, ArcModel model) const {
   if (epsilon <= 0) return disc_vertices_;
   const double e = to_double(epsilon);
   const double r = model == ArcModel::Inner ? max_radius_ + e : max_radius_ - e;
   if (r <= 0) return disc_vertices_;  // every robot shrunk away: nothing to draw
   int m = 8;
-  while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;
-  return std::min(m, disc_vertices_);
+  while (m < max_corners_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;
+  return std::min(m, max_corners_);
 }
 
 }  // namespace cagecheck::detail

@@ -12,6 +12,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <set>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -36,7 +37,7 @@ class ArcSlices {
  public:
   ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition,
             const KPoint& start, const std::optional<FT>& threshold_squared, Deadline& deadline,
-            int disc_vertices);
+            int disc_vertices, int max_corners);
 
   /// Arc `arc`'s slice under `model`, built if needed.
   const ArcSlice& slice(std::size_t arc, ArcModel model);
@@ -44,8 +45,10 @@ class ArcSlices {
   void release(std::size_t arc);
 
   int disc_vertices() const { return disc_vertices_; }
-  /// Doubles the disc polygons' corners; every slice is rebuilt on its next use.
-  void double_disc_vertices() { disc_vertices_ *= 2; }
+  /// Doubles the disc polygons' corners. Returns the arcs whose slices this changes (those that
+  /// used the old count: an arc with a large epsilon uses fewer corners and keeps its slices),
+  /// freed now and rebuilt on their next use.
+  std::set<std::size_t> double_disc_vertices();
   /// The largest robot radius (for the disc polygons' error).
   double max_radius() const { return max_radius_; }
   /// The box of the Window model (set before its first slice).
@@ -54,7 +57,7 @@ class ArcSlices {
  private:
   static constexpr std::size_t kModels = 3;
   struct Stored {
-    int disc_vertices = 0;
+    std::array<int, kModels> corners{};  ///< of the slice kept under each model
     std::array<std::unique_ptr<ArcSlice>, kModels> slice;
   };
   int corners_for(const Rational& epsilon, ArcModel model) const;
@@ -66,7 +69,8 @@ class ArcSlices {
   KPoint start_;
   std::optional<FT> threshold_squared_;
   Deadline& deadline_;
-  int disc_vertices_;
+  int disc_vertices_;  // of the start slice (epsilon 0)
+  int max_corners_;    // of any arc's disc polygons
   double max_radius_ = 0;
   std::optional<Window> window_;
   std::vector<Stored> stored_;

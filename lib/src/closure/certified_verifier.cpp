@@ -19,6 +19,15 @@ namespace {
 // computation from the same angles never exceeds it.
 const Rational kRhoSlack(1000000001, 1000000000);
 
+// A round refines only the outer graph's leaks, and leaves the inner graph for later, when their
+// total width has fallen to this share of the last round's or below.
+constexpr double kLeakNarrowing = 0.75;
+// After this many rounds in a row of narrowing leaks (then twice as many, ...) the inner graph is
+// searched all the same.
+constexpr int kFirstForcedInner = 3;
+// Every this many rounds in a row of narrowing leaks, the inner graph is searched all the same.
+constexpr int kInnerEvery = 3;
+
 class CertifiedVerifier {
  public:
   CertifiedVerifier(const Scene& scene, const VerifyOptions& options,
@@ -35,7 +44,7 @@ class CertifiedVerifier {
                                      : std::nullopt),
         partition_(builder_.rho() * kRhoSlack, options.initial_arcs),
         slices_(scene, builder_, partition_, p0_, threshold_squared_, deadline_,
-                std::max(8, options.disc_vertices)),
+                std::max(8, options.disc_vertices), options.max_disc_vertices),
         graph_(partition_, slices_, deadline_),
         validator_(scene, threshold),
         reach_(escape_reach(scene, builder_.rho(), threshold)),
@@ -94,17 +103,17 @@ class CertifiedVerifier {
   std::optional<VerifyReport> round(bool first, const VerifyReport& report) {
     if (const auto c = slices_.slice(0, ArcModel::Inner).arrangement.component_at(inner_start());
         c && slices_.slice(0, ArcModel::Inner).escaping[*c]) {
-      return escapes(search(ArcModel::Inner, true), report);
+      return escapes(search(ArcModel::Inner, ArcGraph::Extent::FirstEscape), report);
     }
     if (window_) {
-      const ArcSearch boxed = search(ArcModel::Window, true);
+      const ArcSearch boxed = search(ArcModel::Window, ArcGraph::Extent::FirstEscape);
       if (boxed.start_found && boxed.escaping_node < 0) return caged(boxed, report);
     }
     // The whole outer search stops at the first escaping component it reaches (no cage this
     // round): if the inner graph then proves the escape, the rest of the outer graph is never
     // built; otherwise it is completed (slices and links are kept, so nothing is built twice) to
     // choose the arcs to refine.
-    const ArcSearch first_outer = search(ArcModel::Outer, true);
+    const ArcSearch first_outer = search(ArcModel::Outer, ArcGraph::Extent::FirstEscape);
     if (!first_outer.start_found) {
       VerifyReport undecided = report;
       undecided.verdict = Verdict::Undecided;
@@ -122,16 +131,44 @@ class CertifiedVerifier {
       const std::vector<std::size_t>& all = partition_.order();
       if (refine(std::set<std::size_t>(all.begin(), all.end())).empty()) return std::nullopt;
     }
-    const ArcSearch inner = search(ArcModel::Inner, true);
-    if (inner.escaping_node >= 0) return escapes(inner, report);
-    const ArcSearch outer = search(ArcModel::Outer, false);
-    const std::string limit = refine(graph_.arcs_to_split(outer));
+    // The first round after it searches the inner graph before completing the outer one, as
+    // every round used to: an escape found at 64 arcs costs no more.
+    std::optional<ArcSearch> inner;
+    if (last_leaks_ == 0 &&
+        (inner = search(ArcModel::Inner, ArcGraph::Extent::FirstEscape), inner->escaping_node >= 0))
+      return escapes(*inner, report);
+    // The outer graph's leaks: where the start's region meets an escaping component
+    // (docs/theory.md, "Order"). While refining narrows them quickly the scene looks caged: only
+    // they are split, and the inner graph (as costly as the outer one) waits. Otherwise an
+    // escape may pass there: the inner graph is searched and every arc the outer graph reaches
+    // escaping is split, as the inner graph needs its whole path fine.
+    const ArcSearch outer = search(ArcModel::Outer, ArcGraph::Extent::Everything);
+    std::set<std::size_t> split = graph_.leak_arcs(outer);
+    const double leaks = partition_.width(split);
+    const bool narrowing = last_leaks_ > 0 && leaks <= kLeakNarrowing * last_leaks_;
+    narrowing_rounds_ = narrowing ? narrowing_rounds_ + 1 : 0;
+    last_leaks_ = leaks;
+    // A leak may also narrow to a point and stay (an escape through a thin wedge of
+    // orientations): after 3, 6, 12, ... narrowing rounds in a row the inner graph is searched
+    // all the same.
+    const bool forced = narrowing && narrowing_rounds_ == next_forced_;
+    if (forced) next_forced_ *= 2;
+    if (!narrowing || forced) {
+      if (!inner && (inner = search(ArcModel::Inner, ArcGraph::Extent::FirstEscape),
+                     inner->escaping_node >= 0))
+        return escapes(*inner, report);
+      split = graph_.arcs_to_split(outer);
+    }
+    const std::string limit = refine(split);
     if (limit.empty()) return std::nullopt;
-    return undecided_at_limit(limit, inner, outer, report);
+    if (!inner &&
+        (inner = search(ArcModel::Inner, ArcGraph::Extent::FirstEscape), inner->escaping_node >= 0))
+      return escapes(*inner, report);
+    return undecided_at_limit(limit, *inner, outer, report);
   }
 
-  ArcSearch search(ArcModel model, bool stop_at_escape) {
-    return graph_.search(model, model == ArcModel::Inner ? inner_start() : p0_, stop_at_escape);
+  ArcSearch search(ArcModel model, ArcGraph::Extent extent) {
+    return graph_.search(model, model == ArcModel::Inner ? inner_start() : p0_, extent);
   }
 
   KPoint inner_start() { return inner_start_.at(slices_, validator_); }
@@ -162,10 +199,8 @@ class CertifiedVerifier {
     const int m = slices_.disc_vertices();
     const double polygon_error = slices_.max_radius() * (1 - std::cos(M_PI / m));
     const double eps_estimate = to_double(builder_.rho()) * 0.25 * widest_split;
-    if (polygon_error > eps_estimate && m * 2 <= options_.max_disc_vertices) {
-      slices_.double_disc_vertices();
-      graph_.clear();
-    }
+    if (polygon_error > eps_estimate && m * 2 <= options_.max_disc_vertices)
+      graph_.forget(slices_.double_disc_vertices());
     return {};
   }
 
@@ -209,7 +244,7 @@ class CertifiedVerifier {
       }
       if (partition_.size() + ends.size() > static_cast<std::size_t>(options_.max_arcs)) break;
       if (!refine(ends).empty()) break;
-      ArcSearch again = search(outer.model, false);
+      ArcSearch again = search(outer.model, ArcGraph::Extent::Everything);
       if (again.escaping_node >= 0 || !again.start_found) break;  // cannot happen; keep the proof
       outer = std::move(again);
     }
@@ -252,7 +287,11 @@ class CertifiedVerifier {
   Rational reach_;
   InnerStart inner_start_;
   EscapeShortcuts shortcuts_;
-  std::optional<Window> window_;  // of the Window model, when it is tried
+  std::optional<Window> window_;         // of the Window model, when it is tried
+  int narrowing_rounds_ = 0;             // rounds in a row whose leaks narrowed
+  int next_forced_ = kFirstForcedInner;  // narrowing rounds before the next forced inner search
+  double last_leaks_ =
+      0;  // the width of the last round's leaks (radians; 0: search the inner graph)
   double window_half_width_ = 0;
 };
 
