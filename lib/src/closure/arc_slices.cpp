@@ -8,14 +8,13 @@ namespace cagecheck::detail {
 
 ArcSlices::ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition,
                      const KPoint& start, const std::optional<FT>& threshold_squared,
-                     Deadline& deadline, int disc_vertices, int max_corners)
+                     Deadline& deadline, int disc_vertices)
     : builder_(builder),
       partition_(partition),
       start_(start),
       threshold_squared_(threshold_squared),
       deadline_(deadline),
-      disc_vertices_(disc_vertices),
-      max_corners_(std::max(disc_vertices, max_corners)) {
+      disc_vertices_(disc_vertices) {
   for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
 }
 
@@ -95,16 +94,16 @@ void ArcSlices::free_slice(std::unique_ptr<ArcSlice>& s) {
 // outer (inner) set a superset (subset), so the count only sets how tight the models are. An
 // arc already gives away epsilon; corners beyond what keeps the polygon's own error
 // r (1 - cos(pi / m)) below epsilon / 8 for the largest modelled radius only add segments. A
-// power of two from 8 up to the largest count allowed (robot shapes are cached by it), chosen
-// by the arc's own epsilon: refining the start slice's polygons rebuilds no arc's slices.
+// power of two from 8 up to the current refinement's count (robot shapes are cached by it);
+// doubling that count rebuilds only the slices whose count it changes.
 int ArcSlices::corners_for(const Rational& epsilon, ArcModel model) const {
   if (epsilon <= 0) return disc_vertices_;
   const double e = to_double(epsilon);
   const double r = model == ArcModel::Inner ? max_radius_ + e : max_radius_ - e;
   if (r <= 0) return disc_vertices_;  // every robot shrunk away: nothing to draw
   int m = 8;
-  while (m < max_corners_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;
-  return std::min(m, max_corners_);
+  while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;
+  return std::min(m, disc_vertices_);
 }
 
 }  // namespace cagecheck::detail

@@ -37,7 +37,7 @@ class ArcSlices {
  public:
   ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcPartition& partition,
             const KPoint& start, const std::optional<FT>& threshold_squared, Deadline& deadline,
-            int disc_vertices, int max_corners);
+            int disc_vertices);
 
   /// Arc `arc`'s slice under `model`, built if needed.
   const ArcSlice& slice(std::size_t arc, ArcModel model);
@@ -69,8 +69,7 @@ class ArcSlices {
   KPoint start_;
   std::optional<FT> threshold_squared_;
   Deadline& deadline_;
-  int disc_vertices_;  // of the start slice (epsilon 0)
-  int max_corners_;    // of any arc's disc polygons
+  int disc_vertices_;
   double max_radius_ = 0;
   std::optional<Window> window_;
   std::vector<Stored> stored_;

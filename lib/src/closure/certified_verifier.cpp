@@ -44,7 +44,7 @@ class CertifiedVerifier {
                                      : std::nullopt),
         partition_(builder_.rho() * kRhoSlack, options.initial_arcs),
         slices_(scene, builder_, partition_, p0_, threshold_squared_, deadline_,
-                std::max(8, options.disc_vertices), options.max_disc_vertices),
+                std::max(8, options.disc_vertices)),
         graph_(partition_, slices_, deadline_),
         validator_(scene, threshold),
         reach_(escape_reach(scene, builder_.rho(), threshold)),

@@ -207,24 +207,64 @@ class MarginSearch {
   ShrinkBracket bisect(const Shrink& what, const Rational& lo, const Rational& hi,
                        const VerifyReport& proof) {
     ShrinkBracket b{lo, hi, proof, std::nullopt, Rational(0), std::nullopt};
+    double estimate = -1;  // of the critical shrink, from the last escape's clearance (-1: none)
+    bool hinted = false;
     for (int step = 0; step < options_.steps && !narrow(b.lo, b.hi); ++step) {
       if (out_of_time()) {
         report_.note = "the time budget ended a bisection after " + std::to_string(step) + " steps";
         break;
       }
-      const Rational mid = (b.lo + b.hi) / 2;
+      // The hint is taken once: where it is off (an escape past one robot of several shrunk,
+      // or not the tightest escape) it would only creep down from above.
+      const Rational mid = next_probe(b, hinted ? -1 : estimate);
+      hinted = hinted || estimate >= 0;
+      estimate = -1;
       VerifyReport r = check(shrunk_scene(scene_, mid, what));
       if (proves_closure(r.verdict)) {
         b.lo = mid;
         b.proof = std::move(r);
       } else {
         b.hi = mid;
-        if (r.verdict == Verdict::Escapes) b.escaped_at = mid;
+        if (r.verdict == Verdict::Escapes) {
+          b.escaped_at = mid;
+          if (r.witness) {
+            const Scene failed = shrunk_scene(scene_, mid, what);
+            if (!failed.robots.empty())
+              estimate = to_double(mid) - detail::tightest_pose(failed, *r.witness).clearance;
+          }
+        }
         b.failure = std::move(r);
         b.failure_at = mid;
       }
     }
     return b;
+  }
+
+  // The next shrink to try in (lo, hi). A verify costs the more the nearer its shrink is to the
+  // critical one from below (docs/benchmarks.md), so the probes are placed, not halved, once
+  // there is a hint: just above the critical shrink an escape's clearance suggests (the same
+  // escape still gets through with every robot grown by less than its clearance, so the
+  // critical shrink is at most about the escape's shrink minus its clearance; a cheap escape
+  // there brings hi down), and, with the bracket within three tolerances, just inside the
+  // tolerance below hi (a cage there ends the search). `estimate` < 0: no hint. Otherwise, and
+  // whenever a placed probe
+  // would not fall strictly inside, the middle. Only where verify is asked changes: each bound
+  // is still a verified cage or escape.
+  Rational next_probe(const ShrinkBracket& b, double estimate) const {
+    const double lo = to_double(b.lo), hi = to_double(b.hi), tol = options_.tolerance;
+    std::optional<double> want;
+    if (estimate > lo && estimate < hi) {
+      want = estimate * (1 + tol / 8);
+    } else if (hi > 0 && (hi - lo) / hi <= 3 * tol) {
+      want = hi * (1 - 0.9 * tol);
+    }
+    if (want) {
+      const mpz_class scale(1 << 24);
+      Rational p(mpz_class(std::to_string(std::llround(*want * (1 << 24)))), scale);
+      p.canonicalize();
+      if (p > b.lo && p < b.hi) return p;
+    }
+    return (b.lo + b.hi) / 2;
   }
 
   void common_margin(const VerifyReport& start) {
