@@ -97,6 +97,20 @@ TEST_CASE("a caged object needs infinite energy; zero gravity is refused", "[ene
                   std::invalid_argument);
 }
 
+TEST_CASE("a threshold measured at the centre of mass may disagree with verify's, and says so",
+          "[energy]") {
+  // A plate around a peg, reference point (1/2, 0), threshold 9/10: the reference point gets 9/10
+  // away by turning (verify: escapes), the centre of mass (0, 0) only 0.4 sqrt 2 (caged).
+  const Scene peg = test::data_scene("regression/peg-in-square-hole-decidable.yaml");
+  REQUIRE(verify(peg).verdict == Verdict::Escapes);
+  const EnergyReport r = escape_energy(peg);
+  CHECK(r.infinite);
+  CHECK(r.note.find("threshold is measured at the center of mass") != std::string::npos);
+  // Where the reference point is the centre of mass already, nothing is said.
+  const EnergyReport well = escape_energy(test::data_scene("examples/square-in-a-well.yaml"));
+  CHECK(well.note.find("threshold is measured") == std::string::npos);
+}
+
 TEST_CASE("a centre of mass given in the file is where the energy is measured", "[energy][slow]") {
   // The same U, its centre of mass given 1/4 above the centroid (a top-heavy square): rolled
   // over in the U (a rise of about 0.15 over a corner), it lies on the wall with its centre of

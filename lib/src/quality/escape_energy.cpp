@@ -35,6 +35,7 @@ class EnergySearch {
  public:
   EnergySearch(const Scene& scene, const EnergyOptions& options)
       : scene_(centered_on_mass(scene)),
+        threshold_moved_(scene.threshold && scene.reference != scene_.reference),
         options_(options),
         up_{-options.gravity.x, -options.gravity.y},
         start_height_(dot(up_, scene_.reference)),
@@ -83,6 +84,12 @@ class EnergySearch {
   }
 
   EnergyReport finish() {
+    if (threshold_moved_) {
+      // The verdicts of `energy` and `verify` may differ on the same file: say why.
+      report_.note += std::string(report_.note.empty() ? "" : "; ") +
+                      "the threshold is measured at the center of mass here, not at the file's "
+                      "reference point as verify measures it, so the two may disagree";
+    }
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     return report_;
@@ -157,6 +164,7 @@ class EnergySearch {
   }
 
   Scene scene_;
+  bool threshold_moved_;  // a finite threshold, measured at the centre of mass, not the reference
   EnergyOptions options_;
   Point2 up_;
   Rational start_height_;
