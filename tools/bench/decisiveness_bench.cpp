@@ -1,7 +1,9 @@
 // Decisiveness of certified `verify` (issue 3, item 6): a regular hexagon inside n = 3..20
 // equally spaced equal robots, with the gap between neighbouring robots at a given ratio of the
 // hexagon's width. Below 1 the hexagon is caged, above 1 it escapes; the closer to 1, the finer
-// the arcs must get. Prints Markdown tables; run through tools/bench/run_benchmarks.sh.
+// the arcs must get. Then (issue 22) a robot in a hole held by a threshold just above its reach,
+// and walls with an opening just narrower than the object. Prints Markdown tables; run through
+// tools/bench/run_benchmarks.sh (`--families`: those two alone).
 #include <cagecheck/cagecheck.hpp>
 
 #include <CLI/CLI.hpp>
@@ -16,10 +18,69 @@ namespace {
 
 using namespace cagecheck;
 
+// A robot of radius 1/2 in the 2x2 hole of a square plate: the plate's reference point (the hole's
+// centre) reaches (1 - 1/2) sqrt 2 from its start (the robot in a corner of the hole, the plate
+// turned any way about it), so a threshold `ratio` times that reach cages it when ratio >= 1.
+Scene hole_scene(double ratio) {
+  char d[64];
+  std::snprintf(d, sizeof d, "%.9f", ratio * std::sqrt(2.0) / 2);
+  return parse_scene(std::string("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
+                                 "  holes: [[[-1,-1],[-1,1],[1,1],[1,-1]]]\n"
+                                 "  reference: [0, 0]\n"
+                                 "robots: [{center: [0, 0], radius: \"1/2\"}]\n"
+                                 "threshold: ") +
+                         d + "\n",
+                     "hole.yaml");
+}
+
+// A square of side 2 in a box of walls (inside [-3, 3]^2) whose right wall has an opening
+// `ratio` times the square's width: it escapes when ratio >= 1.
+Scene walls_scene(double ratio) {
+  char half[64];
+  std::snprintf(half, sizeof half, "%.9f", ratio);
+  const std::string h = half;
+  return parse_scene(
+      "object: {vertices: [[-1,-1],[1,-1],[1,1],[-1,1]]}\nrobots: []\n"
+      "obstacles:\n"
+      "  - {vertices: [[-4,-4],[-3,-4],[-3,4],[-4,4]]}\n"
+      "  - {vertices: [[-3,3],[4,3],[4,4],[-3,4]]}\n"
+      "  - {vertices: [[-3,-4],[4,-4],[4,-3],[-3,-3]]}\n"
+      "  - {vertices: [[3," +
+          h + "],[4," + h + "],[4,3],[3,3]]}\n" + "  - {vertices: [[3,-3],[4,-3],[4,-" + h +
+          "],[3,-" + h + "]]}\n",
+      "walls.yaml");
+}
+
 std::string fmt(double v, int digits = 2) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
   return b;
+}
+
+// Issue 22's other families: a robot in a hole held by a threshold just above (caged) or below
+// (escapes) its reach, and walls whose opening is just narrower (caged) or wider than the object.
+int families(double time_limit) {
+  std::cout << "\n### Smallest margin decided: a robot in a hole, walls\n\n"
+               "Hole: a threshold `ratio` times the reach (caged at 1 or above). Walls: an opening "
+               "`ratio` times the square's width (caged below 1).\n\n"
+               "| family | ratio | expected | verdict | arcs | s |\n|---|---|---|---|---|---|\n";
+  for (double margin : {0.01, 0.001, 0.0001}) {
+    for (double ratio : {1 - margin, 1 + margin}) {
+      VerifyOptions o;
+      o.time_limit = time_limit;
+      const VerifyReport hole = verify(hole_scene(ratio), o);
+      const VerifyReport walls = verify(walls_scene(ratio), o);
+      std::cout << "| hole | " << fmt(ratio, 4) << " | " << (ratio > 1 ? "caged" : "escapes")
+                << " | " << verdict_name(hole.verdict) << " | " << hole.arcs << " | "
+                << fmt(hole.seconds) << " |\n";
+      std::cout << "| walls | " << fmt(ratio, 4) << " | " << (ratio < 1 ? "caged" : "escapes")
+                << " | " << verdict_name(walls.verdict) << " | " << walls.arcs << " | "
+                << fmt(walls.seconds) << " |\n";
+      std::cerr << "families ratio " << ratio << ": " << verdict_name(hole.verdict) << ", "
+                << verdict_name(walls.verdict) << "\n";
+    }
+  }
+  return 0;
 }
 
 }  // namespace
@@ -30,7 +91,10 @@ int main(int argc, char** argv) {
   bool quick = false;
   app.add_option("--time-limit", time_limit, "verify's time limit per scene (seconds)");
   app.add_flag("--quick", quick, "n = 3, 6 only, no margin search");
+  bool families_only = false;
+  app.add_flag("--families", families_only, "only the robot-in-a-hole and walls families");
   CLI11_PARSE(app, argc, argv);
+  if (families_only) return families(time_limit);
 
   std::cout << "### Decisiveness: regular hexagon in a ring of n robots\n\n";
   std::cout << "Gap between neighbouring robots as a ratio of the hexagon's width; expected: caged "
@@ -72,5 +136,6 @@ int main(int argc, char** argv) {
       }
     }
   }
+
   return 0;
 }
