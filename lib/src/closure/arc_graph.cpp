@@ -65,7 +65,6 @@ ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, Extent extent) {
   for (std::size_t i = 0; i < s.nodes.size(); ++i) {
     if (extent == Extent::FirstEscape && s.escaping_node >= 0) break;
     const ArcNode n = s.nodes[i];
-    if (extent == Extent::Leaks && slices_.slice(n.arc, model).escaping[n.component]) continue;
     for (std::size_t other : partition_.neighbours(n.arc)) {
       const bool forward = n.arc < other;
       const auto& ls = forward ? links(n.arc, other, model) : links(other, n.arc, model);
@@ -131,14 +130,6 @@ std::set<std::size_t> ArcGraph::leak_arcs(const ArcSearch& outer) {
     }
   }
   return out;
-}
-
-void ArcGraph::add_lagging_arcs(const ArcSearch& outer, const ArcSearch& inner,
-                                std::set<std::size_t>& arcs) {
-  const std::set<std::size_t> inner_reached = inner.arcs();
-  for (const ArcNode& n : outer.nodes) {
-    if (n.arc != 0 && !escaping(n) && !inner_reached.count(n.arc)) add_with_neighbours(n.arc, arcs);
-  }
 }
 
 std::set<std::size_t> ArcGraph::arcs_to_split(const ArcSearch& outer) {

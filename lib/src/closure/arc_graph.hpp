@@ -43,29 +43,22 @@ class ArcGraph {
   ArcGraph(const ArcPartition& partition, ArcSlices& slices, const Deadline& deadline)
       : partition_(partition), slices_(slices), deadline_(deadline) {}
 
-  /// How far a search goes: to the first escaping node, to every escaping node reachable
-  /// through bounded ones (escaping nodes are not expanded: where the start's region leaks), or
-  /// through everything reachable.
-  enum class Extent { FirstEscape, Leaks, Everything };
+  /// How far a search goes: to the first escaping node, or through everything reachable.
+  enum class Extent { FirstEscape, Everything };
 
   /// The search of `model`'s graph from `start` (for the outer and window models, an isolated
   /// free start at theta = 0 is looked for in the two arcs that hold theta = 0).
   ArcSearch search(ArcModel model, const KPoint& start, Extent extent);
 
-  /// Forgets the links that name an arc of `arcs` (split, gone).
+  /// Forgets the links that name an arc of `arcs` (split, gone, or rebuilt with other disc
+  /// polygons).
   void forget(const std::set<std::size_t>& arcs);
-  /// Forgets every link (the disc polygons changed).
-  void clear() { links_.clear(); }
 
   /// Where the outer graph leaks (docs/theory.md, "Order"), from a search of `Extent::
   /// Everything`: the arcs where no bounded component is reached (the start's region is merged
   /// with an escaping one there), and the two arcs of every link from a bounded reached component
   /// to an escaping one; each with its neighbours.
   std::set<std::size_t> leak_arcs(const ArcSearch& outer);
-  /// Adds to `arcs` the arcs (with neighbours) where the outer graph reaches a bounded component
-  /// and the inner graph reaches nothing: too coarse for the inner graph to follow.
-  void add_lagging_arcs(const ArcSearch& outer, const ArcSearch& inner,
-                        std::set<std::size_t>& arcs);
   /// Every arc whose reached outer components escape, with its neighbours: where neither proof
   /// holds and an escape may pass (the inner graph needs the whole way fine).
   std::set<std::size_t> arcs_to_split(const ArcSearch& outer);

@@ -25,8 +25,6 @@ constexpr double kLeakNarrowing = 0.75;
 // After this many rounds in a row of narrowing leaks (then twice as many, ...) the inner graph is
 // searched all the same.
 constexpr int kFirstForcedInner = 3;
-// Every this many rounds in a row of narrowing leaks, the inner graph is searched all the same.
-constexpr int kInnerEvery = 3;
 
 class CertifiedVerifier {
  public:
@@ -98,8 +96,9 @@ class CertifiedVerifier {
  private:
   // One round of the order of work (docs/theory.md, "Order"): the start slice's inner component
   // (an escape within it needs no other slice), the outer graph — windowed, then of whole slices
-  // — which alone proves a cage, and the inner graph only when neither proves one; then the
-  // arcs to refine. Empty: refined, go on.
+  // — which alone proves a cage, and, when neither proves one, the inner graph once the outer
+  // graph's leaks stop narrowing (or a limit is reached); then the arcs to refine. Empty:
+  // refined, go on.
   std::optional<VerifyReport> round(bool first, const VerifyReport& report) {
     if (const auto c = slices_.slice(0, ArcModel::Inner).arrangement.component_at(inner_start());
         c && slices_.slice(0, ArcModel::Inner).escaping[*c]) {
@@ -134,9 +133,7 @@ class CertifiedVerifier {
     // The first round after it searches the inner graph before completing the outer one, as
     // every round used to: an escape found at 64 arcs costs no more.
     std::optional<ArcSearch> inner;
-    if (last_leaks_ == 0 &&
-        (inner = search(ArcModel::Inner, ArcGraph::Extent::FirstEscape), inner->escaping_node >= 0))
-      return escapes(*inner, report);
+    if (last_leaks_ == 0 && inner_escapes(inner)) return escapes(*inner, report);
     // The outer graph's leaks: where the start's region meets an escaping component
     // (docs/theory.md, "Order"). While refining narrows them quickly the scene looks caged: only
     // they are split, and the inner graph (as costly as the outer one) waits. Otherwise an
@@ -154,17 +151,19 @@ class CertifiedVerifier {
     const bool forced = narrowing && narrowing_rounds_ == next_forced_;
     if (forced) next_forced_ *= 2;
     if (!narrowing || forced) {
-      if (!inner && (inner = search(ArcModel::Inner, ArcGraph::Extent::FirstEscape),
-                     inner->escaping_node >= 0))
-        return escapes(*inner, report);
+      if (inner_escapes(inner)) return escapes(*inner, report);
       split = graph_.arcs_to_split(outer);
     }
     const std::string limit = refine(split);
     if (limit.empty()) return std::nullopt;
-    if (!inner &&
-        (inner = search(ArcModel::Inner, ArcGraph::Extent::FirstEscape), inner->escaping_node >= 0))
-      return escapes(*inner, report);
+    if (inner_escapes(inner)) return escapes(*inner, report);
     return undecided_at_limit(limit, *inner, outer, report);
+  }
+
+  // The round's inner search, made on first need and kept in `inner`: whether it escapes.
+  bool inner_escapes(std::optional<ArcSearch>& inner) {
+    if (!inner) inner = search(ArcModel::Inner, ArcGraph::Extent::FirstEscape);
+    return inner->escaping_node >= 0;
   }
 
   ArcSearch search(ArcModel model, ArcGraph::Extent extent) {
