@@ -20,6 +20,7 @@ add_executable(cagecheck_tests
   slice/deadline_test.cpp
   closure/verify_test.cpp
   closure/verify_properties_test.cpp
+  closure/bounds_test.cpp
   witness/witness_validator_test.cpp
   witness/contact_turn_test.cpp
   witness/witness_end_test.cpp

@@ -52,6 +52,17 @@ if [ $code -eq 5 ] && grep -q "verdict          closed-at-samples" "$work/s.txt"
 "$cli" verify "$data/examples/square-two-robots.yaml" --mode sampled --slices 36 --json > "$work/s.txt" 2>&1; code=$?
 if [ $code -eq 6 ] && grep -q '"verdict": "open-at-samples"' "$work/s.txt"; then ok; else bad "sampled open: exit $code $(cat "$work/s.txt")"; fi
 
+# A cage's bounds: tightened by default (both bounds of each pair, how far apart), the proof's own
+# with --bounds-tolerance 1, a tolerance outside [0, 1] a usage error.
+"$cli" verify "$data/examples/bar-rotation-bounded.yaml" --json > "$work/b.json" 2>&1; code=$?
+if [ $code -eq 0 ] && grep -q '"reached"' "$work/b.json" && grep -q '"bounds_gap"' "$work/b.json"; then ok; else bad "verify bounds: exit $code $(cat "$work/b.json")"; fi
+"$cli" verify "$data/examples/bar-rotation-bounded.yaml" --bounds-tolerance 1 --json > "$work/b.json" 2>&1; code=$?
+if [ $code -eq 0 ] && ! grep -q '"reached"' "$work/b.json" && ! grep -q '"bounds_gap"' "$work/b.json"; then ok; else bad "verify --bounds-tolerance 1: exit $code $(cat "$work/b.json")"; fi
+"$cli" verify "$data/examples/bar-rotation-bounded.yaml" --bounds-tolerance 0.5 > "$work/b.txt" 2>&1; code=$?
+if [ $code -eq 0 ] && grep -q "(and reaches at least \[" "$work/b.txt" && grep -q "^  bounds         " "$work/b.txt"; then ok; else bad "verify --bounds-tolerance 0.5: exit $code $(cat "$work/b.txt")"; fi
+"$cli" verify "$data/examples/bar-rotation-bounded.yaml" --bounds-tolerance 2 > /dev/null 2>&1; code=$?
+if [ $code -eq 64 ]; then ok; else bad "--bounds-tolerance 2: exit code $code, expected 64"; fi
+
 # Usage errors: exit code 64.
 "$cli" slice > /dev/null 2>&1; code=$?
 if [ $code -eq 64 ]; then ok; else bad "missing scene argument: exit code $code, expected 64"; fi

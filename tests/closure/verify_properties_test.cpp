@@ -24,9 +24,10 @@ namespace {
 // A witness that fails validation is reported as undecided with an internal-error reason; no
 // property may meet one (an undecided verdict alone claims nothing, that one reveals a bug).
 // CAGECHECK_PROPERTY_MAX_ARCS lowers the arc limit where verify runs slowly (the sanitizer run).
-VerifyReport check(const Scene& scene, bool cage_window = true) {
+VerifyReport check(const Scene& scene, bool cage_window = true, double bounds_tolerance = 1) {
   VerifyOptions options;
   options.cage_window = cage_window;
+  options.bounds_tolerance = bounds_tolerance;
   const char* arcs = std::getenv("CAGECHECK_PROPERTY_MAX_ARCS");
   options.max_arcs = arcs ? std::max(4, std::atoi(arcs)) : 256;
   options.time_limit = 120;
@@ -233,6 +234,40 @@ TEST_CASE("properties: soundness cross-checks", "[property][soundness]") {
         RC_ASSERT(start.bounded != Knowledge::No);
       },
       100);  // cages are one scene in eight, fewer at a low arc limit (the sanitizer run)
+  property(
+      "tightened bounds bracket what the proof's own bracket, and a threshold below the proven "
+      "displacement is never caged",
+      8,
+      [] {
+        const Scene scene = *generated_scenes();
+        const VerifyReport loose = check(scene);
+        RC_PRE(loose.verdict == Verdict::Caged);
+        const VerifyReport tight = check(scene, true, 0.05);
+        RC_ASSERT(tight.verdict == Verdict::Caged);
+        const CageBounds& t = tight.cage.value();
+        const CageBounds& l = loose.cage.value();
+        RC_ASSERT(t.max_displacement_lower <= t.max_displacement_upper);
+        RC_ASSERT(t.max_displacement_lower <= l.max_displacement_upper);
+        RC_ASSERT(l.max_displacement_lower <= t.max_displacement_upper);
+        RC_ASSERT(t.orientations_lower.has_value() || !t.bounds_note.empty());
+        if (const auto& reached = t.orientations_lower) {
+          // What is proven reachable lies within both outer bounds.
+          for (const CageBounds* outer : {&t, &l}) {
+            if (outer->full_turn) continue;
+            RC_ASSERT(!reached->full_turn);
+            RC_ASSERT(reached->min >= outer->orientation_min);
+            RC_ASSERT(reached->max <= outer->orientation_max);
+          }
+        }
+        // The object reaches the lower bound, so with a threshold just below it it escapes:
+        // verify may fail to prove that (undecided), never call it caged.
+        if (t.max_displacement_lower > 0) {
+          Scene below = scene;
+          below.threshold = Rational(t.max_displacement_lower) * Rational(999, 1000);
+          RC_ASSERT(check(below).verdict != Verdict::Caged);
+        }
+      },
+      100);
   property(
       "the cage window proves only cages that whole slices prove too", 8,
       [] {

@@ -3,10 +3,11 @@
 // it), the inner model must lie inside every one of them (an escape proof rests on it):
 // docs/theory.md, "Over every orientation". The outer model shrinks robots, erodes obstacles,
 // places rounded robot shapes and may clip everything to a window; the inner one grows robots,
-// dilates obstacles and places rounded shapes too. A wrong piece of any of them shows here as a
-// point that is free at some theta of the arc but covered in the outer slice, or free in the inner
-// slice but covered at some theta. Membership in F(theta) is decided by the penetration test
-// (plain rationals, no arrangement) at exact rotations whose angle is certified inside the arc.
+// dilates obstacles and places rounded shapes too, and may keep only what lies within a window. A
+// wrong piece of any of them shows here as a point that is free at some theta of the arc but
+// covered in the outer slice, or free in the inner slice but covered at some theta. Membership in
+// F(theta) is decided by the penetration test (plain rationals, no arrangement) at exact rotations
+// whose angle is certified inside the arc.
 #include "support/property_support.hpp"
 
 #include "geometry/eroded_triangle.hpp"
@@ -111,7 +112,12 @@ std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc
   const std::vector<Point2> points = sample_points(scene, builder.rho(), count, random);
   for (const Point2& p : points) {
     const bool free_outer = outer_slice.component_at(to_kernel(p)).has_value();
-    const bool free_inner = inner_slice.component_at(to_kernel(p)).has_value();
+    // An inner model in a window claims only what lies inside the window (beyond its frame
+    // lies the unbounded outside, which the verifier never reaches from the start).
+    const bool in_window =
+        !inner.window || (inner.window->lo.x() < to_ft(p.x) && to_ft(p.x) < inner.window->hi.x() &&
+                          inner.window->lo.y() < to_ft(p.y) && to_ft(p.y) < inner.window->hi.y());
+    const bool free_inner = in_window && inner_slice.component_at(to_kernel(p)).has_value();
     for (const ExactRotation& r : thetas) {
       const bool free_exact =
           penetrations_at(scene, builder.body_triangles(), builder.obstacle_triangles(), r, p)
@@ -125,8 +131,8 @@ std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc
         out << problem << ": arc [" << arc.lo << ", " << arc.hi << "], epsilon "
             << to_double(arc.epsilon) << ", point (" << to_string(p.x) << ", " << to_string(p.y)
             << "), theta in [" << r.angle_lower << ", " << r.angle_upper << "], window "
-            << outer.window.has_value() << ", rounded " << outer.rounded_robots << ", corners "
-            << outer.disc_vertices << "\n"
+            << outer.window.has_value() << ", inner window " << inner.window.has_value()
+            << ", rounded " << outer.rounded_robots << ", corners " << outer.disc_vertices << "\n"
             << scene_to_yaml(scene);
         return out.str();
       }
@@ -135,6 +141,15 @@ std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc
     }
   }
   return {};
+}
+
+// A box about the start, its half-width from rho / 20 to 3 rho.
+Window random_box(const Scene& scene, const SliceBuilder& builder, std::mt19937_64& random) {
+  const Rational half =
+      builder.rho() * Rational(std::uniform_int_distribution<int>(1, 60)(random), 20);
+  const KPoint p0 = to_kernel(scene.reference);
+  return Window{KPoint(p0.x() - to_ft(half), p0.y() - to_ft(half)),
+                KPoint(p0.x() + to_ft(half), p0.y() + to_ft(half))};
 }
 
 // Arcs from a quarter turn (epsilon far above every feature of the scenes: robots shrink away,
@@ -156,15 +171,12 @@ std::string check_scene(const Scene& scene, std::mt19937_64& random, int arcs, i
     const int corners = random() % 2 ? 8 : 32;
     const bool rounded = random() % 2;
     SliceModel outer{DiscBound::Inscribed, arc.epsilon, corners, {}, rounded};
-    if (random() % 2) {
-      // A box about the start of random size: everything outside it counts as free.
-      const Rational half =
-          builder.rho() * Rational(std::uniform_int_distribution<int>(1, 60)(random), 20);
-      const KPoint p0 = to_kernel(scene.reference);
-      outer.window = Window{KPoint(p0.x() - to_ft(half), p0.y() - to_ft(half)),
-                            KPoint(p0.x() + to_ft(half), p0.y() + to_ft(half))};
-    }
-    const SliceModel inner{DiscBound::Circumscribed, arc.epsilon, corners, {}, rounded};
+    // A box about the start of random size: everything outside it counts as free.
+    if (random() % 2) outer.window = random_box(scene, builder, random);
+    SliceModel inner{DiscBound::Circumscribed, arc.epsilon, corners, {}, rounded};
+    // The inner model in a box about the start (a cage's lower bounds): a frame covers
+    // everything from a box just inside it to one just outside it.
+    if (random() % 2) inner.window = random_box(scene, builder, random);
     problem = check_arc(scene, builder, arc, outer, inner, points, random, tally);
   }
   return problem;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace cagecheck::bench {
 namespace {
@@ -91,6 +92,25 @@ std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_sc
     out.push_back({"star seed 1 #" + std::to_string(i), s});
   }
   return out;
+}
+
+std::vector<std::string> corpus_files(const std::string& data_dir,
+                                      const std::vector<std::string>& dirs) {
+  std::vector<std::string> out;
+  for (const std::string& dir : dirs) {
+    for (const auto& e :
+         std::filesystem::directory_iterator(std::filesystem::path(data_dir) / dir)) {
+      if (e.path().extension() == ".yaml" || e.path().extension() == ".json")
+        out.push_back(e.path().string());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string corpus_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.parent_path().filename().string() + "/" + p.filename().string();
 }
 
 }  // namespace cagecheck::bench

@@ -36,4 +36,10 @@ Scene spread_ring_scene(int robots, int vertices);
 /// The comparison's scenes; `data_dir` holds data/paper and data/examples.
 std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_scenes);
 
+/// Every scene file (YAML, JSON) in the folders `dirs` of `data_dir`, sorted by path.
+std::vector<std::string> corpus_files(const std::string& data_dir,
+                                      const std::vector<std::string>& dirs);
+/// "folder/file" of a corpus file's path (how the tables name it).
+std::string corpus_name(const std::string& path);
+
 }  // namespace cagecheck::bench

@@ -5,6 +5,8 @@
 // corpus. Prints Markdown tables; run through tools/bench/run_benchmarks.sh.
 #include <cagecheck/cagecheck.hpp>
 
+#include "baseline_scenes.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -88,18 +90,6 @@ Scene well(const std::string& height) {
   return parse_scene(y.str(), "well");
 }
 
-std::vector<std::filesystem::path> corpus(const std::string& data) {
-  std::vector<std::filesystem::path> out;
-  for (const char* dir : {"paper", "regression"}) {
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(data) / dir)) {
-      if (e.path().extension() == ".yaml" || e.path().extension() == ".json")
-        out.push_back(e.path());
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,11 +115,10 @@ int main(int argc, char** argv) {
     const Scene s = hexagon_ring_scene(n, 0.8);
     margin_row("hexagon ring", s, mo, ring_margin(s));
   }
-  const std::vector<std::filesystem::path> files =
-      quick ? std::vector<std::filesystem::path>{} : corpus(data);
-  for (const auto& f : files)
-    margin_row(f.parent_path().filename().string() + "/" + f.filename().string(),
-               load_scene_file(f.string()), mo, std::nullopt);
+  const std::vector<std::string> files =
+      quick ? std::vector<std::string>{} : bench::corpus_files(data, {"paper", "regression"});
+  for (const std::string& f : files)
+    margin_row(bench::corpus_name(f), load_scene_file(f), mo, std::nullopt);
 
   std::cout << "\n### energy: certified escape energy, bracket within 5%\n\n"
             << "`energy` at its defaults (gravity (0, -1): energies are heights; tolerance 5%, 20 "
@@ -140,8 +129,7 @@ int main(int argc, char** argv) {
                "|\n|---|---|---|---|---|---|---|---|---|\n";
   for (const char* h : {"0.5", "1", "2", "4"})
     energy_row(std::string("well H = ") + h, well(h), eo, std::stod(h));
-  for (const auto& f : files)
-    energy_row(f.parent_path().filename().string() + "/" + f.filename().string(),
-               load_scene_file(f.string()), eo, std::nullopt);
+  for (const std::string& f : files)
+    energy_row(bench::corpus_name(f), load_scene_file(f), eo, std::nullopt);
   return 0;
 }

@@ -29,6 +29,8 @@ trap 'rm -f "$tmp"' EXIT
   echo
   "$build_dir/tools/bench/quality_bench" --data data "$@"
   echo
+  "$build_dir/tools/bench/bounds_bench" --data data "$@"
+  echo
   if [ -x "$build_dir/tools/bench/baselines_bench" ]; then
     "$build_dir/tools/bench/baselines_bench" --data data "$@"
   else

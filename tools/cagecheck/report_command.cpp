@@ -93,6 +93,11 @@ Command add_report_command(CLI::App& app) {
                   "verify: seconds before answering undecided")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e7));
+  args->verify.bounds_tolerance = 0.05;
+  cmd->add_option("--bounds-tolerance", args->verify.bounds_tolerance,
+                  "verify: a cage's bounds refined until this close (1: as the proof left them)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   add_variant_option(cmd, args->decentral.variant, "Decentralized variant: sampled or min-width");
   cmd->add_option("--dtheta", args->decentral.dtheta_degrees,
                   "Decentralized sample spacing (degrees)")

@@ -91,6 +91,13 @@ Command add_verify_command(CLI::App& app) {
                   "Disc polygons are refined up to this")
       ->capture_default_str()
       ->check(CLI::Range(8, 1 << 16));
+  o.bounds_tolerance = 0.05;
+  cmd->add_option("--bounds-tolerance", o.bounds_tolerance,
+                  "Certified mode, caged: refine until each pair of bounds (displacement, "
+                  "orientations) is this close, relative to its upper end (1: as the proof left "
+                  "them)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--witness", args->witness, "Write the escape witness (exact) to this file");
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_verify(*args); }};

@@ -53,7 +53,7 @@ ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, Extent extent) {
   };
   if (const auto c = slices_.slice(0, model).arrangement.component_at(start)) {
     visit(0, *c, -1, start);
-  } else if (model != ArcModel::Inner) {
+  } else if (!is_inner(model)) {
     // An isolated free start (a grasp at theta = 0): any motion starts by turning, inside the
     // arcs that hold theta = 0.
     for (std::size_t arc : {partition_.order().front(), partition_.order().back()}) {

@@ -29,13 +29,13 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
     // lie in (inner) F(theta).
     const Arc& a = partition_.arc(arc);
     const int corners = corners_for(a.epsilon, model);
-    SliceModel m{model == ArcModel::Inner ? DiscBound::Circumscribed : DiscBound::Inscribed,
+    SliceModel m{is_inner(model) ? DiscBound::Circumscribed : DiscBound::Inscribed,
                  a.epsilon,
                  corners,
                  {},
                  true};
     s.corners[static_cast<std::size_t>(model)] = corners;
-    if (model == ArcModel::Window) m.window = window_;
+    if (model == ArcModel::Window || model == ArcModel::InnerWindow) m.window = window_;
     auto data = std::make_unique<ArcSlice>(builder_.segments(a.sample, m, deadline_), deadline_);
     data->boundary = data->arrangement.union_boundary();
     data->components = data->arrangement.components(start_);
@@ -99,7 +99,7 @@ void ArcSlices::free_slice(std::unique_ptr<ArcSlice>& s) {
 int ArcSlices::corners_for(const Rational& epsilon, ArcModel model) const {
   if (epsilon <= 0) return disc_vertices_;
   const double e = to_double(epsilon);
-  const double r = model == ArcModel::Inner ? max_radius_ + e : max_radius_ - e;
+  const double r = is_inner(model) ? max_radius_ + e : max_radius_ - e;
   if (r <= 0) return disc_vertices_;  // every robot shrunk away: nothing to draw
   int m = 8;
   while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;

@@ -20,7 +20,15 @@ namespace cagecheck::detail {
 /// Outer: robots shrunk by the arc's epsilon (inscribed polygons), obstacles eroded: a superset
 /// of the free set at every angle of the arc. Inner: robots grown (circumscribed), obstacles
 /// dilated: a subset. Window: the outer model with C-obstacles clipped to a box about the start.
-enum class ArcModel { Outer, Inner, Window };
+/// InnerWindow: the inner model within that box (a covered frame around it, the unbounded
+/// outside beyond), for the lower bounds of a cage the window proved: the inner graph's reach is
+/// inside the outer one's, hence inside the box, where the two inner models agree.
+enum class ArcModel { Outer, Inner, Window, InnerWindow };
+
+/// The inner models (subsets of the free set): Inner and InnerWindow.
+inline bool is_inner(ArcModel m) {
+  return m == ArcModel::Inner || m == ArcModel::InnerWindow;
+}
 
 /// One slice under one model, with its components' summaries measured from the start.
 struct ArcSlice {
@@ -55,7 +63,7 @@ class ArcSlices {
   void set_window(const std::optional<Window>& window) { window_ = window; }
 
  private:
-  static constexpr std::size_t kModels = 3;
+  static constexpr std::size_t kModels = 4;
   struct Stored {
     std::array<int, kModels> corners{};  ///< of the slice kept under each model
     std::array<std::unique_ptr<ArcSlice>, kModels> slice;

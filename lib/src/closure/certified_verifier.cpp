@@ -4,12 +4,14 @@
 #include "closure/certified_verifier.hpp"
 
 #include "closure/arc_graph.hpp"
+#include "closure/bounds_tightening.hpp"
 #include "closure/cage_bounds.hpp"
 #include "closure/energy_ceiling.hpp"
 #include "closure/escape_shortcuts.hpp"
 #include "closure/inner_start.hpp"
 #include "closure/witness_building.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cagecheck::detail {
@@ -167,7 +169,7 @@ class CertifiedVerifier {
   }
 
   ArcSearch search(ArcModel model, ArcGraph::Extent extent) {
-    return graph_.search(model, model == ArcModel::Inner ? inner_start() : p0_, extent);
+    return graph_.search(model, is_inner(model) ? inner_start() : p0_, extent);
   }
 
   KPoint inner_start() { return inner_start_.at(slices_, validator_); }
@@ -203,6 +205,29 @@ class CertifiedVerifier {
     return {};
   }
 
+  // Splits `arcs`, and their halves again, as often as halving epsilon there `gap / tolerance`
+  // asks for (the bounds' excess over the truth shrinks with epsilon): one round instead of
+  // several, each of which would search both graphs again. At least once, at most three times.
+  std::string refine_levels(const std::set<std::size_t>& arcs, double gap, double tolerance) {
+    const int levels =
+        tolerance > 0 ? std::clamp(static_cast<int>(std::floor(std::log2(gap / tolerance))), 1, 3)
+                      : 1;
+    std::vector<std::pair<double, double>> ranges;
+    for (std::size_t a : arcs) ranges.emplace_back(partition_.arc(a).lo, partition_.arc(a).hi);
+    std::set<std::size_t> next = arcs;
+    for (int level = 0; level < levels; ++level) {
+      if (std::string limit = refine(next); !limit.empty()) return level == 0 ? limit : "";
+      next.clear();
+      for (std::size_t a : partition_.order()) {
+        const Arc& arc = partition_.arc(a);
+        for (const auto& [lo, hi] : ranges) {
+          if (arc.lo >= lo && arc.hi <= hi) next.insert(a);
+        }
+      }
+    }
+    return {};
+  }
+
   VerifyReport undecided_at_limit(const std::string& limit, const ArcSearch& inner,
                                   const ArcSearch& outer, VerifyReport report) {
     report.verdict = Verdict::Undecided;
@@ -221,8 +246,79 @@ class CertifiedVerifier {
   }
 
   VerifyReport caged(ArcSearch outer, const VerifyReport& report) {
-    return cage_report(tightened(std::move(outer)), partition_, slices_, p0_, window_half_width_,
-                       report);
+    outer = tightened(std::move(outer));
+    if (options_.bounds_tolerance >= 1)
+      return cage_report(outer, partition_, slices_, p0_, window_half_width_, report);
+    return with_tight_bounds(std::move(outer), report);
+  }
+
+  // The cage's report with its bounds tightened (docs/theory.md, "Bounds of a cage"): the
+  // outer search proves them from above and the inner graph's from below; the arcs that keep
+  // them further apart than the tolerance are split and both searched again, until they are
+  // within it or a limit ends it. A later search that is no proof (it cannot happen: finer
+  // arcs have smaller sets) ends it too. What is returned is always the last round proven.
+  VerifyReport with_tight_bounds(ArcSearch outer, const VerifyReport& report) {
+    const double tolerance = std::max(0.0, options_.bounds_tolerance);
+    // A cage the window proved lies inside the window: so does what the inner graph reaches.
+    const ArcModel inner_model =
+        outer.model == ArcModel::Window ? ArcModel::InnerWindow : ArcModel::Inner;
+    std::optional<VerifyReport> best;
+    std::string stop;
+    double last_gap = 2;
+    int stalled = 0;
+    try {
+      for (;;) {
+        VerifyReport round =
+            cage_report(outer, partition_, slices_, p0_, window_half_width_, report);
+        if (!best) best = round;  // the proof, whatever happens to the tightening
+        const ArcSearch inner = search(inner_model, ArcGraph::Extent::Everything);
+        CageBounds& cage = *round.cage;
+        // Within a cage the inner graph reaches nothing escaping (nor, in the window, the
+        // outside beyond the frame, its only escaping component); if it did, it claims nothing.
+        if (inner.escaping_node >= 0) {
+          stop = "the inner graph reached beyond the cage (please report this scene)";
+          break;
+        }
+        if (inner.start_found) add_reached_bounds(inner, partition_, slices_, cage);
+        const double gap = std::max(displacement_gap(cage), orientation_gap(cage));
+        cage.bounds_gap = gap;
+        best = std::move(round);
+        if (gap <= tolerance) return *best;
+        if (!inner.start_found) {
+          stop = "the inner graph has no start (the object touches at its pose)";
+          break;
+        }
+        // Each split halves epsilon where it matters: a gap that shrinks by less than a tenth in
+        // two rounds in a row is held by something finer arcs do not change.
+        stalled = gap > 0.9 * last_gap ? stalled + 1 : 0;
+        last_gap = gap;
+        if (stalled >= 2) {
+          stop = "finer arcs stopped tightening them";
+          break;
+        }
+        const std::set<std::size_t> split =
+            arcs_to_tighten(outer, inner, partition_, slices_, cage, tolerance);
+        if (split.empty()) {
+          stop = "no arc left to split would tighten them";
+          break;
+        }
+        if (const std::string limit = refine_levels(split, gap, tolerance); !limit.empty()) {
+          stop = "the " + limit.substr(0, limit.find(" reached")) + " ended their tightening";
+          break;
+        }
+        ArcSearch again = search(outer.model, ArcGraph::Extent::Everything);
+        if (again.escaping_node >= 0 || !again.start_found) {
+          stop = "a finer search was no proof (please report this scene)";
+          break;
+        }
+        outer = std::move(again);
+      }
+    } catch (const TimeLimitReached&) {
+      stop = "the time limit ended their tightening";
+      if (!best) throw;
+    }
+    best->cage->bounds_note = stop;
+    return *best;
   }
 
   // A rotation-bounded cage's orientation range is only as fine as its extreme arcs: split the

@@ -26,6 +26,27 @@ json witness_poses(const EscapeWitness& w) {
   return poses;
 }
 
+std::string degree_range(double min, double max) {
+  std::ostringstream s;
+  s << '[' << fixed(min * 180 / M_PI) << ", " << fixed(max * 180 / M_PI) << ']';
+  return s.str();
+}
+
+// The orientations a cage allows: the outer bound, and what is proven reachable when known.
+std::string orientations_text(const CageBounds& c) {
+  const auto& l = c.orientations_lower;
+  if (c.full_turn) {
+    if (l && l->full_turn) return "the object can turn a full circle";
+    std::string s = "the object may turn a full circle";
+    if (l) s += " (and can turn at least within " + degree_range(l->min, l->max) + " deg)";
+    return s;
+  }
+  std::string s =
+      "within " + degree_range(c.orientation_min, c.orientation_max) + " deg of the file's pose";
+  if (l) s += " (and reaches at least " + degree_range(l->min, l->max) + ")";
+  return s;
+}
+
 }  // namespace
 
 std::string verify_report_json(const VerifyReport& r) {
@@ -47,8 +68,14 @@ std::string verify_report_json(const VerifyReport& r) {
   if (const auto& c = r.cage) {
     doc["orientations"] = {
         {"full_turn", c->full_turn}, {"min", c->orientation_min}, {"max", c->orientation_max}};
+    if (const auto& l = c->orientations_lower) {
+      doc["orientations"]["reached"] = {
+          {"full_turn", l->full_turn}, {"min", l->min}, {"max", l->max}};
+    }
     doc["max_displacement"] = {{"lower", c->max_displacement_lower},
                                {"upper", c->max_displacement_upper}};
+    if (c->bounds_gap) doc["bounds_gap"] = *c->bounds_gap;
+    if (!c->bounds_note.empty()) doc["bounds_note"] = c->bounds_note;
     if (c->window > 0) doc["cage_window"] = c->window;
   }
   if (r.verdict == Verdict::Escapes && r.witness) doc["witness"] = witness_poses(*r.witness);
@@ -71,14 +98,14 @@ std::string verify_report_text(const VerifyReport& r) {
   s << "  threshold      " << (r.threshold ? to_string(*r.threshold) : std::string("inf")) << "\n";
   const CageBounds c = r.cage.value_or(CageBounds{});
   if (r.cage && proves_closure(r.verdict)) {
-    if (c.full_turn) {
-      s << "  orientations   the object may turn a full circle\n";
-    } else {
-      s << "  orientations   within [" << fixed(c.orientation_min * 180 / M_PI) << ", "
-        << fixed(c.orientation_max * 180 / M_PI) << "] deg of the file's pose\n";
-    }
+    s << "  orientations   " << orientations_text(c) << "\n";
     s << "  displacement   the reference point can move at most " << fixed(c.max_displacement_upper)
       << " (and at least " << fixed(c.max_displacement_lower) << ")\n";
+    if (c.bounds_gap) {
+      s << "  bounds         " << fixed(*c.bounds_gap * 100, 3) << "% apart";
+      if (!c.bounds_note.empty()) s << ": " << c.bounds_note;
+      s << "\n";
+    }
   }
   if (r.cage && r.verdict == Verdict::ClosedAtSamples) {
     // What the samples saw, no bound on the motion: nothing is known between them.

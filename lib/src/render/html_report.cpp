@@ -131,16 +131,26 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
   rows.push_back({"arcs", std::to_string(v.arcs)});
   rows.push_back({"seconds", number(v.seconds)});
   if (const auto& c = v.cage; c && proves_closure(v.verdict)) {
-    rows.push_back({"orientations reached",
-                    c->full_turn ? "every orientation (full turn)"
-                                 : "within [" + degrees(c->orientation_min) + ", " +
-                                       degrees(c->orientation_max) + "] (rigorous outer bound)"});
+    std::string turned = c->full_turn
+                             ? "every orientation (full turn)"
+                             : "within [" + degrees(c->orientation_min) + ", " +
+                                   degrees(c->orientation_max) + "] (rigorous outer bound)";
+    if (const auto& l = c->orientations_lower) {
+      turned += l->full_turn
+                    ? "; a full turn proven reachable"
+                    : "; proven reachable: [" + degrees(l->min) + ", " + degrees(l->max) + "]";
+    }
+    rows.push_back({"orientations reached", turned});
     if (v.verdict == Verdict::Immobilized) {
       rows.push_back(
           {"largest displacement", "none: the touching robots leave the object no motion at all"});
     } else {
       rows.push_back({"largest displacement", "between " + number(c->max_displacement_lower) +
                                                   " and " + number(c->max_displacement_upper)});
+      if (c->bounds_gap) {
+        rows.push_back({"bounds", number(*c->bounds_gap * 100) + "% apart" +
+                                      (c->bounds_note.empty() ? "" : ": " + c->bounds_note)});
+      }
     }
   }
   if (v.verdict == Verdict::Undecided) {

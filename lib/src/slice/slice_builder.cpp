@@ -5,6 +5,7 @@
 #include "geometry/ring_geometry.hpp"
 #include "slice/cobstacle.hpp"
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -52,13 +53,36 @@ namespace {
 // own; where its position is degenerate for the clip, it stays whole, which is as valid.
 void append_shape(std::vector<BoundarySegment>& out, const std::vector<BoundarySegment>& shape,
                   const SliceModel& model) {
-  if (model.disc == DiscBound::Inscribed && model.window) {
+  if (model.window) {
     if (const auto clipped = clipped_to_window(shape, *model.window)) {
       out.insert(out.end(), clipped->begin(), clipped->end());
       return;
     }
   }
   out.insert(out.end(), shape.begin(), shape.end());
+}
+
+// An inner model's window: everything outside a box just inside it covered, by a frame from
+// there to a box just outside it (beyond the frame is free and unbounded, so never reached from
+// inside). The window's own lines lie inside the frame: the stretches of them that clipped
+// C-obstacles leave on their boundary are covered, not free slits. The frame's lines are
+// multiples of 2^-20 apart from the window's, which are themselves (cage_bounds.cpp), so its
+// corners are exact doubles too.
+void append_frame(std::vector<BoundarySegment>& out, const Window& w) {
+  const double half =
+      std::min(CGAL::to_double(w.hi.x() - w.lo.x()), CGAL::to_double(w.hi.y() - w.lo.y())) / 2;
+  const double step = std::max(0x1p-20, std::ldexp(std::floor(std::ldexp(half / 256, 20)), -20));
+  const FT d(step);
+  const auto box = [](const FT& x0, const FT& y0, const FT& x1, const FT& y1) {
+    return std::array<KPoint, 4>{KPoint(x0, y0), KPoint(x1, y0), KPoint(x1, y1), KPoint(x0, y1)};
+  };
+  const auto outside = box(w.lo.x() - d, w.lo.y() - d, w.hi.x() + d, w.hi.y() + d);
+  const auto inside = box(w.lo.x() + d, w.lo.y() + d, w.hi.x() - d, w.hi.y() - d);
+  for (std::size_t k = 0; k < 4; ++k) {
+    // The frame to the left of each: outer box counter-clockwise, inner box clockwise.
+    out.push_back(BoundarySegment{outside[k], outside[(k + 1) % 4], 1, 0});
+    out.push_back(BoundarySegment{inside[(k + 1) % 4], inside[k], 1, 0});
+  }
 }
 
 }  // namespace
@@ -69,6 +93,7 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
   std::vector<BoundarySegment> out;
   append_obstacles(out, rotation, model, deadline);
   append_robots(out, rotation, model, deadline);
+  if (model.disc == DiscBound::Circumscribed && model.window) append_frame(out, *model.window);
   if (forbidden_) {
     // The same set at every orientation and under every model: it is exact.
     std::vector<BoundarySegment> region;

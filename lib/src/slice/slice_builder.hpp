@@ -26,7 +26,11 @@ namespace cagecheck::detail {
 ///   dilated by a circumscribed epsilon-polygon: a free set inside F(theta).
 /// epsilon = 0 gives the two bounds of the exact slice at the sample.
 /// An outer model may also clip its C-obstacles to a window about the start (window_clip.hpp):
-/// still a free set containing F(theta), with everything outside the window free.
+/// still a free set containing F(theta), with everything outside the window free. An inner model
+/// with a window clips them too and covers a frame from a box just inside the window to one just
+/// outside it: within the window, a free set inside F(theta) (all of F(theta) within the inner
+/// box); beyond the frame lies the free, unbounded outside, which claims nothing and which no
+/// path from inside the frame reaches.
 /// With `rounded_robots` and epsilon > 0, robot shapes are placed with floating-point vertices
 /// (rounded_shape.hpp) and their radius moved by rounding_margin() to make room for it: still a
 /// superset (outer) or subset (inner) of F(theta), not the exact slice at the sample.
@@ -34,7 +38,7 @@ struct SliceModel {
   DiscBound disc = DiscBound::Inscribed;
   Rational epsilon{0};
   int disc_vertices = 32;
-  std::optional<Window> window;  ///< outer (Inscribed) models only
+  std::optional<Window> window;  ///< outside it: free (outer models) or covered (inner models)
   bool rounded_robots = false;
 };
 

@@ -52,9 +52,23 @@ struct CageBounds {
   bool full_turn = false;
   double orientation_min = 0.0;
   double orientation_max = 0.0;
+  /// Orientations proven reachable (certified mode, when verify tightened its bounds,
+  /// VerifyOptions::bounds_tolerance): the object can turn at least to every orientation of
+  /// [min, max], or a full circle. Empty: not computed.
+  struct ReachedOrientations {
+    bool full_turn = false;
+    double min = 0.0;
+    double max = 0.0;
+  };
+  std::optional<ReachedOrientations> orientations_lower;
   /// How far the reference point can move: at least `lower`, at most `upper`.
   double max_displacement_lower = 0.0;
   double max_displacement_upper = 0.0;
+  /// When verify tightened its bounds: the larger of the two pairs' relative gaps (upper minus
+  /// lower over upper, for the displacement and for the orientation range's width), and, when it
+  /// is above the tolerance asked, what stopped the tightening.
+  std::optional<double> bounds_gap;
+  std::string bounds_note;
   /// caged: half-width of the box about the start that the proof was made in (C-obstacles
   /// clipped to it, everything outside counted free; VerifyOptions::cage_window); 0 when whole
   /// slices made it.

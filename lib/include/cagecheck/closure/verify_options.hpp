@@ -41,6 +41,13 @@ struct VerifyOptions {
   /// "Over every orientation"), falling back to whole slices when the start's component reaches the
   /// box. Off: whole slices only (for measuring it and for testing).
   bool cage_window = true;
+  /// certified mode, caged: after the proof, refine the arcs until the displacement bounds and
+  /// the orientation range's bounds (the inner graph's reach against the outer graph's) are each
+  /// within this fraction of their upper end, or a limit (time, arcs) ends it, keeping the
+  /// tightest bounds proven (docs/theory.md, "Bounds of a cage"). 1: the bounds the proof left,
+  /// no work after it (the library's default, for the tools that call verify many times);
+  /// `cagecheck verify` and `report` default to 0.05.
+  double bounds_tolerance = 1.0;
   /// No CLI flag: `cagecheck energy` sets it.
   std::optional<Ceiling> ceiling;
 };

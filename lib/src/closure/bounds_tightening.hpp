@@ -1,0 +1,32 @@
+// Tightening a cage's bounds after its proof (docs/theory.md, "Bounds of a cage"): the outer
+// graph bounds the orientations and the displacement from above, the inner graph from below (every
+// component it reaches is reachable, at every orientation of its arc); where they are further
+// apart than asked, the arcs that keep them apart are split.
+#pragma once
+
+#include "closure/arc_graph.hpp"
+
+#include <set>
+
+namespace cagecheck::detail {
+
+/// Adds what the inner graph's search `inner` (of Extent::Everything) proves reachable to `cage`:
+/// the orientations of the arcs it reaches, and the farthest vertex of the components it reaches
+/// when that is farther than the lower bound already there.
+void add_reached_bounds(const ArcSearch& inner, const ArcPartition& partition, ArcSlices& slices,
+                        CageBounds& cage);
+
+/// The relative gap of the displacement bounds ((upper - lower) / upper; 0 when upper is 0).
+double displacement_gap(const CageBounds& cage);
+/// The relative gap of the orientation range's width (the outer graph's against the inner
+/// graph's; 0 for two full turns, 1 when nothing is known below).
+double orientation_gap(const CageBounds& cage);
+
+/// The arcs to split to bring the bounds within `tolerance`: for the displacement, every arc where
+/// a component the outer search reached has its farthest vertex beyond lower / (1 - tolerance);
+/// for the orientations, every arc the outer search reaches and the inner one does not.
+std::set<std::size_t> arcs_to_tighten(const ArcSearch& outer, const ArcSearch& inner,
+                                      const ArcPartition& partition, ArcSlices& slices,
+                                      const CageBounds& cage, double tolerance);
+
+}  // namespace cagecheck::detail

@@ -1,0 +1,116 @@
+// A cage's bounds tightened after its proof (VerifyOptions::bounds_tolerance, docs/theory.md,
+// "Bounds of a cage"): against answers worked out by hand, and what a limit leaves.
+#include <cagecheck/closure/verify.hpp>
+#include <cagecheck/io/verify_report.hpp>
+
+#include <catch2/catch.hpp>
+
+#include "support/data_scene.hpp"
+
+#include <cmath>
+
+using namespace cagecheck;
+using cagecheck::test::data_scene;
+
+namespace {
+
+VerifyReport tightened(const Scene& scene, double tolerance, int max_arcs = 4096) {
+  VerifyOptions options;
+  options.bounds_tolerance = tolerance;
+  options.max_arcs = max_arcs;
+  options.time_limit = 300;
+  return verify(scene, options);
+}
+
+}  // namespace
+
+TEST_CASE("bounds: the annulus around a robot, within 5% of sqrt(1/2) both ways",
+          "[verify][bounds]") {
+  // The robot of radius 1/2 in the 2x2 hole: at every orientation the hole turns about its own
+  // centre, the reference point, so the reference point reaches exactly (1 - 1/2) sqrt 2.
+  const VerifyReport r = tightened(data_scene("examples/annulus-robot-in-hole.yaml"), 0.05);
+  REQUIRE(r.verdict == Verdict::Caged);
+  REQUIRE(r.cage);
+  const CageBounds& c = *r.cage;
+  const double truth = std::sqrt(0.5);
+  CHECK(c.max_displacement_lower <= truth);
+  CHECK(c.max_displacement_upper >= truth);
+  CHECK((c.max_displacement_upper - c.max_displacement_lower) / c.max_displacement_upper <= 0.05);
+  CHECK(c.full_turn);
+  REQUIRE(c.orientations_lower);
+  CHECK(c.orientations_lower->full_turn);
+  REQUIRE(c.bounds_gap);
+  CHECK(*c.bounds_gap <= 0.05);
+  CHECK(c.bounds_note.empty());
+  // The report at the library's default is the proof's own: looser above, nothing reached below.
+  const VerifyReport loose = tightened(data_scene("examples/annulus-robot-in-hole.yaml"), 1);
+  REQUIRE(loose.cage);
+  CHECK(loose.cage->max_displacement_upper > c.max_displacement_upper);
+  CHECK_FALSE(loose.cage->orientations_lower);
+  CHECK_FALSE(loose.cage->bounds_gap);
+}
+
+TEST_CASE("bounds: the hexagonal ring around a robot, within 5% of 1 - 1/sqrt 3",
+          "[verify][bounds]") {
+  // The hole (circumradius 1, inradius sqrt(3)/2 up to the file's 7 digits) eroded by the robot's
+  // radius 1/2 has circumradius (sqrt(3)/2 - 1/2) 2/sqrt(3), at every orientation.
+  const VerifyReport r = tightened(data_scene("examples/hexagonal-ring-robot-in-hole.yaml"), 0.05);
+  REQUIRE(r.verdict == Verdict::Caged);
+  const CageBounds& c = r.cage.value();
+  const double inradius = 0.8660254;  // the file's
+  const double truth = (inradius - 0.5) * 2 / std::sqrt(3.0);
+  CHECK(c.max_displacement_lower <= truth);
+  CHECK(c.max_displacement_upper >= truth);
+  CHECK(c.bounds_gap.value() <= 0.05);
+  CHECK(c.orientations_lower.value().full_turn);
+  // The proof's own upper bound was more than half as much again.
+  const VerifyReport loose = tightened(data_scene("examples/hexagonal-ring-robot-in-hole.yaml"), 1);
+  CHECK(loose.cage.value().max_displacement_upper > 1.5 * truth);
+}
+
+TEST_CASE("bounds: the bar's rotation, reached and bounded around its contact angle",
+          "[verify][bounds]") {
+  // The bar (half-thickness 0.2) turning about its centre touches the robots at (1.5, 0.8) and
+  // (-1.5, -0.8) (radius 1/2) when its midline is 0.7 from their centres: 0.8 cos t - 1.5 sin t
+  // = 0.7, t = acos(0.7 / 1.7) - atan2(1.5, 0.8) (3.75 deg); shifting it only brings one of the
+  // two nearer, so that is how far it turns.
+  const VerifyReport r = tightened(data_scene("examples/bar-rotation-bounded.yaml"), 0.05);
+  REQUIRE(r.verdict == Verdict::Caged);
+  REQUIRE(r.cage);
+  const CageBounds& c = *r.cage;
+  REQUIRE_FALSE(c.full_turn);
+  REQUIRE(c.orientations_lower);
+  const auto& reached = *c.orientations_lower;
+  const double contact = std::acos(0.7 / 1.7) - std::atan2(1.5, 0.8);
+  CHECK_FALSE(reached.full_turn);
+  CHECK(reached.max <= contact);
+  CHECK(c.orientation_max >= contact);
+  CHECK(reached.min >= -contact);
+  CHECK(c.orientation_min <= -contact);
+  CHECK(c.orientation_min <= reached.min);
+  CHECK(reached.max <= c.orientation_max);
+  CHECK((c.orientation_max - c.orientation_min - (reached.max - reached.min)) /
+            (c.orientation_max - c.orientation_min) <=
+        0.05);
+  // The bar shifts 0.1 each way between the robots above, below and at its ends.
+  CHECK(c.max_displacement_lower >= std::sqrt(0.02) * 0.999);
+  CHECK(c.max_displacement_lower <= c.max_displacement_upper);
+}
+
+TEST_CASE("bounds: an arc limit ends the tightening, the cage stays proven", "[verify][bounds]") {
+  // 32 arcs prove the cage; 40 leave no room to split them.
+  const VerifyReport r = tightened(data_scene("examples/annulus-robot-in-hole.yaml"), 0.01, 40);
+  REQUIRE(r.verdict == Verdict::Caged);
+  REQUIRE(r.cage);
+  REQUIRE(r.cage->bounds_gap);
+  CHECK(*r.cage->bounds_gap > 0.01);
+  CHECK(r.cage->bounds_note == "the arc limit of 40 ended their tightening");
+  CHECK(r.cage->max_displacement_lower <= std::sqrt(0.5));
+  CHECK(r.cage->max_displacement_upper >= std::sqrt(0.5));
+  // Both bounds and the note in the text and the JSON.
+  const std::string text = verify_report_text(r);
+  CHECK(text.find("apart: the arc limit of 40 ended their tightening") != std::string::npos);
+  const std::string json = verify_report_json(r);
+  CHECK(json.find("\"bounds_note\"") != std::string::npos);
+  CHECK(json.find("\"reached\"") != std::string::npos);
+}
