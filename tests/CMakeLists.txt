@@ -62,6 +62,9 @@ if(TARGET cagecheck_cli)
   add_test(NAME cli_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
+  add_test(NAME batch_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME new_user_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/new_user_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)

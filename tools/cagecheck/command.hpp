@@ -20,6 +20,7 @@ Command add_validate_command(CLI::App& app);
 Command add_decentral_command(CLI::App& app);
 Command add_generate_command(CLI::App& app);
 Command add_crosscheck_command(CLI::App& app);
+Command add_batch_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);

@@ -6,11 +6,11 @@
 #include "enum_options.hpp"
 #include "exit_codes.hpp"
 #include "output_file.hpp"
+#include "scene_source.hpp"
 
 #include <cagecheck/io/crosscheck_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/witness_file.hpp>
-#include <cagecheck/scene/generate.hpp>
 
 #include <unistd.h>
 
@@ -22,11 +22,7 @@ namespace cagecheck::cli {
 namespace {
 
 struct CrosscheckArgs {
-  std::vector<std::string> scenes;
-  std::string generate;
-  std::uint64_t seed = 1;
-  std::uint64_t count = 100;
-  std::uint64_t first = 0;
+  SceneSource source;  // the same scenes `batch` takes
   int jobs = 0;
   std::string save_dir;
   std::string render_dir;
@@ -56,17 +52,11 @@ KeptFiles write_kept(const KeptDisagreement& kept, const CrosscheckArgs& args) {
 
 // One scene, in a worker process: its line of the report.
 std::string check_one(std::size_t k, const CrosscheckArgs& args) {
-  // Generated scene numbers start at --first, so that a long run can be split into chunks
-  // (across machines or sittings) whose union is exactly the run of the whole range.
-  const std::size_t i = args.generate.empty() ? k : static_cast<std::size_t>(args.first) + k;
+  const std::size_t i = static_cast<std::size_t>(args.source.number(k));
   try {
-    const auto& families = generator_families();
-    const std::string family =
-        args.generate == "all" ? families[i % families.size()] : args.generate;
-    const Scene scene = args.generate.empty() ? load_scene_file(args.scenes[i])
-                                              : generate_scene(family, args.seed, i);
+    const Scene scene = args.source.load(k);
     const CrosscheckRecord r = crosscheck_scene(scene, args.options);
-    const std::string name = args.generate.empty() ? args.scenes[i] : r.name;
+    const std::string name = args.source.generate.empty() ? args.source.files[k] : r.name;
     const bool keep = !args.save_dir.empty() || !args.render_dir.empty();
     const std::optional<KeptDisagreement> kept =
         keep ? keep_disagreement(i, scene, r, args.options, args.shrink) : std::nullopt;
@@ -78,15 +68,14 @@ std::string check_one(std::size_t k, const CrosscheckArgs& args) {
 }
 
 int run_crosscheck(CrosscheckArgs args) {
-  if (args.scenes.empty() == args.generate.empty()) {
+  if (args.source.files.empty() == args.source.generate.empty()) {
     std::cerr << "cagecheck crosscheck: give scene files or --generate FAMILY, not both\n";
     return kExitUsage;
   }
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   if (!args.save_dir.empty()) make_output_directory(args.save_dir);
   if (!args.render_dir.empty()) make_output_directory(args.render_dir);
-  const std::size_t count =
-      args.generate.empty() ? args.scenes.size() : static_cast<std::size_t>(args.count);
+  const std::size_t count = args.source.size();
   CrosscheckTally tally;
   const std::size_t done = run_batch(
       count, args.jobs, [&](std::size_t k) { return check_one(k, args); },
@@ -96,7 +85,7 @@ int run_crosscheck(CrosscheckArgs args) {
         if (error && !args.json) std::cerr << "error: " << *error << "\n";
       });
   if (args.json) {
-    std::cout << tally.summary_json(count, args.generate.empty() ? 0 : args.first, done);
+    std::cout << tally.summary_json(count, args.source.number(0), done);
   } else {
     std::cout << tally.text();
   }
@@ -110,15 +99,7 @@ Command add_crosscheck_command(CLI::App& app) {
   auto args = std::make_shared<CrosscheckArgs>();
   CLI::App* cmd =
       app.add_subcommand("crosscheck", "The decentralized test against verify, over many scenes");
-  std::vector<std::string> family_names = generator_families();
-  family_names.push_back("all");
-  cmd->add_option("scenes", args->scenes, "Scene files");
-  cmd->add_option("--generate", args->generate, "Generate scenes of this family instead (or all)")
-      ->check(CLI::IsMember(family_names));
-  cmd->add_option("--seed", args->seed, "Seed for --generate")->capture_default_str();
-  cmd->add_option("--count", args->count, "Number of scenes for --generate")->capture_default_str();
-  cmd->add_option("--first", args->first, "Number of the first generated scene (to split a run)")
-      ->capture_default_str();
+  add_scene_source_options(cmd, args->source);
   cmd->add_option("--jobs", args->jobs, "Worker processes (default: all cores)");
   cmd->add_option("--save-disagreements", args->save_dir,
                   "Write every disagreement here as a scene file");

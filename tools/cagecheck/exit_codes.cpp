@@ -44,6 +44,10 @@ std::string exit_codes_help(const std::string& command) {
        {"  0  the scene is valid: verify will not refuse it",
         "  2  malformed or unreadable, outside the supported range, or the object overlapping a "
         "robot or obstacle"}},
+      {"batch",
+       {"  0  every scene has its line (its verdict, or the error that kept it from one)",
+        "  2  an unreadable scene list, or an output that cannot be written",
+        "  130 interrupted (Ctrl-C): the lines so far are kept; --resume goes on"}},
       {"simulate",
        {"  0  done",
         "  2  malformed input, a scene the controllers cannot use, or an unwritable output"}},
@@ -55,7 +59,8 @@ std::string exit_codes_help(const std::string& command) {
   } else {
     out += "  0  done\n  2  malformed or unreadable input, or an unwritable output\n";
   }
-  if (it != own.end() && command != "report" && command != "simulate" && command != "check") {
+  if (it != own.end() && command != "report" && command != "simulate" && command != "check" &&
+      command != "batch") {
     out += "     (2 also: an output path that cannot be written)\n";
   }
   out += "  64 usage error (unknown command or option, bad option value)\n";

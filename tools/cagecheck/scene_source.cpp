@@ -1,0 +1,91 @@
+#include "scene_source.hpp"
+
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/generate.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace cagecheck::cli {
+namespace {
+
+std::string family_of(const SceneSource& s, std::uint64_t number) {
+  const auto& families = generator_families();
+  return s.generate == "all" ? families[number % families.size()] : s.generate;
+}
+
+}  // namespace
+
+std::size_t SceneSource::size() const {
+  return generate.empty() ? files.size() : static_cast<std::size_t>(count);
+}
+
+std::uint64_t SceneSource::number(std::size_t k) const {
+  return generate.empty() ? k : first + k;
+}
+
+Scene SceneSource::load(std::size_t k) const {
+  if (generate.empty()) return load_scene_file(files[k]);
+  const std::uint64_t i = number(k);
+  return generate_scene(family_of(*this, i), seed, i);
+}
+
+nlohmann::json SceneSource::origin(std::size_t k) const {
+  if (generate.empty()) return {{"scene", files[k]}};
+  const std::uint64_t i = number(k);
+  return {{"generator", {{"family", family_of(*this, i)}, {"seed", seed}, {"index", i}}}};
+}
+
+void add_scene_source_options(CLI::App* cmd, SceneSource& source) {
+  std::vector<std::string> family_names = generator_families();
+  family_names.push_back("all");
+  cmd->add_option("scenes", source.files, "Scene files");
+  cmd->add_option("--generate", source.generate, "Generate scenes of this family instead (or all)")
+      ->check(CLI::IsMember(family_names));
+  cmd->add_option("--seed", source.seed, "Seed for --generate")->capture_default_str();
+  cmd->add_option("--count", source.count, "Number of scenes for --generate")
+      ->capture_default_str();
+  cmd->add_option("--first", source.first, "Number of the first generated scene (to split a run)")
+      ->capture_default_str();
+}
+
+std::vector<std::string> read_scene_list(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the scene list");
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::vector<std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t'))
+      line.pop_back();
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line[start] == '#') continue;
+    const std::filesystem::path p(line.substr(start));
+    out.push_back(p.is_absolute() || folder.empty() ? p.string() : (folder / p).string());
+  }
+  return out;
+}
+
+std::optional<Shard> parse_shard(const std::string& text, std::string& problem) {
+  const std::size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    const unsigned long long i = std::stoull(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("not a number");
+    const std::string rest = text.substr(slash + 1);
+    const unsigned long long n = std::stoull(rest, &used);
+    if (used != rest.size() || text[0] == '-' || rest[0] == '-') throw std::invalid_argument("");
+    if (n == 0 || i >= n) {
+      problem = "--shard " + text + ": I must be below N (I from 0 to N - 1)";
+      return std::nullopt;
+    }
+    return Shard{i, n};
+  } catch (const std::exception&) {
+    problem = "--shard " + text + ": expected I/N, two whole numbers with 0 <= I < N";
+    return std::nullopt;
+  }
+}
+
+}  // namespace cagecheck::cli

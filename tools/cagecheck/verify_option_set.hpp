@@ -1,0 +1,21 @@
+// The options of one verify run (docs/cli.md, `verify`), shared by `verify` and `batch`: the same
+// names, ranges and defaults in both.
+#pragma once
+
+#include <cagecheck/closure/verify_options.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace cagecheck::cli {
+
+/// Adds --threshold (its text into `threshold`, read by resolve_threshold), --mode, --slices,
+/// --initial-arcs, --max-arcs, --time-limit, --disc-vertices, --max-disc-vertices and
+/// --bounds-tolerance (0.05 by default, the CLI's: see VerifyOptions::bounds_tolerance).
+void add_verify_options(CLI::App* cmd, VerifyOptions& options, std::string& threshold);
+
+/// Reads the --threshold text into `options`; false (with `problem`) when it is no threshold.
+bool resolve_threshold(const std::string& threshold, VerifyOptions& options, std::string& problem);
+
+}  // namespace cagecheck::cli
