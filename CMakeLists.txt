@@ -17,6 +17,13 @@ option(CAGECHECK_BUILD_TESTS "Build the Catch2 test suite" ${CAGECHECK_IS_TOP_LE
 option(CAGECHECK_BUILD_TOOLS "Build the cagecheck CLI and benchmarks" ${CAGECHECK_IS_TOP_LEVEL})
 option(CAGECHECK_BUILD_BENCH "Build the benchmark programs (tools/bench)" ${CAGECHECK_BUILD_TOOLS})
 option(CAGECHECK_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Not under the sanitizers: Debian's python3 cannot load a module built with them.
+if(CAGECHECK_IS_TOP_LEVEL AND NOT CAGECHECK_SANITIZE)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(CAGECHECK_BUILD_PYTHON "Build the Python package (pybind11; docs/python.md)" ${python_default})
 
 if(CAGECHECK_SANITIZE)
   # Every undefined behaviour stops the test that meets it; frame pointers for readable reports.
@@ -41,6 +48,22 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(lib)
+if(CAGECHECK_BUILD_PYTHON)
+  # Debian's own interpreter: its packages (python3-pybind11, python3-numpy, ...) are not seen by
+  # another python3 that may come first on PATH.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    # The extension module links the static library into a shared object.
+    set_target_properties(cagecheck PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 not found: the Python package is not built (tools/setup.sh installs it)")
+  endif()
+endif()
 if(CAGECHECK_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(tools)
@@ -64,5 +87,5 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # The run-time libraries from what the binaries link (dpkg-shlibdeps); what the library's users
 # compile against besides.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libcgal-dev (>= 5.5), libgmp-dev, libmpfr-dev, libyaml-cpp-dev, pkg-config")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libcgal-dev (>= 5.5), libgmp-dev, libmpfr-dev, libyaml-cpp-dev, pkg-config, python3, python3-numpy")
 include(CPack)

@@ -68,6 +68,7 @@ add_library(cagecheck
   src/io/slice_report.cpp
   src/io/verify_report.cpp
   src/io/witness_file.cpp
+  src/io/batch_line.cpp
   src/io/decentral_report.cpp
   src/render/slice_drawing.cpp
   src/render/svg_canvas.cpp

@@ -113,6 +113,14 @@ if(TARGET cagecheck_cli)
            COMMAND ${CAGECHECK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render/browser_test.py $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(browser_report PROPERTIES SKIP_RETURN_CODE 77)
+  # The Python package (docs/python.md) against the CLI, with Debian's pytest and numpy.
+  if(TARGET cagecheck_python)
+    add_test(NAME python_package
+             COMMAND ${CAGECHECK_PYTHON} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_package PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CAGECHECK_CLI=$<TARGET_FILE:cagecheck_cli>")
+  endif()
   # Pictures repeat paths the [render] unit tests cover, on inputs much slower under sanitizers.
   set_tests_properties(regression_corpus determinism render_end_to_end doc_quotes PROPERTIES LABELS slow)
 endif()

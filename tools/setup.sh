@@ -27,6 +27,9 @@ if [ "$mode" = test ]; then
     libompl-dev                       # the RRT-Connect baseline of tools/bench (docs/benchmarks.md)
     dpkg-dev file                     # cpack -G DEB and its test (docs/library.md)
     universal-ctags clang-format      # the function-length and formatting checks (docs/architecture.md)
+    pybind11-dev python3-dev python3-pytest python3-numpy  # the Python package and its tests (docs/python.md)
+    python3-matplotlib                # the worked example of docs/python.md (its plot)
+    python3-distributed               # studies on a Dask cluster (docs/cluster.md)
   )
 fi
 if ((list_only)); then

@@ -11,6 +11,7 @@
 
 #include "support/data_scene.hpp"
 
+#include <atomic>
 #include <cmath>
 
 using namespace cagecheck;
@@ -403,4 +404,19 @@ TEST_CASE("an object wedged so that only a turn releases it escapes by turning f
   turn.poses = {w.poses[0], w.poses[1]};
   turn.splits = {w.splits[0]};
   CHECK(WitnessValidator(scene, std::nullopt).check_path(turn).valid);
+}
+
+TEST_CASE("a stop flag ends verify at once, undecided with the reason 'stopped'",
+          "[verify][stop]") {
+  // The near-critical hexagon ring would take a second or more; the flag is set before the call.
+  const Scene scene = hexagon_ring_scene(4, 0.995);
+  std::atomic<bool> stop{true};
+  VerifyOptions options;
+  options.stop = &stop;
+  const VerifyReport r = verify(scene, options);
+  CHECK(r.verdict == Verdict::Undecided);
+  CHECK(r.reason == "stopped");
+  // Unset, the same call decides.
+  stop = false;
+  CHECK(verify(scene, options).verdict == Verdict::Caged);
 }

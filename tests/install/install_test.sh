@@ -55,4 +55,13 @@ if cflags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs c
 else
   bad "the consumer does not build with pkg-config's flags"; cat "$work/pc.log"
 fi
+# The Python package, when the build has it (docs/python.md): installed beside the library for
+# Debian's python3, importable from the prefix alone, verifying a bundled scene.
+if ls "$build"/python/cagecheck/_core*.so >/dev/null 2>&1; then
+  site=$(ls -d "$prefix"/lib/python3*/dist-packages 2>/dev/null | head -1)
+  if [ -n "$site" ] && [ -f "$site/cagecheck/__init__.py" ] && ls "$site"/cagecheck/_core*.so >/dev/null 2>&1; then ok
+  else bad "the Python package is not installed under $prefix/lib/python3*/dist-packages"; fi
+  out=$(cd "$work" && PYTHONPATH="$site" /usr/bin/python3 -c 'import sys, cagecheck; print(cagecheck.__file__.startswith(sys.argv[1]), cagecheck.verify(sys.argv[2]).verdict.value)' "$prefix" "$data/examples/square-two-robots.yaml" 2>&1)
+  if [ "$out" = "True escapes" ]; then ok; else bad "the installed Python package: $out"; fi
+fi
 tally install_test

@@ -30,6 +30,13 @@ for f in usr/bin/cagecheck usr/include/cagecheck/cagecheck.hpp usr/lib/cmake/cag
          usr/lib/pkgconfig/cagecheck.pc; do
   if [ -e "$root/$f" ]; then ok; else bad "the package does not install /$f"; fi
 done
+if ls "$build"/python/cagecheck/_core*.so >/dev/null 2>&1; then
+  # The Python package where Debian's python3 looks, importable from the installed root.
+  site=$root/usr/lib/python3/dist-packages
+  if [ -f "$site/cagecheck/__init__.py" ]; then ok; else bad "the package does not install the Python package in /usr/lib/python3/dist-packages"; fi
+  out=$(cd "$work" && PYTHONPATH="$site" /usr/bin/python3 -c 'import sys, cagecheck; print(cagecheck.verify(sys.argv[1]).verdict.value)' "$data/examples/square-two-robots.yaml" 2>&1)
+  if [ "$out" = escapes ]; then ok; else bad "the packaged Python package: $out"; fi
+fi
 if dpkg --root="$root" -s cagecheck 2>/dev/null | grep -q '^Status: install ok installed'; then ok
 else bad "dpkg does not list cagecheck as installed"; fi
 

@@ -8,8 +8,7 @@
 #include "scene_source.hpp"
 #include "verify_option_set.hpp"
 
-#include <cagecheck/closure/verify.hpp>
-#include <cagecheck/io/verify_report.hpp>
+#include <cagecheck/io/batch_line.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -35,19 +34,6 @@ struct BatchArgs {
   std::string threshold;
   VerifyOptions options;
 };
-
-// One scene's line: its number and origin, then verify's report (or the error that stopped it).
-std::string batch_line(const SceneSource& source, std::size_t k, const VerifyOptions& options) {
-  json line = {{"index", source.number(k)}};
-  line.update(source.origin(k));
-  try {
-    const Scene scene = source.load(k);
-    line.update(json::parse(verify_report_json(verify(scene, options))));
-  } catch (const std::exception& e) {
-    line["error"] = e.what();
-  }
-  return line.dump();
-}
 
 // What the run will do, checked before anything is written: the scenes, the shard, the output.
 std::optional<std::string> usage_problem(BatchArgs& args, std::optional<Shard>& shard) {
@@ -116,7 +102,10 @@ int run_batch_command(BatchArgs args) {
   std::map<std::string, std::size_t> verdicts;
   const std::size_t done = run_batch(
       todo.size(), args.jobs,
-      [&](std::size_t p) { return batch_line(args.source, todo[p], args.options); },
+      [&](std::size_t p) {
+        const std::size_t k = todo[p];
+        return batch_line_json(args.source.number(k), args.source.origin(k), args.options);
+      },
       [&](std::size_t p, const std::string& line) {
         const json j = json::parse(line, nullptr, false);
         ++verdicts[j.contains("verdict") ? j["verdict"].get<std::string>() : "errors"];

@@ -1,6 +1,5 @@
 #include "scene_source.hpp"
 
-#include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/scene/generate.hpp>
 
 #include <filesystem>
@@ -26,15 +25,12 @@ std::uint64_t SceneSource::number(std::size_t k) const {
 }
 
 Scene SceneSource::load(std::size_t k) const {
-  if (generate.empty()) return load_scene_file(files[k]);
-  const std::uint64_t i = number(k);
-  return generate_scene(family_of(*this, i), seed, i);
+  return load_origin(origin(k), number(k));
 }
 
-nlohmann::json SceneSource::origin(std::size_t k) const {
-  if (generate.empty()) return {{"scene", files[k]}};
-  const std::uint64_t i = number(k);
-  return {{"generator", {{"family", family_of(*this, i)}, {"seed", seed}, {"index", i}}}};
+SceneOrigin SceneSource::origin(std::size_t k) const {
+  if (generate.empty()) return SceneOrigin{files[k], "", 0};
+  return SceneOrigin{"", family_of(*this, number(k)), seed};
 }
 
 void add_scene_source_options(CLI::App* cmd, SceneSource& source) {

@@ -3,10 +3,10 @@
 // share of a shard.
 #pragma once
 
+#include <cagecheck/io/batch_line.hpp>
 #include <cagecheck/scene/scene.hpp>
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -29,9 +29,8 @@ struct SceneSource {
   std::uint64_t number(std::size_t k) const;
   /// The k-th scene, read or generated (a malformed file throws SceneError).
   Scene load(std::size_t k) const;
-  /// Where the k-th scene comes from, as the JSON lines say it: {"scene": path} or
-  /// {"generator": {"family", "seed", "index"}}.
-  nlohmann::json origin(std::size_t k) const;
+  /// Where the k-th scene comes from (the file, or the family it is generated from).
+  SceneOrigin origin(std::size_t k) const;
 };
 
 /// The positional scene files and --generate, --seed, --count, --first (`batch`, `crosscheck`).

@@ -9,6 +9,7 @@
 #include <cagecheck/geometry/rational.hpp>
 #include <cagecheck/geometry/rotation.hpp>
 #include <cagecheck/geometry/vec2.hpp>
+#include <cagecheck/io/batch_line.hpp>
 #include <cagecheck/io/decentral_report.hpp>
 #include <cagecheck/io/energy_report.hpp>
 #include <cagecheck/io/margin_report.hpp>

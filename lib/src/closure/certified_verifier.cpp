@@ -28,6 +28,10 @@ constexpr double kLeakNarrowing = 0.75;
 // searched all the same.
 constexpr int kFirstForcedInner = 3;
 
+bool stopped(const VerifyOptions& o) {
+  return o.stop && o.stop->load(std::memory_order_relaxed);
+}
+
 class CertifiedVerifier {
  public:
   CertifiedVerifier(const Scene& scene, const VerifyOptions& options,
@@ -36,7 +40,7 @@ class CertifiedVerifier {
       : scene_(scene),
         options_(options),
         threshold_(threshold),
-        deadline_(started, options.time_limit),
+        deadline_(started, options.time_limit, options.stop),
         builder_(scene, options.ceiling ? ceiling_region(scene, *options.ceiling, threshold)
                                         : std::nullopt),
         p0_(to_kernel(scene.reference)),
@@ -87,7 +91,9 @@ class CertifiedVerifier {
       }
     } catch (const TimeLimitReached&) {
       report.verdict = Verdict::Undecided;
-      report.reason = "time limit of " + std::to_string(options_.time_limit) + " s reached";
+      report.reason = stopped(options_)
+                          ? "stopped"
+                          : "time limit of " + std::to_string(options_.time_limit) + " s reached";
       report.arcs = partition_.size();
       report.unresolved = partition_.finest();
       report.arc_spans = partition_.spans({});
@@ -314,7 +320,7 @@ class CertifiedVerifier {
         outer = std::move(again);
       }
     } catch (const TimeLimitReached&) {
-      stop = "the time limit ended their tightening";
+      stop = stopped(options_) ? "stopped" : "the time limit ended their tightening";
       if (!best) throw;
     }
     best->cage->bounds_note = stop;

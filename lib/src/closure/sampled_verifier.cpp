@@ -28,7 +28,7 @@ class Sampler {
           const std::optional<Rational>& threshold, std::chrono::steady_clock::time_point started)
       : options_(options),
         started_(started),
-        deadline_(started, options.time_limit),
+        deadline_(started, options.time_limit, options.stop),
         builder_(scene),
         p0_(to_kernel(scene.reference)),
         count_(std::max(2, options.slices)),

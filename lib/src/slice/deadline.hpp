@@ -2,6 +2,7 @@
 // only between slices and ended after 137 s on a 60 s limit). Internal.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 
 namespace cagecheck::detail {
@@ -16,10 +17,14 @@ inline constexpr double kFirstSecondsPerCell = 4e-7;
 class Deadline {
  public:
   Deadline() = default;  ///< no deadline
-  Deadline(std::chrono::steady_clock::time_point started, double seconds)
+  /// `stop`: a flag another thread may set to end the work as if the time were up (the Python
+  /// bindings set it on Ctrl-C), or none.
+  Deadline(std::chrono::steady_clock::time_point started, double seconds,
+           const std::atomic<bool>* stop = nullptr)
       : at_(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                           std::chrono::duration<double>(seconds))),
-        set_(true) {}
+        set_(true),
+        stop_(stop) {}
 
   /// A deadline that passes at its `checks`-th look, whatever the clock says: tests stop long
   /// steps at a chosen point with it (inside a sweep's initialisation or its sweep proper).
@@ -38,6 +43,7 @@ class Deadline {
   /// per cell of an arrangement under construction (`pending_cells` of them) as freeing takes.
   bool passed(double pending_cells = 0) const {
     if (!set_) return false;
+    if (stop_ && stop_->load(std::memory_order_relaxed)) return true;
     if (counted_) return checks_left_ == 0 || --checks_left_ == 0;
     const double keep = reserve_ + pending_cells * seconds_per_cell_;
     return std::chrono::steady_clock::now() +
@@ -63,6 +69,7 @@ class Deadline {
   // what freeing took here (2e-7 to 4e-7 s a cell): a run stopped inside its first slice must
   // keep room too (a 10 s limit on 1,600 robots ended after 11.5 s without it).
   double seconds_per_cell_ = kFirstSecondsPerCell;
+  const std::atomic<bool>* stop_ = nullptr;
   bool counted_ = false;
   mutable unsigned long checks_left_ = 0;  // after_checks: looks left before it passes
 };

@@ -4,6 +4,7 @@
 #include <cagecheck/closure/verdict.hpp>
 #include <cagecheck/geometry/rational.hpp>
 
+#include <atomic>
 #include <optional>
 
 namespace cagecheck {
@@ -48,6 +49,9 @@ struct VerifyOptions {
   /// no work after it (the library's default, for the tools that call verify many times);
   /// `cagecheck verify` and `report` default to 0.05.
   double bounds_tolerance = 1.0;
+  /// No CLI flag: a flag another thread may set to stop the call; it then ends `undecided` with
+  /// the reason "stopped" (the Python bindings set it on Ctrl-C). The flag must outlive the call.
+  const std::atomic<bool>* stop = nullptr;
   /// No CLI flag: `cagecheck energy` sets it.
   std::optional<Ceiling> ceiling;
 };

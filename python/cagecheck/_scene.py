@@ -1,0 +1,139 @@
+"""Scenes: read from a file or YAML text, or built from Python numbers.
+
+A scene built in Python is written as scene-format text (docs/scene-format.md) and read by the
+same reader as a file, so every check and every error message is the file's: numbers are exact
+(an int exactly, a fractions.Fraction exactly, a float as the shortest decimal that reads back
+as it, 0.1 as 1/10, as in a file), and a mistake raises SceneError naming the element at fault.
+"""
+
+import json
+import numbers
+from fractions import Fraction
+
+from . import _core
+
+SceneError = _core.SceneError
+
+
+def _number(x, where):
+    """The scene-format text of one number (exact)."""
+    if isinstance(x, bool):
+        raise TypeError(f"{where}: expected a number, got a bool")
+    if isinstance(x, str):
+        return x
+    if isinstance(x, numbers.Integral):
+        return str(int(x))
+    if isinstance(x, (Fraction, numbers.Rational)):
+        return f"{x.numerator}/{x.denominator}"
+    if isinstance(x, numbers.Real):
+        return repr(float(x))
+    raise TypeError(f"{where}: expected a number, got {type(x).__name__}")
+
+
+def _point(p, where):
+    values = list(p)
+    if len(values) != 2:
+        raise TypeError(f"{where}: expected a point (x, y), got {len(values)} numbers")
+    return "[" + ", ".join(json.dumps(_number(v, where)) for v in values) + "]"
+
+
+def _ring(vertices, where):
+    return "[" + ", ".join(_point(p, f"{where}[{i}]") for i, p in enumerate(vertices)) + "]"
+
+
+def _robot(r, where):
+    if isinstance(r, dict):
+        center, radius = r["center"], r["radius"]
+    else:
+        values = list(r)
+        if len(values) != 3:
+            raise TypeError(f"{where}: expected (x, y, radius) or {{'center', 'radius'}}")
+        center, radius = values[:2], values[2]
+    return (f"  - {{center: {_point(center, where + '.center')}, "
+            f"radius: {json.dumps(_number(radius, where + '.radius'))}}}")
+
+
+def scene_yaml(object, robots=(), obstacles=(), threshold=None, reference=None, holes=None,
+               center_of_mass=None, name=None):
+    """The scene-format text of a scene given as Python values (see Scene)."""
+    if isinstance(object, dict):
+        vertices = object["vertices"]
+        holes = object.get("holes", holes)
+        reference = object.get("reference", reference)
+        center_of_mass = object.get("center_of_mass", center_of_mass)
+    else:
+        vertices = object
+    lines = []
+    if name is not None:
+        lines.append(f"name: {json.dumps(str(name))}")
+    lines += ["object:", f"  vertices: {_ring(vertices, 'object.vertices')}"]
+    if holes is not None:
+        rings = ", ".join(_ring(h, f"object.holes[{i}]") for i, h in enumerate(holes))
+        lines.append(f"  holes: [{rings}]")
+    if reference is not None:
+        lines.append(f"  reference: {_point(reference, 'object.reference')}")
+    if center_of_mass is not None:
+        lines.append(f"  center_of_mass: {_point(center_of_mass, 'object.center_of_mass')}")
+    robots = list(robots)
+    lines.append("robots:" + ("" if robots else " []"))
+    lines += [_robot(r, f"robots[{i}]") for i, r in enumerate(robots)]
+    obstacles = list(obstacles)
+    if obstacles:
+        lines.append("obstacles:")
+        for i, o in enumerate(obstacles):
+            ring = o["vertices"] if isinstance(o, dict) else o
+            lines.append(f"  - vertices: {_ring(ring, f'obstacles[{i}].vertices')}")
+    if threshold is not None:
+        text = "inf" if threshold == "inf" or threshold == float("inf") else _number(threshold, "threshold")
+        lines.append(f"threshold: {json.dumps(text)}")
+    return "\n".join(lines) + "\n"
+
+
+class Scene:
+    """An object, disc robots and obstacles at the object's current pose (docs/scene-format.md).
+
+    Scene(object=[(x, y), ...], robots=[(x, y, r), ...], obstacles=[[(x, y), ...], ...],
+    threshold=d, reference=(x, y), holes=[[(x, y), ...]], name=...) from Python numbers,
+    fractions.Fraction (exact) or numpy arrays (rows of points, of robots); or Scene.from_file,
+    Scene.from_yaml. A notebook shows it as the picture `cagecheck render` draws.
+    """
+
+    def __init__(self, object=None, robots=(), obstacles=(), threshold=None, reference=None,
+                 holes=None, center_of_mass=None, name=None, *, _core_scene=None):
+        if _core_scene is not None:
+            self._scene = _core_scene
+            return
+        if object is None:
+            raise TypeError("Scene: give object=[(x, y), ...] (or use Scene.from_file)")
+        text = scene_yaml(object, robots, obstacles, threshold, reference, holes, center_of_mass,
+                          name)
+        self._scene = _core.parse_scene(text, "<python scene>")
+
+    @classmethod
+    def from_file(cls, path):
+        """Reads a scene file (YAML or JSON); SceneError names file, line, column and element."""
+        return cls(_core_scene=_core.load_scene_file(str(path)))
+
+    @classmethod
+    def from_yaml(cls, text, source="<yaml>"):
+        """Reads scene-format text; SceneError names `source`, line, column and element."""
+        return cls(_core_scene=_core.parse_scene(text, source))
+
+    @property
+    def name(self):
+        return self._scene.name
+
+    @property
+    def robot_count(self):
+        return self._scene.robot_count
+
+    def to_yaml(self):
+        """The scene as scene-format text (exact numbers)."""
+        return self._scene.to_yaml()
+
+    def _repr_svg_(self):
+        return self._scene.svg()
+
+    def __repr__(self):
+        label = f" {self.name!r}" if self.name else ""
+        return f"<cagecheck.Scene{label}: {self.robot_count} robots>"

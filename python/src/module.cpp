@@ -1,0 +1,229 @@
+// cagecheck._core: the library for the Python package (python/cagecheck, docs/python.md). Thin:
+// scenes in and out as the library's own types, reports as the CLI's JSON and pictures as the
+// CLI's SVG, so that Python and the command line say the same; the Python side builds its
+// typed results from them.
+#include "library_call.hpp"
+
+#include <cagecheck/cagecheck.hpp>
+#include <cagecheck/io/batch_line.hpp>
+#include <cagecheck/io/decentral_report.hpp>
+#include <cagecheck/io/energy_report.hpp>
+#include <cagecheck/io/margin_report.hpp>
+#include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/io/slice_report.hpp>
+#include <cagecheck/io/verify_report.hpp>
+#include <cagecheck/io/witness_file.hpp>
+#include <cagecheck/render/render_svg.hpp>
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <tuple>
+#include <vector>
+
+namespace py = pybind11;
+using namespace cagecheck;
+using cagecheck::python::library_call;
+
+namespace {
+
+// Options as the CLI takes them: what Python passes is checked there (cagecheck/__init__.py).
+struct VerifyArgs {
+  std::string mode = "certified";
+  std::string threshold;  // "" : the scene's; "inf" or an exact number's text
+  int slices = 360;
+  int initial_arcs = 32;
+  int max_arcs = 4096;
+  double time_limit = 60;
+  int disc_vertices = 32;
+  int max_disc_vertices = 256;
+  double bounds_tolerance = 0.05;
+};
+
+// An exact number's text (checked in Python first; a bad one raises ValueError here too).
+Rational exact(const std::string& text) {
+  const ParsedNumber n = parse_exact_number(text);
+  if (!n.value) throw py::value_error("'" + text + "': " + n.problem);
+  return *n.value;
+}
+
+std::optional<Threshold> threshold_of(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  if (text == "inf") return Threshold{std::nullopt};
+  return Threshold{exact(text)};
+}
+
+VerifyOptions verify_options(const VerifyArgs& a) {
+  VerifyOptions o;
+  o.mode = a.mode == "sampled" ? VerifyMode::Sampled : VerifyMode::Certified;
+  o.threshold = threshold_of(a.threshold);
+  o.slices = a.slices;
+  o.initial_arcs = a.initial_arcs;
+  o.max_arcs = a.max_arcs;
+  o.time_limit = a.time_limit;
+  o.disc_vertices = a.disc_vertices;
+  o.max_disc_vertices = a.max_disc_vertices;
+  o.bounds_tolerance = a.bounds_tolerance;
+  return o;
+}
+
+// One verify's report as Python reads it: the CLI's JSON, the witness's exact poses (the JSON
+// has doubles), and the scene it was made for (for its picture).
+struct Verified {
+  VerifyReport report;
+  Scene scene;
+};
+
+std::vector<std::tuple<std::string, std::string, double>> exact_poses(const VerifyReport& r) {
+  std::vector<std::tuple<std::string, std::string, double>> out;
+  if (!r.witness) return out;
+  for (const WitnessPose& p : r.witness->poses)
+    out.emplace_back(to_string(p.position.x), to_string(p.position.y), p.theta);
+  return out;
+}
+
+// The picture `render` draws: the world at the start beside its slice, with the escape path.
+std::string verified_svg(const Verified& v) {
+  PictureOptions o;
+  if (v.report.witness) o.witness = *v.report.witness;
+  o.caption.push_back(std::string("verify: ") + verdict_name(v.report.verdict));
+  return render_svg(v.scene, identity_rotation(), o);
+}
+
+void add_scene(py::module_& m) {
+  py::class_<Scene>(m, "Scene")
+      .def_property_readonly("name", [](const Scene& s) { return s.name; })
+      .def_property_readonly("source", [](const Scene& s) { return s.source; })
+      .def_property_readonly("robot_count", [](const Scene& s) { return s.robots.size(); })
+      .def("to_yaml", &scene_to_yaml)
+      .def("svg", [](const Scene& s) { return render_svg(s, identity_rotation()); });
+  m.def("load_scene_file", &load_scene_file, py::arg("path"));
+  m.def("parse_scene", &parse_scene, py::arg("text"), py::arg("source"));
+}
+
+void add_verify(py::module_& m) {
+  py::class_<VerifyArgs>(m, "VerifyArgs")
+      .def(py::init<>())
+      .def_readwrite("mode", &VerifyArgs::mode)
+      .def_readwrite("threshold", &VerifyArgs::threshold)
+      .def_readwrite("slices", &VerifyArgs::slices)
+      .def_readwrite("initial_arcs", &VerifyArgs::initial_arcs)
+      .def_readwrite("max_arcs", &VerifyArgs::max_arcs)
+      .def_readwrite("time_limit", &VerifyArgs::time_limit)
+      .def_readwrite("disc_vertices", &VerifyArgs::disc_vertices)
+      .def_readwrite("max_disc_vertices", &VerifyArgs::max_disc_vertices)
+      .def_readwrite("bounds_tolerance", &VerifyArgs::bounds_tolerance);
+  py::class_<Verified>(m, "Verified")
+      .def("to_json", [](const Verified& v) { return verify_report_json(v.report); })
+      .def("text", [](const Verified& v) { return verify_report_text(v.report); })
+      .def("exact_poses", [](const Verified& v) { return exact_poses(v.report); })
+      .def("witness_json",
+           [](const Verified& v) {
+             return v.report.witness ? witness_json(*v.report.witness) : std::string();
+           })
+      .def("svg", &verified_svg);
+  m.def("verify", [](const Scene& scene, const VerifyArgs& args) {
+    VerifyOptions o = verify_options(args);
+    return library_call([&](const std::atomic<bool>* stop) {
+      o.stop = stop;
+      return Verified{verify(scene, o), scene};
+    });
+  });
+}
+
+// A run over many scenes (python/cagecheck/dask.py): the line `cagecheck batch` (crosscheck)
+// writes for one scene.
+void add_run_lines(py::module_& m) {
+  m.def("generator_families", &generator_families);
+  m.def("batch_line", [](std::uint64_t index, const std::string& path, const std::string& family,
+                         std::uint64_t seed, const VerifyArgs& args) {
+    VerifyOptions o = verify_options(args);
+    return library_call([&](const std::atomic<bool>* stop) {
+      o.stop = stop;
+      return batch_line_json(index, SceneOrigin{path, family, seed}, o);
+    });
+  });
+  m.def("crosscheck_line",
+        [](std::uint64_t index, const std::string& path, const std::string& family,
+           std::uint64_t seed, const std::string& variant, double dtheta, double time_limit,
+           int max_arcs) {
+          CrosscheckOptions o;
+          o.decentral.variant =
+              variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
+          o.decentral.dtheta_degrees = dtheta;
+          o.verify.time_limit = time_limit;
+          o.verify.max_arcs = max_arcs;
+          return library_call([&](const std::atomic<bool>* stop) {
+            o.verify.stop = stop;
+            return crosscheck_origin_line_json(index, SceneOrigin{path, family, seed}, o);
+          });
+        });
+}
+
+void add_other_calls(py::module_& m) {
+  m.def("decentral", [](const Scene& scene, const std::string& variant, double dtheta) {
+    DecentralOptions o;
+    o.variant = variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
+    o.dtheta_degrees = dtheta;
+    return library_call([&](const std::atomic<bool>*) {
+      return decentral_report_json(decentralized_test(scene, o));
+    });
+  });
+  m.def("slice", [](const Scene& scene, double degrees, double tolerance) {
+    return library_call([&](const std::atomic<bool>*) {
+      const double radians = degrees == 0 ? 0.0 : degrees * M_PI / 180;
+      return std::make_pair(slice_report_json(compute_slice_near(scene, radians, tolerance)),
+                            render_svg(scene, rotation_near(radians, tolerance)));
+    });
+  });
+  m.def("validate",
+        [](const Scene& scene, const std::string& witness, const std::string& threshold) {
+          const EscapeWitness w = witness_from_json(witness);
+          std::optional<Rational> d = scene.threshold;
+          if (const auto t = threshold_of(threshold)) d = t->distance;
+          return library_call([&](const std::atomic<bool>*) {
+            const WitnessCheck c = validate_witness(scene, w, d);
+            return std::make_pair(c.valid, c.problem);
+          });
+        });
+  m.def("margin", [](const Scene& scene, double tolerance, double time_limit, double budget) {
+    MarginOptions o;
+    o.tolerance = tolerance;
+    o.verify.time_limit = time_limit;
+    o.time_budget = budget;
+    return library_call([&](const std::atomic<bool>* stop) {
+      o.verify.stop = stop;
+      return margin_report_json(robustness_margin(scene, o), scene);
+    });
+  });
+  m.def("energy", [](const Scene& scene, const std::string& gx, const std::string& gy,
+                     double tolerance, double time_limit, double budget) {
+    EnergyOptions o;
+    o.gravity = Point2{exact(gx), exact(gy)};
+    o.tolerance = tolerance;
+    o.verify.time_limit = time_limit;
+    o.time_budget = budget;
+    return library_call([&](const std::atomic<bool>* stop) {
+      o.verify.stop = stop;
+      return energy_report_json(escape_energy(scene, o), std::nullopt);
+    });
+  });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "cagecheck's library (use the cagecheck package, not this module)";
+  static py::exception<SceneError> scene_error(m, "SceneError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const SceneError& e) {
+      PyErr_SetString(scene_error.ptr(), e.what());
+    }
+  });
+  add_scene(m);
+  add_verify(m);
+  add_other_calls(m);
+  add_run_lines(m);
+}

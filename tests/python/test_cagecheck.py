@@ -1,0 +1,151 @@
+"""The Python package against the CLI and against hand-checked answers (docs/python.md).
+
+Run by ctest (python_package) with PYTHONPATH at the build tree's python/ folder and the CLI's
+path in CAGECHECK_CLI; Debian's /usr/bin/python3, whose pytest and numpy these are.
+"""
+
+import json
+import os
+import signal
+import subprocess
+import threading
+import time
+from fractions import Fraction
+from pathlib import Path
+
+import numpy
+import pytest
+
+import cagecheck
+
+DATA = Path(__file__).resolve().parents[2] / "data"
+CLI = os.environ.get("CAGECHECK_CLI", "cagecheck")
+
+
+def untimed(doc):
+    doc = dict(doc)
+    doc.pop("seconds", None)
+    return doc
+
+
+def cli_json(*args):
+    out = subprocess.run([CLI, *args, "--json"], capture_output=True, text=True)
+    return json.loads(out.stdout)
+
+
+def test_verify_matches_the_cli():
+    path = DATA / "examples" / "bar-rotation-bounded.yaml"
+    result = cagecheck.verify(cagecheck.Scene.from_file(path))
+    assert result.verdict == cagecheck.Verdict.CAGED
+    assert result.verdict.proves_closure
+    assert untimed(json.loads(result.to_json())) == untimed(cli_json("verify", str(path)))
+    b = result.bounds
+    assert b.displacement[0] <= b.displacement[1]
+    assert not b.full_turn and b.reached is not None
+    assert b.orientations[0] <= b.reached["min"] <= b.reached["max"] <= b.orientations[1]
+    assert b.gap <= 0.05
+
+
+def test_an_escape_carries_a_witness_the_validator_accepts():
+    scene = cagecheck.Scene.from_file(DATA / "examples" / "square-two-robots.yaml")
+    result = cagecheck.verify(scene)
+    assert result.verdict == cagecheck.Verdict.ESCAPES
+    w = result.witness
+    assert isinstance(w, numpy.ndarray) and w.shape[1] == 3 and w.shape[0] >= 2
+    exact = result.witness_exact()
+    assert isinstance(exact[0][0], Fraction) and len(exact) == w.shape[0]
+    assert cagecheck.validate(scene, result) == (True, "")
+    # The same path with its last pose moved onto a robot's centre is refused.
+    doc = json.loads(result.witness_json())
+    doc["poses"][-1]["x"], doc["poses"][-1]["y"] = "11/5", "0"
+    valid, problem = cagecheck.validate(scene, json.dumps(doc))
+    assert valid is False and problem
+
+
+def test_a_scene_from_python_numbers_is_the_file_scene():
+    # data/examples/square-ring-of-four.yaml, from Fractions, ints, floats and a numpy array.
+    path = DATA / "examples" / "square-ring-of-four.yaml"
+    robots = numpy.array([[2.5, 0.0, 1.0], [0.0, 2.5, 1.0], [-2.5, 0.0, 1.0], [0.0, -2.5, 1.0]])
+    built = cagecheck.Scene(object=[(Fraction(-1), -1), (1, -1.0), (1, 1), (-1, 1)], robots=robots,
+                            name="square in a ring of four")
+    assert built.robot_count == 4
+    mine = json.loads(cagecheck.verify(built).to_json())
+    theirs = json.loads(cagecheck.verify(path).to_json())
+    assert untimed(mine) == untimed(theirs)
+    # 0.1 is read as 1/10, exactly, as in a file; a Fraction as itself.
+    tenth = cagecheck.Scene(object=[(0, 0), (1, 0), (0, 1)], robots=[(0.1, 2, Fraction(1, 3))])
+    assert "center: [0.1, 2]" in tenth.to_yaml() and 'radius: "1/3"' in tenth.to_yaml()
+
+
+def test_scene_errors_are_located_like_the_cli():
+    with pytest.raises(cagecheck.SceneError) as e:
+        cagecheck.Scene.from_file(DATA / "invalid" / "missing-key.yaml")
+    cli = subprocess.run([CLI, "check", str(DATA / "invalid" / "missing-key.yaml")],
+                         capture_output=True, text=True)
+    assert str(e.value) in cli.stderr
+    with pytest.raises(cagecheck.SceneError, match=r"robots\[0\]\.radius"):
+        cagecheck.Scene(object=[(0, 0), (1, 0), (0, 1)], robots=[(3, 3, -1)])
+    with pytest.raises(cagecheck.SceneError, match=r"^<yaml>:2:\d+: object\.vertices: "):
+        cagecheck.Scene.from_yaml("object:\n  vertices: [[0, 0], [1, 0]]\nrobots: []\n")
+    assert issubclass(cagecheck.SceneError, ValueError)
+    with pytest.raises(ValueError, match="bounds_tolerance"):
+        cagecheck.verify(DATA / "examples" / "square-two-robots.yaml", bounds_tolerance=2)
+
+
+def test_the_other_calls_match_the_cli():
+    path = str(DATA / "examples" / "square-ring-of-four.yaml")
+    scene = cagecheck.Scene.from_file(path)
+    d = cagecheck.decentral(scene)
+    assert untimed(d.data) == untimed(cli_json("decentral", path))
+    s = cagecheck.slice(scene, theta=30)
+    assert untimed(s.data) == untimed(cli_json("slice", path, "--theta", "30"))
+    assert "<svg" in s._repr_svg_()
+    m = cagecheck.margin(scene)
+    assert m.data["verdict"] == "caged"
+    e = cagecheck.energy(cagecheck.Scene.from_file(DATA / "examples" / "square-in-a-well.yaml"),
+                         gravity=(0, -1))
+    assert "lower" in json.dumps(e.data)
+
+
+def test_notebook_pictures():
+    scene = cagecheck.Scene.from_file(DATA / "examples" / "square-two-robots.yaml")
+    assert "<svg" in scene._repr_svg_()
+    result = cagecheck.verify(scene)
+    svg = result._repr_svg_()
+    assert "<svg" in svg and "escapes" in svg
+
+
+def test_threads_take_turns_and_agree():
+    path = DATA / "examples" / "bar-rotation-bounded.yaml"
+    scene = cagecheck.Scene.from_file(path)
+    results = []
+    threads = [threading.Thread(target=lambda: results.append(cagecheck.verify(scene)))
+               for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert [r.verdict for r in results] == [cagecheck.Verdict.CAGED] * 4
+    assert len({json.dumps(untimed(json.loads(r.to_json()))) for r in results}) == 1
+
+
+def test_ctrl_c_stops_a_call_cleanly():
+    # A hexagon in a ring of four robots shrunk to 4.5% of its margin: over a second to prove.
+    hexagon = [(1, 0), (0.5, 0.866025), (-0.5, 0.866025), (-1, 0), (-0.5, -0.866025),
+               (0.5, -0.866025)]
+    centres = [(1.684794, 0.08431), (-0.08431, 1.684794), (-1.684794, -0.08431),
+               (0.08431, -1.684794)]
+    near = cagecheck.Scene(object=hexagon,
+                           robots=[(x, y, Fraction(5591509, 16777216)) for x, y in centres])
+    timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        cagecheck.verify(near, time_limit=60, bounds_tolerance=0)
+    # Not a timing test: unstopped, the call would run to its 60 s limit (a tolerance of 0 keeps
+    # refining); stopped, it ends within milliseconds of the signal (0.1 s here).
+    stopped = time.monotonic() - started
+    assert stopped < 30, f"ended {stopped:.2f} s after the call began (interrupt at 0.2 s)"
+    # The library is usable again at once.
+    ring = cagecheck.Scene(object=hexagon, robots=[(x, y, Fraction(1, 2)) for x, y in centres])
+    assert cagecheck.verify(ring, bounds_tolerance=1).verdict == cagecheck.Verdict.CAGED
