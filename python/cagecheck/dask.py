@@ -242,6 +242,10 @@ def main(argv=None):
             cluster.close()
     words = ", ".join(f"{n} {w}" for w, n in sorted(counts.items()))
     print(f"cagecheck.dask {a.kind}: {written} scenes{': ' + words if words else ''} -> {a.output}")
+    if a.kind == "crosscheck":
+        # The matrices of the whole file, as `cagecheck crosscheck` prints them.
+        with open(a.output) as f:
+            print(_core.crosscheck_text(f.read().splitlines()), end="")
     return 0
 
 

@@ -6,6 +6,7 @@
 
 #include <cagecheck/cagecheck.hpp>
 #include <cagecheck/io/batch_line.hpp>
+#include <cagecheck/io/crosscheck_report.hpp>
 #include <cagecheck/io/decentral_report.hpp>
 #include <cagecheck/io/energy_report.hpp>
 #include <cagecheck/io/margin_report.hpp>
@@ -160,7 +161,16 @@ void add_run_lines(py::module_& m) {
         });
 }
 
+// The text `cagecheck crosscheck` prints for its lines: both confusion matrices, every
+// disagreement, and the errors counted.
+std::string crosscheck_text(const std::vector<std::string>& lines) {
+  CrosscheckTally tally;
+  for (const std::string& line : lines) tally.add_line(line);
+  return tally.text();
+}
+
 void add_other_calls(py::module_& m) {
+  m.def("crosscheck_text", &crosscheck_text);
   m.def("decentral", [](const Scene& scene, const std::string& variant, double dtheta) {
     DecentralOptions o;
     o.variant = variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;

@@ -113,6 +113,16 @@ def test_crosscheck_lines_equal_the_cli(tmp_path, client):
     assert sorted(untimed(out)) == sorted(theirs)
 
 
+def test_crosscheck_command_prints_the_matrices(tmp_path):
+    out = tmp_path / "cmd.jsonl"
+    r = subprocess.run(["/usr/bin/python3", "-m", "cagecheck.dask", "crosscheck", "--generate",
+                        "ring", "--count", "4", "--max-arcs", "512", "--workers", "1", "-o",
+                        str(out)], capture_output=True, text=True, env=dict(os.environ))
+    assert r.returncode == 0, r.stderr
+    assert "decentralized closed" in r.stdout and "false closures:" in r.stdout
+    assert len(out.read_text().splitlines()) == 4
+
+
 def test_the_command_line(tmp_path):
     out = tmp_path / "cmd.jsonl"
     scene = str(DATA / "examples" / "square-two-robots.yaml")
