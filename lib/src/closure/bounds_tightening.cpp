@@ -36,6 +36,8 @@ void add_reached_bounds(const ArcSearch& inner, const ArcPartition& partition, A
   // theta = 0 (links join neighbours only).
   if (arcs.size() == n) {
     reached.full_turn = true;
+    reached.min = -M_PI;  // the double M_PI lies below pi: inside the circle, as claimed
+    reached.max = M_PI;
   } else {
     std::size_t forward = 0;
     while (forward < n && arcs.count(order[forward])) ++forward;

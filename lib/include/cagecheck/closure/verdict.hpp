@@ -54,7 +54,7 @@ struct CageBounds {
   double orientation_max = 0.0;
   /// Orientations proven reachable (certified mode, when verify tightened its bounds,
   /// VerifyOptions::bounds_tolerance): the object can turn at least to every orientation of
-  /// [min, max], or a full circle. Empty: not computed.
+  /// [min, max], or a full circle (then [-pi, pi]). Empty: not computed.
   struct ReachedOrientations {
     bool full_turn = false;
     double min = 0.0;
