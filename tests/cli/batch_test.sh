@@ -10,7 +10,7 @@ data=$2
 source "$(dirname "${BASH_SOURCE[0]}")/../support/tally.sh"
 untimed() { sed 's/"seconds":[0-9.e+-]*//' "$1"; }
 indices() { /usr/bin/python3 -c 'import json, sys; print(" ".join(str(json.loads(l)["index"]) for l in open(sys.argv[1])), end=" ")' "$1"; }
-common=(--bounds-tolerance 1 --max-arcs 512)
+common=(--bounds-tolerance 1 --max-arcs 64)  # the lines' verdicts do not matter here: fast
 
 # Scene files, two workers against one.
 scenes=("$data"/examples/*.yaml)
@@ -42,13 +42,15 @@ cp "$work/gen.jsonl" "$work/done.jsonl"
 if [ $code -eq 0 ] && grep -q "^batch: 0 scenes verified" "$work/out.txt" && cmp -s "$work/done.jsonl" "$work/gen.jsonl"; then ok; else bad "batch --resume of a finished run: exit $code $(cat "$work/out.txt")"; fi
 
 # Ctrl-C while scenes are in flight: exit 130 (or 0 if it was done first), the lines so far a
-# prefix of the whole run's, and --resume completes it as one run would.
-"$cli" batch --generate holed --seed 3 --count 12 "${common[@]}" --jobs 2 -o "$work/holed.jsonl" > /dev/null 2>&1
-timeout --preserve-status -s INT 0.7 "$cli" batch --generate holed --seed 3 --count 12 "${common[@]}" --jobs 2 -o "$work/cut.jsonl" > /dev/null 2>&1; code=$?
+# prefix of the whole run's, and --resume completes it as one run would. (Scenes slow enough,
+# about 1.7 s for the run, that the interrupt finds some in flight.)
+slower=(--bounds-tolerance 1 --max-arcs 512)
+"$cli" batch --generate holed --seed 3 --count 12 "${slower[@]}" --jobs 2 -o "$work/holed.jsonl" > /dev/null 2>&1
+timeout --preserve-status -s INT 0.7 "$cli" batch --generate holed --seed 3 --count 12 "${slower[@]}" --jobs 2 -o "$work/cut.jsonl" > /dev/null 2>&1; code=$?
 got=$(wc -l < "$work/cut.jsonl")
 if { [ $code -eq 130 ] || [ $code -eq 0 ]; } &&
    diff <(untimed "$work/cut.jsonl") <(untimed "$work/holed.jsonl" | head -n "$got") > /dev/null; then ok; else bad "batch interrupted: exit $code, $got lines"; fi
-"$cli" batch --generate holed --seed 3 --count 12 "${common[@]}" --jobs 2 --resume "$work/cut.jsonl" -o "$work/cut.jsonl" > /dev/null 2>&1; code=$?
+"$cli" batch --generate holed --seed 3 --count 12 "${slower[@]}" --jobs 2 --resume "$work/cut.jsonl" -o "$work/cut.jsonl" > /dev/null 2>&1; code=$?
 if [ $code -eq 0 ] && diff <(untimed "$work/cut.jsonl") <(untimed "$work/holed.jsonl") > /dev/null; then ok; else bad "batch resumed after Ctrl-C: exit $code"; fi
 
 # A list of scene files (relative to the list's folder); a malformed scene gets an error line.

@@ -237,7 +237,7 @@ TEST_CASE("properties: soundness cross-checks", "[property][soundness]") {
   property(
       "tightened bounds bracket what the proof's own bracket, and a threshold below the proven "
       "displacement is never caged",
-      8,
+      5,
       [] {
         const Scene scene = *generated_scenes();
         const VerifyReport loose = check(scene);

@@ -211,14 +211,21 @@ class MarginSearch {
     ShrinkBracket b{lo, hi, proof, std::nullopt, Rational(0), std::nullopt};
     double estimate = -1;  // of the critical shrink, from the last escape's clearance (-1: none)
     bool hinted = false;
+    bool pinned = false;
     for (int step = 0; step < options_.steps && !narrow(b.lo, b.hi); ++step) {
       if (out_of_time()) {
         report_.note = "the time budget ended a bisection after " + std::to_string(step) + " steps";
         break;
       }
       // The hint is taken once: where it is off (an escape past one robot of several shrunk,
-      // or not the tightest escape) it would only creep down from above.
-      const Rational mid = next_probe(b, hinted ? -1 : estimate);
+      // or not the tightest escape) it would only creep down from above. When the hinted
+      // probe's own escape puts the critical shrink within the tolerance below it, the critical
+      // shrink is pinned: the next probe goes straight to just inside the tolerance (once; a
+      // probe above the critical shrink escapes cheaply, and bisection goes on from there).
+      const bool pin = hinted && !pinned && estimate >= 0 &&
+                       estimate >= to_double(b.hi) * (1 - options_.tolerance);
+      const Rational mid = next_probe(b, hinted ? -1 : estimate, pin);
+      pinned = pinned || pin;
       hinted = hinted || estimate >= 0;
       estimate = -1;
       VerifyReport r = check(shrunk_scene(scene_, mid, what));
@@ -248,16 +255,16 @@ class MarginSearch {
   // escape still gets through with every robot grown by less than its clearance, so the
   // critical shrink is at most about the escape's shrink minus its clearance; a cheap escape
   // there brings hi down), and, with the bracket within three tolerances, just inside the
-  // tolerance below hi (a cage there ends the search). `estimate` < 0: no hint. Otherwise, and
-  // whenever a placed probe
-  // would not fall strictly inside, the middle. Only where verify is asked changes: each bound
+  // tolerance below hi (a cage there ends the search), or there at once when `pin`. `estimate` <
+  // 0: no hint. Otherwise, and whenever a placed probe would not fall strictly inside, the
+  // middle. Only where verify is asked changes: each bound
   // is still a verified cage or escape.
-  Rational next_probe(const ShrinkBracket& b, double estimate) const {
+  Rational next_probe(const ShrinkBracket& b, double estimate, bool pin) const {
     const double lo = to_double(b.lo), hi = to_double(b.hi), tol = options_.tolerance;
     std::optional<double> want;
     if (estimate > lo && estimate < hi) {
       want = estimate * (1 + tol / 8);
-    } else if (hi > 0 && (hi - lo) / hi <= 3 * tol) {
+    } else if (hi > 0 && (pin || (hi - lo) / hi <= 3 * tol)) {
       want = hi * (1 - 0.9 * tol);
     }
     if (want) {
