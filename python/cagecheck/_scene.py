@@ -10,9 +10,12 @@ import json
 import numbers
 from fractions import Fraction
 
+import numpy
+
 from . import _core
 
 SceneError = _core.SceneError
+SceneError.__module__ = "cagecheck"
 
 
 def _number(x, where):
@@ -126,6 +129,30 @@ class Scene:
     @property
     def robot_count(self):
         return self._scene.robot_count
+
+    # For drawing (matplotlib and the like): doubles, never what a verdict is computed from.
+    @property
+    def outline(self):
+        """The object's outer boundary at its pose: a numpy array of (x, y) rows."""
+        return numpy.array(self._scene.outline, dtype=float)
+
+    @property
+    def holes(self):
+        return [numpy.array(h, dtype=float) for h in self._scene.holes]
+
+    @property
+    def robots(self):
+        """The robots: a numpy array of (x, y, radius) rows."""
+        return numpy.array(self._scene.robots, dtype=float).reshape(-1, 3)
+
+    @property
+    def obstacles(self):
+        return [numpy.array(o, dtype=float) for o in self._scene.obstacles]
+
+    @property
+    def reference(self):
+        """The reference point (x, y): the object turns about it."""
+        return numpy.array(self._scene.reference, dtype=float)
 
     def to_yaml(self):
         """The scene as scene-format text (exact numbers)."""

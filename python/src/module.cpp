@@ -91,8 +91,43 @@ std::string verified_svg(const Verified& v) {
   return render_svg(v.scene, identity_rotation(), o);
 }
 
+// Points as doubles, for drawing (never for a verdict: the scene keeps its exact numbers).
+using Points = std::vector<std::pair<double, double>>;
+Points points(const Ring& ring) {
+  Points out;
+  for (const Point2& p : ring) out.emplace_back(to_double(p.x), to_double(p.y));
+  return out;
+}
+
 void add_scene(py::module_& m) {
   py::class_<Scene>(m, "Scene")
+      .def_property_readonly("outline", [](const Scene& s) { return points(s.object.outer); })
+      .def_property_readonly("holes",
+                             [](const Scene& s) {
+                               std::vector<Points> out;
+                               for (const Ring& h : s.object.holes) out.push_back(points(h));
+                               return out;
+                             })
+      .def_property_readonly("robots",
+                             [](const Scene& s) {
+                               std::vector<std::tuple<double, double, double>> out;
+                               for (const Robot& r : s.robots)
+                                 out.emplace_back(to_double(r.center.x), to_double(r.center.y),
+                                                  to_double(r.radius));
+                               return out;
+                             })
+      .def_property_readonly("obstacles",
+                             [](const Scene& s) {
+                               std::vector<Points> out;
+                               for (const Obstacle& o : s.obstacles)
+                                 out.push_back(points(o.vertices));
+                               return out;
+                             })
+      .def_property_readonly("reference",
+                             [](const Scene& s) {
+                               return std::make_pair(to_double(s.reference.x),
+                                                     to_double(s.reference.y));
+                             })
       .def_property_readonly("name", [](const Scene& s) { return s.name; })
       .def_property_readonly("source", [](const Scene& s) { return s.source; })
       .def_property_readonly("robot_count", [](const Scene& s) { return s.robots.size(); })

@@ -69,6 +69,9 @@ def test_a_scene_from_python_numbers_is_the_file_scene():
     built = cagecheck.Scene(object=[(Fraction(-1), -1), (1, -1.0), (1, 1), (-1, 1)], robots=robots,
                             name="square in a ring of four")
     assert built.robot_count == 4
+    assert built.robots.shape == (4, 3) and built.robots[0, 2] == 1.0
+    assert built.outline.shape == (4, 2) and list(built.reference) == [0.0, 0.0]
+    assert built.holes == [] and built.obstacles == []
     mine = json.loads(cagecheck.verify(built).to_json())
     theirs = json.loads(cagecheck.verify(path).to_json())
     assert untimed(mine) == untimed(theirs)
