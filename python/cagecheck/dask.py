@@ -8,6 +8,7 @@ scheduler gives a killed worker's scene to another, and each scene's line is wri
 """
 
 import argparse
+import hashlib
 import json
 import os
 import sys
@@ -131,7 +132,10 @@ def run(kind, origins, output, options, client, resume=None, shard=None):
     out = _OrderedFile(output, keep)
     counts = {}
     try:
-        futures = [client.submit(task, *o, options, key=f"cagecheck-{kind}-{o[0]}-{o[1]}{o[2]}{o[3]}",
+        # A task's key names its scene and its options: the cluster may still hold the result of
+        # an earlier run's task, which is reused only when it is the same computation.
+        tag = hashlib.sha1(json.dumps([kind, options], sort_keys=True).encode()).hexdigest()[:12]
+        futures = [client.submit(task, *o, options, key=f"cagecheck-{kind}-{tag}-{o[0]}-{o[1]}{o[2]}{o[3]}",
                                  pure=False, retries=1)
                    for o in todo]
         position = {f.key: p for p, f in enumerate(futures)}

@@ -94,6 +94,17 @@ def test_resume_keeps_lines_and_runs_the_rest(tmp_path, client):
     assert untimed(part) == untimed(full)
 
 
+def test_other_options_are_another_computation(tmp_path, client):
+    # The same scene twice on one cluster: with other options it is computed again, not reused.
+    origins = cd.scene_origins([str(DATA / "examples" / "annulus-robot-in-hole.yaml")])
+    loose, tight = tmp_path / "loose.jsonl", tmp_path / "tight.jsonl"
+    cd.run("batch", origins, str(loose), OPTIONS, client)
+    cd.run("batch", origins, str(tight), dict(OPTIONS, bounds_tolerance=0.05), client)
+    upper = [json.loads(p.read_text())["max_displacement"]["upper"] for p in (loose, tight)]
+    assert upper[1] < upper[0]
+    assert "bounds_gap" in json.loads(tight.read_text())
+
+
 def test_crosscheck_lines_equal_the_cli(tmp_path, client):
     out = tmp_path / "cross.jsonl"
     options = {"variant": "sampled", "dtheta": 1.0, "time_limit": 20.0, "max_arcs": 512}
