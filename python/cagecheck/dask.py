@@ -28,28 +28,10 @@ def _crosscheck_task(index, path, family, seed, options):
                                  options["time_limit"], options["max_arcs"])
 
 
-def read_scene_list(path):
-    """The scene files a list names, one per line, as `cagecheck batch --list` reads them
-    (blank lines and # comments skipped; relative paths relative to the list's folder)."""
-    try:
-        with open(path) as f:
-            lines = f.read().splitlines()
-    except OSError as e:
-        raise RuntimeError(f"{path}: cannot read the scene list ({e.strerror})") from None
-    folder = os.path.dirname(path)
-    out = []
-    for line in lines:
-        entry = line.strip()
-        if not entry or entry.startswith("#"):
-            continue
-        out.append(entry if os.path.isabs(entry) or not folder else os.path.join(folder, entry))
-    return out
-
-
 def scene_origins(files=(), list_file=None, generate=None, seed=1, count=100, first=0):
     """The run's scenes as (index, path, family, seed): `cagecheck batch`'s numbering."""
     if list_file is not None:
-        files = read_scene_list(list_file)
+        files = _core.read_scene_list(list_file)
     if generate is None:
         return [(i, str(p), "", 0) for i, p in enumerate(files)]
     families = _core.generator_families()
@@ -59,26 +41,6 @@ def scene_origins(files=(), list_file=None, generate=None, seed=1, count=100, fi
         family = families[i % len(families)] if generate == "all" else generate
         out.append((i, "", family, seed))
     return out
-
-
-def finished_scenes(path):
-    """The scene numbers of `path`'s whole lines, after cutting off a last line that is not whole
-    (a run killed while writing it); none when the file does not exist."""
-    if not os.path.exists(path):
-        return set()
-    with open(path, "rb") as f:
-        data = f.read()
-    whole = data[: data.rfind(b"\n") + 1]
-    if len(whole) != len(data):
-        with open(path, "r+b") as f:
-            f.truncate(len(whole))
-    done = set()
-    for line in whole.decode().splitlines():
-        try:
-            done.add(json.loads(line)["index"])
-        except (ValueError, KeyError, TypeError):
-            pass
-    return done
 
 
 class _OrderedFile:
@@ -121,10 +83,12 @@ def run(kind, origins, output, options, client, resume=None, shard=None):
     finished = set()
     keep = False
     if resume is not None:
-        finished = finished_scenes(resume)
+        # `cagecheck batch --resume`'s reading: whole lines only, a line cut off dropped.
+        finished = _core.finished_scene_numbers(resume)
         if not (os.path.exists(output) and os.path.samefile(resume, output)):
-            with open(resume) as src, open(output, "w") as dst:
-                dst.write(src.read())
+            text = _core.whole_lines(resume) if os.path.exists(resume) else ""
+            with open(output, "w") as dst:
+                dst.write(text)
         keep = True
     todo = [o for k, o in enumerate(origins)
             if (shard is None or k % shard[1] == shard[0]) and o[0] not in finished]

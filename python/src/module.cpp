@@ -171,6 +171,9 @@ void add_verify(py::module_& m) {
 // writes for one scene.
 void add_run_lines(py::module_& m) {
   m.def("generator_families", &generator_families);
+  m.def("read_scene_list", &read_scene_list, py::arg("path"));
+  m.def("whole_lines", &whole_lines, py::arg("path"));
+  m.def("finished_scene_numbers", &finished_scene_numbers, py::arg("path"));
   m.def("batch_line", [](std::uint64_t index, const std::string& path, const std::string& family,
                          std::uint64_t seed, const VerifyArgs& args) {
     VerifyOptions o = verify_options(args);

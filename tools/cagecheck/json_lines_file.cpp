@@ -2,7 +2,7 @@
 
 #include "output_file.hpp"
 
-#include <nlohmann/json.hpp>
+#include <cagecheck/io/batch_line.hpp>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,8 +10,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <stdexcept>
 
 namespace cagecheck::cli {
 namespace {
@@ -20,41 +19,26 @@ OutputError failure(const std::string& path, const std::string& what) {
   return OutputError(path + ": " + what + ": " + std::strerror(errno));
 }
 
-// The file's whole lines (a last one without its newline is not whole).
-std::string whole_lines(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw failure(path, "cannot read the file to resume");
-  std::ostringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
-  const std::size_t end = text.rfind('\n');
-  text.resize(end == std::string::npos ? 0 : end + 1);
-  return text;
+// The library's reading errors are the user's: an unreadable or uncuttable file (exit 2).
+template <class F>
+auto as_output_error(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());
+  }
 }
 
 }  // namespace
 
 std::set<std::uint64_t> finished_scenes(const std::string& path) {
-  std::set<std::uint64_t> out;
-  if (!std::filesystem::exists(path)) return out;
-  const std::string text = whole_lines(path);
-  if (std::filesystem::file_size(path) != text.size()) {
-    // A line cut off when the run that wrote it was killed: dropped, its scene runs again.
-    if (truncate(path.c_str(), static_cast<off_t>(text.size())) != 0)
-      throw failure(path, "cannot cut off the unfinished last line");
-  }
-  std::istringstream lines(text);
-  std::string line;
-  while (std::getline(lines, line)) {
-    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_object() && j.contains("index") && j["index"].is_number_unsigned())
-      out.insert(j["index"].get<std::uint64_t>());
-  }
-  return out;
+  return as_output_error([&] { return finished_scene_numbers(path); });
 }
 
 void copy_whole_lines(const std::string& from, const std::string& to) {
-  write_file_atomically(to, std::filesystem::exists(from) ? whole_lines(from) : std::string());
+  write_file_atomically(to, std::filesystem::exists(from)
+                                ? as_output_error([&] { return whole_lines(from); })
+                                : std::string());
 }
 
 JsonLinesFile::JsonLinesFile(const std::string& path, bool keep) : path_(path) {

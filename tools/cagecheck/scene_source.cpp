@@ -2,8 +2,6 @@
 
 #include <cagecheck/scene/generate.hpp>
 
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 namespace cagecheck::cli {
@@ -44,23 +42,6 @@ void add_scene_source_options(CLI::App* cmd, SceneSource& source) {
       ->capture_default_str();
   cmd->add_option("--first", source.first, "Number of the first generated scene (to split a run)")
       ->capture_default_str();
-}
-
-std::vector<std::string> read_scene_list(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read the scene list");
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  std::vector<std::string> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t'))
-      line.pop_back();
-    const std::size_t start = line.find_first_not_of(" \t");
-    if (start == std::string::npos || line[start] == '#') continue;
-    const std::filesystem::path p(line.substr(start));
-    out.push_back(p.is_absolute() || folder.empty() ? p.string() : (folder / p).string());
-  }
-  return out;
 }
 
 std::optional<Shard> parse_shard(const std::string& text, std::string& problem) {

@@ -36,11 +36,6 @@ struct SceneSource {
 /// The positional scene files and --generate, --seed, --count, --first (`batch`, `crosscheck`).
 void add_scene_source_options(CLI::App* cmd, SceneSource& source);
 
-/// The scene files listed in `path`, one per line (blank lines and lines starting with # skipped;
-/// relative paths are relative to the list's folder). Throws std::runtime_error naming the file
-/// when it cannot be read.
-std::vector<std::string> read_scene_list(const std::string& path);
-
 /// A shard "I/N" (0 <= I < N): the positions k of [0, count) with k % N == I. Empty optional
 /// when the text is not a shard, with `problem` saying why.
 struct Shard {

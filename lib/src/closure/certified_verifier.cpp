@@ -28,10 +28,6 @@ constexpr double kLeakNarrowing = 0.75;
 // searched all the same.
 constexpr int kFirstForcedInner = 3;
 
-bool stopped(const VerifyOptions& o) {
-  return o.stop && o.stop->load(std::memory_order_relaxed);
-}
-
 class CertifiedVerifier {
  public:
   CertifiedVerifier(const Scene& scene, const VerifyOptions& options,
@@ -91,7 +87,7 @@ class CertifiedVerifier {
       }
     } catch (const TimeLimitReached&) {
       report.verdict = Verdict::Undecided;
-      report.reason = stopped(options_)
+      report.reason = stop_requested(options_)
                           ? "stopped"
                           : "time limit of " + std::to_string(options_.time_limit) + " s reached";
       report.arcs = partition_.size();
@@ -320,7 +316,7 @@ class CertifiedVerifier {
         outer = std::move(again);
       }
     } catch (const TimeLimitReached&) {
-      stop = stopped(options_) ? "stopped" : "the time limit ended their tightening";
+      stop = stop_requested(options_) ? "stopped" : "the time limit ended their tightening";
       if (!best) throw;
     }
     best->cage->bounds_note = stop;

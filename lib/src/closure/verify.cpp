@@ -182,7 +182,7 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
         report = detail::verify_sampled(local, options, local_threshold, started);
       } catch (const detail::TimeLimitReached&) {
         report.verdict = Verdict::Undecided;
-        report.reason = options.stop && options.stop->load() ? "stopped" : "time limit reached";
+        report.reason = stop_requested(options) ? "stopped" : "time limit reached";
       }
     }
     report = in_world(std::move(report), scene, threshold, frame);

@@ -80,7 +80,7 @@ class EnergySearch {
 
   // The budget spent, or the call stopped (VerifyOptions::stop: every verify would end at once).
   bool out_of_time() const {
-    if (options_.verify.stop && options_.verify.stop->load()) return true;
+    if (stop_requested(options_.verify)) return true;
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >
            options_.time_budget;
   }

@@ -56,4 +56,9 @@ struct VerifyOptions {
   std::optional<Ceiling> ceiling;
 };
 
+/// Whether another thread has asked the call to stop (VerifyOptions::stop set and raised).
+inline bool stop_requested(const VerifyOptions& options) {
+  return options.stop && options.stop->load(std::memory_order_relaxed);
+}
+
 }  // namespace cagecheck

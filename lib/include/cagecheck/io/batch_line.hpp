@@ -8,7 +8,9 @@
 #include <cagecheck/scene/scene.hpp>
 
 #include <cstdint>
+#include <set>
 #include <string>
+#include <vector>
 
 namespace cagecheck {
 
@@ -33,5 +35,19 @@ std::string batch_line_json(std::uint64_t index, const SceneOrigin& origin,
 /// file's path, or the generated scene's name.
 std::string crosscheck_origin_line_json(std::uint64_t index, const SceneOrigin& origin,
                                         const CrosscheckOptions& options);
+
+/// The scene files listed in `path`, one per line (blank lines and lines starting with # skipped;
+/// relative paths are relative to the list's folder): `batch --list` and the cluster runs.
+/// Throws std::runtime_error naming the file when it cannot be read.
+std::vector<std::string> read_scene_list(const std::string& path);
+
+/// The whole lines of a JSON-lines file (a last line without its newline, cut off when the run
+/// writing it was killed, is not whole). Throws std::runtime_error naming the file.
+std::string whole_lines(const std::string& path);
+
+/// The scene numbers (field "index") of the whole lines of `path`, after cutting the file to
+/// them; none when the file does not exist (`--resume`). Throws std::runtime_error naming the
+/// file when it cannot be read or cut.
+std::set<std::uint64_t> finished_scene_numbers(const std::string& path);
 
 }  // namespace cagecheck
