@@ -11,6 +11,7 @@ add_library(cagecheck
   src/geometry/convex_overlap.cpp
   src/geometry/exact_bounds.cpp
   src/geometry/convex_clip.cpp
+  src/geometry/rotation_core.cpp
   src/geometry/eroded_polygon.cpp
   src/geometry/eroded_triangle.cpp
   src/closure/scene_frame.cpp

@@ -9,6 +9,7 @@ add_executable(cagecheck_tests
   geometry/convex_pieces_test.cpp
   geometry/triangulate_test.cpp
   geometry/eroded_polygon_test.cpp
+  geometry/rotation_core_test.cpp
   scene/generate_test.cpp
   scene/supported_range_test.cpp
   io/scene_file_test.cpp

@@ -63,9 +63,10 @@ TEST_CASE("bounds: the hexagonal ring around a robot, within 5% of 1 - 1/sqrt 3"
   CHECK(c.max_displacement_upper >= truth);
   CHECK(c.bounds_gap.value() <= 0.05);
   CHECK(c.orientations_lower.value().full_turn);
-  // The proof's own upper bound was more than half as much again.
+  // The proof's own bounds hold the truth too, and tightening only narrows them.
   const VerifyReport loose = tightened(data_scene("examples/hexagonal-ring-robot-in-hole.yaml"), 1);
-  CHECK(loose.cage.value().max_displacement_upper > 1.5 * truth);
+  CHECK(loose.cage.value().max_displacement_upper >= truth);
+  CHECK(c.max_displacement_upper <= loose.cage.value().max_displacement_upper);
 }
 
 TEST_CASE("bounds: the bar's rotation, reached and bounded around its contact angle",

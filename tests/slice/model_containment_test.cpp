@@ -5,7 +5,10 @@
 // places rounded robot shapes and may clip everything to a window; the inner one grows robots,
 // dilates obstacles and places rounded shapes too, and may keep only what lies within a window. A
 // wrong piece of any of them shows here as a point that is free at some theta of the arc but
-// covered in the outer slice, or free in the inner slice but covered at some theta. Membership in
+// covered in the outer slice, or free in the inner slice but covered at some theta (tried at
+// random points, just inside every outer C-obstacle's edges and just outside every inner one's).
+// With a spread, the outer model also holds robots at full size against the object's rotation
+// core, and the inner one holds robots and obstacles against its swept hull. Membership in
 // F(theta) is decided by the penetration test (plain rationals, no arrangement) at exact rotations
 // whose angle is certified inside the arc.
 #include "support/property_support.hpp"
@@ -13,6 +16,7 @@
 #include "geometry/eroded_triangle.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "geometry/ring_geometry.hpp"
+#include "geometry/rotation_core.hpp"
 #include "scene/penetration.hpp"
 #include "slice/cover_arrangement.hpp"
 #include "slice/slice_builder.hpp"
@@ -42,15 +46,20 @@ struct Arc {
   double lo = 0, hi = 0;
   ExactRotation sample;
   Rational epsilon;
+  std::optional<ExactRotation> spread;  // the outer model's rotation cores: at least delta
 };
 
 Arc make_arc(const SliceBuilder& builder, double lo, double hi) {
-  Arc a{lo, hi, {}, 0};
+  Arc a{lo, hi, {}, 0, std::nullopt};
   const double width = hi - lo;
   a.sample = rotation_near(lo + 0.5 * width, std::clamp(width / 64, 1e-15, 0.1));
   double delta = std::max(hi - a.sample.angle_lower, a.sample.angle_upper - lo);
   delta = std::nextafter(delta + 1e-12, std::numeric_limits<double>::infinity());
   a.epsilon = builder.rho() * Rational(delta);
+  // The spread as small as the cores' claim allows: an angle proven at least delta.
+  const ExactRotation spread =
+      rotation_near(delta * (1 + 1e-6), std::clamp(delta * 1e-7, 1e-15, 0.1));
+  if (spread.angle_lower >= delta && spread.angle_upper <= kMaxCoreSpread) a.spread = spread;
   return a;
 }
 
@@ -89,6 +98,24 @@ std::vector<Point2> sample_points(const Scene& scene, const Rational& rho, int c
   return out;
 }
 
+// Points a millionth of an edge's length inside (`outside`: outside) the region it bounds, at the
+// middle of up to `count` edges spread over `segments` (slits, with the region on both sides, are
+// left out).
+std::vector<Point2> near_edges(const std::vector<BoundarySegment>& segments, int count,
+                               bool outside) {
+  std::vector<Point2> out;
+  const std::size_t step = std::max<std::size_t>(1, segments.size() / std::max(1, count));
+  for (std::size_t i = 0; i < segments.size(); i += step) {
+    const BoundarySegment& s = segments[i];
+    if ((s.left > 0) == (s.right > 0)) continue;
+    const Point2 a = to_point(s.source), b = to_point(s.target);
+    const Rational side = (s.left > 0) != outside ? Rational(1, 1000000) : Rational(-1, 1000000);
+    out.push_back(
+        Point2{(a.x + b.x) / 2 - side * (b.y - a.y), (a.y + b.y) / 2 + side * (b.x - a.x)});
+  }
+  return out;
+}
+
 struct Tally {
   long outer_checked = 0;  // points free at some theta of an arc, found free in its outer slice
   long inner_checked = 0;  // points free in an inner slice, found free at thetas of its arc
@@ -100,8 +127,10 @@ struct Tally {
 std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc& arc,
                       const SliceModel& outer, const SliceModel& inner, int count,
                       std::mt19937_64& random, Tally& tally) {
-  const CoverArrangement outer_slice(builder.segments(arc.sample, outer));
-  const CoverArrangement inner_slice(builder.segments(arc.sample, inner));
+  const std::vector<BoundarySegment> outer_segments = builder.segments(arc.sample, outer);
+  const CoverArrangement outer_slice(outer_segments);
+  const std::vector<BoundarySegment> inner_segments = builder.segments(arc.sample, inner);
+  const CoverArrangement inner_slice(inner_segments);
   std::vector<ExactRotation> thetas;
   if (arc.hi > arc.lo) {
     thetas = {rotation_in(arc, 0), rotation_in(arc, 1),
@@ -109,7 +138,12 @@ std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc
   } else {
     thetas = {arc.sample};  // a degenerate arc: the exact slice at its sample
   }
-  const std::vector<Point2> points = sample_points(scene, builder.rho(), count, random);
+  std::vector<Point2> points = sample_points(scene, builder.rho(), count, random);
+  // And just inside the outer C-obstacles' edges, where a region a little too large shows, and
+  // just outside the inner ones', where one a little too small does.
+  for (const auto& near :
+       {near_edges(outer_segments, count, false), near_edges(inner_segments, count, true)})
+    points.insert(points.end(), near.begin(), near.end());
   for (const Point2& p : points) {
     const bool free_outer = outer_slice.component_at(to_kernel(p)).has_value();
     // An inner model in a window claims only what lies inside the window (beyond its frame
@@ -132,7 +166,9 @@ std::string check_arc(const Scene& scene, const SliceBuilder& builder, const Arc
             << to_double(arc.epsilon) << ", point (" << to_string(p.x) << ", " << to_string(p.y)
             << "), theta in [" << r.angle_lower << ", " << r.angle_upper << "], window "
             << outer.window.has_value() << ", inner window " << inner.window.has_value()
-            << ", rounded " << outer.rounded_robots << ", corners " << outer.disc_vertices << "\n"
+            << ", rounded " << outer.rounded_robots << ", corners " << outer.disc_vertices
+            << ", core " << outer.spread.has_value() << ", swept hull " << inner.spread.has_value()
+            << "\n"
             << scene_to_yaml(scene);
         return out.str();
       }
@@ -160,7 +196,7 @@ std::string check_scene(const Scene& scene, std::mt19937_64& random, int arcs, i
   const SliceBuilder builder(scene);
   // The start slice: epsilon = 0 at theta = 0, exact rotation.
   std::string problem =
-      check_arc(scene, builder, Arc{0, 0, identity_rotation(), 0},
+      check_arc(scene, builder, Arc{0, 0, identity_rotation(), 0, std::nullopt},
                 SliceModel{DiscBound::Inscribed, 0, 32, {}, false},
                 SliceModel{DiscBound::Circumscribed, 0, 32, {}, false}, points, random, tally);
   for (int k = 0; k < arcs && problem.empty(); ++k) {
@@ -171,9 +207,12 @@ std::string check_scene(const Scene& scene, std::mt19937_64& random, int arcs, i
     const int corners = random() % 2 ? 8 : 32;
     const bool rounded = random() % 2;
     SliceModel outer{DiscBound::Inscribed, arc.epsilon, corners, {}, rounded};
+    // Rotation cores, as the verifier's outer models use them wherever the arc allows.
+    if (random() % 4) outer.spread = arc.spread;
     // A box about the start of random size: everything outside it counts as free.
     if (random() % 2) outer.window = random_box(scene, builder, random);
     SliceModel inner{DiscBound::Circumscribed, arc.epsilon, corners, {}, rounded};
+    if (random() % 4) inner.spread = arc.spread;  // swept hulls
     // The inner model in a box about the start (a cage's lower bounds): a frame covers
     // everything from a box just inside it to one just outside it.
     if (random() % 2) inner.window = random_box(scene, builder, random);

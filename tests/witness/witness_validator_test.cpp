@@ -101,3 +101,46 @@ TEST_CASE("the validator decides contact exactly: touching passes, 1e-13 closer 
       slide("robots: [{center: [0, 9], radius: 0.5}]\nobstacles: [{vertices: "
             "[[3,0.9999999999999],[5,0.9999999999999],[5,2],[3,2]]}]\n"));
 }
+
+TEST_CASE(
+    "the validator follows a turn past an obstacle: closer than rho times the angle is "
+    "fine, through it is not",
+    "[witness][validator]") {
+  // A bar of half-length 2 turning by 30 degrees about its centre. An obstacle corner at (0.3, 0.5)
+  // stays clear of the bar's sweep (only points within |x| <= 0.3 / cos pass it, at heights up to
+  // 0.1 / cos 30 deg = 0.116), but it is far nearer than rho times the angle (2.0 * 0.52 = 1.05),
+  // so only the swept corners show the turn is free. An obstacle at (1.2, 0.35) lies in the
+  // sweep (the bar's end passes (1.2 cos t, 1.2 sin t), 0.35 = 1.2 sin 17 deg), though the bar
+  // clears it at both ends of the turn.
+  const auto witness = [](const Scene& scene) {
+    EscapeWitness w;
+    w.poses.push_back(WitnessPose{scene.reference, identity_rotation(), 0.0});
+    const ExactRotation turned = rotation_near(M_PI / 6, 1e-9);
+    w.poses.push_back(WitnessPose{scene.reference, turned, M_PI / 6});
+    w.splits.push_back(M_PI / 12);
+    // Straight out along the bar's normal at 30 degrees, away from the obstacles above it.
+    w.poses.push_back(WitnessPose{
+        Point2{scene.reference.x + 50, scene.reference.y - Rational(866, 10)}, turned, M_PI / 6});
+    w.splits.push_back(std::nan(""));
+    return w;
+  };
+  const Scene clear = parse_scene(R"(object: {vertices: [[-2,-0.1],[2,-0.1],[2,0.1],[-2,0.1]]}
+robots: []
+obstacles:
+  - vertices: [[0.3, 0.5], [0.3, 3], [-0.3, 3], [-0.3, 0.5]]
+)",
+                                  "clear.yaml");
+  const WitnessCheck ok = validate_witness(clear, witness(clear), std::nullopt);
+  INFO(ok.problem);
+  CHECK(ok.valid);
+  const Scene hit = parse_scene(R"(object: {vertices: [[-2,-0.1],[2,-0.1],[2,0.1],[-2,0.1]]}
+robots: []
+obstacles:
+  - vertices: [[1.2, 0.35], [1.3, 0.35], [1.3, 0.36], [1.2, 0.36]]
+)",
+                                "hit.yaml");
+  const WitnessCheck refused = validate_witness(hit, witness(hit), std::nullopt);
+  CHECK_FALSE(refused.valid);
+  CHECK(refused.problem.find("turning in place brings the object into obstacles") !=
+        std::string::npos);
+}

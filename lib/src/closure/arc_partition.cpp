@@ -1,5 +1,7 @@
 #include "closure/arc_partition.hpp"
 
+#include "geometry/rotation_core.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -44,7 +46,13 @@ std::size_t ArcPartition::add_arc(double lo, double hi, int level) {
   const double level_delta = (0.5 + 1.0 / 64) * nominal * (1 + 1e-9) + kAngleSlack;
   double delta = std::max(hi - a.sample.angle_lower, a.sample.angle_upper - lo);
   delta = std::nextafter(delta + kAngleSlack, std::numeric_limits<double>::infinity());
-  a.epsilon = rho_ * Rational(std::max(delta, level_delta));
+  const double bound = std::max(delta, level_delta);
+  a.epsilon = rho_ * Rational(bound);
+  // A rotation just beyond the bound, its angle proven at least the bound (arcs of one level
+  // share it, hence their robot shapes).
+  const ExactRotation spread =
+      rotation_near(bound * (1 + 0x1p-9), std::clamp(bound * 0x1p-10, 1e-15, 0.1));
+  if (spread.angle_lower >= bound && spread.angle_upper <= kMaxCoreSpread) a.spread = spread;
   arcs_.push_back(std::move(a));
   order_.push_back(arcs_.size() - 1);
   std::sort(order_.begin(), order_.end(),

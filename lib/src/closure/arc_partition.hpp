@@ -9,6 +9,7 @@
 
 #include <deque>
 #include <map>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct Arc {
   int level = 0;  ///< arcs of one level share their width and epsilon, hence their robot shapes
   ExactRotation sample;
   Rational epsilon{0};
+  /// An exact rotation whose angle is at least every angle between the sample and the arc's
+  /// orientations (the outer model's rotation cores, docs/theory.md "Rotation cores"); none for
+  /// the start slice and for arcs too wide for a core.
+  std::optional<ExactRotation> spread;
 };
 
 /// Arc ids are stable: an arc split is replaced by two new ids; id 0 is the start slice.

@@ -28,7 +28,7 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
     // vertices cost a third of a cage proof, and an arc's sets need only contain (outer) or
     // lie in (inner) F(theta).
     const Arc& a = partition_.arc(arc);
-    const int corners = corners_for(a.epsilon, model);
+    const int corners = corners_for(a, model);
     SliceModel m{is_inner(model) ? DiscBound::Circumscribed : DiscBound::Inscribed,
                  a.epsilon,
                  corners,
@@ -36,6 +36,7 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
                  true};
     s.corners[static_cast<std::size_t>(model)] = corners;
     if (model == ArcModel::Window || model == ArcModel::InnerWindow) m.window = window_;
+    m.spread = a.spread;
     auto data = std::make_unique<ArcSlice>(builder_.segments(a.sample, m, deadline_), deadline_);
     data->boundary = data->arrangement.union_boundary();
     data->components = data->arrangement.components(start_);
@@ -57,8 +58,7 @@ std::set<std::size_t> ArcSlices::double_disc_vertices() {
     Stored& s = stored_[arc];
     for (std::size_t model = 0; model < kModels; ++model) {
       if (!s.slice[model]) continue;
-      const Rational& epsilon = partition_.arc(arc).epsilon;
-      if (corners_for(epsilon, static_cast<ArcModel>(model)) != s.corners[model]) {
+      if (corners_for(partition_.arc(arc), static_cast<ArcModel>(model)) != s.corners[model]) {
         free_slice(s.slice[model]);
         changed.insert(arc);
       }
@@ -92,18 +92,30 @@ void ArcSlices::free_slice(std::unique_ptr<ArcSlice>& s) {
 
 // Disc polygon corners for an arc: an inscribed (circumscribed) polygon of any size keeps the
 // outer (inner) set a superset (subset), so the count only sets how tight the models are. An
-// arc already gives away epsilon; corners beyond what keeps the polygon's own error
-// r (1 - cos(pi / m)) below epsilon / 8 for the largest modelled radius only add segments. A
-// power of two from 8 up to the current refinement's count (robot shapes are cached by it);
-// doubling that count rebuilds only the slices whose count it changes.
-int ArcSlices::corners_for(const Rational& epsilon, ArcModel model) const {
-  if (epsilon <= 0) return disc_vertices_;
-  const double e = to_double(epsilon);
-  const double r = is_inner(model) ? max_radius_ + e : max_radius_ - e;
+// arc already gives away what its model loses: epsilon, or with a spread (rotation cores and
+// swept hulls) about rho (1 - cos alpha) where the object's sides face a robot.
+// Corners beyond what keeps the polygon's own error r (1 - cos(pi / m)) below an eighth of
+// epsilon, or half the sag, for the largest modelled radius only add segments. A power of two
+// from 8 up to the current refinement's count (robot shapes are cached by it); doubling that
+// count rebuilds only the slices whose count it changes.
+int ArcSlices::corners_for(const Arc& arc, ArcModel model) const {
+  if (arc.epsilon <= 0) return disc_vertices_;
+  const double e = to_double(arc.epsilon);
+  double budget = e / 8;
+  double r = is_inner(model) ? max_radius_ + e : max_radius_ - e;
+  if (arc.spread) {
+    budget = std::min(budget, core_sag(arc) / 2);
+    r = max_radius_;
+  }
   if (r <= 0) return disc_vertices_;  // every robot shrunk away: nothing to draw
   int m = 8;
-  while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;
+  while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > budget) m *= 2;
   return std::min(m, disc_vertices_);
+}
+
+double ArcSlices::core_sag(const Arc& arc) const {
+  if (!arc.spread) return to_double(arc.epsilon);
+  return to_double(builder_.rho()) * (1 - std::cos(arc.spread->angle_upper));
 }
 
 }  // namespace cagecheck::detail

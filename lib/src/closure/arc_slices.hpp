@@ -57,6 +57,9 @@ class ArcSlices {
   /// used the old count: an arc with a large epsilon uses fewer corners and keeps its slices),
   /// freed now and rebuilt on their next use.
   std::set<std::size_t> double_disc_vertices();
+  /// What the outer model of `arc` gives away where the object's sides face a robot: the sag of
+  /// its rotation core, rho (1 - cos alpha), or epsilon without one (for the corner counts).
+  double core_sag(const Arc& arc) const;
   /// The largest robot radius (for the disc polygons' error).
   double max_radius() const { return max_radius_; }
   /// The box of the Window model (set before its first slice).
@@ -68,7 +71,7 @@ class ArcSlices {
     std::array<int, kModels> corners{};  ///< of the slice kept under each model
     std::array<std::unique_ptr<ArcSlice>, kModels> slice;
   };
-  int corners_for(const Rational& epsilon, ArcModel model) const;
+  int corners_for(const Arc& arc, ArcModel model) const;
   void free_slice(std::unique_ptr<ArcSlice>& s);
   static double cells(const ArcSlice& s);
 

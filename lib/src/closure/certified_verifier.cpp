@@ -3,6 +3,8 @@
 // under three models, the arc graph, the cage bounds, the escape shortcuts and witness building.
 #include "closure/certified_verifier.hpp"
 
+#include "geometry/rotation_core.hpp"
+
 #include "closure/arc_graph.hpp"
 #include "closure/bounds_tightening.hpp"
 #include "closure/cage_bounds.hpp"
@@ -198,11 +200,14 @@ class CertifiedVerifier {
     for (std::size_t a : arcs) slices_.release(a);
     partition_.split(arcs);
     graph_.forget(arcs);
-    // Disc polygon error r (1 - cos(pi/m)) against the new arcs' epsilon ~ rho * width / 2.
+    // Disc polygon error r (1 - cos(pi/m)) against what the new arcs' outer model gives away:
+    // epsilon ~ rho * width / 4, or the sag rho (1 - cos(width / 4)) of their rotation cores.
     const int m = slices_.disc_vertices();
     const double polygon_error = slices_.max_radius() * (1 - std::cos(M_PI / m));
-    const double eps_estimate = to_double(builder_.rho()) * 0.25 * widest_split;
-    if (polygon_error > eps_estimate && m * 2 <= options_.max_disc_vertices)
+    const double rho = to_double(builder_.rho());
+    const double loss = widest_split / 4 < kMaxCoreSpread ? rho * (1 - std::cos(widest_split / 4))
+                                                          : rho * 0.25 * widest_split;
+    if (polygon_error > loss && m * 2 <= options_.max_disc_vertices)
       graph_.forget(slices_.double_disc_vertices());
     return {};
   }

@@ -17,10 +17,15 @@ namespace cagecheck::detail {
 std::vector<ConvexPiece> reflected_rotated(const std::vector<Ring>& body_triangles,
                                            const ExactRotation& rotation);
 
-/// Boundary (slits included) of the open shape int(-R A + P) centred at the origin, for a convex
-/// disc polygon P: shared by all robots whose disc polygon is P.
-std::vector<BoundarySegment> robot_shape_boundary(const std::vector<ConvexPiece>& reflected_body,
-                                                  const Ring& disc, const Deadline& deadline = {});
+/// Boundary (slits included) of the union of open convex pieces (none: nothing).
+std::vector<BoundarySegment> union_of_pieces(const std::vector<ConvexPiece>& pieces,
+                                             const Deadline& deadline = {});
+
+/// Appends the convex sums t + b of every obstacle triangle t and body piece b (the pieces of
+/// O + (-R A)).
+void append_obstacle_sums(const std::vector<Ring>& obstacle_triangles,
+                          const std::vector<ConvexPiece>& reflected_body,
+                          std::vector<ConvexPiece>& out, const Deadline& deadline = {});
 
 /// Boundary of the open C-obstacle int(O + (-R A)) of an obstacle tiled by `obstacle_triangles`.
 std::vector<BoundarySegment> obstacle_shape_boundary(const std::vector<Ring>& obstacle_triangles,

@@ -3,6 +3,7 @@
 #include "geometry/eroded_triangle.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "geometry/ring_geometry.hpp"
+#include "geometry/rotation_core.hpp"
 #include "slice/cobstacle.hpp"
 
 #include <array>
@@ -108,6 +109,8 @@ void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
                                     const ExactRotation& rotation, const SliceModel& model,
                                     const Deadline& deadline) const {
   const bool outer = model.disc == DiscBound::Inscribed;
+  const bool cored = outer && model.spread && !turning_body(model).empty();
+  const bool swept = !outer && model.spread;
   const int dilation_vertices = std::max(8, model.disc_vertices / 2);
   // -R A, for the obstacles only (robot shapes are cached at theta = 0 and placed below).
   const std::vector<ConvexPiece> reflected = obstacle_triangles_.empty()
@@ -123,19 +126,74 @@ void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
         modelled.push_back(t);
       }
     }
-    if (modelled.empty()) continue;
+    if (modelled.empty() && !cored) continue;
     std::vector<BoundarySegment> boundary;
-    if (!outer && model.epsilon > 0) {
+    if (swept) {
+      // The whole obstacle against the body's swept hull, which holds the body at every
+      // orientation of the arc (docs/theory.md, "Rotation cores").
+      boundary = obstacle_shape_boundary(modelled, reflected_rotated(turning_body(model), rotation),
+                                         deadline);
+    } else if (!outer && model.epsilon > 0) {
       const ConvexPiece grow =
           to_kernel(disc_polygon(model.epsilon, dilation_vertices, DiscBound::Circumscribed));
       std::vector<ConvexPiece> grown;
       for (const ConvexPiece& s : reflected) grown.push_back(convex_sum(s, grow));
       boundary = obstacle_shape_boundary(modelled, grown, deadline);
+    } else if (cored) {
+      // The eroded obstacle against the object, and the whole obstacle against the object's
+      // rotation core: each is covered at every orientation of the arc (docs/theory.md,
+      // "Rotation cores"), so their union is.
+      std::vector<ConvexPiece> pieces;
+      append_obstacle_sums(modelled, reflected, pieces, deadline);
+      append_obstacle_sums(triangles, reflected_rotated(turning_body(model), rotation), pieces,
+                           deadline);
+      boundary = union_of_pieces(pieces, deadline);
     } else {
       boundary = obstacle_shape_boundary(modelled, reflected, deadline);
     }
     append_shape(out, boundary, model);
   }
+}
+
+const std::vector<Ring>& SliceBuilder::turning_body(const SliceModel& model) const {
+  const ExactRotation& spread = model.spread.value();
+  const bool outer = model.disc == DiscBound::Inscribed;
+  const auto key = std::make_tuple(outer, spread.cos, spread.sin);
+  auto it = turning_.find(key);
+  if (it == turning_.end()) {
+    std::vector<Ring> pieces;
+    for (const Ring& piece : body_pieces()) {
+      if (auto p = outer ? rotation_core(piece, spread) : swept_hull(piece, spread))
+        pieces.push_back(std::move(*p));
+    }
+    it = turning_.emplace(key, std::move(pieces)).first;
+  }
+  return it->second;
+}
+
+// The shape -A + P(radius) at theta = 0, united with -T + P(turning_radius) for a spread, T the
+// body's rotation cores (outer) or swept hulls (inner): each part is covered at every orientation
+// of the arc (outer), or holds everything covered at one (inner) (docs/theory.md, "Rotation
+// cores"), so their union does. A radius <= 0 leaves its part out.
+SliceBuilder::RobotShape& SliceBuilder::robot_shape(const Rational& radius,
+                                                    const Rational& turning_radius,
+                                                    const SliceModel& model,
+                                                    const Deadline& deadline) const {
+  const ExactRotation spread = model.spread.value_or(identity_rotation());
+  const ShapeKey key{radius,     turning_radius, static_cast<int>(model.disc), model.disc_vertices,
+                     spread.cos, spread.sin};
+  auto cached = shapes_.find(key);
+  if (cached != shapes_.end()) return cached->second;
+  std::vector<ConvexPiece> sums;
+  const auto add = [&](const std::vector<Ring>& body, const Rational& r) {
+    const ConvexPiece disc = to_kernel(disc_polygon(r, model.disc_vertices, model.disc));
+    for (const ConvexPiece& t : reflected_rotated(body, identity_rotation()))
+      sums.push_back(convex_sum(t, disc));
+  };
+  if (radius > 0) add(body_pieces(), radius);
+  if (model.spread && turning_radius > 0) add(turning_body(model), turning_radius);
+  return shapes_.emplace(key, RobotShape{union_of_pieces(sums, deadline), std::nullopt})
+      .first->second;
 }
 
 // Robots: one shape per modelled radius, placed at each centre with rounded vertices where the
@@ -151,26 +209,25 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
     return KPoint(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
   };
   const bool rounded = model.rounded_robots && model.epsilon > 0;
-  std::map<Rational, std::vector<BoundarySegment>> rotated_shape;
+  const bool turning = model.spread.has_value();
+  std::map<std::pair<Rational, Rational>, std::vector<BoundarySegment>> rotated_shape;
   for (const Robot& robot : scene_.robots) {
     deadline.check();
     const Rational margin = rounded ? rounding_margin(robot) : Rational(0);
     const Rational moved = model.epsilon + margin;
-    const Rational radius = outer ? Rational(robot.radius - moved) : Rational(robot.radius + moved);
-    if (radius <= 0) continue;  // shrunk away: no constraint in the outer set
-    const auto key = std::make_tuple(radius, static_cast<int>(model.disc), model.disc_vertices);
-    auto cached = shapes_.find(key);
-    if (cached == shapes_.end()) {
-      cached =
-          shapes_
-              .emplace(key, RobotShape{robot_shape_boundary(
-                                           reflected_rotated(body_pieces(), identity_rotation()),
-                                           disc_polygon(radius, model.disc_vertices, model.disc),
-                                           deadline),
-                                       std::nullopt})
-              .first;
-    }
-    RobotShape& shape = cached->second;
+    // With a spread the outer model adds the robot at full size against the rotation core, and
+    // the inner model holds the robot at full size against the swept hull alone (it lies in the
+    // body grown by epsilon, so the grown robot adds nothing); both less or plus the rounding
+    // margin.
+    const Rational radius = outer     ? Rational(robot.radius - moved)
+                            : turning ? Rational(0)
+                                      : Rational(robot.radius + moved);
+    const Rational turning_radius = !turning ? Rational(0)
+                                    : outer  ? Rational(robot.radius - margin)
+                                             : Rational(robot.radius + margin);
+    if (radius <= 0 && turning_radius <= 0) continue;  // shrunk away: no constraint (outer set)
+    RobotShape& shape = robot_shape(radius, turning_radius, model, deadline);
+    if (shape.exact.empty()) continue;  // nothing of the body left at this spread
     if (rounded) {
       if (!shape.rounded) shape.rounded.emplace(shape.exact, to_double(margin));
       if (auto placed = shape.rounded->placed(rotation, robot.center)) {
@@ -178,7 +235,7 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
         continue;
       }
     }
-    auto it = rotated_shape.find(radius);
+    auto it = rotated_shape.find({radius, turning_radius});
     if (it == rotated_shape.end()) {
       std::vector<BoundarySegment> turned = shape.exact;
       if (!identity) {
@@ -187,7 +244,7 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
           seg.target = turn(seg.target);
         }
       }
-      it = rotated_shape.emplace(radius, std::move(turned)).first;
+      it = rotated_shape.emplace(std::make_pair(radius, turning_radius), std::move(turned)).first;
     }
     append_shape(out, translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN), model);
   }

@@ -34,12 +34,20 @@ namespace cagecheck::detail {
 /// With `rounded_robots` and epsilon > 0, robot shapes are placed with floating-point vertices
 /// (rounded_shape.hpp) and their radius moved by rounding_margin() to make room for it: still a
 /// superset (outer) or subset (inner) of F(theta), not the exact slice at the sample.
+/// With a `spread` (an exact rotation whose angle bounds every angle of the arc from the sample),
+/// an outer model's robot C-obstacle also holds the robot at full radius against the object's
+/// rotation core (rotation_core.hpp), which stays inside the object through the whole arc: the
+/// union of both is still covered at every orientation of the arc, and far larger where the
+/// object's sides face the robots. An inner model then holds robots and obstacles at full size
+/// against the object's swept hull, which holds the object at every orientation of the arc
+/// (docs/theory.md, "Rotation cores").
 struct SliceModel {
   DiscBound disc = DiscBound::Inscribed;
   Rational epsilon{0};
   int disc_vertices = 32;
   std::optional<Window> window;  ///< outside it: free (outer models) or covered (inner models)
   bool rounded_robots = false;
+  std::optional<ExactRotation> spread = std::nullopt;
 };
 
 class SliceBuilder {
@@ -75,14 +83,22 @@ class SliceBuilder {
                      const SliceModel& model, const Deadline& deadline) const;
   std::vector<std::vector<Ring>> obstacle_triangles_;
   Rational rho_;
-  // Robot shapes -A + P at theta = 0, by (radius, disc bound, corners). A shape at rotation R is
-  // R applied to it: R(-A + P) = -RA + RP, and RP is still inscribed (circumscribed) in the disc
-  // (CGAL-NOTES: "rotating a precomputed sum ... keeps an inscribed polygon inscribed").
+  // Robot shapes -A + P at theta = 0 (and -core + P' for a spread), by (radius, core radius,
+  // disc bound, corners, spread). A shape at rotation R is R applied to it: R(-A + P) = -RA + RP,
+  // and RP is still inscribed (circumscribed) in the disc (rotating a precomputed sum keeps an
+  // inscribed polygon inscribed).
   struct RobotShape {
     std::vector<BoundarySegment> exact;
     std::optional<RoundedShape> rounded;  // built on first rounded placement
   };
-  mutable std::map<std::tuple<Rational, int, int>, RobotShape> shapes_;
+  using ShapeKey = std::tuple<Rational, Rational, int, int, Rational, Rational>;
+  mutable std::map<ShapeKey, RobotShape> shapes_;
+  // The rotation cores (outer) or swept hulls (inner) of the body's convex pieces, by model and
+  // spread (cos, sin).
+  mutable std::map<std::tuple<bool, Rational, Rational>, std::vector<Ring>> turning_;
+  const std::vector<Ring>& turning_body(const SliceModel& model) const;
+  RobotShape& robot_shape(const Rational& radius, const Rational& turning_radius,
+                          const SliceModel& model, const Deadline& deadline) const;
 };
 
 }  // namespace cagecheck::detail

@@ -86,6 +86,33 @@ Ring convex_hull(std::vector<Point2> points) {
   return hull;
 }
 
+// R then U: the exact product rotation (angle bounds unused here).
+ExactRotation compose(const ExactRotation& r, const ExactRotation& u) {
+  return ExactRotation{r.cos * u.cos - r.sin * u.sin, r.sin * u.cos + r.cos * u.sin};
+}
+
+// Where the tangents to the circle about the origin at q and q' meet (|q| = |q'|, not parallel):
+// y . q = y . q' = |q|^2.
+Point2 tangents_meet(const Point2& q, const Point2& r) {
+  const Rational s = q.x * q.x + q.y * q.y;
+  const Rational det = q.x * r.y - q.y * r.x;
+  return Point2{s * (r.y - q.y) / det, s * (q.x - r.x) / det};
+}
+
+// An exact rotation strictly between the identity and `turn` (angle in (0, pi/2) either way
+// round), near half of it, or none.
+std::optional<ExactRotation> half_turn_of(const ExactRotation& turn) {
+  const double angle = std::atan2(to_double(turn.sin), to_double(turn.cos));
+  if (!(std::abs(angle) > 1e-12)) return std::nullopt;
+  const ExactRotation h = rotation_near(angle / 2, std::clamp(std::abs(angle) / 16, 1e-15, 0.1));
+  // Same side as the turn and not past it (both within a quarter turn: compare tangents).
+  const bool same_side = (turn.sin > 0) == (h.sin > 0) && h.sin != 0 && h.cos > 0;
+  const bool inside =
+      turn.sin > 0 ? h.sin * turn.cos < turn.sin * h.cos : h.sin * turn.cos > turn.sin * h.cos;
+  if (!same_side || !inside) return std::nullopt;
+  return h;
+}
+
 // RAII MPFR number.
 struct Big {
   mpfr_t v;
@@ -310,19 +337,24 @@ struct WitnessValidator::Impl {
     const Rational eps_b = rho_ * angle_distance_upper(split, angle_b.lo, angle_b.hi);
     const PlacedObject& placed_a = placed_at(a, i, memo);
     const PlacedObject& placed_b = placed_at(b, i + 1, memo);
-    // Obstacles: at least eps_a from the object at R_a and eps_b at R_b (eps = 0: no overlap).
-    if (const std::string p = obstacle_clearance(placed_a, eps_a); !p.empty()) return p;
-    if (const std::string p = obstacle_clearance(placed_b, eps_b); !p.empty()) return p;
-    // Robots: each at least r + eps_a and r + eps_b away at the two ends; a turn out of (or
-    // into) a contact has no clearance to spare, so a robot that fails that is followed exactly
-    // along the turn instead (contact_turn.hpp).
     const double phi = b.theta - a.theta;
     const ExactRotation turn{a.rotation.cos * b.rotation.cos + a.rotation.sin * b.rotation.sin,
                              a.rotation.cos * b.rotation.sin - a.rotation.sin * b.rotation.cos};
-    // The exact rule needs the labels' turn to be the relative rotation's own: under a quarter
+    // The exact rules need the labels' turn to be the relative rotation's own: under a quarter
     // turn, the same way round.
     const bool exact_turn_usable = std::abs(phi) < M_PI / 2 - 1e-6 && turn.cos > 0 &&
                                    ((phi > 0 && turn.sin > 0) || (phi < 0 && turn.sin < 0));
+    // Obstacles: at least eps_a from the object at R_a and eps_b at R_b (eps = 0: no overlap),
+    // or else the swept corners' triangles clear of them (a turn the planner proved free with
+    // the object's swept hull keeps less clearance than rho times the angle).
+    std::string obstacle_problem = obstacle_clearance(placed_a, eps_a);
+    if (obstacle_problem.empty()) obstacle_problem = obstacle_clearance(placed_b, eps_b);
+    if (!obstacle_problem.empty() &&
+        !(exact_turn_usable && turn_clear_of_obstacles(a.position, a.rotation, turn, 8)))
+      return obstacle_problem;
+    // Robots: each at least r + eps_a and r + eps_b away at the two ends; a turn out of (or
+    // into) a contact has no clearance to spare, so a robot that fails that is followed exactly
+    // along the turn instead (contact_turn.hpp).
     for (std::size_t k = 0; k < scene_.robots.size(); ++k) {
       if (robot_clear(placed_a, k, eps_a) && robot_clear(placed_b, k, eps_b)) continue;
       const Robot& robot = scene_.robots[k];
@@ -330,11 +362,65 @@ struct WitnessValidator::Impl {
       // The centre in the body frame of pose a: R_a^T (c - p).
       const Point2 centre{a.rotation.cos * v.x + a.rotation.sin * v.y,
                           -a.rotation.sin * v.x + a.rotation.cos * v.y};
-      if (exact_turn_usable && detail::turn_keeps_clear(body_, centre, robot.radius, turn))
-        continue;
+      if (exact_turn_usable && robot_turn_clear(centre, robot.radius, turn, 8)) continue;
       return "turning in place brings the object into robots[" + std::to_string(k) + "]";
     }
     return {};
+  }
+
+  // The object at `at` turning from `start` by `turn` (an exact rotation within a quarter turn,
+  // the labels' way round) stays off every obstacle: each corner's arc lies in the triangle of
+  // its two ends and where the tangents there meet, so each body triangle stays in the hull of
+  // its corners' triangles (docs/theory.md, "Rotation cores"); a hull that meets an obstacle is
+  // tried again on the two halves of the turn, down to `depth` halvings.
+  bool turn_clear_of_obstacles(const Point2& at, const ExactRotation& start,
+                               const ExactRotation& turn, int depth) const {
+    const ExactRotation end = compose(start, turn);
+    bool clear = true;
+    for (const Ring& t : body_) {
+      std::vector<Point2> corners;
+      for (const Point2& v : t) {
+        const Point2 q = start.apply(v);
+        const Point2 r = end.apply(v);
+        corners.push_back(Point2{at.x + q.x, at.y + q.y});
+        corners.push_back(Point2{at.x + r.x, at.y + r.y});
+        if (v.x != 0 || v.y != 0) {
+          const Point2 m = tangents_meet(q, r);
+          corners.push_back(Point2{at.x + m.x, at.y + m.y});
+        }
+      }
+      const Ring swept = convex_hull(corners);
+      const CertifiedBox swept_box = box_of(swept);
+      for (std::size_t j = 0; j < obstacles_.size() && clear; ++j) {
+        for (std::size_t k = 0; k < obstacles_[j].size() && clear; ++k) {
+          if (apart(swept_box, obstacle_boxes_[j][k], 0)) continue;
+          clear = !convex_interiors_overlap(swept, obstacles_[j][k]);
+        }
+      }
+      if (!clear) break;
+    }
+    if (clear) return true;
+    if (depth == 0) return false;
+    const std::optional<ExactRotation> half = half_turn_of(turn);
+    if (!half) return false;
+    const ExactRotation rest = compose(ExactRotation{half->cos, -half->sin}, turn);  // U / H
+    return turn_clear_of_obstacles(at, start, *half, depth - 1) &&
+           turn_clear_of_obstacles(at, compose(start, *half), rest, depth - 1);
+  }
+
+  // The exact rule for a robot (contact_turn.hpp) on the whole turn, or else on its two halves
+  // (an exact rotation strictly between, near half of it: the Bernstein bounds tighten on a
+  // shorter turn), down to `depth` halvings. `centre`: the robot's centre in the body frame at
+  // the turn's start.
+  bool robot_turn_clear(const Point2& centre, const Rational& radius, const ExactRotation& turn,
+                        int depth) const {
+    if (detail::turn_keeps_clear(body_, centre, radius, turn)) return true;
+    if (depth == 0) return false;
+    const std::optional<ExactRotation> half = half_turn_of(turn);
+    if (!half) return false;
+    const ExactRotation back{half->cos, -half->sin};
+    return robot_turn_clear(centre, radius, *half, depth - 1) &&
+           robot_turn_clear(back.apply(centre), radius, compose(back, turn), depth - 1);
   }
 
   bool robot_clear(const PlacedObject& placed, std::size_t i, const Rational& eps) const {
