@@ -93,7 +93,8 @@ void ArcSlices::free_slice(std::unique_ptr<ArcSlice>& s) {
 // Disc polygon corners for an arc: an inscribed (circumscribed) polygon of any size keeps the
 // outer (inner) set a superset (subset), so the count only sets how tight the models are. An
 // arc already gives away what its model loses: epsilon, or with a spread (rotation cores and
-// swept hulls) about rho (1 - cos alpha) where the object's sides face a robot.
+// swept hulls) of a convex object about rho (1 - cos alpha) where its sides face a robot (the
+// cores of an object of several pieces lose to first order along the diagonals between them).
 // Corners beyond what keeps the polygon's own error r (1 - cos(pi / m)) below an eighth of
 // epsilon, or half the sag, for the largest modelled radius only add segments. A power of two
 // from 8 up to the current refinement's count (robot shapes are cached by it); doubling that
@@ -104,7 +105,7 @@ int ArcSlices::corners_for(const Arc& arc, ArcModel model) const {
   double budget = e / 8;
   double r = is_inner(model) ? max_radius_ + e : max_radius_ - e;
   if (arc.spread) {
-    budget = std::min(budget, core_sag(arc) / 2);
+    if (builder_.convex_body()) budget = std::min(budget, core_sag(arc) / 2);
     r = max_radius_;
   }
   if (r <= 0) return disc_vertices_;  // every robot shrunk away: nothing to draw

@@ -201,12 +201,14 @@ class CertifiedVerifier {
     partition_.split(arcs);
     graph_.forget(arcs);
     // Disc polygon error r (1 - cos(pi/m)) against what the new arcs' outer model gives away:
-    // epsilon ~ rho * width / 4, or the sag rho (1 - cos(width / 4)) of their rotation cores.
+    // epsilon ~ rho * width / 4, or for a convex object the sag rho (1 - cos(width / 4)) of its
+    // rotation cores.
     const int m = slices_.disc_vertices();
     const double polygon_error = slices_.max_radius() * (1 - std::cos(M_PI / m));
     const double rho = to_double(builder_.rho());
-    const double loss = widest_split / 4 < kMaxCoreSpread ? rho * (1 - std::cos(widest_split / 4))
-                                                          : rho * 0.25 * widest_split;
+    const double loss = widest_split / 4 < kMaxCoreSpread && builder_.convex_body()
+                            ? rho * (1 - std::cos(widest_split / 4))
+                            : rho * 0.25 * widest_split;
     if (polygon_error > loss && m * 2 <= options_.max_disc_vertices)
       graph_.forget(slices_.double_disc_vertices());
     return {};
