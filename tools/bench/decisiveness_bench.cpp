@@ -85,6 +85,27 @@ int families(double time_limit) {
 
 }  // namespace
 
+// The smallest gaps decided: hexagon rings of 4, 8 and 16 robots at 0.5% to 0.01% either side of
+// the critical gap.
+int smallest_margins(double time_limit) {
+  std::cout << "### Smallest margin still decided\n\n";
+  std::cout << "| n | ratio | verdict | arcs | disc corners | s |\n|---|---|---|---|---|---|\n";
+  for (int n : {4, 8, 16}) {
+    for (double margin : {0.005, 0.002, 0.001, 0.0001}) {
+      for (double ratio : {1 - margin, 1 + margin}) {
+        VerifyOptions o;
+        o.time_limit = time_limit;
+        const VerifyReport r = verify(hexagon_ring_scene(n, ratio), o);
+        std::cout << "| " << n << " | " << fmt(ratio, 4) << " | " << verdict_name(r.verdict)
+                  << " | " << r.arcs << " | " << r.disc_vertices << " | " << fmt(r.seconds)
+                  << " |\n";
+        std::cerr << "n = " << n << " ratio " << ratio << ": " << verdict_name(r.verdict) << "\n";
+      }
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"decisiveness benchmark: prints Markdown tables"};
   double time_limit = 60;
@@ -93,8 +114,11 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", quick, "n = 3, 6 only, no margin search");
   bool families_only = false;
   app.add_flag("--families", families_only, "only the robot-in-a-hole and walls families");
+  bool margins_only = false;
+  app.add_flag("--margins", margins_only, "only the smallest margins of the hexagon rings");
   CLI11_PARSE(app, argc, argv);
   if (families_only) return families(time_limit);
+  if (margins_only) return smallest_margins(time_limit);
 
   std::cout << "### Decisiveness: regular hexagon in a ring of n robots\n\n";
   std::cout << "Gap between neighbouring robots as a ratio of the hexagon's width; expected: caged "
@@ -121,21 +145,6 @@ int main(int argc, char** argv) {
   std::cout << "\nWrong verdicts (caged above 1 or escapes below 1): " << wrong << "\n";
   if (quick) return 0;
 
-  std::cout << "\n### Smallest margin still decided\n\n";
-  std::cout << "| n | ratio | verdict | arcs | disc corners | s |\n|---|---|---|---|---|---|\n";
-  for (int n : {4, 8, 16}) {
-    for (double margin : {0.005, 0.002, 0.001}) {
-      for (double ratio : {1 - margin, 1 + margin}) {
-        VerifyOptions o;
-        o.time_limit = time_limit;
-        const VerifyReport r = verify(hexagon_ring_scene(n, ratio), o);
-        std::cout << "| " << n << " | " << fmt(ratio, 3) << " | " << verdict_name(r.verdict)
-                  << " | " << r.arcs << " | " << r.disc_vertices << " | " << fmt(r.seconds)
-                  << " |\n";
-        std::cerr << "n = " << n << " ratio " << ratio << ": " << verdict_name(r.verdict) << "\n";
-      }
-    }
-  }
-
-  return 0;
+  std::cout << "\n";
+  return smallest_margins(time_limit);
 }

@@ -27,6 +27,8 @@ trap 'rm -f "$tmp"' EXIT
   echo
   "$build_dir/tools/bench/decisiveness_bench" "$@"
   echo
+  "$build_dir/tools/bench/decisiveness_bench" --families "$@"
+  echo
   "$build_dir/tools/bench/quality_bench" --data data "$@"
   echo
   "$build_dir/tools/bench/bounds_bench" --data data "$@"
