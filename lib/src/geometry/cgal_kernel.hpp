@@ -23,7 +23,8 @@ static_assert(std::is_same_v<FT::Exact_type, mpq_class>,
 inline FT to_ft(const Rational& r) {
   return FT(r);
 }
-// A copy, never a reference: lazy numbers hand out temporaries (CGAL-NOTES pitfall 2).
+// A copy, never a reference: a lazy number's exact value may be a temporary that a reference
+// would outlive.
 inline Rational to_rational(const FT& x) {
   return Rational(x.exact());
 }

@@ -1,5 +1,6 @@
 // Convex decomposition and sums of convex pieces. Minkowski sums are built as unions of convex
-// sums of the pieces, a construction that cannot lose holes (issue 2; CGAL-NOTES pitfall 4):
+// sums of the pieces, a construction that cannot lose holes (issue 2; docs/theory.md, "Minkowski
+// sums that keep their holes"):
 // (union of T_i) + P = union of (T_i + P), and for convex pieces with interior,
 // int(T + P) = T + int(P), so the union of the open pieces is the open C-obstacle exactly.
 #pragma once
