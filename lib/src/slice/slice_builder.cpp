@@ -112,10 +112,15 @@ void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
   const bool cored = outer && model.spread && !turning_body(model).empty();
   const bool swept = !outer && model.spread;
   const int dilation_vertices = std::max(8, model.disc_vertices / 2);
-  // -R A, for the obstacles only (robot shapes are cached at theta = 0 and placed below).
+  // -R A, for the obstacles only (robot shapes are cached at theta = 0 and placed below), and
+  // -R T for the body's rotation cores or swept hulls T: once for all obstacles.
   const std::vector<ConvexPiece> reflected = obstacle_triangles_.empty()
                                                  ? std::vector<ConvexPiece>{}
                                                  : reflected_rotated(body_pieces(), rotation);
+  const std::vector<ConvexPiece> reflected_turning =
+      (cored || swept) && !obstacle_triangles_.empty()
+          ? reflected_rotated(turning_body(model), rotation)
+          : std::vector<ConvexPiece>{};
   for (const auto& triangles : obstacle_triangles_) {
     deadline.check();
     std::vector<Ring> modelled;
@@ -131,8 +136,7 @@ void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
     if (swept) {
       // The whole obstacle against the body's swept hull, which holds the body at every
       // orientation of the arc (docs/theory.md, "Rotation cores").
-      boundary = obstacle_shape_boundary(modelled, reflected_rotated(turning_body(model), rotation),
-                                         deadline);
+      boundary = obstacle_shape_boundary(modelled, reflected_turning, deadline);
     } else if (!outer && model.epsilon > 0) {
       const ConvexPiece grow =
           to_kernel(disc_polygon(model.epsilon, dilation_vertices, DiscBound::Circumscribed));
@@ -145,8 +149,7 @@ void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
       // "Rotation cores"), so their union is.
       std::vector<ConvexPiece> pieces;
       append_obstacle_sums(modelled, reflected, pieces, deadline);
-      append_obstacle_sums(triangles, reflected_rotated(turning_body(model), rotation), pieces,
-                           deadline);
+      append_obstacle_sums(triangles, reflected_turning, pieces, deadline);
       boundary = union_of_pieces(pieces, deadline);
     } else {
       boundary = obstacle_shape_boundary(modelled, reflected, deadline);
