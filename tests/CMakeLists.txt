@@ -18,6 +18,7 @@ add_executable(cagecheck_tests
   slice/window_clip_test.cpp
   slice/rounded_shape_test.cpp
   slice/model_containment_test.cpp
+  slice/slice_builder_test.cpp
   slice/deadline_test.cpp
   closure/verify_test.cpp
   closure/verify_properties_test.cpp

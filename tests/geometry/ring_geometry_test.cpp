@@ -3,7 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace cagecheck;
 
@@ -77,4 +79,58 @@ TEST_CASE("disc polygons are convex and counter-clockwise", "[disc]") {
       CHECK((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);
     }
   }
+}
+
+namespace {
+
+// Largest x . u over the ring's corners, u = (cos a, sin a), in doubles (far finer than the
+// 1e-3 gaps the checks below look for).
+double support(const Ring& p, double a) {
+  double best = -1e300;
+  for (const Point2& v : p)
+    best = std::max(best, to_double(v.x) * std::cos(a) + to_double(v.y) * std::sin(a));
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("disc polygons reach the circle in the directions they face", "[disc]") {
+  const Rational r(5, 2);
+  // Between two corners of the 8-gon (pi / 8 from each) and two near each other.
+  const std::vector<double> facing{M_PI / 8, 2.0, 2.0 + 1e-4, -1.0};
+  for (DiscBound bound : {DiscBound::Inscribed, DiscBound::Circumscribed}) {
+    const Ring plain = disc_polygon(r, 8, bound);
+    const Ring faced = disc_polygon(r, 8, bound, facing);
+    REQUIRE(faced.size() == plain.size() + facing.size());
+    for (std::size_t i = 0; i < faced.size(); ++i) {
+      const Point2& a = faced[i];
+      const Point2& b = faced[(i + 1) % faced.size()];
+      const Point2& c = faced[(i + 2) % faced.size()];
+      CHECK((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);  // convex, CCW
+      if (bound == DiscBound::Inscribed) {
+        CHECK(a.x * a.x + a.y * a.y == r * r);
+      } else {
+        const Rational cross = a.x * b.y - a.y * b.x;
+        const Rational dx = b.x - a.x, dy = b.y - a.y;
+        CHECK(cross * cross == r * r * (dx * dx + dy * dy));
+      }
+    }
+    // In each facing direction the polygon reaches the circle (its corner or tangent point is
+    // within 1e-8 rad of it), where the plain 8-gon falls short (inscribed: r cos(pi / 8)) or
+    // stands out (circumscribed).
+    for (double a : facing) {
+      INFO("direction " << a);
+      CHECK(std::abs(support(faced, a) - 2.5) < 1e-7);
+      CHECK(std::abs(support(plain, a) - 2.5) > 1e-3);
+    }
+  }
+}
+
+TEST_CASE("a facing direction next to a corner adds nothing", "[disc]") {
+  // 0 is a corner of every spread polygon; 2 pi - 1e-9 is the same direction across the wrap.
+  for (double a : {0.0, 1e-9, 2 * M_PI - 1e-9, M_PI / 2}) {
+    INFO("direction " << a);
+    CHECK(disc_polygon(Rational(1), 16, DiscBound::Inscribed, {a}).size() == 16);
+  }
+  CHECK(disc_polygon(Rational(1), 16, DiscBound::Inscribed, {0.3, 0.3}).size() == 17);
 }

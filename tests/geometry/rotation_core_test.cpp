@@ -44,21 +44,17 @@ Ring turned(const Ring& r, const ExactRotation& rotation) {
   return out;
 }
 
-ExactRotation inverse(const ExactRotation& r) {
-  return ExactRotation{r.cos, -r.sin, -r.angle_upper, -r.angle_lower};
-}
-
 // Exact rotations with certified angles in [-alpha, alpha] (alpha = spread.angle_lower): the
 // spread itself both ways, the identity, and `count` angles spread over the range.
 std::vector<ExactRotation> angles_within(const ExactRotation& spread, int count) {
-  std::vector<ExactRotation> out{spread, inverse(spread), identity_rotation()};
+  std::vector<ExactRotation> out{spread, spread.inverse(), identity_rotation()};
   const double alpha = spread.angle_lower;
   for (int k = 0; k < count; ++k) {
     const double phi = alpha * (2.0 * (k + 0.5) / count - 1);
     const double tolerance = std::clamp(alpha * 1e-3, 1e-15, 0.1);
     const double target = std::clamp(phi, -alpha + 2 * tolerance, alpha - 2 * tolerance);
-    const ExactRotation r =
-        target >= 0 ? rotation_near(target, tolerance) : inverse(rotation_near(-target, tolerance));
+    const ExactRotation r = target >= 0 ? rotation_near(target, tolerance)
+                                        : rotation_near(-target, tolerance).inverse();
     REQUIRE(r.angle_lower >= -alpha);
     REQUIRE(r.angle_upper <= alpha);
     out.push_back(r);

@@ -92,31 +92,20 @@ void ArcSlices::free_slice(std::unique_ptr<ArcSlice>& s) {
 
 // Disc polygon corners for an arc: an inscribed (circumscribed) polygon of any size keeps the
 // outer (inner) set a superset (subset), so the count only sets how tight the models are. An
-// arc already gives away what its model loses: epsilon, or with a spread (rotation cores and
-// swept hulls) of a convex object about rho (1 - cos alpha) where its sides face a robot (the
-// cores of an object of several pieces lose to first order along the diagonals between them).
-// Corners beyond what keeps the polygon's own error r (1 - cos(pi / m)) below an eighth of
-// epsilon, or half the sag, for the largest modelled radius only add segments. A power of two
-// from 8 up to the current refinement's count (robot shapes are cached by it); doubling that
-// count rebuilds only the slices whose count it changes.
+// arc's model already gives away epsilon around the body's corners; along the sides of a
+// rotation core or swept hull, which lose far less, the polygon reaches the circle exactly
+// (slice_builder.cpp), so the count need only keep the polygon's own error r (1 - cos(pi / m))
+// below an eighth of epsilon for the largest modelled radius: more corners only add segments.
+// A power of two from 8 up to the current refinement's count (robot shapes are cached by it);
+// doubling that count rebuilds only the slices whose count it changes.
 int ArcSlices::corners_for(const Arc& arc, ArcModel model) const {
   if (arc.epsilon <= 0) return disc_vertices_;
   const double e = to_double(arc.epsilon);
-  double budget = e / 8;
-  double r = is_inner(model) ? max_radius_ + e : max_radius_ - e;
-  if (arc.spread) {
-    if (builder_.convex_body()) budget = std::min(budget, core_sag(arc) / 2);
-    r = max_radius_;
-  }
+  const double r = arc.spread ? max_radius_ : is_inner(model) ? max_radius_ + e : max_radius_ - e;
   if (r <= 0) return disc_vertices_;  // every robot shrunk away: nothing to draw
   int m = 8;
-  while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > budget) m *= 2;
+  while (m < disc_vertices_ && r * (1 - std::cos(M_PI / m)) > e / 8) m *= 2;
   return std::min(m, disc_vertices_);
-}
-
-double ArcSlices::core_sag(const Arc& arc) const {
-  if (!arc.spread) return to_double(arc.epsilon);
-  return to_double(builder_.rho()) * (1 - std::cos(arc.spread->angle_upper));
 }
 
 }  // namespace cagecheck::detail

@@ -57,9 +57,6 @@ class ArcSlices {
   /// used the old count: an arc with a large epsilon uses fewer corners and keeps its slices),
   /// freed now and rebuilt on their next use.
   std::set<std::size_t> double_disc_vertices();
-  /// What the outer model of `arc` gives away where the object's sides face a robot: the sag of
-  /// its rotation core, rho (1 - cos alpha), or epsilon without one (for the corner counts).
-  double core_sag(const Arc& arc) const;
   /// The largest robot radius (for the disc polygons' error).
   double max_radius() const { return max_radius_; }
   /// The box of the Window model (set before its first slice).

@@ -3,8 +3,6 @@
 // under three models, the arc graph, the cage bounds, the escape shortcuts and witness building.
 #include "closure/certified_verifier.hpp"
 
-#include "geometry/rotation_core.hpp"
-
 #include "closure/arc_graph.hpp"
 #include "closure/bounds_tightening.hpp"
 #include "closure/cage_bounds.hpp"
@@ -193,23 +191,24 @@ class CertifiedVerifier {
       return "arc limit of " + std::to_string(options_.max_arcs) + " reached";
     }
     double widest_split = 0;
-    for (std::size_t a : arcs)
+    double narrowest_split = 10;
+    for (std::size_t a : arcs) {
       widest_split = std::max(widest_split, partition_.arc(a).hi - partition_.arc(a).lo);
+      narrowest_split = std::min(narrowest_split, partition_.arc(a).hi - partition_.arc(a).lo);
+    }
     if (widest_split < 1e-9) return "orientation resolution limit (arcs of 1e-9 rad) reached";
     // The split arcs are gone: free their slices and the links that name them.
     for (std::size_t a : arcs) slices_.release(a);
     partition_.split(arcs);
     graph_.forget(arcs);
-    // Disc polygon error r (1 - cos(pi/m)) against what the new arcs' outer model gives away:
-    // epsilon ~ rho * width / 4, or for a convex object the sag rho (1 - cos(width / 4)) of its
-    // rotation cores.
-    const int m = slices_.disc_vertices();
-    const double polygon_error = slices_.max_radius() * (1 - std::cos(M_PI / m));
-    const double rho = to_double(builder_.rho());
-    const double loss = widest_split / 4 < kMaxCoreSpread && builder_.convex_body()
-                            ? rho * (1 - std::cos(widest_split / 4))
-                            : rho * 0.25 * widest_split;
-    if (polygon_error > loss && m * 2 <= options_.max_disc_vertices)
+    // The corner count allowed to the arcs (ArcSlices::corners_for picks each arc's own up to
+    // it), doubled until its polygon error r (1 - cos(pi/m)) is within an eighth of what the
+    // narrowest new arc's outer model gives away around the body's corners, epsilon ~ rho *
+    // width / 4, as corners_for asks (along the sides of the rotation cores the polygons reach
+    // the circle).
+    const double epsilon = to_double(builder_.rho()) * 0.25 * narrowest_split;
+    while (slices_.max_radius() * (1 - std::cos(M_PI / slices_.disc_vertices())) > epsilon / 8 &&
+           slices_.disc_vertices() * 2 <= options_.max_disc_vertices)
       graph_.forget(slices_.double_disc_vertices());
     return {};
   }

@@ -33,7 +33,7 @@ Ring turned(const Ring& ring, const ExactRotation& r) {
 
 std::optional<Ring> rotation_core(const Ring& body, const ExactRotation& spread) {
   if (!(spread.angle_upper <= kMaxCoreSpread) || spread.angle_lower < 0) return std::nullopt;
-  const ExactRotation back{spread.cos, -spread.sin, -spread.angle_upper, -spread.angle_lower};
+  const ExactRotation back = spread.inverse();
   // Start from R_alpha K (its own edges are the constraints turned one way) and cut it by the
   // edges turned the other way and by the moved-in middle lines: for each edge, the set that
   // satisfies n(phi) . x <= h for every |phi| <= alpha contains the three constraints' common
@@ -51,7 +51,7 @@ std::optional<Ring> rotation_core(const Ring& body, const ExactRotation& spread)
 
 std::optional<Ring> swept_hull(const Ring& body, const ExactRotation& spread) {
   if (!(spread.angle_upper <= kMaxCoreSpread) || spread.angle_lower < 0) return std::nullopt;
-  const ExactRotation back{spread.cos, -spread.sin, -spread.angle_upper, -spread.angle_lower};
+  const ExactRotation back = spread.inverse();
   // Each corner's arc lies between its chord and the tangents at its ends (docs/theory.md,
   // "Rotation cores"), so in the triangle of the three points; the turned body is the hull of its
   // turned corners.

@@ -11,6 +11,23 @@
 #include <map>
 
 namespace cagecheck::detail {
+namespace {
+
+// Angles of the outward edge normals of -piece (a convex counter-clockwise ring): an edge a -> b
+// of the piece, d = b - a, has outward normal (d.y, -d.x); reflected through the origin it turns
+// into the edge -a -> -b with normal (-d.y, d.x).
+std::vector<double> reflected_normals(const Ring& piece) {
+  std::vector<double> angles;
+  for (std::size_t i = 0; i < piece.size(); ++i) {
+    const Point2& a = piece[i];
+    const Point2& b = piece[(i + 1) % piece.size()];
+    angles.push_back(std::atan2(to_double(b.x - a.x), to_double(a.y - b.y)));
+  }
+  return angles;
+}
+
+}  // namespace
+
 SliceBuilder::SliceBuilder(const Scene& scene, std::optional<Ring> forbidden)
     : scene_(scene), forbidden_(std::move(forbidden)) {
   const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
@@ -188,13 +205,21 @@ SliceBuilder::RobotShape& SliceBuilder::robot_shape(const Rational& radius,
   auto cached = shapes_.find(key);
   if (cached != shapes_.end()) return cached->second;
   std::vector<ConvexPiece> sums;
-  const auto add = [&](const std::vector<Ring>& body, const Rational& r) {
-    const ConvexPiece disc = to_kernel(disc_polygon(r, model.disc_vertices, model.disc));
-    for (const ConvexPiece& t : reflected_rotated(body, identity_rotation()))
+  if (radius > 0) {
+    const ConvexPiece disc = to_kernel(disc_polygon(radius, model.disc_vertices, model.disc));
+    for (const ConvexPiece& t : reflected_rotated(body_pieces(), identity_rotation()))
       sums.push_back(convex_sum(t, disc));
-  };
-  if (radius > 0) add(body_pieces(), radius);
-  if (model.spread && turning_radius > 0) add(turning_body(model), turning_radius);
+  }
+  if (model.spread && turning_radius > 0) {
+    // The cores' and hulls' sides facing a robot lose only their sag (docs/theory.md, "Rotation
+    // cores"): a disc polygon reaching the circle at each side's normal offsets the side by the
+    // full radius, so its corners need only keep up with epsilon around the body's corners.
+    for (const Ring& piece : turning_body(model)) {
+      const ConvexPiece disc = to_kernel(
+          disc_polygon(turning_radius, model.disc_vertices, model.disc, reflected_normals(piece)));
+      sums.push_back(convex_sum(reflected_rotated({piece}, identity_rotation()).front(), disc));
+    }
+  }
   return shapes_.emplace(key, RobotShape{union_of_pieces(sums, deadline), std::nullopt})
       .first->second;
 }

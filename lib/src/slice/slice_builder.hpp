@@ -62,10 +62,6 @@ class SliceBuilder {
                                         const Deadline& deadline = {}) const;
 
   const std::vector<Ring>& body_triangles() const { return body_triangles_; }
-  /// The object is one convex piece: its rotation cores and swept hulls give away only about
-  /// rho (1 - cos alpha) where its sides face a robot (for a body of several pieces, the cores
-  /// lose along the diagonals between them, to first order in alpha).
-  bool convex_body() const { return body_pieces().size() == 1; }
   const std::vector<std::vector<Ring>>& obstacle_triangles() const { return obstacle_triangles_; }
   /// A rational upper bound on the object's radius about its reference point (rho, section 4).
   const Rational& rho() const { return rho_; }

@@ -403,7 +403,7 @@ struct WitnessValidator::Impl {
     if (depth == 0) return false;
     const std::optional<ExactRotation> half = half_turn_of(turn);
     if (!half) return false;
-    const ExactRotation rest = compose(ExactRotation{half->cos, -half->sin}, turn);  // U / H
+    const ExactRotation rest = compose(half->inverse(), turn);  // U / H
     return turn_clear_of_obstacles(at, start, *half, depth - 1) &&
            turn_clear_of_obstacles(at, compose(start, *half), rest, depth - 1);
   }

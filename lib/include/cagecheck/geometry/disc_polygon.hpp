@@ -17,4 +17,12 @@ enum class DiscBound {
 /// coordinate is exact.
 Ring disc_polygon(const Rational& radius, int vertices, DiscBound bound);
 
+/// The same polygon with a corner (Inscribed) or a tangent point (Circumscribed) added within
+/// 1e-8 rad of each direction in `facing` (radians), so that it reaches the circle there: summed
+/// with a convex polygon whose outward edge normals are `facing`, it offsets each of those edges
+/// by the radius itself (to within about 1e-8 of it), not by the polygon's smaller (larger) reach
+/// between corners. A direction within 1e-7 rad of a corner already there adds nothing.
+Ring disc_polygon(const Rational& radius, int vertices, DiscBound bound,
+                  const std::vector<double>& facing);
+
 }  // namespace cagecheck

@@ -16,6 +16,8 @@ struct ExactRotation {
 
   /// R * v, exact.
   Point2 apply(const Point2& v) const;
+  /// The rotation back, R^-1 (exact; its angle bounds negated).
+  ExactRotation inverse() const { return ExactRotation{cos, -sin, -angle_upper, -angle_lower}; }
   /// Midpoint of the angle bounds (for display only).
   double angle_estimate() const { return 0.5 * (angle_lower + angle_upper); }
 };
