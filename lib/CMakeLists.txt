@@ -35,6 +35,7 @@ add_library(cagecheck
   src/closure/arc_partition.cpp
   src/closure/arc_slices.cpp
   src/closure/arc_graph.cpp
+  src/closure/hull_links.cpp
   src/closure/inner_start.cpp
   src/closure/bounds_tightening.cpp
   src/closure/cage_bounds.cpp

@@ -19,8 +19,10 @@ add_executable(cagecheck_tests
   slice/rounded_shape_test.cpp
   slice/model_containment_test.cpp
   slice/slice_builder_test.cpp
+  slice/cover_arrangement_test.cpp
   slice/deadline_test.cpp
   closure/verify_test.cpp
+  closure/hull_links_test.cpp
   closure/verify_properties_test.cpp
   closure/bounds_test.cpp
   witness/witness_validator_test.cpp

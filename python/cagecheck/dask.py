@@ -137,7 +137,7 @@ def _parser():
     p.add_argument("--threshold")
     p.add_argument("--mode", default="certified", choices=["certified", "sampled"])
     p.add_argument("--slices", type=int, default=360)
-    p.add_argument("--initial-arcs", type=int, default=32)
+    p.add_argument("--initial-arcs", type=int, default=16)
     p.add_argument("--max-arcs", type=int, default=4096)
     p.add_argument("--time-limit", type=float, default=None,
                    help="seconds per scene (batch: 60, crosscheck: 20, as the CLI)")

@@ -33,7 +33,7 @@ struct VerifyArgs {
   std::string mode = "certified";
   std::string threshold;  // "" : the scene's; "inf" or an exact number's text
   int slices = 360;
-  int initial_arcs = 32;
+  int initial_arcs = 16;
   int max_arcs = 4096;
   double time_limit = 60;
   int disc_vertices = 32;

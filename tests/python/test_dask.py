@@ -20,7 +20,7 @@ import cagecheck.dask as cd  # noqa: E402
 
 DATA = Path(__file__).resolve().parents[2] / "data"
 CLI = os.environ.get("CAGECHECK_CLI", "cagecheck")
-OPTIONS = {"mode": "certified", "threshold": None, "slices": 360, "initial_arcs": 32,
+OPTIONS = {"mode": "certified", "threshold": None, "slices": 360, "initial_arcs": 16,
            "max_arcs": 512, "time_limit": 60.0, "disc_vertices": 32, "max_disc_vertices": 256,
            "bounds_tolerance": 1.0}
 

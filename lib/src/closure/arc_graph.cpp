@@ -1,5 +1,7 @@
 #include "closure/arc_graph.hpp"
 
+#include "closure/hull_links.hpp"
+
 #include <optional>
 
 namespace cagecheck::detail {
@@ -19,6 +21,10 @@ const std::vector<ArcLink>& ArcGraph::links(std::size_t a, std::size_t b, ArcMod
   const ArcSlice& sa = slices_.slice(a, model);
   const ArcSlice& sb = slices_.slice(b, model);
   deadline_.check();
+  if (through_hulls_ && !is_inner(model)) {
+    if (auto through = hull_links(sa, sb, deadline_))
+      return links_.emplace(key, std::move(*through)).first->second;
+  }
   const CoverArrangement both(sa.boundary, sb.boundary, deadline_);
   std::vector<ArcLink> out;
   std::map<std::size_t, std::optional<std::size_t>> map_a, map_b;

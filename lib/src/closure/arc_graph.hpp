@@ -40,8 +40,14 @@ struct ArcSearch {
 
 class ArcGraph {
  public:
-  ArcGraph(const ArcPartition& partition, ArcSlices& slices, const Deadline& deadline)
-      : partition_(partition), slices_(slices), deadline_(deadline) {}
+  /// `through_hulls`: link the outer models' slices through the hulls of each robot's two
+  /// C-obstacles where the scene allows it (hull_links.hpp), else by their overlay.
+  ArcGraph(const ArcPartition& partition, ArcSlices& slices, const Deadline& deadline,
+           bool through_hulls = true)
+      : partition_(partition),
+        slices_(slices),
+        deadline_(deadline),
+        through_hulls_(through_hulls) {}
 
   /// How far a search goes: to the first escaping node, or through everything reachable.
   enum class Extent { FirstEscape, Everything };
@@ -74,6 +80,7 @@ class ArcGraph {
   const ArcPartition& partition_;
   ArcSlices& slices_;
   const Deadline& deadline_;
+  bool through_hulls_;
   std::map<std::tuple<std::size_t, std::size_t, ArcModel>, std::vector<ArcLink>> links_;
 };
 

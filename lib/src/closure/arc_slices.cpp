@@ -37,7 +37,12 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
     s.corners[static_cast<std::size_t>(model)] = corners;
     if (model == ArcModel::Window || model == ArcModel::InnerWindow) m.window = window_;
     m.spread = a.spread;
-    auto data = std::make_unique<ArcSlice>(builder_.segments(a.sample, m, deadline_), deadline_);
+    const bool feet = !is_inner(model) && builder_.robots_alone_convex();
+    std::vector<RobotFootprint> footprints;
+    auto data = std::make_unique<ArcSlice>(
+        builder_.segments(a.sample, m, deadline_, feet ? &footprints : nullptr), deadline_);
+    if (feet) data->footprints = std::move(footprints);
+    data->window = m.window;
     data->boundary = data->arrangement.union_boundary();
     data->components = data->arrangement.components(start_);
     for (const ComponentSummary& c : data->components) {

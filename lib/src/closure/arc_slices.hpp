@@ -39,6 +39,12 @@ struct ArcSlice {
   std::vector<ComponentSummary> components;
   /// Per component: unbounded, or a point farther than the threshold from the start.
   std::vector<char> escaping;
+  /// Outer models of a scene whose C-obstacles are its robots' alone, each convex
+  /// (SliceBuilder::robots_alone_convex): where each robot's C-obstacle lies, for the links
+  /// through hulls (hull_links.hpp). Empty otherwise.
+  std::optional<std::vector<RobotFootprint>> footprints;
+  /// The window the model clips to, if any.
+  std::optional<Window> window;
 };
 
 class ArcSlices {

@@ -24,6 +24,10 @@ const Rational kRhoSlack(1000000001, 1000000000);
 // A round refines only the outer graph's leaks, and leaves the inner graph for later, when their
 // total width has fallen to this share of the last round's or below.
 constexpr double kLeakNarrowing = 0.75;
+// Below this many arcs a round that proves nothing splits every arc, as the first one does: the
+// first partition is coarse (16 arcs) because most cages with a few percent of margin are proven
+// there, and the next is still too coarse for its inner graph to find what the shortcuts missed.
+constexpr std::size_t kCoarseArcs = 32;
 // After this many rounds in a row of narrowing leaks (then twice as many, ...) the inner graph is
 // searched all the same.
 constexpr int kFirstForcedInner = 3;
@@ -45,7 +49,7 @@ class CertifiedVerifier {
         partition_(builder_.rho() * kRhoSlack, options.initial_arcs),
         slices_(scene, builder_, partition_, p0_, threshold_squared_, deadline_,
                 std::max(8, options.disc_vertices)),
-        graph_(partition_, slices_, deadline_),
+        graph_(partition_, slices_, deadline_, options.hull_links),
         validator_(scene, threshold),
         reach_(escape_reach(scene, builder_.rho(), threshold)),
         inner_start_(scene, builder_.rho(), deadline_),
@@ -124,13 +128,14 @@ class CertifiedVerifier {
       return undecided;
     }
     if (first_outer.escaping_node < 0) return caged(first_outer, report);
-    // At the first partition the arcs are wide and the inner model's robots grown by a large
-    // epsilon: the escapes its graph could show there are the easy ones that the straight
+    // At the first partition (and while there are fewer than kCoarseArcs arcs) the arcs are
+    // wide and the inner model's robots grown by a large epsilon: the escapes its graph could
+    // show there are the easy ones that the straight
     // slide, the turn-then-slide plan and the start slice's own inner component have already
     // looked for. Searching it and completing the outer graph to choose arcs cost as much as
     // the next round, so where neither outer graph proves a cage every arc is split at once
     // (issue 7). Soundness is untouched: only the order of the work changes.
-    if (first) {
+    if (first || partition_.size() < kCoarseArcs) {
       const std::vector<std::size_t>& all = partition_.order();
       if (refine(std::set<std::size_t>(all.begin(), all.end())).empty()) return std::nullopt;
     }

@@ -12,6 +12,7 @@
 #include <CGAL/Surface_sweep_2/Arr_construction_ss_visitor.h>
 #include <CGAL/Surface_sweep_2/Arr_construction_subcurve.h>
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <numeric>
@@ -537,6 +538,43 @@ std::vector<SharedPoint> CoverArrangement::shared_points() const {
       any = true;
     }
     out.push_back(SharedPoint{u0, u1, KPoint(x + 1, y)});
+  }
+  return out;
+}
+
+LinkPoints CoverArrangement::link_points() const {
+  const Impl& m = *impl_;
+  const Layer& layer = m.layers[0];
+  LinkPoints out;
+  // No segment: the whole plane is one free component.
+  if (m.vertex_handle.empty()) {
+    out.components.push_back(KPoint(0, 0));
+    return out;
+  }
+  // Every component has a free edge (a free face is bounded by free edges; the unbounded face
+  // by some, once there is a segment), so a vertex on one stands for it.
+  std::vector<char> seen(layer.component_count, 0);
+  for (std::size_t v = 0; v < m.vertex_handle.size(); ++v) {
+    const VertexH vertex = m.vertex_handle[v];
+    if (layer.vertex_on_free_edge[v]) {
+      const std::size_t c = *m.component_of_node(0, m.vertex_node(vertex));
+      if (!seen[c]) out.components.push_back(vertex->point());
+      seen[c] = 1;
+      continue;
+    }
+    if (vertex->is_isolated()) continue;  // segments have positive length: never
+    // Each region whose boundary passes through the vertex labels two of its edges once.
+    int through_twice = 0;
+    int most = 0;
+    auto h = vertex->incident_halfedges();
+    const auto first = h;
+    do {
+      const Sides& s = h->curve().data();
+      through_twice += s.left[0] + s.right[0];
+      most = std::max(most, layer.face_count[m.face_node(h->face())]);
+      ++h;
+    } while (h != first);
+    if (2 * most <= through_twice) out.isolated.push_back(vertex->point());
   }
   return out;
 }

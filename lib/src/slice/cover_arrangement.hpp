@@ -50,6 +50,14 @@ struct SharedPoint {
   KPoint point;
 };
 
+/// Points through which another slice's components are joined to this one's (ArcGraph's links
+/// through hulls, docs/theory.md): a free point of every component of layer 0, and every vertex
+/// that may be an isolated free point.
+struct LinkPoints {
+  std::vector<KPoint> components;  ///< one per component, in no particular order
+  std::vector<KPoint> isolated;    ///< a superset of the isolated free points
+};
+
 /// A cell of the arrangement (for decompositions of a component into convex pieces).
 struct ArrangementEdge {
   KPoint source;
@@ -115,6 +123,12 @@ class CoverArrangement {
   /// 0's numbering, then layer 1's). Components are closed sets; any two that intersect share a
   /// vertex of the overlay, or are both unbounded (then a point beyond every vertex is given).
   std::vector<SharedPoint> shared_points() const;
+  /// Layer 0's link points. The regions must be convex: a vertex with no free edge at it is then
+  /// free only if every face at it is covered by regions that have it on their boundary alone
+  /// (a convex region whose boundary passes through it cannot cover every face around it), so
+  /// no face there is covered by more regions than pass through it; the vertices that fail that
+  /// test are left out.
+  LinkPoints link_points() const;
   /// Number of components of layer 1 (numbering used by shared_points).
   std::size_t component_count_layer1() const;
 

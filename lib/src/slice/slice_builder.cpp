@@ -69,15 +69,29 @@ namespace {
 
 // Each C-obstacle (a set of regions with consistent labels) clipped to the model's window on its
 // own; where its position is degenerate for the clip, it stays whole, which is as valid.
-void append_shape(std::vector<BoundarySegment>& out, const std::vector<BoundarySegment>& shape,
+// Returns whether it was clipped.
+bool append_shape(std::vector<BoundarySegment>& out, const std::vector<BoundarySegment>& shape,
                   const SliceModel& model) {
   if (model.window) {
     if (const auto clipped = clipped_to_window(shape, *model.window)) {
       out.insert(out.end(), clipped->begin(), clipped->end());
-      return;
+      return true;
     }
   }
   out.insert(out.end(), shape.begin(), shape.end());
+  return false;
+}
+
+// A robot's footprint: its shape's corners as placed, and whether the slice clipped it.
+RobotFootprint footprint_of(const std::vector<BoundarySegment>& shape, bool clipped) {
+  RobotFootprint f;
+  f.clipped = clipped;
+  f.corners.reserve(2 * shape.size());
+  for (const BoundarySegment& s : shape) {
+    f.corners.push_back(s.source);
+    f.corners.push_back(s.target);
+  }
+  return f;
 }
 
 // An inner model's window: everything outside a box just inside it covered, by a frame from
@@ -107,10 +121,11 @@ void append_frame(std::vector<BoundarySegment>& out, const Window& w) {
 
 std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotation,
                                                     const SliceModel& model,
-                                                    const Deadline& deadline) const {
+                                                    const Deadline& deadline,
+                                                    std::vector<RobotFootprint>* footprints) const {
   std::vector<BoundarySegment> out;
   append_obstacles(out, rotation, model, deadline);
-  append_robots(out, rotation, model, deadline);
+  append_robots(out, rotation, model, deadline, footprints);
   if (model.disc == DiscBound::Circumscribed && model.window) append_frame(out, *model.window);
   if (forbidden_) {
     // The same set at every orientation and under every model: it is exact.
@@ -228,7 +243,10 @@ SliceBuilder::RobotShape& SliceBuilder::robot_shape(const Rational& radius,
 // model allows it (rounded_shape.hpp), otherwise rotated exactly and translated (docs/theory.md,
 // "Configuration space and slices").
 void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactRotation& rotation,
-                                 const SliceModel& model, const Deadline& deadline) const {
+                                 const SliceModel& model, const Deadline& deadline,
+                                 std::vector<RobotFootprint>* footprints) const {
+  if (footprints) footprints->assign(scene_.robots.size(), RobotFootprint{});
+  std::size_t index = 0;
   const bool outer = model.disc == DiscBound::Inscribed;
   const FT c = to_ft(rotation.cos);
   const FT sn = to_ft(rotation.sin);
@@ -241,6 +259,11 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
   std::map<std::pair<Rational, Rational>, std::vector<BoundarySegment>> rotated_shape;
   for (const Robot& robot : scene_.robots) {
     deadline.check();
+    const std::size_t i = index++;
+    const auto place = [&](const std::vector<BoundarySegment>& placed) {
+      const bool clipped = append_shape(out, placed, model);
+      if (footprints) (*footprints)[i] = footprint_of(placed, clipped);
+    };
     const Rational margin = rounded ? rounding_margin(robot) : Rational(0);
     const Rational moved = model.epsilon + margin;
     // With a spread the outer model adds the robot at full size against the rotation core, and
@@ -259,7 +282,7 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
     if (rounded) {
       if (!shape.rounded) shape.rounded.emplace(shape.exact, to_double(margin));
       if (auto placed = shape.rounded->placed(rotation, robot.center)) {
-        append_shape(out, *placed, model);
+        place(*placed);
         continue;
       }
     }
@@ -274,7 +297,7 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
       }
       it = rotated_shape.emplace(std::make_pair(radius, turning_radius), std::move(turned)).first;
     }
-    append_shape(out, translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN), model);
+    place(translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN));
   }
 }
 

@@ -50,6 +50,14 @@ struct SliceModel {
   std::optional<ExactRotation> spread = std::nullopt;
 };
 
+/// Where one robot's C-obstacle lies in a slice: the corners of its shape as placed (before any
+/// window clips it), and whether the slice uses it clipped to the model's window. Empty corners:
+/// the robot is not in the slice (shrunk away).
+struct RobotFootprint {
+  std::vector<KPoint> corners;
+  bool clipped = false;
+};
+
 class SliceBuilder {
  public:
   /// `forbidden`: a convex counter-clockwise region of the reference point's plane forbidden in
@@ -58,8 +66,18 @@ class SliceBuilder {
 
   /// All C-obstacle boundary segments of the slice at `rotation` under `model`; `deadline` is
   /// checked between robots and obstacles.
+  /// With `footprints`, also each robot's footprint (one per robot of the scene, in order).
   std::vector<BoundarySegment> segments(const ExactRotation& rotation, const SliceModel& model,
-                                        const Deadline& deadline = {}) const;
+                                        const Deadline& deadline = {},
+                                        std::vector<RobotFootprint>* footprints = nullptr) const;
+  /// The object is one convex piece and the scene has no obstacles and no forbidden region: then
+  /// every C-obstacle of a slice is one robot's, convex at every orientation (the robot's disc
+  /// against the turned object), so that the hull of two footprints of one robot from arcs
+  /// that share an orientation lies in its C-obstacle there (docs/theory.md, "Links through
+  /// hulls").
+  bool robots_alone_convex() const {
+    return obstacle_triangles_.empty() && !forbidden_ && body_pieces().size() == 1;
+  }
 
   const std::vector<Ring>& body_triangles() const { return body_triangles_; }
   const std::vector<std::vector<Ring>>& obstacle_triangles() const { return obstacle_triangles_; }
@@ -80,7 +98,8 @@ class SliceBuilder {
   void append_obstacles(std::vector<BoundarySegment>& out, const ExactRotation& rotation,
                         const SliceModel& model, const Deadline& deadline) const;
   void append_robots(std::vector<BoundarySegment>& out, const ExactRotation& rotation,
-                     const SliceModel& model, const Deadline& deadline) const;
+                     const SliceModel& model, const Deadline& deadline,
+                     std::vector<RobotFootprint>* footprints) const;
   std::vector<std::vector<Ring>> obstacle_triangles_;
   Rational rho_;
   // Robot shapes -A + P at theta = 0 (and -core + P' for a spread), by (radius, core radius,

@@ -28,7 +28,7 @@ struct VerifyOptions {
   VerifyMode mode = VerifyMode::Certified;
   std::optional<Threshold> threshold;  ///< overrides the scene's threshold when set
   int slices = 360;                    ///< sampled mode: number of sample orientations K
-  int initial_arcs = 32;               ///< certified mode: arcs of the first partition
+  int initial_arcs = 16;               ///< certified mode: arcs of the first partition
   int max_arcs = 4096;                 ///< certified mode: refinement stops here
   double time_limit = 60.0;            ///< seconds; then `undecided`
   int disc_vertices = 32;              ///< corners of the first disc polygons
@@ -42,6 +42,11 @@ struct VerifyOptions {
   /// "Over every orientation"), falling back to whole slices when the start's component reaches the
   /// box. Off: whole slices only (for measuring it and for testing).
   bool cage_window = true;
+  /// certified mode: join neighbouring arcs' outer slices through the hull of each robot's two
+  /// C-obstacles (when the object is convex and the scene has no obstacles: docs/theory.md,
+  /// "Links through hulls") instead of overlaying both slices. Off: always the overlay (for
+  /// measuring it and for testing).
+  bool hull_links = true;
   /// certified mode, caged: after the proof, refine the arcs until the displacement bounds and
   /// the orientation range's bounds (the inner graph's reach against the outer graph's) are each
   /// within this fraction of their upper end, or a limit (time, arcs) ends it, keeping the

@@ -1,0 +1,59 @@
+// Link points of a cover arrangement (slice/cover_arrangement.hpp): one free point per component,
+// and every vertex that may be an isolated free point, which a link through hulls must also try
+// (docs/theory.md, "Links through hulls").
+#include "slice/cover_arrangement.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <set>
+
+using namespace cagecheck::detail;
+
+namespace {
+
+KPoint at(long x, long y) {
+  return KPoint(FT(x), FT(y));
+}
+
+}  // namespace
+
+TEST_CASE("link points stand for every component once", "[arrangement]") {
+  // A square ring: the hole and the outside are two components.
+  std::vector<BoundarySegment> ring;
+  append_piece_boundary(ConvexPiece{at(0, 0), at(4, 0), at(4, 1), at(0, 1)}, ring);
+  append_piece_boundary(ConvexPiece{at(3, 0), at(4, 0), at(4, 4), at(3, 4)}, ring);
+  append_piece_boundary(ConvexPiece{at(0, 3), at(4, 3), at(4, 4), at(0, 4)}, ring);
+  append_piece_boundary(ConvexPiece{at(0, 0), at(1, 0), at(1, 4), at(0, 4)}, ring);
+  const CoverArrangement g(ring);
+  REQUIRE(g.component_count() == 2);
+  const LinkPoints points = g.link_points();
+  std::set<std::size_t> found;
+  for (const KPoint& p : points.components) {
+    const auto c = g.component_at(p);
+    REQUIRE(c);
+    found.insert(*c);
+  }
+  CHECK(points.components.size() == 2);
+  CHECK(found.size() == 2);
+  // No segment at all: the plane, one component.
+  CHECK(CoverArrangement(std::vector<BoundarySegment>{}).link_points().components.size() == 1);
+}
+
+TEST_CASE("a point where three convex regions meet without covering it is tried", "[arrangement]") {
+  // Three triangles with a corner at the origin, each spanning 150 degrees of directions from
+  // it, turned 120 degrees apart: every direction is covered, every edge at the origin lies
+  // inside another triangle, and the origin itself in none: an isolated free point.
+  // Directions (rational, near 0, 150, 120, 270, 240, 30 degrees) times 8.
+  const auto triangle = [](KPoint u, KPoint v) { return ConvexPiece{at(0, 0), u, v}; };
+  std::vector<BoundarySegment> s;
+  append_piece_boundary(triangle(at(8, 0), at(-7, 4)), s);   // 0 and about 150 degrees
+  append_piece_boundary(triangle(at(-4, 7), at(0, -8)), s);  // about 120 and 270 degrees
+  append_piece_boundary(triangle(at(-4, -7), at(7, 4)), s);  // about 240 and 30 degrees
+  const CoverArrangement g(s);
+  CHECK_FALSE(g.component_at(at(0, 0)).has_value());  // isolated: no component holds it
+  CHECK(g.in_covered_closure(at(0, 0)));              // on the covered regions' closure
+  const LinkPoints points = g.link_points();
+  bool origin = false;
+  for (const KPoint& p : points.isolated) origin = origin || p == at(0, 0);
+  CHECK(origin);
+}
