@@ -17,7 +17,7 @@ trap 'rm -f "$tmp"' EXIT
   echo "One process, one thread unless said otherwise; times are wall-clock seconds of single runs"
   echo "(noisy: +-30%); load average over the minute before the run: $(cut -d' ' -f1 /proc/loadavg)"
   echo "(near 0: nothing else was running)."
-  echo "Certified mode uses its defaults (32 initial arcs, 32-corner disc polygons, refinement as"
+  echo "Certified mode uses its defaults (16 initial arcs, 32-corner disc polygons, refinement as"
   echo "needed); sampled mode 360 slices with 64-corner inscribed polygons. Scenes: the paper's"
   echo "scenarios from \`data/paper/\` and rings of equal robots around a star-shaped object"
   echo "(radius 1 + 0.3 cos 5a, clear of the robots at every orientation; see"
