@@ -24,7 +24,7 @@ const Rational kRhoSlack(1000000001, 1000000000);
 // A round refines only the outer graph's leaks, and leaves the inner graph for later, when their
 // total width has fallen to this share of the last round's or below.
 constexpr double kLeakNarrowing = 0.75;
-// Below this many arcs a round that proves nothing splits every arc, as the first one does: the
+// Up to this many arcs a round that proves nothing splits every arc, as the first one does: the
 // first partition is coarse (16 arcs) because most cages with a few percent of margin are proven
 // there, and the next is still too coarse for its inner graph to find what the shortcuts missed.
 constexpr std::size_t kCoarseArcs = 32;
@@ -128,14 +128,14 @@ class CertifiedVerifier {
       return undecided;
     }
     if (first_outer.escaping_node < 0) return caged(first_outer, report);
-    // At the first partition (and while there are fewer than kCoarseArcs arcs) the arcs are
+    // At the first partition (and while there are at most kCoarseArcs arcs) the arcs are
     // wide and the inner model's robots grown by a large epsilon: the escapes its graph could
     // show there are the easy ones that the straight
     // slide, the turn-then-slide plan and the start slice's own inner component have already
     // looked for. Searching it and completing the outer graph to choose arcs cost as much as
     // the next round, so where neither outer graph proves a cage every arc is split at once
     // (issue 7). Soundness is untouched: only the order of the work changes.
-    if (first || partition_.size() < kCoarseArcs) {
+    if (first || partition_.size() <= kCoarseArcs) {
       const std::vector<std::size_t>& all = partition_.order();
       if (refine(std::set<std::size_t>(all.begin(), all.end())).empty()) return std::nullopt;
     }
