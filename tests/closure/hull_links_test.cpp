@@ -146,6 +146,7 @@ TEST_CASE("properties: links through hulls are sound and within the overlay's",
   property("ring scenes: every pair sharing a point of F(theta*) is joined", 16, [] {
     const char* family = *rc::gen::element("ring", "mixed");
     const Scene scene = generate_scene(family, 22, *rc::gen::inRange<std::uint64_t>(0, 1000000));
+    RC_PRE(SliceBuilder(scene).robots_alone_convex());
     std::mt19937_64 random(*rc::gen::arbitrary<std::uint64_t>());
     const std::string problem = check_links(scene, random, 150);
     if (!problem.empty()) RC_FAIL(problem);

@@ -106,6 +106,57 @@ int smallest_margins(double time_limit) {
   return 0;
 }
 
+// A regular polygon of `vertices` corners (circumradius 1, even count: its width is across flats,
+// 2 cos(pi / k)) in a ring of `robots` robots of radius 1/2, the gap between neighbours `ratio`
+// times the width; coordinates rounded to 6 decimals, as hexagon_ring_scene's.
+Scene polygon_ring_scene(int robots, int vertices, double ratio) {
+  const auto exact6 = [](double v) {
+    Rational r(mpz_class(std::to_string(std::llround(v * 1e6))), mpz_class(1000000));
+    r.canonicalize();
+    return r;
+  };
+  Scene s;
+  for (int k = 0; k < vertices; ++k) {
+    const double a = 2 * M_PI * k / vertices;
+    s.object.outer.push_back(Point2{exact6(std::cos(a)), exact6(std::sin(a))});
+  }
+  s.reference = Point2{0, 0};
+  s.reference_given = true;
+  const double width = 2 * std::cos(M_PI / vertices);
+  const double ring = std::max((ratio * width + 1.0) / (2 * std::sin(M_PI / robots)), 1.51);
+  for (int k = 0; k < robots; ++k) {
+    const double a = 2 * M_PI * k / robots + 0.05;
+    s.robots.push_back(
+        Robot{Point2{exact6(ring * std::cos(a)), exact6(ring * std::sin(a))}, Rational(1, 2)});
+  }
+  return s;
+}
+
+// Issue 22's polygons of more vertices: rings of 4 and 16 robots around regular 16- and 64-gons
+// at 0.1% and 0.01% either side of the critical gap.
+int polygons(double time_limit) {
+  std::cout << "### Smallest margin decided: polygons of 16 and 64 vertices\n\n";
+  std::cout << "A regular k-gon (circumradius 1) in a ring of n robots of radius 1/2, the gap a "
+               "ratio of its width across flats.\n\n";
+  std::cout
+      << "| k | n | ratio | verdict | arcs | disc corners | s |\n|---|---|---|---|---|---|---|\n";
+  for (int k : {16, 64}) {
+    for (int n : {4, 16}) {
+      for (double ratio : {0.999, 1.001, 0.9999}) {
+        VerifyOptions o;
+        o.time_limit = time_limit;
+        const VerifyReport r = verify(polygon_ring_scene(n, k, ratio), o);
+        std::cout << "| " << k << " | " << n << " | " << fmt(ratio, 4) << " | "
+                  << verdict_name(r.verdict) << " | " << r.arcs << " | " << r.disc_vertices << " | "
+                  << fmt(r.seconds) << " |\n";
+        std::cerr << "k = " << k << " n = " << n << " ratio " << ratio << ": "
+                  << verdict_name(r.verdict) << "\n";
+      }
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"decisiveness benchmark: prints Markdown tables"};
   double time_limit = 60;
@@ -116,8 +167,11 @@ int main(int argc, char** argv) {
   app.add_flag("--families", families_only, "only the robot-in-a-hole and walls families");
   bool margins_only = false;
   app.add_flag("--margins", margins_only, "only the smallest margins of the hexagon rings");
+  bool polygons_only = false;
+  app.add_flag("--polygons", polygons_only, "only the rings around 16- and 64-gons");
   CLI11_PARSE(app, argc, argv);
   if (families_only) return families(time_limit);
+  if (polygons_only) return polygons(time_limit);
   if (margins_only) return smallest_margins(time_limit);
 
   std::cout << "### Decisiveness: regular hexagon in a ring of n robots\n\n";

@@ -29,6 +29,8 @@ trap 'rm -f "$tmp"' EXIT
   echo
   "$build_dir/tools/bench/decisiveness_bench" --families "$@"
   echo
+  "$build_dir/tools/bench/decisiveness_bench" --polygons "$@"
+  echo
   "$build_dir/tools/bench/quality_bench" --data data "$@"
   echo
   "$build_dir/tools/bench/bounds_bench" --data data "$@"

@@ -44,7 +44,11 @@ std::optional<std::vector<ArcLink>> hull_links(const ArcSlice& a, const ArcSlice
                                                const Deadline& deadline) {
   if (!a.footprints || !b.footprints || a.footprints->size() != b.footprints->size())
     return std::nullopt;
+  // One model, one window (ArcSlices sets it once); anything else is not this construction's.
   const std::optional<Window>& window = a.window;
+  if (window.has_value() != b.window.has_value() ||
+      (window && (window->lo != b.window->lo || window->hi != b.window->hi)))
+    return std::nullopt;
   const CoverArrangement g(hull_segments(*a.footprints, *b.footprints, window), deadline);
   const LinkPoints points = g.link_points();
   std::vector<ArcLink> out;
