@@ -563,7 +563,7 @@ LinkPoints CoverArrangement::link_points() const {
       continue;
     }
     if (vertex->is_isolated()) continue;  // segments have positive length: never
-    // Each region whose boundary passes through the vertex labels two of its edges once.
+    // Each region whose boundary passes through the vertex labels at least two of its edges.
     int through_twice = 0;
     int most = 0;
     auto h = vertex->incident_halfedges();

@@ -123,11 +123,11 @@ class CoverArrangement {
   /// 0's numbering, then layer 1's). Components are closed sets; any two that intersect share a
   /// vertex of the overlay, or are both unbounded (then a point beyond every vertex is given).
   std::vector<SharedPoint> shared_points() const;
-  /// Layer 0's link points. The regions must be convex: a vertex with no free edge at it is then
-  /// free only if every face at it is covered by regions that have it on their boundary alone
-  /// (a convex region whose boundary passes through it cannot cover every face around it), so
-  /// no face there is covered by more regions than pass through it; the vertices that fail that
-  /// test are left out.
+  /// Layer 0's link points. A free vertex with no free edge at it has every face at it covered
+  /// by regions whose boundary passes through it (a region covering a face there without that
+  /// would hold the vertex inside it), so no face there is covered by more regions than pass
+  /// through it, and each of those labels at least two of its edges: the vertices with a face
+  /// covered more often than half their edges' labels are left out.
   LinkPoints link_points() const;
   /// Number of components of layer 1 (numbering used by shared_points).
   std::size_t component_count_layer1() const;
