@@ -115,6 +115,15 @@ class CertifiedVerifier {
     if (window_) {
       const ArcSearch boxed = search(ArcModel::Window, ArcGraph::Extent::FirstEscape);
       if (boxed.start_found && boxed.escaping_node < 0) return caged(boxed, report);
+      // Below kCoarseArcs every arc is split anyway (below). Where the links go through the
+      // overlay (a nonconvex object, obstacles), the whole slices cost several times the
+      // windowed ones for a cage that arcs this wide seldom prove: go on to 32 arcs at once
+      // (rings of 20 robots around stars of 64 and 256 vertices: 0.23 s to 0.15 s, 0.6 s to
+      // 0.3 s). With links through hulls they are cheap, and the bar is proven by them at 16.
+      if (boxed.start_found && !builder_.robots_alone_convex() && partition_.size() < kCoarseArcs) {
+        const std::vector<std::size_t>& all = partition_.order();
+        if (refine(std::set<std::size_t>(all.begin(), all.end())).empty()) return std::nullopt;
+      }
     }
     // The whole outer search stops at the first escaping component it reaches (no cage this
     // round): if the inner graph then proves the escape, the rest of the outer graph is never
