@@ -3,20 +3,16 @@
 // squared distances to segments), and the pieces keep most of the exact erosion's area.
 #include "geometry/eroded_polygon.hpp"
 #include "geometry/ring_geometry.hpp"
+#include "support/exact_rings.hpp"
 
 #include <catch2/catch.hpp>
 
 using namespace cagecheck;
+using cagecheck::test::ring;
 using detail::eroded_convex;
 using detail::eroded_pieces;
 
 namespace {
-
-Ring ring(std::initializer_list<std::pair<int, int>> points) {
-  Ring out;
-  for (const auto& [x, y] : points) out.push_back(Point2{Rational(x), Rational(y)});
-  return out;
-}
 
 Rational squared_distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
   const Rational dx = b.x - a.x, dy = b.y - a.y;

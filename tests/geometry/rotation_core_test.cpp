@@ -8,6 +8,7 @@
 // of rotation.
 #include "geometry/rotation_core.hpp"
 #include "geometry/ring_geometry.hpp"
+#include "support/exact_rings.hpp"
 #include "support/property_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -17,16 +18,11 @@
 #include <random>
 
 using namespace cagecheck;
+using cagecheck::test::ring;
 using cagecheck::testing::property;
 using detail::rotation_core;
 
 namespace {
-
-Ring ring(std::initializer_list<std::pair<int, int>> points) {
-  Ring out;
-  for (const auto& [x, y] : points) out.push_back(Point2{Rational(x), Rational(y)});
-  return out;
-}
 
 // p in the closed convex counter-clockwise ring (exact).
 bool in_convex(const Point2& p, const Ring& r) {
