@@ -120,10 +120,9 @@ class CertifiedVerifier {
       // windowed ones for a cage that arcs this wide seldom prove: go on to 32 arcs at once
       // (rings of 20 robots around stars of 64 and 256 vertices: 0.23 s to 0.15 s, 0.6 s to
       // 0.3 s). With links through hulls they are cheap, and the bar is proven by them at 16.
-      if (boxed.start_found && !builder_.robots_alone_convex() && partition_.size() < kCoarseArcs) {
-        const std::vector<std::size_t>& all = partition_.order();
-        if (refine(std::set<std::size_t>(all.begin(), all.end())).empty()) return std::nullopt;
-      }
+      if (boxed.start_found && !builder_.robots_alone_convex() && partition_.size() < kCoarseArcs &&
+          split_every_arc())
+        return std::nullopt;
     }
     // The whole outer search stops at the first escaping component it reaches (no cage this
     // round): if the inner graph then proves the escape, the rest of the outer graph is never
@@ -139,15 +138,12 @@ class CertifiedVerifier {
     if (first_outer.escaping_node < 0) return caged(first_outer, report);
     // At the first partition (and while there are at most kCoarseArcs arcs) the arcs are
     // wide and the inner model's robots grown by a large epsilon: the escapes its graph could
-    // show there are the easy ones that the straight
-    // slide, the turn-then-slide plan and the start slice's own inner component have already
-    // looked for. Searching it and completing the outer graph to choose arcs cost as much as
-    // the next round, so where neither outer graph proves a cage every arc is split at once
-    // (issue 7). Soundness is untouched: only the order of the work changes.
-    if (first || partition_.size() <= kCoarseArcs) {
-      const std::vector<std::size_t>& all = partition_.order();
-      if (refine(std::set<std::size_t>(all.begin(), all.end())).empty()) return std::nullopt;
-    }
+    // show there are the easy ones that the straight slide, the turn-then-slide plan and the
+    // start slice's own inner component have already looked for. Searching it and completing the
+    // outer graph to choose arcs cost as much as the next round, so where neither outer graph
+    // proves a cage every arc is split at once (issue 7). Soundness is untouched: only the order of
+    // the work changes.
+    if ((first || partition_.size() <= kCoarseArcs) && split_every_arc()) return std::nullopt;
     // The first round after it searches the inner graph before completing the outer one, as
     // every round used to: an escape found at 64 arcs costs no more.
     std::optional<ArcSearch> inner;
@@ -176,6 +172,12 @@ class CertifiedVerifier {
     if (limit.empty()) return std::nullopt;
     if (inner_escapes(inner)) return escapes(*inner, report);
     return undecided_at_limit(limit, *inner, outer, report);
+  }
+
+  // Splits every arc (a coarse round that proved nothing): whether it did, a limit not stopping it.
+  bool split_every_arc() {
+    const std::vector<std::size_t>& all = partition_.order();
+    return refine(std::set<std::size_t>(all.begin(), all.end())).empty();
   }
 
   // The round's inner search, made on first need and kept in `inner`: whether it escapes.
