@@ -5,6 +5,7 @@
 #include "baseline_scenes.hpp"
 
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/scene/generate.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -172,6 +173,45 @@ void table(const std::string& title, const std::string& column,
             << " (n log n fitted at the same sizes: " << fmt(n_log_n_slope(ms), 2) << ")\n\n";
 }
 
+// Refinement near the critical margin with the settled slices' arrangements dropped (the
+// default) and kept (VerifyOptions::drop_settled_slices): peak memory against the arcs the
+// refinement ends with.
+void settled_table(const VerifyOptions& options, bool quick) {
+  struct Row {
+    int robots;
+    double ratio;
+  };
+  std::vector<Row> rows{{8, 0.99}, {8, 0.999}, {8, 0.9999}, {16, 0.999}, {16, 0.9999}};
+  if (quick) rows = {{4, 0.99}, {4, 0.999}};
+  std::cout << "Refinement near the critical margin: rings of equal robots around a regular "
+               "hexagon (`hexagon_ring_scene`), gap/width as given, with the arrangements of "
+               "settled slices dropped (the default) and kept (`VerifyOptions::"
+               "drop_settled_slices = false`); median of three runs each:\n\n"
+               "| robots | gap/width | verdict | arcs | seconds, dropped | peak MiB, dropped | "
+               "seconds, kept | peak MiB, kept |\n|---|---|---|---|---|---|---|---|\n";
+  std::vector<Measurement> dropped_by_arcs, kept_by_arcs;
+  for (const Row& row : rows) {
+    const Scene scene = hexagon_ring_scene(row.robots, row.ratio);
+    VerifyOptions keep = options;
+    keep.drop_settled_slices = false;
+    Measurement dropped = measure(scene, options, 0);
+    Measurement kept = measure(scene, keep, 0);
+    std::cerr << "settled " << row.robots << " " << row.ratio << ": " << dropped.peak_mib << " / "
+              << kept.peak_mib << " MiB\n";
+    std::cout << "| " << row.robots << " | " << row.ratio << " | " << dropped.verdict << " | "
+              << dropped.arcs << " | " << fmt(dropped.seconds) << " | " << fmt(dropped.peak_mib, 1)
+              << " | " << fmt(kept.seconds) << " | " << fmt(kept.peak_mib, 1) << " |\n";
+    if (row.robots == rows.front().robots) {
+      dropped.size = kept.size = static_cast<double>(dropped.arcs);
+      dropped_by_arcs.push_back(dropped);
+      kept_by_arcs.push_back(kept);
+    }
+  }
+  std::cout << "\nFitted exponent of peak memory against the final arcs (" << rows.front().robots
+            << " robots): dropped " << fmt(slope(dropped_by_arcs, true), 2) << ", kept "
+            << fmt(slope(kept_by_arcs, true), 2) << "\n\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -183,9 +223,15 @@ int main(int argc, char** argv) {
   app.add_option("--time-limit", time_limit, "verify's time limit per measurement")
       ->capture_default_str();
   app.add_flag("--quick", quick, "Small sizes only");
+  bool settled_only = false;
+  app.add_flag("--settled", settled_only, "Only the table of settled slices dropped against kept");
   CLI11_PARSE(app, argc, argv);
   VerifyOptions options;
   options.time_limit = time_limit;
+  if (settled_only) {
+    settled_table(options, quick);
+    return 0;
+  }
 
   std::vector<int> robots{4, 8, 16, 32, 64, 128}, vertices{8, 16, 32, 64, 128, 256, 512},
       arcs{32, 64, 128, 256, 512};
@@ -228,6 +274,7 @@ int main(int argc, char** argv) {
   table("vertices", "vertices", by_vertices);
   std::cout << "Arcs (initial partition forced), 8 robots around a 16-vertex star:\n\n";
   table("arcs", "initial arcs", by_arcs);
+  settled_table(options, quick);
   if (!plots.empty()) {
     plot(by_robots, "robots", plots + "/scaling-robots.svg");
     plot(by_spread_robots, "robots (spread)", plots + "/scaling-robots-spread.svg");

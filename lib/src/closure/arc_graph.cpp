@@ -2,6 +2,7 @@
 
 #include "closure/hull_links.hpp"
 
+#include <algorithm>
 #include <optional>
 
 namespace cagecheck::detail {
@@ -22,8 +23,7 @@ const std::vector<ArcLink>& ArcGraph::links(std::size_t a, std::size_t b, ArcMod
   const ArcSlice& sb = slices_.slice(b, model);
   deadline_.check();
   if (through_hulls_ && !is_inner(model)) {
-    if (auto through = hull_links(sa, sb, deadline_))
-      return links_.emplace(key, std::move(*through)).first->second;
+    if (auto through = hull_links(sa, sb, deadline_)) return settled(key, std::move(*through));
   }
   const CoverArrangement both(sa.boundary, sb.boundary, deadline_);
   std::vector<ArcLink> out;
@@ -40,7 +40,18 @@ const std::vector<ArcLink>& ArcGraph::links(std::size_t a, std::size_t b, ArcMod
     if (seen.insert({*ca->second, *cb->second}).second)
       out.push_back(ArcLink{*ca->second, *cb->second, sp.point});
   }
-  return links_.emplace(key, std::move(out)).first->second;
+  return settled(key, std::move(out));
+}
+
+// Keeps the links of (a, b, model) and drops what they settle.
+const std::vector<ArcLink>& ArcGraph::settled(const LinkKey& key, std::vector<ArcLink> links) {
+  const std::vector<ArcLink>& kept = links_.emplace(key, std::move(links)).first->second;
+  const auto [a, b, model] = key;
+  if (drop_settled_) {
+    drop_if_settled(a, model);
+    drop_if_settled(b, model);
+  }
+  return kept;
 }
 
 ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, Extent extent) {
@@ -53,7 +64,7 @@ ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, Extent extent) {
     s.nodes.push_back(ArcNode{arc, component});
     s.parent.push_back(parent);
     s.via.push_back(via);
-    if (s.escaping_node < 0 && slices_.slice(arc, model).escaping[component]) {
+    if (s.escaping_node < 0 && slices_.summary(arc, model).escaping[component]) {
       s.escaping_node = static_cast<long>(s.nodes.size()) - 1;
     }
   };
@@ -94,6 +105,16 @@ void ArcGraph::forget(const std::set<std::size_t>& arcs) {
   }
 }
 
+void ArcGraph::drop_if_settled(std::size_t arc, ArcModel model) {
+  if (arc == 0 || !slices_.holds(arc, model)) return;
+  const std::vector<std::size_t> beside = partition_.neighbours(arc);
+  if (std::find(beside.begin(), beside.end(), 0) != beside.end()) return;
+  for (std::size_t other : beside) {
+    if (!links_.count(std::make_tuple(std::min(arc, other), std::max(arc, other), model))) return;
+  }
+  slices_.drop_geometry(arc, model);
+}
+
 void ArcGraph::add_with_neighbours(std::size_t arc, std::set<std::size_t>& out) const {
   // The start slice stands for the two arcs that hold theta = 0.
   const std::vector<std::size_t> around =
@@ -107,7 +128,7 @@ void ArcGraph::add_with_neighbours(std::size_t arc, std::set<std::size_t>& out) 
 }
 
 bool ArcGraph::escaping(const ArcNode& n) {
-  return slices_.slice(n.arc, ArcModel::Outer).escaping[n.component] != 0;
+  return slices_.summary(n.arc, ArcModel::Outer).escaping[n.component] != 0;
 }
 
 std::set<std::size_t> ArcGraph::leak_arcs(const ArcSearch& outer) {
@@ -149,7 +170,7 @@ std::set<std::size_t> ArcGraph::arcs_to_split(const ArcSearch& outer) {
 std::set<std::size_t> ArcGraph::escaping_arcs(const ArcSearch& outer) {
   std::set<std::size_t> out;
   for (const ArcNode& n : outer.nodes) {
-    if (!slices_.slice(n.arc, ArcModel::Outer).escaping[n.component]) continue;
+    if (!slices_.summary(n.arc, ArcModel::Outer).escaping[n.component]) continue;
     if (n.arc != 0) {
       out.insert(n.arc);
     } else {

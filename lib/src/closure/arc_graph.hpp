@@ -42,12 +42,19 @@ class ArcGraph {
  public:
   /// `through_hulls`: link the outer models' slices through the hulls of each robot's two
   /// C-obstacles where the scene allows it (hull_links.hpp), else by their overlay.
+  /// `drop_settled`: a slice gives up its arrangement, keeping its summaries, as soon as its
+  /// links to both neighbouring arcs are known: only a split beside it needs it again
+  /// (docs/theory.md, "Order": memory), so a search holds the arrangements of its frontier
+  /// only. An escape's witness rebuilds those of the arcs on its path (measured: no cost that
+  /// shows on the regression escapes). The start slice and the two arcs beside it keep theirs:
+  /// every search looks the start up there.
   ArcGraph(const ArcPartition& partition, ArcSlices& slices, const Deadline& deadline,
-           bool through_hulls = true)
+           bool through_hulls = true, bool drop_settled = false)
       : partition_(partition),
         slices_(slices),
         deadline_(deadline),
-        through_hulls_(through_hulls) {}
+        through_hulls_(through_hulls),
+        drop_settled_(drop_settled) {}
 
   /// How far a search goes: to the first escaping node, or through everything reachable.
   enum class Extent { FirstEscape, Everything };
@@ -76,12 +83,18 @@ class ArcGraph {
   const std::vector<ArcLink>& links(std::size_t a, std::size_t b, ArcModel model);
   void add_with_neighbours(std::size_t arc, std::set<std::size_t>& out) const;
   bool escaping(const ArcNode& n);  ///< under the outer model
+  /// Drops `arc`'s arrangement under `model` if its links to both neighbours are known (not for
+  /// the start slice and the arcs beside it).
+  void drop_if_settled(std::size_t arc, ArcModel model);
 
   const ArcPartition& partition_;
   ArcSlices& slices_;
   const Deadline& deadline_;
   bool through_hulls_;
-  std::map<std::tuple<std::size_t, std::size_t, ArcModel>, std::vector<ArcLink>> links_;
+  bool drop_settled_;
+  using LinkKey = std::tuple<std::size_t, std::size_t, ArcModel>;
+  const std::vector<ArcLink>& settled(const LinkKey& key, std::vector<ArcLink> links);
+  std::map<LinkKey, std::vector<ArcLink>> links_;
 };
 
 }  // namespace cagecheck::detail

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace cagecheck::detail {
 
@@ -18,10 +19,25 @@ ArcSlices::ArcSlices(const Scene& scene, const SliceBuilder& builder, const ArcP
   for (const Robot& r : scene.robots) max_radius_ = std::max(max_radius_, to_double(r.radius));
 }
 
+namespace {
+
+bool same_summary(const SliceSummary& a, const SliceSummary& b) {
+  if (a.escaping != b.escaping || a.components.size() != b.components.size()) return false;
+  for (std::size_t i = 0; i < a.components.size(); ++i) {
+    const ComponentSummary& x = a.components[i];
+    const ComponentSummary& y = b.components[i];
+    if (x.unbounded != y.unbounded || x.farthest_squared != y.farthest_squared) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
   if (arc >= stored_.size()) stored_.resize(arc + 1);
   Stored& s = stored_[arc];
-  std::unique_ptr<ArcSlice>& kept = s.slice[static_cast<std::size_t>(model)];
+  const auto index = static_cast<std::size_t>(model);
+  std::unique_ptr<ArcSlice>& kept = s.slice[index];
   if (!kept) {
     deadline_.check();
     // Robots placed with rounded vertices (rounded_shape.hpp): the exact placement's lazy
@@ -34,7 +50,6 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
                  corners,
                  {},
                  true};
-    s.corners[static_cast<std::size_t>(model)] = corners;
     if (model == ArcModel::Window || model == ArcModel::InnerWindow) m.window = window_;
     m.spread = a.spread;
     const bool feet = !is_inner(model) && builder_.robots_alone_convex();
@@ -44,10 +59,21 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
     if (feet) data->footprints = std::move(footprints);
     data->window = m.window;
     data->boundary = data->arrangement.union_boundary();
-    data->components = data->arrangement.components(start_);
-    for (const ComponentSummary& c : data->components) {
-      data->escaping.push_back(c.unbounded ||
-                               (threshold_squared_ && c.farthest_squared > *threshold_squared_));
+    SliceSummary summary;
+    summary.components = data->arrangement.components(start_, false);
+    for (const ComponentSummary& c : summary.components) {
+      summary.escaping.push_back(c.unbounded ||
+                                 (threshold_squared_ && c.farthest_squared > *threshold_squared_));
+    }
+    if (s.summary[index]) {
+      // A dropped arrangement built again: the links and searches kept name its components by
+      // number, so it must be the one they were made from.
+      ++rebuilt_;
+      if (s.corners[index] != corners || !same_summary(*s.summary[index], summary))
+        throw std::logic_error("arc slices: a rebuilt slice differs from the one dropped");
+    } else {
+      s.summary[index] = std::move(summary);
+      s.corners[index] = corners;
     }
     alive_cells_ += cells(*data);
     kept = std::move(data);
@@ -56,15 +82,30 @@ const ArcSlice& ArcSlices::slice(std::size_t arc, ArcModel model) {
   return *kept;
 }
 
+const SliceSummary& ArcSlices::summary(std::size_t arc, ArcModel model) {
+  const auto index = static_cast<std::size_t>(model);
+  if (arc >= stored_.size() || !stored_[arc].summary[index]) slice(arc, model);
+  return *stored_[arc].summary[index];
+}
+
+bool ArcSlices::holds(std::size_t arc, ArcModel model) const {
+  return arc < stored_.size() && stored_[arc].slice[static_cast<std::size_t>(model)];
+}
+
+void ArcSlices::drop_geometry(std::size_t arc, ArcModel model) {
+  if (arc < stored_.size()) free_slice(stored_[arc].slice[static_cast<std::size_t>(model)]);
+}
+
 std::set<std::size_t> ArcSlices::double_disc_vertices() {
   disc_vertices_ *= 2;
   std::set<std::size_t> changed;
   for (std::size_t arc = 0; arc < stored_.size(); ++arc) {
     Stored& s = stored_[arc];
     for (std::size_t model = 0; model < kModels; ++model) {
-      if (!s.slice[model]) continue;
+      if (!s.summary[model]) continue;
       if (corners_for(partition_.arc(arc), static_cast<ArcModel>(model)) != s.corners[model]) {
         free_slice(s.slice[model]);
+        s.summary[model].reset();
         changed.insert(arc);
       }
     }
@@ -75,6 +116,7 @@ std::set<std::size_t> ArcSlices::double_disc_vertices() {
 void ArcSlices::release(std::size_t arc) {
   if (arc >= stored_.size()) return;
   for (auto& s : stored_[arc].slice) free_slice(s);
+  for (auto& s : stored_[arc].summary) s.reset();
 }
 
 double ArcSlices::cells(const ArcSlice& s) {

@@ -1,6 +1,8 @@
-// The slices of every arc under the verifier's three models (docs/theory.md, "Over every
-// orientation" and "Cage window"), built on first use and kept until their arc is split or the
-// disc polygons are refined; the deadline keeps room for freeing what is kept.
+// The slices of every arc under the verifier's models (docs/theory.md, "Over every orientation"
+// and "Cage window"), built on first use. Their components' summaries are kept until the arc is
+// split or the disc polygons are refined; their arrangements may be dropped earlier, once the arc
+// is settled (docs/theory.md, "Order": memory), and are rebuilt, identically, if needed again.
+// The deadline keeps room for freeing what is kept.
 #pragma once
 
 #include "closure/arc_partition.hpp"
@@ -10,6 +12,7 @@
 #include "slice/window_clip.hpp"
 
 #include <array>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <set>
@@ -30,15 +33,21 @@ inline bool is_inner(ArcModel m) {
   return m == ArcModel::Inner || m == ArcModel::InnerWindow;
 }
 
-/// One slice under one model, with its components' summaries measured from the start.
+/// What the graph's searches and the bounds read of a slice: its components (numbered as its
+/// arrangement numbers them) measured from the start, without their areas (which would keep
+/// the arrangement's points alive). Small; kept while the arc lives.
+struct SliceSummary {
+  std::vector<ComponentSummary> components;
+  /// Per component: unbounded, or a point farther than the threshold from the start.
+  std::vector<char> escaping;
+};
+
+/// One slice under one model: its arrangement and what the links between slices read.
 struct ArcSlice {
   ArcSlice(const std::vector<BoundarySegment>& segments, const Deadline& deadline)
       : arrangement(segments, deadline) {}
   CoverArrangement arrangement;
   std::vector<BoundarySegment> boundary;
-  std::vector<ComponentSummary> components;
-  /// Per component: unbounded, or a point farther than the threshold from the start.
-  std::vector<char> escaping;
   /// Outer models of a scene whose C-obstacles are its robots' alone, each convex
   /// (SliceBuilder::robots_alone_convex): where each robot's C-obstacle lies, for the links
   /// through hulls (hull_links.hpp). Empty otherwise.
@@ -53,10 +62,19 @@ class ArcSlices {
             const KPoint& start, const std::optional<FT>& threshold_squared, Deadline& deadline,
             int disc_vertices);
 
-  /// Arc `arc`'s slice under `model`, built if needed.
+  /// Arc `arc`'s slice under `model`, built if needed (rebuilt if dropped: the same segments
+  /// give the same arrangement and component numbers, checked against the kept summary).
   const ArcSlice& slice(std::size_t arc, ArcModel model);
-  /// Frees every slice of `arc` (an arc split is gone).
+  /// Its components' summaries: kept, or from the slice built now.
+  const SliceSummary& summary(std::size_t arc, ArcModel model);
+  /// Whether the slice's arrangement is held now.
+  bool holds(std::size_t arc, ArcModel model) const;
+  /// Frees the slice's arrangement and keeps its summary (a settled arc).
+  void drop_geometry(std::size_t arc, ArcModel model);
+  /// Frees every slice of `arc` with its summaries (an arc split is gone).
   void release(std::size_t arc);
+  /// How many dropped arrangements were built again.
+  std::size_t rebuilt() const { return rebuilt_; }
 
   int disc_vertices() const { return disc_vertices_; }
   /// Doubles the disc polygons' corners. Returns the arcs whose slices this changes (those that
@@ -73,6 +91,7 @@ class ArcSlices {
   struct Stored {
     std::array<int, kModels> corners{};  ///< of the slice kept under each model
     std::array<std::unique_ptr<ArcSlice>, kModels> slice;
+    std::array<std::optional<SliceSummary>, kModels> summary;
   };
   int corners_for(const Arc& arc, ArcModel model) const;
   void free_slice(std::unique_ptr<ArcSlice>& s);
@@ -86,7 +105,8 @@ class ArcSlices {
   int disc_vertices_;
   double max_radius_ = 0;
   std::optional<Window> window_;
-  std::vector<Stored> stored_;
+  std::deque<Stored> stored_;  // a deque: summaries handed out stay put when it grows
+  std::size_t rebuilt_ = 0;
   // Freeing the kept arrangements after a stop takes time too (a third of a second for 200,000
   // vertices): the deadline keeps room for it, from their size and the rate measured whenever
   // slices are freed during refinement.

@@ -54,8 +54,8 @@ void add_reached_bounds(const ArcSearch& inner, const ArcPartition& partition, A
   // its vertices included: touching is allowed.
   FT far = 0;
   for (const ArcNode& node : inner.nodes)
-    far = std::max(far,
-                   slices.slice(node.arc, inner.model).components[node.component].farthest_squared);
+    far = std::max(
+        far, slices.summary(node.arc, inner.model).components[node.component].farthest_squared);
   const double lower = inward(to_double(sqrt_lower(to_rational(far))));
   cage.max_displacement_lower = std::max(cage.max_displacement_lower, std::max(lower, 0.0));
 }
@@ -84,7 +84,7 @@ std::set<std::size_t> arcs_to_tighten(const ArcSearch& outer, const ArcSearch& i
     const double target_squared = target * target;
     for (const ArcNode& node : outer.nodes) {
       const FT& far =
-          slices.slice(node.arc, outer.model).components[node.component].farthest_squared;
+          slices.summary(node.arc, outer.model).components[node.component].farthest_squared;
       if (CGAL::to_double(far) > target_squared) add_arc(node.arc, partition, out);
     }
   }

@@ -40,8 +40,9 @@ std::optional<Window> cage_window(ArcSlices& slices, const KPoint& p0, const Rat
                                   double& half_width) {
   const ArcSlice& start = slices.slice(0, ArcModel::Inner);
   const auto c = start.arrangement.component_at(p0);
-  if (!c || start.components[*c].unbounded) return std::nullopt;
-  const double reach = std::sqrt(CGAL::to_double(start.components[*c].farthest_squared));
+  const SliceSummary& summary = slices.summary(0, ArcModel::Inner);
+  if (!c || summary.components[*c].unbounded) return std::nullopt;
+  const double reach = std::sqrt(CGAL::to_double(summary.components[*c].farthest_squared));
   const double half = kWindowScale * reach + 0.25 * to_double(rho);
   const double x = CGAL::to_double(p0.x()), y = CGAL::to_double(p0.y());
   if (!(half > 0 && half < 1e6 && std::fabs(x) < 1e6 && std::fabs(y) < 1e6)) return std::nullopt;
@@ -76,7 +77,8 @@ VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, 
   }
   FT far = 0;
   for (const ArcNode& n : outer.nodes) {
-    far = std::max(far, slices.slice(n.arc, outer.model).components[n.component].farthest_squared);
+    far =
+        std::max(far, slices.summary(n.arc, outer.model).components[n.component].farthest_squared);
   }
   cage.max_displacement_upper = upward(sqrt_upper(to_rational(far)));
   // The lower bound from the start slice's inner component alone (every point of it is reached
@@ -85,7 +87,7 @@ VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, 
   FT near = 0;
   const ArcSlice& inner_start = slices.slice(0, ArcModel::Inner);
   if (const auto c = inner_start.arrangement.component_at(p0))
-    near = inner_start.components[*c].farthest_squared;
+    near = slices.summary(0, ArcModel::Inner).components[*c].farthest_squared;
   cage.max_displacement_lower = to_double(sqrt_lower(to_rational(near)));
   if (cage.max_displacement_lower > 0) {
     cage.max_displacement_lower = std::nextafter(cage.max_displacement_lower, 0.0);

@@ -49,7 +49,7 @@ class CertifiedVerifier {
         partition_(builder_.rho() * kRhoSlack, options.initial_arcs),
         slices_(scene, builder_, partition_, p0_, threshold_squared_, deadline_,
                 std::max(8, options.disc_vertices)),
-        graph_(partition_, slices_, deadline_, options.hull_links),
+        graph_(partition_, slices_, deadline_, options.hull_links, options.drop_settled_slices),
         validator_(scene, threshold),
         reach_(escape_reach(scene, builder_.rho(), threshold)),
         inner_start_(scene, builder_.rho(), deadline_),
@@ -109,7 +109,7 @@ class CertifiedVerifier {
   // refined, go on.
   std::optional<VerifyReport> round(bool first, const VerifyReport& report) {
     if (const auto c = slices_.slice(0, ArcModel::Inner).arrangement.component_at(inner_start());
-        c && slices_.slice(0, ArcModel::Inner).escaping[*c]) {
+        c && slices_.summary(0, ArcModel::Inner).escaping[*c]) {
       return escapes(search(ArcModel::Inner, ArcGraph::Extent::FirstEscape), report);
     }
     if (window_) {
@@ -196,7 +196,7 @@ class CertifiedVerifier {
     return shortcuts_.turn_then_slide(slices_.disc_vertices(), [this] {
       const ArcSlice& start = slices_.slice(0, ArcModel::Inner);
       const auto c = start.arrangement.component_at(p0_);
-      return !c || start.escaping[*c];
+      return !c || slices_.summary(0, ArcModel::Inner).escaping[*c];
     });
   }
 

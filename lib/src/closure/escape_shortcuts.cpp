@@ -84,7 +84,7 @@ std::optional<EscapeWitness> EscapeShortcuts::out_through_slice(EscapeWitness w,
       deadline_);
   const auto component = arrangement.component_at(start_);
   if (!component) return std::nullopt;
-  const ComponentSummary summary = arrangement.components(start_)[*component];
+  const ComponentSummary summary = arrangement.components(start_, false)[*component];
   if (!summary.unbounded && !(threshold_squared_ && summary.farthest_squared > *threshold_squared_))
     return std::nullopt;
   const FT far = far_distance(arrangement, reach_, start_);

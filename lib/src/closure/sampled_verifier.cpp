@@ -109,7 +109,7 @@ class Sampler {
                             deadline_),
           deadline_);
       s.boundary = s.arrangement->union_boundary();
-      s.components = s.arrangement->components(p0_);
+      s.components = s.arrangement->components(p0_, false);
     }
     return s;
   }

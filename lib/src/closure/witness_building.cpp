@@ -121,7 +121,7 @@ class PathBuilder {
   void leave(std::size_t arc, std::size_t component) {
     const ArcSlice& last = slices_.slice(arc, ArcModel::Inner);
     const FT far = far_distance(last.arrangement, reach_, start_);
-    const KPoint target = last.components[component].unbounded
+    const KPoint target = slices_.summary(arc, ArcModel::Inner).components[component].unbounded
                               ? KPoint(start_.x() + far, start_.y())
                               : last.arrangement.farthest_vertex(component, start_);
     translate(arc, component, target, far);

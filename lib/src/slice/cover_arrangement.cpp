@@ -422,13 +422,13 @@ std::size_t CoverArrangement::unbounded_component() const {
   return *impl_->component_of_node(0, impl_->face_node(impl_->arrangement.unbounded_face()));
 }
 
-std::vector<ComponentSummary> CoverArrangement::components(const KPoint& centre) const {
+std::vector<ComponentSummary> CoverArrangement::components(const KPoint& centre, bool areas) const {
   const Impl& m = *impl_;
   const Layer& layer = m.layers[0];
   std::vector<ComponentSummary> out(layer.component_count);
   std::vector<char> seen_vertex(out.size(), 0);
   out[unbounded_component()].unbounded = true;
-  for (std::size_t f = 0; f < m.face_handle.size(); ++f) {
+  for (std::size_t f = 0; areas && f < m.face_handle.size(); ++f) {
     if (layer.face_count[f] != 0) continue;
     const std::size_t c = *m.component_of_node(0, f);
     if (out[c].unbounded) continue;

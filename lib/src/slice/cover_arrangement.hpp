@@ -39,7 +39,7 @@ std::vector<BoundarySegment> translated(const std::vector<BoundarySegment>& segm
 /// Summary of one free component (components of positive dimension: free faces and edges).
 struct ComponentSummary {
   bool unbounded = false;
-  FT area = 0;              ///< exact area (bounded components only)
+  FT area = 0;              ///< exact area (bounded components only; 0 when not asked for)
   FT farthest_squared = 0;  ///< largest squared distance from the centre to a vertex (bounded)
 };
 
@@ -107,8 +107,11 @@ class CoverArrangement {
   std::size_t component_count() const;
   /// The component holding the unbounded face (layer 0).
   std::size_t unbounded_component() const;
-  /// Summaries of layer 0's components, distances measured from `centre`.
-  std::vector<ComponentSummary> components(const KPoint& centre) const;
+  /// Summaries of layer 0's components, distances measured from `centre`. Without `areas`
+  /// every area is left 0: a lazy exact area is a sum over every boundary edge and keeps the
+  /// arrangement's points alive as long as it lives (the verifier's summaries outlive their
+  /// arrangements, ArcSlices).
+  std::vector<ComponentSummary> components(const KPoint& centre, bool areas = true) const;
   /// A vertex of layer-0 component `component` farthest from `centre` (bounded components).
   KPoint farthest_vertex(std::size_t component, const KPoint& centre) const;
   /// The layer-0 component that contains `p`; empty when `p` is covered or an isolated free

@@ -47,6 +47,11 @@ struct VerifyOptions {
   /// "Links through hulls") instead of overlaying both slices. Off: always the overlay (for
   /// measuring it and for testing).
   bool hull_links = true;
+  /// certified mode: after each refinement, free the arrangements of the slices whose links to
+  /// both neighbouring arcs are known, keeping their components' summaries (a split beside them
+  /// rebuilds them, identically). Off: every slice is kept until its arc is split (for measuring
+  /// memory and for testing that the verdicts and figures do not change).
+  bool drop_settled_slices = true;
   /// certified mode, caged: after the proof, refine the arcs until the displacement bounds and
   /// the orientation range's bounds (the inner graph's reach against the outer graph's) are each
   /// within this fraction of their upper end, or a limit (time, arcs) ends it, keeping the
