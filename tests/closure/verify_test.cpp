@@ -347,6 +347,23 @@ TEST_CASE("a hexagon 1% narrower than the gaps escapes, 1% wider is caged",
   }
 }
 
+TEST_CASE("a hexagon 0.01% narrower than the gaps escapes: a turn to its flats, then the slide",
+          "[verify][decisive]") {
+  // The hexagon's width grows by about the angle away from its flats: it fits through gaps
+  // 1.0001 times its width only within about 0.01 degree of them, between the turn plan's
+  // samples (every 0.1 degree); the orientations that align a side with a chord find it.
+  for (int n : {4, 8, 16}) {
+    INFO("n = " << n);
+    const Scene open = hexagon_ring_scene(n, 1.0001);
+    const VerifyReport out = run(open);
+    REQUIRE(out.verdict == Verdict::Escapes);
+    CHECK(out.arcs == 0);  // found by the shortcuts, before any arc graph
+    CHECK(validate_witness(open, out.witness.value(), std::nullopt).valid);
+    // At its start orientation (0.05 rad off the flats) the hexagon does not fit: it turned.
+    CHECK(std::abs(out.witness->poses.back().theta) > 1e-3);
+  }
+}
+
 TEST_CASE("the cage window proves the cages whole slices prove, within a box", "[verify][window]") {
   VerifyOptions whole;
   whole.cage_window = false;

@@ -142,7 +142,7 @@ int polygons(double time_limit) {
       << "| k | n | ratio | verdict | arcs | disc corners | s |\n|---|---|---|---|---|---|---|\n";
   for (int k : {16, 64}) {
     for (int n : {4, 16}) {
-      for (double ratio : {0.999, 1.001, 0.9999}) {
+      for (double ratio : {0.999, 1.001, 0.9999, 1.0001}) {
         VerifyOptions o;
         o.time_limit = time_limit;
         const VerifyReport r = verify(polygon_ring_scene(n, k, ratio), o);

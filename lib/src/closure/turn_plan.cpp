@@ -49,6 +49,63 @@ double best_gap(const FloatModel& m, double angle, const std::vector<Chord>& cho
   return best;
 }
 
+// The object's extent along the unit direction u, in its own frame.
+double extent(const std::vector<Vec>& ring, Vec u) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const Vec& v : ring) {
+    lo = std::min(lo, dot(u, v));
+    hi = std::max(hi, dot(u, v));
+  }
+  return hi - lo;
+}
+
+struct Candidate {
+  double gap;
+  int direction;  // 0: turning by positive angles, 1: negative
+  double angle;
+};
+
+// The orientations at which the object is narrowest along a chord. A convex body's width is
+// least with an edge normal to the direction measured, so each edge of the outer ring turned
+// normal to each chord (and half a turn on) gives one, for the chords wider than the narrowest
+// width over those normals. Sampling every 0.1 degree misses passages narrower than that: a
+// hexagon in a ring whose gaps are 1.0001 times its width fits through within 0.01 degree of
+// its flats. `reach`: how far the turn in place gets each way.
+void add_aligned_candidates(const FloatModel& m, const std::vector<Chord>& chords,
+                            const std::array<double, 2>& reach, std::vector<Candidate>& out) {
+  const std::vector<Vec>& ring = m.rings[0];
+  std::vector<double> normals;
+  double narrowest = HUGE_VAL;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const Vec e = ring[(k + 1) % ring.size()] - ring[k];
+    const double len = std::hypot(e.x, e.y);
+    if (!(len > 0)) continue;
+    normals.push_back(std::atan2(-e.x, e.y));
+    narrowest = std::min(narrowest, extent(ring, Vec{e.y / len, -e.x / len}));
+  }
+  for (const Chord& chord : chords) {
+    if (!(chord.free_length > narrowest)) continue;
+    const double along = std::atan2(chord.direction.y, chord.direction.x);
+    for (double normal : normals) {
+      for (double half : {0.0, M_PI}) {
+        const double angle = std::remainder(along - normal + half, 2 * M_PI);
+        const double c = std::cos(angle), s = std::sin(angle);
+        const Vec u{c * chord.direction.x + s * chord.direction.y,
+                    -s * chord.direction.x + c * chord.direction.y};
+        const double gap = chord.free_length - extent(ring, u);
+        if (!(gap > 0)) continue;
+        // Reached turning the shorter way if the turn gets there, else the longer way.
+        const int way = angle >= 0 ? 0 : 1;
+        if (std::abs(angle) <= reach[way]) {
+          out.push_back(Candidate{gap, way, angle});
+        } else if (2 * M_PI - std::abs(angle) <= reach[1 - way]) {
+          out.push_back(Candidate{gap, 1 - way, angle >= 0 ? angle - 2 * M_PI : angle + 2 * M_PI});
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadline& deadline) {
@@ -64,11 +121,6 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadli
   // test accepts: it needs clearance >= rho * (half the step) at both ends; plan for 0.8 of that.
   constexpr double kDegree = M_PI / 180;
   constexpr double kSample = 0.1 * kDegree;  // fine enough for passages narrower than a degree
-  struct Candidate {
-    double gap;
-    int direction;
-    double angle;
-  };
   std::vector<Candidate> candidates;
   std::array<std::vector<double>, 2> turns;  // angles reached, each way
   for (int way = 0; way < 2; ++way) {
@@ -101,6 +153,8 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadli
       }
     }
   }
+  add_aligned_candidates(m, chords, {std::abs(turns[0].back()), std::abs(turns[1].back())},
+                         candidates);
   // The widest gaps first, at least 5 degrees apart.
   std::sort(candidates.begin(), candidates.end(),
             [](const Candidate& a, const Candidate& b) { return a.gap > b.gap; });
