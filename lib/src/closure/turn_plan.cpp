@@ -153,26 +153,35 @@ std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadli
       }
     }
   }
+  std::vector<Candidate> aligned;
   add_aligned_candidates(m, chords, {std::abs(turns[0].back()), std::abs(turns[1].back())},
-                         candidates);
-  // The widest gaps first, at least 5 degrees apart.
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate& a, const Candidate& b) { return a.gap > b.gap; });
+                         aligned);
+  // The sampled orientations first, then the aligned ones, each by the widest gap first, at
+  // least 5 degrees from every orientation chosen, at most `max_plans` of each. The aligned
+  // ones come second: where a sample fits too, its escape is the one found before they existed
+  // (the energy search starts from that escape's highest pose: on the regression ring
+  // `ring-seed1-39` the aligned escape first found rose higher, 0.483 against 0.461).
   std::vector<TurnPlan> plans;
   std::vector<double> chosen;
-  for (const Candidate& c : candidates) {
-    if (static_cast<int>(plans.size()) >= max_plans) break;
-    if (std::any_of(chosen.begin(), chosen.end(),
-                    [&](double a) { return std::abs(a - c.angle) < 5 * kDegree; }))
-      continue;
-    chosen.push_back(c.angle);
-    TurnPlan plan;
-    for (double a : turns[static_cast<std::size_t>(c.direction)]) {
-      if (std::abs(a) >= std::abs(c.angle)) break;
-      plan.angles.push_back(a);
+  for (std::vector<Candidate>* list : {&candidates, &aligned}) {
+    std::sort(list->begin(), list->end(),
+              [](const Candidate& a, const Candidate& b) { return a.gap > b.gap; });
+    int taken = 0;
+    for (const Candidate& c : *list) {
+      if (taken >= max_plans) break;
+      if (std::any_of(chosen.begin(), chosen.end(),
+                      [&](double a) { return std::abs(a - c.angle) < 5 * kDegree; }))
+        continue;
+      chosen.push_back(c.angle);
+      ++taken;
+      TurnPlan plan;
+      for (double a : turns[static_cast<std::size_t>(c.direction)]) {
+        if (std::abs(a) >= std::abs(c.angle)) break;
+        plan.angles.push_back(a);
+      }
+      plan.angles.push_back(c.angle);
+      plans.push_back(std::move(plan));
     }
-    plan.angles.push_back(c.angle);
-    plans.push_back(std::move(plan));
   }
   return plans;
 }

@@ -19,10 +19,12 @@ struct TurnPlan {
   std::vector<double> angles;
 };
 
-/// Plans for up to `max_plans` target orientations, most promising first: orientations the
-/// object reaches by turning in place (sampled every 0.1 degree) at which some pair of angularly
-/// neighbouring robots leaves a gap wider than the object's extent along their chord (a straight
-/// passage between them may exist). Empty when no such orientation is reached.
+/// Plans for up to `max_plans` target orientations sampled every 0.1 degree, then up to
+/// `max_plans` more at which an edge of the object is normal to a chord (where it is narrowest
+/// along it), each list most promising first: orientations the object reaches by turning in
+/// place at which some pair of angularly neighbouring robots leaves a gap wider than the
+/// object's extent along their chord (a straight passage between them may exist). Empty when no
+/// such orientation is reached.
 /// `deadline` is checked as the turns are explored.
 std::vector<TurnPlan> plan_turns(const Scene& scene, int max_plans, const Deadline& deadline = {});
 
