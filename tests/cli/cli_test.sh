@@ -40,7 +40,9 @@ done
 # Each file's name says which way it disagrees; every one must still disagree that way.
 false_count=$(ls "$data"/crosscheck/false-closure-*.yaml | wc -l)
 missed_count=$(ls "$data"/crosscheck/missed-closure-*.yaml | wc -l)
-if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --no-shrink --save-disagreements "$work/dis" > "$work/cross.txt" 2>&1 &&
+# A time limit far above what any of them takes: their verdicts must not depend on the machine's
+# speed (under the sanitizers star-seed1-9992, 1.7 s in Release, passed the default 20 s).
+if "$cli" crosscheck "$data"/crosscheck/*.yaml --jobs 2 --no-shrink --time-limit 600 --save-disagreements "$work/dis" > "$work/cross.txt" 2>&1 &&
    [ "$(grep -c "^  false-closure: " "$work/cross.txt")" -eq "$false_count" ] &&
    [ "$(grep -c "^  missed-closure: " "$work/cross.txt")" -eq "$missed_count" ] &&
    [ "$(ls "$work"/dis/false-closure-*.yaml | wc -l)" -eq "$false_count" ]; then ok; else bad "crosscheck on data/crosscheck: $(cat "$work/cross.txt")"; fi
