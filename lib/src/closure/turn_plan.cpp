@@ -29,26 +29,6 @@ std::vector<Chord> neighbour_chords(const FloatModel& m, const std::vector<std::
   return chords;
 }
 
-// How much wider than the object, along their chord, the widest gap between angularly
-// neighbouring robots is at `angle` (positive: the object may pass between them). The chord is
-// turned by -angle into the object's frame instead of turning the object (one sine and cosine
-// per angle: they dominated the profile when taken per chord).
-double best_gap(const FloatModel& m, double angle, const std::vector<Chord>& chords) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  double best = -HUGE_VAL;
-  for (const Chord& chord : chords) {
-    const Vec u{c * chord.direction.x + s * chord.direction.y,
-                -s * chord.direction.x + c * chord.direction.y};
-    double lo = HUGE_VAL, hi = -HUGE_VAL;
-    for (const Vec& v : m.rings[0]) {
-      lo = std::min(lo, dot(u, v));
-      hi = std::max(hi, dot(u, v));
-    }
-    best = std::max(best, chord.free_length - (hi - lo));
-  }
-  return best;
-}
-
 // The object's extent along the unit direction u, in its own frame.
 double extent(const std::vector<Vec>& ring, Vec u) {
   double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -57,6 +37,25 @@ double extent(const std::vector<Vec>& ring, Vec u) {
     hi = std::max(hi, dot(u, v));
   }
   return hi - lo;
+}
+
+// A chord's direction turned by -angle (c, s its cosine and sine): the object's frame when the
+// object is turned by angle.
+Vec in_object_frame(Vec direction, double c, double s) {
+  return Vec{c * direction.x + s * direction.y, -s * direction.x + c * direction.y};
+}
+
+// How much wider than the object, along their chord, the widest gap between angularly
+// neighbouring robots is at `angle` (positive: the object may pass between them). The chord is
+// turned by -angle into the object's frame instead of turning the object (one sine and cosine
+// per angle: they dominated the profile when taken per chord).
+double best_gap(const FloatModel& m, double angle, const std::vector<Chord>& chords) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  double best = -HUGE_VAL;
+  for (const Chord& chord : chords)
+    best = std::max(best,
+                    chord.free_length - extent(m.rings[0], in_object_frame(chord.direction, c, s)));
+  return best;
 }
 
 struct Candidate {
@@ -89,10 +88,9 @@ void add_aligned_candidates(const FloatModel& m, const std::vector<Chord>& chord
     for (double normal : normals) {
       for (double half : {0.0, M_PI}) {
         const double angle = std::remainder(along - normal + half, 2 * M_PI);
-        const double c = std::cos(angle), s = std::sin(angle);
-        const Vec u{c * chord.direction.x + s * chord.direction.y,
-                    -s * chord.direction.x + c * chord.direction.y};
-        const double gap = chord.free_length - extent(ring, u);
+        const double gap =
+            chord.free_length -
+            extent(ring, in_object_frame(chord.direction, std::cos(angle), std::sin(angle)));
         if (!(gap > 0)) continue;
         // Reached turning the shorter way if the turn gets there, else the longer way.
         const int way = angle >= 0 ? 0 : 1;
