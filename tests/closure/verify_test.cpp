@@ -134,13 +134,29 @@ TEST_CASE("a cage in which the object spins freely", "[verify][rotation]") {
 }
 
 TEST_CASE("a cage that bounds the rotation", "[verify][rotation]") {
-  const VerifyReport r = run(data_scene("examples/bar-rotation-bounded.yaml"));
+  const Scene bar = data_scene("examples/bar-rotation-bounded.yaml");
+  // At the library's tolerance of 1 the bounds are the proof's own: the first partition (16
+  // arcs) proves the cage, and the reached run ends where the two arcs beside theta = 0 end.
+  const VerifyReport r = run(bar);
   REQUIRE(r.verdict == Verdict::Caged);
+  CHECK(r.arcs == 16);
   CHECK_FALSE(r.cage.value().full_turn);
   CHECK(r.cage.value().orientation_min < 0);
   CHECK(r.cage.value().orientation_max > 0);
-  CHECK(r.cage.value().orientation_max < 0.2);  // a few degrees, as the robots allow
-  CHECK(r.cage.value().orientation_min > -0.2);
+  CHECK(r.cage.value().orientation_max < 0.4);  // one arc of 2 pi / 16 each way, and a bit
+  CHECK(r.cage.value().orientation_min > -0.4);
+  // Tightened, the end arcs are split: a few degrees, as the robots allow, inside the proof's.
+  VerifyOptions tight;
+  tight.bounds_tolerance = 0.05;
+  tight.time_limit = 300;
+  const VerifyReport t = verify(bar, tight);
+  REQUIRE(t.verdict == Verdict::Caged);
+  CHECK(t.arcs > 16);
+  CHECK_FALSE(t.cage.value().full_turn);
+  CHECK(t.cage.value().orientation_max < 0.2);
+  CHECK(t.cage.value().orientation_min > -0.2);
+  CHECK(t.cage.value().orientation_max <= r.cage.value().orientation_max);
+  CHECK(t.cage.value().orientation_min >= r.cage.value().orientation_min);
 }
 
 TEST_CASE("a long object that escapes only by rotating first", "[verify][rotation][witness]") {

@@ -115,13 +115,14 @@ class CertifiedVerifier {
     if (window_) {
       const ArcSearch boxed = search(ArcModel::Window, ArcGraph::Extent::FirstEscape);
       if (boxed.start_found && boxed.escaping_node < 0) return caged(boxed, report);
-      // Below kCoarseArcs every arc is split anyway (below). Where the links go through the
+      // Up to kCoarseArcs every arc is split anyway (below). Where the links go through the
       // overlay (a nonconvex object, obstacles), the whole slices cost several times the
-      // windowed ones for a cage that arcs this wide seldom prove: go on to 32 arcs at once
-      // (rings of 20 robots around stars of 64 and 256 vertices: 0.23 s to 0.15 s, 0.6 s to
-      // 0.3 s). With links through hulls they are cheap, and the bar is proven by them at 16.
-      if (boxed.start_found && !builder_.robots_alone_convex() && partition_.size() < kCoarseArcs &&
-          split_every_arc())
+      // windowed ones for a cage that arcs this wide seldom prove: go on to the next partition
+      // at once (rings of 20 robots around stars of 64 and 256 vertices at 16 arcs: 0.23 s to
+      // 0.15 s, 0.6 s to 0.3 s; fig. 11's four robots at 32: 0.25 s to 0.23 s, medians of 7).
+      // With links through hulls they are cheap, and the bar is proven by them at 16.
+      if (boxed.start_found && !builder_.robots_alone_convex() &&
+          partition_.size() <= kCoarseArcs && split_every_arc())
         return std::nullopt;
     }
     // The whole outer search stops at the first escaping component it reaches (no cage this
@@ -270,9 +271,9 @@ class CertifiedVerifier {
   }
 
   VerifyReport caged(ArcSearch outer, const VerifyReport& report) {
-    outer = tightened(std::move(outer));
     if (options_.bounds_tolerance >= 1)
       return cage_report(outer, partition_, slices_, p0_, window_half_width_, report);
+    outer = tightened(std::move(outer));
     return with_tight_bounds(std::move(outer), report);
   }
 
@@ -345,8 +346,10 @@ class CertifiedVerifier {
     return *best;
   }
 
-  // A rotation-bounded cage's orientation range is only as fine as its extreme arcs: split the
-  // arcs at both ends of the reached run (and the unreached arcs beyond them) a few times. Finer
+  // A rotation-bounded cage's orientation range is only as fine as its extreme arcs: before
+  // tightening (never at a tolerance of 1, which keeps the proof's bounds and does no work after
+  // it), split the arcs at both ends of the reached run (and the unreached arcs beyond them) a
+  // few times. Finer
   // arcs have smaller epsilon, so their outer sets shrink and the closure proof still holds.
   ArcSearch tightened(ArcSearch outer) {
     for (int round = 0; round < 6; ++round) {
