@@ -32,6 +32,7 @@ add_library(cagecheck
   src/slice/free_slice.cpp
   src/closure/energy_ceiling.cpp
   src/closure/escape_path.cpp
+  src/closure/object_symmetry.cpp
   src/closure/arc_partition.cpp
   src/closure/arc_slices.cpp
   src/closure/arc_graph.cpp

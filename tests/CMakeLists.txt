@@ -24,6 +24,7 @@ add_executable(cagecheck_tests
   closure/verify_test.cpp
   closure/hull_links_test.cpp
   closure/settled_slices_test.cpp
+  closure/symmetry_test.cpp
   closure/verify_properties_test.cpp
   closure/bounds_test.cpp
   witness/witness_validator_test.cpp

@@ -40,7 +40,7 @@ class CageBounds:
 
 class VerifyResult:
     """One verify run: `.verdict`, `.witness` (numpy array of (x, y, theta) rows, or None),
-    `.bounds` (CageBounds, or None), `.reason`, `.arcs`, `.seconds`, `.to_json()` (the CLI's JSON,
+    `.bounds` (CageBounds, or None), `.reason`, `.arcs`, `.symmetry`, `.seconds`, `.to_json()` (the CLI's JSON,
     character for character), `.witness_exact()` (the poses as fractions). A notebook shows it as
     the picture `cagecheck render` draws (with the escape path when there is one)."""
 
@@ -60,6 +60,12 @@ class VerifyResult:
     @property
     def arcs(self):
         return self._doc["arcs"]
+
+    @property
+    def symmetry(self):
+        """2 or 4 when the object is symmetric under a half or quarter turn about its reference
+        point and the arcs covered only that turn (docs/theory.md, "Symmetric objects"); else 1."""
+        return self._doc["symmetry"]
 
     @property
     def seconds(self):

@@ -136,10 +136,12 @@ TEST_CASE("a cage in which the object spins freely", "[verify][rotation]") {
 TEST_CASE("a cage that bounds the rotation", "[verify][rotation]") {
   const Scene bar = data_scene("examples/bar-rotation-bounded.yaml");
   // At the library's tolerance of 1 the bounds are the proof's own: the first partition (16
-  // arcs) proves the cage, and the reached run ends where the two arcs beside theta = 0 end.
+  // arcs of the circle; the bar is symmetric under a half turn, so 8 over [0, pi]) proves the
+  // cage, and the reached run ends where the two arcs beside theta = 0 end.
   const VerifyReport r = run(bar);
   REQUIRE(r.verdict == Verdict::Caged);
-  CHECK(r.arcs == 16);
+  CHECK(r.symmetry == 2);
+  CHECK(r.arcs == 8);
   CHECK_FALSE(r.cage.value().full_turn);
   CHECK(r.cage.value().orientation_min < 0);
   CHECK(r.cage.value().orientation_max > 0);
@@ -151,7 +153,7 @@ TEST_CASE("a cage that bounds the rotation", "[verify][rotation]") {
   tight.time_limit = 300;
   const VerifyReport t = verify(bar, tight);
   REQUIRE(t.verdict == Verdict::Caged);
-  CHECK(t.arcs > 16);
+  CHECK(t.arcs > 8);
   CHECK_FALSE(t.cage.value().full_turn);
   CHECK(t.cage.value().orientation_max < 0.2);
   CHECK(t.cage.value().orientation_min > -0.2);
@@ -205,6 +207,7 @@ TEST_CASE("sampled mode misses an escape between its samples that certified mode
   sampled.slices = 72;
   CHECK(verify(scene, sampled).verdict == Verdict::ClosedAtSamples);
   const VerifyReport certified = run(scene);
+  INFO(certified.reason);
   REQUIRE(certified.verdict == Verdict::Escapes);
   CHECK(validate_witness(scene, *certified.witness, std::nullopt).valid);
   // No straight passage between two robots is seen at any reachable orientation, so the
@@ -283,7 +286,9 @@ TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {
   const Scene scene = data_scene("examples/annulus-robot-in-hole.yaml");
   VerifyOptions few;
   few.threshold = Threshold{Rational(3, 4)};
-  few.max_arcs = 40;
+  // The annulus is symmetric under a quarter turn: its arcs cover [0, pi / 2], and 16 of them
+  // (64 over the circle) prove this threshold; 8 do not.
+  few.max_arcs = 8;
   const VerifyReport r = verify(scene, few);
   CHECK(r.verdict == Verdict::Undecided);
   CHECK(r.reason.find("arc limit") != std::string::npos);

@@ -38,6 +38,7 @@ def test_verify_matches_the_cli():
     result = cagecheck.verify(cagecheck.Scene.from_file(path))
     assert result.verdict == cagecheck.Verdict.CAGED
     assert result.verdict.proves_closure
+    assert result.symmetry == 2  # the bar is symmetric under a half turn
     assert untimed(json.loads(result.to_json())) == untimed(cli_json("verify", str(path)))
     b = result.bounds
     assert b.displacement[0] <= b.displacement[1]

@@ -115,7 +115,9 @@ TEST_CASE("the HTML report is self-contained and holds one slice per slider stop
   const Scene scene = load_scene_file(CAGECHECK_DATA_DIR "/paper/fig11-four-robots-closed.yaml");
   const VerifyReport v = verify(scene);
   REQUIRE(v.verdict == Verdict::Caged);
-  REQUIRE(v.arc_spans.size() == static_cast<std::size_t>(v.arcs));
+  // The star is symmetric under a half turn: its arcs cover [0, pi], shown once per half turn.
+  REQUIRE(v.symmetry == 2);
+  REQUIRE(v.arc_spans.size() == 2 * static_cast<std::size_t>(v.arcs));
   HtmlReportOptions options;
   options.max_slices = 9;
   const std::string html = html_report(scene, v, decentralized_test(scene), options);

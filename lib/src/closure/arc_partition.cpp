@@ -1,10 +1,12 @@
 #include "closure/arc_partition.hpp"
 
+#include "closure/object_symmetry.hpp"
 #include "geometry/rotation_core.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace cagecheck::detail {
 
@@ -16,15 +18,21 @@ namespace {
 constexpr double kAngleSlack = 1e-12;
 }  // namespace
 
-ArcPartition::ArcPartition(const Rational& rho, int initial_arcs)
-    : rho_(rho), initial_arcs_(std::max(4, initial_arcs)) {
+ArcPartition::ArcPartition(const Rational& rho, int initial_arcs, int symmetry)
+    // Over one period, arcs as wide as the whole circle's would be (at least four).
+    : rho_(rho),
+      initial_arcs_(std::max(4, initial_arcs / std::max(1, symmetry))),
+      symmetry_(symmetry) {
+  if (symmetry != 1 && symmetry != 2 && symmetry != 4)
+    throw std::invalid_argument("ArcPartition: symmetry is 1, 2 or 4");
   arcs_.emplace_back();  // the start slice: theta = 0 exactly, epsilon = 0
 }
 
 void ArcPartition::cover_circle() {
   const int n = initial_arcs_;
+  const double period = period_up();
   for (int k = 0; k < n; ++k)
-    add_arc(kTwoPiUp * k / n, k + 1 == n ? kTwoPiUp : kTwoPiUp * (k + 1) / n, 0);
+    add_arc(period * k / n, k + 1 == n ? period : period * (k + 1) / n, 0);
   index_positions();
 }
 
@@ -42,7 +50,7 @@ std::size_t ArcPartition::add_arc(double lo, double hi, int level) {
   a.level = level;
   const double width = hi - lo;
   a.sample = rotation_near(lo + 0.5 * width, std::clamp(width / 64, 1e-15, 0.1));
-  const double nominal = kTwoPiUp / initial_arcs_ / std::ldexp(1.0, level);
+  const double nominal = period_up() / initial_arcs_ / std::ldexp(1.0, level);
   const double level_delta = (0.5 + 1.0 / 64) * nominal * (1 + 1e-9) + kAngleSlack;
   double delta = std::max(hi - a.sample.angle_lower, a.sample.angle_upper - lo);
   delta = std::nextafter(delta + kAngleSlack, std::numeric_limits<double>::infinity());
@@ -90,10 +98,27 @@ std::vector<std::size_t> ArcPartition::neighbours(std::size_t id) const {
 std::vector<ArcSpan> ArcPartition::spans(const std::set<std::size_t>& reached,
                                          const std::set<std::size_t>& unresolved) const {
   std::vector<ArcSpan> out;
-  out.reserve(order_.size());
-  for (std::size_t id : order_) {
-    const Arc& a = arcs_[id];
-    out.push_back(ArcSpan{a.lo, a.hi, a.sample, reached.count(id) > 0, unresolved.count(id) > 0});
+  const std::size_t n = order_.size();
+  out.reserve(n * static_cast<std::size_t>(symmetry_));
+  // The reached run about theta = 0 (one run: links join neighbours only): its forward part
+  // [0, e] is reached at the first period, its backward part [b, n) below 0, that is at the last
+  // period of the circle. A run of every arc is reached at every period.
+  const bool full = reached.size() == n;
+  std::size_t e = 0;
+  while (e < n && reached.count(order_[e])) ++e;
+  std::size_t b = n;
+  while (b > e && reached.count(order_[b - 1])) --b;
+  for (int turn = 0; turn < symmetry_; ++turn) {
+    const double shift = turn * 2 * M_PI / symmetry_;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Arc& a = arcs_[order_[i]];
+      const bool here = symmetry_ == 1
+                            ? reached.count(order_[i]) > 0
+                            : full || (i < e && turn == 0) || (i >= b && turn + 1 == symmetry_);
+      out.push_back(ArcSpan{a.lo + shift, a.hi + shift,
+                            turned_by_symmetry(a.sample, symmetry_, turn), here,
+                            unresolved.count(order_[i]) > 0});
+    }
   }
   return out;
 }

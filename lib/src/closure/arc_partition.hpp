@@ -7,6 +7,7 @@
 #include <cagecheck/closure/verdict.hpp>
 #include <cagecheck/geometry/rotation.hpp>
 
+#include <cmath>
 #include <deque>
 #include <map>
 #include <optional>
@@ -15,7 +16,8 @@
 
 namespace cagecheck::detail {
 
-/// An upper bound of 2 pi: arcs cover [0, kTwoPiUp], which covers the circle.
+/// An upper bound of 2 pi: arcs cover [0, kTwoPiUp], which covers the circle (or [0, kTwoPiUp /
+/// k] for an object symmetric under a turn by 2 pi / k: docs/theory.md, "Symmetric objects").
 extern const double kTwoPiUp;
 
 /// An arc [lo, hi] with its exact sample, or the start slice (lo = hi = 0, epsilon 0).
@@ -35,11 +37,19 @@ struct Arc {
 class ArcPartition {
  public:
   /// `rho`: a rational upper bound of the object's radius about its reference point (with the
-  /// planner's slack); `initial_arcs` sets the width of level 0.
-  ArcPartition(const Rational& rho, int initial_arcs);
+  /// planner's slack); `initial_arcs` sets the width of level 0, 2 pi / initial_arcs;
+  /// `symmetry` k (1, 2 or 4): the object turned by 2 pi / k is itself, and the arcs cover one
+  /// period [0, 2 pi / k], whose end is the start orientation again (symmetry_order,
+  /// object_symmetry.hpp): initial_arcs / k arcs of that width (at least four).
+  ArcPartition(const Rational& rho, int initial_arcs, int symmetry = 1);
 
-  /// The first partition: `initial_arcs` arcs of level 0.
+  /// The first partition: the arcs of level 0 over one period.
   void cover_circle();
+  /// k: the arcs cover [0, period_up()], a double just above 2 pi / k.
+  int symmetry() const { return symmetry_; }
+  double period_up() const { return kTwoPiUp / symmetry_; }
+  /// A double just below 2 pi / k.
+  double period_down() const { return 2 * M_PI / symmetry_; }
   /// Halves each arc of `arcs` (their ids are retired; their halves get new ids).
   void split(const std::set<std::size_t>& arcs);
 
@@ -51,7 +61,9 @@ class ArcPartition {
   /// (the start slice's neighbours are the first and last arcs).
   std::vector<std::size_t> neighbours(std::size_t id) const;
 
-  /// Every current arc as the report shows it.
+  /// Every current arc as the report shows it, over the whole circle: for a symmetric object
+  /// each arc once per period, turned, and reached (of `reached`, the arcs the outer graph
+  /// reached: one run about theta = 0) only where a motion from the start can turn it to.
   std::vector<ArcSpan> spans(const std::set<std::size_t>& reached,
                              const std::set<std::size_t>& unresolved = {}) const;
   /// The total width of `arcs` (radians; the start slice counts nothing).
@@ -65,6 +77,7 @@ class ArcPartition {
 
   Rational rho_;
   int initial_arcs_;
+  int symmetry_;
   std::deque<Arc> arcs_;
   std::vector<std::size_t> order_;
   std::map<std::size_t, std::size_t> position_;

@@ -16,7 +16,10 @@ double upward(const Rational& x) {
   return Rational(d) >= x ? d : std::nextafter(d, std::numeric_limits<double>::infinity());
 }
 
-// The reached arcs form one cyclic run holding the first and last arcs: its two ends.
+// The reached arcs form one cyclic run holding the first and last arcs: its two ends. For a
+// symmetric object the run lifts to the same range of real orientations: a motion from the start
+// turns continuously, so while it stays in a run that is not the whole period it stays in the
+// run's copy about theta = 0 (docs/theory.md, "Symmetric objects").
 void orientation_range(const std::set<std::size_t>& reached, const ArcPartition& partition,
                        CageBounds& report) {
   const std::vector<std::size_t>& order = partition.order();
@@ -26,7 +29,8 @@ void orientation_range(const std::set<std::size_t>& reached, const ArcPartition&
   std::size_t b = n - 1;
   while (b > 0 && reached.count(order[b - 1])) --b;
   report.orientation_max = partition.arc(order[e]).hi;
-  report.orientation_min = std::nextafter(partition.arc(order[b]).lo - kTwoPiUp,
+  // Below theta = 0 the run's arcs lie one period down (the whole circle, or the symmetry's).
+  report.orientation_min = std::nextafter(partition.arc(order[b]).lo - partition.period_up(),
                                           -std::numeric_limits<double>::infinity());
 }
 

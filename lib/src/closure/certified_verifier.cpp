@@ -9,6 +9,7 @@
 #include "closure/energy_ceiling.hpp"
 #include "closure/escape_shortcuts.hpp"
 #include "closure/inner_start.hpp"
+#include "closure/object_symmetry.hpp"
 #include "closure/witness_building.hpp"
 
 #include <algorithm>
@@ -24,7 +25,8 @@ const Rational kRhoSlack(1000000001, 1000000000);
 // A round refines only the outer graph's leaks, and leaves the inner graph for later, when their
 // total width has fallen to this share of the last round's or below.
 constexpr double kLeakNarrowing = 0.75;
-// Up to this many arcs a round that proves nothing splits every arc, as the first one does: the
+// Up to this many arcs (over the whole circle: a symmetric object's arcs over its period count
+// once per period) a round that proves nothing splits every arc, as the first one does: the
 // first partition is coarse (16 arcs) because most cages with a few percent of margin are proven
 // there, and the next is still too coarse for its inner graph to find what the shortcuts missed.
 constexpr std::size_t kCoarseArcs = 32;
@@ -46,7 +48,8 @@ class CertifiedVerifier {
         p0_(to_kernel(scene.reference)),
         threshold_squared_(threshold ? std::optional<FT>(to_ft(*threshold * *threshold))
                                      : std::nullopt),
-        partition_(builder_.rho() * kRhoSlack, options.initial_arcs),
+        partition_(builder_.rho() * kRhoSlack, options.initial_arcs,
+                   options.symmetry ? symmetry_order(scene.object, scene.reference) : 1),
         slices_(scene, builder_, partition_, p0_, threshold_squared_, deadline_,
                 std::max(8, options.disc_vertices)),
         graph_(partition_, slices_, deadline_, options.hull_links, options.drop_settled_slices),
@@ -59,6 +62,7 @@ class CertifiedVerifier {
   VerifyReport run() {
     VerifyReport report;
     report.mode = VerifyMode::Certified;
+    report.symmetry = partition_.symmetry();
     report.reference = scene_.reference;
     report.threshold = threshold_;
     try {
@@ -121,8 +125,8 @@ class CertifiedVerifier {
       // at once (rings of 20 robots around stars of 64 and 256 vertices at 16 arcs: 0.23 s to
       // 0.15 s, 0.6 s to 0.3 s; fig. 11's four robots at 32: 0.25 s to 0.23 s, medians of 7).
       // With links through hulls they are cheap, and the bar is proven by them at 16.
-      if (boxed.start_found && !builder_.robots_alone_convex() &&
-          partition_.size() <= kCoarseArcs && split_every_arc())
+      if (boxed.start_found && !builder_.robots_alone_convex() && circle_arcs() <= kCoarseArcs &&
+          split_every_arc())
         return std::nullopt;
     }
     // The whole outer search stops at the first escaping component it reaches (no cage this
@@ -144,7 +148,7 @@ class CertifiedVerifier {
     // outer graph to choose arcs cost as much as the next round, so where neither outer graph
     // proves a cage every arc is split at once (issue 7). Soundness is untouched: only the order of
     // the work changes.
-    if ((first || partition_.size() <= kCoarseArcs) && split_every_arc()) return std::nullopt;
+    if ((first || circle_arcs() <= kCoarseArcs) && split_every_arc()) return std::nullopt;
     // The first round after it searches the inner graph before completing the outer one, as
     // every round used to: an escape found at 64 arcs costs no more.
     std::optional<ArcSearch> inner;
@@ -173,6 +177,12 @@ class CertifiedVerifier {
     if (limit.empty()) return std::nullopt;
     if (inner_escapes(inner)) return escapes(*inner, report);
     return undecided_at_limit(limit, *inner, outer, report);
+  }
+
+  // The arcs as many as they would be over the whole circle (a symmetric object's arcs cover
+  // one period): what kCoarseArcs counts.
+  std::size_t circle_arcs() const {
+    return partition_.size() * static_cast<std::size_t>(partition_.symmetry());
   }
 
   // Splits every arc (a coarse round that proved nothing): whether it did, a limit not stopping it.

@@ -1,6 +1,7 @@
 #include "closure/witness_building.hpp"
 
 #include "closure/escape_path.hpp"
+#include "closure/object_symmetry.hpp"
 #include "geometry/exact_bounds.hpp"
 
 #include <algorithm>
@@ -95,25 +96,28 @@ class PathBuilder {
         path_in_component(arrangement, component, at_, to, start_, half, deadline_);
     if (!waypoints) throw std::logic_error("no path inside an inner component");
     for (std::size_t i = 1; i < waypoints->size(); ++i) {
-      w_.poses.push_back(
-          WitnessPose{to_point((*waypoints)[i]), partition_.arc(arc).sample, theta_});
+      w_.poses.push_back(WitnessPose{to_point((*waypoints)[i]), lifted(arc), theta_});
       w_.splits.push_back(std::nan(""));
     }
     at_ = to;
   }
 
   // Turn in place at the path's point from arc `from`'s sample to arc `to`'s; the arcs share the
-  // boundary angle where the validator's bound switches.
+  // boundary angle where the validator's bound switches. The arcs cover one period (the circle,
+  // or 2 pi / k for a symmetric object), and the path's angle goes on across its end: the turn
+  // is the short way round the period, and the poses carry the real rotation, the arc's sample
+  // turned by as many periods as the angle has gone round (docs/theory.md, "Symmetric objects").
   void turn(std::size_t from, std::size_t to) {
     double boundary = 0;
     if (from != 0 && to != 0) {
       const Arc& a = partition_.arc(from);
       const Arc& b = partition_.arc(to);
-      boundary = a.hi == b.lo ? a.hi : (b.hi == a.lo ? b.hi : kTwoPiUp);
+      boundary = a.hi == b.lo ? a.hi : (b.hi == a.lo ? b.hi : partition_.period_up());
     }
-    const double split = theta_ + std::remainder(boundary - estimate(from), 2 * M_PI);
-    theta_ += std::remainder(estimate(to) - estimate(from), 2 * M_PI);
-    w_.poses.push_back(WitnessPose{to_point(at_), partition_.arc(to).sample, theta_});
+    const double period = 2 * M_PI / partition_.symmetry();
+    const double split = theta_ + std::remainder(boundary - estimate(from), period);
+    theta_ += std::remainder(estimate(to) - estimate(from), period);
+    w_.poses.push_back(WitnessPose{to_point(at_), lifted(to), theta_});
     w_.splits.push_back(split);
   }
 
@@ -132,6 +136,13 @@ class PathBuilder {
  private:
   double estimate(std::size_t arc) const {
     return arc == 0 ? 0.0 : partition_.arc(arc).sample.angle_estimate();
+  }
+
+  // `arc`'s sample turned by the periods the path's angle has gone round to reach it.
+  ExactRotation lifted(std::size_t arc) const {
+    const int k = partition_.symmetry();
+    const long turns = std::lround((theta_ - estimate(arc)) / (2 * M_PI / k));
+    return turned_by_symmetry(partition_.arc(arc).sample, k, turns);
   }
 
   const ArcPartition& partition_;

@@ -57,6 +57,7 @@ std::string verify_report_json(const VerifyReport& r) {
            {"threshold", r.threshold ? json(to_double(*r.threshold)) : json(nullptr)},
            {"arcs", r.arcs},
            {"disc_vertices", r.disc_vertices},
+           {"symmetry", r.symmetry},
            {"seconds", r.seconds}};
   if (!r.scene_name.empty()) doc["name"] = r.scene_name;
   if (!r.reason.empty()) doc["reason"] = r.reason;
@@ -128,6 +129,9 @@ std::string verify_report_text(const VerifyReport& r) {
       << fixed(u->finest_epsilon) << ")\n";
   }
   s << "  arcs           " << r.arcs << (r.mode == VerifyMode::Sampled ? " sample slices" : "")
+    << (r.symmetry == 2   ? " over a half turn (the object is symmetric under it)"
+        : r.symmetry == 4 ? " over a quarter turn (the object is symmetric under it)"
+                          : "")
     << ", disc polygons of " << r.disc_vertices << " corners\n";
   s << "  time           " << fixed(r.seconds, 3) << " s\n";
   return s.str();

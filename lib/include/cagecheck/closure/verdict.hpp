@@ -98,6 +98,9 @@ struct VerifyReport {
   std::size_t arcs = 0;               ///< arcs (certified) or sample slices (sampled) used
   int disc_vertices = 0;              ///< disc polygon corners at the last refinement (arcs with a
                                       ///< large epsilon use fewer, docs/theory.md)
+  /// Certified mode: k when the object is symmetric under a turn by 2 pi / k about its reference
+  /// point (k = 2 or 4) and the arcs covered only that turn (`arcs` counts them); 1 otherwise.
+  int symmetry = 1;
   double seconds = 0.0;
   /// Why undecided or invalid; how an escape was found without the arc graph; what sampled
   /// mode does not prove; for a cage whose start cannot translate, that it cannot.

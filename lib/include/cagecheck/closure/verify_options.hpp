@@ -52,6 +52,13 @@ struct VerifyOptions {
   /// rebuilds them, identically). Off: every slice is kept until its arc is split (for measuring
   /// memory and for testing that the verdicts and figures do not change).
   bool drop_settled_slices = true;
+  /// certified mode: for an object that a half or quarter turn about its reference point maps
+  /// onto itself exactly, cover only that turn with arcs: the placements at theta and at theta
+  /// plus the turn are the same set, so the free space repeats (docs/theory.md, "Symmetric
+  /// objects"). A ceiling bounds the reference point, which turning does not move, so it keeps
+  /// the period (`cagecheck energy` puts the reference point at the centre of mass). Off: the
+  /// whole circle (for measuring it and for testing).
+  bool symmetry = true;
   /// certified mode, caged: after the proof, refine the arcs until the displacement bounds and
   /// the orientation range's bounds (the inner graph's reach against the outer graph's) are each
   /// within this fraction of their upper end, or a limit (time, arcs) ends it, keeping the
