@@ -125,6 +125,7 @@ TEST_CASE("the HTML report is self-contained and holds one slice per slider stop
   CHECK(html.find("id=\"verdict\" class=\"verdict caged\">caged<") != std::string::npos);
   CHECK(html.find("id=\"theta-slider\" min=\"0\" max=\"8\"") != std::string::npos);
   CHECK(count(html, "class=\"cage-evidence\"") == 1);
+  CHECK(html.find(std::to_string(v.arcs) + " over a half turn") != std::string::npos);
   CHECK(html.find("id=\"play\"") == std::string::npos);  // no witness to play
   CHECK(count(html, "<rect class=\"pair\"") == 4);       // one strip per neighbour pair
   // Nothing is fetched: no external script, style sheet, image or font.

@@ -55,4 +55,10 @@ int verdict_exit_code(Verdict verdict) {
   return 3;
 }
 
+const char* arcs_period_words(int symmetry) {
+  if (symmetry == 2) return " over a half turn (the object is symmetric under it)";
+  if (symmetry == 4) return " over a quarter turn (the object is symmetric under it)";
+  return "";
+}
+
 }  // namespace cagecheck

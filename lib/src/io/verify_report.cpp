@@ -129,10 +129,7 @@ std::string verify_report_text(const VerifyReport& r) {
       << fixed(u->finest_epsilon) << ")\n";
   }
   s << "  arcs           " << r.arcs << (r.mode == VerifyMode::Sampled ? " sample slices" : "")
-    << (r.symmetry == 2   ? " over a half turn (the object is symmetric under it)"
-        : r.symmetry == 4 ? " over a quarter turn (the object is symmetric under it)"
-                          : "")
-    << ", disc polygons of " << r.disc_vertices << " corners\n";
+    << arcs_period_words(r.symmetry) << ", disc polygons of " << r.disc_vertices << " corners\n";
   s << "  time           " << fixed(r.seconds, 3) << " s\n";
   return s.str();
 }

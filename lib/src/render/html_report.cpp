@@ -128,7 +128,7 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
                    : "sampled (the paper's Prop. 2 at samples; proves nothing between them)"});
   rows.push_back({"threshold d", v.threshold ? number(to_double(*v.threshold)) : "infinity"});
   rows.push_back({"robots", std::to_string(scene.robots.size())});
-  rows.push_back({"arcs", std::to_string(v.arcs)});
+  rows.push_back({"arcs", std::to_string(v.arcs) + arcs_period_words(v.symmetry)});
   rows.push_back({"seconds", number(v.seconds)});
   if (const auto& c = v.cage; c && proves_closure(v.verdict)) {
     std::string turned = c->full_turn

@@ -122,6 +122,10 @@ const char* verdict_name(Verdict verdict);
 /// The verdict of a name of verdict_name; empty for any other text.
 std::optional<Verdict> verdict_from_name(const std::string& name);
 
+/// What the reports add to an arc count for a symmetric object: " over a half turn (the object
+/// is symmetric under it)" for symmetry 2, the same of a quarter turn for 4, nothing for 1.
+const char* arcs_period_words(int symmetry);
+
 /// Caged or immobilized: closure proven.
 bool proves_closure(Verdict verdict);
 
