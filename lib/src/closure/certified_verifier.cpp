@@ -359,8 +359,8 @@ class CertifiedVerifier {
   // A rotation-bounded cage's orientation range is only as fine as its extreme arcs: before
   // tightening (never at a tolerance of 1, which keeps the proof's bounds and does no work after
   // it), split the arcs at both ends of the reached run (and the unreached arcs beyond them) a
-  // few times. Finer
-  // arcs have smaller epsilon, so their outer sets shrink and the closure proof still holds.
+  // few times. Finer arcs have smaller epsilon, so their outer sets shrink and the closure proof
+  // still holds.
   ArcSearch tightened(ArcSearch outer) {
     for (int round = 0; round < 6; ++round) {
       const std::set<std::size_t> reached = outer.arcs();

@@ -114,7 +114,7 @@ class PathBuilder {
       const Arc& b = partition_.arc(to);
       boundary = a.hi == b.lo ? a.hi : (b.hi == a.lo ? b.hi : partition_.period_up());
     }
-    const double period = 2 * M_PI / partition_.symmetry();
+    const double period = partition_.period_down();
     const double split = theta_ + std::remainder(boundary - estimate(from), period);
     theta_ += std::remainder(estimate(to) - estimate(from), period);
     w_.poses.push_back(WitnessPose{to_point(at_), lifted(to), theta_});
@@ -141,7 +141,7 @@ class PathBuilder {
   // `arc`'s sample turned by the periods the path's angle has gone round to reach it.
   ExactRotation lifted(std::size_t arc) const {
     const int k = partition_.symmetry();
-    const long turns = std::lround((theta_ - estimate(arc)) / (2 * M_PI / k));
+    const long turns = std::lround((theta_ - estimate(arc)) / partition_.period_down());
     return turned_by_symmetry(partition_.arc(arc).sample, k, turns);
   }
 
