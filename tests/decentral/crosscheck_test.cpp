@@ -1,6 +1,7 @@
 // The cross-check of the decentralized test against verify (docs/crosscheck.md): the kept
 // counterexamples counted right, disagreements shrunk to what matters.
 #include <cagecheck/decentral/crosscheck.hpp>
+#include <cagecheck/io/crosscheck_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/scene/generate.hpp>
 
@@ -28,6 +29,29 @@ TEST_CASE("cross-check counts the kept counterexamples right", "[crosscheck]") {
   CHECK(m.count[1][0] == 1);  // decentralized open, exact caged
   CHECK(m.total() == 2);
   CHECK(m.text().find("false closures: 1 of 1") != std::string::npos);
+}
+
+TEST_CASE("the tally lists disagreements in the scenes' order, not the finishing order",
+          "[crosscheck]") {
+  // Worker processes finish in any order (a CI run listed #27 before #24); the text report must
+  // be the same for the same scenes.
+  auto line = [](int index, const char* name) {
+    return std::string("{\"index\":") + std::to_string(index) + ",\"name\":\"" + name +
+           "\",\"decentral\":\"open\",\"exact\":\"caged\",\"preconditions_met\":true,"
+           "\"disagreement\":\"missed-closure\"}";
+  };
+  CrosscheckTally finishing_order;
+  CrosscheckTally scene_order;
+  for (int index : {27, 3, 24, 10}) {
+    CHECK_FALSE(finishing_order.add_line(line(index, ("#" + std::to_string(index)).c_str())));
+  }
+  for (int index : {3, 10, 24, 27}) {
+    CHECK_FALSE(scene_order.add_line(line(index, ("#" + std::to_string(index)).c_str())));
+  }
+  const std::string text = finishing_order.text();
+  CHECK(text == scene_order.text());
+  CHECK(text.find("missed-closure: #3\n") < text.find("missed-closure: #10\n"));
+  CHECK(text.find("missed-closure: #24\n") < text.find("missed-closure: #27\n"));
 }
 
 TEST_CASE("a disagreement shrinks to the robots that matter", "[crosscheck][shrink]") {

@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <sstream>
+#include <utility>
 
 namespace cagecheck {
 namespace {
@@ -78,9 +80,10 @@ std::optional<std::string> CrosscheckTally::add_line(const std::string& text) {
   const bool met = line.value("preconditions_met", true);
   (met ? inside_ : outside_).add(r);
   if (!line["disagreement"].is_null()) {
-    disagreements_.push_back(line["disagreement"].get<std::string>() + ": " +
-                             line["name"].get<std::string>() +
-                             (met ? "" : " (outside the test's preconditions)"));
+    disagreements_.emplace_back(line["index"].get<std::size_t>(),
+                                line["disagreement"].get<std::string>() + ": " +
+                                    line["name"].get<std::string>() +
+                                    (met ? "" : " (outside the test's preconditions)"));
   }
   return std::nullopt;
 }
@@ -110,7 +113,11 @@ std::string CrosscheckTally::text() const {
         << outside_.text();
   }
   if (errors_) out << errors_ << " scene(s) could not be read\n";
-  for (const std::string& d : disagreements_) out << "  " << d << "\n";
+  // Worker processes finish in any order; the listing follows the scenes' order so that the
+  // same run prints the same text.
+  std::vector<std::pair<std::size_t, std::string>> listed = disagreements_;
+  std::sort(listed.begin(), listed.end());
+  for (const auto& d : listed) out << "  " << d.second << "\n";
   return out.str();
 }
 

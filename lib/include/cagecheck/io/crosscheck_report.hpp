@@ -46,7 +46,7 @@ class CrosscheckTally {
  private:
   ConfusionMatrix inside_;
   ConfusionMatrix outside_;
-  std::vector<std::string> disagreements_;
+  std::vector<std::pair<std::size_t, std::string>> disagreements_;  // scene index, line
   std::size_t errors_ = 0;
 };
 
