@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
 using namespace cagecheck;
@@ -191,4 +192,89 @@ TEST_CASE("beyond_line culls only triangles farther than the clearance from the 
   }
   CHECK(culled > 500);  // the cull does cull where the margin is clear
   CHECK(kept > 500);    // and keeps the near-critical clearances
+}
+
+TEST_CASE("orientation is exact where points share a coordinate", "[geometry][filter]") {
+  // The fallback decides by the signs of the coordinate differences when a product vanishes or
+  // the two products differ in sign (axis-aligned walls, slots, plates); every mix of shared,
+  // nearly shared (one part in 10^30) and free coordinates is compared with the exact sign.
+  std::mt19937_64 random(20261222);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const Rational nudge = Rational(1) / Rational(mpz_class("1000000000000000000000000000000"));
+  int decided_by_signs = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Rational xs[3] = {odd_near(unit(random), random, 15), odd_near(unit(random), random, 15),
+                            odd_near(unit(random), random, 15)};
+    const Rational ys[3] = {odd_near(unit(random), random, 15), odd_near(unit(random), random, 15),
+                            odd_near(unit(random), random, 15)};
+    for (int mask = 0; mask < 81; ++mask) {
+      // Each of b.x, b.y, c.x, c.y is a's (0), a's nudged by 10^-30 (1) or its own (2).
+      int m = mask;
+      Rational coord[4];
+      for (int i = 0; i < 4; ++i, m /= 3) {
+        const Rational& own = i % 2 == 0 ? xs[1 + i / 2] : ys[1 + i / 2];
+        const Rational& base = i % 2 == 0 ? xs[0] : ys[0];
+        coord[i] = m % 3 == 0 ? base : m % 3 == 1 ? Rational(base + nudge) : own;
+      }
+      const Point2 a{xs[0], ys[0]};
+      const Point2 b{coord[0], coord[1]};
+      const Point2 c{coord[2], coord[3]};
+      const int exact = exact_orientation(a, b, c);
+      const bool shares = b.x == a.x || b.y == a.y || c.x == a.x || c.y == a.y;
+      decided_by_signs += shares ? 1 : 0;
+      REQUIRE(geom::orientation(a, b, c) == exact);
+      REQUIRE(geom::orientation(b, c, a) == exact);
+      REQUIRE(geom::orientation(a, c, b) == -exact);
+    }
+  }
+  CHECK(decided_by_signs > 20000);
+}
+
+TEST_CASE("side_of_ring skips only edges that cannot matter", "[geometry][filter]") {
+  // Against the plain crossing-number test on every edge: points on vertices, on edges, on the
+  // height of a vertex, inside and outside, of an axis-aligned comb and of a random star.
+  auto plain = [](const Point2& p, const Ring& ring) {
+    bool inside = false;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point2& a = ring[i];
+      const Point2& b = ring[(i + 1) % ring.size()];
+      if (exact_orientation(a, b, p) == 0 && std::min(a.x, b.x) <= p.x &&
+          p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y))
+        return geom::Side::OnBoundary;
+      if ((a.y > p.y) != (b.y > p.y)) {
+        const int o = exact_orientation(a, b, p);
+        if ((b.y > a.y && o > 0) || (b.y <= a.y && o < 0)) inside = !inside;
+      }
+    }
+    return inside ? geom::Side::Inside : geom::Side::Outside;
+  };
+  const Ring comb{point(0, 0), point(4, 0), point(4, 3), point(3, 3), point(3, 1),
+                  point(2, 1), point(2, 3), point(1, 3), point(1, 1), point(0, 1)};
+  std::mt19937_64 random(20261223);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  Ring star;
+  for (int i = 0; i < 12; ++i) {
+    const double r = i % 2 == 0 ? 1.0 : 0.4 + 0.2 * unit(random);
+    star.push_back(point(r * std::cos(i * M_PI / 6), r * std::sin(i * M_PI / 6)));
+  }
+  int boundary = 0;
+  for (const Ring* ring : {&comb, static_cast<const Ring*>(&star)}) {
+    std::vector<Point2> probes;
+    for (std::size_t i = 0; i < ring->size(); ++i) {
+      const Point2& a = (*ring)[i];
+      const Point2& b = (*ring)[(i + 1) % ring->size()];
+      probes.push_back(a);
+      probes.push_back({(a.x + b.x) / 2, (a.y + b.y) / 2});
+      probes.push_back({a.x - 1, a.y});
+      probes.push_back({a.x + Rational(1, 7), a.y});
+      probes.push_back({(a.x + b.x) / 2, (a.y + b.y) / 2 + Rational(1, 1000)});
+    }
+    for (int k = 0; k < 200; ++k) probes.push_back(point(4 * unit(random), 4 * unit(random)));
+    for (const Point2& p : probes) {
+      const geom::Side expected = plain(p, *ring);
+      boundary += expected == geom::Side::OnBoundary ? 1 : 0;
+      REQUIRE(geom::side_of_ring(p, *ring) == expected);
+    }
+  }
+  CHECK(boundary >= 44);  // every vertex and edge midpoint of both rings
 }

@@ -104,10 +104,23 @@ int orientation(const Point2& a, const Point2& b, const Point2& c) {
     if (det > bound) return 1;
     if (det < -bound) return -1;
   }
+  // The filter fails where the points are (nearly) collinear, most often exactly so along an axis
+  // (hand-written walls, plates and slots): the determinant is P - Q with P = (bx - ax)(cy - ay)
+  // and Q = (by - ay)(cx - ax), and where P or Q is zero, or they have opposite signs, the signs of
+  // the four differences (comparisons, no products) decide it exactly.
+  const auto side = [](const Rational& u, const Rational& v) {
+    const int c = cmp(u, v);
+    return (c > 0) - (c < 0);
+  };
+  const int p = side(b.x, a.x) * side(c.y, a.y);
+  const int q = side(b.y, a.y) * side(c.x, a.x);
+  if (p != q || p == 0) return (p > q) - (p < q);
   return sign(cross(a, b, c));
 }
 
 Rational twice_signed_area(const Ring& ring) {
+  // A triangle (the tiling checks sum many): one cross product, two products instead of six.
+  if (ring.size() == 3) return cross(ring[0], ring[1], ring[2]);
   Rational sum = 0;
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const Point2& p = ring[i];
@@ -151,12 +164,17 @@ Side side_of_ring(const Point2& p, const Ring& ring) {
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const Point2& a = ring[i];
     const Point2& b = ring[(i + 1) % ring.size()];
-    if (orientation(a, b, p) == 0 && on_collinear_segment(a, b, p)) return Side::OnBoundary;
     const bool a_above = a.y > p.y;
     const bool b_above = b.y > p.y;
+    // The orientation is needed only where p may lie on the edge (inside its box) or the edge
+    // straddles p's height; comparisons rule out the other edges.
+    const bool in_box = (a_above != b_above || a.y == p.y || b.y == p.y) &&
+                        std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x);
+    if (a_above == b_above && !in_box) continue;
+    const int o = orientation(a, b, p);
+    if (o == 0 && in_box && on_collinear_segment(a, b, p)) return Side::OnBoundary;
     if (a_above != b_above) {
       // x-coordinate of the crossing compared with p.x, without division sign issues.
-      const int o = orientation(a, b, p);
       const bool upward = b.y > a.y;
       if ((upward && o > 0) || (!upward && o < 0)) inside = !inside;
     }

@@ -31,9 +31,17 @@ bool boxes_meet(const Box& a, const Box& b) {
 }
 
 // Proper crossing: the open segments cross at one point interior to both.
+// Each orientation is evaluated only while the answer is still open: most pairs fail on the first
+// or second.
 bool properly_cross(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  return geom::orientation(a, b, c) * geom::orientation(a, b, d) < 0 &&
-         geom::orientation(c, d, a) * geom::orientation(c, d, b) < 0;
+  // The crossing point lies in both segments' boxes.
+  if (std::max(c.x, d.x) < std::min(a.x, b.x) || std::min(c.x, d.x) > std::max(a.x, b.x) ||
+      std::max(c.y, d.y) < std::min(a.y, b.y) || std::min(c.y, d.y) > std::max(a.y, b.y))
+    return false;
+  const int c_side = geom::orientation(a, b, c);
+  if (c_side == 0 || geom::orientation(a, b, d) != -c_side) return false;
+  const int a_side = geom::orientation(c, d, a);
+  return a_side != 0 && geom::orientation(c, d, b) == -a_side;
 }
 
 // Each triangle on its own: three corners, counter-clockwise with positive area, corners at
@@ -109,6 +117,8 @@ std::string boundary_problem(const std::vector<Ring>& triangles, const std::vect
         [](const Edge& u, const Rational& x) { return std::min(u.first.x, u.second.x) < x; });
     for (; e != edges.end() && std::min(e->first.x, e->second.x) <= b.x_max; ++e) {
       if (std::max(e->first.x, e->second.x) < b.x_min) continue;
+      if (std::max(e->first.y, e->second.y) < b.y_min) continue;
+      if (std::min(e->first.y, e->second.y) > b.y_max) continue;
       for (int i = 0; i < 3; ++i) {
         if (properly_cross(t[i], t[(i + 1) % 3], e->first, e->second))
           return "triangle " + std::to_string(k) + " crosses the polygon boundary";
