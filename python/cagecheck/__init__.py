@@ -39,7 +39,7 @@ def _range(name, value, low, high):
 
 
 def verify_options(mode="certified", threshold=None, slices=360, initial_arcs=16,
-                   max_arcs=4096, time_limit=60.0, disc_vertices=32, max_disc_vertices=256,
+                   max_arcs=16384, time_limit=60.0, disc_vertices=32, max_disc_vertices=256,
                    bounds_tolerance=0.05):
     """verify's options, with the CLI's names (underscores for dashes), ranges and defaults."""
     if mode not in ("certified", "sampled"):

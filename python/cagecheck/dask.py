@@ -138,7 +138,8 @@ def _parser():
     p.add_argument("--mode", default="certified", choices=["certified", "sampled"])
     p.add_argument("--slices", type=int, default=360)
     p.add_argument("--initial-arcs", type=int, default=16)
-    p.add_argument("--max-arcs", type=int, default=4096)
+    p.add_argument("--max-arcs", type=int, default=None,
+                   help="arcs per scene (batch: 16384, crosscheck: 4096, as the CLI)")
     p.add_argument("--time-limit", type=float, default=None,
                    help="seconds per scene (batch: 60, crosscheck: 20, as the CLI)")
     p.add_argument("--disc-vertices", type=int, default=32)
@@ -153,9 +154,10 @@ def _options(a):
     if a.kind == "crosscheck":
         return {"variant": a.variant, "dtheta": a.dtheta,
                 "time_limit": 20.0 if a.time_limit is None else a.time_limit,
-                "max_arcs": a.max_arcs}
+                "max_arcs": 4096 if a.max_arcs is None else a.max_arcs}
     options = {"mode": a.mode, "threshold": a.threshold, "slices": a.slices,
-               "initial_arcs": a.initial_arcs, "max_arcs": a.max_arcs,
+               "initial_arcs": a.initial_arcs,
+               "max_arcs": 16384 if a.max_arcs is None else a.max_arcs,
                "time_limit": 60.0 if a.time_limit is None else a.time_limit,
                "disc_vertices": a.disc_vertices, "max_disc_vertices": a.max_disc_vertices,
                "bounds_tolerance": a.bounds_tolerance}

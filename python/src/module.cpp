@@ -34,7 +34,7 @@ struct VerifyArgs {
   std::string threshold;  // "" : the scene's; "inf" or an exact number's text
   int slices = 360;
   int initial_arcs = 16;
-  int max_arcs = 4096;
+  int max_arcs = 16384;
   double time_limit = 60;
   int disc_vertices = 32;
   int max_disc_vertices = 256;

@@ -458,3 +458,40 @@ TEST_CASE("a stop flag ends verify at once, undecided with the reason 'stopped'"
   stop = false;
   CHECK(verify(scene, options).verdict == Verdict::Caged);
 }
+
+TEST_CASE("the pause for a first turn holds only a start that cannot translate",
+          "[verify][contact]") {
+  // A robot of radius 1/2 in the 2x2 hole of a plate, held by a threshold 1% above its reach
+  // (tools/bench/decisiveness_bench.cpp): it needs more than 16 arcs, and its start translates,
+  // so a pause at 16 arcs must not stop it.
+  const Scene hole = parse_scene(
+      "object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
+      "  holes: [[[-1,-1],[-1,1],[1,1],[1,-1]]]\n  reference: [0, 0]\n"
+      "robots: [{center: [0, 0], radius: \"1/2\"}]\nthreshold: 0.714177849\n",
+      "hole.yaml");
+  VerifyOptions options;
+  options.time_limit = 3600;  // the arcs decide, not the machine
+  options.contact_turn_arcs = 16;
+  const VerifyReport r = verify(hole, options);
+  CHECK(r.verdict == Verdict::Caged);
+  CHECK(r.arcs > 16);
+}
+
+TEST_CASE("a paused run whose turns prove nothing goes on and turns again at its limit",
+          "[verify][contact][slow]") {
+  // The wedged bar escapes only by a first turn, and its turned scene needs 128 arcs: held to a
+  // pause of 16 the turns prove nothing, the run goes on to its limit of 256 without the pause,
+  // ends in contact again, and the turns at the full limit find the escape.
+  const Scene scene = load_scene_file(CAGECHECK_DATA_DIR "/regression/wedged-bar-turns-free.yaml");
+  VerifyOptions options;
+  options.time_limit = 3600;
+  options.contact_turn_arcs = 16;
+  options.max_arcs = 256;
+  const VerifyReport r = verify(scene, options);
+  REQUIRE(r.verdict == Verdict::Escapes);
+  CHECK(r.reason.find("first turn") != std::string::npos);
+  CHECK(validate_witness(scene, *r.witness, std::nullopt).valid);
+  // Held to 16 arcs everywhere (no pause can help then), the same scene stays undecided.
+  options.max_arcs = 16;
+  CHECK(verify(scene, options).verdict == Verdict::Undecided);
+}

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <sstream>
 
 using namespace cagecheck;
 
@@ -35,19 +36,18 @@ TEST_CASE("the tally lists disagreements in the scenes' order, not the finishing
           "[crosscheck]") {
   // Worker processes finish in any order (a CI run listed #27 before #24); the text report must
   // be the same for the same scenes.
-  auto line = [](int index, const char* name) {
-    return std::string("{\"index\":") + std::to_string(index) + ",\"name\":\"" + name +
-           "\",\"decentral\":\"open\",\"exact\":\"caged\",\"preconditions_met\":true,"
-           "\"disagreement\":\"missed-closure\"}";
+  // One line as a worker writes it (crosscheck_line_json), for scene `index` named "#index".
+  auto line = [](int index) {
+    std::ostringstream s;
+    s << R"({"index":)" << index << R"(,"name":"#)" << index
+      << R"(","decentral":"open","exact":"caged","preconditions_met":true,)"
+      << R"("disagreement":"missed-closure"})";
+    return s.str();
   };
   CrosscheckTally finishing_order;
   CrosscheckTally scene_order;
-  for (int index : {27, 3, 24, 10}) {
-    CHECK_FALSE(finishing_order.add_line(line(index, ("#" + std::to_string(index)).c_str())));
-  }
-  for (int index : {3, 10, 24, 27}) {
-    CHECK_FALSE(scene_order.add_line(line(index, ("#" + std::to_string(index)).c_str())));
-  }
+  for (int index : {27, 3, 24, 10}) CHECK_FALSE(finishing_order.add_line(line(index)));
+  for (int index : {3, 10, 24, 27}) CHECK_FALSE(scene_order.add_line(line(index)));
   const std::string text = finishing_order.text();
   CHECK(text == scene_order.text());
   CHECK(text.find("missed-closure: #3\n") < text.find("missed-closure: #10\n"));

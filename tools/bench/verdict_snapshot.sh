@@ -11,7 +11,7 @@
 # (comma-separated; default all seven). The time limit is set far beyond any scene's need so
 # that only the deterministic limits (arcs, disc corners) end a run: the snapshot does not
 # depend on the machine's speed. --max-arcs lowers the arc limit of the generated scenes (the
-# thin family takes about a minute per scene at the default 4096). Each report is
+# thin family takes about a minute per scene at 4096 arcs, more at the default 16384). Each report is
 # OUT_DIR/<corpus>/<scene>.json with its exit code appended as a last line; the "seconds" field
 # is left out.
 set -euo pipefail

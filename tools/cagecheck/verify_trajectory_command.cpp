@@ -20,7 +20,11 @@ namespace {
 struct VerifyTrajectoryArgs {
   std::string trajectory;
   int jobs = 0;
-  VerifyOptions verify;
+  VerifyOptions verify = [] {
+    VerifyOptions o;
+    o.max_arcs = 4096;  // per frame (and per interval): a trajectory has hundreds
+    return o;
+  }();
   bool continuous = false;
   bool json = false;
   std::string report;

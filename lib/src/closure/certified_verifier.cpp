@@ -203,6 +203,12 @@ class CertifiedVerifier {
 
   KPoint inner_start() { return inner_start_.at(slices_, validator_); }
 
+  // Whether the inner graph can start: the inner start lies in a component of the start slice's
+  // inner model (it does not where no translation leaves the contacts at the pose).
+  bool start_translates() {
+    return slices_.slice(0, ArcModel::Inner).arrangement.component_at(inner_start()).has_value();
+  }
+
   std::optional<EscapeWitness> turn_then_slide() {
     return shortcuts_.turn_then_slide(slices_.disc_vertices(), [this] {
       const ArcSlice& start = slices_.slice(0, ArcModel::Inner);
@@ -214,8 +220,15 @@ class CertifiedVerifier {
   // Splits `arcs` (the motion, if any, happens there) and refines the disc polygons when their
   // error would dominate epsilon. Returns the limit that stopped it, empty when it did not.
   std::string refine(const std::set<std::size_t>& arcs) {
-    if (partition_.size() + arcs.size() > static_cast<std::size_t>(options_.max_arcs)) {
+    const std::size_t wanted = partition_.size() + arcs.size();
+    if (wanted > static_cast<std::size_t>(options_.max_arcs)) {
       return "arc limit of " + std::to_string(options_.max_arcs) + " reached";
+    }
+    // A start that cannot translate out of its contacts pauses here for verify's first turn
+    // (verify.cpp), which costs far less than the arcs beyond; a proven cage needs no turn.
+    if (!cage_proven_ && options_.contact_turn_arcs > 0 &&
+        wanted > static_cast<std::size_t>(options_.contact_turn_arcs) && !start_translates()) {
+      return contact_pause_reason(options_.contact_turn_arcs);
     }
     double widest_split = 0;
     double narrowest_split = 10;
@@ -272,8 +285,8 @@ class CertifiedVerifier {
       report.unresolved->start_in_contact = true;
       report.reason +=
           "; the object touches a robot or obstacle at its pose and no translation "
-          "away from the contacts was found, so the inner bound cannot start there (a first "
-          "turn out of the contacts is tried next; contacts with obstacles are not released "
+          "away from the contacts was found, so the inner bound cannot start there (verify "
+          "tries a first turn out of the contacts; contacts with obstacles are not released "
           "by turning)";
     }
     report.arc_spans = partition_.spans({}, graph_.escaping_arcs(outer));
@@ -281,6 +294,7 @@ class CertifiedVerifier {
   }
 
   VerifyReport caged(ArcSearch outer, const VerifyReport& report) {
+    cage_proven_ = true;
     if (options_.bounds_tolerance >= 1)
       return cage_report(outer, partition_, slices_, p0_, window_half_width_, report);
     outer = tightened(std::move(outer));
@@ -425,9 +439,14 @@ class CertifiedVerifier {
   double last_leaks_ =
       0;  // the width of the last round's leaks (radians; 0: search the inner graph)
   double window_half_width_ = 0;
+  bool cage_proven_ = false;  // then only the bounds are tightened: no pause for a turn
 };
 
 }  // namespace
+
+std::string contact_pause_reason(int arcs) {
+  return "arc limit of " + std::to_string(arcs) + " for a start in contact reached";
+}
 
 VerifyReport verify_certified(const Scene& scene, const VerifyOptions& options,
                               const std::optional<Rational>& threshold,

@@ -9,8 +9,13 @@
 #include <cagecheck/closure/verify_options.hpp>
 
 #include <chrono>
+#include <string>
 
 namespace cagecheck::detail {
+
+/// The reason of a run that paused at `arcs` (VerifyOptions::contact_turn_arcs) for a first turn:
+/// its start touches and cannot translate away.
+std::string contact_pause_reason(int arcs);
 
 /// Runs the certified mode. `threshold` is the one in force (empty: infinity). The scene is
 /// valid and the object does not penetrate anything at its pose.

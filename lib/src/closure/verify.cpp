@@ -14,6 +14,7 @@
 #include "slice/slice_builder.hpp"
 #include "witness/witness_end.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace cagecheck {
@@ -106,6 +107,39 @@ void carry_evidence(VerifyReport& report) {
   if (!bounded) report.cage.reset();
 }
 
+// Undecided because the start touches and no translation leaves the contacts.
+bool undecided_in_contact(const VerifyReport& r) {
+  return r.verdict == Verdict::Undecided && r.unresolved && r.unresolved->start_in_contact;
+}
+
+// The certified run and, where it ends undecided in contact, a first turn out of the contacts
+// (turn_out_of_contact.hpp). A run that only paused for the turn (VerifyOptions::
+// contact_turn_arcs) tries it with each turned scene held to the pause's arcs (a turn verifies up
+// to ten), and when that proves nothing goes on without the pause to the arc limit; if it ends
+// in contact again, the turns are tried once more at the full limit, as when nothing paused.
+VerifyReport certified_with_contact_turn(const Scene& local, const VerifyOptions& o,
+                                         const std::optional<Rational>& threshold,
+                                         std::chrono::steady_clock::time_point started) {
+  VerifyReport report = detail::verify_certified(local, o, threshold, started);
+  if (!undecided_in_contact(report)) return report;
+  const bool paused =
+      o.contact_turn_arcs > 0 && o.contact_turn_arcs < o.max_arcs &&
+      report.reason.rfind(detail::contact_pause_reason(o.contact_turn_arcs), 0) == 0;
+  if (paused) {
+    VerifyOptions turning = o;
+    turning.max_arcs = o.contact_turn_arcs;
+    if (auto turned = detail::verify_after_turning(local, turning, threshold, started))
+      return std::move(*turned);
+    VerifyOptions rest = o;
+    rest.contact_turn_arcs = 0;
+    report = detail::verify_certified(local, rest, threshold, started);
+    if (!undecided_in_contact(report)) return report;
+  }
+  if (auto turned = detail::verify_after_turning(local, o, threshold, started))
+    return std::move(*turned);
+  return report;
+}
+
 // What the object overlaps at its pose (exact).
 std::vector<Penetration> penetrations_at_pose(const Scene& scene) {
   const detail::SliceBuilder builder(scene);
@@ -169,12 +203,7 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
         o.ceiling = detail::local_ceiling(frame, *o.ceiling);
         o.straight_slides = false;  // the slide plans do not know the ceiling
       }
-      report = detail::verify_certified(local, o, local_threshold, started);
-      if (report.verdict == Verdict::Undecided && report.unresolved &&
-          report.unresolved->start_in_contact) {
-        if (auto turned = detail::verify_after_turning(local, o, local_threshold, started))
-          report = std::move(*turned);
-      }
+      report = certified_with_contact_turn(local, o, local_threshold, started);
     } else if (options.ceiling) {
       throw std::invalid_argument("verify: a ceiling needs certified mode");
     } else {

@@ -29,10 +29,15 @@ struct VerifyOptions {
   std::optional<Threshold> threshold;  ///< overrides the scene's threshold when set
   int slices = 360;                    ///< sampled mode: number of sample orientations K
   int initial_arcs = 16;               ///< certified mode: arcs of the first partition
-  int max_arcs = 4096;                 ///< certified mode: refinement stops here
-  double time_limit = 60.0;            ///< seconds; then `undecided`
-  int disc_vertices = 32;              ///< corners of the first disc polygons
-  int max_disc_vertices = 256;         ///< the disc polygons are refined up to this many corners
+  int max_arcs = 16384;                ///< certified mode: refinement stops here
+  /// certified mode: where the object touches a robot at its pose and no translation leaves the
+  /// contacts, refinement pauses at this many arcs (at most max_arcs) to try a first turn out of
+  /// the contacts (docs/theory.md, "Contact at the start"), and goes on to max_arcs when the turn
+  /// proves nothing; 0: no pause, the turn is tried only once refinement has stopped.
+  int contact_turn_arcs = 4096;
+  double time_limit = 60.0;     ///< seconds; then `undecided`
+  int disc_vertices = 32;       ///< corners of the first disc polygons
+  int max_disc_vertices = 256;  ///< the disc polygons are refined up to this many corners
   /// certified mode: first try to slide the object straight out at its start orientation (a
   /// floating-point plan, validated exactly like every witness). Off: the slices alone decide,
   /// as before this shortcut existed (for measuring it and for testing the slice search).
