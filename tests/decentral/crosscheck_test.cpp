@@ -30,6 +30,10 @@ TEST_CASE("cross-check counts the kept counterexamples right", "[crosscheck]") {
   CHECK(m.count[1][0] == 1);  // decentralized open, exact caged
   CHECK(m.total() == 2);
   CHECK(m.text().find("false closures: 1 of 1") != std::string::npos);
+  // Its line carries the arcs' period, as verify's JSON does.
+  const std::string line = crosscheck_line_json(26, "nonconvex", false_closure, nullptr, {});
+  CHECK(line.find("\"symmetry\":" + std::to_string(false_closure.exact.symmetry)) !=
+        std::string::npos);
 }
 
 TEST_CASE("the tally lists disagreements in the scenes' order, not the finishing order",

@@ -126,6 +126,9 @@ TEST_CASE("the HTML report is self-contained and holds one slice per slider stop
   CHECK(html.find("id=\"theta-slider\" min=\"0\" max=\"8\"") != std::string::npos);
   CHECK(count(html, "class=\"cage-evidence\"") == 1);
   CHECK(html.find(std::to_string(v.arcs) + " over a half turn") != std::string::npos);
+  // The slider's count is of the spans round the circle, twice the arcs row's: it says so.
+  CHECK(html.find("8 of " + std::to_string(v.arc_spans.size()) + " arcs round the circle shown") !=
+        std::string::npos);
   CHECK(html.find("id=\"play\"") == std::string::npos);  // no witness to play
   CHECK(count(html, "<rect class=\"pair\"") == 4);       // one strip per neighbour pair
   // Nothing is fetched: no external script, style sheet, image or font.

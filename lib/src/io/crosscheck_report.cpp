@@ -36,6 +36,7 @@ std::string crosscheck_line_json(std::size_t index, const std::string& name,
   line["seconds"] = r.exact.seconds;
   line["decentral_seconds"] = r.decentral_seconds;
   line["arcs"] = r.exact.arcs;
+  line["symmetry"] = r.exact.symmetry;  // arcs cover 2 pi / symmetry (verify's JSON)
   if (r.exact.verdict == Verdict::Undecided) line["reason"] = r.exact.reason;
   const std::string kind = disagreement_kind(r);
   line["disagreement"] = kind.empty() ? json(nullptr) : json(kind);

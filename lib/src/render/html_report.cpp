@@ -57,9 +57,11 @@ std::vector<SliderStop> slider_stops(const VerifyReport& v, int max_slices) {
         label += ", unresolved: the proofs still disagree here";
       stops.push_back({a.sample, label});
     }
+    // A symmetric object's spans repeat its period's arcs round the circle: say so beside a
+    // count that would otherwise disagree with the report's arcs row.
     if (count < n)
-      stops.front().label +=
-          " (" + std::to_string(count) + " of " + std::to_string(n) + " arcs shown)";
+      stops.front().label += " (" + std::to_string(count) + " of " + std::to_string(n) +
+                             (v.symmetry > 1 ? " arcs round the circle" : " arcs") + " shown)";
   } else {
     for (std::size_t k = 1; k <= wanted; ++k) {
       stops.push_back(
