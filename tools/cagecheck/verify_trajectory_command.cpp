@@ -22,7 +22,7 @@ struct VerifyTrajectoryArgs {
   int jobs = 0;
   VerifyOptions verify = [] {
     VerifyOptions o;
-    o.max_arcs = 4096;  // per frame (and per interval): a trajectory has hundreds
+    o.max_arcs = kRepeatedVerifyMaxArcs;
     return o;
   }();
   bool continuous = false;

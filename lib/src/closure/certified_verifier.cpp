@@ -173,7 +173,7 @@ class CertifiedVerifier {
       if (inner_escapes(inner)) return escapes(*inner, report);
       split = graph_.arcs_to_split(outer);
     }
-    const std::string limit = refine(split);
+    const std::string limit = refine_searching(split);
     if (limit.empty()) return std::nullopt;
     if (inner_escapes(inner)) return escapes(*inner, report);
     return undecided_at_limit(limit, *inner, outer, report);
@@ -188,7 +188,20 @@ class CertifiedVerifier {
   // Splits every arc (a coarse round that proved nothing): whether it did, a limit not stopping it.
   bool split_every_arc() {
     const std::vector<std::size_t>& all = partition_.order();
-    return refine(std::set<std::size_t>(all.begin(), all.end())).empty();
+    return refine_searching(std::set<std::size_t>(all.begin(), all.end())).empty();
+  }
+
+  // refine() while the proof is still sought: a start that cannot translate out of its contacts
+  // pauses at VerifyOptions::contact_turn_arcs for verify's first turn (verify.cpp), which costs
+  // far less than the arcs beyond. (The bounds of a proven cage are tightened by refine() alone:
+  // a cage needs no turn.)
+  std::string refine_searching(const std::set<std::size_t>& arcs) {
+    const std::size_t wanted = partition_.size() + arcs.size();
+    if (wanted <= static_cast<std::size_t>(options_.max_arcs) && options_.contact_turn_arcs > 0 &&
+        wanted > static_cast<std::size_t>(options_.contact_turn_arcs) && !start_translates()) {
+      return contact_pause_reason(options_.contact_turn_arcs);
+    }
+    return refine(arcs);
   }
 
   // The round's inner search, made on first need and kept in `inner`: whether it escapes.
@@ -220,15 +233,8 @@ class CertifiedVerifier {
   // Splits `arcs` (the motion, if any, happens there) and refines the disc polygons when their
   // error would dominate epsilon. Returns the limit that stopped it, empty when it did not.
   std::string refine(const std::set<std::size_t>& arcs) {
-    const std::size_t wanted = partition_.size() + arcs.size();
-    if (wanted > static_cast<std::size_t>(options_.max_arcs)) {
+    if (partition_.size() + arcs.size() > static_cast<std::size_t>(options_.max_arcs)) {
       return "arc limit of " + std::to_string(options_.max_arcs) + " reached";
-    }
-    // A start that cannot translate out of its contacts pauses here for verify's first turn
-    // (verify.cpp), which costs far less than the arcs beyond; a proven cage needs no turn.
-    if (!cage_proven_ && options_.contact_turn_arcs > 0 &&
-        wanted > static_cast<std::size_t>(options_.contact_turn_arcs) && !start_translates()) {
-      return contact_pause_reason(options_.contact_turn_arcs);
     }
     double widest_split = 0;
     double narrowest_split = 10;
@@ -294,7 +300,6 @@ class CertifiedVerifier {
   }
 
   VerifyReport caged(ArcSearch outer, const VerifyReport& report) {
-    cage_proven_ = true;
     if (options_.bounds_tolerance >= 1)
       return cage_report(outer, partition_, slices_, p0_, window_half_width_, report);
     outer = tightened(std::move(outer));
@@ -439,7 +444,6 @@ class CertifiedVerifier {
   double last_leaks_ =
       0;  // the width of the last round's leaks (radians; 0: search the inner graph)
   double window_half_width_ = 0;
-  bool cage_proven_ = false;  // then only the bounds are tightened: no pause for a turn
 };
 
 }  // namespace

@@ -172,7 +172,7 @@ Side side_of_ring(const Point2& p, const Ring& ring) {
                         std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x);
     if (a_above == b_above && !in_box) continue;
     const int o = orientation(a, b, p);
-    if (o == 0 && in_box && on_collinear_segment(a, b, p)) return Side::OnBoundary;
+    if (o == 0 && in_box) return Side::OnBoundary;  // collinear and inside the edge's box
     if (a_above != b_above) {
       // x-coordinate of the crossing compared with p.x, without division sign issues.
       const bool upward = b.y > a.y;

@@ -23,6 +23,11 @@ struct Ceiling {
   Rational level;
 };
 
+/// The arc limit per verify of the searches and batches that run it many times (margin, energy,
+/// crosscheck, simulate, verify-trajectory): many of their runs end at the limit, so it stays
+/// below verify's own default.
+inline constexpr int kRepeatedVerifyMaxArcs = 4096;
+
 /// Options of `verify`; each maps to one CLI flag (docs/cli.md).
 struct VerifyOptions {
   VerifyMode mode = VerifyMode::Certified;

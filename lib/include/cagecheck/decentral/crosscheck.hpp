@@ -18,7 +18,7 @@ struct CrosscheckOptions {
   VerifyOptions verify = [] {
     VerifyOptions o;
     o.time_limit = 20;
-    o.max_arcs = 4096;  // per scene of a batch
+    o.max_arcs = kRepeatedVerifyMaxArcs;
     return o;
   }();
 };

@@ -18,7 +18,7 @@ struct EnergyOptions {
   VerifyOptions verify = [] {
     VerifyOptions o;
     o.time_limit = 20;
-    o.max_arcs = 4096;  // per probe: many probes end at their limit near the critical one
+    o.max_arcs = kRepeatedVerifyMaxArcs;
     return o;
   }();
   double tolerance = 0.05;     ///< the bisection stops when the bracket is this narrow (relative)

@@ -15,7 +15,7 @@ struct MarginOptions {
   VerifyOptions verify = [] {
     VerifyOptions o;
     o.time_limit = 20;
-    o.max_arcs = 4096;  // per probe: many probes end at their limit near the critical one
+    o.max_arcs = kRepeatedVerifyMaxArcs;
     return o;
   }();
   /// Each bisection stops when its bracket is this narrow relative to its upper end (0.05: within

@@ -68,7 +68,7 @@ struct SimOptions {
   VerifyOptions verify = [] {
     VerifyOptions o;
     o.time_limit = 30;
-    o.max_arcs = 4096;  // per frame
+    o.max_arcs = kRepeatedVerifyMaxArcs;
     return o;
   }();
   DecentralOptions decentral;  ///< for the decentralized closure test
