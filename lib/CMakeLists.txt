@@ -66,6 +66,7 @@ add_library(cagecheck
   src/scene/generate.cpp
   src/decentral/crosscheck.cpp
   src/quality/escape_energy.cpp
+  src/quality/perturbation_candidates.cpp
   src/quality/robustness_margin.cpp
   src/quality/tightest_pose.cpp
   src/io/slice_report.cpp

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "support/data_scene.hpp"
+#include "support/fraction.hpp"
 
 using namespace cagecheck;
 using namespace cagecheck::detail;
@@ -24,7 +25,7 @@ namespace {
 Ring ring(std::initializer_list<std::pair<int, int>> points, int denominator = 1) {
   Ring out;
   for (const auto& [x, y] : points)
-    out.push_back(Point2{Rational(x, denominator), Rational(y, denominator)});
+    out.push_back(Point2{test::fraction(x, denominator), test::fraction(y, denominator)});
   return out;
 }
 

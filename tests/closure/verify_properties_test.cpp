@@ -1,6 +1,7 @@
 // Properties a wrong verdict would break (issue 5, docs/testing.md): invariance under exact rigid
 // motions, scaling, robot order and polygon orientation; monotonicity in the robots; soundness
 // cross-checks between verify, its witnesses, the independent validator and the slice.
+#include "support/fraction.hpp"
 #include "support/property_support.hpp"
 
 #include <cagecheck/closure/verify.hpp>
@@ -103,8 +104,8 @@ TEST_CASE("properties: invariance", "[property][invariance]") {
   property("an exact rigid motion leaves the verdict unchanged", 6, [] {
     const Scene scene = *generated_scenes();
     const ExactRotation r = cagecheck::testing::pythagorean_rotation();
-    const Point2 t{Rational(*rc::gen::inRange(-40, 41), 8),
-                   Rational(*rc::gen::inRange(-40, 41), 8)};
+    const Point2 t{test::fraction(*rc::gen::inRange(-40, 41), 8),
+                   test::fraction(*rc::gen::inRange(-40, 41), 8)};
     const Verdict before = check(scene).verdict;
     RC_PRE(decided(before));
     const Verdict after = check(rigidly_moved(scene, r, t)).verdict;
@@ -164,7 +165,7 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
             Point2{
                 scene.reference.x + Rational(std::round(100 * distance * std::cos(angle)) / 100),
                 scene.reference.y + Rational(std::round(100 * distance * std::sin(angle)) / 100)},
-            Rational(*rc::gen::inRange(5, 60), 100)});
+            test::fraction(*rc::gen::inRange(5, 60), 100)});
         RC_PRE(proves_closure(check(scene).verdict));
         const Verdict after =
             check(more).verdict;  // invalid when the new robot overlaps the object
@@ -178,7 +179,7 @@ TEST_CASE("properties: monotonicity in the robots", "[property][monotonicity]") 
         const Scene scene = *generated_scenes();
         Scene grown = scene;
         const std::size_t i = *rc::gen::inRange<std::size_t>(0, scene.robots.size());
-        grown.robots[i].radius += Rational(*rc::gen::inRange(1, 30), 100);
+        grown.robots[i].radius += test::fraction(*rc::gen::inRange(1, 30), 100);
         RC_PRE(proves_closure(check(scene).verdict));
         const Verdict after = check(grown).verdict;
         RC_CLASSIFY(after == Verdict::Invalid, "grown robot overlaps");

@@ -3,6 +3,7 @@
 // bound is the rise of a witness the validator accepts, and no escape found independently, by
 // RRT-Connect planning with its own floating-point collision test (tools/bench/rrt_witness.*),
 // rises less than the proven lower bound.
+#include "support/fraction.hpp"
 #include "support/property_support.hpp"
 
 #include "rrt_witness.hpp"
@@ -48,7 +49,7 @@ TEST_CASE("properties: energy bounds are ordered and no RRT escape rises less th
   property("energy: lower <= upper, the upper's witness valid, RRT-Connect's rise >= lower", 3, [] {
     const Scene well = random_well();
     EnergyOptions o;
-    o.gravity = Point2{Rational(*rc::gen::inRange(-2, 3), 10), Rational(-1)};
+    o.gravity = Point2{test::fraction(*rc::gen::inRange(-2, 3), 10), Rational(-1)};
     o.tolerance = 0.25;
     o.verify.max_arcs = 512;
     o.verify.time_limit = 10;

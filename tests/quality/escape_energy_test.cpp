@@ -126,3 +126,21 @@ TEST_CASE("a centre of mass given in the file is where the energy is measured", 
   CHECK(*r.upper < 2);
   CHECK(to_double((*r.upper - *r.lower) / *r.upper) <= 0.05);
 }
+
+TEST_CASE("the keyhole plate turns and slides off its bar without rising: zero, not a bracket",
+          "[energy][slow]") {
+  // The plate turns a quarter about its centre of mass (0, -2/79), which puts its channel
+  // (0.2 wide) around the bar (0.1 thick), and slides off sideways: no rise at all. The escapes
+  // verify finds wander up and down in the cavity; held down to the start's height, one of them
+  // is still valid, which proves E* = 0 where the bisection alone ended at [0, 8.6e-7].
+  const Scene plate = test::data_scene("regression/keyhole-plate.yaml");
+  const EnergyReport r = escape_energy(plate, deterministic());
+  CHECK(r.zero);
+  REQUIRE(r.upper);
+  CHECK(*r.upper == 0);
+  REQUIRE(r.witness);
+  const Scene centered = centered_on_mass(plate);
+  CHECK(validate_witness(centered, *r.witness, centered.threshold).valid);
+  CHECK(witness_rise(*r.witness, Point2{Rational(0), Rational(1)}) == 0);
+  CHECK(r.note.find("held down") != std::string::npos);
+}

@@ -7,9 +7,13 @@
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/quality/robustness_margin.hpp>
 
+#include "quality/perturbation_candidates.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 using namespace cagecheck;
 
@@ -195,4 +199,58 @@ TEST_CASE("an escape between two robots keeps its clearance until they touch the
   CHECK(to_double((*r.clearance->upper - r.clearance->lower) / *r.clearance->upper) <= 0.05);
   CHECK(validate_witness(grown_robots(s, r.clearance->lower), r.clearance->witness, std::nullopt)
             .valid);
+}
+
+namespace {
+
+// A square of side 2 in a ring of 24 robots of radius 1/10 on the circle of radius 2 (centres
+// about 0.52 apart, gaps 0.32): moving two neighbours apart opens their gap only until each
+// reaches its other neighbour (1.37 at most, the square needs 2.2 between centres), and every
+// robot moved outwards needs more than 6: the cage breaks only when the ring's halves move
+// apart, by about (2.2 - 0.52) / 2 = 0.84 each.
+Scene dense_ring() {
+  std::ostringstream text;
+  text << std::setprecision(7)
+       << "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\nrobots:\n";
+  for (int k = 0; k < 24; ++k) {
+    const double a = k * M_PI / 12;
+    text << "  - {center: [" << 2 * std::cos(a) << ", " << 2 * std::sin(a) << "], radius: 0.1}\n";
+  }
+  return parse_scene(text.str(), "dense-ring.yaml");
+}
+
+}  // namespace
+
+TEST_CASE("a dense ring breaks when its halves move apart, far beyond the robots' radius",
+          "[margin]") {
+  const Scene ring = dense_ring();
+  MarginOptions o = quick(20);
+  o.tolerance = 0.25;  // the upper end to 25%: its probes near 0.84 are the slow ones
+  const MarginReport r = robustness_margin(ring, o);
+  REQUIRE(r.lower);
+  CHECK(*r.lower < Rational(1, 10));  // shrunk by the radius, every robot is gone
+  REQUIRE(r.upper);
+  CHECK(to_double(*r.upper) > 0.6);  // twice the radius would not have reached it
+  REQUIRE(r.breaking);
+  int moved = 0;
+  for (std::size_t i = 0; i < ring.robots.size(); ++i) {
+    const Point2 a = ring.robots[i].center, b = r.breaking->robots[i].center;
+    const Rational d2 = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
+    CHECK(d2 <= *r.upper * *r.upper);
+    if (d2 > 0) ++moved;
+  }
+  CHECK(moved == 24);  // a split moves every robot, a pair two
+  CHECK(validate_witness(*r.breaking, *r.witness, r.breaking->threshold).valid);
+  CHECK(r.note.find("cannot pass 0.1, the radius of robots[") != std::string::npos);
+}
+
+TEST_CASE("a robot in the object's hole does not jump across its body", "[margin]") {
+  // The annulus's robot moved by 5/2 to the right would sit outside the annulus and set it free,
+  // but only by passing through the body: no such perturbation is tried.
+  const Scene s = annulus("inf");
+  const Point2 right{Rational(1), Rational(0)};
+  CHECK_FALSE(detail::moves_clear_of_object(s, {right}, Rational(5, 2)));
+  CHECK_FALSE(detail::moves_clear_of_object(s, {right}, Rational(3, 4)));  // into the wall
+  CHECK(detail::moves_clear_of_object(s, {right}, Rational(1, 2)));        // touching it: allowed
+  CHECK(detail::moves_clear_of_object(s, {Point2{Rational(0), Rational(0)}}, Rational(5, 2)));
 }

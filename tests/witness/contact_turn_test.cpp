@@ -3,6 +3,7 @@
 // thousand sampled angles.
 #include "witness/contact_turn.hpp"
 #include "geometry/convex_overlap.hpp"
+#include "support/fraction.hpp"
 
 #include <cagecheck/geometry/rotation.hpp>
 
@@ -45,9 +46,9 @@ double sampled_clearance(const Ring& ring, double cx, double cy, double phi, int
 // the three are collinear.
 std::optional<Ring> random_triangle(std::mt19937_64& random,
                                     std::uniform_int_distribution<int>& coordinate) {
-  Ring t{Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)},
-         Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)},
-         Point2{Rational(coordinate(random), 10), Rational(coordinate(random), 10)}};
+  Ring t{Point2{test::fraction(coordinate(random), 10), test::fraction(coordinate(random), 10)},
+         Point2{test::fraction(coordinate(random), 10), test::fraction(coordinate(random), 10)},
+         Point2{test::fraction(coordinate(random), 10), test::fraction(coordinate(random), 10)}};
   const Rational area =
       (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[1].y - t[0].y) * (t[2].x - t[0].x);
   if (area == 0) return std::nullopt;
@@ -94,7 +95,8 @@ TEST_CASE("every turn the exact rule accepts is clear at sampled angles", "[cont
     const std::optional<Ring> drawn = random_triangle(random, coordinate);
     if (!drawn) continue;
     const Ring& t = *drawn;
-    const Point2 centre{Rational(coordinate(random), 8), Rational(coordinate(random), 8)};
+    const Point2 centre{test::fraction(coordinate(random), 8),
+                        test::fraction(coordinate(random), 8)};
     // Radius: the distance rounded down to a thousandth (a contact where that is exact).
     Rational d2 = detail::squared_distance_to_triangle(centre, t);
     if (d2 == 0) continue;

@@ -52,16 +52,29 @@ double ring_margin(const Scene& s) {
   return (std::sqrt(3.0) - widest) / 2;
 }
 
+// What held a bracket wide, in a few words, from the report's note.
+std::string limit(const std::string& note) {
+  if (note.find("cannot pass") != std::string::npos) return "lower bound held at a radius";
+  if (note.find("no breaking perturbation") != std::string::npos) return "no breaking perturbation";
+  if (note.find("time budget") != std::string::npos) return "time budget";
+  if (note.find("not proven caged") != std::string::npos) return "not proven caged";
+  return "-";
+}
+
 void margin_row(const std::string& name, const Scene& s, const MarginOptions& o,
                 std::optional<double> truth) {
   const MarginReport r = robustness_margin(s, o);
   std::string holds = "-";
   if (truth && r.lower && r.upper)
     holds = to_double(*r.lower) <= *truth && *truth <= to_double(*r.upper) ? "yes" : "**no**";
+  // An escape has no margin: its clearance (robots grown) is the bracket then.
+  const bool escape = r.clearance.has_value();
+  const std::optional<Rational> lo = escape ? std::optional<Rational>(r.clearance->lower) : r.lower;
+  const std::optional<Rational> hi = escape ? r.clearance->upper : r.upper;
   std::cout << "| " << name << " | " << s.robots.size() << " | " << verdict_name(r.verdict) << " | "
-            << (truth ? fmt(*truth, 4) : "-") << " | " << bound(r.lower) << " | " << bound(r.upper)
-            << " | " << width(r.lower, r.upper) << " | " << holds << " | " << r.verifies << " | "
-            << fmt(r.seconds, 2) << " |\n";
+            << (escape ? "clearance" : "margin") << " | " << (truth ? fmt(*truth, 4) : "-") << " | "
+            << bound(lo) << " | " << bound(hi) << " | " << width(lo, hi) << " | " << holds << " | "
+            << limit(r.note) << " | " << r.verifies << " | " << fmt(r.seconds, 2) << " |\n";
   std::cerr << "margin " << name << ": " << fmt(r.seconds, 2) << " s\n";
 }
 
@@ -106,9 +119,12 @@ int main(int argc, char** argv) {
             << "`margin` at its defaults (tolerance 5%, 20 s per verify). Rings: a regular hexagon "
                "(width sqrt 3) in n robots of radius 1/2 whose gaps are 0.8 of its width "
                "(`hexagon_ring_scene(n, 0.8)`); the true margin is half the shortfall of the "
-               "widest gap. Targets (issue 21): 1 s for four robots, 10 s for twenty.\n\n"
-            << "| scene | robots | verdict | true margin | lower | upper | width | holds it | "
-               "verifies | s |\n|---|---|---|---|---|---|---|---|---|---|\n";
+               "widest gap. Targets (issue 21): 1 s for four robots, 10 s for twenty. A scene "
+               "that escapes has no margin: its row brackets the escape's clearance (every robot "
+               "grown by the lower end still lets it out). `limit`: what kept a bracket wider "
+               "than 5%, from the report's note.\n\n"
+            << "| scene | robots | verdict | bracket | true value | lower | upper | width | holds "
+               "it | limit | verifies | s |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<int> ns = {4, 6, 8, 12, 16, 20};
   if (quick) ns = {4, 8};
   for (int n : ns) {

@@ -31,6 +31,23 @@ std::pair<Rational, std::size_t> highest_pose(const EscapeWitness& witness, cons
   return best;
 }
 
+// The witness with every pose above `level` (along `up`) lowered straight down to it: the same
+// turns and slides, never higher. Rotation legs stay in place (equal positions stay equal).
+EscapeWitness held_down(EscapeWitness w, const Point2& up, const Rational& level) {
+  const Rational up2 = dot(up, up);
+  for (WitnessPose& pose : w.poses) {
+    const Rational over = dot(up, pose.position) - level;
+    if (over > 0) {
+      pose.position =
+          Point2{pose.position.x - over * up.x / up2, pose.position.y - over * up.y / up2};
+    }
+  }
+  return w;
+}
+
+// Bisection steps for holding an escape down (validator calls, a few milliseconds each).
+constexpr int kHoldDownSteps = 12;
+
 class EnergySearch {
  public:
   EnergySearch(const Scene& scene, const EnergyOptions& options)
@@ -62,11 +79,9 @@ class EnergySearch {
     report_.lower = Rational(0);
     take_upper(std::move(*start.witness));
     if (*report_.upper > 0) level_slide();
-    if (*report_.upper == 0) {
-      report_.zero = true;
-      return finish();
-    }
-    bisect();
+    if (*report_.upper > 0) hold_down();
+    if (*report_.upper > 0) bisect();
+    report_.zero = *report_.upper == 0;
     return finish();
   }
 
@@ -97,12 +112,14 @@ class EnergySearch {
     return report_;
   }
 
-  void take_upper(EscapeWitness w) {
+  // Keeps `w` when it rises less than the best escape so far; says whether it did.
+  bool take_upper(EscapeWitness w) {
     const auto [rise, pose] = highest_pose(w, up_);
-    if (report_.upper && rise >= *report_.upper) return;
+    if (report_.upper && rise >= *report_.upper) return false;
     report_.upper = rise;
     report_.peak = pose;
     report_.witness = std::move(w);
+    return true;
   }
 
   // A slide level with the start, perpendicular to gravity, either way, far past everything:
@@ -137,6 +154,38 @@ class EnergySearch {
     }
   }
 
+  // The best escape, held down to lower levels (validator calls only, no verify): escapes that
+  // verify finds rise to whatever ceiling they were given wherever the way has room, and held
+  // down they often stay valid well below it, so the upper bound drops to near the one rise the
+  // way needs. First to the start's height while the lower bound is 0 (accepted, it proves
+  // E* = 0 exactly); then bisected between the lower bound and the best escape's rise (a lower
+  // bound above 0 is proven: every escape rises more, so holding down to it would fail).
+  void hold_down() {
+    const WitnessValidator validator(scene_, scene_.threshold);
+    const auto held_to = [&](const Rational& level) {
+      EscapeWitness w = held_down(*report_.witness, up_, start_height_ + level);
+      if (!validator.check(w).valid) return false;
+      take_upper(std::move(w));
+      return true;
+    };
+    if (*report_.lower == 0 && held_to(Rational(0))) {
+      report_.note =
+          "the escape found, held down to the height it starts at, is still valid: it "
+          "escapes without rising";
+      return;
+    }
+    Rational below = *report_.lower;
+    for (int step = 0; step < kHoldDownSteps && !narrow_to(below, options_.tolerance / 4); ++step) {
+      const Rational level = (below + *report_.upper) / 2;
+      if (!held_to(level)) below = level;
+    }
+  }
+
+  // The upper bound is within `tolerance` of `level`, relative to it.
+  bool narrow_to(const Rational& level, double tolerance) const {
+    return *report_.upper <= 0 || to_double((*report_.upper - level) / *report_.upper) <= tolerance;
+  }
+
   bool narrow() const {
     return *report_.upper <= 0 ||
            to_double((*report_.upper - *report_.lower) / *report_.upper) <= options_.tolerance;
@@ -158,7 +207,9 @@ class EnergySearch {
       if (proves_closure(r.verdict)) {
         report_.lower = mid;
       } else {
-        if (r.verdict == Verdict::Escapes && r.witness) take_upper(std::move(*r.witness));
+        if (r.verdict == Verdict::Escapes && r.witness) {
+          if (take_upper(std::move(*r.witness))) hold_down();
+        }
         probe = std::min(mid, *report_.upper);
       }
       if (probe <= *report_.lower) break;

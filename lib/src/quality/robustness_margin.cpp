@@ -5,115 +5,19 @@
 #include <cagecheck/quality/robustness_margin.hpp>
 
 #include "geometry/eroded_polygon.hpp"
+#include "quality/perturbation_candidates.hpp"
 #include "quality/tightest_pose.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 namespace cagecheck {
 namespace {
 
-// A rational vector of length at most 1 near the direction (x, y): doubles only choose it, its
-// length is checked exactly.
-Point2 unit_direction(double x, double y) {
-  const double n = std::hypot(x, y);
-  if (!(n > 0)) return Point2{Rational(1), Rational(0)};
-  constexpr double kGrid = 1048576;
-  Point2 u{Rational(std::round(x / n * kGrid) / kGrid),
-           Rational(std::round(y / n * kGrid) / kGrid)};
-  const Rational shrink(1048575, 1048576);
-  while (u.x * u.x + u.y * u.y > 1) u = Point2{u.x * shrink, u.y * shrink};
-  return u;
-}
-
-// A perturbation: each robot's centre moved by delta times its direction (length <= 1).
-using Directions = std::vector<Point2>;
-
-Scene moved(const Scene& scene, const Directions& d, const Rational& delta) {
-  Scene out = scene;
-  for (std::size_t i = 0; i < out.robots.size(); ++i) {
-    out.robots[i].center =
-        Point2{out.robots[i].center.x + delta * d[i].x, out.robots[i].center.y + delta * d[i].y};
-  }
-  return out;
-}
-
-Point2 outward(const Scene& scene, const Robot& r) {
-  return unit_direction(to_double(r.center.x - scene.reference.x),
-                        to_double(r.center.y - scene.reference.y));
-}
-
-// Robot i alone moved: straight away from the reference point, then in eight directions.
-void append_single_moves(std::vector<Directions>& out, const Scene& scene, std::size_t i) {
-  const std::size_t n = scene.robots.size();
-  Directions away(n, Point2{Rational(0), Rational(0)});
-  away[i] = outward(scene, scene.robots[i]);
-  out.push_back(away);
-  for (int k = 0; k < 8; ++k) {
-    Directions one(n, Point2{Rational(0), Rational(0)});
-    one[i] = unit_direction(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
-    out.push_back(one);
-  }
-}
-
-// Each robot with its two nearest neighbours, pairs moved straight apart, the narrowest gap
-// between discs last: widening a gap by 2 delta takes both its robots moved by delta, the
-// cheapest break of a ring whose widest gap is too narrow for the object.
-void append_pair_moves(std::vector<Directions>& out, const Scene& scene) {
-  const std::size_t n = scene.robots.size();
-  struct Pair {
-    double gap;
-    std::size_t i, j;
-  };
-  std::vector<Pair> pairs;
-  const auto gap = [&](std::size_t i, std::size_t j) {
-    const Robot& a = scene.robots[i];
-    const Robot& b = scene.robots[j];
-    return std::hypot(to_double(a.center.x - b.center.x), to_double(a.center.y - b.center.y)) -
-           to_double(a.radius + b.radius);
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    std::vector<std::size_t> others;
-    for (std::size_t j = 0; j < n; ++j)
-      if (j != i) others.push_back(j);
-    std::sort(others.begin(), others.end(),
-              [&](std::size_t a, std::size_t b) { return gap(i, a) < gap(i, b); });
-    for (std::size_t k = 0; k < std::min<std::size_t>(2, others.size()); ++k) {
-      const std::size_t j = others[k];
-      if (std::none_of(pairs.begin(), pairs.end(), [&](const Pair& p) {
-            return (p.i == i && p.j == j) || (p.i == j && p.j == i);
-          }))
-        pairs.push_back(Pair{gap(i, j), i, j});
-    }
-  }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.gap > b.gap; });
-  for (const Pair& p : pairs) {
-    Directions d(n, Point2{Rational(0), Rational(0)});
-    const Point2& a = scene.robots[p.i].center;
-    const Point2& b = scene.robots[p.j].center;
-    d[p.i] = unit_direction(to_double(a.x - b.x), to_double(a.y - b.y));
-    d[p.j] = Point2{-d[p.i].x, -d[p.i].y};
-    out.push_back(d);
-  }
-}
-
-// The perturbations tried for an upper bound, the likeliest first: neighbours moved apart
-// (widest gap first), every robot moved straight away from the reference point, then each
-// robot alone. `first_round`: only the pairs and the outward move (a few candidates: near the
-// critical margin each verify is slow, and trying every robot alone at every size first cost a ring
-// of six 90 verifies); otherwise every candidate.
-std::vector<Directions> candidate_perturbations(const Scene& scene, bool first_round) {
-  std::vector<Directions> out;
-  append_pair_moves(out, scene);
-  Directions all;
-  for (const Robot& r : scene.robots) all.push_back(outward(scene, r));
-  out.push_back(all);
-  if (first_round) return out;
-  for (std::size_t i = 0; i < scene.robots.size(); ++i) append_single_moves(out, scene, i);
-  return out;
-}
+using detail::Directions;
 
 // Half the smaller side of the obstacle's bounding box: eroded by more, nothing is left of it.
 Rational obstacle_reach(const Obstacle& o) {
@@ -309,11 +213,11 @@ class MarginSearch {
       // critical margin) the perturbations of that size are near critical too, and each of
       // their verifies would spend its whole time limit.
       const Rational from = std::max(b.escaped_at.value_or(b.hi), Rational(largest / 1024));
-      auto found = upper_bound(candidate_perturbations(scene_, true), from, *report_.lower,
+      auto found = upper_bound(detail::candidate_perturbations(scene_, true), from, *report_.lower,
                                largest_radius());
       if (!found && !out_of_time()) {
         report_.note.clear();
-        found = upper_bound(candidate_perturbations(scene_, false), from, *report_.lower,
+        found = upper_bound(detail::candidate_perturbations(scene_, false), from, *report_.lower,
                             largest_radius());
       }
       if (found) {
@@ -321,7 +225,28 @@ class MarginSearch {
         report_.breaking = found->scene;
         report_.witness = found->witness;
       }
+      note_radius_cap(b.escaped_at.value_or(b.hi));
     }
+  }
+
+  // Where the bracket stays wide because the lower bound cannot pass a robot's radius: shrunk
+  // by more than it the robot is dropped, and `escaped_at` (the smallest shrink proven escaping,
+  // or the largest tried) is beyond it. A perturbation of that size need not break the cage (a
+  // robot moved by its radius still blocks), but shrinking proves nothing there (docs/theory.md).
+  void note_radius_cap(const Rational& escaped_at) {
+    if (!report_.note.empty() || !report_.upper || narrow(*report_.lower, *report_.upper)) return;
+    std::optional<std::size_t> smallest;
+    for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
+      const Rational& r = scene_.robots[i].radius;
+      if (r <= escaped_at && (!smallest || r < scene_.robots[*smallest].radius)) smallest = i;
+    }
+    if (!smallest) return;
+    std::ostringstream text;
+    text << "the lower bound cannot pass " << to_double(scene_.robots[*smallest].radius)
+         << ", the radius of robots[" << *smallest
+         << "]: shrunk by more, it is dropped and the cage with it, while moving it by that "
+            "much need not break the cage";
+    report_.note = text.str();
   }
 
   struct Breaking {
@@ -336,43 +261,71 @@ class MarginSearch {
       std::size_t count = SIZE_MAX) {
     for (std::size_t c = first; c < candidates.size() && c - first < count; ++c) {
       if (out_of_time()) return std::nullopt;
-      Scene s = moved(scene_, candidates[c], delta);
-      VerifyReport r = check(s);  // invalid when a robot moved into the object
+      // A robot that would have to pass through the object to get there (one in its hole jumping
+      // across its body) is not a perturbation anyone asks about: skipped, not verified.
+      if (!detail::moves_clear_of_object(scene_, candidates[c], delta)) continue;
+      Scene s = detail::moved(scene_, candidates[c], delta);
+      VerifyReport r = check(s);
       if (r.verdict == Verdict::Escapes && r.witness)
         return std::pair{c, Breaking{delta, std::move(s), std::move(*r.witness)}};
     }
     return std::nullopt;
   }
 
-  // Perturbations of growing size from `from`, doubling up to twice `radius`; the first that
-  // escapes is then bisected down towards `proven` (its own directions only).
+  // How far a perturbation may move a robot of radius `radius`: twice the radius, or the
+  // object's bounding box's width plus height when that is more. Small robots in a wide ring
+  // hold an object long after they shrink to nothing (fig. 10: radius 0.15, gaps 0.15, a star
+  // 2 across), so only moves on the object's own scale open a gap it fits through.
+  Rational perturbation_reach(const Rational& radius) const {
+    const Ring& outer = scene_.object.outer;
+    Rational xmin = outer[0].x, xmax = xmin, ymin = outer[0].y, ymax = ymin;
+    for (const Point2& p : outer) {
+      xmin = std::min(xmin, p.x);
+      xmax = std::max(xmax, p.x);
+      ymin = std::min(ymin, p.y);
+      ymax = std::max(ymax, p.y);
+    }
+    return std::max(Rational(2 * radius), Rational(xmax - xmin + ymax - ymin));
+  }
+
+  // Perturbations of growing size from `from`, doubling up to `perturbation_reach(radius)`; the
+  // first that escapes is then bisected down towards `proven` (its own directions only).
   std::optional<Breaking> upper_bound(const std::vector<Directions>& candidates,
                                       const Rational& from, const Rational& proven,
                                       const Rational& radius) {
     Rational below = proven;
     std::optional<std::pair<std::size_t, Breaking>> found;
-    for (Rational delta = from; delta <= 2 * radius; delta *= 2) {
+    const Rational reach = perturbation_reach(radius);
+    for (Rational delta = from; delta <= reach; delta *= 2) {
       if ((found = breaking_at(candidates, delta))) break;
       below = delta;
       if (out_of_time()) break;
     }
     if (!found) {
       if (report_.note.empty()) {
+        std::ostringstream up_to;
+        up_to << to_double(reach);
         report_.note = out_of_time()
                            ? "the time budget ended the search for a breaking perturbation"
-                           : "no breaking perturbation found (robots moved up to twice the "
-                             "largest radius: neighbours apart, all outwards, or each alone in "
-                             "eight directions)";
+                           : "no breaking perturbation found (robots moved up to " + up_to.str() +
+                                 " along straight lines clear of the object: neighbours apart, "
+                                 "all outwards, the ring split in halves, or each alone in eight "
+                                 "directions)";
       }
       return std::nullopt;
     }
     Breaking best = std::move(found->second);
     // Until the bracket is within the tolerance, or the bisection itself is within a quarter of
     // it: then the lower bound makes the width, and each further probe near the critical
-    // margin would spend its whole time limit for nothing.
+    // margin would spend its whole time limit for nothing. Where the bracket stays wide even
+    // with the upper end at `below` (the lower bound held down by a robot's radius, fig. 10),
+    // the upper end only needs the tolerance itself.
+    const auto settled = [&] {
+      const double precision = narrow(proven, below) ? options_.tolerance / 4 : options_.tolerance;
+      return to_double((best.delta - below) / best.delta) <= precision;
+    };
     for (int step = 0;
-         step < options_.steps && !narrow(proven, best.delta) &&
-         to_double((best.delta - below) / best.delta) > options_.tolerance / 4 && !out_of_time();
+         step < options_.steps && !narrow(proven, best.delta) && !settled() && !out_of_time();
          ++step) {
       const Rational mid = (below + best.delta) / 2;
       if (auto closer = breaking_at(candidates, mid, found->first, 1)) {
@@ -397,7 +350,7 @@ class MarginSearch {
     const ShrinkBracket b = bisect(what, *report_.lower, radius, report_.lower_proof);
     m.lower = b.lo;
     std::vector<Directions> alone;
-    append_single_moves(alone, scene_, i);
+    detail::append_single_moves(alone, scene_, i);
     if (const auto found = upper_bound(
             alone, std::max(b.escaped_at.value_or(b.hi), Rational(radius / 1024)), b.lo, radius))
       m.upper = found->delta;

@@ -10,7 +10,10 @@
 namespace cagecheck {
 
 /// An exact rational number. GMP's C++ class is exposed on purpose: every verdict is decided on
-/// these values, and users who build scenes in code need exact arithmetic on them too.
+/// these values, and users who build scenes in code need exact arithmetic on them too. As GMP
+/// requires, every value handed to cagecheck must be canonical: `Rational(4, 8)` keeps 4/8 and
+/// must be followed by `canonicalize()` (a gravity of 0/10 once crashed an exact sweep); values
+/// from `parse_exact_number`, scene files and arithmetic on canonical values already are.
 using Rational = mpq_class;
 
 /// Largest decimal exponent accepted in scene text (`1e400` is fine, `1e100000` is refused):

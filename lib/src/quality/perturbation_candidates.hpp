@@ -1,0 +1,36 @@
+// The perturbations `margin` tries for its upper bound (docs/theory.md, "The upper bound"):
+// which robots move which way. Doubles choose the directions; every candidate is then verified,
+// so nothing here decides a verdict.
+#pragma once
+
+#include <cagecheck/scene/scene.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace cagecheck::detail {
+
+/// A perturbation's shape: each robot's centre moves by delta times its direction (length at most
+/// 1, exactly).
+using Directions = std::vector<Point2>;
+
+/// The scene with each robot's centre moved by `delta` times its direction.
+Scene moved(const Scene& scene, const Directions& d, const Rational& delta);
+
+/// Robot i alone moved: straight away from the reference point, then in eight directions.
+void append_single_moves(std::vector<Directions>& out, const Scene& scene, std::size_t i);
+
+/// The candidates, the likeliest first: neighbours moved apart (widest gap first), every robot
+/// moved straight away from the reference point, the robots split in two by a line through the
+/// reference point (the two widest gaps; every gap when not `first_round`), then, when not
+/// `first_round`, each robot alone. The first round is a few candidates: near the critical
+/// margin each verify is slow, and trying every robot alone at every size first cost a ring of
+/// six 90 verifies.
+std::vector<Directions> candidate_perturbations(const Scene& scene, bool first_round);
+
+/// Every robot can move straight from its place to its place moved by `delta` without passing
+/// through the object where the file puts it (exact: no point of the swept disc inside the
+/// object). A robot held in the object's hole cannot jump across the object's body to let it go.
+bool moves_clear_of_object(const Scene& scene, const Directions& d, const Rational& delta);
+
+}  // namespace cagecheck::detail
