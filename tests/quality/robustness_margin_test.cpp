@@ -241,7 +241,7 @@ TEST_CASE("a dense ring breaks when its halves move apart, far beyond the robots
   }
   CHECK(moved == 24);  // a split moves every robot, a pair two
   CHECK(validate_witness(*r.breaking, *r.witness, r.breaking->threshold).valid);
-  CHECK(r.note.find("cannot pass 0.1, the radius of robots[") != std::string::npos);
+  CHECK(r.note.find("stays below 0.1, the radius of robots[") != std::string::npos);
 }
 
 TEST_CASE("a robot in the object's hole does not jump across its body", "[margin]") {

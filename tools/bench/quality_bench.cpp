@@ -54,7 +54,7 @@ double ring_margin(const Scene& s) {
 
 // What held a bracket wide, in a few words, from the report's note.
 std::string limit(const std::string& note) {
-  if (note.find("cannot pass") != std::string::npos) return "lower bound held at a radius";
+  if (note.find("stays below") != std::string::npos) return "lower bound held at a radius";
   if (note.find("no breaking perturbation") != std::string::npos) return "no breaking perturbation";
   if (note.find("time budget") != std::string::npos) return "time budget";
   if (note.find("not proven caged") != std::string::npos) return "not proven caged";

@@ -229,23 +229,25 @@ class MarginSearch {
     }
   }
 
-  // Where the bracket stays wide because the lower bound cannot pass a robot's radius: shrunk
-  // by more than it the robot is dropped, and `escaped_at` (the smallest shrink proven escaping,
-  // or the largest tried) is beyond it. A perturbation of that size need not break the cage (a
-  // robot moved by its radius still blocks), but shrinking proves nothing there (docs/theory.md).
-  void note_radius_cap(const Rational& escaped_at) {
+  // Where the bracket stays wide because the lower bound cannot pass a robot's radius: a robot
+  // the proven cage (shrunk by the lower bound) still has, and the smallest shrink not proven
+  // caged, `failed_at`, has lost (radius in (lower, failed_at]). Moving that robot by its radius
+  // need not break the cage, but shrinking says nothing of such moves (docs/theory.md).
+  void note_radius_cap(const Rational& failed_at) {
     if (!report_.note.empty() || !report_.upper || narrow(*report_.lower, *report_.upper)) return;
     std::optional<std::size_t> smallest;
     for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
       const Rational& r = scene_.robots[i].radius;
-      if (r <= escaped_at && (!smallest || r < scene_.robots[*smallest].radius)) smallest = i;
+      if (r > *report_.lower && r <= failed_at &&
+          (!smallest || r < scene_.robots[*smallest].radius))
+        smallest = i;
     }
     if (!smallest) return;
     std::ostringstream text;
-    text << "the lower bound cannot pass " << to_double(scene_.robots[*smallest].radius)
-         << ", the radius of robots[" << *smallest
-         << "]: shrunk by more, it is dropped and the cage with it, while moving it by that "
-            "much need not break the cage";
+    text << "the lower bound stays below " << to_double(scene_.robots[*smallest].radius)
+         << ", the radius of robots[" << *smallest << "]: the proven cage still has it, the scene "
+         << "shrunk by " << to_double(failed_at)
+         << " (not proven caged) has lost it, and moving it that far need not break the cage";
     report_.note = text.str();
   }
 
