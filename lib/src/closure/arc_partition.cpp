@@ -95,19 +95,27 @@ std::vector<std::size_t> ArcPartition::neighbours(std::size_t id) const {
   return out;
 }
 
+ArcPartition::ReachedRun ArcPartition::reached_run(const std::set<std::size_t>& reached) const {
+  const std::size_t n = order_.size();
+  ReachedRun run;
+  run.full = reached.size() == n;
+  while (run.forward < n && reached.count(order_[run.forward])) ++run.forward;
+  while (run.backward < n - run.forward && reached.count(order_[n - 1 - run.backward]))
+    ++run.backward;
+  return run;
+}
+
 std::vector<ArcSpan> ArcPartition::spans(const std::set<std::size_t>& reached,
                                          const std::set<std::size_t>& unresolved) const {
   std::vector<ArcSpan> out;
   const std::size_t n = order_.size();
   out.reserve(n * static_cast<std::size_t>(symmetry_));
-  // The reached run about theta = 0 (one run: links join neighbours only): its forward part
-  // [0, e] is reached at the first period, its backward part [b, n) below 0, that is at the last
-  // period of the circle. A run of every arc is reached at every period.
-  const bool full = reached.size() == n;
-  std::size_t e = 0;
-  while (e < n && reached.count(order_[e])) ++e;
-  std::size_t b = n;
-  while (b > e && reached.count(order_[b - 1])) --b;
+  // The reached run's forward part [0, e) is reached at the first period, its backward part
+  // [b, n) below 0, that is at the last period of the circle. A run of every arc is reached at
+  // every period.
+  const ReachedRun run = reached_run(reached);
+  const bool full = run.full;
+  const std::size_t e = run.forward, b = n - run.backward;
   for (int turn = 0; turn < symmetry_; ++turn) {
     const double shift = turn * 2 * M_PI / symmetry_;
     for (std::size_t i = 0; i < n; ++i) {

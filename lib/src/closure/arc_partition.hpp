@@ -61,6 +61,16 @@ class ArcPartition {
   /// (the start slice's neighbours are the first and last arcs).
   std::vector<std::size_t> neighbours(std::size_t id) const;
 
+  /// The run of `reached` arcs about theta = 0 (a motion from the start turns continuously, and
+  /// the graphs' links join neighbours only, so what it reaches is one such run): `forward` arcs
+  /// of `order()` from the first on, `backward` from the last down (none counted twice); `full`
+  /// when every arc is reached.
+  struct ReachedRun {
+    std::size_t forward = 0, backward = 0;
+    bool full = false;
+  };
+  ReachedRun reached_run(const std::set<std::size_t>& reached) const;
+
   /// Every current arc as the report shows it, over the whole circle: for a symmetric object
   /// each arc once per period, turned, and reached (of `reached`, the arcs the outer graph
   /// reached: one run about theta = 0) only where a motion from the start can turn it to.

@@ -28,28 +28,24 @@ void add_arc(std::size_t arc, const ArcPartition& partition, std::set<std::size_
 void add_reached_bounds(const ArcSearch& inner, const ArcPartition& partition, ArcSlices& slices,
                         CageBounds& cage) {
   CageBounds::ReachedOrientations reached;
-  const std::set<std::size_t> arcs = inner.arcs();
   const std::vector<std::size_t>& order = partition.order();
   const std::size_t n = order.size();
+  const ArcPartition::ReachedRun run = partition.reached_run(inner.arcs());
   // Every orientation of a reached arc is reachable: its inner set lies in F(theta) for all of
   // them, so the object turns across the arc where it is. The reached arcs form one run about
   // theta = 0 (links join neighbours only). For a symmetric object a run of the whole period
   // reaches every placement: each orientation, up to a turn by the period, which places the
   // object on the same set (docs/theory.md, "Symmetric objects").
-  if (arcs.size() == n) {
+  if (run.full) {
     reached.full_turn = true;
     reached.min = -M_PI;  // the double M_PI lies below pi: inside the circle, as claimed
     reached.max = M_PI;
   } else {
-    std::size_t forward = 0;
-    while (forward < n && arcs.count(order[forward])) ++forward;
-    std::size_t backward = 0;
-    while (backward < n && arcs.count(order[n - 1 - backward])) ++backward;
-    if (forward > 0) reached.max = inward(partition.arc(order[forward - 1]).hi);
+    if (run.forward > 0) reached.max = inward(partition.arc(order[run.forward - 1]).hi);
     // 2 M_PI is below 2 pi (and 2 M_PI / k below the period): lo minus it is nearer zero than
     // the true angle, as a lower bound must be.
-    if (backward > 0)
-      reached.min = inward(partition.arc(order[n - backward]).lo - partition.period_down());
+    if (run.backward > 0)
+      reached.min = inward(partition.arc(order[n - run.backward]).lo - partition.period_down());
     reached.max = std::max(reached.max, 0.0);
     reached.min = std::min(reached.min, 0.0);
   }

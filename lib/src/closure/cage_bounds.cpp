@@ -2,6 +2,7 @@
 
 #include "geometry/exact_bounds.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,11 +24,11 @@ double upward(const Rational& x) {
 void orientation_range(const std::set<std::size_t>& reached, const ArcPartition& partition,
                        CageBounds& report) {
   const std::vector<std::size_t>& order = partition.order();
-  const std::size_t n = order.size();
-  std::size_t e = 0;
-  while (e + 1 < n && reached.count(order[e + 1])) ++e;
-  std::size_t b = n - 1;
-  while (b > 0 && reached.count(order[b - 1])) --b;
+  const ArcPartition::ReachedRun run = partition.reached_run(reached);
+  // The outer graph always reaches both arcs beside theta = 0 (its sets hold the start pose at
+  // every orientation of theirs): each part of the run holds at least its first arc.
+  const std::size_t e = std::max<std::size_t>(run.forward, 1) - 1;
+  const std::size_t b = order.size() - std::max<std::size_t>(run.backward, 1);
   report.orientation_max = partition.arc(order[e]).hi;
   // Below theta = 0 the run's arcs lie one period down (the whole circle, or the symmetry's).
   report.orientation_min = std::nextafter(partition.arc(order[b]).lo - partition.period_up(),
