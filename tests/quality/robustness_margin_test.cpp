@@ -211,7 +211,8 @@ namespace {
 Scene dense_ring() {
   std::ostringstream text;
   text << std::setprecision(7)
-       << "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\nrobots:\n";
+       << "expected_verdict: caged\nobject:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\n"
+       << "robots:\n";
   for (int k = 0; k < 24; ++k) {
     const double a = k * M_PI / 12;
     text << "  - {center: [" << 2 * std::cos(a) << ", " << 2 * std::sin(a) << "], radius: 0.1}\n";
@@ -239,7 +240,8 @@ TEST_CASE("a dense ring breaks when its halves move apart, far beyond the robots
     CHECK(d2 <= *r.upper * *r.upper);
     if (d2 > 0) ++moved;
   }
-  CHECK(moved == 24);  // a split moves every robot, a pair two
+  CHECK(moved == 24);                                // a split moves every robot, a pair two
+  CHECK(r.breaking->expected_verdict == "escapes");  // not the file's `caged`
   CHECK(validate_witness(*r.breaking, *r.witness, r.breaking->threshold).valid);
   CHECK(r.note.find("stays below 0.1, the radius of robots[") != std::string::npos);
 }

@@ -268,8 +268,10 @@ class MarginSearch {
       if (!detail::moves_clear_of_object(scene_, candidates[c], delta)) continue;
       Scene s = detail::moved(scene_, candidates[c], delta);
       VerifyReport r = check(s);
-      if (r.verdict == Verdict::Escapes && r.witness)
+      if (r.verdict == Verdict::Escapes && r.witness) {
+        s.expected_verdict = "escapes";  // proven: a file written from it says so, not the cage's
         return std::pair{c, Breaking{delta, std::move(s), std::move(*r.witness)}};
+      }
     }
     return std::nullopt;
   }
