@@ -8,6 +8,7 @@
 #include <cagecheck/quality/robustness_margin.hpp>
 
 #include "quality/perturbation_candidates.hpp"
+#include "support/data_scene.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -255,4 +256,16 @@ TEST_CASE("a robot in the object's hole does not jump across its body", "[margin
   CHECK_FALSE(detail::moves_clear_of_object(s, {right}, Rational(3, 4)));  // into the wall
   CHECK(detail::moves_clear_of_object(s, {right}, Rational(1, 2)));        // touching it: allowed
   CHECK(detail::moves_clear_of_object(s, {Point2{Rational(0), Rational(0)}}, Rational(5, 2)));
+}
+
+TEST_CASE("an escape that starts touching a robot has clearance 0, without a search", "[margin]") {
+  // The bar lies against robots[17]: grown by any amount, that robot overlaps it.
+  const MarginReport r =
+      robustness_margin(test::data_scene("regression/contact-bar-must-rotate.yaml"), quick(20));
+  CHECK(r.verdict == Verdict::Escapes);
+  REQUIRE(r.clearance);
+  CHECK(r.clearance->lower == 0);
+  CHECK_FALSE(r.clearance->upper);
+  CHECK(r.note.find("robots[17] touches the object at the start") != std::string::npos);
+  CHECK(r.verifies == 1);
 }

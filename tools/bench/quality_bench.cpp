@@ -58,6 +58,7 @@ std::string limit(const std::string& note) {
   if (note.find("no breaking perturbation") != std::string::npos) return "no breaking perturbation";
   if (note.find("time budget") != std::string::npos) return "time budget";
   if (note.find("not proven caged") != std::string::npos) return "not proven caged";
+  if (note.find("touches the object at the start") != std::string::npos) return "touching";
   return "-";
 }
 

@@ -5,6 +5,7 @@
 #include <cagecheck/quality/robustness_margin.hpp>
 
 #include "geometry/eroded_polygon.hpp"
+#include "geometry/ring_geometry.hpp"
 #include "quality/perturbation_candidates.hpp"
 #include "quality/tightest_pose.hpp"
 
@@ -18,6 +19,27 @@ namespace cagecheck {
 namespace {
 
 using detail::Directions;
+
+// The first robot that touches the object where the file puts it (its centre exactly its radius
+// from the object's boundary), if any: grown by any amount, it overlaps the object, whose
+// interior comes arbitrarily near every boundary point.
+std::optional<std::size_t> touching_robot(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    const Robot& r = scene.robots[i];
+    const Rational r2 = r.radius * r.radius;
+    const auto touches = [&](const Ring& ring) {
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        if (geom::squared_distance_to_segment(r.center, ring[k], ring[(k + 1) % ring.size()]) <= r2)
+          return true;
+      }
+      return false;
+    };
+    if (touches(scene.object.outer) ||
+        std::any_of(scene.object.holes.begin(), scene.object.holes.end(), touches))
+      return i;
+  }
+  return std::nullopt;
+}
 
 // Half the smaller side of the obstacle's bounding box: eroded by more, nothing is left of it.
 Rational obstacle_reach(const Obstacle& o) {
@@ -368,6 +390,15 @@ class MarginSearch {
     c.witness = own;
     const Rational largest = largest_radius();
     if (largest == 0) {
+      report_.clearance = c;
+      return;
+    }
+    // The scene is valid (verify proved its escape), so a robot this near touches, and the
+    // clearance is 0 exactly: no growth to search.
+    if (const auto i = touching_robot(scene_)) {
+      report_.note += "; robots[" + std::to_string(*i) +
+                      "] touches the object at the start, so grown by any amount it overlaps "
+                      "it: the clearance is 0";
       report_.clearance = c;
       return;
     }
