@@ -132,8 +132,7 @@ TEST_CASE("properties: invariance", "[property][invariance]") {
     const int exponent = *rc::gen::inRange(-9, 10);
     mpz_class ten;
     mpz_ui_pow_ui(ten.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(exponent)));
-    Rational factor(*rc::gen::inRange(1, 40), *rc::gen::inRange(1, 12));
-    factor.canonicalize();  // GMP's two-integer constructor leaves 4/2 as it is
+    const Rational factor = test::fraction(*rc::gen::inRange(1, 40), *rc::gen::inRange(1, 12));
     const Rational k = factor * (exponent >= 0 ? Rational(ten) : Rational(mpz_class(1), ten));
     const VerifyReport before = check(scene);
     const VerifyReport after = check(scaled(scene, k));

@@ -1,6 +1,8 @@
 #include <cagecheck/geometry/disc_polygon.hpp>
 #include <cagecheck/geometry/rotation.hpp>
 
+#include "geometry/ring_geometry.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -133,4 +135,19 @@ TEST_CASE("a facing direction next to a corner adds nothing", "[disc]") {
     CHECK(disc_polygon(Rational(1), 16, DiscBound::Inscribed, {a}).size() == 16);
   }
   CHECK(disc_polygon(Rational(1), 16, DiscBound::Inscribed, {0.3, 0.3}).size() == 17);
+}
+
+TEST_CASE("a segment's squared distance to a polygon's boundary, holes included", "[geometry]") {
+  // A 4x4 square with a 2x2 hole, both centred at the origin.
+  const Rational one(1), two(2);
+  const PolygonWithHoles p{Ring{{-two, -two}, {two, -two}, {two, two}, {-two, two}},
+                           {Ring{{-one, -one}, {one, -one}, {one, one}, {-one, one}}}};
+  const Point2 o{Rational(0), Rational(0)};
+  CHECK(geom::squared_distance_to_boundary(o, o, p) == 1);  // a point: to the hole's sides
+  const Point2 q{Rational(1, 2), Rational(0)};
+  CHECK(geom::squared_distance_to_boundary(o, q, p) == Rational(1, 4));  // its far end
+  CHECK(geom::squared_distance_to_boundary(o, Point2{Rational(3), Rational(0)}, p) == 0);
+  // Outside, beside a corner: the corner's distance to the segment, not an end's.
+  const Point2 a{Rational(3), Rational(-3)}, b{Rational(3), Rational(3)};
+  CHECK(geom::squared_distance_to_boundary(a, b, p) == 1);
 }

@@ -158,6 +158,32 @@ Rational squared_distance_to_segment(const Point2& p, const Point2& a, const Poi
   return ex * ex + ey * ey;
 }
 
+Rational squared_distance_to_boundary(const Point2& a, const Point2& b,
+                                      const PolygonWithHoles& polygon) {
+  std::optional<Rational> best;
+  const auto edges_of = [&](const Ring& ring) {
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Point2& c = ring[k];
+      const Point2& d = ring[(k + 1) % ring.size()];
+      if (segments_intersect(a, b, c, d)) {
+        best = Rational(0);
+        return;
+      }
+      for (const Rational& d2 :
+           {squared_distance_to_segment(a, c, d), squared_distance_to_segment(b, c, d),
+            squared_distance_to_segment(c, a, b), squared_distance_to_segment(d, a, b)}) {
+        if (!best || d2 < *best) best = d2;
+      }
+    }
+  };
+  edges_of(polygon.outer);
+  for (const Ring& hole : polygon.holes) {
+    if (best && *best == 0) break;
+    edges_of(hole);
+  }
+  return best.value_or(Rational(0));
+}
+
 Side side_of_ring(const Point2& p, const Ring& ring) {
   // Crossing number with the half-open rule on y; boundary detected exactly first.
   bool inside = false;

@@ -27,6 +27,11 @@ bool segments_intersect(const Point2& a, const Point2& b, const Point2& c, const
 /// Squared distance from p to the closed segment [a, b].
 Rational squared_distance_to_segment(const Point2& p, const Point2& a, const Point2& b);
 
+/// Squared distance from the closed segment [a, b] (a point when a == b) to the boundary of
+/// `polygon`, its outer ring and holes: 0 when they meet.
+Rational squared_distance_to_boundary(const Point2& a, const Point2& b,
+                                      const PolygonWithHoles& polygon);
+
 /// Where a point lies relative to a ring (a simple polygon's boundary).
 enum class Side { Inside, OnBoundary, Outside };
 Side side_of_ring(const Point2& p, const Ring& ring);

@@ -186,10 +186,7 @@ class EnergySearch {
     return *report_.upper <= 0 || to_double((*report_.upper - level) / *report_.upper) <= tolerance;
   }
 
-  bool narrow() const {
-    return *report_.upper <= 0 ||
-           to_double((*report_.upper - *report_.lower) / *report_.upper) <= options_.tolerance;
-  }
+  bool narrow() const { return narrow_to(*report_.lower, options_.tolerance); }
 
   // Between the proven lower bound and `probe` (at most the best escape's rise): a cage under
   // the ceiling raises the lower bound, an escape under it may lower the upper bound, anything

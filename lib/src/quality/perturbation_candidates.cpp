@@ -154,28 +154,6 @@ std::vector<Directions> candidate_perturbations(const Scene& scene, bool first_r
   return out;
 }
 
-namespace {
-
-// The closed segment [a, b] comes nearer than sqrt(r2) to the closed segment [c, d].
-bool segment_within(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
-                    const Rational& r2) {
-  if (geom::segments_intersect(a, b, c, d)) return true;
-  return geom::squared_distance_to_segment(a, c, d) < r2 ||
-         geom::squared_distance_to_segment(b, c, d) < r2 ||
-         geom::squared_distance_to_segment(c, a, b) < r2 ||
-         geom::squared_distance_to_segment(d, a, b) < r2;
-}
-
-bool sweep_crosses_ring(const Point2& from, const Point2& to, const Rational& r2,
-                        const Ring& ring) {
-  for (std::size_t k = 0; k < ring.size(); ++k) {
-    if (segment_within(from, to, ring[k], ring[(k + 1) % ring.size()], r2)) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 bool moves_clear_of_object(const Scene& scene, const Directions& d, const Rational& delta) {
   // The scene is valid, so each robot starts outside the object's interior; a swept disc that
   // reaches inside must cross the boundary, so nearness to the edges decides.
@@ -183,10 +161,8 @@ bool moves_clear_of_object(const Scene& scene, const Directions& d, const Ration
     if (d[i].x == 0 && d[i].y == 0) continue;
     const Robot& r = scene.robots[i];
     const Point2 to{r.center.x + delta * d[i].x, r.center.y + delta * d[i].y};
-    const Rational r2 = r.radius * r.radius;
-    if (sweep_crosses_ring(r.center, to, r2, scene.object.outer)) return false;
-    for (const Ring& hole : scene.object.holes)
-      if (sweep_crosses_ring(r.center, to, r2, hole)) return false;
+    if (geom::squared_distance_to_boundary(r.center, to, scene.object) < r.radius * r.radius)
+      return false;
   }
   return true;
 }

@@ -26,31 +26,28 @@ using detail::Directions;
 std::optional<std::size_t> touching_robot(const Scene& scene) {
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const Robot& r = scene.robots[i];
-    const Rational r2 = r.radius * r.radius;
-    const auto touches = [&](const Ring& ring) {
-      for (std::size_t k = 0; k < ring.size(); ++k) {
-        if (geom::squared_distance_to_segment(r.center, ring[k], ring[(k + 1) % ring.size()]) <= r2)
-          return true;
-      }
-      return false;
-    };
-    if (touches(scene.object.outer) ||
-        std::any_of(scene.object.holes.begin(), scene.object.holes.end(), touches))
+    if (geom::squared_distance_to_boundary(r.center, r.center, scene.object) <= r.radius * r.radius)
       return i;
   }
   return std::nullopt;
 }
 
-// Half the smaller side of the obstacle's bounding box: eroded by more, nothing is left of it.
-Rational obstacle_reach(const Obstacle& o) {
-  Rational xmin = o.vertices[0].x, xmax = xmin, ymin = o.vertices[0].y, ymax = ymin;
-  for (const Point2& p : o.vertices) {
+// The width and height of the bounding box of `ring`'s vertices.
+std::pair<Rational, Rational> extent(const Ring& ring) {
+  Rational xmin = ring[0].x, xmax = xmin, ymin = ring[0].y, ymax = ymin;
+  for (const Point2& p : ring) {
     xmin = std::min(xmin, p.x);
     xmax = std::max(xmax, p.x);
     ymin = std::min(ymin, p.y);
     ymax = std::max(ymax, p.y);
   }
-  return std::min(xmax - xmin, ymax - ymin) / 2;
+  return {xmax - xmin, ymax - ymin};
+}
+
+// Half the smaller side of the obstacle's bounding box: eroded by more, nothing is left of it.
+Rational obstacle_reach(const Obstacle& o) {
+  const auto [w, h] = extent(o.vertices);
+  return std::min(w, h) / 2;
 }
 
 // A bracket of bisection: `lo` proven (by `proof`), `hi` not; `failure` is verify's answer at
@@ -303,15 +300,8 @@ class MarginSearch {
   // hold an object long after they shrink to nothing (fig. 10: radius 0.15, gaps 0.15, a star
   // 2 across), so only moves on the object's own scale open a gap it fits through.
   Rational perturbation_reach(const Rational& radius) const {
-    const Ring& outer = scene_.object.outer;
-    Rational xmin = outer[0].x, xmax = xmin, ymin = outer[0].y, ymax = ymin;
-    for (const Point2& p : outer) {
-      xmin = std::min(xmin, p.x);
-      xmax = std::max(xmax, p.x);
-      ymin = std::min(ymin, p.y);
-      ymax = std::max(ymax, p.y);
-    }
-    return std::max(Rational(2 * radius), Rational(xmax - xmin + ymax - ymin));
+    const auto [w, h] = extent(scene_.object.outer);
+    return std::max(Rational(2 * radius), Rational(w + h));
   }
 
   // Perturbations of growing size from `from`, doubling up to `perturbation_reach(radius)`; the
