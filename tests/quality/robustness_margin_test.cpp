@@ -269,3 +269,53 @@ TEST_CASE("an escape that starts touching a robot has clearance 0, without a sea
   CHECK(r.note.find("robots[17] touches the object at the start") != std::string::npos);
   CHECK(r.verifies == 1);
 }
+
+TEST_CASE("clearing moves push each robot an escape cuts into away from where it passes",
+          "[margin]") {
+  // A square of side 2 sliding straight down between robots at (+-7/5, -2) of radius 1/2 (their
+  // discs 1.8 apart): it cuts 1/10 into each, from the side, so each moves straight outwards by
+  // the whole share; the third robot, far above the path, stays.
+  const Scene s = parse_scene(
+      "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\n"
+      "robots:\n  - {center: [\"7/5\", -2], radius: \"1/2\"}\n"
+      "  - {center: [\"-7/5\", -2], radius: \"1/2\"}\n  - {center: [0, 5], radius: \"1/2\"}\n",
+      "slot.yaml");
+  EscapeWitness down;
+  down.poses.push_back(WitnessPose{Point2{Rational(0), Rational(0)}, identity_rotation(), 0.0});
+  down.poses.push_back(WitnessPose{Point2{Rational(0), Rational(-10)}, identity_rotation(), 0.0});
+  down.splits.push_back(std::numeric_limits<double>::quiet_NaN());
+  const auto d = detail::clearing_moves(s, down);
+  REQUIRE(d);
+  REQUIRE(d->size() == 3);
+  CHECK((*d)[0].x == 1);
+  CHECK((*d)[0].y == 0);
+  CHECK((*d)[1].x == -1);
+  CHECK((*d)[1].y == 0);
+  CHECK((*d)[2].x == 0);
+  CHECK((*d)[2].y == 0);
+  // Moved by the depth of the cut, the same slide passes them exactly touching: valid.
+  const Scene cleared = detail::moved(s, *d, Rational(1, 10));
+  CHECK(validate_witness(cleared, down, std::nullopt).valid);
+  // Moved apart from the start, nothing to clear: none.
+  CHECK_FALSE(detail::clearing_moves(cleared, down));
+}
+
+TEST_CASE("the bar's shrunk escape shows which robots to move: a bracket far narrower",
+          "[margin][slow]") {
+  // Shrunk by 0.21 the bar escapes past the robots below it and the end robot on its left:
+  // those moved out of its way break the cage near 0.25 (at this arc limit), where the other
+  // candidates (pairs apart, all outwards, halves apart, each alone) need 0.33.
+  const Scene bar = test::data_scene("examples/bar-rotation-bounded.yaml");
+  const MarginReport r = robustness_margin(bar, quick(20));
+  REQUIRE(r.lower);
+  REQUIRE(r.upper);
+  CHECK(*r.lower < *r.upper);
+  CHECK(to_double(*r.upper) < 0.27);
+  REQUIRE(r.breaking);
+  REQUIRE(r.witness);
+  CHECK(validate_witness(*r.breaking, *r.witness, r.breaking->threshold).valid);
+  for (std::size_t i = 0; i < bar.robots.size(); ++i) {
+    const Point2 a = bar.robots[i].center, b = r.breaking->robots[i].center;
+    CHECK((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) <= *r.upper * *r.upper);
+  }
+}

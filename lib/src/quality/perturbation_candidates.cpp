@@ -2,6 +2,7 @@
 #include "quality/perturbation_candidates.hpp"
 
 #include "geometry/ring_geometry.hpp"
+#include "quality/tightest_pose.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -152,6 +153,28 @@ std::vector<Directions> candidate_perturbations(const Scene& scene, bool first_r
   if (first_round) return out;
   for (std::size_t i = 0; i < scene.robots.size(); ++i) append_single_moves(out, scene, i);
   return out;
+}
+
+std::optional<Directions> clearing_moves(const Scene& scene, const EscapeWitness& witness) {
+  const std::vector<RobotApproach> closest = closest_approaches(scene, witness);
+  double deepest = 0;
+  for (const RobotApproach& a : closest) deepest = std::max(deepest, -a.gap);
+  if (!(deepest > 0)) return std::nullopt;
+  Directions d;
+  for (const RobotApproach& a : closest) {
+    if (!(a.gap < 0)) {
+      d.push_back(Point2{Rational(0), Rational(0)});
+      continue;
+    }
+    // The share of the deepest cut, on a grid of 1/1024 rounded up (at most 1: the length
+    // stays at most 1 exactly).
+    const Rational share(static_cast<long>(std::ceil(-a.gap / deepest * 1024)), 1024);
+    const Point2 u = unit_direction(a.dx, a.dy);
+    Rational s = share;
+    s.canonicalize();
+    d.push_back(Point2{u.x * s, u.y * s});
+  }
+  return d;
 }
 
 bool moves_clear_of_object(const Scene& scene, const Directions& d, const Rational& delta) {

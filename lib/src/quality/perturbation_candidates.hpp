@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cagecheck/scene/scene.hpp>
+#include <cagecheck/witness/witness_validator.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -27,6 +29,13 @@ void append_single_moves(std::vector<Directions>& out, const Scene& scene, std::
 /// margin each verify is slow, and trying every robot alone at every size first cost a ring of
 /// six 90 verifies.
 std::vector<Directions> candidate_perturbations(const Scene& scene, bool first_round);
+
+/// The moves that clear the way of the shrunk cage's escape (`witness`, found in `scene` with
+/// its radii reduced): each robot the escape would cut into at full radius moves straight away
+/// from where the object passes it closest, in proportion to how deep (the deepest by delta), so
+/// that near delta = the shrink the same escape passes the full-sized robots wherever it passed
+/// each robot on one side. Empty when the escape cuts into no robot.
+std::optional<Directions> clearing_moves(const Scene& scene, const EscapeWitness& witness);
 
 /// Every robot can move straight from its place to its place moved by `delta` without passing
 /// through the object where the file puts it (exact: no point of the swept disc inside the

@@ -57,7 +57,8 @@ struct ShrinkBracket {
   VerifyReport proof;
   std::optional<VerifyReport> failure;
   Rational failure_at{0};
-  std::optional<Rational> escaped_at;  ///< the smallest shrink proven escaping, if any was
+  std::optional<Rational> escaped_at;   ///< the smallest shrink proven escaping, if any was
+  std::optional<EscapeWitness> escape;  ///< its escape
 };
 
 class MarginSearch {
@@ -131,7 +132,7 @@ class MarginSearch {
   // not tried yet: then tried first).
   ShrinkBracket bisect(const Shrink& what, const Rational& lo, const Rational& hi,
                        const VerifyReport& proof) {
-    ShrinkBracket b{lo, hi, proof, std::nullopt, Rational(0), std::nullopt};
+    ShrinkBracket b{lo, hi, proof, std::nullopt, Rational(0), std::nullopt, std::nullopt};
     double estimate = -1;  // of the critical shrink, from the last escape's clearance (-1: none)
     bool hinted = false;
     bool pinned = false;
@@ -159,6 +160,7 @@ class MarginSearch {
         b.hi = mid;
         if (r.verdict == Verdict::Escapes) {
           b.escaped_at = mid;
+          b.escape = r.witness;
           if (r.witness) {
             const Scene failed = shrunk_scene(scene_, mid, what);
             if (!failed.robots.empty())
@@ -232,12 +234,10 @@ class MarginSearch {
       // critical margin) the perturbations of that size are near critical too, and each of
       // their verifies would spend its whole time limit.
       const Rational from = std::max(b.escaped_at.value_or(b.hi), Rational(largest / 1024));
-      auto found = upper_bound(detail::candidate_perturbations(scene_, true), from, *report_.lower,
-                               largest_radius());
+      auto found = upper_bound(candidates(b, true), from, *report_.lower, largest_radius());
       if (!found && !out_of_time()) {
         report_.note.clear();
-        found = upper_bound(detail::candidate_perturbations(scene_, false), from, *report_.lower,
-                            largest_radius());
+        found = upper_bound(candidates(b, false), from, *report_.lower, largest_radius());
       }
       if (found) {
         report_.upper = found->delta;
@@ -246,6 +246,23 @@ class MarginSearch {
       }
       note_radius_cap(b.escaped_at.value_or(b.hi));
     }
+  }
+
+  // The perturbations to try: first the moves that clear the way of the escape found at the
+  // smallest shrink proven escaping (it passes the shrunk robots, so the robots it would cut
+  // into at full size moved out of its way by about the shrink may let it, or one near it,
+  // through: the bar held by six robots, 54% wide without them), then the generic ones.
+  std::vector<detail::Directions> candidates(const ShrinkBracket& b, bool first_round) {
+    std::vector<detail::Directions> out;
+    if (b.escape) {
+      if (auto d = detail::clearing_moves(scene_, *b.escape)) {
+        out.push_back(*d);
+        clearing_tried_ = true;
+      }
+    }
+    for (detail::Directions& d : detail::candidate_perturbations(scene_, first_round))
+      out.push_back(std::move(d));
+    return out;
   }
 
   // Where the bracket stays wide because the lower bound cannot pass a robot's radius: a robot
@@ -321,12 +338,14 @@ class MarginSearch {
       if (report_.note.empty()) {
         std::ostringstream up_to;
         up_to << to_double(reach);
-        report_.note = out_of_time()
-                           ? "the time budget ended the search for a breaking perturbation"
-                           : "no breaking perturbation found (robots moved up to " + up_to.str() +
-                                 " along straight lines clear of the object: neighbours apart, "
-                                 "all outwards, the ring split in halves, or each alone in eight "
-                                 "directions)";
+        report_.note =
+            out_of_time()
+                ? "the time budget ended the search for a breaking perturbation"
+                : "no breaking perturbation found (robots moved up to " + up_to.str() +
+                      " along straight lines clear of the object: " +
+                      (clearing_tried_ ? "out of the way of the shrunk cage's escape, " : "") +
+                      "neighbours apart, all outwards, the ring split in halves, or "
+                      "each alone in eight directions)";
       }
       return std::nullopt;
     }
@@ -433,6 +452,7 @@ class MarginSearch {
   MarginOptions options_;
   std::chrono::steady_clock::time_point started_;
   MarginReport report_;
+  bool clearing_tried_ = false;  // the shrunk cage's escape gave clearing moves to try
 };
 
 }  // namespace

@@ -1,8 +1,11 @@
+// Where an escape squeezes past the robots: display figures and the directions of margin's
+// clearing moves, floating point throughout.
 #include "quality/tightest_pose.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -11,14 +14,6 @@ namespace {
 struct P {
   double x, y;
 };
-
-double segment_distance(P p, P a, P b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
-}
 
 // Every edge of a set of closed rings, as point pairs.
 using Edges = std::vector<std::pair<P, P>>;
@@ -31,10 +26,19 @@ Edges ring_edges(const std::vector<std::vector<P>>& rings) {
   return out;
 }
 
-double point_to_edges(P p, const Edges& edges) {
-  double d = std::numeric_limits<double>::infinity();
-  for (const auto& [a, b] : edges) d = std::min(d, segment_distance(p, a, b));
-  return d;
+// The nearest point of the edges to p, and its distance.
+std::pair<double, P> nearest_on_edges(P p, const Edges& edges) {
+  std::pair<double, P> best{std::numeric_limits<double>::infinity(), p};
+  for (const auto& [a, b] : edges) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    const double t =
+        len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    const P q{a.x + t * dx, a.y + t * dy};
+    const double d = std::hypot(p.x - q.x, p.y - q.y);
+    if (d < best.first) best = {d, q};
+  }
+  return best;
 }
 
 class Gaps {
@@ -50,8 +54,9 @@ class Gaps {
     for (const Ring& h : scene.object.holes) body_.push_back(ring(h));
   }
 
-  // The least gap at the pose (reference at (x, y), turned by theta), and what it is to.
-  std::pair<double, std::string> at(double x, double y, double theta) const {
+  // Each robot's gap to the object at the pose (reference at (x, y), turned by theta), with the
+  // direction from the object's nearest point to the robot's centre.
+  void at(double x, double y, double theta, std::vector<RobotApproach>& closest) const {
     const double c = std::cos(theta), s = std::sin(theta);
     std::vector<std::vector<P>> placed;
     for (const auto& r : body_) {
@@ -60,14 +65,15 @@ class Gaps {
       placed.push_back(out);
     }
     const Edges object = ring_edges(placed);
-    std::pair<double, std::string> best{std::numeric_limits<double>::infinity(), ""};
     for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
       const Robot& r = scene_.robots[i];
-      const double gap = point_to_edges({to_double(r.center.x), to_double(r.center.y)}, object) -
-                         to_double(r.radius);
-      if (gap < best.first) best = {gap, "robots[" + std::to_string(i) + "]"};
+      const P centre{to_double(r.center.x), to_double(r.center.y)};
+      const auto [distance, nearest] = nearest_on_edges(centre, object);
+      const double gap = distance - to_double(r.radius);
+      if (gap < closest[i].gap) {
+        closest[i] = RobotApproach{gap, centre.x - nearest.x, centre.y - nearest.y, theta};
+      }
     }
-    return best;
   }
 
  private:
@@ -77,10 +83,10 @@ class Gaps {
 
 }  // namespace
 
-CriticalOrientation tightest_pose(const Scene& scene, const EscapeWitness& witness) {
+std::vector<RobotApproach> closest_approaches(const Scene& scene, const EscapeWitness& witness) {
   const Gaps gaps(scene);
-  CriticalOrientation out;
-  out.clearance = std::numeric_limits<double>::infinity();
+  std::vector<RobotApproach> closest(
+      scene.robots.size(), RobotApproach{std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0});
   const auto& poses = witness.poses;
   constexpr int kPerLeg = 16;
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -91,13 +97,21 @@ CriticalOrientation tightest_pose(const Scene& scene, const EscapeWitness& witne
       const WitnessPose& b = i + 1 < poses.size() ? poses[i + 1] : a;
       const double x = (1 - t) * to_double(a.position.x) + t * to_double(b.position.x);
       const double y = (1 - t) * to_double(a.position.y) + t * to_double(b.position.y);
-      const double theta = (1 - t) * a.theta + t * b.theta;
-      const auto [gap, element] = gaps.at(x, y, theta);
-      if (gap < out.clearance) {
-        out.clearance = gap;
-        out.element = element;
-        out.theta = std::fmod(std::fmod(theta, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
-      }
+      gaps.at(x, y, (1 - t) * a.theta + t * b.theta, closest);
+    }
+  }
+  return closest;
+}
+
+CriticalOrientation tightest_pose(const Scene& scene, const EscapeWitness& witness) {
+  CriticalOrientation out;
+  out.clearance = std::numeric_limits<double>::infinity();
+  const std::vector<RobotApproach> closest = closest_approaches(scene, witness);
+  for (std::size_t i = 0; i < closest.size(); ++i) {
+    if (closest[i].gap < out.clearance) {
+      out.clearance = closest[i].gap;
+      out.element = "robots[" + std::to_string(i) + "]";
+      out.theta = std::fmod(std::fmod(closest[i].theta, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
     }
   }
   return out;

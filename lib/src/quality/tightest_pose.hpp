@@ -3,7 +3,21 @@
 
 #include <cagecheck/quality/robustness_margin.hpp>
 
+#include <vector>
+
 namespace cagecheck::detail {
+
+/// How close an escape comes to one robot: the least gap along it (negative: the path cuts into
+/// the disc), the direction from the object's nearest point to the robot's centre there (not
+/// normalized), and the orientation. Floating point, for choosing, never for a verdict.
+struct RobotApproach {
+  double gap;
+  double dx, dy;
+  double theta;
+};
+
+/// Each robot's closest approach along `witness` (its poses and 16 points on each leg).
+std::vector<RobotApproach> closest_approaches(const Scene& scene, const EscapeWitness& witness);
 
 /// The pose along `witness` (its poses and 16 points on each leg) where the object comes
 /// closest to a robot of `scene` (obstacles are left out: an object resting on
