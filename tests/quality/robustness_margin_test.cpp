@@ -154,6 +154,37 @@ TEST_CASE("one robot of the ring alone may drift twice the common margin", "[mar
   }
 }
 
+TEST_CASE("one robot alone moves out of its own escape's way, not only in fixed directions",
+          "[margin]") {
+  // The ring of four turned by the angle with cosine 12/13 (the margins do not change): a robot
+  // alone widens its gap to a neighbour fastest moving straight away from it, 22.4 degrees off
+  // every one of the eight fixed directions (cos 22.4 deg = 0.925: at least 2 m / 0.925 = 1.08
+  // times its margin that way), and that is where its own escape passes it.
+  const Scene turned = parse_scene(
+      "object:\n  vertices: [[\"7/13\", \"17/13\"], [\"-17/13\", \"7/13\"], "
+      "[\"-7/13\", \"-17/13\"], [\"17/13\", \"-7/13\"]]\n"
+      "robots:\n  - {center: [\"30/13\", \"25/26\"], radius: 1}\n"
+      "  - {center: [\"-25/26\", \"30/13\"], radius: 1}\n"
+      "  - {center: [\"-30/13\", \"-25/26\"], radius: 1}\n"
+      "  - {center: [\"25/26\", \"-30/13\"], radius: 1}\n",
+      "turned-ring.yaml");
+  MarginOptions o;
+  o.verify.max_arcs = 1024;
+  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
+  o.time_budget = 1e6;
+  o.tolerance = 0.02;
+  o.per_robot = true;
+  const MarginReport r = robustness_margin(turned, o);
+  REQUIRE(r.robots.size() == 4);
+  for (const RobotMargin& m : r.robots) {
+    REQUIRE(m.lower);
+    REQUIRE(m.upper);
+    CHECK_FALSE(at_least_ring_margin(*m.lower / 2));
+    CHECK(at_least_ring_margin(*m.upper / 2));
+    CHECK_FALSE(at_least_ring_margin(*m.upper / Rational(107, 50)));  // within 7% of 2 m
+  }
+}
+
 TEST_CASE("walls that may be off: the square in a box keeps its cage up to sqrt 2 - 1",
           "[margin]") {
   // A square of side 2 in a 4x4 box of walls 1 thick, threshold 2: with the walls eroded by

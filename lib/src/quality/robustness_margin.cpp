@@ -384,7 +384,18 @@ class MarginSearch {
     if (proves_closure(without.verdict)) return m;
     const ShrinkBracket b = bisect(what, *report_.lower, radius, report_.lower_proof);
     m.lower = b.lo;
+    // First robot i moved out of the way of the escape with only it shrunk (the others are at
+    // full size there, so it is the one robot that escape cuts into), then in the fixed
+    // directions.
     std::vector<Directions> alone;
+    if (b.escape) {
+      if (const auto d = detail::clearing_moves(scene_, *b.escape);
+          d && ((*d)[i].x != 0 || (*d)[i].y != 0)) {
+        Directions only(scene_.robots.size(), Point2{Rational(0), Rational(0)});
+        only[i] = (*d)[i];
+        alone.push_back(only);
+      }
+    }
     detail::append_single_moves(alone, scene_, i);
     if (const auto found = upper_bound(
             alone, std::max(b.escaped_at.value_or(b.hi), Rational(radius / 1024)), b.lo, radius))
