@@ -168,11 +168,10 @@ std::optional<Directions> clearing_moves(const Scene& scene, const EscapeWitness
     }
     // The share of the deepest cut, on a grid of 1/1024 rounded up (at most 1: the length
     // stays at most 1 exactly).
-    const Rational share(static_cast<long>(std::ceil(-a.gap / deepest * 1024)), 1024);
+    Rational share(static_cast<long>(std::ceil(-a.gap / deepest * 1024)), 1024);
+    share.canonicalize();
     const Point2 u = unit_direction(a.dx, a.dy);
-    Rational s = share;
-    s.canonicalize();
-    d.push_back(Point2{u.x * s, u.y * s});
+    d.push_back(Point2{u.x * share, u.y * share});
   }
   return d;
 }
