@@ -29,10 +29,10 @@ Scene annulus(const std::string& threshold) {
       "annulus.yaml");
 }
 
-MarginOptions quick(int steps) {
+MarginOptions quick(int steps, int max_arcs = 512) {
   MarginOptions o;
   o.steps = steps;
-  o.verify.max_arcs = 512;
+  o.verify.max_arcs = max_arcs;
   o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
   o.time_budget = 1e6;
   return o;
@@ -113,10 +113,7 @@ bool at_least_ring_margin(const Rational& x) {
 }  // namespace
 
 TEST_CASE("a ring of four: the bracket holds 2 - 5/4 sqrt 2 within 5%", "[margin]") {
-  MarginOptions o;
-  o.verify.max_arcs = 1024;
-  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
-  o.time_budget = 1e6;
+  MarginOptions o = quick(20, 1024);
   const MarginReport r = robustness_margin(ring_of_four(), o);
   REQUIRE(r.lower);
   REQUIRE(r.upper);
@@ -136,10 +133,7 @@ TEST_CASE("a ring of four: the bracket holds 2 - 5/4 sqrt 2 within 5%", "[margin
 }
 
 TEST_CASE("one robot of the ring alone may drift twice the common margin", "[margin][slow]") {
-  MarginOptions o;
-  o.verify.max_arcs = 1024;
-  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
-  o.time_budget = 1e6;
+  MarginOptions o = quick(20, 1024);
   o.tolerance = 0.25;  // a wide bracket: near the critical margin each verify is slow
   o.per_robot = true;
   const MarginReport r = robustness_margin(ring_of_four(), o);
@@ -168,10 +162,7 @@ TEST_CASE("one robot alone moves out of its own escape's way, not only in fixed 
       "  - {center: [\"-30/13\", \"-25/26\"], radius: 1}\n"
       "  - {center: [\"25/26\", \"-30/13\"], radius: 1}\n",
       "turned-ring.yaml");
-  MarginOptions o;
-  o.verify.max_arcs = 1024;
-  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
-  o.time_budget = 1e6;
+  MarginOptions o = quick(20, 1024);
   o.tolerance = 0.02;
   o.per_robot = true;
   const MarginReport r = robustness_margin(turned, o);
@@ -197,11 +188,8 @@ TEST_CASE("walls that may be off: the square in a box keeps its cage up to sqrt 
       "  - vertices: [[-3, -2], [-2, -2], [-2, 2], [-3, 2]]\n"
       "  - vertices: [[2, -2], [3, -2], [3, 2], [2, 2]]\nthreshold: 2\n",
       "box.yaml");
-  MarginOptions o;
+  MarginOptions o = quick(20, 1024);
   o.obstacles = true;
-  o.verify.max_arcs = 1024;
-  o.verify.time_limit = 1e6;  // the arc limit decides, not the machine's speed
-  o.time_budget = 1e6;
   const MarginReport r = robustness_margin(box, o);
   REQUIRE(r.lower);
   CHECK(2 * (1 + *r.lower) * (1 + *r.lower) <= 4);
