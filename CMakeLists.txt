@@ -57,8 +57,6 @@ if(CAGECHECK_BUILD_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG QUIET)
   if(pybind11_FOUND)
-    # The extension module links the static library into a shared object.
-    set_target_properties(cagecheck PROPERTIES POSITION_INDEPENDENT_CODE ON)
     add_subdirectory(python)
   else()
     message(STATUS "pybind11 not found: the Python package is not built (tools/setup.sh installs it)")

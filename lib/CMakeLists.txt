@@ -1,10 +1,12 @@
 add_library(cagecheck
   src/geometry/rational.cpp
+  src/geometry/number_text.cpp
   src/geometry/ring_geometry.cpp
   src/io/scene_file.cpp
   src/io/text_file.cpp
   src/io/json_syntax.cpp
   src/io/nearest_name.cpp
+  src/io/file_kind.cpp
   src/geometry/rotation.cpp
   src/geometry/disc_polygon.cpp
   src/scene/penetration.cpp
@@ -36,6 +38,7 @@ add_library(cagecheck
   src/closure/arc_partition.cpp
   src/closure/arc_slices.cpp
   src/closure/arc_graph.cpp
+  src/closure/lifted_reach.cpp
   src/closure/hull_links.cpp
   src/closure/inner_start.cpp
   src/closure/bounds_tightening.cpp
@@ -45,6 +48,7 @@ add_library(cagecheck
   src/closure/certified_verifier.cpp
   src/closure/sampled_verifier.cpp
   src/closure/verdict.cpp
+  src/closure/orientation_words.cpp
   src/closure/verify.cpp
   src/decentral/decentralized.cpp
   src/decentral/decentral_preconditions.cpp
@@ -118,7 +122,11 @@ target_link_libraries(cagecheck
   PUBLIC PkgConfig::cagecheck_gmp
   PRIVATE CGAL::CGAL PkgConfig::cagecheck_mpfr yaml-cpp
           $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-set_target_properties(cagecheck PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME cagecheck)
+# Position-independent always, not only when the Python module (a shared object that links the
+# static library) is built: the flags must not change when tools/test.sh installs pybind11 after
+# the quick start, or the whole library would compile again.
+set_target_properties(cagecheck PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME cagecheck
+                                           POSITION_INDEPENDENT_CODE ON)
 
 # The library's internals (lib/src/<room>/*.hpp, namespace cagecheck::detail) for its own tests
 # and benchmarks, never installed: they include "slice/cover_arrangement.hpp" and so on, and get

@@ -23,6 +23,7 @@ add_executable(cagecheck_tests
   slice/deadline_test.cpp
   closure/verify_test.cpp
   closure/hull_links_test.cpp
+  closure/proof_inconsistency_test.cpp
   closure/settled_slices_test.cpp
   closure/symmetry_test.cpp
   closure/verify_properties_test.cpp

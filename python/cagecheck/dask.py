@@ -23,6 +23,14 @@ def _batch_task(index, path, family, seed, options):
     return _core.batch_line(index, path, family, seed, _verify_options(**options))
 
 
+def _run_options_json(kind, options):
+    # What the run's lines record as "options" (and a resumed run compares).
+    if kind == "batch":
+        return _core.batch_options_json(_verify_options(**options))
+    return _core.crosscheck_options_json(options["variant"], options["dtheta"],
+                                         options["time_limit"], options["max_arcs"])
+
+
 def _crosscheck_task(index, path, family, seed, options):
     return _core.crosscheck_line(index, path, family, seed, options["variant"], options["dtheta"],
                                  options["time_limit"], options["max_arcs"])
@@ -76,25 +84,27 @@ def _progress(done, total):
 
 def run(kind, origins, output, options, client, resume=None, shard=None):
     """Sends the scenes of `origins` not yet in `resume` (and in the shard (I, N), if given) to
-    `client`'s cluster and writes their lines to `output` in order. Returns (lines written,
-    scenes asked for, the lines' verdicts or crosscheck answers counted)."""
+    `client`'s cluster and writes their lines to `output` in order. A `resume` file must be of
+    this run (the same scenes and options), or RuntimeError names its first line that is not.
+    Returns (new lines written, new scenes asked for, the verdicts or crosscheck answers of every
+    line the output file holds, kept and new, counted)."""
     from distributed import as_completed
 
     finished = set()
     keep = False
+    shard_origins = [o for k, o in enumerate(origins) if shard is None or k % shard[1] == shard[0]]
     if resume is not None:
-        # `cagecheck batch --resume`'s reading: whole lines only, a line cut off dropped.
-        finished = _core.finished_scene_numbers(resume)
+        # `cagecheck batch --resume`'s reading: whole lines only, a line cut off dropped, and every
+        # line of this run (its scenes, its options), or nothing is kept.
+        finished = _core.resumable_scene_numbers(resume, shard_origins, _run_options_json(kind, options))
         if not (os.path.exists(output) and os.path.samefile(resume, output)):
             text = _core.whole_lines(resume) if os.path.exists(resume) else ""
             with open(output, "w") as dst:
                 dst.write(text)
         keep = True
-    todo = [o for k, o in enumerate(origins)
-            if (shard is None or k % shard[1] == shard[0]) and o[0] not in finished]
+    todo = [o for o in shard_origins if o[0] not in finished]
     task = _batch_task if kind == "batch" else _crosscheck_task
     out = _OrderedFile(output, keep)
-    counts = {}
     try:
         # A task's key names its scene and its options: the cluster may still hold the result of
         # an earlier run's task, which is reused only when it is the same computation.
@@ -105,16 +115,25 @@ def run(kind, origins, output, options, client, resume=None, shard=None):
         position = {f.key: p for p, f in enumerate(futures)}
         done = 0
         for future in as_completed(futures):
-            line = future.result()
-            doc = json.loads(line)
-            word = doc.get("verdict", doc.get("exact", "errors" if "error" in doc else "?"))
-            counts[word] = counts.get(word, 0) + 1
-            out.put(position[future.key], line)
+            out.put(position[future.key], future.result())
             done += 1
             _progress(done, len(todo))
     finally:
         out.close()
-    return out.written, len(todo), counts
+    return out.written, len(todo), file_counts(output)
+
+
+def file_counts(path):
+    """The verdicts (crosscheck: the exact answers) of the whole lines of a run's file, counted:
+    what the file holds, not what one run added."""
+    counts = {}
+    if not os.path.exists(path):
+        return counts
+    for line in _core.whole_lines(path).splitlines():
+        doc = json.loads(line)
+        word = doc.get("verdict", doc.get("exact", "errors" if "error" in doc else "?"))
+        counts[word] = counts.get(word, 0) + 1
+    return counts
 
 
 def _parser():
@@ -211,7 +230,9 @@ def main(argv=None):
         if cluster is not None:
             cluster.close()
     words = ", ".join(f"{n} {w}" for w, n in sorted(counts.items()))
-    print(f"cagecheck.dask {a.kind}: {written} scenes{': ' + words if words else ''} -> {a.output}")
+    held = sum(counts.values())
+    print(f"cagecheck.dask {a.kind}: {held} scene{'' if held == 1 else 's'} in {a.output} "
+          f"({held - written} kept, {written} new){': ' + words if words else ''}")
     if a.kind == "crosscheck":
         # The matrices of the whole file, as `cagecheck crosscheck` prints them.
         with open(a.output) as f:

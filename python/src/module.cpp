@@ -68,6 +68,18 @@ VerifyOptions verify_options(const VerifyArgs& a) {
   return o;
 }
 
+// The cross-check's options as `cagecheck crosscheck` takes them.
+CrosscheckOptions crosscheck_options(const std::string& variant, double dtheta, double time_limit,
+                                     int max_arcs) {
+  CrosscheckOptions o;
+  o.decentral.variant =
+      variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
+  o.decentral.dtheta_degrees = dtheta;
+  o.verify.time_limit = time_limit;
+  o.verify.max_arcs = max_arcs;
+  return o;
+}
+
 // One verify's report as Python reads it: the CLI's JSON, the witness's exact poses (the JSON
 // has doubles), and the scene it was made for (for its picture).
 struct Verified {
@@ -173,7 +185,25 @@ void add_run_lines(py::module_& m) {
   m.def("generator_families", &generator_families);
   m.def("read_scene_list", &read_scene_list, py::arg("path"));
   m.def("whole_lines", &whole_lines, py::arg("path"));
-  m.def("finished_scene_numbers", &finished_scene_numbers, py::arg("path"));
+  // `--resume`: the lines of a file of this run (the same scenes, as (index, path, family, seed),
+  // and the same options), or a RuntimeError naming the first line that is not.
+  m.def(
+      "resumable_scene_numbers",
+      [](const std::string& path,
+         const std::vector<std::tuple<std::uint64_t, std::string, std::string, std::uint64_t>>& run,
+         const std::string& options_json) {
+        RunScenes scenes;
+        for (const auto& [index, file, family, seed] : run)
+          scenes.emplace(index, SceneOrigin{file, family, seed});
+        return resumable_scene_numbers(path, scenes, options_json);
+      },
+      py::arg("path"), py::arg("run"), py::arg("options_json"));
+  m.def("batch_options_json",
+        [](const VerifyArgs& args) { return verify_options_json(verify_options(args)); });
+  m.def("crosscheck_options_json",
+        [](const std::string& variant, double dtheta, double time_limit, int max_arcs) {
+          return crosscheck_options_json(crosscheck_options(variant, dtheta, time_limit, max_arcs));
+        });
   m.def("batch_line", [](std::uint64_t index, const std::string& path, const std::string& family,
                          std::uint64_t seed, const VerifyArgs& args) {
     VerifyOptions o = verify_options(args);
@@ -186,12 +216,7 @@ void add_run_lines(py::module_& m) {
         [](std::uint64_t index, const std::string& path, const std::string& family,
            std::uint64_t seed, const std::string& variant, double dtheta, double time_limit,
            int max_arcs) {
-          CrosscheckOptions o;
-          o.decentral.variant =
-              variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
-          o.decentral.dtheta_degrees = dtheta;
-          o.verify.time_limit = time_limit;
-          o.verify.max_arcs = max_arcs;
+          CrosscheckOptions o = crosscheck_options(variant, dtheta, time_limit, max_arcs);
           return library_call([&](const std::atomic<bool>* stop) {
             o.verify.stop = stop;
             return crosscheck_origin_line_json(index, SceneOrigin{path, family, seed}, o);

@@ -20,7 +20,7 @@ n=${#scenes[@]}
 if [ $code -eq 0 ] && [ "$(wc -l < "$work/two.jsonl")" -eq "$n" ] &&
    diff <(untimed "$work/two.jsonl") <(untimed "$work/one.jsonl") > /dev/null; then ok; else bad "batch --jobs 2 vs 1: exit $code $(cat "$work/out.txt")"; fi
 if [ "$(indices "$work/two.jsonl")" = "$(seq 0 $((n - 1)) | tr '\n' ' ')" ]; then ok; else bad "batch order: $(indices "$work/two.jsonl")"; fi
-if grep -q "^batch: $n scenes verified: " "$work/out.txt" && head -1 "$work/two.jsonl" | grep -q "\"scene\":\"${scenes[0]}\""; then ok; else bad "batch summary or scene field: $(cat "$work/out.txt")"; fi
+if grep -q "^batch: $n scenes in $work/two.jsonl (0 kept, $n new): " "$work/out.txt" && head -1 "$work/two.jsonl" | grep -q "\"scene\":\"${scenes[0]}\""; then ok; else bad "batch summary or scene field: $(cat "$work/out.txt")"; fi
 
 # Generated scenes in two shards: every scene once, each line as in the whole run.
 "$cli" batch --generate all --seed 3 --count 9 "${common[@]}" --jobs 2 -o "$work/gen.jsonl" > /dev/null 2>&1
@@ -34,12 +34,27 @@ if head -1 "$work/gen.jsonl" | grep -q '"generator":{"family":"[a-z-]*","index":
 head -3 "$work/gen.jsonl" > "$work/resumed.jsonl"
 sed -n 4p "$work/gen.jsonl" | head -c 40 >> "$work/resumed.jsonl"
 "$cli" batch --generate all --seed 3 --count 9 "${common[@]}" --resume "$work/resumed.jsonl" -o "$work/resumed.jsonl" > "$work/out.txt" 2>&1; code=$?
-if [ $code -eq 0 ] && grep -q "^batch: 6 scenes verified" "$work/out.txt" &&
+if [ $code -eq 0 ] && grep -q "^batch: 9 scenes in $work/resumed.jsonl (3 kept, 6 new)" "$work/out.txt" &&
    diff <(untimed "$work/resumed.jsonl") <(untimed "$work/gen.jsonl") > /dev/null; then ok; else bad "batch --resume: exit $code $(cat "$work/out.txt")"; fi
 # Resuming a finished run verifies nothing and changes nothing.
 cp "$work/gen.jsonl" "$work/done.jsonl"
 "$cli" batch --generate all --seed 3 --count 9 "${common[@]}" --resume "$work/done.jsonl" -o "$work/done.jsonl" > "$work/out.txt" 2>&1; code=$?
-if [ $code -eq 0 ] && grep -q "^batch: 0 scenes verified" "$work/out.txt" && cmp -s "$work/done.jsonl" "$work/gen.jsonl"; then ok; else bad "batch --resume of a finished run: exit $code $(cat "$work/out.txt")"; fi
+if [ $code -eq 0 ] && grep -q "^batch: 9 scenes in $work/done.jsonl (9 kept, 0 new)" "$work/out.txt" && cmp -s "$work/done.jsonl" "$work/gen.jsonl"; then ok; else bad "batch --resume of a finished run: exit $code $(cat "$work/out.txt")"; fi
+
+# Resuming from another run's file is refused before anything is written (issue 36, item 1):
+# other scenes (a generated run's lines given to a run over files), other options (a 32-arc limit
+# against the 64 the lines were verified with), another seed.
+refused() {  # refused NAME EXPECTED-WORDS ARGS...: exit 2, the words, no output file
+  local name=$1 words=$2; shift 2
+  rm -f "$work/other.jsonl"
+  "$cli" batch "$@" --resume "$work/gen.jsonl" -o "$work/other.jsonl" > "$work/out.txt" 2> "$work/err.txt"; local code=$?
+  if [ $code -eq 2 ] && grep -q "gen.jsonl:[0-9]*: cannot resume from this file: .*$words" "$work/err.txt" &&
+     [ ! -e "$work/other.jsonl" ]; then ok; else bad "batch --resume from $name: exit $code $(cat "$work/err.txt" "$work/out.txt")"; fi
+}
+refused "a generated run, for files" "is the generator .* in this run the file" "${scenes[@]}" "${common[@]}"
+refused "other options" "verified with max_arcs 64, this run uses 32" --generate all --seed 3 --count 9 --bounds-tolerance 1 --max-arcs 32
+refused "another seed" "seed 3, index 0, in this run the generator .* seed 4" --generate all --seed 4 --count 9 "${common[@]}"
+refused "another shard" "scene 1 .* is not one of this run's scenes" --generate all --seed 3 --count 9 "${common[@]}" --shard 0/2
 
 # Ctrl-C while scenes are in flight: exit 130 (or 0 if it was done first), the lines so far a
 # prefix of the whole run's, and --resume completes it as one run would. (Scenes slow enough,
@@ -52,6 +67,33 @@ if { [ $code -eq 130 ] || [ $code -eq 0 ]; } &&
    diff <(untimed "$work/cut.jsonl") <(untimed "$work/holed.jsonl" | head -n "$got") > /dev/null; then ok; else bad "batch interrupted: exit $code, $got lines"; fi
 "$cli" batch --generate holed --seed 3 --count 12 "${slower[@]}" --jobs 2 --resume "$work/cut.jsonl" -o "$work/cut.jsonl" > /dev/null 2>&1; code=$?
 if [ $code -eq 0 ] && diff <(untimed "$work/cut.jsonl") <(untimed "$work/holed.jsonl") > /dev/null; then ok; else bad "batch resumed after Ctrl-C: exit $code"; fi
+
+# Ctrl-C with one worker stops within a second too (it once waited for the running verify's time
+# limit), exits 130, and the summary counts what the file holds (issue 36, items 4 and 5). The
+# scene takes about 16 s: a plate swinging about a robot in its hole, with a threshold.
+sed 's/^version: 1/version: 1\nthreshold: 3/' "$data/regression/two-hole-plate-turns-short-of-a-turn.yaml" > "$work/slow.yaml"
+for jobs in 1 2; do
+  start=$(date +%s%N)
+  timeout --preserve-status -s INT 1 "$cli" batch "$data/examples/square-four-robots.yaml" "$work/slow.yaml" "$work/slow.yaml" \
+    --time-limit 60 --jobs $jobs -o "$work/int.jsonl" > "$work/out.txt" 2> "$work/err.txt"; code=$?
+  took=$(( ($(date +%s%N) - start) / 1000000 ))  # ms
+  held=$(wc -l < "$work/int.jsonl")
+  if [ $code -eq 130 ] && [ "$took" -lt 3000 ] && [ "$held" -ge 1 ] &&
+     grep -q "^batch: $held scenes\? in $work/int.jsonl (0 kept, $held new)" "$work/out.txt" &&
+     grep -q "interrupted: $held of 3 new scenes written" "$work/err.txt"; then ok; else bad "batch --jobs $jobs interrupted: exit $code after $took ms, $held lines: $(cat "$work/out.txt" "$work/err.txt")"; fi
+done
+timeout --preserve-status -s INT 1 "$cli" crosscheck "$work/slow.yaml" --jobs 1 --time-limit 60 > "$work/out.txt" 2> "$work/err.txt"; code=$?
+if [ $code -eq 130 ] && grep -q "interrupted: 0 of 1 scenes finished" "$work/err.txt"; then ok; else bad "crosscheck --jobs 1 interrupted: exit $code $(cat "$work/err.txt")"; fi
+# One scene: verify stops at once, exit 130, no output file and no temporary file left.
+timeout --preserve-status -s INT 1 "$cli" verify "$work/slow.yaml" --time-limit 60 -o "$work/slow.txt" > /dev/null 2> "$work/err.txt"; code=$?
+if [ $code -eq 130 ] && grep -q "interrupted" "$work/err.txt" && [ ! -e "$work/slow.txt" ] &&
+   [ -z "$(ls -A "$work" | grep '^\.slow')" ]; then ok; else bad "verify interrupted: exit $code $(cat "$work/err.txt")"; fi
+
+# An output that is an input is refused, and the input is left as it was (issue 36, item 9).
+cp "$data/examples/square-four-robots.yaml" "$work/keep.yaml"
+"$cli" batch "$work/keep.yaml" -o "$work/keep.yaml" > /dev/null 2> "$work/err.txt"; code=$?
+if [ $code -eq 2 ] && grep -q "refusing to write the output over the input file" "$work/err.txt" &&
+   cmp -s "$work/keep.yaml" "$data/examples/square-four-robots.yaml"; then ok; else bad "batch -o over its scene: exit $code $(cat "$work/err.txt")"; fi
 
 # A list of scene files (relative to the list's folder); a malformed scene gets an error line.
 mkdir -p "$work/list"
@@ -73,6 +115,6 @@ if [ $code -eq 64 ] && [ ! -e "$work/bad.jsonl" ]; then ok; else bad "batch with
 "$cli" batch "${scenes[0]}" > /dev/null 2>&1; code=$?
 if [ $code -eq 64 ]; then ok; else bad "batch without -o: exit $code"; fi
 "$cli" batch --list "$work/no-such-list.txt" -o "$work/bad.jsonl" > "$work/err.txt" 2>&1; code=$?
-if [ $code -eq 2 ] && grep -q "no-such-list.txt" "$work/err.txt" && [ ! -e "$work/bad.jsonl" ]; then ok; else bad "batch with a missing list: exit $code $(cat "$work/err.txt")"; fi
+if [ $code -eq 2 ] && grep -q "no-such-list.txt: cannot read the scene list: No such file or directory" "$work/err.txt" && [ ! -e "$work/bad.jsonl" ]; then ok; else bad "batch with a missing list: exit $code $(cat "$work/err.txt")"; fi
 
 tally batch_end_to_end

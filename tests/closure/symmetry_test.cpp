@@ -200,3 +200,44 @@ TEST_CASE("a ceiling keeps the period: it bounds the reference point, which turn
     CHECK(folded.verdict == Verdict::Caged);
   }
 }
+
+TEST_CASE("a symmetric object that reaches every arc of its period need not turn a full circle",
+          "[symmetry][bounds]") {
+  // A plate symmetric under a half turn, a robot in one of its two holes, a peg beside the robot
+  // (docs/theory.md, "Orientations reached: the lift"): the plate swings about the robot to
+  // about 162 degrees either way, so the two swings cover every arc of [0, pi]; at 180 degrees
+  // the robot would have to be in the other hole.
+  const Scene plate = data_scene("regression/two-hole-plate-turns-short-of-a-turn.yaml");
+  for (const double tolerance : {1.0, 0.05}) {
+    const VerifyReport r = run(plate, true, tolerance);
+    REQUIRE(r.verdict == Verdict::Caged);
+    REQUIRE(r.symmetry == 2);
+    const CageBounds& c = *r.cage;
+    CHECK(c.full_period);
+    CHECK_FALSE(c.full_turn);
+    // The outer bound: short of the half turn either way, past a quarter turn.
+    CHECK(c.orientation_max < M_PI);
+    CHECK(c.orientation_min > -M_PI);
+    CHECK(c.orientation_max > M_PI / 2);
+    CHECK(c.orientation_min < -M_PI / 2);
+    // The whole circle's arcs bound the same real orientations from outside.
+    const VerifyReport whole = run(plate, false, tolerance);
+    REQUIRE(whole.verdict == Verdict::Caged);
+    CHECK_FALSE(whole.cage->full_turn);
+    // Tightened, the inner graph proves the plate turns past a quarter turn either way: every
+    // orientation of the arcs it reaches, lifted, is reachable.
+    REQUIRE(c.orientations_lower.has_value() == (tolerance < 1));
+    if (c.orientations_lower) {
+      CHECK(c.orientations_lower->full_period);
+      CHECK(c.orientations_lower->min < -M_PI / 2);
+      CHECK_FALSE(c.orientations_lower->full_turn);
+      CHECK(c.orientations_lower->max > M_PI / 2);
+      CHECK(c.orientations_lower->max <= whole.cage->orientation_max);
+      CHECK(c.orientations_lower->min >= whole.cage->orientation_min);
+    }
+    // Copies of the arcs in the pictures: the half turn's second copy is reached only in part.
+    std::size_t reached = 0;
+    for (const ArcSpan& a : r.arc_spans) reached += a.reached;
+    CHECK(reached < r.arc_spans.size());
+  }
+}

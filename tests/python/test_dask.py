@@ -140,7 +140,7 @@ def test_the_command_line(tmp_path):
     r = subprocess.run(["/usr/bin/python3", "-m", "cagecheck.dask", "batch", scene, "-o", str(out),
                         "--workers", "1"], capture_output=True, text=True, env=dict(os.environ))
     assert r.returncode == 0, r.stderr
-    assert "1 scenes: 1 escapes" in r.stdout
+    assert f"1 scene in {out} (0 kept, 1 new): 1 escapes" in r.stdout
     assert json.loads(out.read_text())["verdict"] == "escapes"
     bad = subprocess.run(["/usr/bin/python3", "-m", "cagecheck.dask", "batch", scene, "-o",
                           str(tmp_path / "bad.jsonl"), "--bounds-tolerance", "2"],

@@ -338,3 +338,35 @@ TEST_CASE("the bar's shrunk escape shows which robots to move: a bracket far nar
     CHECK((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) <= *r.upper * *r.upper);
   }
 }
+
+TEST_CASE("the common upper bound is the smallest breaking perturbation any search found",
+          "[margin]") {
+  // Issue 36, item 3: a square in a U of walls 4 wide, its opening plugged by one robot of
+  // radius 1. The common search's first round finds the robot moved straight up (out of the
+  // walls' reach, 21/8); the robot's own search finds it moved sideways by 1 (a gap of exactly 2
+  // beside it, as wide as the square). The common upper bound is the smaller, the perturbation
+  // written is that one, and the note no longer says that moving the robot by its radius need
+  // not break the cage.
+  const Scene u = test::data_scene("examples/square-plugged-u.yaml");
+  MarginOptions o = quick(20);
+  const MarginReport common = robustness_margin(u, o);
+  REQUIRE(common.upper);
+  CHECK(*common.upper > Rational(2));
+  CHECK_THAT(common.note, Catch::Contains("need not break the cage"));
+  o.per_robot = true;
+  const MarginReport r = robustness_margin(u, o);
+  REQUIRE(r.upper);
+  REQUIRE(r.robots.size() == 1);
+  REQUIRE(r.robots[0].upper);
+  CHECK(*r.upper == *r.robots[0].upper);
+  CHECK(*r.upper == Rational(1));
+  REQUIRE(r.upper_robot);
+  CHECK(*r.upper_robot == 0);
+  CHECK_THAT(r.note, !Catch::Contains("need not break"));
+  REQUIRE(r.breaking);
+  REQUIRE(r.witness);
+  CHECK(validate_witness(*r.breaking, *r.witness, r.breaking->threshold).valid);
+  // Moved sideways, not up: the written perturbation is the robot's own.
+  CHECK(r.breaking->robots[0].center.y == u.robots[0].center.y);
+  CHECK(r.lower == common.lower);
+}

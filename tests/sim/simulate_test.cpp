@@ -2,6 +2,8 @@
 // standoff curve, determinism, trajectory files, and a run that reaches closure.
 #include <cagecheck/cagecheck.hpp>
 
+#include "geometry/ring_geometry.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -243,6 +245,59 @@ robots: [{center: [5, 5], radius: 0.2}]
 )",
                               "L");
   CHECK_THROWS_AS(simulate(l, SimOptions{}), std::invalid_argument);
+}
+
+TEST_CASE("the controllers refuse a robot in the object's hole, which they would take through it",
+          "[sim]") {
+  // Issue 36: a robot in the 2x2 hole of a 4x4 plate was at (2.500255, 0) ten steps later,
+  // through the solid plate, and every later frame escaped.
+  const Scene plate = parse_scene(R"(
+object:
+  vertices: [[-2, -2], [2, -2], [2, 2], [-2, 2]]
+  holes: [[[-1, -1], [-1, 1], [1, 1], [1, -1]]]
+  reference: [0, 0]
+robots:
+  - {center: [3, 0], radius: 0.5}
+  - {center: [0.25, 0], radius: 0.2}
+)",
+                                  "plate");
+  SimOptions o;
+  o.closure = ClosureTest::Decentral;
+  o.steps = 10;
+  CHECK_THROWS_WITH(simulate(plate, o), Catch::Contains("robots[1] is in a hole of the object"));
+  Scene outside = plate;
+  outside.robots.pop_back();
+  CHECK_NOTHROW(simulate(outside, o));
+}
+
+TEST_CASE("no robot of a simulation moves faster than its speed allows or through the object",
+          "[sim]") {
+  // From frame to frame (every step is checked inside the simulation, which stops with an error
+  // otherwise): the recorded drift stays within the speed limit times the steps, with the
+  // contacts' share, and each robot's centre stays off the object's boundary on the straight way
+  // between its places in the two frames, relative to the object (which only translates).
+  SimOptions o;
+  o.closure = ClosureTest::Decentral;
+  o.steps = 1200;
+  o.test_every = 40;
+  o.goal = Vec2{2, 0};
+  o.scatter = Scatter{6, 0.3, 4};
+  const Trajectory t = simulate(star_alone(), o);
+  REQUIRE(t.frames.size() > 2);
+  const Ring& body = star_alone().object.outer;
+  for (std::size_t k = 1; k < t.frames.size(); ++k) {
+    const Scene& a = t.frames[k - 1].scene;
+    const Scene& b = t.frames[k].scene;
+    const int steps = t.frames[k].step - t.frames[k - 1].step;
+    for (std::size_t i = 0; i < b.robots.size(); ++i) {
+      INFO("frame " << k << ", robots[" << i << "]");
+      CHECK(to_double(t.frames[k].drift[i]) <= steps * o.dt * o.controller.max_speed * 1.31);
+      const Point2 from{a.robots[i].center.x - a.reference.x, a.robots[i].center.y - a.reference.y};
+      const Point2 to{b.robots[i].center.x - b.reference.x, b.robots[i].center.y - b.reference.y};
+      for (std::size_t e = 0; e < body.size(); ++e)
+        CHECK_FALSE(geom::segments_intersect(from, to, body[e], body[(e + 1) % body.size()]));
+    }
+  }
 }
 
 TEST_CASE("four robots from the left search, close the cage, and carry the object to the goal",

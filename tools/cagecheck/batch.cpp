@@ -25,16 +25,6 @@ void on_interrupt(int) {
 using Work = std::function<std::string(std::size_t)>;
 using OnResult = std::function<void(std::size_t, const std::string&)>;
 
-std::size_t run_in_this_process(std::size_t count, const Work& work, const OnResult& on_result,
-                                ProgressLine& progress) {
-  std::size_t done = 0;
-  for (std::size_t i = 0; i < count && !interrupted; ++i) {
-    on_result(i, work(i));
-    progress.update(++done);
-  }
-  return done;
-}
-
 // A worker process: reads indices from `commands`, answers "index\tline\n" on `results`.
 [[noreturn]] void worker_loop(int commands, int results, const Work& work) {
   std::uint64_t i = 0;
@@ -71,13 +61,25 @@ class WorkerPool {
     for (Worker& w : workers_) send_next(w);
     std::size_t open_pipes = workers_.size();
     while (open_pipes > 0 && !interrupted) open_pipes -= read_results();
+    bool crashed = false;
     for (Worker& w : workers_) {
       if (interrupted) kill(w.pid, SIGTERM);
       if (w.results >= 0) close(w.results);
       if (w.commands >= 0) close(w.commands);
-      waitpid(w.pid, nullptr, 0);
+      int status = 0;
+      waitpid(w.pid, &status, 0);
+      // Killed by Ctrl-C (its own SIGINT, or our SIGTERM after it) is an interruption; any other
+      // death (a crash, an abort) lost the scene it was on.
+      const bool stopped =
+          WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM);
+      if (!interrupted && !stopped && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+        crashed = true;
     }
     sigaction(SIGPIPE, &previous_pipe, nullptr);
+    if (crashed && !interrupted)
+      throw std::runtime_error(
+          "a worker process died (a crash): the scene it was on has no line; the lines before "
+          "it are kept, and --resume runs it again (please report it with the scene)");
     return done_;
   }
 
@@ -168,18 +170,26 @@ class WorkerPool {
 
 }  // namespace
 
-std::size_t run_batch(std::size_t count, int jobs, const Work& work, const OnResult& on_result) {
+std::size_t run_batch(std::size_t count, int jobs, const Work& work, const OnResult& on_result,
+                      const std::string& unit) {
+  if (count == 0) return 0;
   interrupted = 0;
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   struct sigaction previous {};
   sigaction(SIGINT, &action, &previous);
-  ProgressLine progress(count, "scenes");
-  const std::size_t done = jobs <= 1 ? run_in_this_process(count, work, on_result, progress)
-                                     : WorkerPool(count, work, on_result, progress).run(jobs);
+  ProgressLine progress(count, unit);
+  // Always in worker processes, even one: the running verify dies with its worker on Ctrl-C,
+  // where in this process it would run on to its time limit.
+  const int workers = static_cast<int>(std::min<std::size_t>(std::max(1, jobs), count));
+  const std::size_t done = WorkerPool(count, work, on_result, progress).run(workers);
   progress.finish();
   sigaction(SIGINT, &previous, nullptr);
   return done;
+}
+
+bool batch_interrupted() {
+  return interrupted != 0;
 }
 
 }  // namespace cagecheck::cli

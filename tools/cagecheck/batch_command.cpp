@@ -50,26 +50,27 @@ std::optional<std::string> usage_problem(BatchArgs& args, std::optional<Shard>& 
   return std::nullopt;
 }
 
-// The run's positions: the scenes of the shard that the resumed file does not hold yet.
-std::vector<std::size_t> scenes_to_run(const BatchArgs& args, const std::optional<Shard>& shard,
-                                       const std::set<std::uint64_t>& finished) {
+// The run's positions: the scenes of the shard.
+std::vector<std::size_t> shard_positions(const BatchArgs& args, const std::optional<Shard>& shard) {
   std::vector<std::size_t> out;
   for (std::size_t k = 0; k < args.source.size(); ++k) {
-    if (shard && k % shard->of != shard->index) continue;
-    if (!finished.count(args.source.number(k))) out.push_back(k);
+    if (!shard || k % shard->of == shard->index) out.push_back(k);
   }
   return out;
 }
 
-void print_summary(const std::map<std::string, std::size_t>& verdicts, std::size_t done,
-                   const std::string& output) {
-  std::cout << "batch: " << done << " scene" << (done == 1 ? "" : "s") << " verified";
+// What the output file holds at the end, counted from the file itself: the lines kept from the
+// resumed file and the new ones.
+void print_summary(const std::string& output, std::size_t kept) {
+  const LineTally t = tally_lines(output);
+  std::cout << "batch: " << t.lines << " scene" << (t.lines == 1 ? "" : "s") << " in " << output
+            << " (" << kept << " kept, " << t.lines - std::min(kept, t.lines) << " new)";
   const char* separator = ": ";
-  for (const auto& [verdict, n] : verdicts) {
+  for (const auto& [verdict, n] : t.verdicts) {
     std::cout << separator << n << " " << verdict;
     separator = ", ";
   }
-  std::cout << " -> " << output << "\n";
+  std::cout << "\n";
 }
 
 int run_batch_command(BatchArgs args) {
@@ -86,35 +87,38 @@ int run_batch_command(BatchArgs args) {
       return kExitInvalidInput;
     }
   }
-  check_output_file(args.output);
+  std::vector<std::string> inputs = args.source.files;
+  if (!args.list.empty()) inputs.push_back(args.list);
+  check_output_files({args.output}, inputs);
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
-  std::set<std::uint64_t> finished;
+  const std::vector<std::size_t> positions = shard_positions(args, shard);
+  std::set<std::uint64_t> kept;
   bool keep = false;
   if (!args.resume.empty()) {
-    finished = finished_scenes(args.resume);
+    RunScenes scenes;
+    for (std::size_t k : positions) scenes.emplace(args.source.number(k), args.source.origin(k));
+    kept = resumable_scenes(args.resume, scenes, verify_options_json(args.options));
     const bool same = std::filesystem::exists(args.output) &&
                       std::filesystem::equivalent(args.resume, args.output);
     if (!same) copy_whole_lines(args.resume, args.output);
     keep = true;
   }
-  const std::vector<std::size_t> todo = scenes_to_run(args, shard, finished);
+  std::vector<std::size_t> todo;
+  for (std::size_t k : positions) {
+    if (!kept.count(args.source.number(k))) todo.push_back(k);
+  }
   JsonLinesFile out(args.output, keep);
-  std::map<std::string, std::size_t> verdicts;
   const std::size_t done = run_batch(
       todo.size(), args.jobs,
       [&](std::size_t p) {
         const std::size_t k = todo[p];
         return batch_line_json(args.source.number(k), args.source.origin(k), args.options);
       },
-      [&](std::size_t p, const std::string& line) {
-        const json j = json::parse(line, nullptr, false);
-        ++verdicts[j.contains("verdict") ? j["verdict"].get<std::string>() : "errors"];
-        out.put(p, line);
-      });
-  print_summary(verdicts, done, args.output);
+      [&](std::size_t p, const std::string& line) { out.put(p, line); });
+  print_summary(args.output, kept.size());
   if (done < todo.size() || out.written() < todo.size()) {
     std::cerr << "interrupted: " << out.written() << " of " << todo.size()
-              << " scenes written; --resume " << args.output << " goes on from there\n";
+              << " new scenes written; --resume " << args.output << " goes on from there\n";
     return kExitInterrupted;
   }
   return kExitOk;

@@ -8,6 +8,7 @@
 #include "output_file.hpp"
 #include "scene_source.hpp"
 
+#include <cagecheck/io/batch_line.hpp>
 #include <cagecheck/io/crosscheck_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/witness_file.hpp>
@@ -61,9 +62,11 @@ std::string check_one(std::size_t k, const CrosscheckArgs& args) {
     const std::optional<KeptDisagreement> kept =
         keep ? keep_disagreement(i, scene, r, args.options, args.shrink) : std::nullopt;
     const KeptFiles files = kept ? write_kept(*kept, args) : KeptFiles{};
-    return crosscheck_line_json(i, name, r, kept ? &*kept : nullptr, files);
+    return with_run_keys(crosscheck_line_json(i, name, r, kept ? &*kept : nullptr, files), i,
+                         args.source.origin(k), crosscheck_options_json(args.options));
   } catch (const std::exception& e) {
-    return crosscheck_error_line_json(i, e.what());
+    return with_run_keys(crosscheck_error_line_json(i, e.what()), i, args.source.origin(k),
+                         crosscheck_options_json(args.options));
   }
 }
 
@@ -89,7 +92,11 @@ int run_crosscheck(CrosscheckArgs args) {
   } else {
     std::cout << tally.text();
   }
-  if (done < count) std::cerr << "interrupted: " << done << " of " << count << " scenes finished\n";
+  if (done < count) {
+    std::cerr << "interrupted: " << done << " of " << count
+              << " scenes finished; the counts above are of those\n";
+    return kExitInterrupted;
+  }
   return kExitOk;
 }
 

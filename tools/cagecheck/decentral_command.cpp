@@ -20,7 +20,7 @@ struct DecentralArgs {
 };
 
 int run_decentral(const DecentralArgs& args) {
-  if (!args.output.empty()) check_output_file(args.output);
+  check_output_files({args.output}, {args.scene});
   const Scene scene = load_scene_file(args.scene);
   const DecentralReport report = decentralized_test(scene, args.options);
   write_or_print(args.json

@@ -38,9 +38,8 @@ int run_energy(EnergyArgs args) {
     return kExitUsage;
   }
   args.options.gravity = *g;
-  for (const std::string& path : {args.witness, args.svg, args.output}) {
-    if (!path.empty()) check_output_file(path);
-  }
+  check_output_files({args.witness, args.svg, args.output}, {args.scene});
+  warn_unless_extension(args.svg, ".svg", "SVG");
   const Scene scene = load_scene_file(args.scene);
   const EnergyReport report = escape_energy(scene, args.options);
   if (!args.witness.empty() && report.witness)

@@ -65,6 +65,12 @@ std::string exit_codes_help(const std::string& command) {
   }
   out += "  64 usage error (unknown command or option, bad option value)\n";
   out += "  70 internal error (a bug: please report it with the scene file)\n";
+  if (command != "batch") {
+    out +=
+        command == "crosscheck" || command == "verify-trajectory"
+            ? "  130 interrupted (Ctrl-C): stopped at once; what was printed is kept\n"
+            : "  130 interrupted (Ctrl-C): stopped at once; no output file is left half-written\n";
+  }
   return out;
 }
 

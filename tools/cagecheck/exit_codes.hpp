@@ -8,7 +8,7 @@ namespace cagecheck::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitInvalidInput = 2;  ///< malformed or unreadable input, or an unwritable output
 constexpr int kExitUsage = 64;
-constexpr int kExitInterrupted = 130;  ///< Ctrl-C ended a run over many scenes (128 + SIGINT)
+constexpr int kExitInterrupted = 130;  ///< Ctrl-C, for every command (128 + SIGINT)
 constexpr int kExitInternal = 70;
 
 /// The "Exit codes:" footer of `command`'s --help.

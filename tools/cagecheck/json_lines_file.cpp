@@ -4,12 +4,15 @@
 
 #include <cagecheck/io/batch_line.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 namespace cagecheck::cli {
@@ -31,8 +34,23 @@ auto as_output_error(F&& f) -> decltype(f()) {
 
 }  // namespace
 
-std::set<std::uint64_t> finished_scenes(const std::string& path) {
-  return as_output_error([&] { return finished_scene_numbers(path); });
+std::set<std::uint64_t> resumable_scenes(const std::string& path, const RunScenes& scenes,
+                                         const std::string& options_json) {
+  return as_output_error([&] { return resumable_scene_numbers(path, scenes, options_json); });
+}
+
+LineTally tally_lines(const std::string& path) {
+  LineTally out;
+  if (!std::filesystem::exists(path)) return out;
+  std::istringstream lines(as_output_error([&] { return whole_lines(path); }));
+  std::string line;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    ++out.lines;
+    const bool verdict = j.is_object() && j.contains("verdict") && j["verdict"].is_string();
+    ++out.verdicts[verdict ? j["verdict"].get<std::string>() : "errors"];
+  }
+  return out;
 }
 
 void copy_whole_lines(const std::string& from, const std::string& to) {

@@ -4,6 +4,8 @@
 // the file is resumed.
 #pragma once
 
+#include <cagecheck/io/batch_line.hpp>
+
 #include <cstdint>
 #include <map>
 #include <set>
@@ -11,10 +13,20 @@
 
 namespace cagecheck::cli {
 
-/// The scene numbers (field "index") of the whole lines of `path`, after cutting off a last line
-/// that is not whole; none when the file does not exist. Throws OutputError when it exists but
-/// cannot be read or cut.
-std::set<std::uint64_t> finished_scenes(const std::string& path);
+/// The scene numbers (field "index") of the whole lines of `path`, a file to resume, after
+/// checking that each is of this run (resumable_scene_numbers: `scenes`, `options_json`) and
+/// cutting off a last line that is not whole; none when the file does not exist. Throws
+/// OutputError when a line is of another run, or the file cannot be read or cut.
+std::set<std::uint64_t> resumable_scenes(const std::string& path, const RunScenes& scenes,
+                                         const std::string& options_json);
+
+/// The whole lines of a run's file counted by verdict ("errors" for a line without one), and
+/// how many lines it holds.
+struct LineTally {
+  std::map<std::string, std::size_t> verdicts;
+  std::size_t lines = 0;
+};
+LineTally tally_lines(const std::string& path);
 
 /// Copies the whole lines of `from` to `to` (replacing it): a resumed run writing elsewhere.
 void copy_whole_lines(const std::string& from, const std::string& to);

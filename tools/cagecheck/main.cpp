@@ -9,12 +9,33 @@
 
 #include <CLI/CLI.hpp>
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <iostream>
 #include <vector>
 
 using namespace cagecheck::cli;
 
+namespace {
+
+// Ctrl-C (docs/cli.md, "Exit codes"): a command over one scene stops at once with exit 130. Its
+// outputs are written whole at the end (write_file_atomically holds the signal while it writes),
+// so none is left half-written. The runs over many scenes (batch, crosscheck, verify-trajectory)
+// catch it themselves to keep what they have (run_batch).
+void stop_at_once(int) {
+  static const char message[] = "\ncagecheck: interrupted (Ctrl-C); no more output written\n";
+  const ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
+  (void)ignored;
+  _exit(kExitInterrupted);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  struct sigaction interrupt {};
+  interrupt.sa_handler = stop_at_once;
+  sigaction(SIGINT, &interrupt, nullptr);
   CLI::App app{"cagecheck: exact verification of object closure (caging) by disc robots"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("cagecheck ") + CAGECHECK_VERSION);

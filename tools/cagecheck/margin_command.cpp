@@ -35,9 +35,9 @@ void write_pictures(const MarginArgs& args, const Scene& scene, const MarginRepo
 }
 
 int run_margin(const MarginArgs& args) {
-  for (const std::string& path : {args.breaking, args.svg_lower, args.svg_breaking, args.output}) {
-    if (!path.empty()) check_output_file(path);
-  }
+  check_output_files({args.breaking, args.svg_lower, args.svg_breaking, args.output}, {args.scene});
+  warn_unless_extension(args.svg_lower, ".svg", "SVG");
+  warn_unless_extension(args.svg_breaking, ".svg", "SVG");
   const Scene scene = load_scene_file(args.scene);
   const MarginReport report = robustness_margin(scene, args.options);
   if (!args.breaking.empty() && report.breaking) {

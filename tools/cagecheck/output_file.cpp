@@ -1,5 +1,6 @@
 #include "output_file.hpp"
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <cerrno>
@@ -27,6 +28,45 @@ void check_output_file(const std::string& path) {
   }
 }
 
+namespace {
+
+// Whether two paths name the same file (the output need not exist yet).
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec))
+    return std::filesystem::equivalent(a, b, ec);
+  const auto ca = std::filesystem::weakly_canonical(a, ec);
+  const auto cb = std::filesystem::weakly_canonical(b, ec);
+  return !ec && ca == cb;
+}
+
+}  // namespace
+
+void check_output_files(const std::vector<std::string>& outputs,
+                        const std::vector<std::string>& inputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const std::string& out = outputs[i];
+    if (out.empty()) continue;
+    for (const std::string& in : inputs) {
+      if (!in.empty() && same_file(out, in))
+        throw OutputError(out + ": refusing to write the output over the input file " + in +
+                          " (give another output path)");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (!outputs[j].empty() && same_file(out, outputs[j]))
+        throw OutputError(out + ": given for two outputs; each needs a file of its own");
+    }
+    check_output_file(out);
+  }
+}
+
+void warn_unless_extension(const std::string& path, const std::string& extension,
+                           const std::string& kind) {
+  if (path.empty() || std::filesystem::path(path).extension() == extension) return;
+  std::cerr << "warning: " << path << ": writing " << kind << " into a file whose name does not "
+            << "end in " << extension << "\n";
+}
+
 void make_output_directory(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
@@ -36,7 +76,30 @@ void make_output_directory(const std::string& path) {
   }
 }
 
+namespace {
+
+// Holds Ctrl-C back while a file is written and renamed: a command that stops on it (main.cpp)
+// then stops only once the file is whole, and leaves no temporary file behind.
+class SignalHold {
+ public:
+  SignalHold() {
+    sigset_t interrupt;
+    sigemptyset(&interrupt);
+    sigaddset(&interrupt, SIGINT);
+    sigprocmask(SIG_BLOCK, &interrupt, &previous_);
+  }
+  ~SignalHold() { sigprocmask(SIG_SETMASK, &previous_, nullptr); }
+  SignalHold(const SignalHold&) = delete;
+  SignalHold& operator=(const SignalHold&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::string& content) {
+  const SignalHold hold;
   const std::filesystem::path target(path);
   const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
   std::string hidden_name = ".";

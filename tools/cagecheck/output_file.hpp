@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cagecheck::cli {
 
@@ -18,6 +19,18 @@ struct OutputError : std::runtime_error {
 /// writable, and `path` is not a directory). Checked before the work, so that a bad path costs
 /// nothing; the write can still fail later (a full disk), and says so then.
 void check_output_file(const std::string& path);
+
+/// check_output_file for each non-empty path of `outputs`, and OutputError for one that names an
+/// input of `inputs` (a scene, a trajectory, a list) or another output: writing it would replace
+/// that file (`verify s.yaml -o s.yaml` once did).
+void check_output_files(const std::vector<std::string>& outputs,
+                        const std::vector<std::string>& inputs);
+
+/// Warns on stderr when the non-empty `path` does not end in `extension` (".svg"), as the
+/// `kind` of file written there ("SVG") would be misread (`render -o x.png` wrote SVG into a
+/// .png).
+void warn_unless_extension(const std::string& path, const std::string& extension,
+                           const std::string& kind);
 
 /// Creates the directory (and its parents) if missing; OutputError when it cannot.
 void make_output_directory(const std::string& path);

@@ -27,9 +27,10 @@ double RateWindow::seconds_left(std::size_t total) const {
   return static_cast<double>(total - readings_.back().second) / r;
 }
 
-ProgressLine::ProgressLine(std::size_t total, std::string unit)
+ProgressLine::ProgressLine(std::size_t total, std::string unit, bool may_end_early)
     : total_(total),
       unit_(std::move(unit)),
+      may_end_early_(may_end_early),
       shown_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
@@ -41,9 +42,10 @@ void ProgressLine::update(std::size_t done, const std::string& note) {
   const double eta = window_.seconds_left(total_);
   const int width = 30;
   const int filled = total_ ? static_cast<int>(width * std::min(done, total_) / total_) : width;
-  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu  %.2f %s/s  ETA %dm%02ds %s ", filled,
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu  %.2f %s/s  ETA %s%dm%02ds %s ", filled,
                "==============================", width - filled, "", done, total_, rate,
-               unit_.c_str(), static_cast<int>(eta) / 60, static_cast<int>(eta) % 60, note.c_str());
+               unit_.c_str(), may_end_early_ ? "at most " : "", static_cast<int>(eta) / 60,
+               static_cast<int>(eta) % 60, note.c_str());
   std::fflush(stderr);
 }
 

@@ -29,8 +29,10 @@ class RateWindow {
 
 class ProgressLine {
  public:
-  /// `unit`: what is counted, plural ("scenes", "steps").
-  ProgressLine(std::size_t total, std::string unit);
+  /// `unit`: what is counted, plural ("scenes", "steps", "frames"). `may_end_early`: the run can
+  /// stop before `total` (a simulation ends when the object arrives), so the time left is only
+  /// an upper end ("at most").
+  ProgressLine(std::size_t total, std::string unit, bool may_end_early = false);
   /// `note`: a short text after the counts (the simulation's phase), or empty.
   void update(std::size_t done, const std::string& note = "");
   void finish() const;
@@ -38,6 +40,7 @@ class ProgressLine {
  private:
   std::size_t total_;
   std::string unit_;
+  bool may_end_early_;
   bool shown_;
   std::chrono::steady_clock::time_point start_;
   RateWindow window_;

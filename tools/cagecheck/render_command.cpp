@@ -30,7 +30,8 @@ int run_render(const RenderArgs& args) {
     std::cerr << "cagecheck render: --theta: " << theta.problem << "\n";
     return kExitUsage;
   }
-  check_output_file(args.output);
+  check_output_files({args.output}, {args.scene});
+  warn_unless_extension(args.output, ".svg", "SVG");
   Scene scene;
   if (args.frame >= 0) {
     const Trajectory t = load_trajectory_file(args.scene);

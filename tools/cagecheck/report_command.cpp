@@ -49,7 +49,8 @@ int run_report(ReportArgs args) {
       return kExitUsage;
     }
   }
-  check_output_file(args.output);
+  check_output_files({args.output}, {args.scene});
+  warn_unless_extension(args.output, ".html", "HTML");
   const Scene scene = load_scene_file(args.scene);
   const VerifyReport verdict = cagecheck::verify(scene, args.verify);
   const DecentralReport decentral = decentralized_test(scene, args.decentral);

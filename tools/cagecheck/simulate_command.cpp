@@ -66,9 +66,11 @@ int run_simulate(SimulateArgs args) {
   }
   if (args.scatter > 0)
     args.options.scatter = Scatter{args.scatter, args.scatter_radius, args.seed};
-  check_output_file(args.output);
+  check_output_files({args.output}, {args.scene});
   const Scene scene = load_scene_file(args.scene);
-  ProgressLine progress(static_cast<std::size_t>(args.options.steps), "steps");
+  // With a goal the run ends when the object arrives, possibly long before --steps.
+  ProgressLine progress(static_cast<std::size_t>(args.options.steps), "steps",
+                        args.options.goal.has_value());
   Trajectory t;
   try {
     t = simulate(scene, args.options, [&](int step) {

@@ -28,7 +28,7 @@ int run_slice(const SliceArgs& args) {
     std::cerr << "cagecheck slice: --theta: " << theta.problem << "\n";
     return kExitUsage;
   }
-  if (!args.output.empty()) check_output_file(args.output);
+  check_output_files({args.output}, {args.scene});
   const Scene scene = load_scene_file(args.scene);
   // Degrees to radians: the target is only an aim; the rotation actually used is exact and its
   // angle is bounded rigorously in the report.

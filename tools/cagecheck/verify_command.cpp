@@ -29,9 +29,7 @@ int run_verify(VerifyArgs args) {
     std::cerr << "cagecheck verify: " << problem << "\n";
     return kExitUsage;
   }
-  for (const std::string& path : {args.witness, args.output}) {
-    if (!path.empty()) check_output_file(path);
-  }
+  check_output_files({args.witness, args.output}, {args.scene});
   const Scene scene = load_scene_file(args.scene);
   const VerifyReport report = verify(scene, args.options);
   // A witness that cannot be written is an error, but the verdict is still reported.

@@ -32,9 +32,8 @@ struct VerifyTrajectoryArgs {
 };
 
 int run_verify_trajectory(VerifyTrajectoryArgs args) {
-  for (const std::string& path : {args.report, args.output}) {
-    if (!path.empty()) check_output_file(path);
-  }
+  check_output_files({args.report, args.output}, {args.trajectory});
+  warn_unless_extension(args.report, ".html", "HTML");
   const Trajectory t = load_trajectory_file(args.trajectory);
   if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   std::vector<FrameVerdict> verdicts(t.frames.size());
@@ -46,11 +45,12 @@ int run_verify_trajectory(VerifyTrajectoryArgs args) {
   };
   const std::size_t done = run_batch(
       t.frames.size(), args.jobs, work,
-      [&](std::size_t k, const std::string& line) { verdicts[k] = frame_verdict_from_json(line); });
+      [&](std::size_t k, const std::string& line) { verdicts[k] = frame_verdict_from_json(line); },
+      "frames");
   if (done < t.frames.size()) {
     std::cerr << "cagecheck verify-trajectory: interrupted after " << done << " of "
-              << t.frames.size() << " frames\n";
-    return 130;
+              << t.frames.size() << " frames; nothing written\n";
+    return kExitInterrupted;
   }
   const TrajectoryCheck check = check_trajectory(t, verdicts);
   if (!args.report.empty()) {

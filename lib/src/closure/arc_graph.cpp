@@ -2,6 +2,8 @@
 
 #include "closure/hull_links.hpp"
 
+#include <cagecheck/geometry/number_text.hpp>
+
 #include <algorithm>
 #include <optional>
 
@@ -26,21 +28,52 @@ const std::vector<ArcLink>& ArcGraph::links(std::size_t a, std::size_t b, ArcMod
     if (auto through = hull_links(sa, sb, deadline_)) return settled(key, std::move(*through));
   }
   const CoverArrangement both(sa.boundary, sb.boundary, deadline_);
+  const ComponentLookup in_a = [&](const KPoint& p) { return sa.arrangement.component_at(p); };
+  const ComponentLookup in_b = [&](const KPoint& p) { return sb.arrangement.component_at(p); };
+  return settled(key, overlay_links(both.shared_points(), in_a, in_b, !is_inner(model)));
+}
+
+std::vector<ArcLink> overlay_links(const std::vector<SharedPoint>& points,
+                                   const ComponentLookup& in_a, const ComponentLookup& in_b,
+                                   bool outer) {
   std::vector<ArcLink> out;
-  std::map<std::size_t, std::optional<std::size_t>> map_a, map_b;
+  // Only what was located is kept: a point that fails does not speak for the other points of its
+  // overlay component (it once did, and every link of that component was skipped).
+  std::map<std::size_t, std::size_t> map_a, map_b;
+  const auto located = [&](std::map<std::size_t, std::size_t>& map, std::size_t overlay,
+                           const ComponentLookup& lookup, const KPoint& p, const char* slice) {
+    if (const auto it = map.find(overlay); it != map.end()) return std::optional(it->second);
+    const std::optional<std::size_t> c = lookup(p);
+    if (c) {
+      map.emplace(overlay, *c);
+    } else if (outer) {
+      throw ProofInconsistency(std::string("a point shared by two neighbouring arcs' outer slices "
+                                           "lies in no component of ") +
+                               slice + " (" + number_text(CGAL::to_double(p.x())) + ", " +
+                               number_text(CGAL::to_double(p.y())) + ")");
+    }
+    return c;
+  };
   std::set<std::pair<std::size_t, std::size_t>> seen;
-  for (const SharedPoint& sp : both.shared_points()) {
-    auto ca = map_a.find(sp.component0);
-    if (ca == map_a.end())
-      ca = map_a.emplace(sp.component0, sa.arrangement.component_at(sp.point)).first;
-    auto cb = map_b.find(sp.component1);
-    if (cb == map_b.end())
-      cb = map_b.emplace(sp.component1, sb.arrangement.component_at(sp.point)).first;
-    if (!ca->second || !cb->second) continue;
-    if (seen.insert({*ca->second, *cb->second}).second)
-      out.push_back(ArcLink{*ca->second, *cb->second, sp.point});
+  for (const SharedPoint& sp : points) {
+    const auto ca = located(map_a, sp.component0, in_a, sp.point, "the first");
+    const auto cb = located(map_b, sp.component1, in_b, sp.point, "the second");
+    if (!ca || !cb) continue;
+    if (seen.insert({*ca, *cb}).second) out.push_back(ArcLink{*ca, *cb, sp.point});
   }
-  return settled(key, std::move(out));
+  return out;
+}
+
+void require_still_caged(const ArcSearch& finer) {
+  if (!finer.start_found)
+    throw ProofInconsistency("a finer outer graph of a proven cage lost its start");
+  if (finer.escaping_node >= 0)
+    throw ProofInconsistency("a finer outer graph of a proven cage reaches an escaping component");
+}
+
+void require_inside_cage(const ArcSearch& inner) {
+  if (inner.escaping_node >= 0)
+    throw ProofInconsistency("the inner graph reaches beyond a proven cage");
 }
 
 // Keeps the links of (a, b, model) and drops what they settle.

@@ -5,8 +5,11 @@
 
 #include "closure/arc_slices.hpp"
 
+#include <functional>
 #include <map>
+#include <optional>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -38,6 +41,36 @@ struct ArcSearch {
   std::set<std::size_t> arcs() const;
 };
 
+/// The proof machinery contradicting itself (a link that cannot be located, a finer outer graph
+/// that proves less than a coarser one, an inner graph that leaves a proven cage): a bug, which
+/// must end the run as an internal error (the CLI's exit 70), never with a verdict
+/// (docs/theory.md, "When the proof contradicts itself").
+class ProofInconsistency : public std::logic_error {
+ public:
+  explicit ProofInconsistency(const std::string& what)
+      : std::logic_error("internal error: " + what + " (please report this scene)") {}
+};
+
+/// Where a point lies among one slice's components (CoverArrangement::component_at).
+using ComponentLookup = std::function<std::optional<std::size_t>(const KPoint&)>;
+
+/// The links that the points shared by two slices' overlay make (`points`: one per pair of
+/// intersecting overlay components), each overlay component mapped to its slice's component at
+/// the first of its points that `in_a` (`in_b`) locates. A shared point is free in both slices,
+/// so it always lies in a component of each; when a lookup fails all the same, an inner model
+/// (`outer` false) skips that point, as a missed link there only hides an escape, and an outer
+/// model throws ProofInconsistency: a missed link there could hide a path out of a cage.
+std::vector<ArcLink> overlay_links(const std::vector<SharedPoint>& points,
+                                   const ComponentLookup& in_a, const ComponentLookup& in_b,
+                                   bool outer);
+
+/// Throws ProofInconsistency unless `finer`, an outer search after arcs of a proven cage were
+/// split, still proves it: finer arcs have smaller outer sets, so it cannot fail but by a bug.
+void require_still_caged(const ArcSearch& finer);
+/// Throws ProofInconsistency when `inner`, the inner graph's search within a proven cage,
+/// reaches an escaping component (an escape proof against the cage's proof).
+void require_inside_cage(const ArcSearch& inner);
+
 class ArcGraph {
  public:
   /// `through_hulls`: link the outer models' slices through the hulls of each robot's two
@@ -63,6 +96,10 @@ class ArcGraph {
   /// free start at theta = 0 is looked for in the two arcs that hold theta = 0).
   ArcSearch search(ArcModel model, const KPoint& start, Extent extent);
 
+  /// The links between components of neighbouring arcs `a` < `b` under `model` (made on first
+  /// need, then kept).
+  const std::vector<ArcLink>& links(std::size_t a, std::size_t b, ArcModel model);
+
   /// Forgets the links that name an arc of `arcs` (split, gone, or rebuilt with other disc
   /// polygons).
   void forget(const std::set<std::size_t>& arcs);
@@ -80,7 +117,6 @@ class ArcGraph {
   std::set<std::size_t> escaping_arcs(const ArcSearch& outer);
 
  private:
-  const std::vector<ArcLink>& links(std::size_t a, std::size_t b, ArcModel model);
   void add_with_neighbours(std::size_t arc, std::set<std::size_t>& out) const;
   bool escaping(const ArcNode& n);  ///< under the outer model
   /// Drops `arc`'s arrangement under `model` if its links to both neighbours are known (not for

@@ -70,6 +70,12 @@ std::size_t ArcPartition::add_arc(double lo, double hi, int level) {
 
 void ArcPartition::split(const std::set<std::size_t>& ids) {
   for (std::size_t id : ids) {
+    const auto at = std::find(order_.begin(), order_.end(), id);
+    // A retired or unknown id is a caller's bug: refuse it before anything changes.
+    if (at == order_.end())
+      throw std::logic_error("ArcPartition::split: arc " + std::to_string(id) + " is not current");
+  }
+  for (std::size_t id : ids) {
     const double lo = arcs_[id].lo;
     const double hi = arcs_[id].hi;
     const int level = arcs_[id].level + 1;
@@ -105,27 +111,18 @@ ArcPartition::ReachedRun ArcPartition::reached_run(const std::set<std::size_t>& 
   return run;
 }
 
-std::vector<ArcSpan> ArcPartition::spans(const std::set<std::size_t>& reached,
+std::vector<ArcSpan> ArcPartition::spans(const std::set<std::pair<std::size_t, int>>& reached,
                                          const std::set<std::size_t>& unresolved) const {
   std::vector<ArcSpan> out;
   const std::size_t n = order_.size();
   out.reserve(n * static_cast<std::size_t>(symmetry_));
-  // The reached run's forward part [0, e) is reached at the first period, its backward part
-  // [b, n) below 0, that is at the last period of the circle. A run of every arc is reached at
-  // every period.
-  const ReachedRun run = reached_run(reached);
-  const bool full = run.full;
-  const std::size_t e = run.forward, b = n - run.backward;
   for (int turn = 0; turn < symmetry_; ++turn) {
     const double shift = turn * 2 * M_PI / symmetry_;
     for (std::size_t i = 0; i < n; ++i) {
       const Arc& a = arcs_[order_[i]];
-      const bool here = symmetry_ == 1
-                            ? reached.count(order_[i]) > 0
-                            : full || (i < e && turn == 0) || (i >= b && turn + 1 == symmetry_);
       out.push_back(ArcSpan{a.lo + shift, a.hi + shift,
-                            turned_by_symmetry(a.sample, symmetry_, turn), here,
-                            unresolved.count(order_[i]) > 0});
+                            turned_by_symmetry(a.sample, symmetry_, turn),
+                            reached.count({order_[i], turn}) > 0, unresolved.count(order_[i]) > 0});
     }
   }
   return out;

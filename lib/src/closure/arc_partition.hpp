@@ -57,6 +57,8 @@ class ArcPartition {
   /// The current arcs (without the start slice), by angle.
   const std::vector<std::size_t>& order() const { return order_; }
   std::size_t size() const { return order_.size(); }
+  /// Where current arc `id` stands in `order()`.
+  std::size_t position(std::size_t id) const { return position_.at(id); }
   /// The arcs beside `id`: its two neighbours, and the start slice for the first and last arcs
   /// (the start slice's neighbours are the first and last arcs).
   std::vector<std::size_t> neighbours(std::size_t id) const;
@@ -72,9 +74,10 @@ class ArcPartition {
   ReachedRun reached_run(const std::set<std::size_t>& reached) const;
 
   /// Every current arc as the report shows it, over the whole circle: for a symmetric object
-  /// each arc once per period, turned, and reached (of `reached`, the arcs the outer graph
-  /// reached: one run about theta = 0) only where a motion from the start can turn it to.
-  std::vector<ArcSpan> spans(const std::set<std::size_t>& reached,
+  /// each arc once per period, turned, and reached where `reached` holds (arc, copy), copy the
+  /// period it is turned by (0 for an object without symmetry; lifted_reach.hpp's
+  /// reached_copies: the copies a motion from the start can turn it to).
+  std::vector<ArcSpan> spans(const std::set<std::pair<std::size_t, int>>& reached,
                              const std::set<std::size_t>& unresolved = {}) const;
   /// The total width of `arcs` (radians; the start slice counts nothing).
   double width(const std::set<std::size_t>& arcs) const;

@@ -25,27 +25,24 @@ void add_arc(std::size_t arc, const ArcPartition& partition, std::set<std::size_
 
 }  // namespace
 
-void add_reached_bounds(const ArcSearch& inner, const ArcPartition& partition, ArcSlices& slices,
-                        CageBounds& cage) {
+void add_reached_bounds(const ArcSearch& inner, const LiftedReach& lift,
+                        const ArcPartition& partition, ArcSlices& slices, CageBounds& cage) {
   CageBounds::ReachedOrientations reached;
-  const std::vector<std::size_t>& order = partition.order();
-  const std::size_t n = order.size();
-  const ArcPartition::ReachedRun run = partition.reached_run(inner.arcs());
   // Every orientation of a reached arc is reachable: its inner set lies in F(theta) for all of
-  // them, so the object turns across the arc where it is. The reached arcs form one run about
-  // theta = 0 (links join neighbours only). For a symmetric object a run of the whole period
-  // reaches every placement: each orientation, up to a turn by the period, which places the
-  // object on the same set (docs/theory.md, "Symmetric objects").
-  if (run.full) {
+  // them, so the object turns across the arc where it is; lifted, the arcs reached are one
+  // interval of real orientations about theta = 0 (links join neighbours only). For a symmetric
+  // object a reach of the whole period reaches every placement of its occupied set, but the
+  // object itself turns only as far as the lift shows (docs/theory.md, "Orientations reached").
+  reached.full_period = lift.full_period || lift.loops;
+  if (full_turn(lift, partition)) {
     reached.full_turn = true;
     reached.min = -M_PI;  // the double M_PI lies below pi: inside the circle, as claimed
     reached.max = M_PI;
-  } else {
-    if (run.forward > 0) reached.max = inward(partition.arc(order[run.forward - 1]).hi);
-    // 2 M_PI is below 2 pi (and 2 M_PI / k below the period): lo minus it is nearer zero than
-    // the true angle, as a lower bound must be.
-    if (run.backward > 0)
-      reached.min = inward(partition.arc(order[n - run.backward]).lo - partition.period_down());
+  } else if (!lift.arcs.empty()) {
+    reached.max =
+        inward(lifted_down(partition.arc(lift.highest.first).hi, lift.highest.second, partition));
+    reached.min =
+        inward(lifted_up(partition.arc(lift.lowest.first).lo, lift.lowest.second, partition));
     reached.max = std::max(reached.max, 0.0);
     reached.min = std::min(reached.min, 0.0);
   }
@@ -74,9 +71,9 @@ double orientation_gap(const CageBounds& cage) {
   return std::max(0.0, (upper - lower) / upper);
 }
 
-std::set<std::size_t> arcs_to_tighten(const ArcSearch& outer, const ArcSearch& inner,
-                                      const ArcPartition& partition, ArcSlices& slices,
-                                      const CageBounds& cage, double tolerance) {
+std::set<std::size_t> arcs_to_tighten(const ArcSearch& outer, const LiftedReach& outer_lift,
+                                      const LiftedReach& inner_lift, const ArcPartition& partition,
+                                      ArcSlices& slices, const CageBounds& cage, double tolerance) {
   std::set<std::size_t> out;
   if (displacement_gap(cage) > tolerance) {
     // Doubles only choose the arcs: the bounds themselves come from the exact slices.
@@ -89,9 +86,15 @@ std::set<std::size_t> arcs_to_tighten(const ArcSearch& outer, const ArcSearch& i
     }
   }
   if (orientation_gap(cage) > tolerance) {
-    const std::set<std::size_t> below = inner.arcs();
-    for (std::size_t arc : outer.arcs()) {
-      if (!below.count(arc)) add_arc(arc, partition, out);
+    for (const SheetArc& a : outer_lift.arcs) {
+      if (!inner_lift.arcs.count(a)) add_arc(a.first, partition, out);
+    }
+    // Where the inner reach ends, the next arc may join it once finer (also when the outer
+    // lift loops, and its arcs are not all known).
+    for (const SheetArc& end : {inner_lift.lowest, inner_lift.highest}) {
+      if (inner_lift.arcs.empty()) break;
+      add_arc(end.first, partition, out);
+      for (std::size_t m : partition.neighbours(end.first)) add_arc(m, partition, out);
     }
   }
   return out;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "closure/arc_graph.hpp"
+#include "closure/lifted_reach.hpp"
 
 #include <set>
 
@@ -13,8 +14,10 @@ namespace cagecheck::detail {
 /// Adds what the inner graph's search `inner` (of Extent::Everything) proves reachable to `cage`:
 /// the orientations of the arcs it reaches, and the farthest vertex of the components it reaches
 /// when that is farther than the lower bound already there.
-void add_reached_bounds(const ArcSearch& inner, const ArcPartition& partition, ArcSlices& slices,
-                        CageBounds& cage);
+/// `lift` is the inner search's lifted_reach: the orientations it reaches, once lifted off the
+/// period of a symmetric object.
+void add_reached_bounds(const ArcSearch& inner, const LiftedReach& lift,
+                        const ArcPartition& partition, ArcSlices& slices, CageBounds& cage);
 
 /// The relative gap of the displacement bounds ((upper - lower) / upper; 0 when upper is 0).
 double displacement_gap(const CageBounds& cage);
@@ -24,9 +27,11 @@ double orientation_gap(const CageBounds& cage);
 
 /// The arcs to split to bring the bounds within `tolerance`: for the displacement, every arc where
 /// a component the outer search reached has its farthest vertex beyond lower / (1 - tolerance);
-/// for the orientations, every arc the outer search reaches and the inner one does not.
-std::set<std::size_t> arcs_to_tighten(const ArcSearch& outer, const ArcSearch& inner,
-                                      const ArcPartition& partition, ArcSlices& slices,
-                                      const CageBounds& cage, double tolerance);
+/// for the orientations, every arc the outer search reaches and the inner one does not, each at
+/// its sheet (`outer_lift`, `inner_lift`: their lifted_reach), and the arcs beside the inner
+/// reach's two ends.
+std::set<std::size_t> arcs_to_tighten(const ArcSearch& outer, const LiftedReach& outer_lift,
+                                      const LiftedReach& inner_lift, const ArcPartition& partition,
+                                      ArcSlices& slices, const CageBounds& cage, double tolerance);
 
 }  // namespace cagecheck::detail

@@ -17,22 +17,17 @@ double upward(const Rational& x) {
   return Rational(d) >= x ? d : std::nextafter(d, std::numeric_limits<double>::infinity());
 }
 
-// The reached arcs form one cyclic run holding the first and last arcs: its two ends. For a
-// symmetric object the run lifts to the same range of real orientations: a motion from the start
-// turns continuously, so while it stays in a run that is not the whole period it stays in the
-// run's copy about theta = 0 (docs/theory.md, "Symmetric objects").
-void orientation_range(const std::set<std::size_t>& reached, const ArcPartition& partition,
-                       CageBounds& report) {
-  const std::vector<std::size_t>& order = partition.order();
-  const ArcPartition::ReachedRun run = partition.reached_run(reached);
+// The outer bound of the orientations: the lifted reach's extremes, rounded outwards. For a
+// symmetric object they may be more than a period apart (docs/theory.md, "Orientations reached").
+void orientation_range(const LiftedReach& lift, const ArcPartition& partition, CageBounds& report) {
+  report.orientation_max =
+      lifted_up(partition.arc(lift.highest.first).hi, lift.highest.second, partition);
+  report.orientation_min =
+      lifted_down(partition.arc(lift.lowest.first).lo, lift.lowest.second, partition);
   // The outer graph always reaches both arcs beside theta = 0 (its sets hold the start pose at
-  // every orientation of theirs): each part of the run holds at least its first arc.
-  const std::size_t e = std::max<std::size_t>(run.forward, 1) - 1;
-  const std::size_t b = order.size() - std::max<std::size_t>(run.backward, 1);
-  report.orientation_max = partition.arc(order[e]).hi;
-  // Below theta = 0 the run's arcs lie one period down (the whole circle, or the symmetry's).
-  report.orientation_min = std::nextafter(partition.arc(order[b]).lo - partition.period_up(),
-                                          -std::numeric_limits<double>::infinity());
+  // every orientation of theirs).
+  report.orientation_max = std::max(report.orientation_max, 0.0);
+  report.orientation_min = std::min(report.orientation_min, 0.0);
 }
 
 }  // namespace
@@ -64,18 +59,19 @@ std::optional<Window> cage_window(ArcSlices& slices, const KPoint& p0, const Rat
 
 // Caged: no outer component reached is unbounded or reaches the threshold. The arcs reached
 // bound the orientations, the components the displacement; the inner graph gives lower bounds.
-VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, ArcSlices& slices,
-                         const KPoint& p0, double window_half_width, VerifyReport report) {
-  const std::set<std::size_t> reached = outer.arcs();
+VerifyReport cage_report(const ArcSearch& outer, const LiftedReach& lift,
+                         const ArcPartition& partition, ArcSlices& slices, const KPoint& p0,
+                         double window_half_width, VerifyReport report) {
   report.verdict = Verdict::Caged;
   report.arcs = partition.size();
   report.disc_vertices = slices.disc_vertices();
-  report.arc_spans = partition.spans(reached);
+  report.arc_spans = partition.spans(reached_copies(lift, partition));
   CageBounds& cage = report.cage.emplace();
-  cage.full_turn = reached.size() == partition.size();
+  cage.full_turn = full_turn(lift, partition);
+  cage.full_period = cage.full_turn || lift.full_period;
   if (outer.model == ArcModel::Window) cage.window = window_half_width;
   if (!cage.full_turn) {
-    orientation_range(reached, partition, cage);
+    orientation_range(lift, partition, cage);
   } else {
     cage.orientation_min = -M_PI;
     cage.orientation_max = M_PI;

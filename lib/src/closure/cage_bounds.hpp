@@ -5,6 +5,7 @@
 #pragma once
 
 #include "closure/arc_graph.hpp"
+#include "closure/lifted_reach.hpp"
 
 #include <optional>
 
@@ -16,8 +17,10 @@ namespace cagecheck::detail {
 std::optional<Window> cage_window(ArcSlices& slices, const KPoint& start, const Rational& rho,
                                   double& half_width);
 
-/// `report` made the cage that the search `outer` (no escaping node) proves.
-VerifyReport cage_report(const ArcSearch& outer, const ArcPartition& partition, ArcSlices& slices,
-                         const KPoint& start, double window_half_width, VerifyReport report);
+/// `report` made the cage that the search `outer` (no escaping node) proves; `lift` is its
+/// lifted_reach, which bounds the orientations.
+VerifyReport cage_report(const ArcSearch& outer, const LiftedReach& lift,
+                         const ArcPartition& partition, ArcSlices& slices, const KPoint& start,
+                         double window_half_width, VerifyReport report);
 
 }  // namespace cagecheck::detail

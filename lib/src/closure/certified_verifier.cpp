@@ -9,8 +9,11 @@
 #include "closure/energy_ceiling.hpp"
 #include "closure/escape_shortcuts.hpp"
 #include "closure/inner_start.hpp"
+#include "closure/lifted_reach.hpp"
 #include "closure/object_symmetry.hpp"
 #include "closure/witness_building.hpp"
+
+#include <cagecheck/geometry/number_text.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -97,7 +100,7 @@ class CertifiedVerifier {
       report.verdict = Verdict::Undecided;
       report.reason = stop_requested(options_)
                           ? "stopped"
-                          : "time limit of " + std::to_string(options_.time_limit) + " s reached";
+                          : "time limit of " + number_text(options_.time_limit) + " s reached";
       report.arcs = partition_.size();
       report.unresolved = partition_.finest();
       report.arc_spans = partition_.spans({});
@@ -301,7 +304,8 @@ class CertifiedVerifier {
 
   VerifyReport caged(ArcSearch outer, const VerifyReport& report) {
     if (options_.bounds_tolerance >= 1)
-      return cage_report(outer, partition_, slices_, p0_, window_half_width_, report);
+      return cage_report(outer, lifted_reach(outer, partition_, graph_), partition_, slices_, p0_,
+                         window_half_width_, report);
     outer = tightened(std::move(outer));
     return with_tight_bounds(std::move(outer), report);
   }
@@ -309,8 +313,9 @@ class CertifiedVerifier {
   // The cage's report with its bounds tightened (docs/theory.md, "Bounds of a cage"): the
   // outer search proves them from above and the inner graph's from below; the arcs that keep
   // them further apart than the tolerance are split and both searched again, until they are
-  // within it or a limit ends it. A later search that is no proof (it cannot happen: finer
-  // arcs have smaller sets) ends it too. What is returned is always the last round proven.
+  // within it or a limit ends it. A later search that is no proof cannot happen (finer arcs have
+  // smaller sets): it is an internal error, as the first proof would be suspect too. What is
+  // returned is always the last round proven.
   VerifyReport with_tight_bounds(ArcSearch outer, const VerifyReport& report) {
     const double tolerance = std::max(0.0, options_.bounds_tolerance);
     // A cage the window proved lies inside the window: so does what the inner graph reaches.
@@ -322,18 +327,19 @@ class CertifiedVerifier {
     int stalled = 0;
     try {
       for (;;) {
+        const LiftedReach outer_lift = lifted_reach(outer, partition_, graph_);
         VerifyReport round =
-            cage_report(outer, partition_, slices_, p0_, window_half_width_, report);
+            cage_report(outer, outer_lift, partition_, slices_, p0_, window_half_width_, report);
         if (!best) best = round;  // the proof, whatever happens to the tightening
         const ArcSearch inner = search(inner_model, ArcGraph::Extent::Everything);
         CageBounds& cage = *round.cage;
         // Within a cage the inner graph reaches nothing escaping (nor, in the window, the
-        // outside beyond the frame, its only escaping component); if it did, it claims nothing.
-        if (inner.escaping_node >= 0) {
-          stop = "the inner graph reached beyond the cage (please report this scene)";
-          break;
-        }
-        if (inner.start_found) add_reached_bounds(inner, partition_, slices_, cage);
+        // outside beyond the frame, its only escaping component): if it does, one of the two
+        // proofs is wrong, and no verdict may be given.
+        require_inside_cage(inner);
+        const LiftedReach inner_lift =
+            inner.start_found ? lifted_reach(inner, partition_, graph_) : LiftedReach{};
+        if (inner.start_found) add_reached_bounds(inner, inner_lift, partition_, slices_, cage);
         const double gap = std::max(displacement_gap(cage), orientation_gap(cage));
         cage.bounds_gap = gap;
         best = std::move(round);
@@ -351,7 +357,7 @@ class CertifiedVerifier {
           break;
         }
         const std::set<std::size_t> split =
-            arcs_to_tighten(outer, inner, partition_, slices_, cage, tolerance);
+            arcs_to_tighten(outer, outer_lift, inner_lift, partition_, slices_, cage, tolerance);
         if (split.empty()) {
           stop = "no arc left to split would tighten them";
           break;
@@ -361,10 +367,7 @@ class CertifiedVerifier {
           break;
         }
         ArcSearch again = search(outer.model, ArcGraph::Extent::Everything);
-        if (again.escaping_node >= 0 || !again.start_found) {
-          stop = "a finer search was no proof (please report this scene)";
-          break;
-        }
+        require_still_caged(again);
         outer = std::move(again);
       }
     } catch (const TimeLimitReached&) {
@@ -382,21 +385,22 @@ class CertifiedVerifier {
   // still holds.
   ArcSearch tightened(ArcSearch outer) {
     for (int round = 0; round < 6; ++round) {
-      const std::set<std::size_t> reached = outer.arcs();
-      if (reached.size() == partition_.size()) break;
-      const std::vector<std::size_t>& order = partition_.order();
-      const std::size_t n = order.size();
+      // The reach's two ends, lifted (a symmetric object's may lie more than a period apart), and
+      // the arcs just beyond them.
+      const LiftedReach lift = lifted_reach(outer, partition_, graph_);
+      if (full_turn(lift, partition_)) break;
       std::set<std::size_t> ends;
-      for (std::size_t i = 0; i < n; ++i) {
-        if ((reached.count(order[i]) > 0) != (reached.count(order[(i + 1) % n]) > 0)) {
-          ends.insert(order[i]);
-          ends.insert(order[(i + 1) % n]);
-        }
+      for (const auto& [end, beyond] : {std::pair(lift.lowest, 0), std::pair(lift.highest, 1)}) {
+        if (end.first == 0) continue;
+        ends.insert(end.first);
+        ends.insert(partition_.neighbours(end.first)[static_cast<std::size_t>(beyond)]);
       }
+      ends.erase(0);
       if (partition_.size() + ends.size() > static_cast<std::size_t>(options_.max_arcs)) break;
       if (!refine(ends).empty()) break;
+      // The arcs `outer` names are retired now: it cannot be kept if `again` were no proof.
       ArcSearch again = search(outer.model, ArcGraph::Extent::Everything);
-      if (again.escaping_node >= 0 || !again.start_found) break;  // cannot happen; keep the proof
+      require_still_caged(again);
       outer = std::move(again);
     }
     return outer;

@@ -5,6 +5,8 @@
 #include "slice/deadline.hpp"
 #include "slice/slice_builder.hpp"
 
+#include <cagecheck/geometry/number_text.hpp>
+
 #include <cmath>
 #include <map>
 #include <memory>
@@ -39,7 +41,7 @@ class Sampler {
   VerifyReport run(VerifyReport report) {
     report.arcs = static_cast<std::size_t>(count_);
     report.disc_vertices = kDiscVertices;
-    report.reason = "sampled mode: slices every " + std::to_string(360.0 / count_) +
+    report.reason = "sampled mode: slices every " + number_text(360.0 / count_) +
                     " degrees; it proves nothing between samples";
     const auto start = sample(0).arrangement->component_at(p0_);
     if (!start) {

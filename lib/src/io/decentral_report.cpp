@@ -1,6 +1,8 @@
 // Reports of the decentralized test (docs/cli.md).
 #include <cagecheck/io/decentral_report.hpp>
 
+#include <cagecheck/geometry/number_text.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -42,7 +44,7 @@ std::string decentral_report_text(const DecentralReport& r) {
   std::ostringstream s;
   s << "decentralized test  " << (r.closed ? "closed" : "open") << " ("
     << (r.variant == DecentralVariant::Sampled
-            ? "sampled every " + std::to_string(r.dtheta_degrees) + " deg"
+            ? "sampled every " + number_text(r.dtheta_degrees) + " deg"
             : std::string("min-width gap rule"))
     << "; not a proof: compare with verify)\n";
   if (r.preconditions_met()) {

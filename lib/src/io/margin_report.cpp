@@ -67,7 +67,8 @@ json clearance_json(const EscapeClearance& c) {
 std::string margin_report_json(const MarginReport& r, const Scene& scene) {
   json margin{{"lower", bound(r.lower)},
               {"upper", bound(r.upper)},
-              {"perturbation", perturbation(r, scene)}};
+              {"perturbation", perturbation(r, scene)},
+              {"upper_robot", r.upper_robot ? json(*r.upper_robot) : json(nullptr)}};
   if (r.lower && r.upper && *r.upper > 0)
     margin["relative_width"] = to_double((*r.upper - *r.lower) / *r.upper);
   json doc{{"verdict", verdict_name(r.verdict)},
@@ -131,7 +132,9 @@ std::string margin_report_text(const MarginReport& r) {
   if (r.upper) {
     s << "  margin at most  " << exact_number(*r.upper)
       << ": robots moved by no more than it let the object escape (proven, with a validated "
-         "witness)\n";
+         "witness)";
+    if (r.upper_robot) s << "; robots[" << *r.upper_robot << "] alone moved";
+    s << "\n";
   }
   if (r.lower && r.upper && *r.upper > 0) {
     s << "  bracket width   " << short_number(100 * to_double((*r.upper - *r.lower) / *r.upper))

@@ -2,6 +2,7 @@
 // significant digits in text (for reading only, never for a verdict).
 #pragma once
 
+#include <cagecheck/geometry/number_text.hpp>
 #include <cagecheck/geometry/rational.hpp>
 
 #include <nlohmann/json.hpp>
@@ -16,11 +17,9 @@ inline nlohmann::json exact_json(const Rational& v) {
   return {{"exact", to_string(v)}, {"value", to_double(v)}};
 }
 
-/// `v` with `digits` significant digits (printf's %g).
+/// `v` with `digits` significant digits (number_text: printf's %g).
 inline std::string short_number(double v, int digits = 6) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
+  return number_text(v, digits);
 }
 
 }  // namespace cagecheck::detail

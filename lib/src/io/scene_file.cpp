@@ -4,6 +4,7 @@
 #include <cagecheck/io/scene_file.hpp>
 
 #include "geometry/ring_geometry.hpp"
+#include "io/file_kind.hpp"
 #include "io/json_syntax.hpp"
 #include "io/scene_node.hpp"
 #include "io/text_file.hpp"
@@ -81,10 +82,18 @@ class SceneReader {
     throw SceneError(file_, line, column, path, message);
   }
 
+  // Another cagecheck file where a scene belongs: say what it is, not its first unknown key.
+  void refuse_other_kind(const YAML::Node& root) {
+    const auto kind = detail::file_kind(root);
+    if (kind && *kind != detail::FileKind::Scene)
+      fail(root.Mark(), "", detail::wrong_file_message(*kind, detail::FileKind::Scene));
+  }
+
   Scene read(const YAML::Node& root) {
     if (root.IsNull())
       fail(root.Mark(), "", "the scene is empty: expected a mapping with 'object' and 'robots'");
     if (!root.IsMap()) fail(root.Mark(), "", "the scene must be a mapping, found " + kind_of(root));
+    if (!root["object"]) refuse_other_kind(root);
     const auto keys = check_keys(root, "",
                                  {"version", "name", "description", "object", "robots", "obstacles",
                                   "threshold", "expected_verdict"});

@@ -1,6 +1,8 @@
 // Slice reports: JSON for programs (keys documented in docs/cli.md), text for people.
 #include <cagecheck/io/slice_report.hpp>
 
+#include <cagecheck/geometry/number_text.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -121,8 +123,8 @@ std::string slice_report_text(const SliceReport& r) {
   s << "  its angle        in [" << fixed(r.rotation.angle_lower, 17) << ", "
     << fixed(r.rotation.angle_upper, 17) << "] rad, error <= " << fixed(r.angle_error, 3)
     << " rad\n";
-  s << "  reference point  (" << fixed(to_double(r.reference.x), 10) << ", "
-    << fixed(to_double(r.reference.y), 10) << ")\n";
+  s << "  reference point  (" << exact_or_number_text(r.reference.x) << ", "
+    << exact_or_number_text(r.reference.y) << ")\n";
   if (r.penetrating()) {
     s << "  start            PENETRATING:";
     for (const Penetration& p : r.penetrations) s << " " << p.element;

@@ -1,10 +1,12 @@
 // Trajectory files (docs/simulation.md): a YAML stream of a header document and one document per
 // frame; each frame holds its scene in the scene format, read by the scene reader itself.
+#include <cagecheck/geometry/number_text.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/trajectory_file.hpp>
 #include <cagecheck/scene/generate.hpp>
 #include <cagecheck/sim/simulate.hpp>
 
+#include "io/file_kind.hpp"
 #include "io/scene_node.hpp"
 #include "io/text_file.hpp"
 
@@ -19,10 +21,9 @@ namespace {
 
 constexpr const char* kFormat = "cagecheck-trajectory";
 
+// The shortest text that reads back as the same double (docs/cli.md, "Numbers").
 std::string number(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+  return shortest_text(v);
 }
 
 std::string quoted(const std::string& s) {
@@ -84,13 +85,11 @@ class TrajectoryReader {
     if (docs.empty() || docs[0].IsNull())
       throw SceneError(file_, 1, 1, "", "empty: expected a trajectory header");
     const YAML::Node& h = docs[0];
-    // A scene given where a trajectory belongs: say so, rather than name its first unknown key.
-    if (h.IsMap() && h["object"] && !h["format"]) {
-      throw SceneError(
-          file_, 0, 0, "",
-          "this is a scene file, not a trajectory (trajectories are written by cagecheck simulate; "
-          "a scene is drawn by render without --frame and verified by verify)");
-    }
+    // Another file given where a trajectory belongs: say so, rather than name its first unknown
+    // key.
+    if (const auto kind = detail::file_kind(h); kind && *kind != detail::FileKind::Trajectory)
+      throw SceneError(file_, 0, 0, "",
+                       detail::wrong_file_message(*kind, detail::FileKind::Trajectory));
     keys(h, "header",
          {"format", "version", "source", "closure", "dt", "steps", "test_every", "goal",
           "separation", "sensor_range", "controller"},

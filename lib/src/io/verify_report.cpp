@@ -1,6 +1,8 @@
 // Verify reports (docs/cli.md). The JSON keys are a contract.
 #include <cagecheck/io/verify_report.hpp>
 
+#include <cagecheck/geometry/number_text.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -14,9 +16,7 @@ namespace {
 using nlohmann::json;
 
 std::string fixed(double v, int digits = 6) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
+  return number_text(v, digits);
 }
 
 json witness_poses(const EscapeWitness& w) {
@@ -24,27 +24,6 @@ json witness_poses(const EscapeWitness& w) {
   for (const WitnessPose& p : w.poses)
     poses.push_back({to_double(p.position.x), to_double(p.position.y), p.theta});
   return poses;
-}
-
-std::string degree_range(double min, double max) {
-  std::ostringstream s;
-  s << '[' << fixed(min * 180 / M_PI) << ", " << fixed(max * 180 / M_PI) << ']';
-  return s.str();
-}
-
-// The orientations a cage allows: the outer bound, and what is proven reachable when known.
-std::string orientations_text(const CageBounds& c) {
-  const auto& l = c.orientations_lower;
-  if (c.full_turn) {
-    if (l && l->full_turn) return "the object can turn a full circle";
-    std::string s = "the object may turn a full circle";
-    if (l) s += " (and can turn at least within " + degree_range(l->min, l->max) + " deg)";
-    return s;
-  }
-  std::string s =
-      "within " + degree_range(c.orientation_min, c.orientation_max) + " deg of the file's pose";
-  if (l) s += " (and reaches at least " + degree_range(l->min, l->max) + ")";
-  return s;
 }
 
 }  // namespace
@@ -67,11 +46,15 @@ std::string verify_report_json(const VerifyReport& r) {
     doc["penetrates"] = p;
   }
   if (const auto& c = r.cage) {
-    doc["orientations"] = {
-        {"full_turn", c->full_turn}, {"min", c->orientation_min}, {"max", c->orientation_max}};
+    doc["orientations"] = {{"full_turn", c->full_turn},
+                           {"full_period", c->full_period},
+                           {"min", c->orientation_min},
+                           {"max", c->orientation_max}};
     if (const auto& l = c->orientations_lower) {
-      doc["orientations"]["reached"] = {
-          {"full_turn", l->full_turn}, {"min", l->min}, {"max", l->max}};
+      doc["orientations"]["reached"] = {{"full_turn", l->full_turn},
+                                        {"full_period", l->full_period},
+                                        {"min", l->min},
+                                        {"max", l->max}};
     }
     doc["max_displacement"] = {{"lower", c->max_displacement_lower},
                                {"upper", c->max_displacement_upper}};
@@ -94,12 +77,12 @@ std::string verify_report_text(const VerifyReport& r) {
   if (r.mode == VerifyMode::Sampled) s << " (sampled mode: a claim about the samples, not a proof)";
   s << "\n";
   if (!r.reason.empty()) s << "  reason         " << r.reason << "\n";
-  s << "  reference      (" << fixed(to_double(r.reference.x), 10) << ", "
-    << fixed(to_double(r.reference.y), 10) << ")\n";
+  s << "  reference      (" << exact_or_number_text(r.reference.x) << ", "
+    << exact_or_number_text(r.reference.y) << ")\n";
   s << "  threshold      " << (r.threshold ? to_string(*r.threshold) : std::string("inf")) << "\n";
   const CageBounds c = r.cage.value_or(CageBounds{});
   if (r.cage && proves_closure(r.verdict)) {
-    s << "  orientations   " << orientations_text(c) << "\n";
+    s << "  orientations   " << orientations_text(c, r.symmetry) << "\n";
     s << "  displacement   the reference point can move at most " << fixed(c.max_displacement_upper)
       << " (and at least " << fixed(c.max_displacement_lower) << ")\n";
     if (c.bounds_gap) {

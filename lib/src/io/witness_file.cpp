@@ -3,6 +3,8 @@
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/witness_file.hpp>
 
+#include "io/file_kind.hpp"
+#include "io/json_syntax.hpp"
 #include "io/text_file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -74,6 +76,12 @@ EscapeWitness witness_from_json(const std::string& text) {
 
 EscapeWitness load_witness_file(const std::string& path) {
   const std::string text = detail::read_text_file(path, "witness");
+  // Another cagecheck file (validate SCENE SCENE), or JSON that does not parse: say what it is,
+  // or where the syntax fails, not the JSON parser's own words.
+  if (const auto kind = detail::file_kind(text); kind && *kind != detail::FileKind::Witness)
+    throw SceneError(path, 0, 0, "", detail::wrong_file_message(*kind, detail::FileKind::Witness));
+  if (const auto p = detail::json_syntax_problem(text))
+    throw SceneError(path, p->line, p->column, "", "not valid JSON: " + p->message);
   try {
     return witness_from_json(text);
   } catch (const std::runtime_error& e) {

@@ -82,13 +82,23 @@ class MarginSearch {
     }
     common_margin(start);
     if (options_.per_robot) {
-      for (std::size_t i = 0; i < scene_.robots.size(); ++i)
-        report_.robots.push_back(robot_margin(i));
+      for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
+        std::optional<Breaking> alone;
+        report_.robots.push_back(robot_margin(i, alone));
+        if (alone) adopt_robot_breaking(i, std::move(*alone));
+      }
     }
     return finish();
   }
 
  private:
+  // A perturbation proven to break the cage.
+  struct Breaking {
+    Rational delta;
+    Scene scene;
+    EscapeWitness witness;
+  };
+
   VerifyReport check(const Scene& s) {
     ++report_.verifies;
     return verify(s, options_.verify);
@@ -120,6 +130,22 @@ class MarginSearch {
       for (const Obstacle& o : scene_.obstacles) largest = std::max(largest, obstacle_reach(o));
     }
     return largest;
+  }
+
+  // A robot's own breaking perturbation (it alone moved, the others in place) moves every robot
+  // by at most its size, so it bounds the common margin too: the common upper bound is the
+  // smallest any search found, and a note written for a larger one (or for none) goes.
+  void adopt_robot_breaking(std::size_t i, Breaking found) {
+    if (report_.upper && *report_.upper <= found.delta) return;
+    report_.upper = found.delta;
+    report_.breaking = std::move(found.scene);
+    report_.witness = std::move(found.witness);
+    if (note_from_upper_) {
+      report_.note.clear();
+      note_from_upper_ = false;
+      note_radius_cap(failed_at_);
+    }
+    report_.upper_robot = i;
   }
 
   MarginReport finish() {
@@ -244,7 +270,8 @@ class MarginSearch {
         report_.breaking = found->scene;
         report_.witness = found->witness;
       }
-      note_radius_cap(b.escaped_at.value_or(b.hi));
+      failed_at_ = b.escaped_at.value_or(b.hi);
+      note_radius_cap(failed_at_);
     }
   }
 
@@ -279,19 +306,19 @@ class MarginSearch {
         smallest = i;
     }
     if (!smallest) return;
+    // Moved by its own radius or more that robot is proven to break the cage: the note would
+    // contradict the upper bound (a robot plugging a U of walls, with --per-robot).
+    if (report_.upper_robot == smallest && report_.upper &&
+        *report_.upper <= scene_.robots[*smallest].radius)
+      return;
     std::ostringstream text;
     text << "the lower bound stays below " << to_double(scene_.robots[*smallest].radius)
          << ", the radius of robots[" << *smallest << "]: the proven cage still has it, the scene "
          << "shrunk by " << to_double(failed_at)
          << " (not proven caged) has lost it, and moving it that far need not break the cage";
     report_.note = text.str();
+    note_from_upper_ = true;
   }
-
-  struct Breaking {
-    Rational delta;
-    Scene scene;
-    EscapeWitness witness;
-  };
 
   // The first of `candidates[first, first + count)` that escapes at delta, if any.
   std::optional<std::pair<std::size_t, Breaking>> breaking_at(
@@ -322,10 +349,11 @@ class MarginSearch {
   }
 
   // Perturbations of growing size from `from`, doubling up to `perturbation_reach(radius)`; the
-  // first that escapes is then bisected down towards `proven` (its own directions only).
+  // first that escapes is then bisected down towards `proven` (its own directions only). The
+  // common search (`common`) says in the note why it found none; one robot's search does not.
   std::optional<Breaking> upper_bound(const std::vector<Directions>& candidates,
                                       const Rational& from, const Rational& proven,
-                                      const Rational& radius) {
+                                      const Rational& radius, bool common = true) {
     Rational below = proven;
     std::optional<std::pair<std::size_t, Breaking>> found;
     const Rational reach = perturbation_reach(radius);
@@ -335,9 +363,10 @@ class MarginSearch {
       if (out_of_time()) break;
     }
     if (!found) {
-      if (report_.note.empty()) {
+      if (common && report_.note.empty()) {
         std::ostringstream up_to;
         up_to << to_double(reach);
+        note_from_upper_ = !out_of_time();
         report_.note =
             out_of_time()
                 ? "the time budget ended the search for a breaking perturbation"
@@ -372,8 +401,9 @@ class MarginSearch {
     return best;
   }
 
-  // Robot i: the cage without it, then (when it is needed) its own margin, from the common one.
-  RobotMargin robot_margin(std::size_t i) {
+  // Robot i: the cage without it, then (when it is needed) its own margin, from the common one;
+  // `breaking` receives the perturbation that gave its upper bound.
+  RobotMargin robot_margin(std::size_t i, std::optional<Breaking>& breaking) {
     RobotMargin m;
     m.robot = i;
     if (out_of_time()) return m;
@@ -397,9 +427,9 @@ class MarginSearch {
       }
     }
     detail::append_single_moves(alone, scene_, i);
-    if (const auto found = upper_bound(
-            alone, std::max(b.escaped_at.value_or(b.hi), Rational(radius / 1024)), b.lo, radius))
-      m.upper = found->delta;
+    breaking = upper_bound(alone, std::max(b.escaped_at.value_or(b.hi), Rational(radius / 1024)),
+                           b.lo, radius, false);
+    if (breaking) m.upper = breaking->delta;
     return m;
   }
 
@@ -463,7 +493,9 @@ class MarginSearch {
   MarginOptions options_;
   std::chrono::steady_clock::time_point started_;
   MarginReport report_;
-  bool clearing_tried_ = false;  // the shrunk cage's escape gave clearing moves to try
+  bool clearing_tried_ = false;   // the shrunk cage's escape gave clearing moves to try
+  bool note_from_upper_ = false;  // the note says why the upper bound is missing or loose
+  Rational failed_at_{0};         // the smallest shrink of the common bisection not proven caged
 };
 
 }  // namespace

@@ -133,16 +133,7 @@ std::string facts_table(const Scene& scene, const VerifyReport& v) {
   rows.push_back({"arcs", std::to_string(v.arcs) + arcs_period_words(v.symmetry)});
   rows.push_back({"seconds", number(v.seconds)});
   if (const auto& c = v.cage; c && proves_closure(v.verdict)) {
-    std::string turned = c->full_turn
-                             ? "every orientation (full turn)"
-                             : "within [" + degrees(c->orientation_min) + ", " +
-                                   degrees(c->orientation_max) + "] (rigorous outer bound)";
-    if (const auto& l = c->orientations_lower) {
-      turned += l->full_turn
-                    ? "; a full turn proven reachable"
-                    : "; proven reachable: [" + degrees(l->min) + ", " + degrees(l->max) + "]";
-    }
-    rows.push_back({"orientations reached", turned});
+    rows.push_back({"orientations reached", orientations_text(*c, v.symmetry)});
     if (v.verdict == Verdict::Immobilized) {
       rows.push_back(
           {"largest displacement", "none: the touching robots leave the object no motion at all"});

@@ -3,6 +3,8 @@
 // every number in a caption comes from the exact report.
 #include <cagecheck/render/quality_pictures.hpp>
 
+#include <cagecheck/geometry/number_text.hpp>
+
 #include "render/svg_canvas.hpp"
 
 #include <algorithm>
@@ -76,9 +78,9 @@ std::string escape_clearance_svg(const Scene& scene, const MarginReport& report,
 
 std::string energy_escape_svg(const Scene& scene, const EnergyReport& report, PictureOptions base) {
   if (!report.witness || !report.upper) return {};
-  base.caption = {"the escape whose highest pose gives the upper bound (pose " +
-                      std::to_string(report.peak) + ")",
-                  "reference point moved to the center of mass"};
+  base.caption = {
+      "the escape whose highest pose gives the upper bound (pose " + number_text(report.peak) + ")",
+      "reference point moved to the center of mass"};
   base.witness = report.witness;
   base.highlight_pose = report.peak;
   // The rise as a height: energy per unit mass over |g| (drawing only).

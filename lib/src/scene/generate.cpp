@@ -6,6 +6,7 @@
 #include "geometry/ring_geometry.hpp"
 #include "scene/penetration.hpp"
 
+#include <cagecheck/geometry/number_text.hpp>
 #include <cagecheck/geometry/rotation.hpp>
 
 #include <cmath>
@@ -410,8 +411,7 @@ Scene hexagon_ring_scene(int robots, double gap_ratio) {
     s.robots.push_back(
         Robot{Point2{exact6(ring * std::cos(a)), exact6(ring * std::sin(a))}, Rational(1, 2)});
   }
-  s.name =
-      "hexagon in " + std::to_string(robots) + " robots, gap/width " + std::to_string(gap_ratio);
+  s.name = "hexagon in " + std::to_string(robots) + " robots, gap/width " + number_text(gap_ratio);
   return s;
 }
 

@@ -22,6 +22,13 @@ namespace {
 constexpr double kGrid = 1e6;            // positions are multiples of 1 / kGrid
 constexpr double kContactMargin = 1e-5;  // clearance kept between robots and the object
 constexpr double kFormationGain = 2.0;   // transport: how fast robots return to their offsets
+// A step moves a robot by at most its speed times dt, then contacts move it again: out of the
+// object by at most the depth it went in, apart from a neighbour by at most half their overlap
+// (each of which moved at most as far), a few times over. Measured: at most 1.31 times speed x
+// dt (the paper's two experiments with the decentralized test, transport included, and the
+// suite's simulations). Beyond this many times it is a bug of the contact model, and the
+// simulation stops with an error instead of recording it.
+constexpr double kStepAllowance = 8.0;
 
 double on_grid(double v) {
   return std::round(v * kGrid) / kGrid;
@@ -95,6 +102,7 @@ class Simulation {
     }
     centre0_ = to_vec(start.reference);
     for (const Point2& p : outer) body_.push_back(to_vec(p) - centre0_);
+    if (!options.scatter) refuse_robots_in_holes(start);
     if (options.scatter) {
       scatter(*options.scatter);
     } else {
@@ -164,7 +172,58 @@ class Simulation {
     }
   }
 
+  // The fields (eqs. 4 and 5) pull every robot to a curve around the object's outside, and the
+  // contact model keeps robots off its outer boundary: a robot in a hole could only be taken
+  // out through the solid object (it once was, silently). Such scenes are refused, as objects
+  // that are not star-shaped are.
+  static void refuse_robots_in_holes(const Scene& start) {
+    for (std::size_t i = 0; i < start.robots.size(); ++i) {
+      for (const Ring& hole : start.object.holes) {
+        if (geom::side_of_ring(start.robots[i].center, hole) != geom::Side::Inside) continue;
+        throw std::invalid_argument(
+            "robots[" + std::to_string(i) +
+            "] is in a hole of the object: the controllers "
+            "(eqs. 4-6) steer every robot to a curve around the object's outside, which a robot "
+            "in a hole cannot reach without passing through the object; simulate robots outside "
+            "it (verify and verify-trajectory take such scenes)");
+      }
+    }
+  }
+
   Vec2 centre() const { return centre0_ + displacement_; }
+
+  // A robot's centre relative to the object's reference point: the object is fixed in it.
+  Vec2 relative(Vec2 p, Vec2 displacement) const { return p - (centre0_ + displacement); }
+
+  // Whether a robot's centre going straight from `from` to `to` (both relative to the object)
+  // meets the object's boundary: a centre never lies on it (the robot would overlap), so it
+  // went through the object.
+  bool through_object(Vec2 from, Vec2 to) const {
+    for (std::size_t i = 0, j = body_.size() - 1; i < body_.size(); j = i++) {
+      if (detail::segment_distance(from, to, body_[j], body_[i]) == 0) return true;
+    }
+    return false;
+  }
+
+  // The step's invariants, after the contacts are resolved: no robot moved farther than its speed
+  // allows (with the contacts' share, kStepAllowance) or through the object. Either would record
+  // a motion no robot can make: an error of the simulation, never a silent trajectory.
+  void check_step(const std::vector<Vec2>& before, Vec2 displacement_before, int step) const {
+    const double allowed = kStepAllowance * options_.controller.max_speed * options_.dt + 1e-5;
+    for (std::size_t i = 0; i < positions_.size(); ++i) {
+      const double moved = norm(positions_[i] - before[i]);
+      const bool through = through_object(relative(before[i], displacement_before),
+                                          relative(positions_[i], displacement_));
+      if (moved <= allowed && !through) continue;
+      char what[256];
+      std::snprintf(what, sizeof what,
+                    "simulation error at step %d: robots[%zu] moved %.6g in one step (its speed "
+                    "allows %.6g)%s; please report the scene and options",
+                    step, i, moved, options_.controller.max_speed * options_.dt,
+                    through ? ", through the object" : "");
+      throw std::logic_error(what);
+    }
+  }
 
   std::vector<Vec2> object_ring() const {
     std::vector<Vec2> ring;
@@ -214,9 +273,12 @@ class Simulation {
       }
     }
     const std::vector<Vec2> before = positions_;
+    const Vec2 displacement_before = displacement_;
     for (std::size_t i = 0; i < positions_.size(); ++i)
       positions_[i] = positions_[i] + options_.dt * u[i];
-    resolve_contacts(before);
+    resolve_contacts(before, displacement_before);
+    check_step(before, displacement_before, step_);
+    ++step_;
   }
 
   // During transport robots push the object out of their way (it translates); in the other
@@ -224,7 +286,7 @@ class Simulation {
   // robots move apart from each other, and a robot still too close to the object (squeezed, or
   // in the other phases) is moved out itself; one that cannot be (in a concave corner, moved out
   // of one edge into the next) goes back to where it was, so that every recorded scene is valid.
-  void resolve_contacts(const std::vector<Vec2>& before) {
+  void resolve_contacts(const std::vector<Vec2>& before, Vec2 displacement_before) {
     for (int pass = 0; pass < 8 && phase_ == SimPhase::Transport; ++pass) {
       bool moved = false;
       for (std::size_t i = 0; i < positions_.size(); ++i) {
@@ -260,7 +322,10 @@ class Simulation {
       }
       positions_[i] = on_grid(positions_[i]);
       const Nearest n = nearest_on(ring, positions_[i]);
-      if (n.inside || n.distance < r - kContactMargin) positions_[i] = before[i];
+      // Moved out on the far side of a thin part: back, as from a concave corner.
+      const bool through = through_object(relative(before[i], displacement_before),
+                                          relative(positions_[i], displacement_));
+      if (n.inside || n.distance < r - kContactMargin || through) positions_[i] = before[i];
     }
   }
 
@@ -425,6 +490,7 @@ class Simulation {
   Vec2 formation_centre_;      // transport: the formation's virtual centre
   std::vector<Vec2> offsets_;  // transport: each robot's place relative to it
   SimPhase phase_ = SimPhase::Approach;
+  int step_ = 0;  // steps advanced so far
 };
 
 }  // namespace

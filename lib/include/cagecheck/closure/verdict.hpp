@@ -48,17 +48,25 @@ struct ArcSpan {
 /// the motions from the start that the proof allows.
 struct CageBounds {
   /// Reachable orientations, radians relative to the file's pose, rigorous outer bounds: a full
-  /// turn, or [orientation_min, orientation_max].
+  /// turn, or [orientation_min, orientation_max] (which may be wider than the period of a
+  /// symmetric object, never wider than a turn).
   bool full_turn = false;
   double orientation_min = 0.0;
   double orientation_max = 0.0;
+  /// The outer bound allows every orientation up to the object's symmetry (a half or quarter turn
+  /// maps it onto itself, VerifyReport::symmetry): every placement of its occupied set may be
+  /// reached, whether or not the object itself may turn a full circle. Without symmetry it is
+  /// `full_turn`.
+  bool full_period = false;
   /// Orientations proven reachable (certified mode, when verify tightened its bounds,
   /// VerifyOptions::bounds_tolerance): the object can turn at least to every orientation of
-  /// [min, max], or a full circle (then [-pi, pi]). Empty: not computed.
+  /// [min, max], or a full circle (then [-pi, pi]); `full_period`: it reaches every orientation
+  /// up to its symmetry (every placement of its occupied set). Empty: not computed.
   struct ReachedOrientations {
     bool full_turn = false;
     double min = 0.0;
     double max = 0.0;
+    bool full_period = false;
   };
   std::optional<ReachedOrientations> orientations_lower;
   /// How far the reference point can move: at least `lower`, at most `upper`.
@@ -125,6 +133,12 @@ std::optional<Verdict> verdict_from_name(const std::string& name);
 /// What the reports add to an arc count for a symmetric object: " over a half turn (the object
 /// is symmetric under it)" for symmetry 2, the same of a quarter turn for 4, nothing for 1.
 const char* arcs_period_words(int symmetry);
+
+/// The orientations a cage allows, in words (the text report's and the HTML report's): the
+/// outer bound, and what is proven reachable when known; for an object symmetric under a turn by
+/// 2 pi / `symmetry`, whether every orientation up to that symmetry is reached, apart from how
+/// far the object itself turns.
+std::string orientations_text(const CageBounds& cage, int symmetry);
 
 /// Caged or immobilized: closure proven.
 bool proves_closure(Verdict verdict);

@@ -84,7 +84,10 @@ struct MarginReport {
   std::optional<Rational> upper;         ///< empty: no breaking perturbation found
   std::optional<Scene> breaking;         ///< the perturbed scene that escapes
   std::optional<EscapeWitness> witness;  ///< its validated escape
-  bool obstacles = false;                ///< the bounds hold for obstacles off by them too
+  /// `per_robot`: the robot whose own breaking perturbation (it alone moved) gave `upper`, when
+  /// it was smaller than every common one (the common upper bound is the smallest found).
+  std::optional<std::size_t> upper_robot;
+  bool obstacles = false;  ///< the bounds hold for obstacles off by them too
   std::optional<CriticalOrientation> critical;
   std::vector<RobotMargin> robots;           ///< `per_robot` only
   std::optional<EscapeClearance> clearance;  ///< the scene escapes
