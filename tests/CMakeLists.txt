@@ -75,6 +75,9 @@ if(TARGET cagecheck_cli)
   add_test(NAME new_user_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/new_user_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
+  add_test(NAME new_user_again_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/new_user_again_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME regression_corpus
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/regression_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
@@ -96,6 +99,10 @@ if(TARGET cagecheck_cli)
     add_test(NAME debian_package
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR}
                      ${PROJECT_SOURCE_DIR}/data)
+    # The quick start's configuration compiles with this build's flags (issue 36, item 6).
+    add_test(NAME quickstart_same_flags
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/same_flags_test.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
     # Both install the build tree (install_manifest.txt is the build directory's).
     set_tests_properties(install_and_consume debian_package PROPERTIES RESOURCE_LOCK build_tree_install)
   endif()

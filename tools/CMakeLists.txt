@@ -1,5 +1,6 @@
 # main.cpp dispatches; one file per subcommand (*_command.cpp); the rest is shared by them.
 add_executable(cagecheck_cli cagecheck/main.cpp
+  cagecheck/option_checks.cpp
   cagecheck/slice_command.cpp cagecheck/verify_command.cpp cagecheck/validate_command.cpp
   cagecheck/decentral_command.cpp cagecheck/generate_command.cpp cagecheck/crosscheck_command.cpp
   cagecheck/render_command.cpp cagecheck/report_command.cpp cagecheck/simulate_command.cpp

@@ -13,8 +13,9 @@ time (safe, not parallel); use processes for parallel work (`cagecheck batch`,
 cleanly (KeyboardInterrupt; the library's work ends at its next look at the clock).
 """
 
-import json
 import math
+import numbers
+import os
 
 from . import _core
 from ._results import CageBounds, JsonResult, Verdict, VerifyResult
@@ -25,16 +26,33 @@ __all__ = ["Scene", "SceneError", "Verdict", "VerifyResult", "CageBounds", "Json
 
 
 def _threshold(threshold):
+    """The threshold's exact text, checked as the CLI checks --threshold (the same words)."""
     if threshold is None:
         return ""
-    if threshold == "inf" or (isinstance(threshold, float) and math.isinf(threshold)):
+    if threshold == "inf" or (isinstance(threshold, float) and math.isinf(threshold) and threshold > 0):
         return "inf"
-    return _number(threshold, "threshold")
+    text = _number(threshold, "threshold")
+    sign = _core.exact_sign(text)  # None when it is no finite number
+    if sign is None or sign <= 0:
+        raise ValueError(f"threshold: expected a positive number or inf, found {threshold!r}")
+    return text
 
 
-def _range(name, value, low, high):
-    if not (low <= value <= high):
-        raise ValueError(f"{name} must be in [{low}, {high}], got {value}")
+def _number_words(v):
+    return f"{v:.15g}"
+
+
+def _range(name, value, low, high, low_included=True):
+    """`value` as a number checked as the CLI checks the option (the same words): from `low` to
+    `high`, or above `low` when not `low_included` (a time limit of 0 would answer at once)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name}: expected a number, got {type(value).__name__}")
+    words = (f"from {_number_words(low)} to {_number_words(high)}" if low_included else
+             f"more than {_number_words(low)} and at most {_number_words(high)}")
+    v = float(value)
+    inside = (low <= v if low_included else low < v) and v <= high  # False for nan
+    if not inside:
+        raise ValueError(f"{name}: must be {words}, found {value!r}")
     return value
 
 
@@ -47,20 +65,32 @@ def verify_options(mode="certified", threshold=None, slices=360, initial_arcs=16
     a = _core.VerifyArgs()
     a.mode = mode
     a.threshold = _threshold(threshold)
-    a.slices = _range("slices", int(slices), 2, 100000)
-    a.initial_arcs = _range("initial_arcs", int(initial_arcs), 4, 1 << 20)
-    a.max_arcs = _range("max_arcs", int(max_arcs), 4, 1 << 22)
-    a.time_limit = _range("time_limit", float(time_limit), 0.0, 1e7)
-    a.disc_vertices = _range("disc_vertices", int(disc_vertices), 8, 1 << 16)
-    a.max_disc_vertices = _range("max_disc_vertices", int(max_disc_vertices), 8, 1 << 16)
-    a.bounds_tolerance = _range("bounds_tolerance", float(bounds_tolerance), 0.0, 1.0)
+    a.slices = int(_range("slices", slices, 2, 100000))
+    a.initial_arcs = int(_range("initial_arcs", initial_arcs, 4, 1 << 20))
+    a.max_arcs = int(_range("max_arcs", max_arcs, 4, 1 << 22))
+    a.time_limit = float(_range("time_limit", time_limit, 0.0, 1e7, low_included=False))
+    a.disc_vertices = int(_range("disc_vertices", disc_vertices, 8, 1 << 16))
+    a.max_disc_vertices = int(_range("max_disc_vertices", max_disc_vertices, 8, 1 << 16))
+    a.bounds_tolerance = float(_range("bounds_tolerance", bounds_tolerance, 0.0, 1.0))
     return a
 
 
 def _scene(scene):
     if isinstance(scene, Scene):
         return scene._scene
-    return Scene.from_file(scene)._scene
+    if isinstance(scene, (str, os.PathLike)):
+        return Scene.from_file(scene)._scene
+    raise TypeError(f"scene: expected a Scene or a scene file's path, got {type(scene).__name__}")
+
+
+def _text_or_file(value, what):
+    """A JSON document given as text, or read from a path (str or os.PathLike)."""
+    if isinstance(value, os.PathLike) or (isinstance(value, str) and not value.lstrip().startswith("{")):
+        with open(value) as f:
+            return f.read(), str(value)
+    if isinstance(value, str):
+        return value, f"<{what} text>"
+    raise TypeError(f"{what}: expected text, a path or a VerifyResult, got {type(value).__name__}")
 
 
 def verify(scene, **options):
@@ -73,11 +103,13 @@ def decentral(scene, variant="sampled", dtheta=1.0):
     """The paper's decentralized neighbour-pair test (`cagecheck decentral --json`)."""
     if variant not in ("sampled", "min-width"):
         raise ValueError(f"variant must be 'sampled' or 'min-width', got {variant!r}")
-    return JsonResult(_core.decentral(_scene(scene), variant, _range("dtheta", float(dtheta), 0.01, 90.0)))
+    return JsonResult(_core.decentral(_scene(scene), variant, float(_range("dtheta", dtheta, 0.01, 90.0))))
 
 
 def slice(scene, theta=0.0, angle_tolerance=1e-9):
     """The exact slice at `theta` degrees (`cagecheck slice --json`); shown as `render` draws it."""
+    theta = _range("theta", theta, -1e300, 1e300)  # finite: the slice is at theta mod 360
+    angle_tolerance = _range("angle_tolerance", angle_tolerance, 1e-15, 0.1)
     text, svg = _core.slice(_scene(scene), float(theta), float(angle_tolerance))
     return JsonResult(text, svg)
 
@@ -85,24 +117,31 @@ def slice(scene, theta=0.0, angle_tolerance=1e-9):
 def validate(scene, witness, threshold=None):
     """Checks an escape path exactly: `witness` is a VerifyResult, witness-file text, or a path
     to a witness file. Returns (valid, problem)."""
+    source = "<witness>"
     if isinstance(witness, VerifyResult):
         witness = witness.witness_json()
         if witness is None:
             raise ValueError("validate: the result has no witness")
-    elif not witness.lstrip().startswith("{"):
-        with open(witness) as f:
-            witness = f.read()
-    valid, problem = _core.validate(_scene(scene), witness, _threshold(threshold))
+    else:
+        witness, source = _text_or_file(witness, "witness")
+    valid, problem = _core.validate(_scene(scene), witness, source, _threshold(threshold))
     return valid, problem
+
+
+def _search_options(tolerance, time_limit, budget):
+    # margin's and energy's options, checked as the CLI checks them.
+    return (float(_range("tolerance", tolerance, 0.0, 1.0)),
+            float(_range("time_limit", time_limit, 0.0, 1e7, low_included=False)),
+            float(_range("budget", budget, 0.0, 1e7, low_included=False)))
 
 
 def margin(scene, tolerance=0.05, time_limit=20.0, budget=600.0):
     """The robustness margin (`cagecheck margin --json`): a certified bracket."""
-    return JsonResult(_core.margin(_scene(scene), float(tolerance), float(time_limit), float(budget)))
+    return JsonResult(_core.margin(_scene(scene), *_search_options(tolerance, time_limit, budget)))
 
 
 def energy(scene, gravity=(0, -1), tolerance=0.05, time_limit=20.0, budget=600.0):
     """The escape energy under `gravity` (`cagecheck energy --json`): a certified bracket."""
-    gx, gy = gravity
+    gx, gy = (_range("gravity", g, -1e300, 1e300) for g in gravity)
     return JsonResult(_core.energy(_scene(scene), _number(gx, "gravity"), _number(gy, "gravity"),
-                                   float(tolerance), float(time_limit), float(budget)))
+                                   *_search_options(tolerance, time_limit, budget)))

@@ -33,11 +33,26 @@ def _number(x, where):
     raise TypeError(f"{where}: expected a number, got {type(x).__name__}")
 
 
+def _values(p, where, what):
+    try:
+        return list(p)
+    except TypeError:
+        raise TypeError(f"{where}: expected {what}, got {type(p).__name__}") from None
+
+
 def _point(p, where):
-    values = list(p)
+    values = _values(p, where, "a point (x, y)")
     if len(values) != 2:
-        raise TypeError(f"{where}: expected a point (x, y), got {len(values)} numbers")
+        raise ValueError(f"{where}: expected a point (x, y), got {len(values)} numbers")
     return "[" + ", ".join(json.dumps(_number(v, where)) for v in values) + "]"
+
+
+def _rows(array, where, columns, what):
+    """A numpy array's rows, refusing one of another shape as numpy does (ValueError)."""
+    if isinstance(array, numpy.ndarray) and (array.ndim != 2 or array.shape[1] != columns):
+        raise ValueError(f"{where}: expected an array of {what} rows, of shape (n, {columns}); "
+                         f"got shape {array.shape}")
+    return _values(array, where, f"a sequence of {what}")
 
 
 def _ring(vertices, where):
@@ -46,14 +61,22 @@ def _ring(vertices, where):
 
 def _robot(r, where):
     if isinstance(r, dict):
-        center, radius = r["center"], r["radius"]
-    else:
-        values = list(r)
-        if len(values) != 3:
-            raise TypeError(f"{where}: expected (x, y, radius) or {{'center', 'radius'}}")
-        center, radius = values[:2], values[2]
-    return (f"  - {{center: {_point(center, where + '.center')}, "
-            f"radius: {json.dumps(_number(radius, where + '.radius'))}}}")
+        # Every key as given: the reader says what is missing or unknown, in the file's words.
+        items = []
+        for key, value in r.items():
+            if key == "center":
+                items.append(f"center: {_point(value, where + '.center')}")
+            elif key == "radius":
+                items.append(f"radius: {json.dumps(_number(value, where + '.radius'))}")
+            else:
+                items.append(f"{json.dumps(str(key))}: {json.dumps(str(value))}")
+        return "  - {" + ", ".join(items) + "}"
+    values = _values(r, where, "(x, y, radius) or {'center': (x, y), 'radius': r}")
+    if len(values) != 3:
+        raise ValueError(f"{where}: expected (x, y, radius) or {{'center': (x, y), 'radius': r}}, "
+                         f"got {len(values)} numbers")
+    return (f"  - {{center: {_point(values[:2], where + '.center')}, "
+            f"radius: {json.dumps(_number(values[2], where + '.radius'))}}}")
 
 
 def scene_yaml(object, robots=(), obstacles=(), threshold=None, reference=None, holes=None,
@@ -77,7 +100,7 @@ def scene_yaml(object, robots=(), obstacles=(), threshold=None, reference=None, 
         lines.append(f"  reference: {_point(reference, 'object.reference')}")
     if center_of_mass is not None:
         lines.append(f"  center_of_mass: {_point(center_of_mass, 'object.center_of_mass')}")
-    robots = list(robots)
+    robots = _rows(robots, "robots", 3, "(x, y, radius)")
     lines.append("robots:" + ("" if robots else " []"))
     lines += [_robot(r, f"robots[{i}]") for i, r in enumerate(robots)]
     obstacles = list(obstacles)

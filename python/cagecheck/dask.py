@@ -51,6 +51,10 @@ def scene_origins(files=(), list_file=None, generate=None, seed=1, count=100, fi
     return out
 
 
+class ResumeError(ValueError):
+    """A --resume file that is not of this run (other scenes or options), or cannot be read."""
+
+
 class _OrderedFile:
     """Appends lines in the run's order: position p is written once 0 .. p-1 are."""
 
@@ -85,7 +89,7 @@ def _progress(done, total):
 def run(kind, origins, output, options, client, resume=None, shard=None):
     """Sends the scenes of `origins` not yet in `resume` (and in the shard (I, N), if given) to
     `client`'s cluster and writes their lines to `output` in order. A `resume` file must be of
-    this run (the same scenes and options), or RuntimeError names its first line that is not.
+    this run (the same scenes and options), or ResumeError names its first line that is not.
     Returns (new lines written, new scenes asked for, the verdicts or crosscheck answers of every
     line the output file holds, kept and new, counted)."""
     from distributed import as_completed
@@ -96,7 +100,11 @@ def run(kind, origins, output, options, client, resume=None, shard=None):
     if resume is not None:
         # `cagecheck batch --resume`'s reading: whole lines only, a line cut off dropped, and every
         # line of this run (its scenes, its options), or nothing is kept.
-        finished = _core.resumable_scene_numbers(resume, shard_origins, _run_options_json(kind, options))
+        try:
+            finished = _core.resumable_scene_numbers(resume, shard_origins,
+                                                     _run_options_json(kind, options))
+        except RuntimeError as e:  # another run's file, or one that cannot be read or cut
+            raise ResumeError(str(e)) from None
         if not (os.path.exists(output) and os.path.samefile(resume, output)):
             text = _core.whole_lines(resume) if os.path.exists(resume) else ""
             with open(output, "w") as dst:
@@ -153,6 +161,8 @@ def _parser():
     p.add_argument("--scheduler", help="tcp://HOST:8786 (default: a local cluster on this machine)")
     p.add_argument("--workers", type=int, default=os.cpu_count(),
                    help="worker processes of the local cluster (default: all cores)")
+    p.add_argument("--connect-timeout", type=float, default=10.0,
+                   help="seconds to reach --scheduler before giving up (exit 2)")
     p.add_argument("--threshold")
     p.add_argument("--mode", default="certified", choices=["certified", "sampled"])
     p.add_argument("--slices", type=int, default=360)
@@ -201,6 +211,8 @@ def main(argv=None):
             raise ValueError("give scene files, --list FILE or --generate FAMILY (one of them)")
         if a.generate is not None and a.generate != "all" and a.generate not in _core.generator_families():
             raise ValueError(f"--generate {a.generate}: not a family ({', '.join(_core.generator_families())}, all)")
+        if a.workers is not None and a.workers < 1:
+            raise ValueError(f"--workers: must be at least 1, found {a.workers}")
         options = _options(a)
         shard = _shard(a.shard) if a.shard else None
     except ValueError as e:
@@ -215,13 +227,21 @@ def main(argv=None):
 
     cluster = None
     if a.scheduler:
-        client = Client(a.scheduler)
+        try:
+            client = Client(a.scheduler, timeout=a.connect_timeout)
+        except (OSError, TimeoutError) as e:
+            print(f"cagecheck.dask: cannot reach the scheduler at {a.scheduler} within "
+                  f"{a.connect_timeout:g} s: {e}", file=sys.stderr)
+            return 2
     else:
         cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
                                dashboard_address=None)
         client = Client(cluster)
     try:
         written, asked, counts = run(a.kind, origins, a.output, options, client, a.resume, shard)
+    except ResumeError as e:  # a --resume file of another run: nothing was written
+        print(f"cagecheck.dask: {e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"interrupted; --resume {a.output} goes on from there", file=sys.stderr)
         return 130

@@ -146,6 +146,13 @@ void add_scene(py::module_& m) {
       .def("to_yaml", &scene_to_yaml)
       .def("svg", [](const Scene& s) { return render_svg(s, identity_rotation()); });
   m.def("load_scene_file", &load_scene_file, py::arg("path"));
+  // The sign of an exact number's text (-1, 0, 1), None when it is no finite number: Python
+  // checks a threshold as the CLI does, exactly.
+  m.def("exact_sign", [](const std::string& text) -> std::optional<int> {
+    const ParsedNumber n = parse_exact_number(text);
+    if (!n.value) return std::nullopt;
+    return sgn(*n.value);
+  });
   m.def("parse_scene", &parse_scene, py::arg("text"), py::arg("source"));
 }
 
@@ -244,21 +251,22 @@ void add_other_calls(py::module_& m) {
   });
   m.def("slice", [](const Scene& scene, double degrees, double tolerance) {
     return library_call([&](const std::atomic<bool>*) {
-      const double radians = degrees == 0 ? 0.0 : degrees * M_PI / 180;
+      // As `cagecheck slice --theta`: the angle taken modulo a turn before it becomes radians.
+      const double radians = degrees == 0 ? 0.0 : std::remainder(degrees, 360.0) * M_PI / 180;
       return std::make_pair(slice_report_json(compute_slice_near(scene, radians, tolerance)),
                             render_svg(scene, rotation_near(radians, tolerance)));
     });
   });
-  m.def("validate",
-        [](const Scene& scene, const std::string& witness, const std::string& threshold) {
-          const EscapeWitness w = witness_from_json(witness);
-          std::optional<Rational> d = scene.threshold;
-          if (const auto t = threshold_of(threshold)) d = t->distance;
-          return library_call([&](const std::atomic<bool>*) {
-            const WitnessCheck c = validate_witness(scene, w, d);
-            return std::make_pair(c.valid, c.problem);
-          });
-        });
+  m.def("validate", [](const Scene& scene, const std::string& witness, const std::string& source,
+                       const std::string& threshold) {
+    const EscapeWitness w = parse_witness(witness, source);
+    std::optional<Rational> d = scene.threshold;
+    if (const auto t = threshold_of(threshold)) d = t->distance;
+    return library_call([&](const std::atomic<bool>*) {
+      const WitnessCheck c = validate_witness(scene, w, d);
+      return std::make_pair(c.valid, c.problem);
+    });
+  });
   m.def("margin", [](const Scene& scene, double tolerance, double time_limit, double budget) {
     MarginOptions o;
     o.tolerance = tolerance;

@@ -1,11 +1,18 @@
+#include <cagecheck/geometry/number_text.hpp>
 #include <cagecheck/geometry/rational.hpp>
 
 #include "geometry/exact_bounds.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <string>
+
+using cagecheck::exact_or_number_text;
+using cagecheck::number_text;
 using cagecheck::parse_exact_number;
+using cagecheck::ParsedNumber;
 using cagecheck::Rational;
+using cagecheck::shortest_text;
 
 TEST_CASE("decimals are read exactly", "[rational]") {
   CHECK(*parse_exact_number("0.1").value == Rational(1, 10));
@@ -76,4 +83,28 @@ TEST_CASE("square-root bounds hold and are tight at any magnitude", "[rational][
   }
   CHECK(cagecheck::detail::sqrt_upper(Rational(4)) == 2);  // exact squares come out exact
   CHECK(cagecheck::detail::sqrt_lower(Rational(9, 4)) == Rational(3, 2));
+}
+
+TEST_CASE("a decimal comma is named as such", "[rational]") {
+  const ParsedNumber n = parse_exact_number("1,5");
+  REQUIRE_FALSE(n.value);
+  CHECK_THAT(n.problem, Catch::Contains("a decimal comma? numbers take a point (1.5)"));
+  CHECK_THAT(parse_exact_number("1,5,2").problem, !Catch::Contains("decimal comma"));
+  CHECK_THAT(parse_exact_number("x").problem, !Catch::Contains("decimal comma"));
+}
+
+TEST_CASE("numbers in text: six significant digits, short exact forms, round-trip files",
+          "[rational]") {
+  CHECK(number_text(1.0) == "1");
+  CHECK(number_text(20.0) == "20");
+  CHECK(number_text(0.6666666666666666) == "0.666667");
+  CHECK(number_text(-0.0) == "0");
+  CHECK(number_text(3.14159265, 3) == "3.14");
+  CHECK(exact_or_number_text(Rational(2, 3)) == "2/3");
+  CHECK(exact_or_number_text(Rational(-7, 2)) == "-7/2");
+  CHECK(exact_or_number_text(Rational(mpz_class("123456789123"), mpz_class("7"))) ==
+        number_text(123456789123.0 / 7));
+  CHECK(shortest_text(0.05) == "0.05");
+  CHECK(shortest_text(0.1 + 0.2) == "0.30000000000000004");
+  CHECK(std::stod(shortest_text(1.0 / 3)) == 1.0 / 3);
 }

@@ -153,3 +153,74 @@ def test_ctrl_c_stops_a_call_cleanly():
     # The library is usable again at once.
     ring = cagecheck.Scene(object=hexagon, robots=[(x, y, Fraction(1, 2)) for x, y in centres])
     assert cagecheck.verify(ring, bounds_tolerance=1).verdict == cagecheck.Verdict.CAGED
+
+
+# Issue 36, item 13: every entry point checks what the CLI checks, with the same words, raising
+# what a numpy user expects, located.
+
+SQUARE = DATA / "examples" / "square-four-robots.yaml"
+
+
+@pytest.mark.parametrize("threshold", [-1, 0, float("nan"), float("-inf"), "-2"])
+def test_a_threshold_that_is_not_positive_is_refused_before_any_work(threshold):
+    with pytest.raises(ValueError, match="threshold: expected a positive number or inf, found"):
+        cagecheck.verify(SQUARE, threshold=threshold)
+    # The CLI refuses the same (exit 64).
+    if threshold in (-1, 0):
+        r = subprocess.run([CLI, "verify", str(SQUARE), "--threshold", str(threshold)],
+                           capture_output=True, text=True)
+        assert r.returncode == 64 and "expected a positive number or inf" in r.stderr
+
+
+@pytest.mark.parametrize("call, option, value, words", [
+    ("margin", "tolerance", -1, "tolerance: must be from 0 to 1, found -1"),
+    ("margin", "time_limit", -1, "time_limit: must be more than 0 and at most 10000000, found -1"),
+    ("margin", "budget", float("nan"), "budget: must be more than 0 and at most 10000000, found nan"),
+    ("energy", "tolerance", 2, "tolerance: must be from 0 to 1, found 2"),
+    ("energy", "time_limit", 0, "time_limit: must be more than 0"),
+    ("verify", "time_limit", 0, "time_limit: must be more than 0 and at most 10000000, found 0"),
+    ("verify", "max_arcs", 2, "max_arcs: must be from 4 to 4194304, found 2"),
+])
+def test_options_out_of_range_raise_with_the_clis_words(call, option, value, words):
+    with pytest.raises(ValueError) as e:
+        getattr(cagecheck, call)(SQUARE, **{option: value})
+    assert words in str(e.value)
+
+
+def test_wrong_types_and_shapes_raise_type_and_value_errors_that_say_where():
+    with pytest.raises(TypeError, match="scene: expected a Scene or a scene file's path, got int"):
+        cagecheck.verify(42)
+    triangle = [(0, 0), (1, 0), (0, 1)]
+    with pytest.raises(ValueError, match=r"robots: .*shape \(n, 3\); got shape \(4, 2\)"):
+        cagecheck.Scene(object=triangle, robots=numpy.zeros((4, 2)))
+    with pytest.raises(ValueError, match=r"got shape \(3,\)"):
+        cagecheck.Scene(object=triangle, robots=numpy.zeros(3))
+    with pytest.raises(ValueError, match=r"robots\[1\]: expected \(x, y, radius\)"):
+        cagecheck.Scene(object=triangle, robots=[(5, 0, 1), (6, 0)])
+    with pytest.raises(cagecheck.SceneError, match=r"robots\[0\]: missing required key 'radius'"):
+        cagecheck.Scene(object=triangle, robots=[{"center": (5, 5)}])
+    with pytest.raises(TypeError, match="verify_options|unexpected keyword"):
+        cagecheck.verify(SQUARE, time_limt=3)
+
+
+def test_validate_locates_bad_witness_json_and_takes_paths(tmp_path):
+    with pytest.raises(cagecheck.SceneError, match=r"<witness text>:1:[0-9]+: not valid JSON"):
+        cagecheck.validate(SQUARE, "{not json")
+    with pytest.raises(cagecheck.SceneError, match="this is a scene file, not a witness"):
+        cagecheck.validate(SQUARE, SQUARE)  # a pathlib.Path, of the wrong kind of file
+    two = DATA / "examples" / "square-two-robots.yaml"
+    result = cagecheck.verify(two)
+    witness = tmp_path / "w.json"
+    witness.write_text(result.witness_json())
+    assert cagecheck.validate(two, witness) == (True, "")
+
+
+def test_slice_takes_any_finite_angle_as_the_cli_does():
+    # Taken modulo a turn (it once raised "rotation_near: ..." where the CLI answered).
+    far = cagecheck.slice(SQUARE, theta=1e30)
+    assert -180 <= far.theta["requested_degrees"] <= 180
+    turns = cagecheck.slice(SQUARE, theta=7230.5)
+    cli = cli_json("slice", str(SQUARE), "--theta", "7230.5")
+    assert turns.theta == cli["theta"]
+    with pytest.raises(ValueError, match="theta: must be from"):
+        cagecheck.slice(SQUARE, theta=float("inf"))

@@ -94,6 +94,43 @@ def test_resume_keeps_lines_and_runs_the_rest(tmp_path, client):
     assert untimed(part) == untimed(full)
 
 
+def test_resume_refuses_another_runs_file(tmp_path, client):
+    # Issue 36, item 1: lines matched by index alone kept another run's results.
+    generated = tmp_path / "gen.jsonl"
+    cd.run("batch", cd.scene_origins(generate="all", seed=5, count=4), str(generated), OPTIONS,
+           client)
+    files = sorted(str(p) for p in (DATA / "examples").glob("*.yaml"))[:4]
+    out = tmp_path / "out.jsonl"
+    with pytest.raises(cd.ResumeError, match=r"gen.jsonl:1: cannot resume from this file: scene 0 "
+                                             r"is the generator .* in this run the file"):
+        cd.run("batch", cd.scene_origins(files), str(out), OPTIONS, client, resume=str(generated))
+    assert not out.exists()
+    with pytest.raises(cd.ResumeError, match="verified with max_arcs 512, this run uses 256"):
+        cd.run("batch", cd.scene_origins(generate="all", seed=5, count=4), str(out),
+               dict(OPTIONS, max_arcs=256), client, resume=str(generated))
+    assert not out.exists()
+
+
+def test_the_command_line_refuses_no_workers_and_an_unreachable_scheduler(tmp_path):
+    scene = str(DATA / "examples" / "square-two-robots.yaml")
+    out = tmp_path / "none.jsonl"
+    for workers in ("0", "-1"):
+        r = subprocess.run(["/usr/bin/python3", "-m", "cagecheck.dask", "batch", scene, "-o",
+                            str(out), "--workers", workers], capture_output=True, text=True,
+                           env=dict(os.environ), timeout=60)
+        assert r.returncode == 64 and "--workers: must be at least 1" in r.stderr
+        assert not out.exists()
+    start = time.monotonic()
+    r = subprocess.run(["/usr/bin/python3", "-m", "cagecheck.dask", "batch", scene, "-o", str(out),
+                        "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "2"],
+                       capture_output=True, text=True, env=dict(os.environ), timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert "cannot reach the scheduler at tcp://127.0.0.1:9" in r.stderr
+    assert "Traceback" not in r.stderr
+    assert time.monotonic() - start < 60
+    assert not out.exists()
+
+
 def test_other_options_are_another_computation(tmp_path, client):
     # The same scene twice on one cluster: with other options it is computed again, not reused.
     origins = cd.scene_origins([str(DATA / "examples" / "annulus-robot-in-hole.yaml")])

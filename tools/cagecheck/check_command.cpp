@@ -12,13 +12,14 @@ namespace cagecheck::cli {
 namespace {
 
 int run_check(const std::string& path) {
-  const Scene scene = load_scene_file(path);
-  // Everything verify would refuse the scene for, not only what the reader checks.
-  const std::vector<std::string> problems = invalid_scene_problems(scene);
+  // Every problem the reader can find, in the file's order, then everything verify would refuse
+  // the scene for, each with its place.
+  const std::vector<SceneError> problems = scene_file_problems(path);
   if (!problems.empty()) {
-    for (const std::string& p : problems) std::cerr << "error: " << path << ": " << p << "\n";
+    for (const SceneError& p : problems) std::cerr << "error: " << p.what() << "\n";
     return kExitInvalidInput;
   }
+  const Scene scene = load_scene_file(path);
   std::cout << path << ": valid scene: object with " << scene.object.outer.size()
             << " vertices and " << scene.object.holes.size() << " hole(s), " << scene.robots.size()
             << " robot(s), " << scene.obstacles.size() << " obstacle(s), threshold "

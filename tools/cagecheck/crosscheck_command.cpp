@@ -5,6 +5,7 @@
 #include "command.hpp"
 #include "enum_options.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 #include "scene_source.hpp"
 
@@ -120,12 +121,13 @@ Command add_crosscheck_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--time-limit", args->options.verify.time_limit,
                   "verify's time limit per scene (seconds)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(above(0.0, 1e7));
   cmd->add_option(
          "--max-arcs", args->options.verify.max_arcs,
          "verify's arc limit per scene (a limit that does not depend on the machine's speed)")
       ->capture_default_str()
-      ->check(CLI::Range(4, 4194304));
+      ->check(in_range(4, 4194304));
   return {cmd, [args] { return run_crosscheck(*args); }};
 }
 

@@ -2,6 +2,7 @@
 #include "command.hpp"
 #include "enum_options.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 
 #include <cagecheck/io/decentral_report.hpp>
@@ -41,7 +42,7 @@ Command add_decentral_command(CLI::App& app) {
                      "sampled (every --dtheta) or min-width (gap rule)");
   cmd->add_option("--dtheta", args->options.dtheta_degrees, "Sample spacing in degrees")
       ->capture_default_str()
-      ->check(CLI::Range(0.01, 90.0));
+      ->check(in_range(0.01, 90.0));
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_decentral(*args); }};

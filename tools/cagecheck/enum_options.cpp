@@ -1,4 +1,5 @@
 #include "enum_options.hpp"
+#include "option_checks.hpp"
 
 #include <utility>
 #include <vector>
@@ -25,7 +26,7 @@ CLI::Option* add_enum_option(CLI::App* command, const std::string& flag, Enum& t
     }
   };
   return command->add_option_function<std::string>(flag, store, help)
-      ->check(CLI::IsMember(keys))
+      ->check(one_of(keys))
       ->default_str(shown);
 }
 

@@ -39,7 +39,8 @@ std::string exit_codes_help(const std::string& command) {
       {"verify-trajectory",
        {"  0  closure proven at some frame and at every later one",
         "  1  closure proven, then a later frame escapes", "  2  malformed or unreadable input",
-        "  3  closure never proven, or a later frame undecided"}},
+        "  3  closure never proven, or a later frame undecided (or, with --continuous, a later "
+        "interval not proven)"}},
       {"check",
        {"  0  the scene is valid: verify will not refuse it",
         "  2  malformed or unreadable, outside the supported range, or the object overlapping a "

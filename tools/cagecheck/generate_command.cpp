@@ -1,6 +1,7 @@
 // `cagecheck generate`: seeded, reproducible scenes of a family (docs/generator.md).
 #include "command.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 
 #include <cagecheck/scene/generate.hpp>
@@ -48,11 +49,11 @@ Command add_generate_command(CLI::App& app) {
   cmd->add_option("--family", args->family,
                   "ring, star, nonconvex, holed, mixed, obstacles, thin, or all")
       ->required()
-      ->check(CLI::IsMember(family_names));
+      ->check(one_of(family_names));
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
   cmd->add_option("--count", args->count, "Number of scenes")
       ->capture_default_str()
-      ->check(CLI::Range(1, 10000000));
+      ->check(in_range(1, 10000000));
   cmd->add_option("--first", args->first,
                   "Index of the first scene (as a property or crosscheck names it)")
       ->capture_default_str();

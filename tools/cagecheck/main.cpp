@@ -30,6 +30,15 @@ void stop_at_once(int) {
   _exit(kExitInterrupted);
 }
 
+// The subcommand named on the command line, empty when none is.
+std::string chosen_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return {};
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name() == argv[1]) return argv[1];
+  }
+  return {};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,16 +66,29 @@ int main(int argc, char** argv) {
   for (const Command& c : commands) c.parser->footer(exit_codes_help(c.parser->get_name()));
   app.footer(
       "Exit codes depend on the command: cagecheck COMMAND --help lists them (docs/cli.md).");
+  // An unknown command is named before anything else: with --help after it CLI11 would print
+  // the top-level help and exit 0 (`cagecheck region --help`).
+  if (argc >= 2 && argv[1][0] != '-') {
+    if (const auto hint = usage_hint(app, argc, argv);
+        hint && hint->rfind("unknown command", 0) == 0) {
+      std::cerr << "cagecheck: " << *hint << "\n";
+      return kExitUsage;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() != 0) {
-      if (const auto hint = usage_hint(app, argc, argv)) {
-        std::cerr << *hint << "\n";
-        return kExitUsage;
-      }
+    if (e.get_exit_code() == 0) return app.exit(e) == 0 ? kExitOk : kExitUsage;  // help, version
+    if (const auto hint = usage_hint(app, argc, argv)) {
+      std::cerr << *hint << "\n";
+      return kExitUsage;
     }
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+    // CLI11's words ("scene is required", an option's check), with the tool's prefix.
+    const std::string command = chosen_command(app, argc, argv);
+    std::cerr << "cagecheck" << (command.empty() ? "" : " " + command) << ": " << e.what()
+              << "\n(cagecheck" << (command.empty() ? "" : " " + command)
+              << " --help lists its options)\n";
+    return kExitUsage;
   }
   try {
     for (const Command& c : commands) {

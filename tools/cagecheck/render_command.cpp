@@ -2,6 +2,7 @@
 // (docs/rendering.md); a scene file, or a frame of a trajectory.
 #include "command.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 
 #include <cagecheck/io/scene_file.hpp>
@@ -63,21 +64,21 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON), or a trajectory with --frame")
       ->required();
   cmd->add_option("--frame", args->frame, "Draw this frame of a trajectory file (from simulate)")
-      ->check(CLI::Range(0, 100000000));
+      ->check(in_range(0, 100000000));
   cmd->add_option("--theta", args->theta,
                   "Orientation in degrees relative to the file's pose (exact text)")
       ->capture_default_str();
   cmd->add_option("--angle-tolerance", args->angle_tolerance,
                   "Largest distance in radians between the requested and the exact rotation")
       ->capture_default_str()
-      ->check(CLI::Range(1e-15, 0.1));
+      ->check(in_range(1e-15, 0.1));
   cmd->add_option("--disc-vertices", args->options.disc_vertices,
                   "Corners of the robots' inscribed polygons")
       ->capture_default_str()
-      ->check(CLI::Range(4, 4096));
+      ->check(in_range(4, 4096));
   cmd->add_option("--size", args->options.panel_pixels, "Width of each panel in pixels")
       ->capture_default_str()
-      ->check(CLI::Range(100.0, 4000.0));
+      ->check(in_range(100.0, 4000.0));
   cmd->add_option("-o,--output", args->output, "The SVG file to write")->required();
   return {cmd, [args] { return run_render(*args); }};
 }

@@ -4,6 +4,7 @@
 #include "enum_options.hpp"
 #include "exit_codes.hpp"
 #include "gravity_option.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 
 #include <cagecheck/io/scene_file.hpp>
@@ -82,28 +83,28 @@ Command add_report_command(CLI::App& app) {
   cmd->add_option("--max-slices", args->options.max_slices,
                   "Slider positions at most (arcs are subsampled)")
       ->capture_default_str()
-      ->check(CLI::Range(2, 2000));
+      ->check(in_range(2, 2000));
   cmd->add_option("--disc-vertices", args->options.disc_vertices,
                   "Corners of the robots' inscribed polygons")
       ->capture_default_str()
-      ->check(CLI::Range(4, 4096));
+      ->check(in_range(4, 4096));
   cmd->add_option("--max-arcs", args->verify.max_arcs, "verify: refinement stops at this many arcs")
       ->capture_default_str()
-      ->check(CLI::Range(4, 1 << 22));
+      ->check(in_range(4, 1 << 22));
   cmd->add_option("--time-limit", args->verify.time_limit,
                   "verify: seconds before answering undecided")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e7));
+      ->check(above(0.0, 1e7));
   args->verify.bounds_tolerance = 0.05;
   cmd->add_option("--bounds-tolerance", args->verify.bounds_tolerance,
                   "verify: a cage's bounds refined until this close (1: as the proof left them)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(in_range(0.0, 1.0));
   add_variant_option(cmd, args->decentral.variant, "Decentralized variant: sampled or min-width");
   cmd->add_option("--dtheta", args->decentral.dtheta_degrees,
                   "Decentralized sample spacing (degrees)")
       ->capture_default_str()
-      ->check(CLI::Range(0.01, 90.0));
+      ->check(in_range(0.01, 90.0));
   cmd->add_flag("--margin", args->margin,
                 "Add the robustness margin: its bracket, the shrunk scene and the breaking "
                 "perturbation (as `margin` at its defaults)");

@@ -1,4 +1,5 @@
 #include "scene_source.hpp"
+#include "option_checks.hpp"
 
 #include <cagecheck/scene/generate.hpp>
 
@@ -36,7 +37,7 @@ void add_scene_source_options(CLI::App* cmd, SceneSource& source) {
   family_names.push_back("all");
   cmd->add_option("scenes", source.files, "Scene files");
   cmd->add_option("--generate", source.generate, "Generate scenes of this family instead (or all)")
-      ->check(CLI::IsMember(family_names));
+      ->check(one_of(family_names));
   cmd->add_option("--seed", source.seed, "Seed for --generate")->capture_default_str();
   cmd->add_option("--count", source.count, "Number of scenes for --generate")
       ->capture_default_str();

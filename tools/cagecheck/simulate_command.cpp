@@ -3,6 +3,7 @@
 #include "command.hpp"
 #include "enum_options.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 #include "progress_line.hpp"
 
@@ -94,25 +95,25 @@ int run_simulate(SimulateArgs args) {
 void add_controller_options(CLI::App* cmd, ControllerParams& c) {
   cmd->add_option("--k", c.k, "Exponent k of eqs. 4 and 5")
       ->capture_default_str()
-      ->check(CLI::Range(1, 8));
+      ->check(in_range(1, 8));
   cmd->add_option("--standoff", c.standoff, "p_d: this far beyond a robot's radius from the object")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(in_range(0.0, 1e6));
   cmd->add_option("--sensor-range", c.sensor_range, "L_sen of eq. 5 (0: P_d)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(in_range(0.0, 1e9));
   cmd->add_option("--gain", c.gain, "Multiplies eqs. 4 and 5 (their time scale)")
       ->capture_default_str()
-      ->check(CLI::Range(1e-9, 1e9));
+      ->check(in_range(1e-9, 1e9));
   cmd->add_option("--beta-spin", c.beta_spin, "|beta_spin| of eq. 6")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(in_range(0.0, 1e6));
   cmd->add_option("--max-speed", c.max_speed, "Speed limit of every robot")
       ->capture_default_str()
-      ->check(CLI::Range(1e-9, 1e6));
+      ->check(in_range(1e-9, 1e6));
   cmd->add_option("--transport-speed", c.transport_speed, "The formation's speed to the goal")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(in_range(0.0, 1e6));
 }
 
 }  // namespace
@@ -127,25 +128,25 @@ Command add_simulate_command(CLI::App& app) {
   cmd->add_option("--goal", args->goal, "Transport the caged object's reference point to X,Y");
   cmd->add_option("--steps", o.steps, "Steps of the simulation at most")
       ->capture_default_str()
-      ->check(CLI::Range(0, 10000000));
-  cmd->add_option("--dt", o.dt, "Time step")->capture_default_str()->check(CLI::Range(1e-6, 10.0));
+      ->check(in_range(0, 10000000));
+  cmd->add_option("--dt", o.dt, "Time step")->capture_default_str()->check(in_range(1e-6, 10.0));
   add_closure_option(cmd, o.closure, "The test that sets k_spin: exact (verify) or decentral");
   add_variant_option(cmd, o.decentral.variant, "Decentralized variant for --closure decentral");
   cmd->add_option("--test-every", o.test_every, "Closure test and recorded frame every N steps")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
+      ->check(in_range(1, 1000000));
   cmd->add_option("--scatter", args->scatter,
                   "Place this many robots at random left of the object instead")
-      ->check(CLI::Range(1, 10000));
+      ->check(in_range(1, 10000));
   cmd->add_option("--radius", args->scatter_radius, "Radius of scattered robots")
       ->capture_default_str()
-      ->check(CLI::Range(1e-6, 1e6));
+      ->check(in_range(1e-6, 1e6));
   cmd->add_option("--seed", args->seed, "Seed of --scatter")->capture_default_str();
   add_controller_options(cmd, o.controller);
   cmd->add_option("--time-limit", o.verify.time_limit,
                   "verify's time limit per closure test (exact)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e7));
+      ->check(above(0.0, 1e7));
   cmd->add_option("-o,--output", args->output, "The trajectory file to write")->required();
   return {cmd, [args] { return run_simulate(*args); }};
 }

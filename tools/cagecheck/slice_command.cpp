@@ -1,6 +1,7 @@
 // `cagecheck slice`: the exact free space of the reference point at one orientation.
 #include "command.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 
 #include <cagecheck/io/scene_file.hpp>
@@ -55,15 +56,15 @@ Command add_slice_command(CLI::App& app) {
   cmd->add_option("--angle-tolerance", args->angle_tolerance,
                   "Largest distance in radians between the requested and the exact rotation")
       ->capture_default_str()
-      ->check(CLI::Range(1e-15, 0.1));
+      ->check(in_range(1e-15, 0.1));
   cmd->add_option("--disc-vertices", args->options.disc_vertices,
                   "Corners of the first disc polygons")
       ->capture_default_str()
-      ->check(CLI::Range(4, 1 << 16));
+      ->check(in_range(4, 1 << 16));
   cmd->add_option("--max-disc-vertices", args->options.max_disc_vertices,
                   "Refinement of the disc polygons stops at this many corners")
       ->capture_default_str()
-      ->check(CLI::Range(4, 1 << 16));
+      ->check(in_range(4, 1 << 16));
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_slice(*args); }};
 }

@@ -50,6 +50,15 @@ int run_verify(VerifyArgs args) {
                            : "scene            " + scene.source + "\n" + verify_report_text(report),
                  args.output);
   if (witness_failure) throw *witness_failure;
+  // What the object overlaps, where the file puts it (the report names the elements only).
+  for (const Penetration& p : report.penetrations) {
+    const auto place = scene_element_place(args.scene, p.element);
+    std::cerr << "error: "
+              << SceneError(args.scene, place ? place->first : 0, place ? place->second : 0,
+                            p.element, "overlaps the object at its pose (touching is allowed)")
+                     .what()
+              << "\n";
+  }
   return verdict_exit_code(report.verdict);
 }
 

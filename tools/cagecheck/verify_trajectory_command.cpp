@@ -3,6 +3,7 @@
 #include "batch.hpp"
 #include "command.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 
 #include <cagecheck/io/trajectory_file.hpp>
@@ -75,10 +76,10 @@ Command add_verify_trajectory_command(CLI::App& app) {
   cmd->add_option("--time-limit", args->verify.time_limit,
                   "verify's time limit per frame (seconds)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e7));
+      ->check(above(0.0, 1e7));
   cmd->add_option("--max-arcs", args->verify.max_arcs, "verify's arc limit per frame")
       ->capture_default_str()
-      ->check(CLI::Range(4, 1 << 22));
+      ->check(in_range(4, 1 << 22));
   cmd->add_flag("--continuous", args->continuous,
                 "Also prove each interval between frames: frame k with every radius reduced by the "
                 "robots' drift until frame k + 1");

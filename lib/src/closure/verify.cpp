@@ -149,15 +149,21 @@ std::vector<Penetration> penetrations_at_pose(const Scene& scene) {
 
 }  // namespace
 
-std::vector<std::string> invalid_scene_problems(const Scene& scene) {
+std::vector<ElementProblem> invalid_scene_elements(const Scene& scene) {
   if (const std::string problem = detail::range_problem(scene); !problem.empty()) {
-    return {"outside the supported range: " + problem};
+    return {{"", "outside the supported range: " + problem}};
   }
+  std::vector<ElementProblem> out;
+  for (const Penetration& p : penetrations_at_pose(scene))
+    out.push_back(
+        {p.element, "overlaps the object at its pose (touching is allowed, overlap is not)"});
+  return out;
+}
+
+std::vector<std::string> invalid_scene_problems(const Scene& scene) {
   std::vector<std::string> out;
-  for (const Penetration& p : penetrations_at_pose(scene)) {
-    out.push_back(p.element +
-                  ": overlaps the object at its pose (touching is allowed, overlap is not)");
-  }
+  for (const ElementProblem& p : invalid_scene_elements(scene))
+    out.push_back(p.element.empty() ? p.message : p.element + ": " + p.message);
   return out;
 }
 

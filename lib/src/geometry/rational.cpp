@@ -52,6 +52,16 @@ std::optional<mpz_class> parse_integer(std::string_view s) {
   return negative ? mpz_class(-value) : value;
 }
 
+// "1,5": a decimal comma, most likely (numbers take a point); empty for anything else.
+std::string decimal_comma_hint(std::string_view mantissa) {
+  const auto comma = mantissa.find(',');
+  if (comma == std::string_view::npos || comma == 0 || comma + 1 >= mantissa.size() ||
+      !all_digits(mantissa.substr(0, comma)) || !all_digits(mantissa.substr(comma + 1)))
+    return {};
+  return ": a decimal comma? numbers take a point (" + std::string(mantissa.substr(0, comma)) +
+         "." + std::string(mantissa.substr(comma + 1)) + ")";
+}
+
 }  // namespace
 
 ParsedNumber parse_exact_number(std::string_view text) {
@@ -105,7 +115,7 @@ ParsedNumber parse_exact_number(std::string_view text) {
   const bool int_ok = int_part.empty() || all_digits(int_part);
   const bool frac_ok = frac_part.empty() || all_digits(frac_part);
   if (!int_ok || !frac_ok || (int_part.empty() && frac_part.empty())) {
-    return failure(quoted(text) + " is not a number");
+    return failure(quoted(text) + " is not a number" + decimal_comma_hint(mantissa));
   }
   long exponent = 0;
   if (!exponent_text.empty()) {

@@ -3,6 +3,8 @@
 #include <cagecheck/io/nearest_name.hpp>
 #include <cagecheck/io/scene_file.hpp>
 
+#include <cagecheck/closure/verify.hpp>
+
 #include "geometry/ring_geometry.hpp"
 #include "io/file_kind.hpp"
 #include "io/json_syntax.hpp"
@@ -73,13 +75,31 @@ struct RingText {
 
 class SceneReader {
  public:
-  explicit SceneReader(std::string file) : file_(std::move(file)) {}
+  explicit SceneReader(std::string file, std::vector<SceneError>* collected = nullptr)
+      : file_(std::move(file)), collected_(collected) {}
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path,
                          const std::string& message) const {
     const int line = mark.line >= 0 ? mark.line + 1 : 1;
     const int column = mark.column >= 0 ? mark.column + 1 : 1;
     throw SceneError(file_, line, column, path, message);
+  }
+
+  // Runs one element's reading: a problem ends the read, or, when collecting (`cagecheck check`:
+  // every problem of the file), is kept and the next element is read. Whether it read.
+  template <class Read>
+  bool attempt(Read&& read) const {
+    if (!collected_) {
+      read();
+      return true;
+    }
+    try {
+      read();
+      return true;
+    } catch (const SceneError& e) {
+      collected_->push_back(e);
+      return false;
+    }
   }
 
   // Another cagecheck file where a scene belongs: say what it is, not its first unknown key.
@@ -99,58 +119,66 @@ class SceneReader {
                                   "threshold", "expected_verdict"});
     Scene scene;
     scene.source = file_;
-    if (keys.count("version")) {
-      const YAML::Node v = root["version"];
-      const Rational version = number(v, "version");
-      if (version != 1)
-        fail(v.Mark(), "version",
-             "unsupported scene format version " + to_string(version) +
-                 " (this cagecheck reads version 1)");
-    }
-    if (keys.count("name")) scene.name = text(root["name"], "name");
-    if (keys.count("description")) (void)text(root["description"], "description");
-    if (keys.count("expected_verdict")) {
-      const YAML::Node v = root["expected_verdict"];
-      scene.expected_verdict = text(v, "expected_verdict");
-      const std::vector<std::string> verdicts{"caged", "escapes", "invalid", "undecided",
-                                              "immobilized"};
-      if (std::find(verdicts.begin(), verdicts.end(), scene.expected_verdict) == verdicts.end()) {
-        fail(v.Mark(), "expected_verdict",
-             "expected one of caged, escapes, invalid, undecided, immobilized, found '" +
-                 scene.expected_verdict + "'");
-      }
-    }
+    if (keys.count("version")) attempt([&] { read_version(root["version"]); });
+    if (keys.count("name")) attempt([&] { scene.name = text(root["name"], "name"); });
+    if (keys.count("description")) attempt([&] { (void)text(root["description"], "description"); });
+    if (keys.count("expected_verdict"))
+      attempt([&] { read_expected_verdict(root["expected_verdict"], scene); });
     if (!keys.count("object")) fail(root.Mark(), "", "missing required key 'object'");
-    read_object(root["object"], scene);
+    // Without the object, robots and obstacles are read but not checked against its extent.
+    object_read_ = attempt([&] { read_object(root["object"], scene); });
     if (!keys.count("robots"))
-      fail(root.Mark(), "",
-           "missing required key 'robots' (write 'robots: []' for a scene with obstacles only)");
-    read_robots(root["robots"], scene);
-    if (keys.count("obstacles")) read_obstacles(root["obstacles"], scene);
-    if (keys.count("threshold")) {
-      const YAML::Node t = root["threshold"];
-      if (!t.IsNull()) {
-        const ParsedNumber parsed = parse_number(t, "threshold");
-        if (parsed.non_finite) {
-          if (!is_positive_infinity(t.Scalar())) {
-            fail(t.Mark(), "threshold",
-                 "the threshold must be positive or .inf, found '" + t.Scalar() + "'");
-          }
-        } else {
-          if (*parsed.value <= 0)
-            fail(t.Mark(), "threshold",
-                 "the threshold must be positive, found " + to_string(*parsed.value));
-          if (const auto problem = detail::magnitude_problem(*parsed.value))
-            fail(t.Mark(), "threshold", *problem);
-          scene.threshold = *parsed.value;
-        }
-      }
-    }
+      attempt([&] {
+        fail(root.Mark(), "",
+             "missing required key 'robots' (write 'robots: []' for a scene with obstacles only)");
+      });
+    if (keys.count("robots")) attempt([&] { read_robots(root["robots"], scene); });
+    if (keys.count("obstacles")) attempt([&] { read_obstacles(root["obstacles"], scene); });
+    if (keys.count("threshold")) attempt([&] { read_threshold(root["threshold"], scene); });
     return scene;
   }
 
  private:
   std::string file_;
+  std::vector<SceneError>* collected_;  // every problem, when `check` asks for all of them
+  mutable bool object_read_ = true;
+
+  void read_version(const YAML::Node& v) const {
+    const Rational version = number(v, "version");
+    if (version != 1)
+      fail(v.Mark(), "version",
+           "unsupported scene format version " + to_string(version) +
+               " (this cagecheck reads version 1)");
+  }
+
+  void read_expected_verdict(const YAML::Node& v, Scene& scene) const {
+    scene.expected_verdict = text(v, "expected_verdict");
+    const std::vector<std::string> verdicts{"caged", "escapes", "invalid", "undecided",
+                                            "immobilized"};
+    if (std::find(verdicts.begin(), verdicts.end(), scene.expected_verdict) == verdicts.end()) {
+      fail(v.Mark(), "expected_verdict",
+           "expected one of caged, escapes, invalid, undecided, immobilized, found '" +
+               scene.expected_verdict + "'");
+    }
+  }
+
+  void read_threshold(const YAML::Node& t, Scene& scene) const {
+    if (t.IsNull()) return;
+    const ParsedNumber parsed = parse_number(t, "threshold");
+    if (parsed.non_finite) {
+      if (!is_positive_infinity(t.Scalar())) {
+        fail(t.Mark(), "threshold",
+             "the threshold must be positive or .inf, found '" + t.Scalar() + "'");
+      }
+      return;
+    }
+    if (*parsed.value <= 0)
+      fail(t.Mark(), "threshold",
+           "the threshold must be positive, found " + to_string(*parsed.value));
+    if (const auto problem = detail::magnitude_problem(*parsed.value))
+      fail(t.Mark(), "threshold", *problem);
+    scene.threshold = *parsed.value;
+  }
 
   std::set<std::string> check_keys(const YAML::Node& map, const std::string& path,
                                    const std::vector<std::string>& allowed) const {
@@ -163,12 +191,22 @@ class SceneReader {
       const std::string where = path.empty() ? name : path + "." + name;
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
         const auto near = nearest_name(name, allowed);
-        const std::string hint = near ? " (did you mean '" + *near + "'?)" : "";
+        // `radius: 1,5` in a flow mapping reads as `radius: 1` and a key `5`.
+        const bool digits =
+            !name.empty() && name.find_first_not_of("0123456789") == std::string::npos;
+        const std::string hint =
+            digits ? " (a decimal comma before it? numbers take a point: 1.5, not 1,5)"
+            : near ? " (did you mean '" + *near + "'?)"
+                   : "";
         std::string list;
         for (const std::string& candidate : allowed) list += (list.empty() ? "" : ", ") + candidate;
-        fail(key.Mark(), where, "unknown key '" + name + "'" + hint + "; allowed here: " + list);
+        attempt([&] {
+          fail(key.Mark(), where, "unknown key '" + name + "'" + hint + "; allowed here: " + list);
+        });
+        continue;
       }
-      if (!seen.insert(name).second) fail(key.Mark(), where, "key '" + name + "' appears twice");
+      if (!seen.insert(name).second)
+        attempt([&] { fail(key.Mark(), where, "key '" + name + "' appears twice"); });
     }
     return seen;
   }
@@ -307,24 +345,27 @@ class SceneReader {
       fail(node.Mark(), "robots", "expected a list of robots, found " + kind_of(node));
     if (node.size() > kMaxRobots)
       fail(node.Mark(), "robots", "more than " + std::to_string(kMaxRobots) + " robots");
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      const std::string path = "robots[" + std::to_string(i) + "]";
-      const YAML::Node r = node[i];
-      if (!r.IsMap())
-        fail(r.Mark(), path, "expected {center: [x, y], radius: r}, found " + kind_of(r));
-      const auto keys = check_keys(r, path, {"center", "radius"});
-      if (!keys.count("center")) fail(r.Mark(), path, "missing required key 'center'");
-      if (!keys.count("radius")) fail(r.Mark(), path, "missing required key 'radius'");
-      Robot robot{point(r["center"], path + ".center"), number(r["radius"], path + ".radius")};
-      if (robot.radius <= 0)
-        fail(r["radius"].Mark(), path + ".radius",
-             "the radius must be positive, found " + to_string(robot.radius));
-      if (const auto problem =
-              detail::robot_range_problem(robot, scene.reference, detail::object_extent(scene))) {
-        fail(r.Mark(), path, *problem);
-      }
-      scene.robots.push_back(robot);
+    for (std::size_t i = 0; i < node.size(); ++i) attempt([&] { read_robot(node[i], i, scene); });
+  }
+
+  void read_robot(const YAML::Node& r, std::size_t i, Scene& scene) const {
+    const std::string path = "robots[" + std::to_string(i) + "]";
+    if (!r.IsMap())
+      fail(r.Mark(), path, "expected {center: [x, y], radius: r}, found " + kind_of(r));
+    const auto keys = check_keys(r, path, {"center", "radius"});
+    if (!keys.count("center")) fail(r.Mark(), path, "missing required key 'center'");
+    if (!keys.count("radius")) fail(r.Mark(), path, "missing required key 'radius'");
+    Robot robot{point(r["center"], path + ".center"), number(r["radius"], path + ".radius")};
+    if (robot.radius <= 0)
+      fail(r["radius"].Mark(), path + ".radius",
+           "the radius must be positive, found " + to_string(robot.radius));
+    if (const auto problem =
+            object_read_
+                ? detail::robot_range_problem(robot, scene.reference, detail::object_extent(scene))
+                : std::nullopt) {
+      fail(r.Mark(), path, *problem);
     }
+    scene.robots.push_back(robot);
   }
 
   void read_obstacles(const YAML::Node& node, Scene& scene) const {
@@ -333,23 +374,24 @@ class SceneReader {
       fail(node.Mark(), "obstacles", "expected a list of obstacles, found " + kind_of(node));
     if (node.size() > kMaxObstacles)
       fail(node.Mark(), "obstacles", "more than " + std::to_string(kMaxObstacles) + " obstacles");
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      const std::string path = "obstacles[" + std::to_string(i) + "]";
-      const YAML::Node o = node[i];
-      if (!o.IsMap())
-        fail(o.Mark(), path, "expected {vertices: [[x, y], ...]}, found " + kind_of(o));
-      const auto keys = check_keys(o, path, {"vertices"});
-      if (!keys.count("vertices")) fail(o.Mark(), path, "missing required key 'vertices'");
-      const RingText vertices = ring(o["vertices"], path + ".vertices");
-      const Rational extent = detail::object_extent(scene);
-      for (std::size_t k = 0; k < vertices.vertices.size(); ++k) {
-        if (const auto problem =
-                detail::vertex_range_problem(vertices.vertices[k], scene.reference, extent)) {
-          fail(vertices.marks[k], vertices.path + "[" + std::to_string(k) + "]", *problem);
-        }
+    for (std::size_t i = 0; i < node.size(); ++i)
+      attempt([&] { read_obstacle(node[i], i, scene); });
+  }
+
+  void read_obstacle(const YAML::Node& o, std::size_t i, Scene& scene) const {
+    const std::string path = "obstacles[" + std::to_string(i) + "]";
+    if (!o.IsMap()) fail(o.Mark(), path, "expected {vertices: [[x, y], ...]}, found " + kind_of(o));
+    const auto keys = check_keys(o, path, {"vertices"});
+    if (!keys.count("vertices")) fail(o.Mark(), path, "missing required key 'vertices'");
+    const RingText vertices = ring(o["vertices"], path + ".vertices");
+    const Rational extent = detail::object_extent(scene);
+    for (std::size_t k = 0; object_read_ && k < vertices.vertices.size(); ++k) {
+      if (const auto problem =
+              detail::vertex_range_problem(vertices.vertices[k], scene.reference, extent)) {
+        fail(vertices.marks[k], vertices.path + "[" + std::to_string(k) + "]", *problem);
       }
-      scene.obstacles.push_back(Obstacle{simple_ring(vertices, true)});
     }
+    scene.obstacles.push_back(Obstacle{simple_ring(vertices, true)});
   }
 };
 
@@ -363,29 +405,108 @@ Scene detail::scene_from_node(const YAML::Node& node, const std::string& source)
   }
 }
 
-Scene parse_scene(const std::string& text, const std::string& source_name) {
+namespace {
+
+// The line and column of the first tab in the indentation of the lines up to `last_line`
+// (1-based): yaml-cpp reports it as "illegal map value" or "illegal block entry" further on.
+std::optional<std::pair<int, int>> tab_in_indentation(const std::string& text, int last_line) {
+  int line = 1;
+  for (std::size_t start = 0; start < text.size() && line <= last_line; ++line) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    for (std::size_t i = start; i < end && (text[i] == ' ' || text[i] == '\t'); ++i) {
+      if (text[i] == '\t') return std::pair{line, static_cast<int>(i - start) + 1};
+    }
+    start = end + 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+namespace {
+
+// The YAML document of a scene's text, or SceneError where its syntax fails.
+YAML::Node scene_document(const std::string& text, const std::string& source_name) {
   // A file named *.json must be JSON, not merely YAML that looks like it (a trailing comma).
   if (source_name.size() >= 5 && source_name.compare(source_name.size() - 5, 5, ".json") == 0) {
     if (const auto p = detail::json_syntax_problem(text)) {
       throw SceneError(source_name, p->line, p->column, "", "not valid JSON: " + p->message);
     }
   }
-  YAML::Node root;
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(source_name, e.mark.line + 1, e.mark.column + 1, "",
-                     "not valid YAML or JSON: " + e.msg);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
+    if (const auto tab = tab_in_indentation(text, e.mark.line + 1)) {
+      throw SceneError(source_name, tab->first, tab->second, "",
+                       "a tab in the indentation: YAML indents with spaces only");
+    }
     throw SceneError(source_name, e.mark.line + 1, e.mark.column + 1, "",
                      "not valid YAML or JSON: " + e.msg);
   }
+}
+
+// The node of `element` ("robots[2]", "obstacles[0]", "object"), or an undefined node.
+YAML::Node element_node(const YAML::Node& root, const std::string& element) {
+  const std::size_t bracket = element.find('[');
+  const std::string key = element.substr(0, bracket);
+  if (!root.IsMap() || !root[key]) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node node = root[key];
+  if (bracket == std::string::npos) return node;
+  const std::size_t index = std::stoul(element.substr(bracket + 1));
+  if (!node.IsSequence() || index >= node.size()) return YAML::Node(YAML::NodeType::Undefined);
+  return node[index];
+}
+
+SceneError problem_at(const std::string& file, const YAML::Node& root, const ElementProblem& p) {
+  const YAML::Node node = element_node(root, p.element);
+  const YAML::Mark mark = node.IsDefined() ? node.Mark() : root.Mark();
+  return SceneError(file, mark.line + 1, mark.column + 1, p.element, p.message);
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& source_name) {
+  const YAML::Node root = scene_document(text, source_name);
   try {
     return SceneReader(source_name).read(root);
   } catch (const YAML::Exception& e) {
     // yaml-cpp raises for aliases to undefined anchors and similar oddities during traversal.
     throw SceneError(source_name, e.mark.line + 1, e.mark.column + 1, "",
                      "unreadable scene: " + e.msg);
+  }
+}
+
+std::vector<SceneError> scene_file_problems(const std::string& path) {
+  std::vector<SceneError> out;
+  try {
+    const YAML::Node root = scene_document(detail::read_text_file(path, "scene"), path);
+    const Scene scene = SceneReader(path, &out).read(root);
+    // What verify would refuse a scene for that reads well: only once nothing else is wrong (a
+    // robot that did not read is not where the file puts it).
+    if (out.empty()) {
+      for (const ElementProblem& p : invalid_scene_elements(scene))
+        out.push_back(problem_at(path, root, p));
+    }
+  } catch (const SceneError& e) {
+    out.push_back(e);
+  } catch (const YAML::Exception& e) {
+    out.push_back(
+        SceneError(path, e.mark.line + 1, e.mark.column + 1, "", "unreadable scene: " + e.msg));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const SceneError& a, const SceneError& b) {
+    return std::pair(a.line(), a.column()) < std::pair(b.line(), b.column());
+  });
+  return out;
+}
+
+std::optional<std::pair<int, int>> scene_element_place(const std::string& path,
+                                                       const std::string& element) {
+  try {
+    const YAML::Node node = element_node(YAML::LoadFile(path), element);
+    if (!node.IsDefined()) return std::nullopt;
+    return std::pair{node.Mark().line + 1, node.Mark().column + 1};
+  } catch (const std::exception&) {
+    return std::nullopt;
   }
 }
 

@@ -75,7 +75,10 @@ EscapeWitness witness_from_json(const std::string& text) {
 }
 
 EscapeWitness load_witness_file(const std::string& path) {
-  const std::string text = detail::read_text_file(path, "witness");
+  return parse_witness(detail::read_text_file(path, "witness"), path);
+}
+
+EscapeWitness parse_witness(const std::string& text, const std::string& path) {
   // Another cagecheck file (validate SCENE SCENE), or JSON that does not parse: say what it is,
   // or where the syntax fails, not the JSON parser's own words.
   if (const auto kind = detail::file_kind(text); kind && *kind != detail::FileKind::Witness)

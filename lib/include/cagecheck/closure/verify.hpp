@@ -16,6 +16,14 @@ namespace cagecheck {
 /// nothing. `cagecheck check` reports these too.
 std::vector<std::string> invalid_scene_problems(const Scene& scene);
 
+/// One of those problems: the element at fault ("robots[2]", "obstacles[0]"; empty for the scene
+/// as a whole) and what is wrong with it, so that a reader of the file can say where it stands.
+struct ElementProblem {
+  std::string element;
+  std::string message;
+};
+std::vector<ElementProblem> invalid_scene_elements(const Scene& scene);
+
 /// Decides object closure for the scene. Never throws for a valid scene except on internal
 /// errors (std::logic_error).
 VerifyReport verify(const Scene& scene, const VerifyOptions& options = {});

@@ -3,8 +3,11 @@
 
 #include <cagecheck/scene/scene.hpp>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace cagecheck {
 
@@ -30,6 +33,18 @@ class SceneError : public std::runtime_error {
 /// Reads and validates a scene file. Throws SceneError on any problem, including an unreadable
 /// file. Numbers are read exactly from their text.
 Scene load_scene_file(const std::string& path);
+
+/// Every problem of the scene file `path` that load_scene_file or verify would refuse it for, in
+/// the file's order (line, then column): what `cagecheck check` reports. The reader goes on past
+/// an element it cannot read (a robot, an obstacle, a key); a file that cannot be read or is not
+/// YAML gives its one problem, and the overlaps at the pose are looked for only once nothing else
+/// is wrong. Empty: the scene is valid.
+std::vector<SceneError> scene_file_problems(const std::string& path);
+
+/// Where `element` ("robots[2]", "obstacles[0]", "object") stands in the scene file `path`: its
+/// line and column (1-based); empty when the file or the element is not found.
+std::optional<std::pair<int, int>> scene_element_place(const std::string& path,
+                                                       const std::string& element);
 
 /// Same from text already in memory; `source_name` is used in messages.
 Scene parse_scene(const std::string& text, const std::string& source_name);

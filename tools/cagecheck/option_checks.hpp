@@ -1,0 +1,24 @@
+// The checks of option values (docs/cli.md): each says what it expected and what it found, in the
+// reports' numbers ("must be from 4 to 4194304, found 2"), and a misspelt name gets the nearest
+// one ("--mode sample: expected certified or sampled; did you mean 'sampled'?"). CLI11's own
+// checks print "Value -5 not in range 0.000000 to 10000000.000000".
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace cagecheck::cli {
+
+/// A number from `lo` to `hi`, both included.
+CLI::Validator in_range(double lo, double hi);
+
+/// A number above `lo` (not included) and at most `hi`: a time limit of 0 would answer
+/// undecided at once.
+CLI::Validator above(double lo, double hi);
+
+/// One of `names`.
+CLI::Validator one_of(const std::vector<std::string>& names);
+
+}  // namespace cagecheck::cli
