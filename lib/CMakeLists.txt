@@ -3,6 +3,7 @@ add_library(cagecheck
   src/geometry/number_text.cpp
   src/geometry/ring_geometry.cpp
   src/io/scene_file.cpp
+  src/io/scene_problems.cpp
   src/io/text_file.cpp
   src/io/json_syntax.cpp
   src/io/nearest_name.cpp

@@ -284,7 +284,10 @@ TEST_CASE("no robot of a simulation moves faster than its speed allows or throug
   o.scatter = Scatter{6, 0.3, 4};
   const Trajectory t = simulate(star_alone(), o);
   REQUIRE(t.frames.size() > 2);
-  const Ring& body = star_alone().object.outer;
+  const Scene star = star_alone();
+  Ring body;  // the object's outer ring about its reference point
+  for (const Point2& p : star.object.outer)
+    body.push_back(Point2{p.x - star.reference.x, p.y - star.reference.y});
   for (std::size_t k = 1; k < t.frames.size(); ++k) {
     const Scene& a = t.frames[k - 1].scene;
     const Scene& b = t.frames[k].scene;

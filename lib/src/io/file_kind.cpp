@@ -3,48 +3,30 @@
 namespace cagecheck::detail {
 namespace {
 
-const char* name_of(FileKind kind) {
-  switch (kind) {
-    case FileKind::Scene:
-      return "a scene file";
-    case FileKind::Trajectory:
-      return "a trajectory (written by cagecheck simulate)";
-    case FileKind::Witness:
-      return "an escape witness (written by cagecheck verify --witness)";
-    case FileKind::VerifyReport:
-      return "a verify report (written by cagecheck verify --json)";
-  }
-  return "a file";
-}
+// What each kind is called, what it is when expected, and where it goes instead.
+struct KindWords {
+  const char* what;
+  const char* expected;
+  const char* used_by;
+};
 
-const char* expected_name(FileKind kind) {
+KindWords words_of(FileKind kind) {
   switch (kind) {
     case FileKind::Scene:
-      return "a scene";
+      return {"a scene file", "a scene",
+              "verify, render and the other commands take scenes; validate takes the scene first "
+              "and the witness second"};
     case FileKind::Trajectory:
-      return "a trajectory";
+      return {"a trajectory (written by cagecheck simulate)", "a trajectory",
+              "verify-trajectory checks it, and render --frame K draws its frame K"};
     case FileKind::Witness:
-      return "a witness";
+      return {"an escape witness (written by cagecheck verify --witness)", "a witness",
+              "validate SCENE WITNESS checks it"};
     case FileKind::VerifyReport:
-      return "a verify report";
+      return {"a verify report (written by cagecheck verify --json)", "a verify report",
+              "it is an output; verify reads the scene it was made from"};
   }
-  return "another file";
-}
-
-// Where a file of `kind` is read.
-const char* used_by(FileKind kind) {
-  switch (kind) {
-    case FileKind::Scene:
-      return "verify, render and the other commands take scenes; validate takes the scene first "
-             "and the witness second";
-    case FileKind::Trajectory:
-      return "verify-trajectory checks it, and render --frame K draws its frame K";
-    case FileKind::Witness:
-      return "validate SCENE WITNESS checks it";
-    case FileKind::VerifyReport:
-      return "it is an output; verify reads the scene it was made from";
-  }
-  return "";
+  return {"a file", "another file", ""};
 }
 
 }  // namespace
@@ -73,8 +55,9 @@ std::optional<FileKind> file_kind(const YAML::Node& root) {
 }
 
 std::string wrong_file_message(FileKind kind, FileKind expected) {
-  return std::string("this is ") + name_of(kind) + ", not " + expected_name(expected) + " (" +
-         used_by(kind) + ")";
+  const KindWords given = words_of(kind);
+  return std::string("this is ") + given.what + ", not " + words_of(expected).expected + " (" +
+         given.used_by + ")";
 }
 
 }  // namespace cagecheck::detail

@@ -3,8 +3,6 @@
 #include <cagecheck/io/nearest_name.hpp>
 #include <cagecheck/io/scene_file.hpp>
 
-#include <cagecheck/closure/verify.hpp>
-
 #include "geometry/ring_geometry.hpp"
 #include "io/file_kind.hpp"
 #include "io/json_syntax.hpp"
@@ -445,24 +443,6 @@ YAML::Node scene_document(const std::string& text, const std::string& source_nam
   }
 }
 
-// The node of `element` ("robots[2]", "obstacles[0]", "object"), or an undefined node.
-YAML::Node element_node(const YAML::Node& root, const std::string& element) {
-  const std::size_t bracket = element.find('[');
-  const std::string key = element.substr(0, bracket);
-  if (!root.IsMap() || !root[key]) return YAML::Node(YAML::NodeType::Undefined);
-  const YAML::Node node = root[key];
-  if (bracket == std::string::npos) return node;
-  const std::size_t index = std::stoul(element.substr(bracket + 1));
-  if (!node.IsSequence() || index >= node.size()) return YAML::Node(YAML::NodeType::Undefined);
-  return node[index];
-}
-
-SceneError problem_at(const std::string& file, const YAML::Node& root, const ElementProblem& p) {
-  const YAML::Node node = element_node(root, p.element);
-  const YAML::Mark mark = node.IsDefined() ? node.Mark() : root.Mark();
-  return SceneError(file, mark.line + 1, mark.column + 1, p.element, p.message);
-}
-
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source_name) {
@@ -476,38 +456,19 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
   }
 }
 
-std::vector<SceneError> scene_file_problems(const std::string& path) {
+std::vector<SceneError> detail::reading_problems(const std::string& path, YAML::Node& root,
+                                                 Scene& scene) {
   std::vector<SceneError> out;
   try {
-    const YAML::Node root = scene_document(detail::read_text_file(path, "scene"), path);
-    const Scene scene = SceneReader(path, &out).read(root);
-    // What verify would refuse a scene for that reads well: only once nothing else is wrong (a
-    // robot that did not read is not where the file puts it).
-    if (out.empty()) {
-      for (const ElementProblem& p : invalid_scene_elements(scene))
-        out.push_back(problem_at(path, root, p));
-    }
+    root = scene_document(detail::read_text_file(path, "scene"), path);
+    scene = SceneReader(path, &out).read(root);
   } catch (const SceneError& e) {
     out.push_back(e);
   } catch (const YAML::Exception& e) {
     out.push_back(
         SceneError(path, e.mark.line + 1, e.mark.column + 1, "", "unreadable scene: " + e.msg));
   }
-  std::stable_sort(out.begin(), out.end(), [](const SceneError& a, const SceneError& b) {
-    return std::pair(a.line(), a.column()) < std::pair(b.line(), b.column());
-  });
   return out;
-}
-
-std::optional<std::pair<int, int>> scene_element_place(const std::string& path,
-                                                       const std::string& element) {
-  try {
-    const YAML::Node node = element_node(YAML::LoadFile(path), element);
-    if (!node.IsDefined()) return std::nullopt;
-    return std::pair{node.Mark().line + 1, node.Mark().column + 1};
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 Scene load_scene_file(const std::string& path) {

@@ -2,16 +2,23 @@
 // trajectory's frames), so that errors keep the file's own line and column.
 #pragma once
 
+#include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/scene/scene.hpp>
 
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 namespace cagecheck::detail {
 
 /// Reads and validates the scene held by `node`; throws SceneError (file `source`, the node's
 /// line and column, the element's path within the scene).
 Scene scene_from_node(const YAML::Node& node, const std::string& source);
+
+/// Every problem the reader finds in the scene file `path`, going on past an element it cannot
+/// read (scene_file_problems, io/scene_problems.cpp, adds what verify would refuse): `root` and
+/// `scene` receive the document and the scene read when there is none.
+std::vector<SceneError> reading_problems(const std::string& path, YAML::Node& root, Scene& scene);
 
 }  // namespace cagecheck::detail
