@@ -20,6 +20,7 @@ add_library(cagecheck
   src/closure/scene_frame.cpp
   src/scene/supported_range.cpp
   src/geometry/tiling_check.cpp
+  src/geometry/rectangle_union.cpp
   src/geometry/triangulate.cpp
   src/closure/immobility.cpp
   src/witness/witness_validator.cpp
@@ -67,6 +68,7 @@ add_library(cagecheck
   src/io/crosscheck_report.cpp
   src/io/energy_report.cpp
   src/io/margin_report.cpp
+  src/io/region_report.cpp
   src/geometry/interval_filter.cpp
   src/scene/generate.cpp
   src/decentral/crosscheck.cpp
@@ -74,6 +76,7 @@ add_library(cagecheck
   src/quality/perturbation_candidates.cpp
   src/quality/robustness_margin.cpp
   src/quality/tightest_pose.cpp
+  src/quality/caging_region.cpp
   src/io/slice_report.cpp
   src/io/verify_report.cpp
   src/io/witness_file.cpp

@@ -36,6 +36,7 @@ add_executable(cagecheck_tests
   quality/robustness_margin_test.cpp
   quality/margin_properties_test.cpp
   quality/escape_energy_test.cpp
+  quality/caging_region_test.cpp
   render/render_test.cpp
   render/quality_pictures_test.cpp
   sim/simulate_test.cpp
@@ -77,6 +78,9 @@ if(TARGET cagecheck_cli)
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME new_user_again_end_to_end
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/new_user_again_test.sh $<TARGET_FILE:cagecheck_cli>
+                   ${PROJECT_SOURCE_DIR}/data)
+  add_test(NAME region_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/region_test.sh $<TARGET_FILE:cagecheck_cli>
                    ${PROJECT_SOURCE_DIR}/data)
   add_test(NAME regression_corpus
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/regression_test.sh $<TARGET_FILE:cagecheck_cli>

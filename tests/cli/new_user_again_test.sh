@@ -65,8 +65,8 @@ expect 64 "^cagecheck verify: scene is required" "$work/err" "verify without a s
 expect 64 "did you mean 'sampled'" "$work/err" "--mode sample"
 "$cli" batch --generate stars -o "$work/b.jsonl" > /dev/null 2> "$work/err"; code=$?
 expect 64 "did you mean 'star'" "$work/err" "--generate stars"
-"$cli" region --help > "$work/out" 2> "$work/err"; code=$?
-expect 64 "unknown command 'region'" "$work/err" "an unknown command with --help"
+"$cli" design --help > "$work/out" 2> "$work/err"; code=$?
+expect 64 "unknown command 'design'" "$work/err" "an unknown command with --help"
 printf 'object:\n  vertices: [[0, 0], [1, 0], [0, 1]]\nrobots:\n  - {center: [3, 0], radius: 1,5}\n' > "$work/comma.yaml"
 "$cli" check "$work/comma.yaml" > /dev/null 2> "$work/err"; code=$?
 expect 2 "comma.yaml:4:32: robots\[0\].5: unknown key '5' (a decimal comma before it?" "$work/err" "radius: 1,5"

@@ -28,5 +28,6 @@ Command add_verify_trajectory_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
 Command add_margin_command(CLI::App& app);
 Command add_energy_command(CLI::App& app);
+Command add_region_command(CLI::App& app);
 
 }  // namespace cagecheck::cli

@@ -26,6 +26,10 @@ std::string exit_codes_help(const std::string& command) {
         "  2  malformed or unreadable input, or the object overlaps a robot or obstacle at its "
         "pose",
         "  3  the scene itself is undecided, or no bracket within the limits"}},
+      {"region",
+       {"  0  the region computed (its cells caged, escaping, overlapping or undecided)",
+        "  2  malformed or unreadable input, or the object overlapping another robot or an "
+        "obstacle"}},
       {"report",
        {"  0  caged", "  1  escapes", "  2  invalid scene or unwritable output", "  3  undecided",
         "  4  immobilized"}},

@@ -48,20 +48,15 @@ int main(int argc, char** argv) {
   CLI::App app{"cagecheck: exact verification of object closure (caging) by disc robots"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("cagecheck ") + CAGECHECK_VERSION);
-  const std::vector<Command> commands = {add_slice_command(app),
-                                         add_verify_command(app),
-                                         add_margin_command(app),
-                                         add_energy_command(app),
-                                         add_validate_command(app),
-                                         add_decentral_command(app),
-                                         add_generate_command(app),
-                                         add_batch_command(app),
-                                         add_crosscheck_command(app),
-                                         add_render_command(app),
-                                         add_report_command(app),
-                                         add_simulate_command(app),
-                                         add_verify_trajectory_command(app),
-                                         add_check_command(app)};
+  const std::vector<Command> commands = {
+      add_slice_command(app),     add_verify_command(app),
+      add_margin_command(app),    add_energy_command(app),
+      add_region_command(app),    add_validate_command(app),
+      add_decentral_command(app), add_generate_command(app),
+      add_batch_command(app),     add_crosscheck_command(app),
+      add_render_command(app),    add_report_command(app),
+      add_simulate_command(app),  add_verify_trajectory_command(app),
+      add_check_command(app)};
   // Every command's --help ends with its exit codes.
   for (const Command& c : commands) c.parser->footer(exit_codes_help(c.parser->get_name()));
   app.footer(

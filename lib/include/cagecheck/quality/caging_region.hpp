@@ -1,0 +1,92 @@
+// Where one robot may stand, the others fixed, for the object to stay caged: a certified caging
+// region (docs/theory.md, "Caging region of one robot"). The plane about the object is cut into
+// cells by a quadtree that splits only cells proven neither way; each cell is proven as a whole.
+#pragma once
+
+#include <cagecheck/closure/verify.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cagecheck {
+
+/// An axis-aligned rectangle [x0, x1] x [y0, y1] (exact).
+struct RegionBox {
+  Rational x0, y0, x1, y1;
+};
+
+struct RegionOptions {
+  std::size_t robot = 0;  ///< robot K, by its index in the scene
+  /// The part of the plane cut into cells; empty: the square about the reference point outside
+  /// which every placement answers as the scene without robot K (RegionReport::outside).
+  std::optional<RegionBox> box;
+  /// A cell whose sides are at most this long is not split again (undecided when unproven);
+  /// empty: 1% of the object's diameter (the largest distance between two of its vertices,
+  /// bounded from above).
+  std::optional<Rational> resolution;
+  /// Each verify's limits: 20 s and kRepeatedVerifyMaxArcs, the proof's own bounds.
+  VerifyOptions verify = [] {
+    VerifyOptions o;
+    o.time_limit = 20;
+    o.max_arcs = kRepeatedVerifyMaxArcs;
+    return o;
+  }();
+  double time_budget = 600.0;  ///< seconds for the whole region; the cells left are undecided
+};
+
+/// An undecided cell's reason where its placements straddle overlapping the object.
+inline constexpr const char* kStraddlingReason =
+    "at the resolution: its placements lie on both sides of overlapping the object";
+
+/// What every placement in a cell does.
+enum class RegionClass { Caged, Escapes, Overlaps, Undecided };
+const char* region_class_name(RegionClass c);  ///< "caged", "escapes", "overlaps", "undecided"
+
+struct RegionCell {
+  RegionBox box;
+  RegionClass kind = RegionClass::Undecided;
+  /// undecided: why (kStraddlingReason, "at the resolution: neither proof (...)", "the time
+  /// budget"); empty otherwise.
+  std::string reason;
+};
+
+struct RegionReport {
+  std::size_t robot = 0;
+  RegionBox box;
+  Rational resolution;
+  /// The cells, disjoint but for their sides, covering the box.
+  std::vector<RegionCell> cells;
+  /// The scene without robot K: every placement outside the default box answers as it does
+  /// (caged, escapes; undecided says nothing). With a box given, what holds outside the default
+  /// box, not necessarily outside this one.
+  Verdict without = Verdict::Undecided;
+  RegionBox default_box;  ///< the square about the reference point beyond which `without` holds
+  int verifies = 0;
+  double seconds = 0.0;
+  std::string note;  ///< what limited the search, if anything
+
+  /// The area of the cells of `kind` (floating point, for reading).
+  double area(RegionClass kind) const;
+  /// The cells of `kind` merged into polygons (exact): outer rings counter-clockwise, holes
+  /// clockwise; parts that touch at a corner only are separate polygons.
+  std::vector<PolygonWithHoles> merged(RegionClass kind) const;
+  /// The mean width of the band where neither proof held (the undecided cells but those that
+  /// straddle the object's outline): twice its area over its boundary's length (0 when none).
+  double undecided_width() const;
+  /// The area of the undecided cells at the resolution whose placements straddle overlapping the
+  /// object (some do, some not: no finer cell can be all one, whatever the resolution).
+  double straddling_area() const;
+};
+
+/// Robot K's caging region. Throws std::invalid_argument for a robot index out of range, a box
+/// without area or a resolution that is not positive.
+RegionReport caging_region(const Scene& scene, const RegionOptions& options = {});
+
+/// The scene with robot `robot`'s disc replaced by the disc of `radius` about `center` (dropped
+/// when `radius` is at most 0).
+Scene with_robot_at(const Scene& scene, std::size_t robot, const Point2& center,
+                    const Rational& radius);
+
+}  // namespace cagecheck

@@ -1,0 +1,127 @@
+// region's report (docs/cli.md). The JSON keys are a contract.
+#include <cagecheck/io/region_report.hpp>
+
+#include <cagecheck/geometry/number_text.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+namespace cagecheck {
+namespace {
+
+using nlohmann::json;
+
+constexpr RegionClass kClasses[] = {RegionClass::Caged, RegionClass::Escapes, RegionClass::Overlaps,
+                                    RegionClass::Undecided};
+
+json ring_json(const Ring& ring) {
+  json out = json::array();
+  for (const Point2& p : ring) out.push_back({to_double(p.x), to_double(p.y)});
+  return out;
+}
+
+json polygons_json(const std::vector<PolygonWithHoles>& polygons) {
+  json out = json::array();
+  for (const PolygonWithHoles& p : polygons) {
+    json rings = json::array({ring_json(p.outer)});
+    for (const Ring& h : p.holes) rings.push_back(ring_json(h));
+    out.push_back(rings);
+  }
+  return out;
+}
+
+json box_json(const RegionBox& b) {
+  return {to_double(b.x0), to_double(b.y0), to_double(b.x1), to_double(b.y1)};
+}
+
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on a literal plus a temporary string.
+std::string box_text(const RegionBox& b) {
+  std::string s(1, '[');
+  s += exact_or_number_text(b.x0);
+  s += ", ";
+  s += exact_or_number_text(b.x1);
+  s += "] x [";
+  s += exact_or_number_text(b.y0);
+  s += ", ";
+  s += exact_or_number_text(b.y1);
+  s += ']';
+  return s;
+}
+
+// "escapes", "is caged": the verdict as a verb phrase about the object.
+std::string verdict_phrase(Verdict v) {
+  return v == Verdict::Escapes ? "escapes" : std::string("is ") + verdict_name(v);
+}
+
+std::size_t count(const RegionReport& r, RegionClass kind) {
+  std::size_t n = 0;
+  for (const RegionCell& c : r.cells) n += c.kind == kind;
+  return n;
+}
+
+}  // namespace
+
+std::string region_report_json(const RegionReport& r) {
+  json area = json::object();
+  for (RegionClass k : kClasses) area[region_class_name(k)] = r.area(k);
+  json region{{"robot", r.robot},
+              {"box", box_json(r.box)},
+              {"default_box", box_json(r.default_box)},
+              {"resolution", to_double(r.resolution)},
+              {"cells", r.cells.size()},
+              {"area", area},
+              {"undecided_width", r.undecided_width()},
+              {"straddling_area", r.straddling_area()},
+              {"without", verdict_name(r.without)},
+              {"verifies", r.verifies},
+              {"seconds", r.seconds}};
+  for (RegionClass k : kClasses) region[region_class_name(k)] = polygons_json(r.merged(k));
+  if (!r.note.empty()) region["note"] = r.note;
+  return json{{"region", region}}.dump(2) + "\n";
+}
+
+std::string region_report_text(const RegionReport& r, const Scene& scene) {
+  std::ostringstream s;
+  const Robot& robot = scene.robots[r.robot];
+  s << "robot            robots[" << r.robot << "] (radius " << exact_or_number_text(robot.radius)
+    << ", at (" << exact_or_number_text(robot.center.x) << ", "
+    << exact_or_number_text(robot.center.y)
+    << ") in the file), the others where the file puts them\n";
+  s << "box              " << box_text(r.box) << "\n";
+  s << "outside          without robots[" << r.robot << "] the object "
+    << verdict_phrase(r.without);
+  if (r.without == Verdict::Undecided) {
+    s << ": nothing is known of placements beyond " << box_text(r.default_box) << "\n";
+  } else {
+    s << ", and " << (r.without == Verdict::Escapes ? "it escapes" : "it stays caged")
+      << " with robots[" << r.robot << "] anywhere beyond " << box_text(r.default_box) << "\n";
+  }
+  s << "resolution       " << exact_or_number_text(r.resolution) << " (cells no smaller)\n";
+  s << "cells            " << r.cells.size();
+  const char* separator = " (";
+  for (RegionClass k : kClasses) {
+    s << separator << count(r, k) << " " << region_class_name(k);
+    separator = ", ";
+  }
+  s << ")\n";
+  for (RegionClass k : kClasses) {
+    const std::string name = region_class_name(k);
+    s << "  " << name << std::string(15 - name.size(), ' ') << "area " << number_text(r.area(k));
+    if (k == RegionClass::Undecided && r.area(k) > 0) {
+      const double straddling = r.straddling_area();
+      if (straddling > 0)
+        s << " (" << number_text(straddling) << " of it where the placements straddle the object's "
+          << "outline: some overlap it, some not)";
+      if (r.area(k) > straddling)
+        s << "; where neither proof held, a band about " << number_text(r.undecided_width())
+          << " wide";
+    }
+    s << "\n";
+  }
+  if (!r.note.empty()) s << "  note           " << r.note << "\n";
+  s << "  verifies       " << r.verifies << " in " << number_text(r.seconds, 3) << " s\n";
+  return s.str();
+}
+
+}  // namespace cagecheck

@@ -1,0 +1,259 @@
+// Robot K's certified caging region (docs/theory.md, "Caging region of one robot"): a quadtree of
+// cells, each proven as a whole by the scene with robot K shrunk to the disc every placement in
+// it contains (caged) or grown to the disc that contains them all (escapes), where every
+// placement is legal; split where neither proof holds, down to the resolution.
+#include <cagecheck/quality/caging_region.hpp>
+
+#include "geometry/exact_bounds.hpp"
+#include "geometry/rectangle_union.hpp"
+#include "geometry/ring_geometry.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+namespace cagecheck {
+namespace {
+
+Rational squared_distance(const Point2& a, const Point2& b) {
+  return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
+}
+
+Rational distance_upper(const Point2& a, const Point2& b) {
+  return detail::sqrt_upper(squared_distance(a, b));
+}
+
+// The square about the reference point beyond which robot K's placements answer as the scene
+// without it: half-side max(M + rho, d) + rho + r (docs/theory.md).
+RegionBox outside_box(const Scene& scene, std::size_t k) {
+  const Point2& p0 = scene.reference;
+  Rational rho = 0;
+  for (const Point2& v : scene.object.outer) rho = std::max(rho, distance_upper(v, p0));
+  Rational m = 0;
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    if (i != k)
+      m = std::max(m,
+                   Rational(distance_upper(scene.robots[i].center, p0) + scene.robots[i].radius));
+  }
+  for (const Obstacle& o : scene.obstacles) {
+    for (const Point2& v : o.vertices) m = std::max(m, distance_upper(v, p0));
+  }
+  const Rational d = scene.threshold.value_or(Rational(0));
+  const Rational half = std::max(Rational(m + rho), d) + rho + scene.robots[k].radius;
+  return RegionBox{p0.x - half, p0.y - half, p0.x + half, p0.y + half};
+}
+
+// 1% of the object's diameter, on a grid of 2^-20 of it (a limit, chosen in floating point: it
+// decides no verdict).
+Rational default_resolution(const Scene& scene) {
+  double diameter = 0;
+  const Ring& ring = scene.object.outer;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    for (std::size_t j = i + 1; j < ring.size(); ++j)
+      diameter = std::max(diameter, std::sqrt(to_double(squared_distance(ring[i], ring[j]))));
+  }
+  const int exponent = std::ilogb(diameter * 0.01);
+  const double unit = std::ldexp(1.0, exponent - 20);
+  Rational r(mpz_class(std::to_string(std::llround(diameter * 0.01 / unit))), 1);
+  r *= exponent - 20 >= 0 ? Rational(mpz_class(1) << (exponent - 20))
+                          : Rational(mpz_class(1), mpz_class(1) << (20 - exponent));
+  r.canonicalize();
+  return r;
+}
+
+// What the placements of a cell are, against the object at its pose.
+enum class Legality { AllOverlap, AllLegal, Mixed };
+
+class RegionSearch {
+ public:
+  RegionSearch(const Scene& scene, const RegionOptions& options)
+      : scene_(scene), options_(options), started_(std::chrono::steady_clock::now()) {}
+
+  RegionReport run() {
+    report_.robot = options_.robot;
+    report_.default_box = outside_box(scene_, options_.robot);
+    report_.box = options_.box.value_or(report_.default_box);
+    report_.resolution = options_.resolution.value_or(default_resolution(scene_));
+    const VerifyReport without = check(with_robot_at(scene_, options_.robot, {}, Rational(0)));
+    report_.without = without.verdict;
+    std::deque<Pending> queue{Pending{report_.box, std::nullopt}};
+    while (!queue.empty()) {
+      Pending cell = std::move(queue.front());
+      queue.pop_front();
+      if (out_of_time()) {
+        report_.cells.push_back(RegionCell{cell.box, RegionClass::Undecided, "the time budget"});
+        report_.note = "the time budget ended the search; the cells left are undecided";
+        continue;
+      }
+      classify(std::move(cell), queue);
+    }
+    report_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    return report_;
+  }
+
+ private:
+  // A cell still to classify, with an escape found for a larger cell about it (a placement of
+  // robot K that contains every placement of this one's does not always exist, so the escape is
+  // only a candidate: it is validated against this cell's grown disc).
+  struct Pending {
+    RegionBox box;
+    std::optional<EscapeWitness> hint;
+  };
+
+  VerifyReport check(const Scene& s) {
+    ++report_.verifies;
+    return verify(s, options_.verify);
+  }
+
+  bool out_of_time() const {
+    if (stop_requested(options_.verify)) return true;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >
+           options_.time_budget;
+  }
+
+  // Every placement in the cell overlaps the object (its smaller disc does), or none does (its
+  // larger disc does not), exactly; robots may overlap obstacles and each other.
+  Legality legality(const Point2& c, const Rational& inner, const Rational& outer) const {
+    const bool inside = geom::side_of_polygon(c, scene_.object) == geom::Side::Inside;
+    const Rational d2 = geom::squared_distance_to_boundary(c, c, scene_.object);
+    if (inner > 0 && (inside || d2 < inner * inner)) return Legality::AllOverlap;
+    if (!inside && d2 >= outer * outer) return Legality::AllLegal;
+    return Legality::Mixed;
+  }
+
+  void classify(Pending cell, std::deque<Pending>& queue) {
+    const RegionBox& b = cell.box;
+    const Point2 c{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2};
+    const Rational w = b.x1 - b.x0, h = b.y1 - b.y0;
+    const Rational half_diagonal = detail::sqrt_upper((w * w + h * h) / 4);
+    const Rational r = scene_.robots[options_.robot].radius;
+    const Rational inner = r - half_diagonal, outer = r + half_diagonal;
+    const bool finest = std::max(w, h) <= report_.resolution;
+    const Legality legal = legality(c, inner, outer);
+    if (legal == Legality::AllOverlap) return settle(b, RegionClass::Overlaps);
+    if (legal == Legality::Mixed) {
+      if (finest) return settle(b, RegionClass::Undecided, kStraddlingReason);
+      return split(b, std::move(cell.hint), queue);
+    }
+    // Caged: with robot K's smallest disc (or without it, when that is caged already).
+    if (proves_closure(report_.without)) return settle(b, RegionClass::Caged);
+    const VerifyReport shrunk = check(with_robot_at(scene_, options_.robot, c, inner));
+    if (proves_closure(shrunk.verdict)) return settle(b, RegionClass::Caged);
+    // Escapes: with robot K's largest disc, first along an escape already found (validated
+    // there, exactly), then by verify.
+    const Scene grown = with_robot_at(scene_, options_.robot, c, outer);
+    const std::optional<EscapeWitness>* found[] = {&cell.hint, &shrunk.witness};
+    for (const std::optional<EscapeWitness>* w : found) {
+      if (*w && validate_witness(grown, **w, grown.threshold).valid)
+        return settle(b, RegionClass::Escapes);
+    }
+    const VerifyReport wide = check(grown);
+    if (wide.verdict == Verdict::Escapes && wide.witness) return settle(b, RegionClass::Escapes);
+    if (finest) {
+      return settle(b, RegionClass::Undecided,
+                    std::string("at the resolution: neither proof (robot shrunk: ") +
+                        verdict_name(shrunk.verdict) + ", grown: " + verdict_name(wide.verdict) +
+                        ")");
+    }
+    split(b, shrunk.witness ? shrunk.witness : std::move(cell.hint), queue);
+  }
+
+  void settle(const RegionBox& b, RegionClass kind, std::string reason = {}) {
+    report_.cells.push_back(RegionCell{b, kind, std::move(reason)});
+  }
+
+  static void split(const RegionBox& b, std::optional<EscapeWitness> hint,
+                    std::deque<Pending>& queue) {
+    const Rational mx = (b.x0 + b.x1) / 2, my = (b.y0 + b.y1) / 2;
+    for (const RegionBox& q : {RegionBox{b.x0, b.y0, mx, my}, RegionBox{mx, b.y0, b.x1, my},
+                               RegionBox{b.x0, my, mx, b.y1}, RegionBox{mx, my, b.x1, b.y1}})
+      queue.push_back(Pending{q, hint});
+  }
+
+  const Scene& scene_;
+  RegionOptions options_;
+  std::chrono::steady_clock::time_point started_;
+  RegionReport report_;
+};
+
+}  // namespace
+
+const char* region_class_name(RegionClass c) {
+  switch (c) {
+    case RegionClass::Caged:
+      return "caged";
+    case RegionClass::Escapes:
+      return "escapes";
+    case RegionClass::Overlaps:
+      return "overlaps";
+    case RegionClass::Undecided:
+      return "undecided";
+  }
+  return "undecided";
+}
+
+double RegionReport::area(RegionClass kind) const {
+  double total = 0;
+  for (const RegionCell& c : cells) {
+    if (c.kind == kind) total += to_double((c.box.x1 - c.box.x0) * (c.box.y1 - c.box.y0));
+  }
+  return total;
+}
+
+std::vector<PolygonWithHoles> RegionReport::merged(RegionClass kind) const {
+  std::vector<detail::Rectangle> rectangles;
+  for (const RegionCell& c : cells) {
+    if (c.kind == kind) rectangles.push_back({c.box.x0, c.box.y0, c.box.x1, c.box.y1});
+  }
+  return detail::rectangle_union(rectangles);
+}
+
+double RegionReport::straddling_area() const {
+  double total = 0;
+  for (const RegionCell& c : cells) {
+    if (c.kind == RegionClass::Undecided && c.reason == kStraddlingReason)
+      total += to_double((c.box.x1 - c.box.x0) * (c.box.y1 - c.box.y0));
+  }
+  return total;
+}
+
+double RegionReport::undecided_width() const {
+  // The band where neither proof held, without the cells that straddle the object's outline.
+  std::vector<detail::Rectangle> band;
+  double band_area = 0;
+  for (const RegionCell& c : cells) {
+    if (c.kind != RegionClass::Undecided || c.reason == kStraddlingReason) continue;
+    band.push_back({c.box.x0, c.box.y0, c.box.x1, c.box.y1});
+    band_area += to_double((c.box.x1 - c.box.x0) * (c.box.y1 - c.box.y0));
+  }
+  const double length = detail::boundary_length(detail::rectangle_union(band));
+  return length > 0 ? 2 * band_area / length : 0.0;
+}
+
+Scene with_robot_at(const Scene& scene, std::size_t robot, const Point2& center,
+                    const Rational& radius) {
+  Scene s = scene;
+  if (radius <= 0) {
+    s.robots.erase(s.robots.begin() + static_cast<std::ptrdiff_t>(robot));
+  } else {
+    s.robots[robot] = Robot{center, radius};
+  }
+  s.expected_verdict.clear();
+  return s;
+}
+
+RegionReport caging_region(const Scene& scene, const RegionOptions& options) {
+  if (options.robot >= scene.robots.size())
+    throw std::invalid_argument("region: the scene has no robots[" + std::to_string(options.robot) +
+                                "] (it has " + std::to_string(scene.robots.size()) + " robots)");
+  if (options.box && !(options.box->x0 < options.box->x1 && options.box->y0 < options.box->y1))
+    throw std::invalid_argument("region: the box must have x0 < x1 and y0 < y1");
+  if (options.resolution && *options.resolution <= 0)
+    throw std::invalid_argument("region: the resolution must be positive");
+  return RegionSearch(scene, options).run();
+}
+
+}  // namespace cagecheck

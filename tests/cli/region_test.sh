@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# `cagecheck region` end to end (issue 37): the text report and the JSON contract (every class's
+# cells merged into polygons whose areas add up to the box's), the scene's robot and box checked
+# as usage, the output refused over the input.
+# Usage: region_test.sh CAGECHECK_BINARY DATA_DIR
+set -uo pipefail
+cli=$1
+data=$2
+source "$(dirname "${BASH_SOURCE[0]}")/../support/tally.sh"
+ring="$data/examples/square-ring-of-four.yaml"
+args=(--robot 0 --box 3/2,-1,7/2,1 --resolution 1/8 --max-arcs 512)
+
+"$cli" region "$ring" "${args[@]}" > "$work/out" 2> "$work/err"; code=$?
+if [ $code -eq 0 ] && grep -q "^robot            robots\[0\] (radius 1, at (5/2, 0) in the file)" "$work/out" &&
+   grep -q "^box              \[3/2, 7/2\] x \[-1, 1\]" "$work/out" &&
+   grep -q "^outside          without robots\[0\] the object escapes" "$work/out" &&
+   grep -q "^  caged          area " "$work/out"; then ok; else bad "region text: exit $code $(cat "$work/out" "$work/err")"; fi
+
+"$cli" region "$ring" "${args[@]}" --json -o "$work/r.json" 2> "$work/err"; code=$?
+if [ $code -eq 0 ] && /usr/bin/python3 - "$work/r.json" <<'PY'; then ok; else bad "region --json: exit $code $(cat "$work/err")"; fi
+import json, sys
+r = json.load(open(sys.argv[1]))["region"]
+assert r["robot"] == 0 and r["box"] == [1.5, -1.0, 3.5, 1.0] and r["resolution"] == 0.125
+assert r["without"] == "escapes" and r["cells"] > 0
+def ring_area(ring):
+    return sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(ring, ring[1:] + ring[:1])) / 2
+total = 0
+for kind in ("caged", "escapes", "overlaps", "undecided"):
+    merged = sum(ring_area(p[0]) + sum(ring_area(h) for h in p[1:]) for p in r[kind])
+    assert abs(merged - r["area"][kind]) < 1e-9, (kind, merged, r["area"][kind])
+    for p in r[kind]:
+        assert ring_area(p[0]) > 0 and all(ring_area(h) < 0 for h in p[1:])
+    total += r["area"][kind]
+assert abs(total - 4.0) < 1e-9, total
+assert r["area"]["caged"] > 0 and r["area"]["overlaps"] > 0
+PY
+
+# Usage: a robot the scene lacks, a box without area, a resolution of 0; an output over its input.
+for bad_args in "--robot 4" "--robot 0 --box 1,1,1,2" "--robot 0 --box 1,2,3" "--robot 0 --resolution 0"; do
+  "$cli" region "$ring" $bad_args -o "$work/none.json" > /dev/null 2> "$work/err"; code=$?
+  if [ $code -eq 64 ] && grep -q "^cagecheck region: " "$work/err" && [ ! -e "$work/none.json" ]; then ok; else bad "region $bad_args: exit $code $(cat "$work/err")"; fi
+done
+cp "$ring" "$work/ring.yaml"
+"$cli" region "$work/ring.yaml" --robot 0 -o "$work/ring.yaml" > /dev/null 2> "$work/err"; code=$?
+if [ $code -eq 2 ] && cmp -s "$work/ring.yaml" "$ring"; then ok; else bad "region -o over its scene: exit $code"; fi
+
+tally region_end_to_end

@@ -1,0 +1,117 @@
+// `cagecheck region`: where one robot may stand, the others fixed, for the object to stay caged:
+// a certified caging region (docs/theory.md, "Caging region of one robot").
+#include "command.hpp"
+#include "exit_codes.hpp"
+#include "option_checks.hpp"
+#include "output_file.hpp"
+
+#include <cagecheck/io/region_report.hpp>
+#include <cagecheck/io/scene_file.hpp>
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace cagecheck::cli {
+namespace {
+
+struct RegionArgs {
+  std::string scene;
+  std::size_t robot = 0;
+  std::string box;
+  std::string resolution;
+  RegionOptions options;
+  bool json = false;
+  std::string output;
+};
+
+// "x0,y0,x1,y1", four exact numbers with x0 < x1 and y0 < y1; empty with `problem` set when not.
+std::optional<RegionBox> parse_box(const std::string& text, std::string& problem) {
+  std::vector<Rational> v;
+  std::stringstream parts(text);
+  for (std::string part; std::getline(parts, part, ',');) {
+    const ParsedNumber n = parse_exact_number(part);
+    if (!n.value) {
+      problem = "--box " + text + ": " + n.problem;
+      return std::nullopt;
+    }
+    v.push_back(*n.value);
+  }
+  if (v.size() != 4 || !(v[0] < v[2] && v[1] < v[3])) {
+    problem = "--box " + text + ": expected x0,y0,x1,y1 with x0 < x1 and y0 < y1";
+    return std::nullopt;
+  }
+  return RegionBox{v[0], v[1], v[2], v[3]};
+}
+
+int run_region(RegionArgs args) {
+  std::string problem;
+  if (!args.box.empty() && !(args.options.box = parse_box(args.box, problem))) {
+    std::cerr << "cagecheck region: " << problem << "\n";
+    return kExitUsage;
+  }
+  if (!args.resolution.empty()) {
+    const ParsedNumber n = parse_exact_number(args.resolution);
+    if (!n.value || *n.value <= 0) {
+      std::cerr << "cagecheck region: --resolution: expected a positive number, found '"
+                << args.resolution << "'\n";
+      return kExitUsage;
+    }
+    args.options.resolution = *n.value;
+  }
+  check_output_files({args.output}, {args.scene});
+  const Scene scene = load_scene_file(args.scene);
+  if (args.robot >= scene.robots.size()) {
+    std::cerr << "cagecheck region: --robot " << args.robot << ": the scene has "
+              << scene.robots.size() << " robots (robots[0] to robots[" << scene.robots.size() - 1
+              << "])\n";
+    return kExitUsage;
+  }
+  args.options.robot = args.robot;
+  const RegionReport report = caging_region(scene, args.options);
+  if (report.without == Verdict::Invalid) {
+    std::cerr << "error: " << args.scene
+              << ": the object overlaps another robot or an obstacle at its pose, without "
+              << "robots[" << args.robot << "] too: no placement of it makes a valid scene "
+              << "(cagecheck check " << args.scene << " says where)\n";
+    return kExitInvalidInput;
+  }
+  write_or_print(
+      args.json ? region_report_json(report)
+                : "scene            " + scene.source + "\n" + region_report_text(report, scene),
+      args.output);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_region_command(CLI::App& app) {
+  auto args = std::make_shared<RegionArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "region",
+      "Where one robot may stand, the others fixed, for the object to stay caged: a certified "
+      "caging region (docs/theory.md)");
+  cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
+  cmd->add_option("--robot", args->robot, "The robot whose region is computed (its index)")
+      ->required();
+  cmd->add_option("--box", args->box,
+                  "x0,y0,x1,y1: the part of the plane cut into cells (default: the square beyond "
+                  "which every placement answers as the scene without the robot)");
+  cmd->add_option("--resolution", args->resolution,
+                  "Cells this small are not split again (default: 1% of the object's diameter)");
+  cmd->add_option("--time-limit", args->options.verify.time_limit,
+                  "verify's time limit per cell (seconds)")
+      ->capture_default_str()
+      ->check(above(0.0, 1e7));
+  cmd->add_option("--max-arcs", args->options.verify.max_arcs, "verify's arc limit per cell")
+      ->capture_default_str()
+      ->check(in_range(4, 1 << 22));
+  cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole region")
+      ->capture_default_str()
+      ->check(above(0.0, 1e7));
+  cmd->add_flag("--json", args->json, "Print the report as JSON");
+  cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
+  return {cmd, [args] { return run_region(*args); }};
+}
+
+}  // namespace cagecheck::cli
