@@ -88,6 +88,7 @@ add_library(cagecheck
   src/render/render_svg.cpp
   src/render/html_report.cpp
   src/render/quality_pictures.cpp
+  src/render/region_picture.cpp
   src/render/report_sections.cpp
   src/render/trajectory_page.cpp
 )

@@ -18,11 +18,12 @@ import numbers
 import os
 
 from . import _core
-from ._results import CageBounds, JsonResult, Verdict, VerifyResult
+from ._results import CageBounds, JsonResult, RegionResult, Verdict, VerifyResult
 from ._scene import Scene, SceneError, _number
 
 __all__ = ["Scene", "SceneError", "Verdict", "VerifyResult", "CageBounds", "JsonResult",
-           "verify", "decentral", "slice", "validate", "margin", "energy", "verify_options"]
+           "RegionResult", "verify", "decentral", "slice", "validate", "margin", "energy",
+           "region", "verify_options"]
 
 
 def _threshold(threshold):
@@ -145,3 +146,24 @@ def energy(scene, gravity=(0, -1), tolerance=0.05, time_limit=20.0, budget=600.0
     gx, gy = (_range("gravity", g, -1e300, 1e300) for g in gravity)
     return JsonResult(_core.energy(_scene(scene), _number(gx, "gravity"), _number(gy, "gravity"),
                                    *_search_options(tolerance, time_limit, budget)))
+
+
+def region(scene, robot, box=None, resolution=None, time_limit=20.0, max_arcs=4096, budget=600.0):
+    """Robot `robot`'s certified caging region, the others fixed (`cagecheck region --json`):
+    a RegionResult. `box` is (x0, y0, x1, y1) (default: the square beyond which every placement
+    answers as the scene without the robot), `resolution` the smallest cells' side (default: 1% of
+    the object's diameter); numbers exact as in a scene."""
+    if isinstance(robot, bool) or not isinstance(robot, numbers.Integral) or robot < 0:
+        raise TypeError(f"robot: expected a robot's index, got {robot!r}")
+    box_text = ""
+    if box is not None:
+        values = list(box)
+        if len(values) != 4:
+            raise ValueError(f"box: expected (x0, y0, x1, y1), got {len(values)} numbers")
+        box_text = ",".join(_number(v, "box") for v in values)
+    resolution_text = "" if resolution is None else _number(resolution, "resolution")
+    text, svg = _core.region(_scene(scene), int(robot), box_text, resolution_text,
+                             float(_range("time_limit", time_limit, 0.0, 1e7, low_included=False)),
+                             int(_range("max_arcs", max_arcs, 4, 1 << 22)),
+                             float(_range("budget", budget, 0.0, 1e7, low_included=False)))
+    return RegionResult(text, svg)

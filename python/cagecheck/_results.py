@@ -136,3 +136,48 @@ class JsonResult:
     def __repr__(self):
         keys = ", ".join(list(self.data)[:6])
         return f"<cagecheck result: {keys}, ...>"
+
+
+class RegionResult:
+    """Robot K's certified caging region (`cagecheck region --json`, docs/python.md): `.robot`,
+    `.box` and `.default_box` as (x0, y0, x1, y1), `.resolution`, `.cells`, `.areas` (a dict of
+    the four classes' areas), `.polygons(kind)` (the class's merged cells: a list of polygons,
+    each a list of numpy arrays of (x, y) rows, the outer ring first, then its holes), `.without`
+    (the Verdict of the scene without the robot, which every placement beyond the default box
+    gets), `.undecided_width`, `.verifies`, `.seconds`, `.to_json()`. A notebook shows it as the
+    picture `region --svg` draws."""
+
+    KINDS = ("caged", "escapes", "overlaps", "undecided")
+
+    def __init__(self, text, svg):
+        self._json = text
+        self._doc = json.loads(text)["region"]
+        self._svg = svg
+
+    robot = property(lambda self: self._doc["robot"])
+    box = property(lambda self: tuple(self._doc["box"]))
+    default_box = property(lambda self: tuple(self._doc["default_box"]))
+    resolution = property(lambda self: self._doc["resolution"])
+    cells = property(lambda self: self._doc["cells"])
+    areas = property(lambda self: dict(self._doc["area"]))
+    without = property(lambda self: Verdict(self._doc["without"]))
+    undecided_width = property(lambda self: self._doc["undecided_width"])
+    verifies = property(lambda self: self._doc["verifies"])
+    seconds = property(lambda self: self._doc["seconds"])
+    note = property(lambda self: self._doc.get("note", ""))
+
+    def polygons(self, kind):
+        if kind not in self.KINDS:
+            raise ValueError(f"kind: expected one of {', '.join(self.KINDS)}, found {kind!r}")
+        return [[numpy.array(ring, dtype=float).reshape(-1, 2) for ring in polygon]
+                for polygon in self._doc[kind]]
+
+    def to_json(self):
+        return self._json
+
+    def _repr_svg_(self):
+        return self._svg
+
+    def __repr__(self):
+        areas = ", ".join(f"{k} {v:.4g}" for k, v in self.areas.items())
+        return f"<cagecheck.RegionResult robots[{self.robot}]: {areas}>"

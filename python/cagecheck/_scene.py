@@ -177,6 +177,12 @@ class Scene:
         """The reference point (x, y): the object turns about it."""
         return numpy.array(self._scene.reference, dtype=float)
 
+    def region(self, robot, **options):
+        """Robot `robot`'s certified caging region, the others fixed: cagecheck.region(self,
+        robot, **options)."""
+        from . import region
+        return region(self, robot, **options)
+
     def to_yaml(self):
         """The scene as scene-format text (exact numbers)."""
         return self._scene.to_yaml()

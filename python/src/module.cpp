@@ -10,10 +10,12 @@
 #include <cagecheck/io/decentral_report.hpp>
 #include <cagecheck/io/energy_report.hpp>
 #include <cagecheck/io/margin_report.hpp>
+#include <cagecheck/io/region_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/slice_report.hpp>
 #include <cagecheck/io/verify_report.hpp>
 #include <cagecheck/io/witness_file.hpp>
+#include <cagecheck/render/region_picture.hpp>
 #include <cagecheck/render/render_svg.hpp>
 
 #include <pybind11/stl.h>
@@ -277,6 +279,30 @@ void add_other_calls(py::module_& m) {
       return margin_report_json(robustness_margin(scene, o), scene);
     });
   });
+  m.def("region",
+        [](const Scene& scene, std::size_t robot, const std::string& box,
+           const std::string& resolution, double time_limit, int max_arcs, double budget) {
+          RegionOptions o;
+          o.robot = robot;
+          std::string problem;
+          if (!box.empty() && !(o.box = parse_region_box(box, problem)))
+            throw py::value_error(problem.substr(2));  // "box ...", without the CLI's dashes
+          if (!resolution.empty()) {
+            o.resolution = exact(resolution);
+            if (*o.resolution <= 0)
+              throw py::value_error("resolution: must be positive, found " + resolution);
+          }
+          o.verify.time_limit = time_limit;
+          o.verify.max_arcs = max_arcs;
+          o.time_budget = budget;
+          return library_call([&](const std::atomic<bool>* stop) {
+            o.verify.stop = stop;
+            const RegionReport r = caging_region(scene, o);
+            if (r.without == Verdict::Invalid)
+              throw py::value_error("the object overlaps another robot or an obstacle at its pose");
+            return std::make_pair(region_report_json(r), region_svg(scene, r));
+          });
+        });
   m.def("energy", [](const Scene& scene, const std::string& gx, const std::string& gy,
                      double tolerance, double time_limit, double budget) {
     EnergyOptions o;

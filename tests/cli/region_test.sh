@@ -35,6 +35,12 @@ assert abs(total - 4.0) < 1e-9, total
 assert r["area"]["caged"] > 0 and r["area"]["overlaps"] > 0
 PY
 
+# The picture: one filled path per class present, robot 0 dashed, the legend's areas.
+"$cli" region "$ring" "${args[@]}" --svg "$work/r.svg" > /dev/null 2> "$work/err"; code=$?
+if [ $code -eq 0 ] && grep -q 'class="region-caged"' "$work/r.svg" && grep -q 'class="region-overlaps"' "$work/r.svg" &&
+   grep -q 'class="region-robot"' "$work/r.svg" && grep -q "caged: every placement cages the object (area" "$work/r.svg" &&
+   /usr/bin/python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' "$work/r.svg"; then ok; else bad "region --svg: exit $code $(cat "$work/err")"; fi
+
 # Usage: a robot the scene lacks, a box without area, a resolution of 0; an output over its input.
 for bad_args in "--robot 4" "--robot 0 --box 1,1,1,2" "--robot 0 --box 1,2,3" "--robot 0 --resolution 0"; do
   "$cli" region "$ring" $bad_args -o "$work/none.json" > /dev/null 2> "$work/err"; code=$?

@@ -224,3 +224,24 @@ def test_slice_takes_any_finite_angle_as_the_cli_does():
     assert turns.theta == cli["theta"]
     with pytest.raises(ValueError, match="theta: must be from"):
         cagecheck.slice(SQUARE, theta=float("inf"))
+
+
+def test_region_matches_the_cli_and_draws_itself():
+    ring = DATA / "examples" / "square-ring-of-four.yaml"
+    scene = cagecheck.Scene.from_file(ring)
+    r = scene.region(0, box=(Fraction(3, 2), -1, Fraction(7, 2), 1), resolution="1/8",
+                     max_arcs=512, time_limit=600)
+    cli = cli_json("region", str(ring), "--robot", "0", "--box", "3/2,-1,7/2,1",
+                   "--resolution", "1/8", "--max-arcs", "512", "--time-limit", "600")["region"]
+    assert r.areas == cli["area"] and r.cells == cli["cells"]
+    assert r.without == cagecheck.Verdict.ESCAPES
+    assert r.box == (1.5, -1.0, 3.5, 1.0) and r.resolution == 0.125
+    caged = r.polygons("caged")
+    assert caged and all(ring_.shape[1] == 2 for polygon in caged for ring_ in polygon)
+    assert "region-caged" in r._repr_svg_()
+    with pytest.raises(ValueError, match=r"no robots\[9\]"):
+        cagecheck.region(scene, 9)
+    with pytest.raises(ValueError, match="x0 < x1 and y0 < y1"):
+        cagecheck.region(scene, 0, box=(1, 1, 1, 2))
+    with pytest.raises(ValueError, match="kind: expected one of"):
+        r.polygons("cagey")

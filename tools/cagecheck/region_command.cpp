@@ -7,10 +7,10 @@
 
 #include <cagecheck/io/region_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/render/region_picture.hpp>
 
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace cagecheck::cli {
 namespace {
@@ -22,31 +22,13 @@ struct RegionArgs {
   std::string resolution;
   RegionOptions options;
   bool json = false;
+  std::string svg;
   std::string output;
 };
 
-// "x0,y0,x1,y1", four exact numbers with x0 < x1 and y0 < y1; empty with `problem` set when not.
-std::optional<RegionBox> parse_box(const std::string& text, std::string& problem) {
-  std::vector<Rational> v;
-  std::stringstream parts(text);
-  for (std::string part; std::getline(parts, part, ',');) {
-    const ParsedNumber n = parse_exact_number(part);
-    if (!n.value) {
-      problem = "--box " + text + ": " + n.problem;
-      return std::nullopt;
-    }
-    v.push_back(*n.value);
-  }
-  if (v.size() != 4 || !(v[0] < v[2] && v[1] < v[3])) {
-    problem = "--box " + text + ": expected x0,y0,x1,y1 with x0 < x1 and y0 < y1";
-    return std::nullopt;
-  }
-  return RegionBox{v[0], v[1], v[2], v[3]};
-}
-
 int run_region(RegionArgs args) {
   std::string problem;
-  if (!args.box.empty() && !(args.options.box = parse_box(args.box, problem))) {
+  if (!args.box.empty() && !(args.options.box = parse_region_box(args.box, problem))) {
     std::cerr << "cagecheck region: " << problem << "\n";
     return kExitUsage;
   }
@@ -59,7 +41,8 @@ int run_region(RegionArgs args) {
     }
     args.options.resolution = *n.value;
   }
-  check_output_files({args.output}, {args.scene});
+  check_output_files({args.svg, args.output}, {args.scene});
+  warn_unless_extension(args.svg, ".svg", "SVG");
   const Scene scene = load_scene_file(args.scene);
   if (args.robot >= scene.robots.size()) {
     std::cerr << "cagecheck region: --robot " << args.robot << ": the scene has "
@@ -76,6 +59,7 @@ int run_region(RegionArgs args) {
               << "(cagecheck check " << args.scene << " says where)\n";
     return kExitInvalidInput;
   }
+  if (!args.svg.empty()) write_file_atomically(args.svg, region_svg(scene, report));
   write_or_print(
       args.json ? region_report_json(report)
                 : "scene            " + scene.source + "\n" + region_report_text(report, scene),
@@ -109,6 +93,8 @@ Command add_region_command(CLI::App& app) {
   cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole region")
       ->capture_default_str()
       ->check(above(0.0, 1e7));
+  cmd->add_option("--svg", args->svg,
+                  "Also draw the region: the world with the cells coloured by class");
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_region(*args); }};

@@ -6,6 +6,7 @@
 #include <cagecheck/decentral/crosscheck.hpp>
 #include <cagecheck/decentral/decentralized.hpp>
 #include <cagecheck/geometry/disc_polygon.hpp>
+#include <cagecheck/geometry/number_text.hpp>
 #include <cagecheck/geometry/rational.hpp>
 #include <cagecheck/geometry/rotation.hpp>
 #include <cagecheck/geometry/vec2.hpp>
@@ -14,15 +15,18 @@
 #include <cagecheck/io/energy_report.hpp>
 #include <cagecheck/io/margin_report.hpp>
 #include <cagecheck/io/nearest_name.hpp>
+#include <cagecheck/io/region_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/slice_report.hpp>
 #include <cagecheck/io/trajectory_file.hpp>
 #include <cagecheck/io/verify_report.hpp>
 #include <cagecheck/io/witness_file.hpp>
+#include <cagecheck/quality/caging_region.hpp>
 #include <cagecheck/quality/escape_energy.hpp>
 #include <cagecheck/quality/robustness_margin.hpp>
 #include <cagecheck/render/html_report.hpp>
 #include <cagecheck/render/quality_pictures.hpp>
+#include <cagecheck/render/region_picture.hpp>
 #include <cagecheck/render/render_svg.hpp>
 #include <cagecheck/render/slice_drawing.hpp>
 #include <cagecheck/render/trajectory_page.hpp>

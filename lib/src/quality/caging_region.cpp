@@ -245,6 +245,28 @@ Scene with_robot_at(const Scene& scene, std::size_t robot, const Point2& center,
   return s;
 }
 
+std::optional<RegionBox> parse_region_box(const std::string& text, std::string& problem) {
+  std::vector<Rational> v;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    const ParsedNumber n = parse_exact_number(part);
+    if (!n.value) {
+      problem = "--box " + text + ": " + n.problem;
+      return std::nullopt;
+    }
+    v.push_back(*n.value);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 4 || !(v[0] < v[2] && v[1] < v[3])) {
+    problem = "--box " + text + ": expected x0,y0,x1,y1 with x0 < x1 and y0 < y1";
+    return std::nullopt;
+  }
+  return RegionBox{v[0], v[1], v[2], v[3]};
+}
+
 RegionReport caging_region(const Scene& scene, const RegionOptions& options) {
   if (options.robot >= scene.robots.size())
     throw std::invalid_argument("region: the scene has no robots[" + std::to_string(options.robot) +

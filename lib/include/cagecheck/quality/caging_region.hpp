@@ -80,6 +80,10 @@ struct RegionReport {
   double straddling_area() const;
 };
 
+/// A box as `--box` writes it: "x0,y0,x1,y1", four exact numbers with x0 < x1 and y0 < y1; empty,
+/// with `problem` saying why, when the text is not one.
+std::optional<RegionBox> parse_region_box(const std::string& text, std::string& problem);
+
 /// Robot K's caging region. Throws std::invalid_argument for a robot index out of range, a box
 /// without area or a resolution that is not positive.
 RegionReport caging_region(const Scene& scene, const RegionOptions& options = {});

@@ -1,0 +1,134 @@
+// A caging region drawn (docs/rendering.md): the merged cells of each class under the world.
+// Doubles only, for drawing: the classes come from the exact report.
+#include <cagecheck/render/region_picture.hpp>
+
+#include <cagecheck/geometry/number_text.hpp>
+
+#include "render/picture_panels.hpp"
+#include "render/svg_canvas.hpp"
+
+namespace cagecheck {
+namespace {
+
+using detail::DrawBox;
+using detail::svg_number;
+using detail::SvgPanel;
+using detail::xml_escaped;
+
+struct ClassStyle {
+  RegionClass kind;
+  const char* fill;
+  const char* words;
+};
+
+constexpr ClassStyle kStyles[] = {
+    {RegionClass::Caged, "#8fd18f", "caged: every placement cages the object"},
+    {RegionClass::Escapes, "#f0a8a8", "escapes: every placement lets it escape"},
+    {RegionClass::Overlaps, "#c8c8c8", "overlaps: every placement overlaps the object"},
+    {RegionClass::Undecided, "#f3e08a", "undecided: at the resolution, or a limit"}};
+
+std::vector<DrawCycle> cycles(const std::vector<PolygonWithHoles>& polygons) {
+  std::vector<DrawCycle> out;
+  const auto ring = [](const Ring& r) {
+    DrawCycle c;
+    for (const Point2& p : r) c.push_back({to_double(p.x), to_double(p.y)});
+    return c;
+  };
+  for (const PolygonWithHoles& p : polygons) {
+    out.push_back(ring(p.outer));
+    for (const Ring& h : p.holes) out.push_back(ring(h));
+  }
+  return out;
+}
+
+// The robots, robot K dashed (its place in the file), the others as in every picture.
+std::string robots_svg(const SvgPanel& panel, const Scene& scene, std::size_t k) {
+  std::string out;
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    const DrawPoint c{to_double(scene.robots[i].center.x), to_double(scene.robots[i].center.y)};
+    const double r = to_double(scene.robots[i].radius);
+    out += panel.circle(c, r,
+                        i == k ? "class=\"region-robot\" fill=\"none\" stroke=\"#1f3f73\" "
+                                 "stroke-width=\"1.5\" stroke-dasharray=\"5 3\""
+                               : "class=\"robot\" fill=\"#4a7fd0\" fill-opacity=\"0.8\" "
+                                 "stroke=\"#1f3f73\" stroke-width=\"1\"");
+    const DrawPoint p = panel.pixel(c);
+    out += "<text x=\"" + svg_number(p.x) + "\" y=\"" + svg_number(p.y + 4) +
+           "\" font-size=\"10\" text-anchor=\"middle\" fill=\"" + (i == k ? "#1f3f73" : "#fff") +
+           "\">" + std::to_string(i) + "</text>\n";
+  }
+  return out;
+}
+
+std::string legend(const RegionReport& report, double left, double top) {
+  std::string out;
+  double y = top;
+  for (const ClassStyle& s : kStyles) {
+    out += "<rect x=\"" + svg_number(left) + "\" y=\"" + svg_number(y - 10) +
+           "\" width=\"14\" height=\"12\" fill=\"" + s.fill + "\" stroke=\"#555\"/>";
+    out +=
+        "<text x=\"" + svg_number(left + 20) + "\" y=\"" + svg_number(y) + "\" font-size=\"12\">" +
+        xml_escaped(std::string(s.words) + " (area " + number_text(report.area(s.kind), 4) + ")") +
+        "</text>\n";
+    y += 18;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string region_svg(const Scene& scene, const RegionReport& report,
+                       const std::string& id_prefix) {
+  const detail::WorldGeometry world = detail::world_geometry(scene);
+  DrawBox box = detail::world_box(world, nullptr);
+  box.add({to_double(report.box.x0), to_double(report.box.y0)});
+  box.add({to_double(report.box.x1), to_double(report.box.y1)});
+  box = box.squared(0.02);
+  constexpr double margin = 16, side = 560;
+  const double header = 28 + 16 * 2 + 8;
+  const SvgPanel panel(box, margin, header, side);
+  const double width = side + 2 * margin, height = header + side + 16 + 4 * 18 + margin;
+  const std::string clip = id_prefix + "region-clip";
+  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(width) +
+                    "\" height=\"" + svg_number(height) + "\" viewBox=\"0 0 " + svg_number(width) +
+                    " " + svg_number(height) +
+                    "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" "
+                    "fill=\"#fff\"/>\n<defs>" +
+                    panel.clip_definition(clip) + "</defs>\n";
+  const std::string title = scene.name.empty() ? scene.source : scene.name;
+  out += "<text x=\"" + svg_number(margin) + "\" y=\"22\" font-size=\"16\" font-weight=\"bold\">" +
+         xml_escaped(title) + "</text>\n";
+  out += "<text x=\"" + svg_number(margin) + "\" y=\"40\" font-size=\"12\">" +
+         xml_escaped("caging region of robots[" + std::to_string(report.robot) +
+                     "] (dashed: its place in the file), the others fixed; resolution " +
+                     exact_or_number_text(report.resolution)) +
+         "</text>\n";
+  out += "<text x=\"" + svg_number(margin) + "\" y=\"56\" font-size=\"12\">" +
+         xml_escaped(
+             "each cell proven for every centre in it; far from the object (beyond the "
+             "default box): " +
+             std::string(verdict_name(report.without)) + ", as without the robot") +
+         "</text>\n";
+  out += "<g class=\"region\" clip-path=\"url(#" + clip + ")\">\n";
+  for (const ClassStyle& s : kStyles) {
+    const std::vector<DrawCycle> c = cycles(report.merged(s.kind));
+    if (c.empty()) continue;
+    out += "<path class=\"region-" + std::string(region_class_name(s.kind)) + "\" d=\"" +
+           panel.path_data(c) + "\" fill=\"" + s.fill +
+           "\" fill-rule=\"evenodd\" stroke=\"none\"/>\n";
+  }
+  const DrawPoint lo = panel.pixel({to_double(report.box.x0), to_double(report.box.y1)});
+  const DrawPoint hi = panel.pixel({to_double(report.box.x1), to_double(report.box.y0)});
+  out += "<rect x=\"" + svg_number(lo.x) + "\" y=\"" + svg_number(lo.y) + "\" width=\"" +
+         svg_number(hi.x - lo.x) + "\" height=\"" + svg_number(hi.y - lo.y) +
+         "\" fill=\"none\" stroke=\"#777\" stroke-dasharray=\"2 2\"/>\n";
+  for (const DrawCycle& o : world.obstacles)
+    out += "<path d=\"" + panel.path_data({o}) + "\" fill=\"#777\" stroke=\"#333\"/>\n";
+  out += detail::object_svg(panel, world, "", id_prefix + "region-object");
+  out += robots_svg(panel, scene, report.robot);
+  out += "</g>\n" + panel.frame() + panel.scale_bar();
+  out += legend(report, margin, header + side + 24);
+  return out + "</svg>\n";
+}
+
+}  // namespace cagecheck
