@@ -148,11 +148,15 @@ def energy(scene, gravity=(0, -1), tolerance=0.05, time_limit=20.0, budget=600.0
                                    *_search_options(tolerance, time_limit, budget)))
 
 
-def region(scene, robot, box=None, resolution=None, time_limit=20.0, max_arcs=4096, budget=600.0):
+def region(scene, robot, box=None, resolution=None, time_limit=20.0, max_arcs=4096, budget=600.0,
+           decentral=False, variant="sampled", dtheta=1.0):
     """Robot `robot`'s certified caging region, the others fixed (`cagecheck region --json`):
     a RegionResult. `box` is (x0, y0, x1, y1) (default: the square beyond which every placement
     answers as the scene without the robot), `resolution` the smallest cells' side (default: 1% of
-    the object's diameter); numbers exact as in a scene."""
+    the object's diameter); numbers exact as in a scene. `decentral`: also the paper's
+    decentralized test on the same map (`--decentral`, its `variant` and `dtheta`)."""
+    if variant not in ("sampled", "min-width"):
+        raise ValueError(f"variant: expected sampled or min-width, found {variant!r}")
     if isinstance(robot, bool) or not isinstance(robot, numbers.Integral) or robot < 0:
         raise TypeError(f"robot: expected a robot's index, got {robot!r}")
     box_text = ""
@@ -165,5 +169,6 @@ def region(scene, robot, box=None, resolution=None, time_limit=20.0, max_arcs=40
     text, svg = _core.region(_scene(scene), int(robot), box_text, resolution_text,
                              float(_range("time_limit", time_limit, 0.0, 1e7, low_included=False)),
                              int(_range("max_arcs", max_arcs, 4, 1 << 22)),
-                             float(_range("budget", budget, 0.0, 1e7, low_included=False)))
+                             float(_range("budget", budget, 0.0, 1e7, low_included=False)),
+                             bool(decentral), variant, float(_range("dtheta", dtheta, 0.01, 90.0)))
     return RegionResult(text, svg)

@@ -172,6 +172,25 @@ class RegionResult:
         return [[numpy.array(ring, dtype=float).reshape(-1, 2) for ring in polygon]
                 for polygon in self._doc[kind]]
 
+    @property
+    def decentral(self):
+        """With decentral=True: the decentralized test's map (`closed_area`,
+        `false_closure_area`, `missed_closure_area`, `preconditions_met`, ...), its polygons in
+        `decentral_polygons`; None otherwise."""
+        d = self._doc.get("decentral")
+        return None if d is None else {k: v for k, v in d.items()
+                                       if k not in ("closed", "false_closure", "missed_closure")}
+
+    def decentral_polygons(self, which):
+        """"closed", "false_closure" or "missed_closure": merged cells as in `polygons`."""
+        d = self._doc.get("decentral")
+        if d is None:
+            raise ValueError("the region was computed without decentral=True")
+        if which not in ("closed", "false_closure", "missed_closure"):
+            raise ValueError(f"which: expected closed, false_closure or missed_closure, found {which!r}")
+        return [[numpy.array(ring, dtype=float).reshape(-1, 2) for ring in polygon]
+                for polygon in d[which]]
+
     def to_json(self):
         return self._json
 

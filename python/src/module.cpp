@@ -279,30 +279,36 @@ void add_other_calls(py::module_& m) {
       return margin_report_json(robustness_margin(scene, o), scene);
     });
   });
-  m.def("region",
-        [](const Scene& scene, std::size_t robot, const std::string& box,
-           const std::string& resolution, double time_limit, int max_arcs, double budget) {
-          RegionOptions o;
-          o.robot = robot;
-          std::string problem;
-          if (!box.empty() && !(o.box = parse_region_box(box, problem)))
-            throw py::value_error(problem.substr(2));  // "box ...", without the CLI's dashes
-          if (!resolution.empty()) {
-            o.resolution = exact(resolution);
-            if (*o.resolution <= 0)
-              throw py::value_error("resolution: must be positive, found " + resolution);
-          }
-          o.verify.time_limit = time_limit;
-          o.verify.max_arcs = max_arcs;
-          o.time_budget = budget;
-          return library_call([&](const std::atomic<bool>* stop) {
-            o.verify.stop = stop;
-            const RegionReport r = caging_region(scene, o);
-            if (r.without == Verdict::Invalid)
-              throw py::value_error("the object overlaps another robot or an obstacle at its pose");
-            return std::make_pair(region_report_json(r), region_svg(scene, r));
-          });
-        });
+  m.def("region", [](const Scene& scene, std::size_t robot, const std::string& box,
+                     const std::string& resolution, double time_limit, int max_arcs, double budget,
+                     bool decentral, const std::string& variant, double dtheta) {
+    RegionOptions o;
+    o.robot = robot;
+    if (decentral) {
+      o.decentral = DecentralOptions{};
+      o.decentral->variant =
+          variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
+      o.decentral->dtheta_degrees = dtheta;
+    }
+    std::string problem;
+    if (!box.empty() && !(o.box = parse_region_box(box, problem)))
+      throw py::value_error(problem.substr(2));  // "box ...", without the CLI's dashes
+    if (!resolution.empty()) {
+      o.resolution = exact(resolution);
+      if (*o.resolution <= 0)
+        throw py::value_error("resolution: must be positive, found " + resolution);
+    }
+    o.verify.time_limit = time_limit;
+    o.verify.max_arcs = max_arcs;
+    o.time_budget = budget;
+    return library_call([&](const std::atomic<bool>* stop) {
+      o.verify.stop = stop;
+      const RegionReport r = caging_region(scene, o);
+      if (r.without == Verdict::Invalid)
+        throw py::value_error("the object overlaps another robot or an obstacle at its pose");
+      return std::make_pair(region_report_json(r), region_svg(scene, r));
+    });
+  });
   m.def("energy", [](const Scene& scene, const std::string& gx, const std::string& gy,
                      double tolerance, double time_limit, double budget) {
     EnergyOptions o;

@@ -35,6 +35,16 @@ assert abs(total - 4.0) < 1e-9, total
 assert r["area"]["caged"] > 0 and r["area"]["overlaps"] > 0
 PY
 
+# The decentralized map: its areas and polygons in JSON, its panel in the picture.
+"$cli" region "$ring" "${args[@]}" --decentral --json -o "$work/d.json" --svg "$work/d.svg" 2> "$work/err"; code=$?
+if [ $code -eq 0 ] && /usr/bin/python3 - "$work/d.json" <<'PY' && grep -q 'class="decentral-closed"' "$work/d.svg"; then ok; else bad "region --decentral: exit $code $(cat "$work/err")"; fi
+import json, sys
+d = json.load(open(sys.argv[1]))["region"]["decentral"]
+assert d["variant"] == "sampled" and d["dtheta"] == 1 and d["sampled_at"] == "cell centres"
+assert d["closed_area"] > 0 and d["false_closure_area"] <= d["closed_area"]
+assert all(k in d for k in ("closed", "false_closure", "missed_closure", "preconditions_met"))
+PY
+
 # The picture: one filled path per class present, robot 0 dashed, the legend's areas.
 "$cli" region "$ring" "${args[@]}" --svg "$work/r.svg" > /dev/null 2> "$work/err"; code=$?
 if [ $code -eq 0 ] && grep -q 'class="region-caged"' "$work/r.svg" && grep -q 'class="region-overlaps"' "$work/r.svg" &&

@@ -245,3 +245,8 @@ def test_region_matches_the_cli_and_draws_itself():
         cagecheck.region(scene, 0, box=(1, 1, 1, 2))
     with pytest.raises(ValueError, match="kind: expected one of"):
         r.polygons("cagey")
+    assert r.decentral is None
+    mapped = scene.region(0, box=(Fraction(3, 2), -1, Fraction(7, 2), 1), resolution="1/4",
+                          max_arcs=512, decentral=True)
+    assert mapped.decentral["closed_area"] > 0 and mapped.decentral["false_closure_area"] == 0
+    assert mapped.decentral_polygons("closed")

@@ -156,6 +156,22 @@ TEST_CASE("a robot of the ring of four may move within the cage's margin and sta
       scene, options(0, RegionBox{fraction(3, 2), -1, fraction(7, 2), 1}, fraction(1, 8)));
   const Point2 place = scene.robots[0].center;
   const Rational margin = Rational(2) - Rational(5, 4) * detail::sqrt_upper(Rational(2));
+  // The decentralized map on the same cells: its areas are its cells' (the test at their
+  // centres), and it says closed at the robot's own place, where the cage holds.
+  RegionOptions with_map =
+      options(0, RegionBox{fraction(3, 2), -1, fraction(7, 2), 1}, fraction(1, 8));
+  with_map.decentral = DecentralOptions{};
+  const RegionReport mapped = caging_region(scene, with_map);
+  REQUIRE(mapped.decentral);
+  REQUIRE(mapped.decentral->closed.size() == mapped.cells.size());
+  double closed = 0;
+  for (std::size_t i = 0; i < mapped.cells.size(); ++i) {
+    const RegionBox& b = mapped.cells[i].box;
+    if (mapped.decentral->closed[i]) closed += to_double((b.x1 - b.x0) * (b.y1 - b.y0));
+  }
+  CHECK(closed == Approx(mapped.decentral->closed_area));
+  CHECK(mapped.decentral->closed_area > 0);
+  CHECK(decentralized_test(scene).closed);
   bool caged_at_place = false;
   for (const RegionCell& c : r.cells) {
     const auto [nearest, farthest] = squared_reach(c.box, place);
@@ -224,4 +240,39 @@ TEST_CASE("cells of one class merge into polygons with holes, exactly", "[region
   REQUIRE(mixed.size() == 1);
   CHECK(mixed[0].outer.size() == 4);
   CHECK(mixed[0].holes.empty());
+}
+
+TEST_CASE("the decentralized map says where the fast test claims closures that do not hold",
+          "[region][slow]") {
+  // data/crosscheck/false-closure-nonconvex-seed1-211.yaml: robot 3 placed in the notch of the
+  // object, the decentralized test says closed, and the object escapes.
+  const Scene scene = test::data_scene("crosscheck/false-closure-nonconvex-seed1-211.yaml");
+  RegionOptions o = options(3, RegionBox{0, fraction(-5, 2), fraction(5, 2), 0}, fraction(1, 4));
+  o.decentral = DecentralOptions{};
+  const RegionReport r = caging_region(scene, o);
+  REQUIRE(r.decentral);
+  const DecentralMap& map = *r.decentral;
+  REQUIRE(map.closed.size() == r.cells.size());
+  CHECK(map.false_closure_area > 0);
+  CHECK(map.false_closure_area <= map.closed_area);
+  double measured = 0;
+  int checked = 0;
+  const NeighbourPairTest test(scene, map.options);
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    const RegionCell& c = r.cells[i];
+    if (!(map.closed[i] && c.kind == RegionClass::Escapes)) continue;
+    measured += to_double((c.box.x1 - c.box.x0) * (c.box.y1 - c.box.y0));
+    if (checked++ >= 4) continue;
+    // The map's claim, at the cell's centre: the test closed, verify an escape.
+    const Point2 centre{(c.box.x0 + c.box.x1) / 2, (c.box.y0 + c.box.y1) / 2};
+    const Scene moved = with_robot_at(scene, 3, centre, scene.robots[3].radius);
+    CHECK(decentralized_test(moved, test, map.options).closed);
+    VerifyOptions v;
+    v.max_arcs = 1024;
+    v.time_limit = 1e6;
+    CHECK(verify(moved, v).verdict == Verdict::Escapes);
+  }
+  CHECK(measured == Approx(map.false_closure_area));
+  CHECK(checked > 0);
+  CHECK_FALSE(r.merged_decentral("false-closure").empty());
 }

@@ -1,6 +1,7 @@
 // `cagecheck region`: where one robot may stand, the others fixed, for the object to stay caged:
 // a certified caging region (docs/theory.md, "Caging region of one robot").
 #include "command.hpp"
+#include "enum_options.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
 #include "output_file.hpp"
@@ -22,6 +23,8 @@ struct RegionArgs {
   std::string resolution;
   RegionOptions options;
   bool json = false;
+  bool decentral = false;
+  DecentralOptions decentral_options;
   std::string svg;
   std::string output;
 };
@@ -51,6 +54,7 @@ int run_region(RegionArgs args) {
     return kExitUsage;
   }
   args.options.robot = args.robot;
+  if (args.decentral) args.options.decentral = args.decentral_options;
   const RegionReport report = caging_region(scene, args.options);
   if (report.without == Verdict::Invalid) {
     std::cerr << "error: " << args.scene
@@ -93,6 +97,15 @@ Command add_region_command(CLI::App& app) {
   cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole region")
       ->capture_default_str()
       ->check(above(0.0, 1e7));
+  cmd->add_flag("--decentral", args->decentral,
+                "Also the paper's decentralized test on the same map: where it says closed, and "
+                "where it disagrees with the proven cells");
+  add_variant_option(cmd, args->decentral_options.variant,
+                     "--decentral's variant: sampled or min-width");
+  cmd->add_option("--dtheta", args->decentral_options.dtheta_degrees,
+                  "--decentral's sample spacing (degrees)")
+      ->capture_default_str()
+      ->check(in_range(0.01, 90.0));
   cmd->add_option("--svg", args->svg,
                   "Also draw the region: the world with the cells coloured by class");
   cmd->add_flag("--json", args->json, "Print the report as JSON");

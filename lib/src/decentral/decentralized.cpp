@@ -156,11 +156,15 @@ RobotResult NeighbourPairTest::evaluate(const RobotView& view) const {
 }
 
 DecentralReport decentralized_test(const Scene& scene, const DecentralOptions& options) {
+  return decentralized_test(scene, NeighbourPairTest(scene, options), options);
+}
+
+DecentralReport decentralized_test(const Scene& scene, const NeighbourPairTest& test,
+                                   const DecentralOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   DecentralReport report;
   report.variant = options.variant;
   report.dtheta_degrees = options.dtheta_degrees;
-  const NeighbourPairTest test(scene, options);
   report.min_width = test.min_width();
   report.preconditions = decentral_preconditions(scene);
   const std::size_t n = scene.robots.size();

@@ -78,6 +78,19 @@ std::string region_report_json(const RegionReport& r) {
               {"seconds", r.seconds}};
   for (RegionClass k : kClasses) region[region_class_name(k)] = polygons_json(r.merged(k));
   if (!r.note.empty()) region["note"] = r.note;
+  if (const auto& d = r.decentral) {
+    region["decentral"] = {
+        {"variant", d->options.variant == DecentralVariant::MinWidth ? "min-width" : "sampled"},
+        {"dtheta", d->options.dtheta_degrees},
+        {"sampled_at", "cell centres"},
+        {"preconditions_met", d->preconditions_met},
+        {"closed_area", d->closed_area},
+        {"false_closure_area", d->false_closure_area},
+        {"missed_closure_area", d->missed_closure_area},
+        {"closed", polygons_json(r.merged_decentral("closed"))},
+        {"false_closure", polygons_json(r.merged_decentral("false-closure"))},
+        {"missed_closure", polygons_json(r.merged_decentral("missed-closure"))}};
+  }
   return json{{"region", region}}.dump(2) + "\n";
 }
 
@@ -118,6 +131,20 @@ std::string region_report_text(const RegionReport& r, const Scene& scene) {
           << " wide";
     }
     s << "\n";
+  }
+  if (const auto& d = r.decentral) {
+    s << "decentral        the paper's test ("
+      << (d->options.variant == DecentralVariant::MinWidth
+              ? std::string("min-width")
+              : "sampled every " + number_text(d->options.dtheta_degrees) + " deg")
+      << ") with robots[" << r.robot << "] at each cell's centre"
+      << (d->preconditions_met ? "" : " (its assumptions fail for this scene: it claims nothing)")
+      << "\n";
+    s << "  closed         area " << number_text(d->closed_area) << "\n";
+    s << "  false closure  area " << number_text(d->false_closure_area)
+      << " (closed where every placement escapes)\n";
+    s << "  missed closure area " << number_text(d->missed_closure_area)
+      << " (open where every placement cages)\n";
   }
   if (!r.note.empty()) s << "  note           " << r.note << "\n";
   s << "  verifies       " << r.verifies << " in " << number_text(r.seconds, 3) << " s\n";

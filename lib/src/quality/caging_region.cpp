@@ -89,9 +89,32 @@ class RegionSearch {
       }
       classify(std::move(cell), queue);
     }
+    if (options_.decentral) report_.decentral = decentral_map(*options_.decentral);
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     return report_;
+  }
+
+  // The decentralized test with robot K at each cell's centre (one NeighbourPairTest for all:
+  // the object does not move), against the cells' classes.
+  DecentralMap decentral_map(const DecentralOptions& options) const {
+    DecentralMap map;
+    map.options = options;
+    const NeighbourPairTest test(scene_, options);
+    map.preconditions_met = decentralized_test(scene_, test, options).preconditions_met();
+    const Rational r = scene_.robots[options_.robot].radius;
+    for (const RegionCell& c : report_.cells) {
+      const Point2 centre{(c.box.x0 + c.box.x1) / 2, (c.box.y0 + c.box.y1) / 2};
+      const bool closed =
+          decentralized_test(with_robot_at(scene_, options_.robot, centre, r), test, options)
+              .closed;
+      map.closed.push_back(closed);
+      const double area = to_double((c.box.x1 - c.box.x0) * (c.box.y1 - c.box.y0));
+      if (closed) map.closed_area += area;
+      if (closed && c.kind == RegionClass::Escapes) map.false_closure_area += area;
+      if (!closed && c.kind == RegionClass::Caged) map.missed_closure_area += area;
+    }
+    return map;
   }
 
  private:
@@ -207,6 +230,22 @@ std::vector<PolygonWithHoles> RegionReport::merged(RegionClass kind) const {
   std::vector<detail::Rectangle> rectangles;
   for (const RegionCell& c : cells) {
     if (c.kind == kind) rectangles.push_back({c.box.x0, c.box.y0, c.box.x1, c.box.y1});
+  }
+  return detail::rectangle_union(rectangles);
+}
+
+std::vector<PolygonWithHoles> RegionReport::merged_decentral(const std::string& which) const {
+  std::vector<detail::Rectangle> rectangles;
+  if (!decentral) return {};
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const bool closed = decentral->closed[i];
+    const RegionClass kind = cells[i].kind;
+    const bool in = which == "closed"           ? closed
+                    : which == "false-closure"  ? closed && kind == RegionClass::Escapes
+                    : which == "missed-closure" ? !closed && kind == RegionClass::Caged
+                                                : false;
+    const RegionBox& b = cells[i].box;
+    if (in) rectangles.push_back({b.x0, b.y0, b.x1, b.y1});
   }
   return detail::rectangle_union(rectangles);
 }

@@ -21,6 +21,10 @@ struct ClassStyle {
   const char* words;
 };
 
+constexpr const char* kClosedFill = "#a9c8ee";
+constexpr const char* kFalseFill = "#b02020";
+constexpr const char* kMissedFill = "#f0a030";
+
 constexpr ClassStyle kStyles[] = {
     {RegionClass::Caged, "#8fd18f", "caged: every placement cages the object"},
     {RegionClass::Escapes, "#f0a8a8", "escapes: every placement lets it escape"},
@@ -60,19 +64,69 @@ std::string robots_svg(const SvgPanel& panel, const Scene& scene, std::size_t k)
   return out;
 }
 
+struct Fill {
+  std::string cls;
+  const char* colour;
+  std::vector<PolygonWithHoles> polygons;
+};
+
+// One panel: the fills under the box's outline, the obstacles, the object and the robots.
+std::string panel_svg(const SvgPanel& panel, const Scene& scene, const RegionReport& report,
+                      const detail::WorldGeometry& world, const std::vector<Fill>& fills,
+                      const std::string& id) {
+  std::string out = "<g class=\"region-panel\" clip-path=\"url(#" + id + "-clip)\">\n";
+  for (const Fill& f : fills) {
+    const std::vector<DrawCycle> c = cycles(f.polygons);
+    if (c.empty()) continue;
+    out += "<path class=\"" + f.cls + "\" d=\"" + panel.path_data(c) + "\" fill=\"" + f.colour +
+           "\" fill-rule=\"evenodd\" stroke=\"none\"/>\n";
+  }
+  const DrawPoint lo = panel.pixel({to_double(report.box.x0), to_double(report.box.y1)});
+  const DrawPoint hi = panel.pixel({to_double(report.box.x1), to_double(report.box.y0)});
+  out += "<rect x=\"" + svg_number(lo.x) + "\" y=\"" + svg_number(lo.y) + "\" width=\"" +
+         svg_number(hi.x - lo.x) + "\" height=\"" + svg_number(hi.y - lo.y) +
+         "\" fill=\"none\" stroke=\"#777\" stroke-dasharray=\"2 2\"/>\n";
+  for (const DrawCycle& o : world.obstacles)
+    out += "<path d=\"" + panel.path_data({o}) + "\" fill=\"#777\" stroke=\"#333\"/>\n";
+  out += detail::object_svg(panel, world, "", id + "-object");
+  out += robots_svg(panel, scene, report.robot);
+  return out + "</g>\n" + panel.frame() + panel.scale_bar();
+}
+
+// A legend row: a swatch and its words, at (left, y).
+std::string legend_row(double left, double y, const char* colour, const std::string& words) {
+  return "<rect x=\"" + svg_number(left) + "\" y=\"" + svg_number(y - 10) +
+         "\" width=\"14\" height=\"12\" fill=\"" + colour + "\" stroke=\"#555\"/><text x=\"" +
+         svg_number(left + 20) + "\" y=\"" + svg_number(y) + "\" font-size=\"12\">" +
+         xml_escaped(words) + "</text>\n";
+}
+
 std::string legend(const RegionReport& report, double left, double top) {
   std::string out;
   double y = top;
   for (const ClassStyle& s : kStyles) {
-    out += "<rect x=\"" + svg_number(left) + "\" y=\"" + svg_number(y - 10) +
-           "\" width=\"14\" height=\"12\" fill=\"" + s.fill + "\" stroke=\"#555\"/>";
-    out +=
-        "<text x=\"" + svg_number(left + 20) + "\" y=\"" + svg_number(y) + "\" font-size=\"12\">" +
-        xml_escaped(std::string(s.words) + " (area " + number_text(report.area(s.kind), 4) + ")") +
-        "</text>\n";
+    out += legend_row(left, y, s.fill,
+                      std::string(s.words) + " (area " + number_text(report.area(s.kind), 4) + ")");
     y += 18;
   }
   return out;
+}
+
+std::string decentral_legend(const DecentralMap& map, double left, double top) {
+  return legend_row(
+             left, top, kClosedFill,
+             "the decentralized test says closed (area " + number_text(map.closed_area, 4) + ")") +
+         legend_row(left, top + 18, kFalseFill,
+                    "false closure: closed where every placement escapes (area " +
+                        number_text(map.false_closure_area, 4) + ")") +
+         legend_row(left, top + 36, kMissedFill,
+                    "missed closure: open where every placement cages (area " +
+                        number_text(map.missed_closure_area, 4) + ")") +
+         "<text x=\"" + svg_number(left) + "\" y=\"" + svg_number(top + 54) +
+         "\" font-size=\"11\" fill=\"#555\">" +
+         xml_escaped(std::string("the test's answer at each cell's centre") +
+                     (map.preconditions_met ? "" : "; its assumptions fail for this scene")) +
+         "</text>\n";
 }
 
 }  // namespace
@@ -84,17 +138,22 @@ std::string region_svg(const Scene& scene, const RegionReport& report,
   box.add({to_double(report.box.x0), to_double(report.box.y0)});
   box.add({to_double(report.box.x1), to_double(report.box.y1)});
   box = box.squared(0.02);
-  constexpr double margin = 16, side = 560;
+  const bool both = report.decentral.has_value();
+  constexpr double margin = 16;
+  const double side = both ? 440 : 560;
   const double header = 28 + 16 * 2 + 8;
-  const SvgPanel panel(box, margin, header, side);
-  const double width = side + 2 * margin, height = header + side + 16 + 4 * 18 + margin;
-  const std::string clip = id_prefix + "region-clip";
-  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(width) +
-                    "\" height=\"" + svg_number(height) + "\" viewBox=\"0 0 " + svg_number(width) +
-                    " " + svg_number(height) +
-                    "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" "
-                    "fill=\"#fff\"/>\n<defs>" +
-                    panel.clip_definition(clip) + "</defs>\n";
+  const double width = (both ? 2 * side + 3 * margin : side + 2 * margin);
+  const double height = header + side + 16 + 4 * 18 + margin;
+  const SvgPanel exact(box, margin, header, side);
+  const SvgPanel fast(box, 2 * margin + side, header, side);
+  const std::string id = id_prefix + "region";
+  std::string out =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(width) + "\" height=\"" +
+      svg_number(height) + "\" viewBox=\"0 0 " + svg_number(width) + " " + svg_number(height) +
+      "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" "
+      "fill=\"#fff\"/>\n<defs>" +
+      exact.clip_definition(id + "-clip") +
+      (both ? fast.clip_definition(id + "-decentral-clip") : std::string()) + "</defs>\n";
   const std::string title = scene.name.empty() ? scene.source : scene.name;
   out += "<text x=\"" + svg_number(margin) + "\" y=\"22\" font-size=\"16\" font-weight=\"bold\">" +
          xml_escaped(title) + "</text>\n";
@@ -109,25 +168,20 @@ std::string region_svg(const Scene& scene, const RegionReport& report,
              "default box): " +
              std::string(verdict_name(report.without)) + ", as without the robot") +
          "</text>\n";
-  out += "<g class=\"region\" clip-path=\"url(#" + clip + ")\">\n";
-  for (const ClassStyle& s : kStyles) {
-    const std::vector<DrawCycle> c = cycles(report.merged(s.kind));
-    if (c.empty()) continue;
-    out += "<path class=\"region-" + std::string(region_class_name(s.kind)) + "\" d=\"" +
-           panel.path_data(c) + "\" fill=\"" + s.fill +
-           "\" fill-rule=\"evenodd\" stroke=\"none\"/>\n";
-  }
-  const DrawPoint lo = panel.pixel({to_double(report.box.x0), to_double(report.box.y1)});
-  const DrawPoint hi = panel.pixel({to_double(report.box.x1), to_double(report.box.y0)});
-  out += "<rect x=\"" + svg_number(lo.x) + "\" y=\"" + svg_number(lo.y) + "\" width=\"" +
-         svg_number(hi.x - lo.x) + "\" height=\"" + svg_number(hi.y - lo.y) +
-         "\" fill=\"none\" stroke=\"#777\" stroke-dasharray=\"2 2\"/>\n";
-  for (const DrawCycle& o : world.obstacles)
-    out += "<path d=\"" + panel.path_data({o}) + "\" fill=\"#777\" stroke=\"#333\"/>\n";
-  out += detail::object_svg(panel, world, "", id_prefix + "region-object");
-  out += robots_svg(panel, scene, report.robot);
-  out += "</g>\n" + panel.frame() + panel.scale_bar();
+  std::vector<Fill> classes;
+  for (const ClassStyle& s : kStyles)
+    classes.push_back(
+        {"region-" + std::string(region_class_name(s.kind)), s.fill, report.merged(s.kind)});
+  out += panel_svg(exact, scene, report, world, classes, id);
   out += legend(report, margin, header + side + 24);
+  if (both) {
+    const std::vector<Fill> fills{
+        {"decentral-closed", kClosedFill, report.merged_decentral("closed")},
+        {"decentral-false-closure", kFalseFill, report.merged_decentral("false-closure")},
+        {"decentral-missed-closure", kMissedFill, report.merged_decentral("missed-closure")}};
+    out += panel_svg(fast, scene, report, world, fills, id + "-decentral");
+    out += decentral_legend(*report.decentral, 2 * margin + side, header + side + 24);
+  }
   return out + "</svg>\n";
 }
 

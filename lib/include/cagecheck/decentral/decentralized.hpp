@@ -103,4 +103,9 @@ class NeighbourPairTest {
 /// own view. Fewer than two robots never close.
 DecentralReport decentralized_test(const Scene& scene, const DecentralOptions& options = {});
 
+/// The same with `test` built already for the scene's object at its pose (and `options`): the
+/// team's robots may be anywhere (a caging region tries one robot at many places).
+DecentralReport decentralized_test(const Scene& scene, const NeighbourPairTest& test,
+                                   const DecentralOptions& options);
+
 }  // namespace cagecheck

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/decentral/decentralized.hpp>
 
 #include <cstddef>
 #include <optional>
@@ -34,6 +35,8 @@ struct RegionOptions {
     return o;
   }();
   double time_budget = 600.0;  ///< seconds for the whole region; the cells left are undecided
+  /// Also the paper's decentralized test on the same map (RegionReport::decentral).
+  std::optional<DecentralOptions> decentral;
 };
 
 /// An undecided cell's reason where its placements straddle overlapping the object.
@@ -52,6 +55,20 @@ struct RegionCell {
   std::string reason;
 };
 
+/// The paper's decentralized neighbour-pair test on a region's map: the team's answer with robot
+/// K at each cell's centre, and where it disagrees with the cell's proven class. A measure of the
+/// test, not a proof: it is a claim at one point of each cell, weighted by the cell's area.
+struct DecentralMap {
+  DecentralOptions options;
+  /// The test's assumptions hold with robot K at its place in the file (where they do not, its
+  /// answers claim nothing; the map is drawn all the same).
+  bool preconditions_met = false;
+  std::vector<bool> closed;  ///< per cell of the report, in its order
+  double closed_area = 0;
+  double false_closure_area = 0;   ///< closed where the cell is proven to escape
+  double missed_closure_area = 0;  ///< open where the cell is proven caged
+};
+
 struct RegionReport {
   std::size_t robot = 0;
   RegionBox box;
@@ -65,13 +82,17 @@ struct RegionReport {
   RegionBox default_box;  ///< the square about the reference point beyond which `without` holds
   int verifies = 0;
   double seconds = 0.0;
-  std::string note;  ///< what limited the search, if anything
+  std::string note;                       ///< what limited the search, if anything
+  std::optional<DecentralMap> decentral;  ///< when RegionOptions::decentral asks for it
 
   /// The area of the cells of `kind` (floating point, for reading).
   double area(RegionClass kind) const;
   /// The cells of `kind` merged into polygons (exact): outer rings counter-clockwise, holes
   /// clockwise; parts that touch at a corner only are separate polygons.
   std::vector<PolygonWithHoles> merged(RegionClass kind) const;
+  /// The cells where the decentralized map says `closed`, or disagrees: "closed",
+  /// "false-closure", "missed-closure", merged (empty without the map).
+  std::vector<PolygonWithHoles> merged_decentral(const std::string& which) const;
   /// The mean width of the band where neither proof held (the undecided cells but those that
   /// straddle the object's outline): twice its area over its boundary's length (0 when none).
   double undecided_width() const;
