@@ -45,6 +45,20 @@ assert d["closed_area"] > 0 and d["false_closure_area"] <= d["closed_area"]
 assert all(k in d for k in ("closed", "false_closure", "missed_closure", "preconditions_met"))
 PY
 
+# --all: every robot's region; the ring of four is symmetric under a quarter turn, so the four
+# regions have the same areas; one picture each.
+"$cli" region "$ring" --all --box=-4,-4,4,4 --resolution 1/2 --max-arcs 512 --json -o "$work/all.json" --svg "$work/all.svg" 2> "$work/err"; code=$?
+if [ $code -eq 0 ] && ls "$work"/all-{0,1,2,3}.svg > /dev/null 2>&1 && /usr/bin/python3 - "$work/all.json" <<'PY'; then ok; else bad "region --all: exit $code $(cat "$work/err")"; fi
+import json, sys
+regions = json.load(open(sys.argv[1]))["regions"]
+assert [r["robot"] for r in regions] == [0, 1, 2, 3]
+assert all(r["area"] == regions[0]["area"] for r in regions), [r["area"] for r in regions]
+PY
+"$cli" region "$ring" --all --robot 1 > /dev/null 2> "$work/err"; code=$?
+if [ $code -eq 64 ] && grep -q "excludes" "$work/err"; then ok; else bad "region --all --robot 1: exit $code"; fi
+"$cli" region "$ring" > /dev/null 2> "$work/err"; code=$?
+if [ $code -eq 64 ] && grep -q "\-\-robot K or \-\-all" "$work/err"; then ok; else bad "region without --robot: exit $code $(cat "$work/err")"; fi
+
 # The picture: one filled path per class present, robot 0 dashed, the legend's areas.
 "$cli" region "$ring" "${args[@]}" --svg "$work/r.svg" > /dev/null 2> "$work/err"; code=$?
 if [ $code -eq 0 ] && grep -q 'class="region-caged"' "$work/r.svg" && grep -q 'class="region-overlaps"' "$work/r.svg" &&

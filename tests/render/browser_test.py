@@ -65,6 +65,12 @@ class WebDriver:
     def screenshot(self, element):
         return base64.b64decode(self.call("GET", self.s(f"/element/{element}/screenshot")))
 
+    def scroll_to(self, element):
+        # The element's top at the window's (Chromium's element screenshot keeps what is in view).
+        ref = {"element-6066-11e4-a52e-4f735466cecf": element}
+        self.call("POST", self.s("/execute/sync"),
+                  {"script": "arguments[0].scrollIntoView(true);", "args": [ref]})
+
 
 def png_pixels(data):
     """Decodes an 8-bit RGB or RGBA PNG (what Chromium writes) into rows of bytes."""
@@ -125,6 +131,7 @@ def main():
     scene = os.path.join(data, "examples", "bar-must-rotate-to-escape.yaml")
     well = os.path.join(data, "examples", "square-in-a-well.yaml")
     energy_page = os.path.join(work, "energy.html")
+    region_page = os.path.join(work, "region.html")
     code = subprocess.run([cli, "report", scene, "--max-slices", "12", "-o", page]).returncode
     check(code == 1, f"report exits with the verdict's code (1, escapes): {code}")
     port = free_port()
@@ -193,6 +200,27 @@ def main():
         check(driver.attribute(obj, "transform") != at_start, "with the energy section, Play moves the object")
         check(driver.attribute(pictured, "transform") == pictured_start,
               "the energy section's picture stays as drawn")
+
+        # A page with a caging region's section (issue 37): the figure is there, drawn (not
+        # blank), its cells coloured, and the slider above still works beside it.
+        ring = os.path.join(data, "examples", "square-ring-of-four.yaml")
+        code = subprocess.run([cli, "report", ring, "--max-slices", "4", "--region", "0",
+                               "--region-resolution", "1/8", "-o", region_page]).returncode
+        check(code == 0, f"report --region exits with the verdict's code (0, caged): {code}")
+        driver.call("POST", driver.s("/url"), {"url": "file://" + region_page})
+        figure = driver.find("#region-0 svg")
+        facts = driver.text(driver.find("#region-facts-0"))
+        check("caged area" in facts and "beyond the default box" in facts,
+              f"the region section's facts: {facts[:200]!r}")
+        driver.scroll_to(figure)
+        shot = png_pixels(driver.screenshot(figure))
+        green = sum(1 for row in shot for p in row if p[1] > 180 and p[0] < 170 and p[2] < 170)
+        check(green > 20, f"the region's caged cells are drawn green ({green} pixels)")
+        slider = driver.find("#theta-slider")
+        driver.call("POST", driver.s(f"/element/{slider}/click"), {})
+        driver.call("POST", driver.s(f"/element/{slider}/value"), {"text": "\ue014"})
+        check(driver.attribute(driver.find("#slices"), "data-shown") not in (None, "0"),
+              "with the region section, the slider still moves")
     finally:
         if driver.session:
             try:

@@ -10,6 +10,7 @@
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/render/region_picture.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -19,6 +20,7 @@ namespace {
 struct RegionArgs {
   std::string scene;
   std::size_t robot = 0;
+  bool all = false;
   std::string box;
   std::string resolution;
   RegionOptions options;
@@ -28,6 +30,13 @@ struct RegionArgs {
   std::string svg;
   std::string output;
 };
+
+// `--all`'s picture of robot k: FILE.svg becomes FILE-k.svg.
+std::string picture_of(const std::string& path, std::size_t k) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(k) + p.extension().string()))
+      .string();
+}
 
 int run_region(RegionArgs args) {
   std::string problem;
@@ -47,26 +56,40 @@ int run_region(RegionArgs args) {
   check_output_files({args.svg, args.output}, {args.scene});
   warn_unless_extension(args.svg, ".svg", "SVG");
   const Scene scene = load_scene_file(args.scene);
-  if (args.robot >= scene.robots.size()) {
+  if (!args.all && args.robot >= scene.robots.size()) {
     std::cerr << "cagecheck region: --robot " << args.robot << ": the scene has "
               << scene.robots.size() << " robots (robots[0] to robots[" << scene.robots.size() - 1
               << "])\n";
     return kExitUsage;
   }
-  args.options.robot = args.robot;
   if (args.decentral) args.options.decentral = args.decentral_options;
-  const RegionReport report = caging_region(scene, args.options);
-  if (report.without == Verdict::Invalid) {
-    std::cerr << "error: " << args.scene
-              << ": the object overlaps another robot or an obstacle at its pose, without "
-              << "robots[" << args.robot << "] too: no placement of it makes a valid scene "
-              << "(cagecheck check " << args.scene << " says where)\n";
-    return kExitInvalidInput;
+  std::vector<std::size_t> robots{args.robot};
+  if (args.all) {
+    robots.clear();
+    for (std::size_t i = 0; i < scene.robots.size(); ++i) robots.push_back(i);
   }
-  if (!args.svg.empty()) write_file_atomically(args.svg, region_svg(scene, report));
+  std::vector<RegionReport> reports;
+  for (const std::size_t k : robots) {
+    args.options.robot = k;
+    reports.push_back(caging_region(scene, args.options));
+    if (reports.back().without == Verdict::Invalid) {
+      std::cerr << "error: " << args.scene
+                << ": the object overlaps another robot or an obstacle at its pose, without "
+                << "robots[" << k << "] too: no placement of it makes a valid scene "
+                << "(cagecheck check " << args.scene << " says where)\n";
+      return kExitInvalidInput;
+    }
+  }
+  for (const RegionReport& r : reports) {
+    if (!args.svg.empty())
+      write_file_atomically(args.all ? picture_of(args.svg, r.robot) : args.svg,
+                            region_svg(scene, r));
+  }
+  std::string text = "scene            " + scene.source + "\n";
+  for (const RegionReport& r : reports) text += region_report_text(r, scene);
   write_or_print(
-      args.json ? region_report_json(report)
-                : "scene            " + scene.source + "\n" + region_report_text(report, scene),
+      args.json ? (args.all ? regions_report_json(reports) : region_report_json(reports.front()))
+                : text,
       args.output);
   return kExitOk;
 }
@@ -80,8 +103,16 @@ Command add_region_command(CLI::App& app) {
       "Where one robot may stand, the others fixed, for the object to stay caged: a certified "
       "caging region (docs/theory.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
-  cmd->add_option("--robot", args->robot, "The robot whose region is computed (its index)")
-      ->required();
+  CLI::Option* robot =
+      cmd->add_option("--robot", args->robot, "The robot whose region is computed (its index)");
+  CLI::Option* all =
+      cmd->add_flag("--all", args->all,
+                    "Every robot's region, each with the others fixed (--svg FILE.svg writes "
+                    "FILE-K.svg for robot K)");
+  robot->excludes(all);
+  cmd->callback([robot, all] {
+    if (robot->count() + all->count() == 0) throw CLI::RequiredError("--robot K or --all");
+  });
   cmd->add_option("--box", args->box,
                   "x0,y0,x1,y1: the part of the plane cut into cells (default: the square beyond "
                   "which every placement answers as the scene without the robot)");

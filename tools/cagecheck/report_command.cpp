@@ -24,13 +24,48 @@ struct ReportArgs {
   HtmlReportOptions options;
   bool margin = false;
   std::string gravity;
+  std::string region;  // a robot's index, or "all"
+  std::string region_resolution;
   std::string output;
 };
 
+// The robots of `--region`: one index, or every robot for "all"; empty with `problem` set when
+// the text is neither (or names a robot the scene lacks).
+std::optional<std::vector<std::size_t>> region_robots(const std::string& text, const Scene& scene,
+                                                      std::string& problem) {
+  std::vector<std::size_t> out;
+  if (text == "all") {
+    for (std::size_t i = 0; i < scene.robots.size(); ++i) out.push_back(i);
+    return out;
+  }
+  std::size_t used = 0;
+  unsigned long k = 0;
+  try {
+    k = std::stoul(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || text[0] == '-' || k >= scene.robots.size()) {
+    problem = "--region " + text + ": expected all or a robot's index (0 to " +
+              std::to_string(scene.robots.size()) + " - 1)";
+    return std::nullopt;
+  }
+  return std::vector<std::size_t>{k};
+}
+
 // The quality sections asked for, each at its own command's defaults (`margin`, `energy`).
 ReportQuality quality_measures(const ReportArgs& args, const Scene& scene,
-                               const std::optional<Point2>& gravity) {
+                               const std::optional<Point2>& gravity,
+                               const std::vector<std::size_t>& regions) {
   ReportQuality quality;
+  for (const std::size_t k : regions) {
+    RegionOptions o;  // `region`'s defaults
+    o.robot = k;
+    o.decentral = args.decentral;
+    if (!args.region_resolution.empty())
+      o.resolution = *parse_exact_number(args.region_resolution).value;
+    quality.regions.push_back(caging_region(scene, o));
+  }
   if (args.margin) quality.margin = robustness_margin(scene);
   if (gravity) {
     EnergyOptions e;
@@ -53,9 +88,27 @@ int run_report(ReportArgs args) {
   check_output_files({args.output}, {args.scene});
   warn_unless_extension(args.output, ".html", "HTML");
   const Scene scene = load_scene_file(args.scene);
+  std::vector<std::size_t> regions;
+  if (!args.region.empty()) {
+    std::string problem;
+    const auto robots = region_robots(args.region, scene, problem);
+    if (!robots) {
+      std::cerr << "cagecheck report: " << problem << "\n";
+      return kExitUsage;
+    }
+    regions = *robots;
+  }
+  if (!args.region_resolution.empty()) {
+    const ParsedNumber n = parse_exact_number(args.region_resolution);
+    if (!n.value || *n.value <= 0) {
+      std::cerr << "cagecheck report: --region-resolution: expected a positive number, found '"
+                << args.region_resolution << "'\n";
+      return kExitUsage;
+    }
+  }
   const VerifyReport verdict = cagecheck::verify(scene, args.verify);
   const DecentralReport decentral = decentralized_test(scene, args.decentral);
-  const ReportQuality quality = quality_measures(args, scene, gravity);
+  const ReportQuality quality = quality_measures(args, scene, gravity, regions);
   if (args.options.scene_label.empty()) {
     args.options.scene_label = std::filesystem::path(args.scene).filename().string();
     if (!scene.name.empty())
@@ -111,6 +164,11 @@ Command add_report_command(CLI::App& app) {
   cmd->add_option("--gravity", args->gravity,
                   "Add the escape energy under the gravity vector GX,GY (as `energy` at its "
                   "defaults)");
+  cmd->add_option("--region", args->region,
+                  "Add robot K's caging region (as `region --robot K --decentral` at its "
+                  "defaults), or every robot's with all");
+  cmd->add_option("--region-resolution", args->region_resolution,
+                  "--region's resolution (default: 1% of the object's diameter)");
   cmd->add_option("-o,--output", args->output, "The HTML file to write")->required();
   return {cmd, [args] { return run_report(*args); }};
 }

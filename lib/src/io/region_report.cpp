@@ -60,9 +60,7 @@ std::size_t count(const RegionReport& r, RegionClass kind) {
   return n;
 }
 
-}  // namespace
-
-std::string region_report_json(const RegionReport& r) {
+json region_object(const RegionReport& r) {
   json area = json::object();
   for (RegionClass k : kClasses) area[region_class_name(k)] = r.area(k);
   json region{{"robot", r.robot},
@@ -91,7 +89,19 @@ std::string region_report_json(const RegionReport& r) {
         {"false_closure", polygons_json(r.merged_decentral("false-closure"))},
         {"missed_closure", polygons_json(r.merged_decentral("missed-closure"))}};
   }
-  return json{{"region", region}}.dump(2) + "\n";
+  return region;
+}
+
+}  // namespace
+
+std::string region_report_json(const RegionReport& r) {
+  return json{{"region", region_object(r)}}.dump(2) + "\n";
+}
+
+std::string regions_report_json(const std::vector<RegionReport>& reports) {
+  json all = json::array();
+  for (const RegionReport& r : reports) all.push_back(region_object(r));
+  return json{{"regions", all}}.dump(2) + "\n";
 }
 
 std::string region_report_text(const RegionReport& r, const Scene& scene) {

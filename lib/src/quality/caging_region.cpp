@@ -78,6 +78,7 @@ class RegionSearch {
     report_.resolution = options_.resolution.value_or(default_resolution(scene_));
     const VerifyReport without = check(with_robot_at(scene_, options_.robot, {}, Rational(0)));
     report_.without = without.verdict;
+    if (without.verdict == Verdict::Escapes) without_escape_ = without.witness;
     std::deque<Pending> queue{Pending{report_.box, std::nullopt}};
     while (!queue.empty()) {
       Pending cell = std::move(queue.front());
@@ -161,18 +162,19 @@ class RegionSearch {
       if (finest) return settle(b, RegionClass::Undecided, kStraddlingReason);
       return split(b, std::move(cell.hint), queue);
     }
-    // Caged: with robot K's smallest disc (or without it, when that is caged already).
+    // Caged: without robot K already, so with any disc of it.
     if (proves_closure(report_.without)) return settle(b, RegionClass::Caged);
+    // Escapes along an escape already found — the scene's without robot K, or one of a larger
+    // cell about this one — when it clears robot K's largest disc here (validated exactly): no
+    // verify. Far from the object, most cells are settled so.
+    const Scene grown = with_robot_at(scene_, options_.robot, c, outer);
+    if (clears(grown, without_escape_) || clears(grown, cell.hint))
+      return settle(b, RegionClass::Escapes);
+    // Caged: with robot K's smallest disc.
     const VerifyReport shrunk = check(with_robot_at(scene_, options_.robot, c, inner));
     if (proves_closure(shrunk.verdict)) return settle(b, RegionClass::Caged);
-    // Escapes: with robot K's largest disc, first along an escape already found (validated
-    // there, exactly), then by verify.
-    const Scene grown = with_robot_at(scene_, options_.robot, c, outer);
-    const std::optional<EscapeWitness>* found[] = {&cell.hint, &shrunk.witness};
-    for (const std::optional<EscapeWitness>* w : found) {
-      if (*w && validate_witness(grown, **w, grown.threshold).valid)
-        return settle(b, RegionClass::Escapes);
-    }
+    // Escapes: with robot K's largest disc, along the shrunk scene's escape, then by verify.
+    if (clears(grown, shrunk.witness)) return settle(b, RegionClass::Escapes);
     const VerifyReport wide = check(grown);
     if (wide.verdict == Verdict::Escapes && wide.witness) return settle(b, RegionClass::Escapes);
     if (finest) {
@@ -182,6 +184,11 @@ class RegionSearch {
                         ")");
     }
     split(b, shrunk.witness ? shrunk.witness : std::move(cell.hint), queue);
+  }
+
+  // `witness` is an escape of `grown` (the validator's exact check in that scene).
+  static bool clears(const Scene& grown, const std::optional<EscapeWitness>& witness) {
+    return witness && validate_witness(grown, *witness, grown.threshold).valid;
   }
 
   void settle(const RegionBox& b, RegionClass kind, std::string reason = {}) {
@@ -198,6 +205,7 @@ class RegionSearch {
 
   const Scene& scene_;
   RegionOptions options_;
+  std::optional<EscapeWitness> without_escape_;  // the scene's escape without robot K
   std::chrono::steady_clock::time_point started_;
   RegionReport report_;
 };

@@ -449,6 +449,7 @@ std::string html_report(const Scene& scene, const VerifyReport& v, const Decentr
   html += controls_html(v, slices.size(), witness != nullptr);
   if (quality.margin) html += margin_section(scene, *quality.margin);
   if (quality.energy) html += energy_section(scene, *quality.energy);
+  for (const RegionReport& r : quality.regions) html += region_section(scene, r);
   html += decentral_html(d);
   html += "<script type=\"application/json\" id=\"report-data\">" +
           page_data(views, world_panel, world, witness).dump() + "</script>\n";

@@ -5,7 +5,9 @@
 
 #include "render/svg_canvas.hpp"
 
+#include <cagecheck/geometry/number_text.hpp>
 #include <cagecheck/render/quality_pictures.hpp>
+#include <cagecheck/render/region_picture.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -152,6 +154,33 @@ std::string energy_section(const Scene& scene, const EnergyReport& r) {
          facts_html(rows, "energy-facts") +
          figure_html(energy_escape_svg(scene, r, page_picture("energy-")), "energy-escape",
                      "The escape giving the upper bound; its highest pose outlined.");
+}
+
+std::string region_section(const Scene& scene, const RegionReport& r) {
+  const std::string k = std::to_string(r.robot);
+  FactRows rows;
+  for (const RegionClass kind :
+       {RegionClass::Caged, RegionClass::Escapes, RegionClass::Overlaps, RegionClass::Undecided})
+    rows.push_back({std::string(region_class_name(kind)) + " area", short_number(r.area(kind))});
+  rows.push_back({"beyond the default box",
+                  std::string(verdict_name(r.without)) + ", as without robots[" + k + "]"});
+  rows.push_back({"resolution", exact_or_number_text(r.resolution)});
+  if (const auto& d = r.decentral) {
+    rows.push_back({"decentralized test closed", "area " + short_number(d->closed_area)});
+    rows.push_back({"its false closures", "area " + short_number(d->false_closure_area)});
+    rows.push_back({"its missed closures", "area " + short_number(d->missed_closure_area)});
+  }
+  if (!r.note.empty()) rows.push_back({"note", r.note});
+  rows.push_back(
+      {"verifies", std::to_string(r.verifies) + " in " + short_number(r.seconds) + " s"});
+  return "<h2>Caging region of robots[" + k + "]</h2>\n<p>Where robots[" + k +
+         "] may stand, the others where the file puts them, for the object to stay caged: each "
+         "cell is proven for every centre in it.</p>\n" +
+         facts_html(rows, "region-facts-" + k) +
+         figure_html(region_svg(scene, r, "region-" + k + "-"), "region-" + k,
+                     "The caging region of robots[" + k +
+                         "]: green caged, red escapes, grey "
+                         "overlaps, yellow undecided.");
 }
 
 }  // namespace cagecheck::detail

@@ -3,6 +3,7 @@
 // (margin, energy). Doubles only, for display; the numbers come from the exact reports.
 #pragma once
 
+#include <cagecheck/quality/caging_region.hpp>
 #include <cagecheck/quality/escape_energy.hpp>
 #include <cagecheck/quality/robustness_margin.hpp>
 
@@ -30,5 +31,9 @@ std::string margin_section(const Scene& scene, const MarginReport& report);
 
 /// `report --gravity`: the energy bracket and the escape whose highest pose gives its upper end.
 std::string energy_section(const Scene& scene, const EnergyReport& report);
+
+/// The caging region of one robot: its classes' areas, what holds beyond the default box, the
+/// decentralized map's areas when computed, and the picture `region --svg` draws.
+std::string region_section(const Scene& scene, const RegionReport& report);
 
 }  // namespace cagecheck::detail

@@ -4,6 +4,7 @@
 
 #include <cagecheck/closure/verify.hpp>
 #include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/quality/caging_region.hpp>
 #include <cagecheck/quality/escape_energy.hpp>
 #include <cagecheck/quality/robustness_margin.hpp>
 #include <cagecheck/scene/scene.hpp>
@@ -25,6 +26,7 @@ struct HtmlReportOptions {
 struct ReportQuality {
   std::optional<MarginReport> margin;
   std::optional<EnergyReport> energy;
+  std::vector<RegionReport> regions;  ///< `report --region K` or `all`: one section each
 };
 
 /// One self-contained HTML page (no network, scripts inline) with the verdict and its evidence:
