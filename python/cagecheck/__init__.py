@@ -148,27 +148,36 @@ def energy(scene, gravity=(0, -1), tolerance=0.05, time_limit=20.0, budget=600.0
                                    *_search_options(tolerance, time_limit, budget)))
 
 
-def region(scene, robot, box=None, resolution=None, time_limit=20.0, max_arcs=4096, budget=600.0,
-           decentral=False, variant="sampled", dtheta=1.0):
-    """Robot `robot`'s certified caging region, the others fixed (`cagecheck region --json`):
-    a RegionResult. `box` is (x0, y0, x1, y1) (default: the square beyond which every placement
-    answers as the scene without the robot), `resolution` the smallest cells' side (default: 1% of
-    the object's diameter); numbers exact as in a scene. `decentral`: also the paper's
-    decentralized test on the same map (`--decentral`, its `variant` and `dtheta`)."""
-    if variant not in ("sampled", "min-width"):
-        raise ValueError(f"variant: expected sampled or min-width, found {variant!r}")
+def region_args(robot, box=None, resolution=None, time_limit=20.0, max_arcs=4096, budget=600.0,
+                decentral=False, variant="sampled", dtheta=1.0):
+    """region's options, with the CLI's names, ranges and defaults (for the cluster's runner)."""
     if isinstance(robot, bool) or not isinstance(robot, numbers.Integral) or robot < 0:
         raise TypeError(f"robot: expected a robot's index, got {robot!r}")
-    box_text = ""
+    if variant not in ("sampled", "min-width"):
+        raise ValueError(f"variant: expected sampled or min-width, found {variant!r}")
+    a = _core.RegionArgs()
+    a.robot = int(robot)
     if box is not None:
         values = list(box)
         if len(values) != 4:
             raise ValueError(f"box: expected (x0, y0, x1, y1), got {len(values)} numbers")
-        box_text = ",".join(_number(v, "box") for v in values)
-    resolution_text = "" if resolution is None else _number(resolution, "resolution")
-    text, svg = _core.region(_scene(scene), int(robot), box_text, resolution_text,
-                             float(_range("time_limit", time_limit, 0.0, 1e7, low_included=False)),
-                             int(_range("max_arcs", max_arcs, 4, 1 << 22)),
-                             float(_range("budget", budget, 0.0, 1e7, low_included=False)),
-                             bool(decentral), variant, float(_range("dtheta", dtheta, 0.01, 90.0)))
+        a.box = ",".join(_number(v, "box") for v in values)
+    a.resolution = "" if resolution is None else _number(resolution, "resolution")
+    a.time_limit = float(_range("time_limit", time_limit, 0.0, 1e7, low_included=False))
+    a.max_arcs = int(_range("max_arcs", max_arcs, 4, 1 << 22))
+    a.budget = float(_range("budget", budget, 0.0, 1e7, low_included=False))
+    a.decentral = bool(decentral)
+    a.variant = variant
+    a.dtheta = float(_range("dtheta", dtheta, 0.01, 90.0))
+    return a
+
+
+def region(scene, robot, **options):
+    """Robot `robot`'s certified caging region, the others fixed (`cagecheck region --json`):
+    a RegionResult. Options (region_args): `box` (x0, y0, x1, y1) (default: the square beyond
+    which every placement answers as the scene without the robot), `resolution` the smallest
+    cells' side (default: 1% of the object's diameter), numbers exact as in a scene;
+    `time_limit`, `max_arcs` per verify, `budget` for the whole region; `decentral`: also the
+    paper's decentralized test on the same map (`--decentral`, its `variant` and `dtheta`)."""
+    text, svg = _core.region(_scene(scene), region_args(robot, **options))
     return RegionResult(text, svg)

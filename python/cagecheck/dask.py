@@ -1,4 +1,4 @@
-"""Studies on a Dask cluster: `python3 -m cagecheck.dask batch|crosscheck ...` (docs/cluster.md).
+"""Studies on a Dask cluster: `python3 -m cagecheck.dask batch|crosscheck|region ...` (docs/cluster.md).
 
 The scenes go to the cluster's workers one task each; the lines come back as the CLI writes them
 (`cagecheck batch`, `cagecheck crosscheck --json`) and are appended to one JSON-lines file in the
@@ -205,6 +205,10 @@ def _shard(text):
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["region"]:
+        from . import _dask_region
+        return _dask_region.main(argv[1:])
     a = _parser().parse_args(argv)
     try:
         if (len(a.scenes) > 0) + (a.list_file is not None) + (a.generate is not None) != 1:

@@ -70,6 +70,50 @@ VerifyOptions verify_options(const VerifyArgs& a) {
   return o;
 }
 
+// A region's options as `cagecheck region` takes them (checked in Python first).
+struct RegionArgs {
+  std::size_t robot = 0;
+  std::string box;         // "x0,y0,x1,y1" or ""
+  std::string resolution;  // exact text or ""
+  double time_limit = 20;
+  int max_arcs = kRepeatedVerifyMaxArcs;
+  double budget = 600;
+  bool decentral = false;
+  std::string variant = "sampled";
+  double dtheta = 1;
+};
+
+RegionOptions region_options(const RegionArgs& a) {
+  RegionOptions o;
+  o.robot = a.robot;
+  if (a.decentral) {
+    o.decentral = DecentralOptions{};
+    o.decentral->variant =
+        a.variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
+    o.decentral->dtheta_degrees = a.dtheta;
+  }
+  std::string problem;
+  if (!a.box.empty() && !(o.box = parse_region_box(a.box, problem)))
+    throw py::value_error(problem.substr(2));  // "box ...", without the CLI's dashes
+  if (!a.resolution.empty()) {
+    o.resolution = exact(a.resolution);
+    if (*o.resolution <= 0)
+      throw py::value_error("resolution: must be positive, found " + a.resolution);
+  }
+  o.verify.time_limit = a.time_limit;
+  o.verify.max_arcs = a.max_arcs;
+  o.time_budget = a.budget;
+  return o;
+}
+
+// A region computed a level at a time by a cluster (python/cagecheck/dask.py): the run keeps its
+// own copy of the scene, which RegionRun refers to.
+struct RegionRunner {
+  RegionRunner(const Scene& s, const RegionArgs& a) : scene(s), run(scene, region_options(a)) {}
+  Scene scene;
+  RegionRun run;
+};
+
 // The cross-check's options as `cagecheck crosscheck` takes them.
 CrosscheckOptions crosscheck_options(const std::string& variant, double dtheta, double time_limit,
                                      int max_arcs) {
@@ -170,6 +214,61 @@ void add_verify(py::module_& m) {
       .def_readwrite("disc_vertices", &VerifyArgs::disc_vertices)
       .def_readwrite("max_disc_vertices", &VerifyArgs::max_disc_vertices)
       .def_readwrite("bounds_tolerance", &VerifyArgs::bounds_tolerance);
+  py::class_<RegionArgs>(m, "RegionArgs")
+      .def(py::init<>())
+      .def_readwrite("robot", &RegionArgs::robot)
+      .def_readwrite("box", &RegionArgs::box)
+      .def_readwrite("resolution", &RegionArgs::resolution)
+      .def_readwrite("time_limit", &RegionArgs::time_limit)
+      .def_readwrite("max_arcs", &RegionArgs::max_arcs)
+      .def_readwrite("budget", &RegionArgs::budget)
+      .def_readwrite("decentral", &RegionArgs::decentral)
+      .def_readwrite("variant", &RegionArgs::variant)
+      .def_readwrite("dtheta", &RegionArgs::dtheta);
+  // A region a level at a time (the cluster's runner): tasks and outcomes as JSON lines.
+  py::class_<RegionRunner>(m, "RegionRunner")
+      .def(py::init([](const Scene& scene, const RegionArgs& args) {
+        return library_call(
+            [&](const std::atomic<bool>*) { return std::make_unique<RegionRunner>(scene, args); });
+      }))
+      .def("next_level",
+           [](RegionRunner& r) {
+             std::vector<std::string> out;
+             for (const RegionCellTask& t : r.run.next_level()) out.push_back(region_task_json(t));
+             return out;
+           })
+      .def("record",
+           [](RegionRunner& r, const std::string& task, const std::string& outcome) {
+             r.run.record(region_task_from_json(task), region_outcome_from_json(outcome));
+           })
+      .def("give_up",
+           [](RegionRunner& r, const std::vector<std::string>& tasks, const std::string& reason) {
+             std::vector<RegionCellTask> t;
+             for (const std::string& s : tasks) t.push_back(region_task_from_json(s));
+             r.run.give_up(t, reason);
+           })
+      .def("out_of_time", [](const RegionRunner& r) { return r.run.out_of_time(); })
+      .def("resolution", [](const RegionRunner& r) { return to_string(r.run.resolution()); })
+      .def("without", [](const RegionRunner& r) { return verdict_name(r.run.without()); })
+      .def("finish", [](RegionRunner& r) {
+        return library_call([&](const std::atomic<bool>*) {
+          const RegionReport report = r.run.finish();
+          return std::make_pair(region_report_json(report), region_svg(r.scene, report));
+        });
+      });
+  // One cell, on a worker: the run's resolution and verdict without the robot come with it.
+  m.def("region_classify",
+        [](const Scene& scene, const RegionArgs& args, const std::string& resolution,
+           const std::string& without, const std::string& task) {
+          RegionOptions o = region_options(args);
+          const RegionCellTask t = region_task_from_json(task);
+          const Verdict w = verdict_from_name(without).value_or(Verdict::Undecided);
+          const Rational h = exact(resolution);
+          return library_call([&](const std::atomic<bool>* stop) {
+            o.verify.stop = stop;
+            return region_outcome_json(classify_region_cell(scene, o, h, w, t));
+          });
+        });
   py::class_<Verified>(m, "Verified")
       .def("to_json", [](const Verified& v) { return verify_report_json(v.report); })
       .def("text", [](const Verified& v) { return verify_report_text(v.report); })
@@ -279,28 +378,8 @@ void add_other_calls(py::module_& m) {
       return margin_report_json(robustness_margin(scene, o), scene);
     });
   });
-  m.def("region", [](const Scene& scene, std::size_t robot, const std::string& box,
-                     const std::string& resolution, double time_limit, int max_arcs, double budget,
-                     bool decentral, const std::string& variant, double dtheta) {
-    RegionOptions o;
-    o.robot = robot;
-    if (decentral) {
-      o.decentral = DecentralOptions{};
-      o.decentral->variant =
-          variant == "min-width" ? DecentralVariant::MinWidth : DecentralVariant::Sampled;
-      o.decentral->dtheta_degrees = dtheta;
-    }
-    std::string problem;
-    if (!box.empty() && !(o.box = parse_region_box(box, problem)))
-      throw py::value_error(problem.substr(2));  // "box ...", without the CLI's dashes
-    if (!resolution.empty()) {
-      o.resolution = exact(resolution);
-      if (*o.resolution <= 0)
-        throw py::value_error("resolution: must be positive, found " + resolution);
-    }
-    o.verify.time_limit = time_limit;
-    o.verify.max_arcs = max_arcs;
-    o.time_budget = budget;
+  m.def("region", [](const Scene& scene, const RegionArgs& args) {
+    RegionOptions o = region_options(args);
     return library_call([&](const std::atomic<bool>* stop) {
       o.verify.stop = stop;
       const RegionReport r = caging_region(scene, o);

@@ -45,6 +45,17 @@ assert d["closed_area"] > 0 and d["false_closure_area"] <= d["closed_area"]
 assert all(k in d for k in ("closed", "false_closure", "missed_closure", "preconditions_met"))
 PY
 
+# --jobs: the same report on one worker process or two (the levels' cells anywhere, recorded in
+# order), but for the seconds.
+"$cli" region "$ring" "${args[@]}" --jobs 1 --json -o "$work/j1.json" 2> /dev/null
+"$cli" region "$ring" "${args[@]}" --jobs 2 --json -o "$work/j2.json" 2> /dev/null
+if /usr/bin/python3 - "$work/j1.json" "$work/j2.json" <<'PY'; then ok; else bad "region --jobs 1 and 2 differ"; fi
+import json, sys
+a, b = (json.load(open(p))["region"] for p in sys.argv[1:])
+a.pop("seconds"); b.pop("seconds")
+assert a == b
+PY
+
 # --all: every robot's region; the ring of four is symmetric under a quarter turn, so the four
 # regions have the same areas; one picture each.
 "$cli" region "$ring" --all --box=-4,-4,4,4 --resolution 1/2 --max-arcs 512 --json -o "$work/all.json" --svg "$work/all.svg" 2> "$work/err"; code=$?

@@ -131,6 +131,23 @@ def test_the_command_line_refuses_no_workers_and_an_unreachable_scheduler(tmp_pa
     assert not out.exists()
 
 
+def test_a_region_on_the_cluster_is_the_clis(tmp_path, client):
+    # Issue 37: the quadtree a level at a time, its cells on the workers, recorded in order.
+    from cagecheck import _dask_region, Scene
+    ring = DATA / "examples" / "square-ring-of-four.yaml"
+    options = dict(robot=0, box=("3/2", -1, "7/2", 1), resolution="1/8", max_arcs=512,
+                   time_limit=600.0)
+    text, svg = _dask_region.run(Scene.from_file(ring), options, client)
+    ours = json.loads(text)["region"]
+    cli = json.loads(subprocess.run(
+        [CLI, "region", str(ring), "--robot", "0", "--box", "3/2,-1,7/2,1", "--resolution", "1/8",
+         "--max-arcs", "512", "--time-limit", "600", "--json", "--jobs", "1"],
+        check=True, capture_output=True, text=True).stdout)["region"]
+    ours.pop("seconds"), cli.pop("seconds")
+    assert ours == cli
+    assert "region-caged" in svg
+
+
 def test_other_options_are_another_computation(tmp_path, client):
     # The same scene twice on one cluster: with other options it is computed again, not reused.
     origins = cd.scene_origins([str(DATA / "examples" / "annulus-robot-in-hole.yaml")])

@@ -5,6 +5,7 @@
 // form its cells must lie on the right side of it.
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/quality/caging_region.hpp>
+#include <cagecheck/scene/generate.hpp>
 
 #include "geometry/exact_bounds.hpp"
 #include "geometry/rectangle_union.hpp"
@@ -275,4 +276,41 @@ TEST_CASE("the decentralized map says where the fast test claims closures that d
   CHECK(measured == Approx(map.false_closure_area));
   CHECK(checked > 0);
   CHECK_FALSE(r.merged_decentral("false-closure").empty());
+}
+
+TEST_CASE("property: every certified cell of generated scenes agrees with verify at its points",
+          "[region][slow][property]") {
+  // Issue 37: over the generator's families, the first scene (of seed 5) that robot 0 cages and
+  // that escapes without it: robot 0's region in a box about its place, points drawn in cells of
+  // every class and verified with the robot moved there.
+  VerifyOptions quick;
+  quick.max_arcs = 512;
+  quick.time_limit = 1e6;
+  double caged_area = 0, escapes_area = 0;
+  for (const std::string family : {"ring", "star", "holed", "obstacles", "nonconvex"}) {
+    std::optional<Scene> found;
+    for (std::uint64_t i = 0; i < 40 && !found; ++i) {
+      Scene s = generate_scene(family, 5, i);
+      if (s.robots.empty() || !proves_closure(verify(s, quick).verdict)) continue;
+      if (verify(with_robot_at(s, 0, {}, Rational(0)), quick).verdict == Verdict::Escapes)
+        found = std::move(s);
+    }
+    INFO(family);
+    REQUIRE(found);
+    const Scene& scene = *found;
+    const Robot& k = scene.robots[0];
+    RegionOptions o = options(0,
+                              RegionBox{k.center.x - k.radius, k.center.y - k.radius,
+                                        k.center.x + k.radius, k.center.y + k.radius},
+                              k.radius / 2);
+    const RegionReport r = caging_region(scene, o);
+    INFO(scene.name << ": " << r.cells.size() << " cells");
+    CHECK(r.cells.size() > 1);
+    caged_area += r.area(RegionClass::Caged);
+    escapes_area += r.area(RegionClass::Escapes);
+    check_against_verify(scene, r, 2, 7);
+  }
+  // Both proofs held somewhere: the points above checked cells of both classes.
+  CHECK(caged_area > 0);
+  CHECK(escapes_area > 0);
 }

@@ -1,5 +1,6 @@
 // `cagecheck region`: where one robot may stand, the others fixed, for the object to stay caged:
 // a certified caging region (docs/theory.md, "Caging region of one robot").
+#include "batch.hpp"
 #include "command.hpp"
 #include "enum_options.hpp"
 #include "exit_codes.hpp"
@@ -9,6 +10,8 @@
 #include <cagecheck/io/region_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/render/region_picture.hpp>
+
+#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
@@ -21,6 +24,7 @@ struct RegionArgs {
   std::string scene;
   std::size_t robot = 0;
   bool all = false;
+  int jobs = 0;
   std::string box;
   std::string resolution;
   RegionOptions options;
@@ -30,6 +34,32 @@ struct RegionArgs {
   std::string svg;
   std::string output;
 };
+
+// The region on `jobs` worker processes, a level of the quadtree at a time: each level's cells
+// are classified anywhere and recorded in their order, so the report is the sequential one
+// (RegionRun). The budget is looked at between levels. Empty when Ctrl-C stopped it.
+std::optional<RegionReport> region_on_workers(const Scene& scene, const RegionOptions& options,
+                                              int jobs) {
+  RegionRun run(scene, options);
+  for (std::vector<RegionCellTask> level = run.next_level(); !level.empty();
+       level = run.next_level()) {
+    if (run.out_of_time()) {
+      run.give_up(level, "the time budget");
+      break;
+    }
+    std::vector<std::optional<RegionCellOutcome>> outcomes(level.size());
+    run_batch(
+        level.size(), jobs,
+        [&](std::size_t i) { return region_outcome_json(run.classify(level[i])); },
+        [&](std::size_t i, const std::string& line) {
+          outcomes[i] = region_outcome_from_json(line);
+        },
+        "cells");
+    if (batch_interrupted()) return std::nullopt;
+    for (std::size_t i = 0; i < level.size(); ++i) run.record(level[i], *outcomes[i]);
+  }
+  return run.finish();
+}
 
 // `--all`'s picture of robot k: FILE.svg becomes FILE-k.svg.
 std::string picture_of(const std::string& path, std::size_t k) {
@@ -54,6 +84,7 @@ int run_region(RegionArgs args) {
     args.options.resolution = *n.value;
   }
   check_output_files({args.svg, args.output}, {args.scene});
+  if (args.jobs <= 0) args.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   warn_unless_extension(args.svg, ".svg", "SVG");
   const Scene scene = load_scene_file(args.scene);
   if (!args.all && args.robot >= scene.robots.size()) {
@@ -71,7 +102,12 @@ int run_region(RegionArgs args) {
   std::vector<RegionReport> reports;
   for (const std::size_t k : robots) {
     args.options.robot = k;
-    reports.push_back(caging_region(scene, args.options));
+    std::optional<RegionReport> r = region_on_workers(scene, args.options, args.jobs);
+    if (!r) {
+      std::cerr << "cagecheck region: interrupted; nothing written\n";
+      return kExitInterrupted;
+    }
+    reports.push_back(std::move(*r));
     if (reports.back().without == Verdict::Invalid) {
       std::cerr << "error: " << args.scene
                 << ": the object overlaps another robot or an obstacle at its pose, without "
@@ -128,6 +164,9 @@ Command add_region_command(CLI::App& app) {
   cmd->add_option("--budget", args->options.time_budget, "Seconds for the whole region")
       ->capture_default_str()
       ->check(above(0.0, 1e7));
+  cmd->add_option("--jobs", args->jobs,
+                  "Worker processes (default: all cores); the report is the same whatever the "
+                  "number");
   cmd->add_flag("--decentral", args->decentral,
                 "Also the paper's decentralized test on the same map: where it says closed, and "
                 "where it disagrees with the proven cells");

@@ -2,10 +2,12 @@
 #include <cagecheck/io/region_report.hpp>
 
 #include <cagecheck/geometry/number_text.hpp>
+#include <cagecheck/io/witness_file.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <sstream>
+#include <stdexcept>
 
 namespace cagecheck {
 namespace {
@@ -93,6 +95,52 @@ json region_object(const RegionReport& r) {
 }
 
 }  // namespace
+
+std::string region_task_json(const RegionCellTask& t) {
+  json hints = json::array();
+  for (const EscapeWitness& w : t.hints) hints.push_back(json::parse(witness_json(w)));
+  return json{
+      {"box", {to_string(t.box.x0), to_string(t.box.y0), to_string(t.box.x1), to_string(t.box.y1)}},
+      {"hints", hints}}
+      .dump();
+}
+
+RegionCellTask region_task_from_json(const std::string& line) {
+  const json j = json::parse(line);
+  const auto exact = [](const json& v) {
+    const ParsedNumber n = parse_exact_number(v.get<std::string>());
+    if (!n.value) throw std::runtime_error("region task: " + n.problem);
+    return *n.value;
+  };
+  RegionCellTask t{
+      RegionBox{exact(j["box"][0]), exact(j["box"][1]), exact(j["box"][2]), exact(j["box"][3])},
+      {}};
+  for (const json& h : j["hints"]) t.hints.push_back(witness_from_json(h.dump()));
+  return t;
+}
+
+std::string region_outcome_json(const RegionCellOutcome& o) {
+  return json{{"split", o.split},
+              {"kind", region_class_name(o.kind)},
+              {"reason", o.reason},
+              {"verifies", o.verifies},
+              {"hint", o.hint ? json::parse(witness_json(*o.hint)) : json(nullptr)}}
+      .dump();
+}
+
+RegionCellOutcome region_outcome_from_json(const std::string& line) {
+  const json j = json::parse(line);
+  RegionCellOutcome o;
+  o.split = j.at("split").get<bool>();
+  const std::string kind = j.at("kind").get<std::string>();
+  for (const RegionClass k : kClasses) {
+    if (kind == region_class_name(k)) o.kind = k;
+  }
+  o.reason = j.at("reason").get<std::string>();
+  o.verifies = j.at("verifies").get<int>();
+  if (!j.at("hint").is_null()) o.hint = witness_from_json(j["hint"].dump());
+  return o;
+}
 
 std::string region_report_json(const RegionReport& r) {
   return json{{"region", region_object(r)}}.dump(2) + "\n";

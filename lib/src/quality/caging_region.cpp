@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <stdexcept>
+#include <utility>
 
 namespace cagecheck {
 namespace {
@@ -66,151 +66,182 @@ Rational default_resolution(const Scene& scene) {
 // What the placements of a cell are, against the object at its pose.
 enum class Legality { AllOverlap, AllLegal, Mixed };
 
-class RegionSearch {
- public:
-  RegionSearch(const Scene& scene, const RegionOptions& options)
-      : scene_(scene), options_(options), started_(std::chrono::steady_clock::now()) {}
-
-  RegionReport run() {
-    report_.robot = options_.robot;
-    report_.default_box = outside_box(scene_, options_.robot);
-    report_.box = options_.box.value_or(report_.default_box);
-    report_.resolution = options_.resolution.value_or(default_resolution(scene_));
-    const VerifyReport without = check(with_robot_at(scene_, options_.robot, {}, Rational(0)));
-    report_.without = without.verdict;
-    if (without.verdict == Verdict::Escapes) without_escape_ = without.witness;
-    std::deque<Pending> queue{Pending{report_.box, std::nullopt}};
-    while (!queue.empty()) {
-      Pending cell = std::move(queue.front());
-      queue.pop_front();
-      if (out_of_time()) {
-        report_.cells.push_back(RegionCell{cell.box, RegionClass::Undecided, "the time budget"});
-        report_.note = "the time budget ended the search; the cells left are undecided";
-        continue;
-      }
-      classify(std::move(cell), queue);
-    }
-    if (options_.decentral) report_.decentral = decentral_map(*options_.decentral);
-    report_.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    return report_;
+// The decentralized test with robot K at each cell's centre (one NeighbourPairTest for all: the
+// object does not move), against the cells' classes.
+DecentralMap decentral_map(const Scene& scene, const RegionReport& report,
+                           const DecentralOptions& options) {
+  DecentralMap map;
+  map.options = options;
+  const NeighbourPairTest test(scene, options);
+  map.preconditions_met = decentralized_test(scene, test, options).preconditions_met();
+  const Rational r = scene.robots[report.robot].radius;
+  for (const RegionCell& c : report.cells) {
+    const Point2 centre{(c.box.x0 + c.box.x1) / 2, (c.box.y0 + c.box.y1) / 2};
+    const bool closed =
+        decentralized_test(with_robot_at(scene, report.robot, centre, r), test, options).closed;
+    map.closed.push_back(closed);
+    const double area = to_double((c.box.x1 - c.box.x0) * (c.box.y1 - c.box.y0));
+    if (closed) map.closed_area += area;
+    if (closed && c.kind == RegionClass::Escapes) map.false_closure_area += area;
+    if (!closed && c.kind == RegionClass::Caged) map.missed_closure_area += area;
   }
+  return map;
+}
 
-  // The decentralized test with robot K at each cell's centre (one NeighbourPairTest for all:
-  // the object does not move), against the cells' classes.
-  DecentralMap decentral_map(const DecentralOptions& options) const {
-    DecentralMap map;
-    map.options = options;
-    const NeighbourPairTest test(scene_, options);
-    map.preconditions_met = decentralized_test(scene_, test, options).preconditions_met();
-    const Rational r = scene_.robots[options_.robot].radius;
-    for (const RegionCell& c : report_.cells) {
-      const Point2 centre{(c.box.x0 + c.box.x1) / 2, (c.box.y0 + c.box.y1) / 2};
-      const bool closed =
-          decentralized_test(with_robot_at(scene_, options_.robot, centre, r), test, options)
-              .closed;
-      map.closed.push_back(closed);
-      const double area = to_double((c.box.x1 - c.box.x0) * (c.box.y1 - c.box.y0));
-      if (closed) map.closed_area += area;
-      if (closed && c.kind == RegionClass::Escapes) map.false_closure_area += area;
-      if (!closed && c.kind == RegionClass::Caged) map.missed_closure_area += area;
-    }
-    return map;
-  }
-
- private:
-  // A cell still to classify, with an escape found for a larger cell about it (a placement of
-  // robot K that contains every placement of this one's does not always exist, so the escape is
-  // only a candidate: it is validated against this cell's grown disc).
-  struct Pending {
-    RegionBox box;
-    std::optional<EscapeWitness> hint;
-  };
-
-  VerifyReport check(const Scene& s) {
-    ++report_.verifies;
-    return verify(s, options_.verify);
-  }
-
-  bool out_of_time() const {
-    if (stop_requested(options_.verify)) return true;
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >
-           options_.time_budget;
-  }
-
-  // Every placement in the cell overlaps the object (its smaller disc does), or none does (its
-  // larger disc does not), exactly; robots may overlap obstacles and each other.
-  Legality legality(const Point2& c, const Rational& inner, const Rational& outer) const {
-    const bool inside = geom::side_of_polygon(c, scene_.object) == geom::Side::Inside;
-    const Rational d2 = geom::squared_distance_to_boundary(c, c, scene_.object);
-    if (inner > 0 && (inside || d2 < inner * inner)) return Legality::AllOverlap;
-    if (!inside && d2 >= outer * outer) return Legality::AllLegal;
-    return Legality::Mixed;
-  }
-
-  void classify(Pending cell, std::deque<Pending>& queue) {
-    const RegionBox& b = cell.box;
-    const Point2 c{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2};
-    const Rational w = b.x1 - b.x0, h = b.y1 - b.y0;
-    const Rational half_diagonal = detail::sqrt_upper((w * w + h * h) / 4);
-    const Rational r = scene_.robots[options_.robot].radius;
-    const Rational inner = r - half_diagonal, outer = r + half_diagonal;
-    const bool finest = std::max(w, h) <= report_.resolution;
-    const Legality legal = legality(c, inner, outer);
-    if (legal == Legality::AllOverlap) return settle(b, RegionClass::Overlaps);
-    if (legal == Legality::Mixed) {
-      if (finest) return settle(b, RegionClass::Undecided, kStraddlingReason);
-      return split(b, std::move(cell.hint), queue);
-    }
-    // Caged: without robot K already, so with any disc of it.
-    if (proves_closure(report_.without)) return settle(b, RegionClass::Caged);
-    // Escapes along an escape already found — the scene's without robot K, or one of a larger
-    // cell about this one — when it clears robot K's largest disc here (validated exactly): no
-    // verify. Far from the object, most cells are settled so.
-    const Scene grown = with_robot_at(scene_, options_.robot, c, outer);
-    if (clears(grown, without_escape_) || clears(grown, cell.hint))
-      return settle(b, RegionClass::Escapes);
-    // Caged: with robot K's smallest disc.
-    const VerifyReport shrunk = check(with_robot_at(scene_, options_.robot, c, inner));
-    if (proves_closure(shrunk.verdict)) return settle(b, RegionClass::Caged);
-    // Escapes: with robot K's largest disc, along the shrunk scene's escape, then by verify.
-    if (clears(grown, shrunk.witness)) return settle(b, RegionClass::Escapes);
-    const VerifyReport wide = check(grown);
-    if (wide.verdict == Verdict::Escapes && wide.witness) return settle(b, RegionClass::Escapes);
-    if (finest) {
-      return settle(b, RegionClass::Undecided,
-                    std::string("at the resolution: neither proof (robot shrunk: ") +
-                        verdict_name(shrunk.verdict) + ", grown: " + verdict_name(wide.verdict) +
-                        ")");
-    }
-    split(b, shrunk.witness ? shrunk.witness : std::move(cell.hint), queue);
-  }
-
-  // `witness` is an escape of `grown` (the validator's exact check in that scene).
-  static bool clears(const Scene& grown, const std::optional<EscapeWitness>& witness) {
-    return witness && validate_witness(grown, *witness, grown.threshold).valid;
-  }
-
-  void settle(const RegionBox& b, RegionClass kind, std::string reason = {}) {
-    report_.cells.push_back(RegionCell{b, kind, std::move(reason)});
-  }
-
-  static void split(const RegionBox& b, std::optional<EscapeWitness> hint,
-                    std::deque<Pending>& queue) {
-    const Rational mx = (b.x0 + b.x1) / 2, my = (b.y0 + b.y1) / 2;
-    for (const RegionBox& q : {RegionBox{b.x0, b.y0, mx, my}, RegionBox{mx, b.y0, b.x1, my},
-                               RegionBox{b.x0, my, mx, b.y1}, RegionBox{mx, my, b.x1, b.y1}})
-      queue.push_back(Pending{q, hint});
-  }
-
-  const Scene& scene_;
-  RegionOptions options_;
-  std::optional<EscapeWitness> without_escape_;  // the scene's escape without robot K
-  std::chrono::steady_clock::time_point started_;
-  RegionReport report_;
+// The exact figures of a cell: its centre, robot K's smallest and largest discs' radii.
+struct CellDiscs {
+  Point2 centre;
+  Rational inner, outer;
+  bool finest;
 };
 
+CellDiscs discs_of(const RegionBox& b, const Rational& r, const Rational& resolution) {
+  const Rational w = b.x1 - b.x0, h = b.y1 - b.y0;
+  const Rational half_diagonal = detail::sqrt_upper((w * w + h * h) / 4);
+  return {Point2{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2}, r - half_diagonal, r + half_diagonal,
+          std::max(w, h) <= resolution};
+}
+
+// Every placement in the cell overlaps the object (its smaller disc does), or none does (its
+// larger disc does not), exactly; robots may overlap obstacles and each other.
+Legality legality(const Scene& scene, const CellDiscs& d) {
+  const bool inside = geom::side_of_polygon(d.centre, scene.object) == geom::Side::Inside;
+  const Rational d2 = geom::squared_distance_to_boundary(d.centre, d.centre, scene.object);
+  if (d.inner > 0 && (inside || d2 < d.inner * d.inner)) return Legality::AllOverlap;
+  if (!inside && d2 >= d.outer * d.outer) return Legality::AllLegal;
+  return Legality::Mixed;
+}
+
+// `witness` is an escape of `grown` (the validator's exact check in that scene).
+bool clears(const Scene& grown, const EscapeWitness& witness) {
+  return validate_witness(grown, witness, grown.threshold).valid;
+}
+
+RegionCellOutcome settled(RegionClass kind, int verifies = 0, std::string reason = {}) {
+  return RegionCellOutcome{false, kind, std::move(reason), std::nullopt, verifies};
+}
+
+// Neither proof held: undecided at the resolution, else split (the children try the shrunk
+// scene's escape, if it found one).
+RegionCellOutcome unproven(const CellDiscs& d, const VerifyReport& shrunk,
+                           const VerifyReport& wide) {
+  if (d.finest) {
+    return settled(RegionClass::Undecided, 2,
+                   std::string("at the resolution: neither proof (robot shrunk: ") +
+                       verdict_name(shrunk.verdict) + ", grown: " + verdict_name(wide.verdict) +
+                       ")");
+  }
+  return RegionCellOutcome{true, RegionClass::Undecided, {}, shrunk.witness, 2};
+}
+
+// The two proofs of a legal cell not settled otherwise: caged with robot K's smallest disc;
+// escapes with its largest, along the shrunk scene's escape, then by verify.
+RegionCellOutcome shrunk_then_grown(const Scene& scene, const RegionOptions& options,
+                                    const CellDiscs& d, const Scene& grown) {
+  const VerifyReport shrunk =
+      verify(with_robot_at(scene, options.robot, d.centre, d.inner), options.verify);
+  if (proves_closure(shrunk.verdict)) return settled(RegionClass::Caged, 1);
+  if (shrunk.witness && clears(grown, *shrunk.witness)) return settled(RegionClass::Escapes, 1);
+  const VerifyReport wide = verify(grown, options.verify);
+  if (wide.verdict == Verdict::Escapes && wide.witness) return settled(RegionClass::Escapes, 2);
+  return unproven(d, shrunk, wide);
+}
+
 }  // namespace
+
+RegionRun::RegionRun(const Scene& scene, const RegionOptions& options)
+    : scene_(scene), options_(options), started_(std::chrono::steady_clock::now()) {
+  if (options.robot >= scene.robots.size())
+    throw std::invalid_argument("region: the scene has no robots[" + std::to_string(options.robot) +
+                                "] (it has " + std::to_string(scene.robots.size()) + " robots)");
+  if (options.box && !(options.box->x0 < options.box->x1 && options.box->y0 < options.box->y1))
+    throw std::invalid_argument("region: the box must have x0 < x1 and y0 < y1");
+  if (options.resolution && *options.resolution <= 0)
+    throw std::invalid_argument("region: the resolution must be positive");
+  report_.robot = options.robot;
+  report_.default_box = outside_box(scene, options.robot);
+  report_.box = options.box.value_or(report_.default_box);
+  report_.resolution = options.resolution.value_or(default_resolution(scene));
+  ++report_.verifies;
+  const VerifyReport without =
+      verify(with_robot_at(scene, options.robot, {}, Rational(0)), options.verify);
+  report_.without = without.verdict;
+  if (without.verdict == Verdict::Escapes) without_escape_ = without.witness;
+  RegionCellTask first{report_.box, {}};
+  if (without_escape_) first.hints.push_back(*without_escape_);
+  pending_.push_back(std::move(first));
+}
+
+std::vector<RegionCellTask> RegionRun::next_level() {
+  return std::exchange(pending_, {});
+}
+
+RegionCellOutcome RegionRun::classify(const RegionCellTask& task) const {
+  return classify_region_cell(scene_, options_, report_.resolution, report_.without, task);
+}
+
+RegionCellOutcome classify_region_cell(const Scene& scene, const RegionOptions& options,
+                                       const Rational& resolution, Verdict without,
+                                       const RegionCellTask& task) {
+  const CellDiscs d = discs_of(task.box, scene.robots[options.robot].radius, resolution);
+  const Legality legal = legality(scene, d);
+  if (legal == Legality::AllOverlap) return settled(RegionClass::Overlaps);
+  if (legal == Legality::Mixed) {
+    if (d.finest) return settled(RegionClass::Undecided, 0, kStraddlingReason);
+    return RegionCellOutcome{true, RegionClass::Undecided, {}, std::nullopt, 0};
+  }
+  // Caged: without robot K already, so with any disc of it.
+  if (proves_closure(without)) return settled(RegionClass::Caged);
+  // Escapes along an escape already found — the scene's without robot K, or one of a larger
+  // cell about this one — when it clears robot K's largest disc here (validated exactly): no
+  // verify. Far from the object, most cells are settled so.
+  const Scene grown = with_robot_at(scene, options.robot, d.centre, d.outer);
+  for (const EscapeWitness& w : task.hints) {
+    if (clears(grown, w)) return settled(RegionClass::Escapes);
+  }
+  return shrunk_then_grown(scene, options, d, grown);
+}
+
+void RegionRun::record(const RegionCellTask& task, const RegionCellOutcome& outcome) {
+  report_.verifies += outcome.verifies;
+  if (!outcome.split) {
+    report_.cells.push_back(RegionCell{task.box, outcome.kind, outcome.reason});
+    return;
+  }
+  // The children try the scene's own escape, then the escape found here (or the parent's).
+  std::vector<EscapeWitness> hints;
+  if (without_escape_) hints.push_back(*without_escape_);
+  if (outcome.hint) {
+    hints.push_back(*outcome.hint);
+  } else if (task.hints.size() > (without_escape_ ? 1u : 0u)) {
+    hints.push_back(task.hints.back());
+  }
+  const RegionBox& b = task.box;
+  const Rational mx = (b.x0 + b.x1) / 2, my = (b.y0 + b.y1) / 2;
+  for (const RegionBox& q : {RegionBox{b.x0, b.y0, mx, my}, RegionBox{mx, b.y0, b.x1, my},
+                             RegionBox{b.x0, my, mx, b.y1}, RegionBox{mx, my, b.x1, b.y1}})
+    pending_.push_back(RegionCellTask{q, hints});
+}
+
+void RegionRun::give_up(const std::vector<RegionCellTask>& tasks, const std::string& reason) {
+  for (const RegionCellTask& t : tasks)
+    report_.cells.push_back(RegionCell{t.box, RegionClass::Undecided, reason});
+  if (!tasks.empty()) report_.note = reason + " ended the search; the cells left are undecided";
+}
+
+bool RegionRun::out_of_time() const {
+  if (stop_requested(options_.verify)) return true;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >
+         options_.time_budget;
+}
+
+RegionReport RegionRun::finish() {
+  give_up(next_level(), "the time budget");
+  if (options_.decentral) report_.decentral = decentral_map(scene_, report_, *options_.decentral);
+  report_.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  return report_;
+}
 
 const char* region_class_name(RegionClass c) {
   switch (c) {
@@ -315,14 +346,20 @@ std::optional<RegionBox> parse_region_box(const std::string& text, std::string& 
 }
 
 RegionReport caging_region(const Scene& scene, const RegionOptions& options) {
-  if (options.robot >= scene.robots.size())
-    throw std::invalid_argument("region: the scene has no robots[" + std::to_string(options.robot) +
-                                "] (it has " + std::to_string(scene.robots.size()) + " robots)");
-  if (options.box && !(options.box->x0 < options.box->x1 && options.box->y0 < options.box->y1))
-    throw std::invalid_argument("region: the box must have x0 < x1 and y0 < y1");
-  if (options.resolution && *options.resolution <= 0)
-    throw std::invalid_argument("region: the resolution must be positive");
-  return RegionSearch(scene, options).run();
+  RegionRun run(scene, options);
+  for (std::vector<RegionCellTask> level = run.next_level(); !level.empty();
+       level = run.next_level()) {
+    std::size_t done = 0;
+    for (; done < level.size() && !run.out_of_time(); ++done)
+      run.record(level[done], run.classify(level[done]));
+    if (done < level.size()) {
+      run.give_up(std::vector<RegionCellTask>(level.begin() + static_cast<std::ptrdiff_t>(done),
+                                              level.end()),
+                  "the time budget");
+      break;
+    }
+  }
+  return run.finish();
 }
 
 }  // namespace cagecheck

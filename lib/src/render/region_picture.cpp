@@ -159,14 +159,12 @@ std::string region_svg(const Scene& scene, const RegionReport& report,
          xml_escaped(title) + "</text>\n";
   out += "<text x=\"" + svg_number(margin) + "\" y=\"40\" font-size=\"12\">" +
          xml_escaped("caging region of robots[" + std::to_string(report.robot) +
-                     "] (dashed: its place in the file), the others fixed; resolution " +
+                     "] (dashed: its place), the others fixed; resolution " +
                      exact_or_number_text(report.resolution)) +
          "</text>\n";
   out += "<text x=\"" + svg_number(margin) + "\" y=\"56\" font-size=\"12\">" +
-         xml_escaped(
-             "each cell proven for every centre in it; far from the object (beyond the "
-             "default box): " +
-             std::string(verdict_name(report.without)) + ", as without the robot") +
+         xml_escaped("each cell proven for every centre in it; beyond the default box: " +
+                     std::string(verdict_name(report.without)) + ", as without the robot") +
          "</text>\n";
   std::vector<Fill> classes;
   for (const ClassStyle& s : kStyles)

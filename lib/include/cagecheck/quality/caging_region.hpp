@@ -6,6 +6,7 @@
 #include <cagecheck/closure/verify.hpp>
 #include <cagecheck/decentral/decentralized.hpp>
 
+#include <chrono>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -108,6 +109,65 @@ std::optional<RegionBox> parse_region_box(const std::string& text, std::string& 
 /// Robot K's caging region. Throws std::invalid_argument for a robot index out of range, a box
 /// without area or a resolution that is not positive.
 RegionReport caging_region(const Scene& scene, const RegionOptions& options = {});
+
+/// One cell to classify, with the escapes to try first (the scene's own without robot K, a larger
+/// cell's about it): each is validated against the cell's grown disc before it counts.
+struct RegionCellTask {
+  RegionBox box;
+  std::vector<EscapeWitness> hints;
+};
+
+/// What one cell is, decided on its own — the same whoever decides it, so that `--jobs` and a
+/// cluster can hand cells to workers: settled (`kind`, `reason`), or to be split, its children
+/// to try `hint` first.
+struct RegionCellOutcome {
+  bool split = false;
+  RegionClass kind = RegionClass::Undecided;
+  std::string reason;
+  std::optional<EscapeWitness> hint;
+  int verifies = 0;
+};
+
+/// Decides one cell of robot `options.robot`'s region on its own: `resolution` is the run's,
+/// `without` the verdict of the scene without the robot (RegionRun has both). Deterministic:
+/// the same task gives the same outcome anywhere (but for verifies ended by their time limit).
+RegionCellOutcome classify_region_cell(const Scene& scene, const RegionOptions& options,
+                                       const Rational& resolution, Verdict without,
+                                       const RegionCellTask& task);
+
+/// The region computed a level of the quadtree at a time: `caging_region` is this run with every
+/// task classified in order; a run over worker processes classifies a level's tasks anywhere and
+/// records their outcomes in the tasks' order, which gives the same report.
+class RegionRun {
+ public:
+  /// Checks the options (std::invalid_argument as caging_region) and verifies the scene without
+  /// robot K.
+  RegionRun(const Scene& scene, const RegionOptions& options);
+
+  /// The cells of the next level to classify (empty when every cell is settled); the same tasks
+  /// must come back to record() in this order.
+  std::vector<RegionCellTask> next_level();
+  /// Decides one task (classify_region_cell with this run's scene, options, resolution and
+  /// verdict without robot K).
+  RegionCellOutcome classify(const RegionCellTask& task) const;
+  const Rational& resolution() const { return report_.resolution; }
+  Verdict without() const { return report_.without; }
+  void record(const RegionCellTask& task, const RegionCellOutcome& outcome);
+  /// The tasks of a level not classified (the time budget, Ctrl-C): settled undecided.
+  void give_up(const std::vector<RegionCellTask>& tasks, const std::string& reason);
+  /// The budget spent, or the call stopped.
+  bool out_of_time() const;
+  /// The report (with the decentralized map when asked for).
+  RegionReport finish();
+
+ private:
+  const Scene& scene_;
+  RegionOptions options_;
+  std::chrono::steady_clock::time_point started_;
+  std::optional<EscapeWitness> without_escape_;
+  std::vector<RegionCellTask> pending_;
+  RegionReport report_;
+};
 
 /// The scene with robot `robot`'s disc replaced by the disc of `radius` about `center` (dropped
 /// when `radius` is at most 0).
