@@ -4,15 +4,25 @@ cluster's workers one task each, and their outcomes are recorded in the cells' o
 report is the one `cagecheck region --json` writes, whatever the workers (but for `seconds`)."""
 
 import argparse
+import json
 import os
 import sys
+import time
 
 from . import _core, region_args
 from ._scene import Scene
 
 
-def _classify(scene_yaml, options, resolution, without, task):
-    # What a worker runs: one cell (the library releases the GIL; one call at a time).
+# A cell not classified because the region's time budget was spent (RegionRun::classify's).
+_BUDGET_OUTCOME = json.dumps({"split": False, "kind": "undecided", "reason": "the time budget",
+                              "verifies": 0, "hint": None})
+
+
+def _classify(scene_yaml, options, resolution, without, task, deadline):
+    # What a worker runs: one cell (the library releases the GIL; one call at a time), unless
+    # the budget is spent (`deadline`, the client's clock: a limit, never a verdict).
+    if time.time() > deadline:
+        return _BUDGET_OUTCOME
     scene = _core.parse_scene(scene_yaml, "<region scene>")
     return _core.region_classify(scene, region_args(**options), resolution, without, task)
 
@@ -24,6 +34,7 @@ def run(scene, options, client):
 
     args = region_args(**options)
     runner = _core.RegionRunner(scene._scene, args)
+    deadline = time.time() + args.budget
     text = scene.to_yaml()
     resolution, without = runner.resolution(), runner.without()
     scene_future = client.scatter(text, broadcast=True)
@@ -33,7 +44,7 @@ def run(scene, options, client):
             runner.give_up(level, "the time budget")
             break
         futures = [client.submit(_classify, scene_future, options, resolution, without, task,
-                                 pure=False, retries=1) for task in level]
+                                 deadline, pure=False, retries=1) for task in level]
         wait(futures)
         for task, future in zip(level, futures):
             runner.record(task, future.result())

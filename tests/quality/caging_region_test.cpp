@@ -183,6 +183,68 @@ TEST_CASE("a robot of the ring of four may move within the cage's margin and sta
   check_against_verify(scene, r, 5, 2);
 }
 
+TEST_CASE("a robot of a hexagon's ring of eight cages it within the lens of its two neighbours",
+          "[region]") {
+  // The hexagon (width sqrt 3, turning freely inside the ring) passes between two robots of
+  // radius 1/2 exactly when their discs' gap is at least its width, and every other gap of the
+  // ring is 0.9 of it: robot 0 cages it exactly where it is within sqrt 3 + 1 of both neighbours
+  // (robots 1 and 7) and clear of it. Caged cells lie in that closed lens, escaping cells have
+  // no point in the open lens (their corners, centre and a 1/4 grid checked).
+  const Scene scene = test::data_scene("examples/hexagon-ring-of-eight.yaml");
+  const RegionReport r = caging_region(
+      scene, options(0, RegionBox{fraction(3, 2), fraction(-5, 4), fraction(9, 2), fraction(7, 4)},
+                     fraction(3, 16)));
+  const Point2 n1 = scene.robots[1].center, n7 = scene.robots[7].center;
+  const Rational reach_high = squared(1 + detail::sqrt_upper(Rational(3)));
+  const Rational reach_low = squared(1 + detail::sqrt_lower(Rational(3)));
+  const auto d2 = [](const Point2& a, const Point2& b) -> Rational {
+    return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
+  };
+  int caged = 0, escaping = 0;
+  for (const RegionCell& c : r.cells) {
+    if (c.kind == RegionClass::Caged) {
+      ++caged;
+      CHECK(squared_reach(c.box, n1).second <= reach_high);
+      CHECK(squared_reach(c.box, n7).second <= reach_high);
+    }
+    if (c.kind != RegionClass::Escapes) continue;
+    ++escaping;
+    for (int i = 0; i <= 4; ++i) {
+      for (int j = 0; j <= 4; ++j) {
+        const Point2 p{c.box.x0 + (c.box.x1 - c.box.x0) * fraction(i, 4),
+                       c.box.y0 + (c.box.y1 - c.box.y0) * fraction(j, 4)};
+        INFO("escaping cell's point (" << to_double(p.x) << ", " << to_double(p.y) << ")");
+        CHECK_FALSE((d2(p, n1) < reach_low && d2(p, n7) < reach_low));
+      }
+    }
+  }
+  CHECK(caged > 0);
+  CHECK(escaping > 0);
+  CHECK(class_at(r, scene.robots[0].center) == RegionClass::Caged);
+}
+
+TEST_CASE("once the budget is spent a cell is undecided at once, in any process", "[region]") {
+  // RegionRun::classify looks at the budget before each cell (a worker's too): no verify after
+  // it, the cell undecided with the budget as its reason, the report's note saying so.
+  const Scene scene = test::data_scene("examples/square-ring-of-four.yaml");
+  RegionOptions o = options(0, RegionBox{fraction(3, 2), -1, fraction(7, 2), 1}, fraction(1, 8));
+  o.time_budget = 1e-9;
+  RegionRun run(scene, o);
+  const std::vector<RegionCellTask> level = run.next_level();
+  REQUIRE(level.size() == 1);
+  const RegionCellOutcome outcome = run.classify(level[0]);
+  CHECK_FALSE(outcome.split);
+  CHECK(outcome.kind == RegionClass::Undecided);
+  CHECK(outcome.reason == kBudgetReason);
+  CHECK(outcome.verifies == 0);
+  run.record(level[0], outcome);
+  CHECK(run.next_level().empty());
+  const RegionReport r = run.finish();
+  CHECK(r.note == kBudgetNote);
+  REQUIRE(r.cells.size() == 1);
+  CHECK(r.cells[0].reason == kBudgetReason);
+}
+
 TEST_CASE("outside the default box every placement answers as the scene without the robot",
           "[region]") {
   // Robot 0 of the ring of four far out (beyond the default box's half-side): the object

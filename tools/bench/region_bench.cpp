@@ -48,23 +48,17 @@ RegionFigures measured_region(const Scene& scene, const RegionOptions& options) 
        level = run.next_level()) {
     LevelFigures lf;
     const Clock::time_point start = Clock::now();
-    std::size_t done = 0;
-    for (; done < level.size() && !run.out_of_time(); ++done) {
+    for (const RegionCellTask& task : level) {
       const Clock::time_point cell_start = Clock::now();
-      const RegionCellOutcome o = run.classify(level[done]);
+      const RegionCellOutcome o = run.classify(task);
       lf.seconds_by[o.split ? 4 : static_cast<int>(o.kind)] += seconds_since(cell_start);
-      run.record(level[done], o);
+      run.record(task, o);
       ++lf.cells;
       (o.split ? lf.split : lf.settled) += 1;
       lf.verifies += o.verifies;
     }
     lf.seconds = seconds_since(start);
     f.levels.push_back(lf);
-    if (done < level.size()) {
-      run.give_up({level.begin() + static_cast<std::ptrdiff_t>(done), level.end()},
-                  "the time budget");
-      break;
-    }
   }
   f.report = run.finish();
   return f;

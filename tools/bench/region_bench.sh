@@ -39,16 +39,20 @@ at_percent() {  # at_percent ONE_PERCENT P: P% as a decimal text
 load=$(cut -d' ' -f1 /proc/loadavg)  # over the minute before the runs
 fig11_h=$(one_percent "$fig11")
 ring8_h=$(one_percent "$ring8")
+# The main runs at `main`% (the default resolution, 1%; 8% with --quick), the cost against 1/h
+# at `percents` besides, the arc limit's price at 4% with `effort` arcs besides the default.
 if [ "$quick" = 1 ]; then
-  percents="8"
-  region fig11-1 "$fig11" --robot 0 --resolution "$(at_percent "$fig11_h" 8)"
-  region ring8-all "$ring8" --all --resolution "$(at_percent "$ring8_h" 8)"
+  main=8
+  percents=""
   effort=""
+  region fig11-main "$fig11" --robot 0 --resolution "$(at_percent "$fig11_h" 8)"
+  region ring8-all "$ring8" --all --resolution "$(at_percent "$ring8_h" 8)"
 else
+  main=1
   percents="8 4 2"
-  region fig11-1 "$fig11" --robot 0
-  region ring8-all "$ring8" --all
   effort="128 512"
+  region fig11-main "$fig11" --robot 0
+  region ring8-all "$ring8" --all
 fi
 for p in $percents; do
   region "fig11-$p" "$fig11" --robot 0 --resolution "$(at_percent "$fig11_h" "$p")"
@@ -60,10 +64,10 @@ for a in $effort; do
 done
 
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-$py - "$work" "$percents" "$effort" "$commit" "$load" <<'EOF'
+$py - "$work" "$main" "$percents" "$effort" "$commit" "$load" <<'EOF'
 import json, math, sys
-work, percents, effort = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
-commit, load = sys.argv[4], sys.argv[5]
+work, main, percents, effort = sys.argv[1], sys.argv[2], sys.argv[3].split(), sys.argv[4].split()
+commit, load_average = sys.argv[5], sys.argv[6]
 
 def load(name):
     d = json.load(open(f"{work}/{name}.json"))
@@ -86,7 +90,7 @@ def row(name, r, seconds):
 import datetime
 print("### Caging regions\n")
 print(f"Measured by `tools/bench/region_bench.sh` on {datetime.date.today()} at commit `{commit}` "
-      f"(load average over the minute before the runs: {load}).\n")
+      f"(load average over the minute before the runs: {load_average}).\n")
 print("`cagecheck region` at its defaults (resolution 1% of the object's diameter, the default "
       "box, each cell's verifies limited to 20 s and 4096 arcs, 600 s for a region) on **2 "
       "worker processes** (`--jobs 2`); wall-clock seconds of single runs. Scenes: "
@@ -96,11 +100,11 @@ print("`cagecheck region` at its defaults (resolution 1% of the object's diamete
       "(those that straddle the object's outline apart) mean width.\n")
 print("| region | cells | verifies | caged area | undecided area | band width | s | limit |")
 print("|---|---|---|---|---|---|---|---|")
-f, wall = load("fig11-1")
-row("Fig. 11, robot 0 (target: 30 s)", f["region"], wall)
+f, wall = load("fig11-main")
+row(f"Fig. 11, robot 0, {main}% (target at 1%: 30 s)", f["region"], wall)
 ring, ring_wall = load("ring8-all")
 for r in ring["regions"]:
-    row(f"hexagon in 8, robot {r['robot']} (target: 60 s each)", r, r["seconds"])
+    row(f"hexagon in 8, robot {r['robot']}, {main}% (target at 1%: 60 s)", r, r["seconds"])
 print(f"\nThe ring's eight regions (`--all`) took {ring_wall:.1f} s in all.\n")
 
 print("Cost against 1/h (robot 0; h the finest cells' side):\n")
@@ -112,8 +116,8 @@ for p in percents:
     for scene in runs:
         d, s = load(f"{scene}-{p}")
         runs[scene].append((p, d["region"], s))
-runs["fig11"].append(("1", f["region"], wall))
-runs["ring8"].append(("1", ring["regions"][0], ring["regions"][0]["seconds"]))
+runs["fig11"].append((main, f["region"], wall))
+runs["ring8"].append((main, ring["regions"][0], ring["regions"][0]["seconds"]))
 series = {}
 for scene, label in (("fig11", "Fig. 11"), ("ring8", "hexagon in 8")):
     pts = []
@@ -125,7 +129,7 @@ for scene, label in (("fig11", "Fig. 11"), ("ring8", "hexagon in 8")):
     series[scene] = pts
 
 def exponent(pts, k):
-    if len(pts) < 2:
+    if len(set(p[0] for p in pts)) < 2:
         return float("nan")
     xs = [math.log(p[0]) for p in pts]
     ys = [math.log(p[k]) for p in pts]

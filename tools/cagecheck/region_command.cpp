@@ -37,14 +37,15 @@ struct RegionArgs {
 
 // The region on `jobs` worker processes, a level of the quadtree at a time: each level's cells
 // are classified anywhere and recorded in their order, so the report is the sequential one
-// (RegionRun). The budget is looked at between levels. Empty when Ctrl-C stopped it.
+// (RegionRun). The budget is looked at before each cell, in the workers too (RegionRun::classify):
+// the cells left when it is spent are undecided. Empty when Ctrl-C stopped it.
 std::optional<RegionReport> region_on_workers(const Scene& scene, const RegionOptions& options,
                                               int jobs) {
   RegionRun run(scene, options);
   for (std::vector<RegionCellTask> level = run.next_level(); !level.empty();
        level = run.next_level()) {
     if (run.out_of_time()) {
-      run.give_up(level, "the time budget");
+      run.give_up(level, kBudgetReason);
       break;
     }
     std::vector<std::optional<RegionCellOutcome>> outcomes(level.size());

@@ -177,6 +177,9 @@ std::vector<RegionCellTask> RegionRun::next_level() {
 }
 
 RegionCellOutcome RegionRun::classify(const RegionCellTask& task) const {
+  // Checked per cell, also in a worker process (the clock is the machine's, shared by the
+  // processes forked from the run), so that a level of many slow cells cannot overrun the budget.
+  if (out_of_time()) return settled(RegionClass::Undecided, 0, kBudgetReason);
   return classify_region_cell(scene_, options_, report_.resolution, report_.without, task);
 }
 
@@ -206,6 +209,7 @@ void RegionRun::record(const RegionCellTask& task, const RegionCellOutcome& outc
   report_.verifies += outcome.verifies;
   if (!outcome.split) {
     report_.cells.push_back(RegionCell{task.box, outcome.kind, outcome.reason});
+    if (outcome.reason == kBudgetReason) report_.note = kBudgetNote;
     return;
   }
   // The children try the scene's own escape, then the escape found here (or the parent's).
@@ -226,7 +230,10 @@ void RegionRun::record(const RegionCellTask& task, const RegionCellOutcome& outc
 void RegionRun::give_up(const std::vector<RegionCellTask>& tasks, const std::string& reason) {
   for (const RegionCellTask& t : tasks)
     report_.cells.push_back(RegionCell{t.box, RegionClass::Undecided, reason});
-  if (!tasks.empty()) report_.note = reason + " ended the search; the cells left are undecided";
+  if (!tasks.empty())
+    report_.note = reason == kBudgetReason
+                       ? std::string(kBudgetNote)
+                       : reason + " ended the search; the cells left are undecided";
 }
 
 bool RegionRun::out_of_time() const {
@@ -236,7 +243,7 @@ bool RegionRun::out_of_time() const {
 }
 
 RegionReport RegionRun::finish() {
-  give_up(next_level(), "the time budget");
+  give_up(next_level(), kBudgetReason);
   if (options_.decentral) report_.decentral = decentral_map(scene_, report_, *options_.decentral);
   report_.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -349,15 +356,7 @@ RegionReport caging_region(const Scene& scene, const RegionOptions& options) {
   RegionRun run(scene, options);
   for (std::vector<RegionCellTask> level = run.next_level(); !level.empty();
        level = run.next_level()) {
-    std::size_t done = 0;
-    for (; done < level.size() && !run.out_of_time(); ++done)
-      run.record(level[done], run.classify(level[done]));
-    if (done < level.size()) {
-      run.give_up(std::vector<RegionCellTask>(level.begin() + static_cast<std::ptrdiff_t>(done),
-                                              level.end()),
-                  "the time budget");
-      break;
-    }
+    for (const RegionCellTask& task : level) run.record(task, run.classify(task));
   }
   return run.finish();
 }

@@ -44,6 +44,11 @@ struct RegionOptions {
 inline constexpr const char* kStraddlingReason =
     "at the resolution: its placements lie on both sides of overlapping the object";
 
+/// An undecided cell's reason, and the report's note, where the time budget ran out before it.
+inline constexpr const char* kBudgetReason = "the time budget";
+inline constexpr const char* kBudgetNote =
+    "the time budget ended the search; the cells left are undecided";
+
 /// What every placement in a cell does.
 enum class RegionClass { Caged, Escapes, Overlaps, Undecided };
 const char* region_class_name(RegionClass c);  ///< "caged", "escapes", "overlaps", "undecided"
@@ -148,7 +153,8 @@ class RegionRun {
   /// must come back to record() in this order.
   std::vector<RegionCellTask> next_level();
   /// Decides one task (classify_region_cell with this run's scene, options, resolution and
-  /// verdict without robot K).
+  /// verdict without robot K); once the time budget is spent, undecided with kBudgetReason (no
+  /// verify), which record() notes in the report.
   RegionCellOutcome classify(const RegionCellTask& task) const;
   const Rational& resolution() const { return report_.resolution; }
   Verdict without() const { return report_.without; }
