@@ -9,7 +9,7 @@ set_target_properties(cagecheck_python PROPERTIES
 target_compile_options(cagecheck_python PRIVATE -Wall -Wextra)
 target_link_libraries(cagecheck_python PRIVATE cagecheck::cagecheck)
 
-set(CAGECHECK_PYTHON_FILES __init__.py _scene.py _results.py dask.py _dask_region.py)
+set(CAGECHECK_PYTHON_FILES __init__.py _scene.py _results.py dask.py _dask_client.py _dask_region.py)
 foreach(f ${CAGECHECK_PYTHON_FILES})
   configure_file(cagecheck/${f} ${PROJECT_BINARY_DIR}/python/cagecheck/${f} COPYONLY)
 endforeach()

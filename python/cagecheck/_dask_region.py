@@ -10,6 +10,7 @@ import sys
 import time
 
 from . import _core, region_args
+from ._dask_client import SchedulerUnreachable, close_client, open_client
 from ._scene import Scene
 
 
@@ -93,29 +94,18 @@ def main(argv):
     except ValueError as e:
         print(f"cagecheck.dask region: {e}", file=sys.stderr)
         return 2 if isinstance(e, _core.SceneError) else 64
-    from distributed import Client, LocalCluster
-
-    cluster = None
-    if a.scheduler:
-        try:
-            client = Client(a.scheduler, timeout=a.connect_timeout)
-        except (OSError, TimeoutError) as e:
-            print(f"cagecheck.dask region: cannot reach the scheduler at {a.scheduler} within "
-                  f"{a.connect_timeout:g} s: {e}", file=sys.stderr)
-            return 2
-    else:
-        cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
-        client = Client(cluster)
+    try:
+        client, cluster = open_client(a.scheduler, a.connect_timeout, a.workers)
+    except SchedulerUnreachable as e:
+        print(f"cagecheck.dask region: {e}", file=sys.stderr)
+        return 2
     try:
         text, svg = run(scene, options, client)
     except KeyboardInterrupt:
         print("interrupted; nothing written", file=sys.stderr)
         return 130
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        close_client(client, cluster)
     with open(a.output, "w") as f:
         f.write(text)
     if a.svg:

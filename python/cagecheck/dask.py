@@ -14,6 +14,7 @@ import os
 import sys
 
 from . import _core
+from ._dask_client import SchedulerUnreachable, close_client, open_client
 from . import verify_options as _verify_options
 
 
@@ -227,20 +228,11 @@ def main(argv=None):
     except RuntimeError as e:
         print(f"cagecheck.dask: {e}", file=sys.stderr)
         return 2
-    from distributed import Client, LocalCluster
-
-    cluster = None
-    if a.scheduler:
-        try:
-            client = Client(a.scheduler, timeout=a.connect_timeout)
-        except (OSError, TimeoutError) as e:
-            print(f"cagecheck.dask: cannot reach the scheduler at {a.scheduler} within "
-                  f"{a.connect_timeout:g} s: {e}", file=sys.stderr)
-            return 2
-    else:
-        cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
-        client = Client(cluster)
+    try:
+        client, cluster = open_client(a.scheduler, a.connect_timeout, a.workers)
+    except SchedulerUnreachable as e:
+        print(f"cagecheck.dask: {e}", file=sys.stderr)
+        return 2
     try:
         written, asked, counts = run(a.kind, origins, a.output, options, client, a.resume, shard)
     except ResumeError as e:  # a --resume file of another run: nothing was written
@@ -250,9 +242,7 @@ def main(argv=None):
         print(f"interrupted; --resume {a.output} goes on from there", file=sys.stderr)
         return 130
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        close_client(client, cluster)
     words = ", ".join(f"{n} {w}" for w, n in sorted(counts.items()))
     held = sum(counts.values())
     print(f"cagecheck.dask {a.kind}: {held} scene{'' if held == 1 else 's'} in {a.output} "
