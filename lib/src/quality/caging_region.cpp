@@ -117,6 +117,11 @@ bool clears(const Scene& grown, const EscapeWitness& witness) {
   return validate_witness(grown, witness, grown.threshold).valid;
 }
 
+// The report's note when a limit (`reason`) left cells undecided: kBudgetNote for the budget.
+std::string ended_by(const std::string& reason) {
+  return reason + " ended the search; the cells left are undecided";
+}
+
 RegionCellOutcome settled(RegionClass kind, int verifies = 0, std::string reason = {}) {
   return RegionCellOutcome{false, kind, std::move(reason), std::nullopt, verifies};
 }
@@ -209,7 +214,7 @@ void RegionRun::record(const RegionCellTask& task, const RegionCellOutcome& outc
   report_.verifies += outcome.verifies;
   if (!outcome.split) {
     report_.cells.push_back(RegionCell{task.box, outcome.kind, outcome.reason});
-    if (outcome.reason == kBudgetReason) report_.note = kBudgetNote;
+    if (outcome.reason == kBudgetReason) report_.note = ended_by(kBudgetReason);
     return;
   }
   // The children try the scene's own escape, then the escape found here (or the parent's).
@@ -230,10 +235,7 @@ void RegionRun::record(const RegionCellTask& task, const RegionCellOutcome& outc
 void RegionRun::give_up(const std::vector<RegionCellTask>& tasks, const std::string& reason) {
   for (const RegionCellTask& t : tasks)
     report_.cells.push_back(RegionCell{t.box, RegionClass::Undecided, reason});
-  if (!tasks.empty())
-    report_.note = reason == kBudgetReason
-                       ? std::string(kBudgetNote)
-                       : reason + " ended the search; the cells left are undecided";
+  if (!tasks.empty()) report_.note = ended_by(reason);
 }
 
 bool RegionRun::out_of_time() const {
