@@ -42,6 +42,7 @@ add_library(cagecheck
   src/closure/arc_graph.cpp
   src/closure/lifted_reach.cpp
   src/closure/hull_links.cpp
+  src/closure/forked_links.cpp
   src/closure/inner_start.cpp
   src/closure/bounds_tightening.cpp
   src/closure/cage_bounds.cpp

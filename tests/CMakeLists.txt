@@ -25,6 +25,7 @@ add_executable(cagecheck_tests
   closure/hull_links_test.cpp
   closure/proof_inconsistency_test.cpp
   closure/settled_slices_test.cpp
+  closure/forked_links_test.cpp
   closure/symmetry_test.cpp
   closure/verify_properties_test.cpp
   closure/bounds_test.cpp

@@ -59,7 +59,7 @@ def _range(name, value, low, high, low_included=True):
 
 def verify_options(mode="certified", threshold=None, slices=360, initial_arcs=16,
                    max_arcs=16384, time_limit=60.0, disc_vertices=32, max_disc_vertices=256,
-                   bounds_tolerance=0.05):
+                   bounds_tolerance=0.05, jobs=1):
     """verify's options, with the CLI's names (underscores for dashes), ranges and defaults."""
     if mode not in ("certified", "sampled"):
         raise ValueError(f"mode must be 'certified' or 'sampled', got {mode!r}")
@@ -73,7 +73,15 @@ def verify_options(mode="certified", threshold=None, slices=360, initial_arcs=16
     a.disc_vertices = int(_range("disc_vertices", disc_vertices, 8, 1 << 16))
     a.max_disc_vertices = int(_range("max_disc_vertices", max_disc_vertices, 8, 1 << 16))
     a.bounds_tolerance = float(_range("bounds_tolerance", bounds_tolerance, 0.0, 1.0))
+    a.jobs = _jobs(jobs)
     return a
+
+
+def _jobs(jobs):
+    # The processes of one verify (the CLI's --jobs): a whole number from 1 to 256.
+    if isinstance(jobs, bool) or not isinstance(jobs, numbers.Integral):
+        raise TypeError(f"jobs: expected a whole number, got {type(jobs).__name__}")
+    return int(_range("jobs", jobs, 1, 256))
 
 
 def _scene(scene):
@@ -129,23 +137,24 @@ def validate(scene, witness, threshold=None):
     return valid, problem
 
 
-def _search_options(tolerance, time_limit, budget):
+def _search_options(tolerance, time_limit, budget, jobs):
     # margin's and energy's options, checked as the CLI checks them.
     return (float(_range("tolerance", tolerance, 0.0, 1.0)),
             float(_range("time_limit", time_limit, 0.0, 1e7, low_included=False)),
-            float(_range("budget", budget, 0.0, 1e7, low_included=False)))
+            float(_range("budget", budget, 0.0, 1e7, low_included=False)), _jobs(jobs))
 
 
-def margin(scene, tolerance=0.05, time_limit=20.0, budget=600.0):
+def margin(scene, tolerance=0.05, time_limit=20.0, budget=600.0, jobs=1):
     """The robustness margin (`cagecheck margin --json`): a certified bracket."""
-    return JsonResult(_core.margin(_scene(scene), *_search_options(tolerance, time_limit, budget)))
+    return JsonResult(_core.margin(_scene(scene),
+                                   *_search_options(tolerance, time_limit, budget, jobs)))
 
 
-def energy(scene, gravity=(0, -1), tolerance=0.05, time_limit=20.0, budget=600.0):
+def energy(scene, gravity=(0, -1), tolerance=0.05, time_limit=20.0, budget=600.0, jobs=1):
     """The escape energy under `gravity` (`cagecheck energy --json`): a certified bracket."""
     gx, gy = (_range("gravity", g, -1e300, 1e300) for g in gravity)
     return JsonResult(_core.energy(_scene(scene), _number(gx, "gravity"), _number(gy, "gravity"),
-                                   *_search_options(tolerance, time_limit, budget)))
+                                   *_search_options(tolerance, time_limit, budget, jobs)))
 
 
 def region_args(robot, box=None, resolution=None, time_limit=20.0, max_arcs=4096, budget=600.0,

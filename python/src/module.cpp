@@ -41,6 +41,7 @@ struct VerifyArgs {
   int disc_vertices = 32;
   int max_disc_vertices = 256;
   double bounds_tolerance = 0.05;
+  int jobs = 1;
 };
 
 // An exact number's text (checked in Python first; a bad one raises ValueError here too).
@@ -67,6 +68,7 @@ VerifyOptions verify_options(const VerifyArgs& a) {
   o.disc_vertices = a.disc_vertices;
   o.max_disc_vertices = a.max_disc_vertices;
   o.bounds_tolerance = a.bounds_tolerance;
+  o.jobs = a.jobs;
   return o;
 }
 
@@ -213,7 +215,8 @@ void add_verify(py::module_& m) {
       .def_readwrite("time_limit", &VerifyArgs::time_limit)
       .def_readwrite("disc_vertices", &VerifyArgs::disc_vertices)
       .def_readwrite("max_disc_vertices", &VerifyArgs::max_disc_vertices)
-      .def_readwrite("bounds_tolerance", &VerifyArgs::bounds_tolerance);
+      .def_readwrite("bounds_tolerance", &VerifyArgs::bounds_tolerance)
+      .def_readwrite("jobs", &VerifyArgs::jobs);
   py::class_<RegionArgs>(m, "RegionArgs")
       .def(py::init<>())
       .def_readwrite("robot", &RegionArgs::robot)
@@ -368,16 +371,18 @@ void add_other_calls(py::module_& m) {
       return std::make_pair(c.valid, c.problem);
     });
   });
-  m.def("margin", [](const Scene& scene, double tolerance, double time_limit, double budget) {
-    MarginOptions o;
-    o.tolerance = tolerance;
-    o.verify.time_limit = time_limit;
-    o.time_budget = budget;
-    return library_call([&](const std::atomic<bool>* stop) {
-      o.verify.stop = stop;
-      return margin_report_json(robustness_margin(scene, o), scene);
-    });
-  });
+  m.def("margin",
+        [](const Scene& scene, double tolerance, double time_limit, double budget, int jobs) {
+          MarginOptions o;
+          o.tolerance = tolerance;
+          o.verify.time_limit = time_limit;
+          o.verify.jobs = jobs;
+          o.time_budget = budget;
+          return library_call([&](const std::atomic<bool>* stop) {
+            o.verify.stop = stop;
+            return margin_report_json(robustness_margin(scene, o), scene);
+          });
+        });
   m.def("region", [](const Scene& scene, const RegionArgs& args) {
     RegionOptions o = region_options(args);
     return library_call([&](const std::atomic<bool>* stop) {
@@ -389,11 +394,12 @@ void add_other_calls(py::module_& m) {
     });
   });
   m.def("energy", [](const Scene& scene, const std::string& gx, const std::string& gy,
-                     double tolerance, double time_limit, double budget) {
+                     double tolerance, double time_limit, double budget, int jobs) {
     EnergyOptions o;
     o.gravity = Point2{exact(gx), exact(gy)};
     o.tolerance = tolerance;
     o.verify.time_limit = time_limit;
+    o.verify.jobs = jobs;
     o.time_budget = budget;
     return library_call([&](const std::atomic<bool>* stop) {
       o.verify.stop = stop;

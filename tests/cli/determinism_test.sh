@@ -25,6 +25,23 @@ for scene in "$data/paper/fig11-four-robots-searching.yaml" "$data/examples/bar-
   same "decentral $scene" "$work/decentral1.json" "$work/decentral2.json"
   rm -f "$work"/*.json
 done
+# One verify, margin and energy on several processes (--jobs): the same report and witness as on one.
+for scene in "$data/paper/fig10-twenty-robots.yaml" "$data/regression/keyhole-plate.yaml"; do
+  for jobs in 1 2; do
+    "$cli" verify "$scene" --jobs $jobs --json -o "$work/verify$jobs.json" --witness "$work/witness$jobs.json" 2> /dev/null
+  done
+  same "verify --jobs 1 vs 2 $scene" "$work/verify1.json" "$work/verify2.json"
+  [ -f "$work/witness1.json" ] && same "witness --jobs 1 vs 2 $scene" "$work/witness1.json" "$work/witness2.json"
+  rm -f "$work"/*.json
+done
+for jobs in 1 2; do
+  "$cli" margin "$data/examples/square-ring-of-four.yaml" --jobs $jobs --json -o "$work/margin$jobs.json"
+  "$cli" energy "$data/regression/keyhole-plate.yaml" --jobs $jobs --json -o "$work/energy$jobs.json"
+done
+same "margin --jobs 1 vs 2" "$work/margin1.json" "$work/margin2.json"
+same "energy --jobs 1 vs 2" "$work/energy1.json" "$work/energy2.json"
+"$cli" verify "$data/paper/fig10-twenty-robots.yaml" --jobs 0 > /dev/null 2>&1
+[ $? -eq 64 ] || { echo "FAIL: verify --jobs 0 is not a usage error (64)"; failed=$((failed + 1)); }
 # A batch: the same JSON lines whatever the number of workers (lines come in finishing order,
 # so they are compared sorted, without their times; the summary is the last line either way).
 for jobs in 1 2 3; do

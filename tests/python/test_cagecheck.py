@@ -47,6 +47,19 @@ def test_verify_matches_the_cli():
     assert b.gap <= 0.05
 
 
+def test_one_verify_on_two_processes_reports_what_one_does():
+    for name in ("paper/fig10-twenty-robots.yaml", "regression/keyhole-plate.yaml"):
+        path = DATA / name
+        one = cagecheck.verify(path, jobs=1)
+        two = cagecheck.verify(path, jobs=2)
+        assert untimed(json.loads(two.to_json())) == untimed(json.loads(one.to_json()))
+    ring = DATA / "examples" / "square-ring-of-four.yaml"
+    two_margin = cagecheck.margin(ring, jobs=2).data
+    assert untimed(two_margin) == untimed(cagecheck.margin(ring, jobs=1).data)
+    with pytest.raises(TypeError, match="jobs: expected a whole number, got float"):
+        cagecheck.verify(path, jobs=1.5)
+
+
 def test_an_escape_carries_a_witness_the_validator_accepts():
     scene = cagecheck.Scene.from_file(DATA / "examples" / "square-two-robots.yaml")
     result = cagecheck.verify(scene)
@@ -180,6 +193,8 @@ def test_a_threshold_that_is_not_positive_is_refused_before_any_work(threshold):
     ("energy", "time_limit", 0, "time_limit: must be more than 0"),
     ("verify", "time_limit", 0, "time_limit: must be more than 0 and at most 10000000, found 0"),
     ("verify", "max_arcs", 2, "max_arcs: must be from 4 to 4194304, found 2"),
+    ("verify", "jobs", 0, "jobs: must be from 1 to 256, found 0"),
+    ("margin", "jobs", 300, "jobs: must be from 1 to 256, found 300"),
 ])
 def test_options_out_of_range_raise_with_the_clis_words(call, option, value, words):
     with pytest.raises(ValueError) as e:

@@ -1,5 +1,6 @@
 #include "search_options.hpp"
 #include "option_checks.hpp"
+#include "verify_option_set.hpp"
 
 namespace cagecheck::cli {
 
@@ -18,6 +19,7 @@ void add_search_options(CLI::App* cmd, const SearchOptions& o) {
   cmd->add_option("--budget", o.budget, "Seconds for the whole search")
       ->capture_default_str()
       ->check(above(0.0, 1e7));
+  add_jobs_option(cmd, o.verify.jobs);
 }
 
 }  // namespace cagecheck::cli

@@ -72,6 +72,7 @@ Command add_verify_command(CLI::App& app) {
   cmd->add_option("scene", args->scene, "Scene file (YAML or JSON)")->required();
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   add_verify_options(cmd, o, args->threshold);
+  add_jobs_option(cmd, o.jobs);
   cmd->add_option("--witness", args->witness, "Write the escape witness (exact) to this file");
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_verify(*args); }};

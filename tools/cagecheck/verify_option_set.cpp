@@ -38,6 +38,14 @@ void add_verify_options(CLI::App* cmd, VerifyOptions& o, std::string& threshold)
       ->check(in_range(0.0, 1.0));
 }
 
+void add_jobs_option(CLI::App* cmd, int& jobs) {
+  cmd->add_option("--jobs", jobs,
+                  "Processes each verify runs on (its arcs' slices and links shared out); the "
+                  "verdict, bounds and witness are the same whatever the number")
+      ->capture_default_str()
+      ->check(in_range(1, 256));
+}
+
 bool resolve_threshold(const std::string& threshold, VerifyOptions& options, std::string& problem) {
   if (threshold.empty()) return true;
   options.threshold = parse_threshold_option(threshold, problem);

@@ -24,6 +24,7 @@ const std::vector<ArcLink>& ArcGraph::links(std::size_t a, std::size_t b, ArcMod
   const ArcSlice& sa = slices_.slice(a, model);
   const ArcSlice& sb = slices_.slice(b, model);
   deadline_.check();
+  ++made_;
   if (through_hulls_ && !is_inner(model)) {
     if (auto through = hull_links(sa, sb, deadline_)) return settled(key, std::move(*through));
   }
@@ -87,7 +88,9 @@ const std::vector<ArcLink>& ArcGraph::settled(const LinkKey& key, std::vector<Ar
   return kept;
 }
 
-ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, Extent extent) {
+ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, Extent extent, const FarHook* far) {
+  const std::size_t made_before = made_;
+  bool far_called = false;
   ArcSearch s;
   s.model = model;
   std::map<std::pair<std::size_t, std::size_t>, long> id;
@@ -114,6 +117,10 @@ ArcSearch ArcGraph::search(ArcModel model, const KPoint& start, Extent extent) {
   s.start_found = !s.nodes.empty();
   for (std::size_t i = 0; i < s.nodes.size(); ++i) {
     if (extent == Extent::FirstEscape && s.escaping_node >= 0) break;
+    if (far && !far_called && made_ - made_before >= far->after) {
+      far_called = true;
+      far->then();
+    }
     const ArcNode n = s.nodes[i];
     for (std::size_t other : partition_.neighbours(n.arc)) {
       const bool forward = n.arc < other;
@@ -136,6 +143,27 @@ void ArcGraph::forget(const std::set<std::size_t>& arcs) {
       ++it;
     }
   }
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> ArcGraph::unmade_links(ArcModel model) const {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  std::set<std::pair<std::size_t, std::size_t>> seen;
+  const auto add = [&](std::size_t x, std::size_t y) {
+    const std::pair<std::size_t, std::size_t> pair(std::min(x, y), std::max(x, y));
+    if (!links_.count(std::make_tuple(pair.first, pair.second, model)) && seen.insert(pair).second)
+      out.push_back(pair);
+  };
+  for (std::size_t m : partition_.neighbours(0)) add(0, m);
+  for (std::size_t arc : partition_.order()) {
+    for (std::size_t m : partition_.neighbours(arc)) add(arc, m);
+  }
+  return out;
+}
+
+void ArcGraph::adopt_links(std::size_t a, std::size_t b, ArcModel model,
+                           std::vector<ArcLink> links) {
+  const auto key = std::make_tuple(a, b, model);
+  if (!links_.count(key)) settled(key, std::move(links));
 }
 
 void ArcGraph::drop_if_settled(std::size_t arc, ArcModel model) {

@@ -92,9 +92,17 @@ class ArcGraph {
   /// How far a search goes: to the first escaping node, or through everything reachable.
   enum class Extent { FirstEscape, Everything };
 
+  /// Called once by a search when it has made `after` links (docs/theory.md, "Links on several
+  /// processes": the verifier then makes the rest on several processes). It may make links.
+  struct FarHook {
+    std::size_t after = 0;
+    std::function<void()> then;
+  };
+
   /// The search of `model`'s graph from `start` (for the outer and window models, an isolated
   /// free start at theta = 0 is looked for in the two arcs that hold theta = 0).
-  ArcSearch search(ArcModel model, const KPoint& start, Extent extent);
+  ArcSearch search(ArcModel model, const KPoint& start, Extent extent,
+                   const FarHook* far = nullptr);
 
   /// The links between components of neighbouring arcs `a` < `b` under `model` (made on first
   /// need, then kept).
@@ -103,6 +111,14 @@ class ArcGraph {
   /// Forgets the links that name an arc of `arcs` (split, gone, or rebuilt with other disc
   /// polygons).
   void forget(const std::set<std::size_t>& arcs);
+
+  /// Every pair of neighbouring arcs (a < b, the start slice with the two arcs beside it
+  /// included) whose links under `model` are not made yet, in the partition's order: what a
+  /// search over the whole graph would make.
+  std::vector<std::pair<std::size_t, std::size_t>> unmade_links(ArcModel model) const;
+  /// Links of `a` < `b` under `model` made elsewhere (another process, from the same slices:
+  /// forked_links.hpp), kept as if made here.
+  void adopt_links(std::size_t a, std::size_t b, ArcModel model, std::vector<ArcLink> links);
 
   /// Where the outer graph leaks (docs/theory.md, "Order"), from a search of `Extent::
   /// Everything`: the arcs where no bounded component is reached (the start's region is merged
@@ -131,6 +147,7 @@ class ArcGraph {
   using LinkKey = std::tuple<std::size_t, std::size_t, ArcModel>;
   const std::vector<ArcLink>& settled(const LinkKey& key, std::vector<ArcLink> links);
   std::map<LinkKey, std::vector<ArcLink>> links_;
+  std::size_t made_ = 0;  // links made here (not adopted) so far
 };
 
 }  // namespace cagecheck::detail

@@ -88,6 +88,23 @@ const SliceSummary& ArcSlices::summary(std::size_t arc, ArcModel model) {
   return *stored_[arc].summary[index];
 }
 
+bool ArcSlices::summarized(std::size_t arc, ArcModel model) const {
+  return arc < stored_.size() && stored_[arc].summary[static_cast<std::size_t>(model)];
+}
+
+void ArcSlices::adopt_summary(std::size_t arc, ArcModel model, SliceSummary summary) {
+  if (arc >= stored_.size()) stored_.resize(arc + 1);
+  Stored& s = stored_[arc];
+  const auto index = static_cast<std::size_t>(model);
+  if (s.summary[index]) {
+    if (!same_summary(*s.summary[index], summary))
+      throw std::logic_error("arc slices: a slice made in another process differs from this one");
+    return;
+  }
+  s.summary[index] = std::move(summary);
+  s.corners[index] = corners_for(partition_.arc(arc), model);
+}
+
 bool ArcSlices::holds(std::size_t arc, ArcModel model) const {
   return arc < stored_.size() && stored_[arc].slice[static_cast<std::size_t>(model)];
 }

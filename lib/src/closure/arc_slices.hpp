@@ -67,6 +67,12 @@ class ArcSlices {
   const ArcSlice& slice(std::size_t arc, ArcModel model);
   /// Its components' summaries: kept, or from the slice built now.
   const SliceSummary& summary(std::size_t arc, ArcModel model);
+  /// Whether the slice's summary is known (its arrangement may be gone).
+  bool summarized(std::size_t arc, ArcModel model) const;
+  /// A summary made elsewhere (another process, from the same segments: forked_links.hpp), kept
+  /// as if this slice had been built and dropped; a later build is checked against it. Throws
+  /// std::logic_error when one is kept already and differs.
+  void adopt_summary(std::size_t arc, ArcModel model, SliceSummary summary);
   /// Whether the slice's arrangement is held now.
   bool holds(std::size_t arc, ArcModel model) const;
   /// Frees the slice's arrangement and keeps its summary (a settled arc).

@@ -8,6 +8,7 @@
 #include "closure/cage_bounds.hpp"
 #include "closure/energy_ceiling.hpp"
 #include "closure/escape_shortcuts.hpp"
+#include "closure/forked_links.hpp"
 #include "closure/inner_start.hpp"
 #include "closure/lifted_reach.hpp"
 #include "closure/object_symmetry.hpp"
@@ -16,6 +17,7 @@
 #include <cagecheck/geometry/number_text.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace cagecheck::detail {
@@ -213,8 +215,23 @@ class CertifiedVerifier {
     return inner->escaping_node >= 0;
   }
 
+  // With several jobs, the links a search needs are made on all of them (the search then finds
+  // them made); only where the work is done changes, never what is found. A search of the whole
+  // graph needs every link: they are made first. One that stops at its first escaping component
+  // often needs a few only (a leak beside the start): it goes on alone until it has made a
+  // quarter of the links it could, and only then are the rest made on all the jobs
+  // (docs/theory.md, "Links on several processes").
   ArcSearch search(ArcModel model, ArcGraph::Extent extent) {
-    return graph_.search(model, is_inner(model) ? inner_start() : p0_, extent);
+    const KPoint start = is_inner(model) ? inner_start() : p0_;
+    if (options_.jobs < 2) return graph_.search(model, start, extent);
+    if (extent == ArcGraph::Extent::Everything) {
+      make_links_forked(graph_, slices_, model, options_.jobs, deadline_);
+      return graph_.search(model, start, extent);
+    }
+    const ArcGraph::FarHook far{
+        std::max(kForkedLinksMinimum, graph_.unmade_links(model).size() / 4),
+        [&] { make_links_forked(graph_, slices_, model, options_.jobs, deadline_); }};
+    return graph_.search(model, start, extent, &far);
   }
 
   KPoint inner_start() { return inner_start_.at(slices_, validator_); }
@@ -448,6 +465,9 @@ class CertifiedVerifier {
   double last_leaks_ =
       0;  // the width of the last round's leaks (radians; 0: search the inner graph)
   double window_half_width_ = 0;
+  // Per model: the last search to the first escape reached more than half the arcs (with several
+  // jobs: the next one has its links made in advance).
+  std::array<bool, 4> first_escape_went_far_{};
 };
 
 }  // namespace

@@ -76,6 +76,12 @@ struct VerifyOptions {
   /// no work after it (the library's default, for the tools that call verify many times);
   /// `cagecheck verify` and `report` default to 0.05.
   double bounds_tolerance = 1.0;
+  /// certified mode: processes one verify runs on (this one and `jobs - 1` forked copies, each
+  /// building the slices and links of a run of arcs before a search of the graph; docs/theory.md,
+  /// "Links on several processes"). The verdict, bounds and witness are the same for every
+  /// count. 1: this process alone. A caller with threads of its own should keep 1 (a fork copies
+  /// only the calling thread).
+  int jobs = 1;
   /// No CLI flag: a flag another thread may set to stop the call; it then ends `undecided` with
   /// the reason "stopped" (the Python bindings set it on Ctrl-C). The flag must outlive the call.
   const std::atomic<bool>* stop = nullptr;
