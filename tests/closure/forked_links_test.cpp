@@ -12,6 +12,10 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+
+#include <cerrno>
+
 #include "support/data_scene.hpp"
 
 using namespace cagecheck;
@@ -146,6 +150,27 @@ TEST_CASE("the links a search needs, made on two processes, are the ones made on
     return out;
   };
   CHECK(links_on(2) == links_on(1));
+}
+
+TEST_CASE("a deadline passing on several processes ends the call, and no copy outlives it",
+          "[forked]") {
+  const Scene scene = hexagon_ring_scene(8, 0.99);
+  const SliceBuilder builder(scene);
+  const KPoint start = to_kernel(scene.reference);
+  for (unsigned long checks : {1ul, 40ul, 400ul}) {
+    INFO("checks " << checks);
+    ArcPartition partition(builder.rho(), 32);
+    partition.cover_circle();
+    Deadline deadline = Deadline::after_checks(checks);
+    ArcSlices slices(scene, builder, partition, start, std::nullopt, deadline, 32);
+    ArcGraph graph(partition, slices, deadline, true, true);
+    CHECK_THROWS_AS(make_links_forked(graph, slices, ArcModel::Outer, 3, deadline),
+                    TimeLimitReached);
+    // Every copy was reaped (none is left running, none a zombie).
+    errno = 0;
+    CHECK(waitpid(-1, nullptr, WNOHANG) == -1);
+    CHECK(errno == ECHILD);
+  }
 }
 
 TEST_CASE("verify on several processes reports what it reports on one", "[forked][verify]") {

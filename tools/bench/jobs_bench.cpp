@@ -105,16 +105,20 @@ void search_table(const std::string& data) {
   double took[2] = {0, 0};
   int verifies = 0;
   for (int jobs = 1; jobs <= 2; ++jobs) {
+    // Its verifies ended by arcs, not by time (where a time limit ends one depends on speed, so
+    // the bisection could go elsewhere on a faster run).
     MarginOptions o;
     o.verify.jobs = jobs;
+    o.verify.max_arcs = 1024;
+    o.verify.time_limit = 600;
     const MarginReport m = robustness_margin(fig11, o);
     took[jobs - 1] = m.seconds;
     verifies = m.verifies;
     text[jobs - 1] = untimed(margin_report_json(m, fig11));
   }
-  std::cout << "| margin | paper/fig11-four-robots-closed.yaml | " << verifies << " | "
-            << fmt(took[0]) << " | " << fmt(took[1]) << " | " << fmt(took[0] / took[1]) << "x | "
-            << (text[0] == text[1] ? "yes" : "NO") << " |\n";
+  std::cout << "| margin, verifies to 1024 arcs | paper/fig11-four-robots-closed.yaml | "
+            << verifies << " | " << fmt(took[0]) << " | " << fmt(took[1]) << " | "
+            << fmt(took[0] / took[1]) << "x | " << (text[0] == text[1] ? "yes" : "NO") << " |\n";
   const Scene ring = load_scene_file(data + "/regression/ring-seed1-39-turn-then-slide.yaml");
   for (int jobs = 1; jobs <= 2; ++jobs) {
     EnergyOptions o;

@@ -45,6 +45,8 @@ trap 'rm -f "$tmp"' EXIT
   "$build_dir/tools/bench/scaling_bench" --plots docs/images "$@"
   bash tools/bench/batch_bench.sh "$build_dir" "$@"
   echo
+  "$build_dir/tools/bench/jobs_bench" --data data "$@"
+  echo
   bash tools/bench/region_bench.sh "$build_dir" "$@"
   echo
   "$build_dir/tools/bench/time_limit_bench" "$@"

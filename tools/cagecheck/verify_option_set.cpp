@@ -40,8 +40,8 @@ void add_verify_options(CLI::App* cmd, VerifyOptions& o, std::string& threshold)
 
 void add_jobs_option(CLI::App* cmd, int& jobs) {
   cmd->add_option("--jobs", jobs,
-                  "Processes each verify runs on (its arcs' slices and links shared out); the "
-                  "verdict, bounds and witness are the same whatever the number")
+                  "Processes a verify runs on (its arcs' slices and links shared out); the "
+                  "report is the same whatever the number, but where a time limit ends it")
       ->capture_default_str()
       ->check(in_range(1, 256));
 }
