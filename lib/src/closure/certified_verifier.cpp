@@ -17,7 +17,6 @@
 #include <cagecheck/geometry/number_text.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace cagecheck::detail {
@@ -465,9 +464,6 @@ class CertifiedVerifier {
   double last_leaks_ =
       0;  // the width of the last round's leaks (radians; 0: search the inner graph)
   double window_half_width_ = 0;
-  // Per model: the last search to the first escape reached more than half the arcs (with several
-  // jobs: the next one has its links made in advance).
-  std::array<bool, 4> first_escape_went_far_{};
 };
 
 }  // namespace
