@@ -28,6 +28,18 @@ Ring star(int vertices) {
 
 }  // namespace
 
+Scene hole_scene(double ratio) {
+  char d[64];
+  std::snprintf(d, sizeof d, "%.9f", ratio * std::sqrt(2.0) / 2);
+  return parse_scene(std::string("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
+                                 "  holes: [[[-1,-1],[-1,1],[1,1],[1,-1]]]\n"
+                                 "  reference: [0, 0]\n"
+                                 "robots: [{center: [0, 0], radius: \"1/2\"}]\n"
+                                 "threshold: ") +
+                         d + "\n",
+                     "hole.yaml");
+}
+
 namespace {
 
 Scene ring_of(int robots, int vertices, bool spread) {

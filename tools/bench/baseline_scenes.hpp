@@ -33,6 +33,12 @@ Scene ring_scene(int robots, int vertices);
 /// only a few neighbours' instead of nearly all of them.
 Scene spread_ring_scene(int robots, int vertices);
 
+/// A robot of radius 1/2 in the 2x2 hole of a square plate: the plate's reference point (the
+/// hole's centre) reaches (1 - 1/2) sqrt 2 from its start (the robot in a corner of the hole, the
+/// plate turned any way about it), so a threshold `ratio` times that reach cages it when
+/// ratio >= 1 (the decisiveness and the two-process benchmarks).
+Scene hole_scene(double ratio);
+
 /// The comparison's scenes; `data_dir` holds data/paper and data/examples.
 std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_scenes);
 

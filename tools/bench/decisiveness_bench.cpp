@@ -6,6 +6,8 @@
 // tools/bench/run_benchmarks.sh (`--families`: those two alone).
 #include <cagecheck/cagecheck.hpp>
 
+#include "baseline_scenes.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -17,21 +19,7 @@
 namespace {
 
 using namespace cagecheck;
-
-// A robot of radius 1/2 in the 2x2 hole of a square plate: the plate's reference point (the hole's
-// centre) reaches (1 - 1/2) sqrt 2 from its start (the robot in a corner of the hole, the plate
-// turned any way about it), so a threshold `ratio` times that reach cages it when ratio >= 1.
-Scene hole_scene(double ratio) {
-  char d[64];
-  std::snprintf(d, sizeof d, "%.9f", ratio * std::sqrt(2.0) / 2);
-  return parse_scene(std::string("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
-                                 "  holes: [[[-1,-1],[-1,1],[1,1],[1,-1]]]\n"
-                                 "  reference: [0, 0]\n"
-                                 "robots: [{center: [0, 0], radius: \"1/2\"}]\n"
-                                 "threshold: ") +
-                         d + "\n",
-                     "hole.yaml");
-}
+using bench::hole_scene;
 
 // A square of side 2 in a box of walls (inside [-3, 3]^2) whose right wall has an opening
 // `ratio` times the square's width: it escapes when ratio >= 1.

@@ -5,6 +5,8 @@
 // Markdown tables; run through tools/bench/run_benchmarks.sh.
 #include <cagecheck/cagecheck.hpp>
 
+#include "baseline_scenes.hpp"
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +23,7 @@
 namespace {
 
 using namespace cagecheck;
+using bench::hole_scene;
 
 std::string fmt(double v, int digits = 2) {
   char b[64];
@@ -55,20 +58,6 @@ Scene fig11_with_radius(const std::string& data, const char* radius) {
   Scene s = load_scene_file(data + "/paper/fig11-four-robots-closed.yaml");
   for (Robot& r : s.robots) r.radius = parse_exact_number(radius).value.value();
   return s;
-}
-
-// A robot of radius 1/2 in the 2x2 hole of a square plate held by a threshold `ratio` times its
-// reach (decisiveness_bench's hole_scene).
-Scene hole_scene(double ratio) {
-  char d[64];
-  std::snprintf(d, sizeof d, "%.9f", ratio * std::sqrt(2.0) / 2);
-  return parse_scene(std::string("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
-                                 "  holes: [[[-1,-1],[-1,1],[1,1],[1,-1]]]\n"
-                                 "  reference: [0, 0]\n"
-                                 "robots: [{center: [0, 0], radius: \"1/2\"}]\n"
-                                 "threshold: ") +
-                         d + "\n",
-                     "hole.yaml");
 }
 
 void verify_table(const std::vector<Case>& cases, int runs) {
