@@ -72,6 +72,17 @@ VerifyOptions verify_options(const VerifyArgs& a) {
   return o;
 }
 
+// The options margin and energy share, as their bisections take them (checked in Python first).
+template <class SearchOptions>
+SearchOptions search_options(double tolerance, double time_limit, double budget, int jobs) {
+  SearchOptions o;
+  o.tolerance = tolerance;
+  o.verify.time_limit = time_limit;
+  o.verify.jobs = jobs;
+  o.time_budget = budget;
+  return o;
+}
+
 // A region's options as `cagecheck region` takes them (checked in Python first).
 struct RegionArgs {
   std::size_t robot = 0;
@@ -373,11 +384,7 @@ void add_other_calls(py::module_& m) {
   });
   m.def("margin",
         [](const Scene& scene, double tolerance, double time_limit, double budget, int jobs) {
-          MarginOptions o;
-          o.tolerance = tolerance;
-          o.verify.time_limit = time_limit;
-          o.verify.jobs = jobs;
-          o.time_budget = budget;
+          MarginOptions o = search_options<MarginOptions>(tolerance, time_limit, budget, jobs);
           return library_call([&](const std::atomic<bool>* stop) {
             o.verify.stop = stop;
             return margin_report_json(robustness_margin(scene, o), scene);
@@ -395,12 +402,8 @@ void add_other_calls(py::module_& m) {
   });
   m.def("energy", [](const Scene& scene, const std::string& gx, const std::string& gy,
                      double tolerance, double time_limit, double budget, int jobs) {
-    EnergyOptions o;
+    EnergyOptions o = search_options<EnergyOptions>(tolerance, time_limit, budget, jobs);
     o.gravity = Point2{exact(gx), exact(gy)};
-    o.tolerance = tolerance;
-    o.verify.time_limit = time_limit;
-    o.verify.jobs = jobs;
-    o.time_budget = budget;
     return library_call([&](const std::atomic<bool>* stop) {
       o.verify.stop = stop;
       return energy_report_json(escape_energy(scene, o), std::nullopt);
