@@ -4,7 +4,6 @@ cluster's workers one task each, and their outcomes are recorded in the cells' o
 report is the one `cagecheck region --json` writes, whatever the workers (but for `seconds`)."""
 
 import argparse
-import json
 import os
 import sys
 import time
@@ -15,8 +14,7 @@ from ._scene import Scene
 
 
 # A cell not classified because the region's time budget was spent (RegionRun::classify's).
-_BUDGET_OUTCOME = json.dumps({"split": False, "kind": "undecided", "reason": "the time budget",
-                              "verifies": 0, "hint": None})
+_BUDGET_OUTCOME = _core.region_budget_outcome()
 
 
 def _classify(scene_yaml, options, resolution, without, task, deadline):
@@ -41,9 +39,8 @@ def run(scene, options, client):
     scene_future = client.scatter(text, broadcast=True)
     level = runner.next_level()
     while level:
-        if runner.out_of_time():
-            runner.give_up(level, "the time budget")
-            break
+        # Once the budget is spent every worker answers at once (_classify), as RegionRun's
+        # cells do in the CLI, and finish() gives up what is left.
         futures = [client.submit(_classify, scene_future, options, resolution, without, task,
                                  deadline, pure=False, retries=1) for task in level]
         wait(futures)

@@ -270,6 +270,8 @@ void add_verify(py::module_& m) {
           return std::make_pair(region_report_json(report), region_svg(r.scene, report));
         });
       });
+  // A cell the spent budget leaves undecided (a worker's answer once the deadline has passed).
+  m.def("region_budget_outcome", [] { return region_outcome_json(region_budget_outcome()); });
   // One cell, on a worker: the run's resolution and verdict without the robot come with it.
   m.def("region_classify",
         [](const Scene& scene, const RegionArgs& args, const std::string& resolution,

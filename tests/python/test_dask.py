@@ -148,6 +148,23 @@ def test_a_region_on_the_cluster_is_the_clis(tmp_path, client):
     assert "region-caged" in svg
 
 
+def test_a_region_whose_budget_is_spent_is_the_clis(client):
+    # The budget spent before any cell: every cell the time budget's, the CLI's note, on both.
+    from cagecheck import _dask_region, Scene
+    ring = DATA / "examples" / "square-ring-of-four.yaml"
+    options = dict(robot=0, box=("3/2", -1, "7/2", 1), resolution="1/8", budget=1e-6)
+    text, _ = _dask_region.run(Scene.from_file(ring), options, client)
+    ours = json.loads(text)["region"]
+    cli = json.loads(subprocess.run(
+        [CLI, "region", str(ring), "--robot", "0", "--box", "3/2,-1,7/2,1", "--resolution", "1/8",
+         "--budget", "1e-6", "--json", "--jobs", "1"],
+        capture_output=True, text=True).stdout)["region"]
+    ours.pop("seconds"), cli.pop("seconds")
+    assert ours == cli
+    assert ours["area"]["undecided"] > 0 and ours["area"]["caged"] == 0
+    assert "the time budget ended the search" in ours["note"]
+
+
 def test_other_options_are_another_computation(tmp_path, client):
     # The same scene twice on one cluster: with other options it is computed again, not reused.
     origins = cd.scene_origins([str(DATA / "examples" / "annulus-robot-in-hole.yaml")])

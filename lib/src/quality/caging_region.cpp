@@ -181,10 +181,14 @@ std::vector<RegionCellTask> RegionRun::next_level() {
   return std::exchange(pending_, {});
 }
 
+RegionCellOutcome region_budget_outcome() {
+  return settled(RegionClass::Undecided, 0, kBudgetReason);
+}
+
 RegionCellOutcome RegionRun::classify(const RegionCellTask& task) const {
   // Checked per cell, also in a worker process (the clock is the machine's, shared by the
   // processes forked from the run), so that a level of many slow cells cannot overrun the budget.
-  if (out_of_time()) return settled(RegionClass::Undecided, 0, kBudgetReason);
+  if (out_of_time()) return region_budget_outcome();
   return classify_region_cell(scene_, options_, report_.resolution, report_.without, task);
 }
 

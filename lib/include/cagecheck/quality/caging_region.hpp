@@ -133,6 +133,10 @@ struct RegionCellOutcome {
   int verifies = 0;
 };
 
+/// A cell left undecided because the region's time budget was spent (kBudgetReason, no verify):
+/// what RegionRun::classify and the cluster's workers answer once it is.
+RegionCellOutcome region_budget_outcome();
+
 /// Decides one cell of robot `options.robot`'s region on its own: `resolution` is the run's,
 /// `without` the verdict of the scene without the robot (RegionRun has both). Deterministic:
 /// the same task gives the same outcome anywhere (but for verifies ended by their time limit).
