@@ -47,6 +47,8 @@ add_library(cagecheck
   src/closure/bounds_tightening.cpp
   src/closure/cage_bounds.cpp
   src/closure/witness_building.cpp
+  src/closure/escape_planner.cpp
+  src/closure/pose_index.cpp
   src/closure/escape_shortcuts.cpp
   src/closure/certified_verifier.cpp
   src/closure/sampled_verifier.cpp
@@ -55,6 +57,7 @@ add_library(cagecheck
   src/closure/verify.cpp
   src/decentral/decentralized.cpp
   src/decentral/decentral_preconditions.cpp
+  src/closure/planned_witness.cpp
   src/closure/turn_plan.cpp
   src/closure/contact_release.cpp
   src/closure/turn_out_of_contact.cpp

@@ -26,6 +26,7 @@ add_executable(cagecheck_tests
   closure/proof_inconsistency_test.cpp
   closure/settled_slices_test.cpp
   closure/forked_links_test.cpp
+  closure/escape_planner_test.cpp
   closure/symmetry_test.cpp
   closure/verify_properties_test.cpp
   closure/bounds_test.cpp

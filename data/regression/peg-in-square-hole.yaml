@@ -5,11 +5,13 @@
 # The eroded peg (see keyhole-plate.yaml) blocked the turn. The truth is `escapes`, but the turn
 # keeps a clearance of only 0.01 while the plate's radius is 14.5: the inner model needs arcs
 # narrower than about 0.04 degrees over the whole half turn, and the refinement (which splits the
-# arcs near the escaping orientations) stops at its arc limit first. `undecided` is the honest
-# answer within the default limits; what must never come back is `caged`.
+# arcs near the escaping orientations) stops at its arc limit first: the proof alone answers
+# `undecided` (VerifyOptions::sampled_escapes off). The sampling planner finds the turn about the
+# peg, and its path is validated exactly (issue 38, item 6), so verify answers `escapes`; what
+# must never come back is `caged`.
 version: 1
 name: peg-in-square-hole
-expected_verdict: undecided
+expected_verdict: escapes
 object:
   vertices: [[-10, -10], [10, -10], [10, 10], [-10, 10]]
   holes:

@@ -32,11 +32,13 @@ std::string without_time(const VerifyReport& r) {
   return j.dump() + (r.witness ? witness_json(*r.witness) : std::string());
 }
 
-void same_on_one_and_two(const Scene& scene, double bounds_tolerance, int max_arcs = 16384) {
+void same_on_one_and_two(const Scene& scene, double bounds_tolerance, int max_arcs = 16384,
+                         bool sampled_escapes = true) {
   VerifyOptions one;
   one.time_limit = 600;
   one.bounds_tolerance = bounds_tolerance;
   one.max_arcs = max_arcs;
+  one.sampled_escapes = sampled_escapes;
   VerifyOptions two = one;
   two.jobs = 2;
   VerifyOptions three = one;
@@ -185,6 +187,8 @@ TEST_CASE("verify on several processes reports what it reports on one, near crit
   same_on_one_and_two(data_scene("paper/fig10-twenty-robots.yaml"), 0.05);
   same_on_one_and_two(data_scene("regression/contact-bar-must-rotate.yaml"), 1.0);
   same_on_one_and_two(data_scene("examples/sampling-misses-escape.yaml"), 1.0);
-  // Undecided at the arc limit: the same reason and the same unresolved arcs.
+  // Undecided at the arc limit (the proof alone): the same reason and the same unresolved arcs;
+  // with the sampling planner, the same escape and witness.
+  same_on_one_and_two(data_scene("regression/peg-in-square-hole.yaml"), 1.0, 1024, false);
   same_on_one_and_two(data_scene("regression/peg-in-square-hole.yaml"), 1.0, 1024);
 }

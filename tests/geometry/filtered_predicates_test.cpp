@@ -194,6 +194,72 @@ TEST_CASE("beyond_line culls only triangles farther than the clearance from the 
   CHECK(kept > 500);    // and keeps the near-critical clearances
 }
 
+namespace {
+
+// The exact squared distance between two disjoint convex rings: the least over pairs of a corner
+// of one and an edge of the other (0 when a corner of one lies inside the other or edges cross,
+// which the caller excludes by asking only for pairs apart along some line).
+Rational ring_distance_squared(const Ring& a, const Ring& b) {
+  Rational best = -1;
+  for (int pass = 0; pass < 2; ++pass) {
+    const Ring& own = pass == 0 ? a : b;
+    const Ring& other = pass == 0 ? b : a;
+    for (const Point2& w : other) {
+      for (std::size_t i = 0; i < own.size(); ++i) {
+        const Rational d = geom::squared_distance_to_segment(w, own[i], own[(i + 1) % own.size()]);
+        if (best < 0 || d < best) best = d;
+      }
+    }
+  }
+  return best;
+}
+
+Ring counter_clockwise(Ring t) {
+  const Rational det =
+      (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[1].y - t[0].y) * (t[2].x - t[0].x);
+  if (det < 0) std::swap(t[1], t[2]);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("convex_apart culls only triangles farther apart than the clearance",
+          "[geometry][filter]") {
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int culled = 0, kept = 0;
+  for (const double scale : {1e-6, 1.0, 1e6}) {
+    for (int k = 0; k < 300; ++k) {
+      Ring a, b;
+      const double shift = scale * 2.5 * unit(random);
+      for (int i = 0; i < 3; ++i) {
+        a.push_back(Point2{odd_near(scale * unit(random), random, 18),
+                           odd_near(scale * unit(random), random, 18)});
+        b.push_back(Point2{odd_near(shift + scale * unit(random), random, 18),
+                           odd_near(scale * unit(random), random, 18)});
+      }
+      a = counter_clockwise(a);
+      b = counter_clockwise(b);
+      // Clearances about the true distance where the pair is apart, and small ones otherwise:
+      // a cull must prove the pair farther apart than the clearance.
+      const bool disjoint = detail::convex_apart(a, b, 0);
+      const double distance = disjoint ? std::sqrt(to_double(ring_distance_squared(a, b))) : 0;
+      for (const double clearance : {distance * (1 - 1e-6), std::nextafter(distance, 0.0), distance,
+                                     distance * (1 + 1e-15), distance * 0.5, 0.0, scale * 1e-3}) {
+        if (!detail::convex_apart(a, b, clearance)) {
+          ++kept;
+          continue;
+        }
+        ++culled;
+        REQUIRE(disjoint);
+        REQUIRE(Rational(clearance) * Rational(clearance) < ring_distance_squared(a, b));
+      }
+    }
+  }
+  CHECK(culled > 300);  // the cull does cull where the gap is clear
+  CHECK(kept > 300);    // and keeps the pairs at or within the clearance
+}
+
 TEST_CASE("orientation is exact where points share a coordinate", "[geometry][filter]") {
   // The fallback decides by the signs of the coordinate differences when a product vanishes or
   // the two products differ in sign (axis-aligned walls, slots, plates); every mix of shared,

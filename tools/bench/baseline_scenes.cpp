@@ -103,6 +103,14 @@ std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_sc
     Scene s = generate_scene("star", 1, static_cast<std::uint64_t>(i));
     out.push_back({"star seed 1 #" + std::to_string(i), s});
   }
+  // Generated escapes that the first partition does not decide (the sampling planner's ground):
+  // an L/C/comb shape, a convex object among walls, a plate with a cavity about a fixed bar (a
+  // keyhole) and a plate among thin bars.
+  for (const auto& [family, index] : std::vector<std::pair<std::string, int>>{
+           {"nonconvex", 2}, {"obstacles", 1}, {"thin", 8}, {"thin", 9}}) {
+    Scene s = generate_scene(family, 1, static_cast<std::uint64_t>(index));
+    out.push_back({family + " seed 1 #" + std::to_string(index), s});
+  }
   return out;
 }
 

@@ -39,7 +39,9 @@ Scene spread_ring_scene(int robots, int vertices);
 /// ratio >= 1 (the decisiveness and the two-process benchmarks).
 Scene hole_scene(double ratio);
 
-/// The comparison's scenes; `data_dir` holds data/paper and data/examples.
+/// The comparison's scenes: the paper's, two bars, three narrow passages, `star_scenes` generated
+/// stars and four generated escapes the first partition does not decide; `data_dir` holds
+/// data/paper and data/examples.
 std::vector<NamedScene> baseline_scenes(const std::string& data_dir, int star_scenes);
 
 /// Every scene file (YAML, JSON) in the folders `dirs` of `data_dir`, sorted by path.

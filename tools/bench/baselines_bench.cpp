@@ -29,6 +29,14 @@ std::string fmt(double v, int digits = 3) {
   return b;
 }
 
+// What found the escape verify reports, from its reason and arcs.
+std::string found_by(const VerifyReport& r) {
+  if (r.reason.find("sampling planner") != std::string::npos) return "sampling planner";
+  if (r.reason.find("slides straight out") != std::string::npos) return "straight slide";
+  if (r.reason.find("turns in place") != std::string::npos) return "turn, then slide";
+  return "arc graph (" + std::to_string(r.arcs) + " arcs)";
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -44,9 +52,10 @@ struct Grid {
 struct Row {
   std::string name;
   VerifyReport exact;
-  double verify_seconds = 0;     // median over the runs
-  double no_slide_seconds = 0;   // median over the runs, straight slides off (before them)
-  double no_window_seconds = 0;  // median over the runs, cage window off (before it)
+  double verify_seconds = 0;      // median over the runs
+  double no_slide_seconds = 0;    // median over the runs, straight slides off (before them)
+  double no_window_seconds = 0;   // median over the runs, cage window off (before it)
+  double no_planner_seconds = 0;  // median over the runs, sampling planner off (before it)
   std::vector<RrtResult> rrt;
   std::vector<GridResult> grid;
   bool narrow = false;
@@ -109,6 +118,9 @@ int main(int argc, char** argv) {
     before.straight_slides = false;
     VerifyOptions whole = options;
     whole.cage_window = false;
+    VerifyOptions unplanned = options;
+    unplanned.sampled_escapes = false;
+    std::vector<double> proof_alone;
     for (int r = 1; r <= runs; ++r) {
       row.exact = verify(ns.scene, options);
       with.push_back(row.exact.seconds);
@@ -118,10 +130,12 @@ int main(int argc, char** argv) {
         without.push_back(verify(ns.scene, before).seconds);
       if (row.exact.verdict == Verdict::Caged)
         unwindowed.push_back(verify(ns.scene, whole).seconds);
+      proof_alone.push_back(verify(ns.scene, unplanned).seconds);
     }
     row.verify_seconds = median(with);
     row.no_slide_seconds = median(without);
     row.no_window_seconds = median(unwindowed);
+    row.no_planner_seconds = median(proof_alone);
     const PoseChecker checker(ns.scene);
     for (int r = 1; r <= runs; ++r)
       row.rrt.push_back(rrt_connect_escape(checker, budget, static_cast<std::uint32_t>(r)));
@@ -143,11 +157,12 @@ int main(int argc, char** argv) {
             << " s each; time to "
             << "the first path, median over the runs that found one. Verify runs as often, "
                "reported by its median; "
-            << "beside it, in the same run, verify without its straight-slide shortcut (as before "
-               "it existed).\n\n"
-            << "| scene | verify | verify s | without straight slide s | RRT-Connect found | "
-               "RRT-Connect median s | RRT / verify |\n"
-            << "|---|---|---|---|---|---|---|\n";
+            << "beside it, in the same run, verify without its straight-slide shortcut and without "
+               "its sampling planner (as before each existed); `found by` says what found the "
+               "escape verify reports.\n\n"
+            << "| scene | verify | found by | verify s | without straight slide s | without "
+               "sampling planner s | RRT-Connect found | RRT-Connect median s | RRT / verify |\n"
+            << "|---|---|---|---|---|---|---|---|---|\n";
   std::vector<double> ratios, narrow_ratios;
   for (const Row& r : rows) {
     if (r.exact.verdict != Verdict::Escapes) continue;
@@ -155,10 +170,11 @@ int main(int argc, char** argv) {
     const double m = median(found);
     const double ratio = found.empty() ? 0 : m / std::max(r.verify_seconds, 1e-6);
     if (!found.empty()) (r.narrow ? narrow_ratios : ratios).push_back(ratio);
-    std::cout << "| " << r.name << " | escapes | " << fmt(r.verify_seconds, 4) << " | "
-              << fmt(r.no_slide_seconds, 4) << " | " << found.size() << "/" << r.rrt.size() << " | "
-              << (found.empty() ? "none within " + fmt(budget, 0) + " s" : fmt(m, 4)) << " | "
-              << (found.empty() ? "-" : fmt(ratio, 1)) << " |\n";
+    std::cout << "| " << r.name << " | escapes | " << found_by(r.exact) << " | "
+              << fmt(r.verify_seconds, 4) << " | " << fmt(r.no_slide_seconds, 4) << " | "
+              << fmt(r.no_planner_seconds, 4) << " | " << found.size() << "/" << r.rrt.size()
+              << " | " << (found.empty() ? "none within " + fmt(budget, 0) + " s" : fmt(m, 4))
+              << " | " << (found.empty() ? "-" : fmt(ratio, 1)) << " |\n";
   }
   std::vector<double> all = ratios;
   all.insert(all.end(), narrow_ratios.begin(), narrow_ratios.end());
@@ -170,10 +186,10 @@ int main(int argc, char** argv) {
   std::cout << "### Certified verify against RRT-Connect on caged scenes\n\n"
             << "Verify by its median over the runs; beside it, in the same run, verify without its "
                "cage window (whole "
-            << "slices only, as before it existed).\n\n"
-            << "| scene | verify | verify s | without cage window s | verify / RRT budget | "
-               "RRT-Connect found |\n"
-            << "|---|---|---|---|---|---|\n";
+            << "slices only, as before it existed) and without its sampling planner.\n\n"
+            << "| scene | verify | verify s | without cage window s | without sampling planner s "
+               "| verify / RRT budget | RRT-Connect found |\n"
+            << "|---|---|---|---|---|---|---|\n";
   double worst_share = 0;
   for (const Row& r : rows) {
     if (r.exact.verdict != Verdict::Caged && r.exact.verdict != Verdict::Immobilized) continue;
@@ -181,8 +197,8 @@ int main(int argc, char** argv) {
     worst_share = std::max(worst_share, share);
     std::cout << "| " << r.name << " | " << verdict_name(r.exact.verdict) << " | "
               << fmt(r.verify_seconds) << " | " << fmt(r.no_window_seconds) << " | "
-              << fmt(100 * share, 2) << "% | " << r.rrt_found_seconds().size() << "/"
-              << r.rrt.size() << " (any found path "
+              << fmt(r.no_planner_seconds) << " | " << fmt(100 * share, 2) << "% | "
+              << r.rrt_found_seconds().size() << "/" << r.rrt.size() << " (any found path "
               << "would be a false escape) |\n";
   }
   std::cout << "\nLargest share of the RRT-Connect budget that verify needed to prove a cage: "

@@ -37,6 +37,13 @@ constexpr std::size_t kCoarseArcs = 32;
 // After this many rounds in a row of narrowing leaks (then twice as many, ...) the inner graph is
 // searched all the same.
 constexpr int kFirstForcedInner = 3;
+// The sampling planner's budget (in clearance evaluations) before the second round, doubled
+// before each later one while its total stays within the cap: the cages and escapes that the
+// first partition decides never pay for it (where the turn-then-slide plans or the first
+// partition find an escape, they find it sooner, with a shorter witness), those that take many
+// rounds at most the cap.
+constexpr std::int64_t kFirstPlannerBudget = 4000;
+constexpr std::int64_t kPlannerBudgetCap = 256000;
 
 class CertifiedVerifier {
  public:
@@ -61,7 +68,7 @@ class CertifiedVerifier {
         reach_(escape_reach(scene, builder_.rho(), threshold)),
         inner_start_(scene, builder_.rho(), deadline_),
         shortcuts_(scene, builder_, validator_, deadline_, reach_, threshold_squared_,
-                   options.straight_slides) {}
+                   options.straight_slides, options.sampled_escapes) {}
 
   VerifyReport run() {
     VerifyReport report;
@@ -94,6 +101,9 @@ class CertifiedVerifier {
           if (options_.cage_window)
             slices_.set_window(window_ =
                                    cage_window(slices_, p0_, builder_.rho(), window_half_width_));
+        }
+        if (!first) {
+          if (auto w = planned_escape()) return planned(std::move(*w), report);
         }
         if (std::optional<VerifyReport> done = round(first, report)) return *done;
       }
@@ -181,6 +191,28 @@ class CertifiedVerifier {
     if (limit.empty()) return std::nullopt;
     if (inner_escapes(inner)) return escapes(*inner, report);
     return undecided_at_limit(limit, *inner, outer, report);
+  }
+
+  // The sampling planner's turn before a round (docs/theory.md, "Sampled escapes first"): its
+  // budget doubles from round to round until the total reaches the cap, then it rests; it rests
+  // too while the outer graph's leaks narrow.
+  std::optional<EscapeWitness> planned_escape() {
+    // Leaks that narrow from round to round look like a cage (docs/theory.md, "Order"): no
+    // passage for a sampling planner to find.
+    if (narrowing_rounds_ > 0) return std::nullopt;
+    if (planner_spent_ + planner_budget_ > kPlannerBudgetCap) return std::nullopt;
+    auto w = shortcuts_.sampled_escape(planner_budget_);
+    planner_spent_ += planner_budget_;
+    planner_budget_ *= 2;
+    return w;
+  }
+
+  static VerifyReport planned(EscapeWitness w, VerifyReport report) {
+    report.arcs = 0;  // no arc graph was needed
+    report.reason =
+        "found by the sampling planner (RRT-Connect in floating point) before the arc graph "
+        "decided, its path validated exactly";
+    return escaped(std::move(w), report);
   }
 
   // The arcs as many as they would be over the whole circle (a symmetric object's arcs cover
@@ -464,6 +496,8 @@ class CertifiedVerifier {
   double last_leaks_ =
       0;  // the width of the last round's leaks (radians; 0: search the inner graph)
   double window_half_width_ = 0;
+  std::int64_t planner_budget_ = kFirstPlannerBudget;  // the sampling planner's next budget
+  std::int64_t planner_spent_ = 0;                     // and what it was given so far
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "closure/escape_shortcuts.hpp"
 
 #include "closure/escape_path.hpp"
+#include "closure/planned_witness.hpp"
 #include "closure/straight_slide.hpp"
 
 #include <cmath>
@@ -10,7 +11,7 @@ namespace cagecheck::detail {
 EscapeShortcuts::EscapeShortcuts(const Scene& scene, const SliceBuilder& builder,
                                  LazyWitnessValidator& validator, const Deadline& deadline,
                                  const Rational& reach, const std::optional<FT>& threshold_squared,
-                                 bool straight_slides)
+                                 bool straight_slides, bool sampled_escapes)
     : scene_(scene),
       builder_(builder),
       validator_(validator),
@@ -18,6 +19,7 @@ EscapeShortcuts::EscapeShortcuts(const Scene& scene, const SliceBuilder& builder
       reach_(reach),
       threshold_squared_(threshold_squared),
       straight_slides_(straight_slides),
+      sampled_escapes_(sampled_escapes),
       start_(to_kernel(scene.reference)) {}
 
 std::optional<EscapeWitness> EscapeShortcuts::straight_slide() {
@@ -117,6 +119,54 @@ EscapeWitness EscapeShortcuts::turn_in_place(const TurnPlan& plan) const {
     previous = label;
   }
   return w;
+}
+
+}  // namespace cagecheck::detail
+
+namespace cagecheck::detail {
+namespace {
+
+// The planner's margin, in units of the object's radius: what the bench's RRT-Connect keeps
+// (rho / 200), enough for witness steps that the validator accepts without contact turns.
+constexpr double kPlannerMargin = 1.0 / 200;
+// A witness longer than this many poses costs more to validate than the arcs it would save.
+constexpr std::size_t kMaxPlannedPoses = 20000;
+
+// Where a pose ends an escape, as the validator decides it: beyond the threshold, or without one
+// beyond every robot and obstacle and the object's radius (M + rho).
+double goal_radius(const FloatModel& m, const std::optional<FT>& threshold_squared) {
+  if (threshold_squared) return std::sqrt(CGAL::to_double(*threshold_squared));
+  double clutter = 0;
+  for (std::size_t i = 0; i < m.centres.size(); ++i)
+    clutter = std::max(clutter, norm(m.centres[i]) + m.radii[i]);
+  for (const auto& o : m.obstacles) {
+    for (const Vec& v : o) clutter = std::max(clutter, norm(v));
+  }
+  return clutter + m.rho;
+}
+
+}  // namespace
+
+std::optional<EscapeWitness> EscapeShortcuts::sampled_escape(std::int64_t evaluations) {
+  if (!sampled_escapes_) return std::nullopt;
+  if (!planner_) {
+    FloatModel model = float_model_of(scene_);
+    const double radius = goal_radius(model, threshold_squared_);
+    const double margin = kPlannerMargin * model.rho;
+    planner_.emplace(std::move(model), radius, margin);
+  }
+  // Each call halves the margin (down to a sixteenth of the first): the first calls look for
+  // roomy escapes, whose witnesses are short; later ones may squeeze through narrow passages.
+  const double margin =
+      std::ldexp(kPlannerMargin * planner_->rho(), -std::min(planner_calls_++, 4));
+  const auto path = planner_->grow(evaluations, deadline_, margin);
+  if (!path) return std::nullopt;
+  sampled_escapes_ = false;  // one path, one witness: a failed one is not tried again
+  auto w = witness_from_plan(scene_, *planner_, *path, kMaxPlannedPoses, deadline_);
+  if (!w) return std::nullopt;
+  EscapeWitness shorter = shortened(*w, validator_.get());
+  if (validator_.get().check(shorter).valid) return shorter;
+  return std::nullopt;
 }
 
 }  // namespace cagecheck::detail

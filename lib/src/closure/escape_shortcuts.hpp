@@ -3,6 +3,7 @@
 // exactly. They decide nothing on their own; they only find easy escapes sooner.
 #pragma once
 
+#include "closure/escape_planner.hpp"
 #include "closure/turn_plan.hpp"
 #include "closure/witness_building.hpp"
 
@@ -13,10 +14,12 @@ namespace cagecheck::detail {
 
 class EscapeShortcuts {
  public:
-  /// `reach`: escape_reach of the scene; `straight_slides`: VerifyOptions::straight_slides.
+  /// `reach`: escape_reach of the scene; `straight_slides`, `sampled_escapes`: the
+  /// VerifyOptions of those names.
   EscapeShortcuts(const Scene& scene, const SliceBuilder& builder, LazyWitnessValidator& validator,
                   const Deadline& deadline, const Rational& reach,
-                  const std::optional<FT>& threshold_squared, bool straight_slides);
+                  const std::optional<FT>& threshold_squared, bool straight_slides,
+                  bool sampled_escapes);
 
   /// The object slides straight out at its start orientation (one translation leg to beyond
   /// the escape reach). For cages this costs the plan and a few translation tests.
@@ -28,6 +31,12 @@ class EscapeShortcuts {
   /// already escapes, or holds no start), asked only when the slides found nothing.
   std::optional<EscapeWitness> turn_then_slide(int disc_vertices,
                                                const std::function<bool()>& start_slice_decides);
+
+  /// The sampling planner (escape_planner.hpp) grown by up to `evaluations` more clearance
+  /// evaluations, from where its last call stopped; its path, once found, as witness legs that
+  /// the validator accepts. Nothing when `sampled_escapes` is off, the start has no room for the
+  /// planner's margin, or the witness fails (then the planner is not asked again).
+  std::optional<EscapeWitness> sampled_escape(std::int64_t evaluations);
 
  private:
   std::optional<EscapeWitness> slid_out(const EscapeWitness& prefix);
@@ -41,7 +50,10 @@ class EscapeShortcuts {
   Rational reach_;
   std::optional<FT> threshold_squared_;
   bool straight_slides_;
+  bool sampled_escapes_;
   KPoint start_;
+  std::optional<EscapePlanner> planner_;  // made on first use, grown across calls
+  int planner_calls_ = 0;
 };
 
 }  // namespace cagecheck::detail

@@ -64,22 +64,36 @@ double FloatModel::distance_to_object(Vec p) const {
   return best;
 }
 
-// Robots and obstacles are turned back into the body frame instead of turning the object.
-double FloatModel::clearance(double angle) const {
-  double c = HUGE_VAL;
-  for (std::size_t i = 0; i < centres.size(); ++i)
-    c = std::min(c, distance_to_object(rotated(centres[i], -angle)) - radii[i]);
-  for (const auto& o : obstacles) {
+// Robots and obstacles are turned back into the body frame instead of turning the object. A
+// robot farther than rho + r + the best clearance so far (or the cap) cannot lower it.
+double FloatModel::clearance_at(Vec offset, double angle, double cap) const {
+  double c = cap;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    const Vec d = centres[i] - offset;
+    if (norm(d) - rho - radii[i] >= c) continue;
+    c = std::min(c, distance_to_object(rotated(d, -angle)) - radii[i]);
+  }
+  for (std::size_t j = 0; j < obstacles.size(); ++j) {
+    const auto& o = obstacles[j];
+    const auto& [centre, reach] = obstacle_discs[j];
+    if (norm(centre - offset) - reach - rho >= c) continue;
     std::vector<Vec> turned;
-    for (const Vec& v : o) turned.push_back(rotated(v, -angle));
-    for (const Vec& v : turned) c = std::min(c, distance_to_object(v));
+    for (const Vec& v : o) turned.push_back(rotated(v - offset, -angle));
+    // Containment either way, then every pair of edges (which holds the vertex distances).
+    for (const Vec& v : turned) {
+      if (inside_object(v)) return -1;
+    }
     for (const Vec& v : rings[0]) {
       if (inside_ring(v, turned)) return -1;
     }
     for (std::size_t i = 0; i < turned.size(); ++i) {
+      const Vec a = turned[i], b = turned[(i + 1) % turned.size()];
       for (const auto& ring : rings) {
-        for (const Vec& v : ring)
-          c = std::min(c, distance_to_segment(v, turned[i], turned[(i + 1) % turned.size()]));
+        for (std::size_t j = 0; j < ring.size(); ++j) {
+          const double d = segment_distance(a, b, ring[j], ring[(j + 1) % ring.size()]);
+          if (d <= 0) return -1;
+          c = std::min(c, d);
+        }
       }
     }
   }
@@ -106,6 +120,11 @@ FloatModel float_model_of(const Scene& scene) {
   for (const Obstacle& o : scene.obstacles) {
     std::vector<Vec> ring;
     for (const Point2& p : o.vertices) ring.push_back(to_vec(p) - start);
+    Vec centre{0, 0};
+    for (const Vec& v : ring) centre = centre + (1.0 / static_cast<double>(ring.size())) * v;
+    double reach = 0;
+    for (const Vec& v : ring) reach = std::max(reach, norm(v - centre));
+    m.obstacle_discs.emplace_back(centre, reach * (1 + 1e-12));
     m.obstacles.push_back(ring);
   }
   return m;

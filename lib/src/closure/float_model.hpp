@@ -8,6 +8,7 @@
 #include <cagecheck/scene/scene.hpp>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -28,6 +29,8 @@ struct FloatModel {
   std::vector<Vec> centres;
   std::vector<double> radii;
   std::vector<std::vector<Vec>> obstacles;  // relative to the start
+  /// A disc about each obstacle holding it (centre, radius), to skip far ones.
+  std::vector<std::pair<Vec, double>> obstacle_discs;
   double rho = 0;
 
   bool inside_object(Vec p) const;
@@ -35,7 +38,11 @@ struct FloatModel {
   double distance_to_object(Vec p) const;
   /// Clearance of the object turned by `angle` at the start: distance to the nearest robot
   /// surface or obstacle (negative when they overlap).
-  double clearance(double angle) const;
+  double clearance(double angle) const { return clearance_at({0, 0}, angle); }
+  /// The same with the reference point moved by `offset` from the start, at most `cap` (robots
+  /// farther than that from the object are not measured). Edges that cross count as overlapping
+  /// even where no vertex of one lies inside the other.
+  double clearance_at(Vec offset, double angle, double cap = HUGE_VAL) const;
 };
 
 FloatModel float_model_of(const Scene& scene);

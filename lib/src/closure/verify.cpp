@@ -208,6 +208,7 @@ VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
       if (o.ceiling) {
         o.ceiling = detail::local_ceiling(frame, *o.ceiling);
         o.straight_slides = false;  // the slide plans do not know the ceiling
+        o.sampled_escapes = false;  // nor does the sampling planner
       }
       report = certified_with_contact_turn(local, o, local_threshold, started);
     } else if (options.ceiling) {

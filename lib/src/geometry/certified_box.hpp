@@ -56,14 +56,13 @@ inline bool apart(const CertifiedBox& a, const CertifiedBox& b, double clearance
          beyond(b.ylo, a.yhi);
 }
 
-/// The convex ring lies strictly on one side of the line through p and q, farther from it than
-/// `clearance` (>= 0), so farther than that from the segment [p, q] too: a cull for long
-/// translations, whose boxes are large. Each vertex w gives det = cross(q - p, w - p), which
-/// errs by at most 64 u S^2 (u = 2^-52, S the largest |coordinate| in doubles; the same count as
+/// The convex ring lies strictly to the right of the directed line p -> q, farther from it than
+/// `clearance` (>= 0). Each vertex w gives det = cross(q - p, w - p), which errs by at most
+/// 64 u S^2 (u = 2^-52, S the largest |coordinate| in doubles; the same count as
 /// geom::orientation's filter) and |q - p|^2 by less than 80 u S^2; distance = |det| / |q - p|.
 /// Bounds of 80 u S^2 and 1e-9 relative slack keep far above the rounding of the few remaining
 /// operations, so a `true` is proven and a doubt answers `false` (the exact test then decides).
-inline bool beyond_line(const Point2& p, const Point2& q, const Ring& convex, double clearance) {
+inline bool right_of_line(const Point2& p, const Point2& q, const Ring& convex, double clearance) {
   const double px = quick_double(p.x), py = quick_double(p.y);
   const double qx = quick_double(q.x), qy = quick_double(q.y);
   double s = std::max({std::fabs(px), std::fabs(py), std::fabs(qx), std::fabs(qy)});
@@ -74,13 +73,33 @@ inline bool beyond_line(const Point2& p, const Point2& q, const Ring& convex, do
   const double error = 80 * 0x1p-52 * s * s;
   const double length = std::sqrt(dx * dx + dy * dy + error) * (1 + 1e-12);
   const double needed = (error + clearance * length) * (1 + 1e-9) + 1e-300;
-  bool above = true, below = true;
   for (const Point2& w : convex) {
     const double det = dx * (quick_double(w.y) - py) - dy * (quick_double(w.x) - px);
-    above = above && det > needed;
-    below = below && det < -needed;
+    if (!(det < -needed)) return false;
   }
-  return above || below;
+  return true;
+}
+
+/// The convex ring lies strictly on one side of the line through p and q, farther from it than
+/// `clearance` (>= 0), so farther than that from the segment [p, q] too: a cull for long
+/// translations, whose boxes are large (right_of_line either way round).
+inline bool beyond_line(const Point2& p, const Point2& q, const Ring& convex, double clearance) {
+  return right_of_line(p, q, convex, clearance) || right_of_line(q, p, convex, clearance);
+}
+
+/// Two counter-clockwise convex rings are farther apart than `clearance` (>= 0): one lies to the
+/// right of an edge of the other by more than that, and the other lies on that edge's left (a
+/// convex counter-clockwise ring is on the closed left of each of its edges). A `false` proves
+/// nothing (the nearest features may be two corners): the exact test decides.
+inline bool convex_apart(const Ring& a, const Ring& b, double clearance) {
+  for (int pass = 0; pass < 2; ++pass) {
+    const Ring& own = pass == 0 ? a : b;
+    const Ring& other = pass == 0 ? b : a;
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      if (right_of_line(own[i], own[(i + 1) % own.size()], other, clearance)) return true;
+    }
+  }
+  return false;
 }
 
 /// An upper bound on a nonnegative rational, for clearances (the cull must not under-estimate

@@ -43,6 +43,7 @@ json verify_options_object(const VerifyOptions& o) {
           {"max_disc_vertices", o.max_disc_vertices},
           {"bounds_tolerance", o.bounds_tolerance},
           {"straight_slides", o.straight_slides},
+          {"sampled_escapes", o.sampled_escapes},
           {"cage_window", o.cage_window},
           {"hull_links", o.hull_links},
           {"drop_settled_slices", o.drop_settled_slices},

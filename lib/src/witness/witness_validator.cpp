@@ -444,6 +444,7 @@ struct WitnessValidator::Impl {
           if (apart(placed.boxes[k], obstacle_boxes_[j][m], eps_up)) continue;
           const Ring& t = object[k];
           const Ring& o = obstacles_[j][m];
+          if (detail::convex_apart(t, o, eps_up)) continue;  // proven in doubles: clear
           const bool clash =
               eps == 0 ? convex_interiors_overlap(t, o) : polygon_polygon_squared(t, o) < eps * eps;
           if (clash)

@@ -47,6 +47,11 @@ struct VerifyOptions {
   /// floating-point plan, validated exactly like every witness). Off: the slices alone decide,
   /// as before this shortcut existed (for measuring it and for testing the slice search).
   bool straight_slides = true;
+  /// certified mode: let a sampling planner (RRT-Connect in floating point) look for an escape
+  /// before the first arcs and again, with a doubled budget, before each later round, up to a
+  /// fixed total (docs/theory.md, "Sampled escapes first"); its path counts only once the
+  /// validator accepts it. Off: the proof alone, as before the planner existed.
+  bool sampled_escapes = true;
   /// certified mode: first try to prove a cage from C-obstacles clipped to a box about the start
   /// (everything outside it counted free: still a superset of the free space, docs/theory.md,
   /// "Over every orientation"), falling back to whole slices when the start's component reaches the
