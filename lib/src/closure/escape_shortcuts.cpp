@@ -129,8 +129,9 @@ namespace {
 // The planner's margin, in units of the object's radius: what the bench's RRT-Connect keeps
 // (rho / 200), enough for witness steps that the validator accepts without contact turns.
 constexpr double kPlannerMargin = 1.0 / 200;
-// A witness longer than this many poses costs more to validate than the arcs it would save.
-constexpr std::size_t kMaxPlannedPoses = 20000;
+// A witness longer than this many poses costs more to validate than the arcs it would save, and
+// its validation (which does not look at the deadline) stays within about half a second.
+constexpr std::size_t kMaxPlannedPoses = 5000;
 
 // Where a pose ends an escape, as the validator decides it: beyond the threshold, or without one
 // beyond every robot and obstacle and the object's radius (M + rho).
