@@ -47,6 +47,11 @@ EscapePlanner::EscapePlanner(FloatModel model, double escape_radius, double marg
       start_tree_{{}, PoseIndex(model_.rho)},
       goal_tree_{{}, PoseIndex(model_.rho)} {}
 
+void EscapePlanner::Tree::add(const Node& n) {
+  index.add(n.pose.x, n.pose.y, wrapped(n.pose.theta));
+  nodes.push_back(n);
+}
+
 // splitmix64: the same stream on every machine, no library distributions.
 double EscapePlanner::uniform() {
   std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
@@ -106,7 +111,7 @@ EscapePlanner::Step EscapePlanner::extend(Tree& tree, const PlannedPose& target)
   const PlannedPose to = between(from.pose, target, reaches ? 1 : range_ / d);
   const double c = evaluate(to);
   if (c < margin_ || !motion_free(from.pose, from.clearance, to, c, 0)) return Step::Trapped;
-  tree.add(Node{to, static_cast<int>(n), c, wrapped(to.theta)});
+  tree.add(Node{to, static_cast<int>(n), c});
   return reaches ? Step::Reached : Step::Advanced;
 }
 
@@ -118,7 +123,7 @@ void EscapePlanner::add_goal() {
   const PlannedPose goal{radius * std::cos(direction), radius * std::sin(direction),
                          (2 * uniform() - 1) * M_PI};
   const double c = evaluate(goal);
-  if (c >= margin_) goal_tree_.add(Node{goal, -1, c, wrapped(goal.theta)});
+  if (c >= margin_) goal_tree_.add(Node{goal, -1, c});
 }
 
 std::optional<std::vector<PlannedPose>> EscapePlanner::grow(std::int64_t evaluations,
@@ -132,7 +137,7 @@ std::optional<std::vector<PlannedPose>> EscapePlanner::grow(std::int64_t evaluat
     const PlannedPose start{};
     const double c = evaluate(start);
     if (c < margin_) return std::nullopt;
-    start_tree_.add(Node{start, -1, c, 0});
+    start_tree_.add(Node{start, -1, c});
   }
   budget_ += evaluations;
   for (std::int64_t iteration = 0; spent_ < budget_; ++iteration) {

@@ -52,15 +52,11 @@ class EscapePlanner {
     PlannedPose pose;
     int parent = -1;
     double clearance = 0;
-    double angle = 0;  // pose.theta in [-pi, pi), for the nearest-node scan
   };
   struct Tree {
     std::vector<Node> nodes;
     PoseIndex index;
-    void add(const Node& n) {
-      index.add(n.pose.x, n.pose.y, n.angle);
-      nodes.push_back(n);
-    }
+    void add(const Node& n);  // to both, the index by the angle in [-pi, pi)
   };
   enum class Step { Trapped, Advanced, Reached };
 

@@ -7,6 +7,29 @@
 #include <cmath>
 
 namespace cagecheck::detail {
+namespace {
+
+// The planner's margin, in units of the object's radius: what the bench's RRT-Connect keeps
+// (rho / 200), enough for witness steps that the validator accepts without contact turns.
+constexpr double kPlannerMargin = 1.0 / 200;
+// A witness longer than this many poses costs more to validate than the arcs it would save, and
+// its validation (which does not look at the deadline) stays within about half a second.
+constexpr std::size_t kMaxPlannedPoses = 5000;
+
+// Where a pose ends an escape, as the validator decides it: beyond the threshold, or without one
+// beyond every robot and obstacle and the object's radius (M + rho).
+double goal_radius(const FloatModel& m, const std::optional<FT>& threshold_squared) {
+  if (threshold_squared) return std::sqrt(CGAL::to_double(*threshold_squared));
+  double clutter = 0;
+  for (std::size_t i = 0; i < m.centres.size(); ++i)
+    clutter = std::max(clutter, norm(m.centres[i]) + m.radii[i]);
+  for (const auto& o : m.obstacles) {
+    for (const Vec& v : o) clutter = std::max(clutter, norm(v));
+  }
+  return clutter + m.rho;
+}
+
+}  // namespace
 
 EscapeShortcuts::EscapeShortcuts(const Scene& scene, const SliceBuilder& builder,
                                  LazyWitnessValidator& validator, const Deadline& deadline,
@@ -111,42 +134,13 @@ EscapeWitness EscapeShortcuts::turn_in_place(const TurnPlan& plan) const {
   double previous = 0;
   for (std::size_t k = 1; k < plan.angles.size(); ++k) {
     const ExactRotation r = rotation_near(plan.angles[k], 1e-6);
-    // The label is the exact angle's estimate, unwrapped to the planned turn.
-    const double estimate = r.angle_estimate();
-    const double label = estimate + 2 * M_PI * std::round((plan.angles[k] - estimate) / (2 * M_PI));
+    const double label = label_near(r, plan.angles[k]);  // unwrapped to the planned turn
     w.splits.push_back(0.5 * (previous + label));
     w.poses.push_back(WitnessPose{scene_.reference, r, label});
     previous = label;
   }
   return w;
 }
-
-}  // namespace cagecheck::detail
-
-namespace cagecheck::detail {
-namespace {
-
-// The planner's margin, in units of the object's radius: what the bench's RRT-Connect keeps
-// (rho / 200), enough for witness steps that the validator accepts without contact turns.
-constexpr double kPlannerMargin = 1.0 / 200;
-// A witness longer than this many poses costs more to validate than the arcs it would save, and
-// its validation (which does not look at the deadline) stays within about half a second.
-constexpr std::size_t kMaxPlannedPoses = 5000;
-
-// Where a pose ends an escape, as the validator decides it: beyond the threshold, or without one
-// beyond every robot and obstacle and the object's radius (M + rho).
-double goal_radius(const FloatModel& m, const std::optional<FT>& threshold_squared) {
-  if (threshold_squared) return std::sqrt(CGAL::to_double(*threshold_squared));
-  double clutter = 0;
-  for (std::size_t i = 0; i < m.centres.size(); ++i)
-    clutter = std::max(clutter, norm(m.centres[i]) + m.radii[i]);
-  for (const auto& o : m.obstacles) {
-    for (const Vec& v : o) clutter = std::max(clutter, norm(v));
-  }
-  return clutter + m.rho;
-}
-
-}  // namespace
 
 std::optional<EscapeWitness> EscapeShortcuts::sampled_escape(std::int64_t evaluations) {
   if (!sampled_escapes_) return std::nullopt;

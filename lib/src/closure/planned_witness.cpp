@@ -9,30 +9,32 @@ namespace {
 // The share of the clearances a step's turn and translation may use (below).
 constexpr double kShare = 0.9;
 
-// A pose of the plan as witness pose: the position snapped to multiples of `grid` (a power of
-// two: short exact numbers, which the validator's exact arithmetic handles far faster than the
-// full doubles), the exact rotation near its angle, labelled with the rotation's own estimate
-// unwrapped to the planned angle.
+// A pose of the plan as witness pose: the position snapped to multiples of 2^grid_exponent
+// (short exact numbers, which the validator's exact arithmetic handles far faster than the full
+// doubles), the exact rotation near its angle, labelled by label_near.
 WitnessPose exact_pose(const Scene& scene, const PlannedPose& p, int grid_exponent,
                        double tolerance) {
   const auto snapped = [&](double v) {
     return Rational(std::ldexp(std::round(std::ldexp(v, -grid_exponent)), grid_exponent));
   };
   const ExactRotation r = rotation_near(p.theta, tolerance);
-  const double estimate = r.angle_estimate();
-  const double label = estimate + 2 * M_PI * std::round((p.theta - estimate) / (2 * M_PI));
   return WitnessPose{Point2{scene.reference.x + snapped(p.x), scene.reference.y + snapped(p.y)}, r,
-                     label};
+                     label_near(r, p.theta)};
 }
 
 }  // namespace
+
+double label_near(const ExactRotation& rotation, double theta) {
+  const double estimate = rotation.angle_estimate();
+  return estimate + 2 * M_PI * std::round((theta - estimate) / (2 * M_PI));
+}
 
 // Per step from the planned pose (p, theta) (clearance ca) to the one a share dt further,
 // (p', theta'): the object turns in place at p to theta' (clearance cb there), then translates to
 // p' (clearance cn, the next planned pose's). The validator's turn rule holds when rho times the
 // turn is at most ca + cb, the turn split in that proportion (each end's epsilon within its
 // clearance); the translation moves every point |p' - p|, so it stays clear when that is less
-// than ca + cn. Each is asked with a tenth to spare; where one fails, the step is halved.
+// than cb + cn. Each is asked with a tenth to spare; where one fails, the step is halved.
 std::optional<EscapeWitness> witness_from_plan(const Scene& scene, const EscapePlanner& planner,
                                                const std::vector<PlannedPose>& path,
                                                std::size_t max_poses, const Deadline& deadline) {

@@ -11,6 +11,10 @@
 
 namespace cagecheck::detail {
 
+/// The label of a witness pose at `rotation` planned at angle `theta`: the rotation's own angle
+/// estimate, moved by whole turns to lie nearest `theta` (so that labels unwrap along the plan).
+double label_near(const ExactRotation& rotation, double theta);
+
 /// Each step's turn moves every point of the object at most 0.4 of the (floating-point)
 /// clearance at its start, so that it keeps the validator's turn rule (rho times half the turn
 /// within the clearance at both ends), and the step is short enough for its translation to stay
