@@ -1,7 +1,12 @@
 // A cage's bounds tightened after its proof (VerifyOptions::bounds_tolerance, docs/theory.md,
-// "Bounds of a cage"): against answers worked out by hand, and what a limit leaves.
+// "Bounds of a cage"): against answers worked out by hand, what a limit leaves, the lower bounds
+// kept from round to round, and the full turn in place that proves every orientation reachable.
+#include "closure/bounds_tightening.hpp"
+#include "closure/escape_shortcuts.hpp"
+
 #include <cagecheck/closure/verify.hpp>
 #include <cagecheck/io/verify_report.hpp>
+#include <cagecheck/scene/generate.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -10,6 +15,7 @@
 #include <cmath>
 
 using namespace cagecheck;
+using namespace cagecheck::detail;
 using cagecheck::test::data_scene;
 
 namespace {
@@ -114,4 +120,84 @@ TEST_CASE("bounds: an arc limit ends the tightening, the cage stays proven", "[v
   const std::string json = verify_report_json(r);
   CHECK(json.find("\"bounds_note\"") != std::string::npos);
   CHECK(json.find("\"reached\"") != std::string::npos);
+}
+
+TEST_CASE("bounds: motions proven at one partition are kept at the next", "[verify][bounds]") {
+  CageBounds first;
+  first.max_displacement_lower = 1.0;
+  first.orientations_lower = CageBounds::ReachedOrientations{false, -0.3, 0.2, false};
+  CageBounds second;
+  second.max_displacement_lower = 0.8;
+  second.orientations_lower = CageBounds::ReachedOrientations{false, -0.1, 0.5, false};
+  ProvenMotion proven;
+  proven.add(first);
+  proven.add(second);
+  CHECK(proven.displacement == 1.0);
+  REQUIRE(proven.orientations);
+  CHECK(proven.orientations->min == -0.3);  // both ranges hold 0: their union is one range
+  CHECK(proven.orientations->max == 0.5);
+  CHECK_FALSE(proven.orientations->full_turn);
+  // A later round that searched nothing below gets them; one that proved more keeps its own.
+  CageBounds later;
+  later.max_displacement_lower = 0.9;
+  proven.apply_to(later);
+  CHECK(later.max_displacement_lower == 1.0);
+  REQUIRE(later.orientations_lower);
+  CHECK(later.orientations_lower->max == 0.5);
+  CageBounds farther;
+  farther.max_displacement_lower = 1.2;
+  proven.apply_to(farther);
+  CHECK(farther.max_displacement_lower == 1.2);
+  proven.add_full_turn();
+  proven.add(second);
+  CHECK(proven.orientations->full_turn);
+  CHECK(proven.orientations->full_period);
+  CHECK(proven.orientations->min == -M_PI);
+  CHECK(proven.orientations->max == M_PI);
+}
+
+namespace {
+
+std::optional<EscapeWitness> full_turn_of(const Scene& scene) {
+  const SliceBuilder builder(scene);
+  LazyWitnessValidator validator(scene, std::nullopt);
+  const Deadline deadline;
+  EscapeShortcuts shortcuts(scene, builder, validator, deadline,
+                            escape_reach(scene, builder.rho(), std::nullopt), std::nullopt, true,
+                            true);
+  return shortcuts.full_turn();
+}
+
+}  // namespace
+
+TEST_CASE("bounds: the full turn in place at the start, validated by an independent validator",
+          "[verify][bounds]") {
+  // The hexagon in eight robots at 0.97 of its width turns freely about its centre.
+  const Scene ring = hexagon_ring_scene(8, 0.97);
+  const auto turn = full_turn_of(ring);
+  REQUIRE(turn);
+  CHECK(WitnessValidator(ring, std::nullopt).check_path(*turn).valid);
+  for (const WitnessPose& p : turn->poses) CHECK(p.position == ring.reference);
+  CHECK(turn->poses.front().theta == 0.0);
+  CHECK(turn->poses.back().theta >= 2 * M_PI - 1e-6);  // a whole turn, in steps
+  CHECK(turn->poses.size() > 8);
+  // The bar is stopped by two robots within 4 degrees either way: no full turn.
+  CHECK_FALSE(full_turn_of(data_scene("examples/bar-rotation-bounded.yaml")));
+}
+
+TEST_CASE("bounds: a cage tightened with the turn in place and the start slice alone",
+          "[verify][bounds]") {
+  // The hexagon in sixteen robots at 0.97: the start slice's component bounds the displacement
+  // within 5% of the proof's upper bound, and the turn proves every orientation.
+  const Scene ring = hexagon_ring_scene(16, 0.97);
+  const VerifyReport r = tightened(ring, 0.05);
+  REQUIRE(r.verdict == Verdict::Caged);
+  const CageBounds& c = r.cage.value();
+  CHECK(c.full_turn);
+  CHECK(c.orientations_lower.value().full_turn);
+  CHECK(c.bounds_gap.value() <= 0.05);
+  CHECK(c.max_displacement_lower > 0);
+  const VerifyReport loose = tightened(ring, 1);
+  CHECK(c.max_displacement_upper <= loose.cage.value().max_displacement_upper);
+  CHECK(c.max_displacement_lower <= loose.cage.value().max_displacement_upper);
 }

@@ -57,6 +57,35 @@ void add_reached_bounds(const ArcSearch& inner, const LiftedReach& lift,
   cage.max_displacement_lower = std::max(cage.max_displacement_lower, std::max(lower, 0.0));
 }
 
+void ProvenMotion::add_full_turn() {
+  // The double M_PI lies below pi: inside the circle, as claimed.
+  orientations = CageBounds::ReachedOrientations{true, -M_PI, M_PI, true};
+}
+
+// Two proven ranges both hold theta = 0 (each is one run of reached orientations about it), so
+// their union is one range, and proven.
+void ProvenMotion::add(const CageBounds& cage) {
+  displacement = std::max(displacement, cage.max_displacement_lower);
+  if (!cage.orientations_lower) return;
+  const CageBounds::ReachedOrientations& r = *cage.orientations_lower;
+  if (!orientations) {
+    orientations = r;
+    return;
+  }
+  CageBounds::ReachedOrientations& o = *orientations;
+  o.full_turn = o.full_turn || r.full_turn;
+  o.full_period = o.full_period || r.full_period;
+  o.min = o.full_turn ? -M_PI : std::min(o.min, r.min);
+  o.max = o.full_turn ? M_PI : std::max(o.max, r.max);
+}
+
+void ProvenMotion::apply_to(CageBounds& cage) const {
+  ProvenMotion both = *this;
+  both.add(cage);
+  cage.max_displacement_lower = both.displacement;
+  cage.orientations_lower = both.orientations;
+}
+
 double displacement_gap(const CageBounds& cage) {
   if (!(cage.max_displacement_upper > 0)) return 0;
   return (cage.max_displacement_upper - cage.max_displacement_lower) / cage.max_displacement_upper;

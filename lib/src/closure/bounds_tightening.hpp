@@ -19,6 +19,21 @@ namespace cagecheck::detail {
 void add_reached_bounds(const ArcSearch& inner, const LiftedReach& lift,
                         const ArcPartition& partition, ArcSlices& slices, CageBounds& cage);
 
+/// The lower bounds proven so far while a cage's bounds are tightened. Each is a motion shown
+/// possible — by the inner graph at some partition, or by a validated path — and so stays true at
+/// every later partition: a round that does not search the inner graph again keeps them.
+struct ProvenMotion {
+  std::optional<CageBounds::ReachedOrientations> orientations;
+  double displacement = 0;
+
+  /// The validated full turn: every orientation is reachable.
+  void add_full_turn();
+  /// What the lower bounds of `cage` prove (a round's start slice and inner graph).
+  void add(const CageBounds& cage);
+  /// Into `cage`, a later round's: its lower bounds raised to what is proven.
+  void apply_to(CageBounds& cage) const;
+};
+
 /// The relative gap of the displacement bounds ((upper - lower) / upper; 0 when upper is 0).
 double displacement_gap(const CageBounds& cage);
 /// The relative gap of the orientation range's width (the outer graph's against the inner

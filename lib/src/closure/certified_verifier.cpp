@@ -359,61 +359,79 @@ class CertifiedVerifier {
   }
 
   // The cage's report with its bounds tightened (docs/theory.md, "Bounds of a cage"): the
-  // outer search proves them from above and the inner graph's from below; the arcs that keep
-  // them further apart than the tolerance are split and both searched again, until they are
-  // within it or a limit ends it. A later search that is no proof cannot happen (finer arcs have
-  // smaller sets): it is an internal error, as the first proof would be suspect too. What is
-  // returned is always the last round proven.
+  // outer search proves them from above; from below the start slice, a validated full turn and
+  // the inner graph's searches, whose proven motions hold at every later partition; the arcs
+  // that keep the two further apart than the tolerance are split and searched again, until they
+  // are within it or a limit ends it. A later outer search that is no proof cannot happen (finer
+  // arcs have smaller sets): it is an internal error, as the first proof would be suspect too.
+  // What is returned is always the last round proven.
   VerifyReport with_tight_bounds(ArcSearch outer, const VerifyReport& report) {
     const double tolerance = std::max(0.0, options_.bounds_tolerance);
     // A cage the window proved lies inside the window: so does what the inner graph reaches.
     const ArcModel inner_model =
         outer.model == ArcModel::Window ? ArcModel::InnerWindow : ArcModel::Inner;
+    ProvenMotion proven;
     std::optional<VerifyReport> best;
     std::string stop;
     double last_gap = 2;
     int stalled = 0;
+    bool inner_due = true;
+    bool split_once = false;
     try {
       for (;;) {
         const LiftedReach outer_lift = lifted_reach(outer, partition_, graph_);
         VerifyReport round =
             cage_report(outer, outer_lift, partition_, slices_, p0_, window_half_width_, report);
-        if (!best) best = round;  // the proof, whatever happens to the tightening
-        const ArcSearch inner = search(inner_model, ArcGraph::Extent::Everything);
         CageBounds& cage = *round.cage;
-        // Within a cage the inner graph reaches nothing escaping (nor, in the window, the
-        // outside beyond the frame, its only escaping component): if it does, one of the two
-        // proofs is wrong, and no verdict may be given.
-        require_inside_cage(inner);
-        const LiftedReach inner_lift =
-            inner.start_found ? lifted_reach(inner, partition_, graph_) : LiftedReach{};
-        if (inner.start_found) add_reached_bounds(inner, inner_lift, partition_, slices_, cage);
-        const double gap = std::max(displacement_gap(cage), orientation_gap(cage));
-        cage.bounds_gap = gap;
-        best = std::move(round);
-        if (gap <= tolerance) return *best;
-        if (!inner.start_found) {
-          stop = "the inner graph has no start (the object touches at its pose)";
-          break;
+        // Where the outer graph allows a full turn, a turn in place at the start may prove it.
+        // The validator knows no energy ceiling: a turn it accepts may leave the allowed region.
+        if (!best && cage.full_turn && !options_.ceiling && shortcuts_.full_turn())
+          proven.add_full_turn();
+        if (!best) best = round;  // the proof, whatever happens to the tightening
+        proven.apply_to(cage);
+        // The inner graph costs more than the outer one: after the first split it is searched
+        // again only while its last search raised the displacement's lower bound by at least a
+        // tenth of the tolerance times the upper (rings near their critical gap: the start
+        // slice's bound is within 0.4% of the inner graph's), when the orientations need it, or
+        // before the tightening would stall.
+        LiftedReach inner_lift;
+        const bool searched =
+            gap_of(cage) > tolerance && (inner_due || orientation_gap(cage) > tolerance);
+        if (searched) {
+          const double before = cage.max_displacement_lower;
+          if (!add_inner_bounds(inner_model, cage, inner_lift)) {
+            cage.bounds_gap = gap_of(cage);
+            best = std::move(round);
+            stop = "the inner graph has no start (the object touches at its pose)";
+            break;
+          }
+          // (The first search, at the arcs of the proof, often adds nothing: they are wide.)
+          const double gain = cage.max_displacement_lower - before;
+          inner_due =
+              !split_once || (gain > 0 && gain >= 0.1 * tolerance * cage.max_displacement_upper);
         }
+        proven.add(cage);
+        const double gap = gap_of(cage);
+        cage.bounds_gap = gap;
+        best = round;  // a copy: `cage` is read below
+        if (gap <= tolerance) return *best;
         // Each split halves epsilon where it matters: a gap that shrinks by less than a tenth in
-        // two rounds in a row is held by something finer arcs do not change.
+        // two rounds in a row is held by something finer arcs do not change — unless the inner
+        // graph was left out, which is searched once more first.
         stalled = gap > 0.9 * last_gap ? stalled + 1 : 0;
         last_gap = gap;
+        if (stalled >= 2 && !searched) {
+          inner_due = true;
+          stalled = 1;
+          continue;
+        }
         if (stalled >= 2) {
           stop = "finer arcs stopped tightening them";
           break;
         }
-        const std::set<std::size_t> split =
-            arcs_to_tighten(outer, outer_lift, inner_lift, partition_, slices_, cage, tolerance);
-        if (split.empty()) {
-          stop = "no arc left to split would tighten them";
-          break;
-        }
-        if (const std::string limit = refine_levels(split, gap, tolerance); !limit.empty()) {
-          stop = "the " + limit.substr(0, limit.find(" reached")) + " ended their tightening";
-          break;
-        }
+        stop = split_for_bounds(outer, outer_lift, inner_lift, cage, tolerance);
+        if (!stop.empty()) break;
+        split_once = true;
         ArcSearch again = search(outer.model, ArcGraph::Extent::Everything);
         require_still_caged(again);
         outer = std::move(again);
@@ -424,6 +442,37 @@ class CertifiedVerifier {
     }
     best->cage->bounds_note = stop;
     return *best;
+  }
+
+  // Splits the arcs that keep the bounds further apart than `tolerance`; what stopped it, empty
+  // when it did not.
+  std::string split_for_bounds(const ArcSearch& outer, const LiftedReach& outer_lift,
+                               const LiftedReach& inner_lift, const CageBounds& cage,
+                               double tolerance) {
+    const std::set<std::size_t> split =
+        arcs_to_tighten(outer, outer_lift, inner_lift, partition_, slices_, cage, tolerance);
+    if (split.empty()) return "no arc left to split would tighten them";
+    if (const std::string limit = refine_levels(split, *cage.bounds_gap, tolerance); !limit.empty())
+      return "the " + limit.substr(0, limit.find(" reached")) + " ended their tightening";
+    return {};
+  }
+
+  // The inner graph's search from its start: what it reaches added to `cage`'s lower bounds, its
+  // lifted reach in `lift`. False when it has no start.
+  bool add_inner_bounds(ArcModel inner_model, CageBounds& cage, LiftedReach& lift) {
+    const ArcSearch inner = search(inner_model, ArcGraph::Extent::Everything);
+    // Within a cage the inner graph reaches nothing escaping (nor, in the window, the outside
+    // beyond the frame, its only escaping component): if it does, one of the two proofs is
+    // wrong, and no verdict may be given.
+    require_inside_cage(inner);
+    if (!inner.start_found) return false;
+    lift = lifted_reach(inner, partition_, graph_);
+    add_reached_bounds(inner, lift, partition_, slices_, cage);
+    return true;
+  }
+
+  static double gap_of(const CageBounds& cage) {
+    return std::max(displacement_gap(cage), orientation_gap(cage));
   }
 
   // A rotation-bounded cage's orientation range is only as fine as its extreme arcs: before

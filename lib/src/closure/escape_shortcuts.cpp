@@ -144,12 +144,7 @@ EscapeWitness EscapeShortcuts::turn_in_place(const TurnPlan& plan) const {
 
 std::optional<EscapeWitness> EscapeShortcuts::sampled_escape(std::int64_t evaluations) {
   if (!sampled_escapes_) return std::nullopt;
-  if (!planner_) {
-    FloatModel model = float_model_of(scene_);
-    const double radius = goal_radius(model, threshold_squared_);
-    const double margin = kPlannerMargin * model.rho;
-    planner_.emplace(std::move(model), radius, margin);
-  }
+  planner();
   // Each call halves the margin (down to a sixteenth of the first): the first calls look for
   // roomy escapes, whose witnesses are short; later ones may squeeze through narrow passages.
   const double margin =
@@ -162,6 +157,25 @@ std::optional<EscapeWitness> EscapeShortcuts::sampled_escape(std::int64_t evalua
   EscapeWitness shorter = shortened(*w, validator_.get());
   if (validator_.get().check(shorter).valid) return shorter;
   return std::nullopt;
+}
+
+std::optional<EscapeWitness> EscapeShortcuts::full_turn() {
+  // Half turns, so that every planned motion is shorter than a turn (its steps interpolate the
+  // angle between the ends).
+  const std::vector<PlannedPose> turn{{0, 0, 0}, {0, 0, M_PI}, {0, 0, 2 * M_PI}};
+  auto w = witness_from_plan(scene_, planner(), turn, kMaxPlannedPoses, deadline_);
+  if (w && validator_.get().check_path(*w).valid) return w;
+  return std::nullopt;
+}
+
+EscapePlanner& EscapeShortcuts::planner() {
+  if (!planner_) {
+    FloatModel model = float_model_of(scene_);
+    const double radius = goal_radius(model, threshold_squared_);
+    const double margin = kPlannerMargin * model.rho;
+    planner_.emplace(std::move(model), radius, margin);
+  }
+  return *planner_;
 }
 
 }  // namespace cagecheck::detail

@@ -38,7 +38,13 @@ class EscapeShortcuts {
   /// planner's margin, or the witness fails (then the planner is not asked again).
   std::optional<EscapeWitness> sampled_escape(std::int64_t evaluations);
 
+  /// The object turns a full circle in place at its start, in steps sized by the planner's
+  /// clearances: a path (no escape) that the validator accepts, or nothing. A cage's bounds use
+  /// it as proof that every orientation is reachable (docs/theory.md, "Bounds of a cage").
+  std::optional<EscapeWitness> full_turn();
+
  private:
+  EscapePlanner& planner();
   std::optional<EscapeWitness> slid_out(const EscapeWitness& prefix);
   std::optional<EscapeWitness> out_through_slice(EscapeWitness turned, int disc_vertices);
   EscapeWitness turn_in_place(const TurnPlan& plan) const;
