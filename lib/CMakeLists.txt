@@ -30,6 +30,7 @@ add_library(cagecheck
   src/geometry/convex_pieces.cpp
   src/slice/cover_arrangement.cpp
   src/slice/cobstacle.cpp
+  src/slice/hole_ring.cpp
   src/slice/rounded_shape.cpp
   src/slice/slice_builder.cpp
   src/slice/window_clip.cpp

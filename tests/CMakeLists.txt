@@ -18,6 +18,7 @@ add_executable(cagecheck_tests
   slice/window_clip_test.cpp
   slice/rounded_shape_test.cpp
   slice/model_containment_test.cpp
+  slice/hole_ring_test.cpp
   slice/slice_builder_test.cpp
   slice/cover_arrangement_test.cpp
   slice/deadline_test.cpp

@@ -48,10 +48,11 @@ TEST_CASE("bounds: the annulus around a robot, within 5% of sqrt(1/2) both ways"
   REQUIRE(c.bounds_gap);
   CHECK(*c.bounds_gap <= 0.05);
   CHECK(c.bounds_note.empty());
-  // The report at the library's default is the proof's own: looser above, nothing reached below.
+  // The report at the library's default is the proof's own: no looser above (the plate around
+  // the hole holds the proof's upper bound within 5% already), nothing reached below.
   const VerifyReport loose = tightened(data_scene("examples/annulus-robot-in-hole.yaml"), 1);
   REQUIRE(loose.cage);
-  CHECK(loose.cage->max_displacement_upper > c.max_displacement_upper);
+  CHECK(loose.cage->max_displacement_upper >= c.max_displacement_upper);
   CHECK_FALSE(loose.cage->orientations_lower);
   CHECK_FALSE(loose.cage->bounds_gap);
 }
@@ -105,12 +106,13 @@ TEST_CASE("bounds: the bar's rotation, reached and bounded around its contact an
 }
 
 TEST_CASE("bounds: an arc limit ends the tightening, the cage stays proven", "[verify][bounds]") {
-  // 32 arcs prove the cage; 40 leave no room to split them.
-  const VerifyReport r = tightened(data_scene("examples/annulus-robot-in-hole.yaml"), 0.01, 40);
+  // 32 arcs hold the bounds within 0.04%; 40 leave no room to split them to a hundredth of a
+  // percent.
+  const VerifyReport r = tightened(data_scene("examples/annulus-robot-in-hole.yaml"), 1e-4, 40);
   REQUIRE(r.verdict == Verdict::Caged);
   REQUIRE(r.cage);
   REQUIRE(r.cage->bounds_gap);
-  CHECK(*r.cage->bounds_gap > 0.01);
+  CHECK(*r.cage->bounds_gap > 1e-4);
   CHECK(r.cage->bounds_note == "the arc limit of 40 ended their tightening");
   CHECK(r.cage->max_displacement_lower <= std::sqrt(0.5));
   CHECK(r.cage->max_displacement_upper >= std::sqrt(0.5));

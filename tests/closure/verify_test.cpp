@@ -285,9 +285,9 @@ TEST_CASE("an object touching a robot escapes by first translating away from it"
 TEST_CASE("limits end in undecided with the reason", "[verify][limits]") {
   const Scene scene = data_scene("examples/annulus-robot-in-hole.yaml");
   VerifyOptions few;
-  few.threshold = Threshold{Rational(3, 4)};
-  // The annulus is symmetric under a quarter turn: its arcs cover [0, pi / 2], and 16 of them
-  // (64 over the circle) prove this threshold; 8 do not.
+  few.threshold = Threshold{Rational(70711, 100000)};
+  // The annulus is symmetric under a quarter turn: its arcs cover [0, pi / 2], and 512 of them
+  // prove this threshold, 5 millionths above the reach sqrt(1/2); 8 do not.
   few.max_arcs = 8;
   const VerifyReport r = verify(scene, few);
   CHECK(r.verdict == Verdict::Undecided);
@@ -461,13 +461,13 @@ TEST_CASE("a stop flag ends verify at once, undecided with the reason 'stopped'"
 
 TEST_CASE("the pause for a first turn holds only a start that cannot translate",
           "[verify][contact]") {
-  // A robot of radius 1/2 in the 2x2 hole of a plate, held by a threshold 1% above its reach
-  // (tools/bench/decisiveness_bench.cpp): it needs more than 16 arcs, and its start translates,
-  // so a pause at 16 arcs must not stop it.
+  // A robot of radius 1/2 in the 2x2 hole of a plate, held by a threshold a ten-thousandth above
+  // its reach (tools/bench/decisiveness_bench.cpp): it needs more than 16 arcs (64), and its start
+  // translates, so a pause at 16 arcs must not stop it.
   const Scene hole = parse_scene(
       "object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
       "  holes: [[[-1,-1],[-1,1],[1,1],[1,-1]]]\n  reference: [0, 0]\n"
-      "robots: [{center: [0, 0], radius: \"1/2\"}]\nthreshold: 0.714177849\n",
+      "robots: [{center: [0, 0], radius: \"1/2\"}]\nthreshold: 0.70717749\n",
       "hole.yaml");
   VerifyOptions options;
   options.time_limit = 3600;  // the arcs decide, not the machine

@@ -170,7 +170,8 @@ def test_other_options_are_another_computation(tmp_path, client):
     origins = cd.scene_origins([str(DATA / "examples" / "annulus-robot-in-hole.yaml")])
     loose, tight = tmp_path / "loose.jsonl", tmp_path / "tight.jsonl"
     cd.run("batch", origins, str(loose), OPTIONS, client)
-    cd.run("batch", origins, str(tight), dict(OPTIONS, bounds_tolerance=0.05), client)
+    # (The proof leaves the annulus's bounds 2% apart: a tolerance of 1% tightens them.)
+    cd.run("batch", origins, str(tight), dict(OPTIONS, bounds_tolerance=0.01), client)
     upper = [json.loads(p.read_text())["max_displacement"]["upper"] for p in (loose, tight)]
     assert upper[1] < upper[0]
     assert "bounds_gap" in json.loads(tight.read_text())

@@ -302,6 +302,20 @@ TEST_CASE("the models contain and lie in F(theta) on the thin-obstacle scenes of
   CHECK(tally.inner_checked > 500);
 }
 
+TEST_CASE("the models contain and lie in F(theta) with a robot in the object's hole", "[model]") {
+  // The outer model adds the plate around the hole for these robots (slice/hole_ring.hpp).
+  std::mt19937_64 random(38);
+  Tally tally;
+  for (const char* name :
+       {"examples/annulus-robot-in-hole.yaml", "examples/hexagonal-ring-robot-in-hole.yaml",
+        "regression/holed-seed77-787467-robot-in-hole.yaml"}) {
+    INFO(name);
+    CHECK(check_scene(cagecheck::test::data_scene(name), random, 8, 120, tally).empty());
+  }
+  CHECK(tally.outer_checked > 2000);
+  CHECK(tally.inner_checked > 500);
+}
+
 TEST_CASE("properties: the models contain and lie in F(theta)", "[property][model]") {
   property("outer slices contain F(theta), inner slices lie in it, on every family", 12, [] {
     const Scene scene = *cagecheck::testing::generated_scenes();

@@ -31,6 +31,7 @@ std::vector<double> reflected_normals(const Ring& piece) {
 SliceBuilder::SliceBuilder(const Scene& scene, std::optional<Ring> forbidden)
     : scene_(scene), forbidden_(std::move(forbidden)) {
   const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
+  body_ = body;
   body_triangles_ = triangulate(body);
   for (const Obstacle& o : scene.obstacles)
     obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
@@ -264,6 +265,7 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
       const bool clipped = append_shape(out, placed, model);
       if (footprints) (*footprints)[i] = footprint_of(placed, clipped);
     };
+    if (outer && turning) append_hole_ring(out, robot, rotation, model);
     const Rational margin = rounded ? rounding_margin(robot) : Rational(0);
     const Rational moved = model.epsilon + margin;
     // With a spread the outer model adds the robot at full size against the rotation core, and
@@ -299,6 +301,38 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
     }
     place(translated(it->second, to_kernel(robot.center) - CGAL::ORIGIN));
   }
+}
+
+// A robot whose centre lies in the object's hole at the file's pose gets the plate around the
+// hole as one more covered set (hole_ring.hpp): c - R Y, covered at every orientation of the arc
+// (docs/theory.md, "A robot in a hole"). Elsewhere the robot's own shape covers what it would.
+void SliceBuilder::append_hole_ring(std::vector<BoundarySegment>& out, const Robot& robot,
+                                    const ExactRotation& rotation, const SliceModel& model) const {
+  if (!one_convex_hole(body_)) return;
+  const Point2 at_start{robot.center.x - scene_.reference.x, robot.center.y - scene_.reference.y};
+  if (geom::side_of_ring(at_start, body_.holes.front()) != geom::Side::Inside) return;
+  const ExactRotation& spread = model.spread.value();
+  const auto key = std::make_tuple(robot.radius, spread.cos, spread.sin);
+  auto it = hole_rings_.find(key);
+  if (it == hole_rings_.end())
+    it = hole_rings_.emplace(key, hole_ring(body_, robot.radius, spread)).first;
+  if (!it->second) return;
+  // y -> c - R y: a turn by pi and `rotation`, both keep counter-clockwise rings so.
+  const FT c = to_ft(rotation.cos), sn = to_ft(rotation.sin);
+  const KPoint centre = to_kernel(robot.center);
+  const auto placed = [&](const Point2& y) {
+    const FT x = to_ft(y.x), yy = to_ft(y.y);
+    return KPoint(centre.x() - (c * x - sn * yy), centre.y() - (sn * x + c * yy));
+  };
+  std::vector<BoundarySegment> ring;
+  const Ring& o = it->second->outer;
+  const Ring& h = it->second->hole;
+  for (std::size_t i = 0; i < o.size(); ++i)
+    ring.push_back(BoundarySegment{placed(o[i]), placed(o[(i + 1) % o.size()]), 1, 0});
+  // The hole's edges traversed clockwise: the ring's interior to their left.
+  for (std::size_t i = 0; i < h.size(); ++i)
+    ring.push_back(BoundarySegment{placed(h[(i + 1) % h.size()]), placed(h[i]), 1, 0});
+  append_shape(out, ring, model);
 }
 
 }  // namespace cagecheck::detail

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "slice/cover_arrangement.hpp"
+#include "slice/hole_ring.hpp"
 #include "slice/rounded_shape.hpp"
 #include "slice/window_clip.hpp"
 
@@ -116,6 +117,12 @@ class SliceBuilder {
   // spread (cos, sin).
   mutable std::map<std::tuple<bool, Rational, Rational>, std::vector<Ring>> turning_;
   const std::vector<Ring>& turning_body(const SliceModel& model) const;
+  // The body in its frame (for the plate around a hole), and the rings built from it by radius
+  // and spread (cos, sin): empty where hole_ring gives none.
+  PolygonWithHoles body_;
+  mutable std::map<std::tuple<Rational, Rational, Rational>, std::optional<HoleRing>> hole_rings_;
+  void append_hole_ring(std::vector<BoundarySegment>& out, const Robot& robot,
+                        const ExactRotation& rotation, const SliceModel& model) const;
   RobotShape& robot_shape(const Rational& radius, const Rational& turning_radius,
                           const SliceModel& model, const Deadline& deadline) const;
 };
