@@ -18,6 +18,7 @@
 
 #include "support/data_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -61,7 +62,7 @@ std::vector<Point2> beside_edges(const Ring& ring, bool left) {
 long check_rings(const Scene& scene, int arcs, std::mt19937_64& random) {
   const SliceBuilder builder(scene);
   const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
-  REQUIRE(one_convex_hole(body));
+  REQUIRE(convex_with_convex_holes(body));
   const Robot& robot = scene.robots.front();
   long covered = 0;
   for (int k = 0; k < arcs; ++k) {
@@ -76,17 +77,20 @@ long check_rings(const Scene& scene, int arcs, std::mt19937_64& random) {
     const auto ring = hole_ring(body, robot.radius, spread);
     if (!ring) continue;
     std::vector<Point2> ys = beside_edges(ring->outer, true);
-    const std::vector<Point2> by_hole = beside_edges(ring->hole, false);
-    ys.insert(ys.end(), by_hole.begin(), by_hole.end());
+    for (const Ring& hole : ring->holes) {
+      const std::vector<Point2> by_hole = beside_edges(hole, false);
+      ys.insert(ys.end(), by_hole.begin(), by_hole.end());
+    }
     Rational reach = 0;
     for (const Point2& v : ring->outer) reach = std::max(reach, Rational(abs(v.x) + abs(v.y)));
     std::uniform_int_distribution<long> unit(-1000003, 1000003);
     for (int i = 0; i < 60; ++i) {
       const Point2 y{reach * Rational(unit(random), 1000003),
                      reach * Rational(unit(random), 1000003)};
-      if (in_convex(ring->outer, y) && !in_convex(ring->hole, y) &&
-          geom::side_of_ring(y, ring->hole) == geom::Side::Outside)
-        ys.push_back(y);
+      const bool in_a_hole = std::any_of(
+          ring->holes.begin(), ring->holes.end(),
+          [&](const Ring& h) { return geom::side_of_ring(y, h) != geom::Side::Outside; });
+      if (in_convex(ring->outer, y) && !in_a_hole) ys.push_back(y);
     }
     for (const Point2& y : ys) {
       // x = c - R(sample) y: the robot's centre at y in the body frame at the sample.
@@ -128,28 +132,36 @@ TEST_CASE("the plate around a hole is covered at every orientation of the arc", 
                           "  holes: [[[-1,\"-1/2\"],[\"3/2\",-1],[1,\"3/2\"],[\"-3/2\",1]]]\n",
                           "[\"1/10\", 0]", "{center: [0, \"1/10\"], radius: \"3/5\"}"),
                     40, random) > 2000);
+  // Two holes, the robot in one of them, too large for the small third.
+  CHECK(check_rings(plate("  vertices: [[-4,-3],[4,-3],[4,3],[-4,3]]\n"
+                          "  holes: [[[-3,-1],[-3,1],[-1,1],[-1,-1]], [[1,-1],[1,1],[3,1],[3,-1]],"
+                          " [[\"-1/5\",2],[\"1/5\",2],[\"1/5\",\"5/2\"],[\"-1/5\",\"5/2\"]]]\n",
+                          "[0, 0]", "{center: [-2, 0], radius: \"1/2\"}"),
+                    40, random) > 2000);
   // The shipped example too.
   CHECK(check_rings(cagecheck::test::data_scene("examples/annulus-robot-in-hole.yaml"), 40,
                     random) > 2000);
 }
 
-TEST_CASE("the plate around a hole needs one convex hole in a convex plate", "[model]") {
+TEST_CASE("the plate around its holes needs convex holes in a convex plate", "[model]") {
   const auto body = [](const std::string& text) {
     const Scene s = parse_scene(text + "robots: []\n", "body.yaml");
     return geom::body_frame(s.object, s.reference);
   };
-  CHECK(one_convex_hole(body(std::string("object:\n") + kSquarePlate)));
-  // An L-shaped hole, two holes, an L-shaped plate.
+  CHECK(convex_with_convex_holes(body(std::string("object:\n") + kSquarePlate)));
+  CHECK(
+      convex_with_convex_holes(body("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
+                                    "  holes: [[[-2,-1],[-1,-1],[-1,1],[-2,1]],"
+                                    " [[1,-1],[2,-1],[2,1],[1,1]]]\n")));
+  // An L-shaped hole, an L-shaped plate, no hole.
   CHECK_FALSE(
-      one_convex_hole(body("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
-                           "  holes: [[[-1,-1],[1,-1],[1,0],[0,0],[0,1],[-1,1]]]\n")));
+      convex_with_convex_holes(body("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
+                                    "  holes: [[[-1,-1],[1,-1],[1,0],[0,0],[0,1],[-1,1]]]\n")));
+  CHECK_FALSE(convex_with_convex_holes(
+      body("object:\n  vertices: [[-3,-3],[3,-3],[3,0],[0,0],[0,3],[-3,3]]\n"
+           "  holes: [[[-2,-2],[-1,-2],[-1,-1],[-2,-1]]]\n")));
   CHECK_FALSE(
-      one_convex_hole(body("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n"
-                           "  holes: [[[-2,-1],[-1,-1],[-1,1],[-2,1]],"
-                           " [[1,-1],[2,-1],[2,1],[1,1]]]\n")));
-  CHECK_FALSE(
-      one_convex_hole(body("object:\n  vertices: [[-3,-3],[3,-3],[3,0],[0,0],[0,3],[-3,3]]\n"
-                           "  holes: [[[-2,-2],[-1,-2],[-1,-1],[-2,-1]]]\n")));
+      convex_with_convex_holes(body("object:\n  vertices: [[-3,-3],[3,-3],[3,3],[-3,3]]\n")));
 }
 
 TEST_CASE("a robot in a hole, a ten-thousandth from its reach, decided both ways",

@@ -46,26 +46,57 @@ bool strictly_inside(const Ring& inner, const Ring& outer) {
   return true;
 }
 
+// Two convex counter-clockwise rings strictly apart: an edge of one has the other strictly on
+// its outer side.
+bool strictly_apart(const Ring& a, const Ring& b) {
+  const auto separates = [](const Ring& edges, const Ring& points) {
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      bool all_outside = true;
+      for (const Point2& p : points) {
+        if (geom::orientation(edges[i], edges[(i + 1) % edges.size()], p) >= 0) {
+          all_outside = false;
+          break;
+        }
+      }
+      if (all_outside) return true;
+    }
+    return false;
+  };
+  return separates(a, b) || separates(b, a);
+}
+
 }  // namespace
 
-bool one_convex_hole(const PolygonWithHoles& body) {
-  return body.holes.size() == 1 && convex_ccw(geom::oriented(body.outer, true)) &&
-         convex_ccw(geom::oriented(body.holes.front(), true));
+bool convex_with_convex_holes(const PolygonWithHoles& body) {
+  if (body.holes.empty() || !convex_ccw(geom::oriented(body.outer, true))) return false;
+  for (const Ring& h : body.holes) {
+    if (!convex_ccw(geom::oriented(h, true))) return false;
+  }
+  return true;
 }
 
 std::optional<HoleRing> hole_ring(const PolygonWithHoles& body, const Rational& radius,
                                   const ExactRotation& spread) {
-  if (!one_convex_hole(body)) return std::nullopt;
+  if (!convex_with_convex_holes(body)) return std::nullopt;
   const Ring inside = moved_in(geom::oriented(body.outer, true), radius, true);
-  const Ring centres_in_hole = moved_in(geom::oriented(body.holes.front(), true), radius, false);
-  if (inside.size() < 3 || centres_in_hole.size() < 3) return std::nullopt;
-  if (!(geom::twice_signed_area(inside) > 0) || !(geom::twice_signed_area(centres_in_hole) > 0))
-    return std::nullopt;
+  if (inside.size() < 3 || !(geom::twice_signed_area(inside) > 0)) return std::nullopt;
   const auto core = rotation_core(inside, spread);
-  const auto swept = swept_hull(centres_in_hole, spread);
-  if (!core || !swept || core->size() < 3) return std::nullopt;
-  if (!strictly_inside(*swept, *core)) return std::nullopt;
-  return HoleRing{*core, *swept};
+  if (!core || core->size() < 3) return std::nullopt;
+  HoleRing ring{*core, {}};
+  for (const Ring& h : body.holes) {
+    const Ring centres = moved_in(geom::oriented(h, true), radius, false);
+    // Nothing left: no centre's disc fits this hole, which takes nothing from the region. A point
+    // or a segment left (a disc that just fits, touching) is no region: no set at all.
+    if (centres.empty()) continue;
+    if (centres.size() < 3 || !(geom::twice_signed_area(centres) > 0)) return std::nullopt;
+    const auto swept = swept_hull(centres, spread);
+    if (!swept || !strictly_inside(*swept, *core)) return std::nullopt;
+    for (const Ring& other : ring.holes) {
+      if (!strictly_apart(*swept, other)) return std::nullopt;
+    }
+    ring.holes.push_back(*swept);
+  }
+  return ring;
 }
 
 }  // namespace cagecheck::detail

@@ -6,6 +6,7 @@
 #include "geometry/rotation_core.hpp"
 #include "slice/cobstacle.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -303,14 +304,18 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
   }
 }
 
-// A robot whose centre lies in the object's hole at the file's pose gets the plate around the
-// hole as one more covered set (hole_ring.hpp): c - R Y, covered at every orientation of the arc
-// (docs/theory.md, "A robot in a hole"). Elsewhere the robot's own shape covers what it would.
+// A robot whose centre lies in one of the object's holes at the file's pose gets the plate
+// around its holes as one more covered set (hole_ring.hpp): c - R Y, covered at every orientation
+// of the arc (docs/theory.md, "A robot in a hole"). Elsewhere the robot's own shape covers what it
+// would.
 void SliceBuilder::append_hole_ring(std::vector<BoundarySegment>& out, const Robot& robot,
                                     const ExactRotation& rotation, const SliceModel& model) const {
-  if (!one_convex_hole(body_)) return;
+  if (!convex_with_convex_holes(body_)) return;
   const Point2 at_start{robot.center.x - scene_.reference.x, robot.center.y - scene_.reference.y};
-  if (geom::side_of_ring(at_start, body_.holes.front()) != geom::Side::Inside) return;
+  if (std::none_of(body_.holes.begin(), body_.holes.end(), [&](const Ring& h) {
+        return geom::side_of_ring(at_start, h) == geom::Side::Inside;
+      }))
+    return;
   const ExactRotation& spread = model.spread.value();
   const auto key = std::make_tuple(robot.radius, spread.cos, spread.sin);
   auto it = hole_rings_.find(key);
@@ -326,12 +331,13 @@ void SliceBuilder::append_hole_ring(std::vector<BoundarySegment>& out, const Rob
   };
   std::vector<BoundarySegment> ring;
   const Ring& o = it->second->outer;
-  const Ring& h = it->second->hole;
   for (std::size_t i = 0; i < o.size(); ++i)
     ring.push_back(BoundarySegment{placed(o[i]), placed(o[(i + 1) % o.size()]), 1, 0});
-  // The hole's edges traversed clockwise: the ring's interior to their left.
-  for (std::size_t i = 0; i < h.size(); ++i)
-    ring.push_back(BoundarySegment{placed(h[(i + 1) % h.size()]), placed(h[i]), 1, 0});
+  // The holes' edges traversed clockwise: the region's interior to their left.
+  for (const Ring& h : it->second->holes) {
+    for (std::size_t i = 0; i < h.size(); ++i)
+      ring.push_back(BoundarySegment{placed(h[(i + 1) % h.size()]), placed(h[i]), 1, 0});
+  }
   append_shape(out, ring, model);
 }
 
