@@ -1,6 +1,7 @@
 #include "slice/hole_ring.hpp"
 
 #include "geometry/convex_clip.hpp"
+#include "geometry/eroded_polygon.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "geometry/ring_geometry.hpp"
 #include "geometry/rotation_core.hpp"
@@ -19,19 +20,18 @@ bool convex_ccw(const Ring& ring) {
   return true;
 }
 
-// The convex ring with every edge line moved inward by `radius` times a bound of its normal's
-// length (`upper`: at least the radius, so that a disc of that radius about any point left lies
-// in the ring; otherwise at most the radius, so that what is left holds every such centre).
-Ring moved_in(const Ring& ring, const Rational& radius, bool upper) {
+// The convex ring with every edge line moved inward by `radius` times a lower bound of its
+// normal's length (at most the radius: what is left holds every centre whose disc of that radius
+// lies in the ring). eroded_convex is the same with the upper bound.
+Ring eroded_at_most(const Ring& ring, const Rational& radius) {
   Ring out = ring;
   for (std::size_t i = 0; i < ring.size() && out.size() >= 3; ++i) {
     const Point2& a = ring[i];
     const Point2& b = ring[(i + 1) % ring.size()];
     // Inside: n . x <= n . a with the outward normal n = (dy, -dx) of the edge a -> b.
     const Rational nx = b.y - a.y, ny = a.x - b.x;
-    const Rational length_squared = nx * nx + ny * ny;
-    const Rational length = upper ? sqrt_upper(length_squared) : sqrt_lower(length_squared);
-    out = clipped_convex(out, HalfPlane{nx, ny, nx * a.x + ny * a.y - radius * length});
+    out = clipped_convex(
+        out, HalfPlane{nx, ny, nx * a.x + ny * a.y - radius * sqrt_lower(nx * nx + ny * ny)});
   }
   return out;
 }
@@ -78,13 +78,14 @@ bool convex_with_convex_holes(const PolygonWithHoles& body) {
 std::optional<HoleRing> hole_ring(const PolygonWithHoles& body, const Rational& radius,
                                   const ExactRotation& spread) {
   if (!convex_with_convex_holes(body)) return std::nullopt;
-  const Ring inside = moved_in(geom::oriented(body.outer, true), radius, true);
-  if (inside.size() < 3 || !(geom::twice_signed_area(inside) > 0)) return std::nullopt;
-  const auto core = rotation_core(inside, spread);
+  // P: a disc of the radius about any of its points lies in the outer ring.
+  const auto inside = eroded_convex(geom::oriented(body.outer, true), radius);
+  if (!inside) return std::nullopt;
+  const auto core = rotation_core(*inside, spread);
   if (!core || core->size() < 3) return std::nullopt;
   HoleRing ring{*core, {}};
   for (const Ring& h : body.holes) {
-    const Ring centres = moved_in(geom::oriented(h, true), radius, false);
+    const Ring centres = eroded_at_most(geom::oriented(h, true), radius);
     // Nothing left: no centre's disc fits this hole, which takes nothing from the region. A point
     // or a segment left (a disc that just fits, touching) is no region: no set at all.
     if (centres.empty()) continue;
