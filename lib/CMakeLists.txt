@@ -56,6 +56,7 @@ add_library(cagecheck
   src/closure/verdict.cpp
   src/closure/orientation_words.cpp
   src/closure/verify.cpp
+  src/closure/incremental_verifier.cpp
   src/decentral/decentralized.cpp
   src/decentral/decentral_preconditions.cpp
   src/closure/planned_witness.cpp

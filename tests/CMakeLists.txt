@@ -31,6 +31,7 @@ add_executable(cagecheck_tests
   closure/symmetry_test.cpp
   closure/verify_properties_test.cpp
   closure/bounds_test.cpp
+  closure/start_arcs_test.cpp
   witness/witness_validator_test.cpp
   witness/contact_turn_test.cpp
   witness/witness_end_test.cpp

@@ -2,6 +2,7 @@
 // each (docs/architecture.md).
 #pragma once
 
+#include <cagecheck/closure/incremental_verifier.hpp>
 #include <cagecheck/closure/verify.hpp>
 #include <cagecheck/decentral/crosscheck.hpp>
 #include <cagecheck/decentral/decentralized.hpp>

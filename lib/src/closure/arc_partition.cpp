@@ -28,12 +28,42 @@ ArcPartition::ArcPartition(const Rational& rho, int initial_arcs, int symmetry)
   arcs_.emplace_back();  // the start slice: theta = 0 exactly, epsilon = 0
 }
 
-void ArcPartition::cover_circle() {
+void ArcPartition::cover_circle(const std::vector<std::pair<double, double>>& start,
+                                std::size_t max_arcs) {
   const int n = initial_arcs_;
   const double period = period_up();
   for (int k = 0; k < n; ++k)
     add_arc(period * k / n, k + 1 == n ? period : period * (k + 1) / n, 0);
   index_positions();
+  // The start arcs by their low end, those within the period only (a symmetric object's report
+  // repeats its arcs once per period, turned).
+  std::vector<std::pair<double, double>> within;
+  for (const auto& [lo, hi] : start) {
+    if (lo < hi && lo >= 0 && hi <= period) within.emplace_back(lo, hi);
+  }
+  std::sort(within.begin(), within.end());
+  // Halving an arc makes two arcs like any refinement's (docs/theory.md, "Starting from earlier
+  // arcs"): levels go down while a narrower start arc overlaps, and stop at the arc limit.
+  for (;;) {
+    std::set<std::size_t> narrower;
+    for (std::size_t id : order_) {
+      const Arc& a = arcs_[id];
+      // The start arcs beginning before a.hi; only those ending after a.lo overlap it.
+      const auto end = std::lower_bound(within.begin(), within.end(), std::make_pair(a.hi, 0.0));
+      for (auto it = end; it != within.begin();) {
+        --it;
+        // Beginning a first arc's width before a.lo or earlier, it is at least that wide where
+        // it overlaps: not narrower than a (a first arc or a halving of one).
+        if (it->first < a.lo - period / n) break;
+        if (it->second > a.lo && it->second - it->first < 0.75 * (a.hi - a.lo)) {
+          narrower.insert(id);
+          break;
+        }
+      }
+    }
+    if (narrower.empty() || size() + narrower.size() > max_arcs) break;
+    split(narrower);
+  }
 }
 
 // A new arc: its sample is the exact rotation with the smallest denominator within 1/64 of its

@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -43,10 +44,16 @@ class ArcPartition {
   /// object_symmetry.hpp): initial_arcs / k arcs of that width (at least four).
   ArcPartition(const Rational& rho, int initial_arcs, int symmetry = 1);
 
-  /// The first partition: the arcs of level 0 over one period.
-  void cover_circle();
+  /// The first partition: the arcs of level 0 over one period; then, with `start` arcs
+  /// ([lo, hi] in radians; those beyond the period ignored), every arc split while a start arc
+  /// it overlaps is narrower than three quarters of it, as long as the arcs stay within
+  /// `max_arcs` (VerifyOptions::start_arcs).
+  void cover_circle(const std::vector<std::pair<double, double>>& start = {},
+                    std::size_t max_arcs = 0);
   /// k: the arcs cover [0, period_up()], a double just above 2 pi / k.
   int symmetry() const { return symmetry_; }
+  /// How many arcs of level 0 cover the period.
+  std::size_t first_arcs() const { return static_cast<std::size_t>(initial_arcs_); }
   double period_up() const { return kTwoPiUp / symmetry_; }
   /// A double just below 2 pi / k.
   double period_down() const { return 2 * M_PI / symmetry_; }

@@ -85,7 +85,10 @@ class CertifiedVerifier {
       }
       // The first partition, made only now: its exact sample rotations cost more than a
       // straight slide.
-      partition_.cover_circle();
+      partition_.cover_circle(options_.start_arcs, static_cast<std::size_t>(options_.max_arcs));
+      // Started from earlier arcs (VerifyOptions::start_arcs), the first round is not the coarse
+      // one that splits every arc at once.
+      const bool started_fine = partition_.size() > partition_.first_arcs();
       for (bool first = true;; first = false) {
         report.arcs = partition_.size();
         report.disc_vertices = slices_.disc_vertices();
@@ -105,7 +108,7 @@ class CertifiedVerifier {
         if (!first) {
           if (auto w = planned_escape()) return planned(std::move(*w), report);
         }
-        if (std::optional<VerifyReport> done = round(first, report)) return *done;
+        if (std::optional<VerifyReport> done = round(first && !started_fine, report)) return *done;
       }
     } catch (const TimeLimitReached&) {
       report.verdict = Verdict::Undecided;

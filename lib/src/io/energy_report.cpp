@@ -15,6 +15,7 @@ namespace {
 
 using nlohmann::json;
 
+using detail::earlier_arcs_words;
 using detail::exact_json;
 using detail::short_number;
 
@@ -61,6 +62,7 @@ std::string energy_report_json(const EnergyReport& r, const std::optional<Ration
              {"infinite", r.infinite},
              {"zero", r.zero}}},
            {"verifies", r.verifies},
+           {"verifies_from_earlier_arcs", r.verifies_from_earlier_arcs},
            {"seconds", r.seconds}};
   if (r.lower && r.upper && *r.upper > 0)
     doc["energy"]["relative_width"] = to_double((*r.upper - *r.lower) / *r.upper);
@@ -88,7 +90,8 @@ std::string energy_report_text(const EnergyReport& r, const std::optional<Ration
       << "% of the upper bound\n";
   }
   if (!r.note.empty()) s << "  note            " << r.note << "\n";
-  s << "  verifies        " << r.verifies << " in " << short_number(r.seconds) << " s\n";
+  s << "  verifies        " << r.verifies << " in " << short_number(r.seconds) << " s"
+    << earlier_arcs_words(r.verifies_from_earlier_arcs) << "\n";
   return s.str();
 }
 

@@ -15,6 +15,7 @@ namespace {
 
 using nlohmann::json;
 
+using detail::earlier_arcs_words;
 using detail::exact_json;
 using detail::short_number;
 
@@ -75,6 +76,7 @@ std::string margin_report_json(const MarginReport& r, const Scene& scene) {
            {"margin", margin},
            {"obstacles", r.obstacles},
            {"verifies", r.verifies},
+           {"verifies_from_earlier_arcs", r.verifies_from_earlier_arcs},
            {"seconds", r.seconds}};
   if (r.critical) {
     doc["critical"] = {{"shrink", bound(r.critical->shrink)},
@@ -149,7 +151,8 @@ std::string margin_report_text(const MarginReport& r) {
   robots_text(s, r);
   if (r.clearance) clearance_text(s, *r.clearance);
   if (!r.note.empty()) s << "  note            " << r.note << "\n";
-  s << "  verifies        " << r.verifies << " in " << short_number(r.seconds) << " s\n";
+  s << "  verifies        " << r.verifies << " in " << short_number(r.seconds) << " s"
+    << earlier_arcs_words(r.verifies_from_earlier_arcs) << "\n";
   return s.str();
 }
 

@@ -22,4 +22,12 @@ inline std::string short_number(double v, int digits = 6) {
   return number_text(v, digits);
 }
 
+/// What the text reports of margin and energy add to their count of verifies: ", N of them
+/// started from an earlier cage's arcs" (IncrementalVerifier), nothing for none.
+inline std::string earlier_arcs_words(int verifies_from_earlier_arcs) {
+  if (verifies_from_earlier_arcs <= 0) return "";
+  return ", " + std::to_string(verifies_from_earlier_arcs) +
+         " of them started from an earlier cage's arcs";
+}
+
 }  // namespace cagecheck::detail

@@ -3,6 +3,8 @@
 // measured at their highest pose.
 #include <cagecheck/quality/escape_energy.hpp>
 
+#include <cagecheck/closure/incremental_verifier.hpp>
+
 #include "geometry/exact_bounds.hpp"
 #include "geometry/ring_geometry.hpp"
 
@@ -56,6 +58,7 @@ class EnergySearch {
         options_(options),
         up_{-options.gravity.x, -options.gravity.y},
         start_height_(dot(up_, scene_.reference)),
+        verifier_(options.verify),
         started_(std::chrono::steady_clock::now()) {
     const Rational g2 = dot(up_, up_);
     report_.gravity_upper = detail::sqrt_upper(g2);
@@ -90,7 +93,7 @@ class EnergySearch {
     ++report_.verifies;
     VerifyOptions o = options_.verify;
     if (rise) o.ceiling = Ceiling{up_, start_height_ + *rise};
-    return verify(s, o);
+    return verifier_.verify(s, o);
   }
 
   // The budget spent, or the call stopped (VerifyOptions::stop: every verify would end at once).
@@ -101,6 +104,7 @@ class EnergySearch {
   }
 
   EnergyReport finish() {
+    report_.verifies_from_earlier_arcs = verifier_.started_from_earlier_arcs();
     if (threshold_moved_) {
       // The verdicts of `energy` and `verify` may differ on the same file: say why.
       report_.note += std::string(report_.note.empty() ? "" : "; ") +
@@ -218,6 +222,8 @@ class EnergySearch {
   EnergyOptions options_;
   Point2 up_;
   Rational start_height_;
+  // The probes differ in their ceiling only: each starts from the last cage's arcs.
+  IncrementalVerifier verifier_;
   std::chrono::steady_clock::time_point started_;
   EnergyReport report_;
 };

@@ -4,6 +4,8 @@
 // same with one robot; for an escape, its clearance by growing the robots.
 #include <cagecheck/quality/robustness_margin.hpp>
 
+#include <cagecheck/closure/incremental_verifier.hpp>
+
 #include "geometry/eroded_polygon.hpp"
 #include "geometry/ring_geometry.hpp"
 #include "quality/perturbation_candidates.hpp"
@@ -64,7 +66,10 @@ struct ShrinkBracket {
 class MarginSearch {
  public:
   MarginSearch(const Scene& scene, const MarginOptions& options)
-      : scene_(scene), options_(options), started_(std::chrono::steady_clock::now()) {}
+      : scene_(scene),
+        options_(options),
+        verifier_(options.verify),
+        started_(std::chrono::steady_clock::now()) {}
 
   MarginReport run() {
     const VerifyReport start = check(scene_);
@@ -101,7 +106,7 @@ class MarginSearch {
 
   VerifyReport check(const Scene& s) {
     ++report_.verifies;
-    return verify(s, options_.verify);
+    return verifier_.verify(s);
   }
 
   // The budget spent, or the call stopped (VerifyOptions::stop: every verify would end at once).
@@ -149,6 +154,7 @@ class MarginSearch {
   }
 
   MarginReport finish() {
+    report_.verifies_from_earlier_arcs = verifier_.started_from_earlier_arcs();
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     return report_;
@@ -491,6 +497,8 @@ class MarginSearch {
 
   const Scene& scene_;
   MarginOptions options_;
+  // The probes differ in their robots only: each starts from the last cage's arcs.
+  IncrementalVerifier verifier_;
   std::chrono::steady_clock::time_point started_;
   MarginReport report_;
   bool clearing_tried_ = false;   // the shrunk cage's escape gave clearing moves to try

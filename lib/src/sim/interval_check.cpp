@@ -3,6 +3,7 @@
 
 #include "geometry/exact_bounds.hpp"
 
+#include <cagecheck/closure/incremental_verifier.hpp>
 #include <cagecheck/quality/robustness_margin.hpp>
 
 #include <algorithm>
@@ -64,7 +65,9 @@ IntervalCheck check_interval(const Trajectory& t, std::size_t k, Verdict frame_v
     c.verdict = IntervalVerdict::Lost;
     return done();
   }
-  c.shrunk = c.drift == 0 ? frame_verdict : verify(shrunk_robots(scene, c.drift), options).verdict;
+  // The probes differ in their robots' radii only: each starts from the last cage's arcs.
+  IncrementalVerifier verifier(options);
+  c.shrunk = c.drift == 0 ? frame_verdict : verifier.verify(shrunk_robots(scene, c.drift)).verdict;
   if (proves_closure(c.shrunk)) {
     c.verdict = IntervalVerdict::CagedThroughout;
     return done();
@@ -74,7 +77,7 @@ IntervalCheck check_interval(const Trajectory& t, std::size_t k, Verdict frame_v
   Rational lo = 0, hi = c.drift;
   for (int step = 0; step < steps; ++step) {
     const Rational mid = (lo + hi) / 2;
-    (proves_closure(verify(shrunk_robots(scene, mid), options).verdict) ? lo : hi) = mid;
+    (proves_closure(verifier.verify(shrunk_robots(scene, mid)).verdict) ? lo : hi) = mid;
   }
   c.margin_lower = lo;
   return done();

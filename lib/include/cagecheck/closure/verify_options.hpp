@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace cagecheck {
 
@@ -92,6 +94,13 @@ struct VerifyOptions {
   const std::atomic<bool>* stop = nullptr;
   /// No CLI flag: `cagecheck energy` sets it.
   std::optional<Ceiling> ceiling;
+  /// No CLI flag: certified mode starts from these arcs, [lo, hi] in radians, instead of the
+  /// uniform first partition: typically an earlier verify's final arcs of the same object
+  /// (VerifyReport::arc_spans), as IncrementalVerifier passes them. Each first arc is split while
+  /// a start arc it overlaps is narrower, up to max_arcs; the arcs are halvings like any others,
+  /// so the proof is what it would be (docs/theory.md, "Starting from earlier arcs"): only where
+  /// the work begins changes, and with it the time and, under a limit, the verdict.
+  std::vector<std::pair<double, double>> start_arcs;
 };
 
 /// Whether another thread has asked the call to stop (VerifyOptions::stop set and raised).

@@ -44,6 +44,8 @@ struct EnergyReport {
   Rational gravity_lower{1}, gravity_upper{1};
   std::string note;
   int verifies = 0;
+  /// Of them, those started from an earlier probe's proven arcs (IncrementalVerifier).
+  int verifies_from_earlier_arcs = 0;
   double seconds = 0.0;
 };
 

@@ -93,6 +93,8 @@ struct MarginReport {
   std::optional<EscapeClearance> clearance;  ///< the scene escapes
   std::string note;                          ///< why a bound is missing, or what limited the search
   int verifies = 0;
+  /// Of them, those started from an earlier probe's proven arcs (IncrementalVerifier).
+  int verifies_from_earlier_arcs = 0;
   double seconds = 0.0;
 };
 

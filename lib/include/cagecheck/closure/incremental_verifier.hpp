@@ -1,0 +1,51 @@
+// Verifying a run of related scenes — the probes of `margin` and `energy`, which differ from one
+// another in their robots' radii or a ceiling: each certified verify starts from the arcs with
+// which the last cage of the same object was proven (docs/theory.md, "Starting from earlier
+// arcs"). A probe near the critical value needs those arcs again, and the rounds of refinement
+// that would find them are skipped.
+#pragma once
+
+#include <cagecheck/closure/verify.hpp>
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace cagecheck {
+
+class IncrementalVerifier {
+ public:
+  /// `options`: those of every verify (VerifyOptions::start_arcs is set by the verifier).
+  explicit IncrementalVerifier(VerifyOptions options = {});
+
+  /// verify(scene, options) with the construction's options, started from the arcs of the
+  /// last cage this verifier proved for the same object at the same reference point (caged, or
+  /// immobilized with an arc graph) — where an escape of that object was found through the arc
+  /// graph too, the coarser of the two partitions at each orientation — with the coarser disc
+  /// polygons of the two; a fresh start without a cage.
+  VerifyReport verify(const Scene& scene);
+  /// The same with other options for this call (a ceiling that changes from probe to probe).
+  VerifyReport verify(const Scene& scene, const VerifyOptions& options);
+
+  /// How many verifies ran, and how many of them started from an earlier cage's arcs.
+  int verifies() const { return verifies_; }
+  int started_from_earlier_arcs() const { return started_from_earlier_arcs_; }
+
+ private:
+  // The final arcs of a decided verify, and of which object.
+  struct DecidedArcs {
+    PolygonWithHoles object;
+    Point2 reference;
+    std::vector<std::pair<double, double>> arcs;
+    int disc_vertices = 0;
+  };
+  static DecidedArcs decided_arcs(const Scene& scene, const VerifyReport& report);
+  static bool same_object(const std::optional<DecidedArcs>& arcs, const Scene& scene);
+  VerifyOptions options_;
+  std::optional<DecidedArcs> last_cage_;
+  std::optional<DecidedArcs> last_escape_;
+  int verifies_ = 0;
+  int started_from_earlier_arcs_ = 0;
+};
+
+}  // namespace cagecheck
