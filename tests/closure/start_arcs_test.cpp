@@ -107,6 +107,66 @@ TEST_CASE("start arcs: halvings of the first arcs covering the period, as fine a
   }
 }
 
+TEST_CASE("the coarser of two partitions at each orientation", "[start-arcs]") {
+  const Rational rho(1);
+  std::mt19937 random(11);
+  for (int trial = 0; trial < 8; ++trial) {
+    const ArcPartition p = randomly_refined(rho, 1, random, 3 + trial % 3);
+    // q refines p further: the coarser of the two is p.
+    ArcPartition q(rho, 16, 1);
+    q.cover_circle(arcs_of(p), 1u << 20);
+    std::set<std::size_t> some;
+    for (std::size_t id : q.order()) {
+      if (random() % 2 == 0) some.insert(id);
+    }
+    q.split(some);
+    const StartArcs fine{arcs_of(q), 128}, coarse{arcs_of(p), 64};
+    CHECK(coarser_arcs(fine, coarse).arcs == arcs_of(p));
+    CHECK(coarser_arcs(coarse, fine).arcs == arcs_of(p));
+    CHECK(coarser_arcs(fine, coarse).disc_vertices == 64);
+    CHECK(coarser_arcs(fine, fine).arcs == arcs_of(q));
+    // Two unrelated refinements: a partition of the period whose every arc is one of theirs and
+    // lies inside no arc of either but itself.
+    const ArcPartition r = randomly_refined(rho, 1, random, 4);
+    const StartArcs meet = coarser_arcs(fine, StartArcs{arcs_of(r), 32});
+    double at = 0;
+    for (const auto& [lo, hi] : meet.arcs) {
+      CHECK(lo == at);
+      at = hi;
+      const auto inside = [&, lo = lo, hi = hi](const std::pair<double, double>& other) {
+        return other.first <= lo && hi <= other.second && (other.first < lo || hi < other.second);
+      };
+      for (const auto& other : arcs_of(q)) CHECK_FALSE(inside(other));
+      for (const auto& other : arcs_of(r)) CHECK_FALSE(inside(other));
+    }
+    CHECK(at == p.period_up());
+  }
+  // No escape: the cage's arcs; no cage: a fresh start.
+  const StartArcs cage{{{0.0, 1.0}, {1.0, 2.0}}, 64};
+  CHECK(coarser_arcs(cage, {}).arcs == cage.arcs);
+  CHECK(coarser_arcs({}, cage).arcs.empty());
+}
+
+TEST_CASE("start arcs applied to options: the arcs, and the corners within the maximum",
+          "[start-arcs]") {
+  VerifyOptions o;
+  o.disc_vertices = 32;
+  o.max_disc_vertices = 128;
+  const StartArcs none;
+  CHECK(none.applied_to(o).start_arcs.empty());
+  CHECK(none.applied_to(o).disc_vertices == 32);
+  const StartArcs some{{{0.0, 0.5}}, 512};
+  CHECK(some.applied_to(o).start_arcs == some.arcs);
+  CHECK(some.applied_to(o).disc_vertices == 128);
+  const StartArcs few{{{0.0, 0.5}}, 8};
+  CHECK(few.applied_to(o).disc_vertices == 32);
+  // A report without an arc graph (an escape found before it) starts nothing.
+  VerifyReport slid;
+  slid.arcs = 0;
+  slid.arc_spans.push_back(ArcSpan{0.0, 1.0, identity_rotation(), false, false});
+  CHECK(StartArcs::of(slid).arcs.empty());
+}
+
 TEST_CASE("a verify from earlier arcs proves what a fresh one proves", "[start-arcs]") {
   VerifyOptions fresh;
   fresh.max_arcs = 1024;

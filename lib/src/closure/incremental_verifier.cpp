@@ -6,41 +6,48 @@
 #include <algorithm>
 
 namespace cagecheck {
-namespace {
 
-// The coarser of two partitions of one period at each orientation. Both are halvings of the same
-// first arcs, so any two of their arcs are nested or apart: the arcs contained in no other arc
-// of either partition. (Arcs from other options, neither nested nor apart, only guide where the
-// splitting stops: any start arcs are sound.)
-std::vector<std::pair<double, double>> coarser_of(std::vector<std::pair<double, double>> a,
-                                                  const std::vector<std::pair<double, double>>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  // By low end, and the wider first among those with the same low end.
-  std::sort(a.begin(), a.end(), [](const auto& x, const auto& y) {
-    return x.first != y.first ? x.first < y.first : x.second > y.second;
-  });
-  std::vector<std::pair<double, double>> out;
-  for (const auto& arc : a) {
-    if (!out.empty() && arc.second <= out.back().second) continue;  // inside the last kept
-    out.push_back(arc);
-  }
-  return out;
+StartArcs StartArcs::of(const VerifyReport& report) {
+  StartArcs s;
+  if (report.arcs == 0) return s;  // no arc graph (an escape found before it)
+  s.arcs.reserve(report.arc_spans.size());
+  for (const ArcSpan& a : report.arc_spans) s.arcs.emplace_back(a.lo, a.hi);
+  s.disc_vertices = report.disc_vertices;
+  return s;
 }
 
-}  // namespace
+VerifyOptions StartArcs::applied_to(VerifyOptions options) const {
+  if (arcs.empty()) return options;
+  options.start_arcs = arcs;
+  options.disc_vertices = std::clamp(disc_vertices, options.disc_vertices,
+                                     std::max(options.disc_vertices, options.max_disc_vertices));
+  return options;
+}
+
+StartArcs coarser_arcs(const StartArcs& cage, const StartArcs& escape) {
+  if (escape.arcs.empty()) return cage;
+  if (cage.arcs.empty()) return {};
+  std::vector<std::pair<double, double>> all = cage.arcs;
+  all.insert(all.end(), escape.arcs.begin(), escape.arcs.end());
+  // By low end, the wider first among those with the same low end; an arc inside the last one
+  // kept is dropped. (Arcs from other options, neither nested nor apart, only guide where the
+  // splitting stops: any start arcs are sound.)
+  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first < y.first : x.second > y.second;
+  });
+  StartArcs out;
+  for (const auto& arc : all) {
+    if (!out.arcs.empty() && arc.second <= out.arcs.back().second) continue;
+    out.arcs.push_back(arc);
+  }
+  out.disc_vertices = std::min(cage.disc_vertices, escape.disc_vertices);
+  return out;
+}
 
 IncrementalVerifier::IncrementalVerifier(VerifyOptions options) : options_(std::move(options)) {}
 
 VerifyReport IncrementalVerifier::verify(const Scene& scene) {
   return verify(scene, options_);
-}
-
-IncrementalVerifier::DecidedArcs IncrementalVerifier::decided_arcs(const Scene& scene,
-                                                                   const VerifyReport& report) {
-  DecidedArcs d{scene.object, scene.reference, {}, report.disc_vertices};
-  d.arcs.reserve(report.arc_spans.size());
-  for (const ArcSpan& a : report.arc_spans) d.arcs.emplace_back(a.lo, a.hi);
-  return d;
 }
 
 // The arcs are the object's: its radius about the reference point sets every arc's epsilon, and
@@ -53,24 +60,20 @@ bool IncrementalVerifier::same_object(const std::optional<DecidedArcs>& arcs, co
 VerifyReport IncrementalVerifier::verify(const Scene& scene, const VerifyOptions& options) {
   ++verifies_;
   VerifyOptions o = options;
-  // A cage near the critical value needs its leaks' narrow arcs again, and an escape near it
-  // needs them too; a cage proven far finer than an escape nearby needed (every leak refined
-  // down to nothing) would cost the escape more than its own rounds: the coarser of the two.
   if (o.mode == VerifyMode::Certified && same_object(last_cage_, scene)) {
-    o.start_arcs = last_cage_->arcs;
-    int corners = last_cage_->disc_vertices;
-    if (same_object(last_escape_, scene)) {
-      o.start_arcs = coarser_of(std::move(o.start_arcs), last_escape_->arcs);
-      corners = std::min(corners, last_escape_->disc_vertices);
-    }
-    o.disc_vertices =
-        std::clamp(corners, o.disc_vertices, std::max(o.disc_vertices, o.max_disc_vertices));
+    const StartArcs start = same_object(last_escape_, scene)
+                                ? coarser_arcs(last_cage_->arcs, last_escape_->arcs)
+                                : last_cage_->arcs;
+    o = start.applied_to(std::move(o));
     ++started_from_earlier_arcs_;
   }
-  VerifyReport report = cagecheck::verify(scene, o);
-  if (report.arc_spans.empty() || report.arcs == 0) return report;  // no arc graph
-  if (proves_closure(report.verdict)) last_cage_ = decided_arcs(scene, report);
-  if (report.verdict == Verdict::Escapes) last_escape_ = decided_arcs(scene, report);
+  const VerifyReport report = cagecheck::verify(scene, o);
+  StartArcs arcs = StartArcs::of(report);
+  if (arcs.arcs.empty()) return report;
+  if (proves_closure(report.verdict))
+    last_cage_ = DecidedArcs{scene.object, scene.reference, std::move(arcs)};
+  else if (report.verdict == Verdict::Escapes)
+    last_escape_ = DecidedArcs{scene.object, scene.reference, std::move(arcs)};
   return report;
 }
 

@@ -13,6 +13,25 @@
 
 namespace cagecheck {
 
+/// Arcs to start a verify from, with their disc polygons' corners (VerifyOptions::start_arcs).
+struct StartArcs {
+  std::vector<std::pair<double, double>> arcs;  ///< [lo, hi], radians; empty: a fresh start
+  int disc_vertices = 0;
+  /// A report's final arcs (empty where it built no arc graph).
+  static StartArcs of(const VerifyReport& report);
+  /// `options` started from them (unchanged when there are none): the disc polygons' corners
+  /// raised to theirs, within the options' own maximum.
+  VerifyOptions applied_to(VerifyOptions options) const;
+};
+
+/// The start for a probe between a cage and an escape of the same object: at each orientation
+/// the coarser of their two partitions (both are halvings of the same first arcs, so any two of
+/// their arcs are nested or apart: the arcs contained in no other arc of either), and the
+/// coarser disc polygons. A probe near the critical value needs the cage's narrow arcs at its
+/// leaks again; a cage proven far finer than the escape beside it needed would cost that escape
+/// more than its own rounds (docs/theory.md, "Starting from earlier arcs").
+StartArcs coarser_arcs(const StartArcs& cage, const StartArcs& escape);
+
 class IncrementalVerifier {
  public:
   /// `options`: those of every verify (VerifyOptions::start_arcs is set by the verifier).
@@ -36,10 +55,8 @@ class IncrementalVerifier {
   struct DecidedArcs {
     PolygonWithHoles object;
     Point2 reference;
-    std::vector<std::pair<double, double>> arcs;
-    int disc_vertices = 0;
+    StartArcs arcs;
   };
-  static DecidedArcs decided_arcs(const Scene& scene, const VerifyReport& report);
   static bool same_object(const std::optional<DecidedArcs>& arcs, const Scene& scene);
   VerifyOptions options_;
   std::optional<DecidedArcs> last_cage_;
