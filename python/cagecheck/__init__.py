@@ -108,6 +108,32 @@ def verify(scene, **options):
     return VerifyResult(_core.verify(_scene(scene), verify_options(**options)))
 
 
+class IncrementalVerifier:
+    """verify() for many scenes of one object (a sweep, a bisection, a trajectory): each call
+    starts from the arcs of the last cage this verifier proved for the same object and reference
+    point, which a scene near it needs again (docs/theory.md, "Starting from earlier arcs"). The
+    verdicts' proofs are a fresh verify's; arc counts, witnesses and seconds may differ.
+    `verify(scene, **options)` takes verify's options; `verifies` and `started_from_earlier_arcs`
+    count the calls."""
+
+    def __init__(self):
+        self._verifier = _core.IncrementalVerifier()
+
+    def verify(self, scene, **options):
+        """As cagecheck.verify, started from the last cage's arcs. Returns a VerifyResult."""
+        return VerifyResult(self._verifier.verify(_scene(scene), verify_options(**options)))
+
+    @property
+    def verifies(self):
+        """How many verifies ran."""
+        return self._verifier.verifies
+
+    @property
+    def started_from_earlier_arcs(self):
+        """How many of them started from an earlier cage's arcs."""
+        return self._verifier.started_from_earlier_arcs
+
+
 def decentral(scene, variant="sampled", dtheta=1.0):
     """The paper's decentralized neighbour-pair test (`cagecheck decentral --json`)."""
     if variant not in ("sampled", "min-width"):

@@ -301,6 +301,20 @@ void add_verify(py::module_& m) {
       return Verified{verify(scene, o), scene};
     });
   });
+  // Verifies of one object, each started from the last cage's arcs (incremental_verifier.hpp).
+  py::class_<IncrementalVerifier>(m, "IncrementalVerifier")
+      .def(py::init<>())
+      .def("verify",
+           [](IncrementalVerifier& v, const Scene& scene, const VerifyArgs& args) {
+             VerifyOptions o = verify_options(args);
+             return library_call([&](const std::atomic<bool>* stop) {
+               o.stop = stop;
+               return Verified{v.verify(scene, o), scene};
+             });
+           })
+      .def_property_readonly("verifies", &IncrementalVerifier::verifies)
+      .def_property_readonly("started_from_earlier_arcs",
+                             &IncrementalVerifier::started_from_earlier_arcs);
 }
 
 // A run over many scenes (python/cagecheck/dask.py): the line `cagecheck batch` (crosscheck)

@@ -265,3 +265,26 @@ def test_region_matches_the_cli_and_draws_itself():
                           max_arcs=512, decentral=True)
     assert mapped.decentral["closed_area"] > 0 and mapped.decentral["false_closure_area"] == 0
     assert mapped.decentral_polygons("closed")
+
+
+# Issue 38, item 2: verifies of one object started from the last cage's arcs.
+def test_incremental_verifier_starts_from_the_last_cage_and_proves_the_same():
+    hexagon = [(1, 0), (Fraction(1, 2), Fraction(866025, 1000000)),
+               (-Fraction(1, 2), Fraction(866025, 1000000)), (-1, 0),
+               (-Fraction(1, 2), -Fraction(866025, 1000000)),
+               (Fraction(1, 2), -Fraction(866025, 1000000))]
+    centres = [(1.684794, 0.08431), (-0.08431, 1.684794), (-1.684794, -0.08431),
+               (0.08431, -1.684794)]
+    verifier = cagecheck.IncrementalVerifier()
+    verdicts = []
+    for radius in (Fraction(1, 2), Fraction(45, 100), Fraction(40, 100)):
+        scene = cagecheck.Scene(object=hexagon, robots=[(x, y, radius) for x, y in centres])
+        started = verifier.verify(scene, bounds_tolerance=1, max_arcs=1024)
+        fresh = cagecheck.verify(scene, bounds_tolerance=1, max_arcs=1024)
+        assert started.verdict == fresh.verdict
+        verdicts.append(started.verdict)
+    assert verdicts[0] == cagecheck.Verdict.CAGED
+    assert verifier.verifies == 3
+    assert verifier.started_from_earlier_arcs == 2
+    with pytest.raises(ValueError):
+        verifier.verify(scene, max_arcs=2)  # verify's own checks, with its words
