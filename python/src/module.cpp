@@ -72,6 +72,17 @@ VerifyOptions verify_options(const VerifyArgs& a) {
   return o;
 }
 
+// `work(options)` as a library call (library_call.hpp), the options verify's from `args` with the
+// call's stop flag set: what verify, the incremental verifier and a batch line share.
+template <class Work>
+auto with_verify_options(const VerifyArgs& args, Work&& work) {
+  VerifyOptions o = verify_options(args);
+  return library_call([&](const std::atomic<bool>* stop) {
+    o.stop = stop;
+    return work(static_cast<const VerifyOptions&>(o));
+  });
+}
+
 // The options margin and energy share, as their bisections take them (checked in Python first).
 template <class SearchOptions>
 SearchOptions search_options(double tolerance, double time_limit, double budget, int jobs) {
@@ -295,9 +306,7 @@ void add_verify(py::module_& m) {
            })
       .def("svg", &verified_svg);
   m.def("verify", [](const Scene& scene, const VerifyArgs& args) {
-    VerifyOptions o = verify_options(args);
-    return library_call([&](const std::atomic<bool>* stop) {
-      o.stop = stop;
+    return with_verify_options(args, [&](const VerifyOptions& o) {
       return Verified{verify(scene, o), scene};
     });
   });
@@ -306,9 +315,7 @@ void add_verify(py::module_& m) {
       .def(py::init<>())
       .def("verify",
            [](IncrementalVerifier& v, const Scene& scene, const VerifyArgs& args) {
-             VerifyOptions o = verify_options(args);
-             return library_call([&](const std::atomic<bool>* stop) {
-               o.stop = stop;
+             return with_verify_options(args, [&](const VerifyOptions& o) {
                return Verified{v.verify(scene, o), scene};
              });
            })
@@ -344,9 +351,7 @@ void add_run_lines(py::module_& m) {
         });
   m.def("batch_line", [](std::uint64_t index, const std::string& path, const std::string& family,
                          std::uint64_t seed, const VerifyArgs& args) {
-    VerifyOptions o = verify_options(args);
-    return library_call([&](const std::atomic<bool>* stop) {
-      o.stop = stop;
+    return with_verify_options(args, [&](const VerifyOptions& o) {
       return batch_line_json(index, SceneOrigin{path, family, seed}, o);
     });
   });
