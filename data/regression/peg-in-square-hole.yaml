@@ -3,12 +3,12 @@
 # circumradius (0.99) is under the hole's half-width 1: the plate spins about the peg, and half a
 # turn about the hole's centre moves the reference point (1/2, 0) by 1, beyond the threshold 9/10.
 # The eroded peg (see keyhole-plate.yaml) blocked the turn. The truth is `escapes`, but the turn
-# keeps a clearance of only 0.01 while the plate's radius is 14.5: the inner model needs arcs
-# narrower than about 0.04 degrees over the whole half turn, and the refinement (which splits the
-# arcs near the escaping orientations) stops at its arc limit first: the proof alone answers
-# `undecided` (VerifyOptions::sampled_escapes off). The sampling planner finds the turn about the
-# peg, and its path is validated exactly (issue 38, item 6), so verify answers `escapes`; what
-# must never come back is `caged`.
+# keeps a clearance of only 0.01. The sampling planner finds the turn about the peg, and its path
+# is validated exactly, so verify answers `escapes` in about a second. The proof alone
+# (VerifyOptions::sampled_escapes off) was undecided at 16384 arcs: refinement split only the
+# arcs whose reached components escape (turned by about 80 degrees), never the way there. Split
+# wherever the outer graph reaches, the arc graph proves the escape at 512 arcs. What must never
+# come back is `caged`.
 version: 1
 name: peg-in-square-hole
 expected_verdict: escapes

@@ -188,7 +188,9 @@ TEST_CASE("verify on several processes reports what it reports on one, near crit
   same_on_one_and_two(data_scene("regression/contact-bar-must-rotate.yaml"), 1.0);
   same_on_one_and_two(data_scene("examples/sampling-misses-escape.yaml"), 1.0);
   // Undecided at the arc limit (the proof alone): the same reason and the same unresolved arcs;
-  // with the sampling planner, the same escape and witness.
+  // the proof alone's escape at 512 arcs, and with the sampling planner, the same escape and
+  // witness.
+  same_on_one_and_two(data_scene("regression/peg-in-square-hole.yaml"), 1.0, 256, false);
   same_on_one_and_two(data_scene("regression/peg-in-square-hole.yaml"), 1.0, 1024, false);
   same_on_one_and_two(data_scene("regression/peg-in-square-hole.yaml"), 1.0, 1024);
 }

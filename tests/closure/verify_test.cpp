@@ -385,6 +385,29 @@ TEST_CASE("a hexagon 0.01% narrower than the gaps escapes: a turn to its flats, 
   }
 }
 
+TEST_CASE("a turn about a peg with 1% clearance is proven by the arc graph alone",
+          "[verify][threshold][rotation]") {
+  // The plate's reference point gets beyond the threshold only after a turn about the peg (its
+  // translations alone reach 0.3): the outer graph's escaping components lie far from the
+  // start's orientation,
+  // and the way there crosses arcs whose reached components are bounded. Refinement splits
+  // every arc the outer graph reaches (docs/theory.md, "Order"); splitting only those with an
+  // escaping component left the way coarse, and the proof undecided at 16384 arcs.
+  const Scene peg = data_scene("regression/peg-in-square-hole.yaml");
+  VerifyOptions proof_alone;
+  proof_alone.sampled_escapes = false;
+  proof_alone.time_limit = 300;
+  const VerifyReport out = verify(peg, proof_alone);
+  REQUIRE(out.verdict == Verdict::Escapes);
+  CHECK(out.arcs > 0);
+  CHECK(out.arcs <= 2048);
+  CHECK(out.reason.find("sampling planner") == std::string::npos);
+  REQUIRE(out.witness);
+  CHECK(validate_witness(peg, *out.witness, peg.threshold).valid);
+  // A turn, not a slide: the escape found turns the plate by about 80 degrees.
+  CHECK(std::abs(out.witness->poses.back().theta) > 1.0);
+}
+
 TEST_CASE("the cage window proves the cages whole slices prove, within a box", "[verify][window]") {
   VerifyOptions whole;
   whole.cage_window = false;

@@ -222,9 +222,12 @@ std::set<std::size_t> ArcGraph::leak_arcs(const ArcSearch& outer) {
 
 std::set<std::size_t> ArcGraph::arcs_to_split(const ArcSearch& outer) {
   std::set<std::size_t> out;
-  for (const ArcNode& n : outer.nodes) {
-    if (escaping(n)) add_with_neighbours(n.arc, out);
-  }
+  const bool escapes = std::any_of(outer.nodes.begin(), outer.nodes.end(),
+                                   [this](const ArcNode& n) { return escaping(n); });
+  if (!escapes) return out;
+  // The way, not only its end (docs/theory.md, "Order"): a plate that turns about a peg until
+  // its reference point is beyond the threshold escapes at far orientations only.
+  for (const ArcNode& n : outer.nodes) add_with_neighbours(n.arc, out);
   return out;
 }
 

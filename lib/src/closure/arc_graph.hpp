@@ -125,8 +125,10 @@ class ArcGraph {
   /// with an escaping one there), and the two arcs of every link from a bounded reached component
   /// to an escaping one; each with its neighbours.
   std::set<std::size_t> leak_arcs(const ArcSearch& outer);
-  /// Every arc whose reached outer components escape, with its neighbours: where neither proof
-  /// holds and an escape may pass (the inner graph needs the whole way fine).
+  /// Where neither proof holds and an escape may pass: when some reached outer component
+  /// escapes, every arc the search reached, with its neighbours (the inner graph needs the whole
+  /// way fine, and with a threshold the way to the escaping components may cross arcs whose
+  /// reached components are all bounded); nothing when none escapes.
   std::set<std::size_t> arcs_to_split(const ArcSearch& outer);
   /// The arcs where the outer graph's start component escapes (the start slice stands for its
   /// neighbours): where a motion may exist that no proof has settled.
