@@ -3,6 +3,9 @@ add_library(cagecheck
   src/geometry/number_text.cpp
   src/geometry/ring_geometry.cpp
   src/io/scene_file.cpp
+  src/io/svg_path.cpp
+  src/io/curved_scene_file.cpp
+  src/scene/curved_scene.cpp
   src/io/scene_problems.cpp
   src/io/text_file.cpp
   src/io/json_syntax.cpp
@@ -28,6 +31,7 @@ add_library(cagecheck
   src/witness/witness_end.cpp
   # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
   src/geometry/convex_pieces.cpp
+  src/geometry/curved_region.cpp
   src/slice/cover_arrangement.cpp
   src/slice/cobstacle.cpp
   src/slice/hole_ring.cpp
@@ -56,6 +60,7 @@ add_library(cagecheck
   src/closure/verdict.cpp
   src/closure/orientation_words.cpp
   src/closure/verify.cpp
+  src/closure/curved_verify.cpp
   src/closure/incremental_verifier.cpp
   src/decentral/decentralized.cpp
   src/decentral/decentral_preconditions.cpp

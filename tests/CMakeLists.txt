@@ -10,9 +10,11 @@ add_executable(cagecheck_tests
   geometry/triangulate_test.cpp
   geometry/eroded_polygon_test.cpp
   geometry/rotation_core_test.cpp
+  geometry/curved_region_test.cpp
   scene/generate_test.cpp
   scene/supported_range_test.cpp
   io/scene_file_test.cpp
+  io/svg_path_test.cpp
   slice/free_slice_test.cpp
   slice/slice_area_test.cpp
   slice/window_clip_test.cpp
@@ -32,6 +34,7 @@ add_executable(cagecheck_tests
   closure/verify_properties_test.cpp
   closure/bounds_test.cpp
   closure/start_arcs_test.cpp
+  closure/curved_verify_test.cpp
   witness/witness_validator_test.cpp
   witness/contact_turn_test.cpp
   witness/witness_end_test.cpp

@@ -18,7 +18,7 @@ while IFS= read -r scene; do
   if { [ $code -eq 0 ] && grep -q '"verdict": "closed"' "$work/out.json"; } ||
      { [ $code -eq 1 ] && grep -q '"verdict": "open"' "$work/out.json"; }; then ok; else bad "decentral $scene: exit $code $(cat "$work/err.txt")"; fi
   rm -f "$work/out.json"
-done < <(find "$data" -path "$data/invalid" -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
+done < <(find "$data" \( -path "$data/invalid" -o -path "$data/curved" \) -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
 
 # Every malformed scene: the expected message, exit code 2, no output file.
 for scene in "$data"/invalid/*.yaml "$data"/invalid/*.json; do
@@ -97,6 +97,24 @@ else bad "margin --per-robot on the annulus: exit $code $(cat "$work/margin-robo
 "$cli" margin "$data/examples/annulus-robot-in-hole.yaml" --steps 2 --json --max-arcs 256 > "$work/margin.json" 2>&1; code=$?
 if [ $code -eq 0 ] && grep -q '"exact": "3/8"' "$work/margin.json" && grep -q '"upper": null' "$work/margin.json"; then ok
 else bad "margin --json on the annulus: exit $code $(cat "$work/margin.json")"; fi
+
+# Curved outlines (data/curved): verify and check read them, verify says which polygons decided
+# and writes the outer polygons' witness, which validate accepts; other commands refuse them with
+# the place and the reason (exit 2), and a bad --flatten-tolerance is a usage error.
+"$cli" verify "$data/curved/disc-in-six-robots.yaml" --json > "$work/curved.json" 2> "$work/err.txt"; code=$?
+if [ $code -eq 0 ] && grep -q '"carried_by": "inner"' "$work/curved.json"; then ok; else bad "verify curved: exit $code $(cat "$work/err.txt")"; fi
+"$cli" verify "$data/curved/disc-escapes-wide-ring.yaml" --flatten-tolerance 1/500 --witness "$work/curved-w.json" > "$work/curved.txt" 2> "$work/err.txt"; code=$?
+if [ $code -eq 1 ] && grep -q 'the outer polygons (.* object vertices) decided' "$work/curved.txt" &&
+   "$cli" validate "$data/curved/disc-escapes-wide-ring.yaml" "$work/curved-w.json" --flatten-tolerance 1/500 > /dev/null; then ok
+else bad "verify/validate curved escape: exit $code $(cat "$work/err.txt")"; fi
+if "$cli" check "$data/curved/ring-around-robot.yaml" | grep -q 'curved outline of 2 closed curve'; then ok; else bad "check curved"; fi
+"$cli" slice "$data/curved/disc-in-six-robots.yaml" > /dev/null 2> "$work/err.txt"; code=$?
+if [ $code -eq 2 ] && grep -q "disc-in-six-robots.yaml:[0-9]*:[0-9]*: object.path: this command reads polygons" "$work/err.txt"; then ok; else bad "slice on a curved scene: exit $code $(cat "$work/err.txt")"; fi
+"$cli" verify "$data/curved/disc-in-six-robots.yaml" --flatten-tolerance 0 > /dev/null 2> "$work/err.txt"; code=$?
+if [ $code -eq 64 ] && grep -q 'must be a positive number' "$work/err.txt"; then ok; else bad "verify --flatten-tolerance 0: exit $code"; fi
+printf 'object:\n  path: "M 0 0 L 2 0 Q 3 1 2 2 A 1 1 0 0 1 0 0 Z"\nrobots: []\n' > "$work/arc.yaml"
+"$cli" verify "$work/arc.yaml" > /dev/null 2> "$work/err.txt"; code=$?
+if [ $code -eq 2 ] && grep -q "arc.yaml:2:32: object.path: elliptical arcs (A) are not supported yet" "$work/err.txt"; then ok; else bad "verify with an arc: exit $code $(cat "$work/err.txt")"; fi
 
 # --version is the project's version in CMakeLists.txt.
 version=$(sed -n 's/^project(cagecheck VERSION \([0-9.]*\).*/\1/p' "$data/../CMakeLists.txt")

@@ -16,7 +16,8 @@ set(lib ${CMAKE_CURRENT_SOURCE_DIR}/../../lib)
 add_executable(scene_parser_fuzz scene_parser_fuzz.cpp
   ${lib}/src/io/scene_file.cpp ${lib}/src/geometry/rational.cpp ${lib}/src/geometry/ring_geometry.cpp
   ${lib}/src/scene/supported_range.cpp ${lib}/src/io/text_file.cpp
-  ${lib}/src/io/json_syntax.cpp ${lib}/src/io/nearest_name.cpp ${lib}/src/io/file_kind.cpp)
+  ${lib}/src/io/json_syntax.cpp ${lib}/src/io/nearest_name.cpp ${lib}/src/io/file_kind.cpp
+  ${lib}/src/io/svg_path.cpp)
 target_include_directories(scene_parser_fuzz PRIVATE ${lib}/include ${lib}/src)
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 target_compile_options(scene_parser_fuzz PRIVATE -O1 -g ${sanitizers})

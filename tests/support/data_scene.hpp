@@ -7,9 +7,14 @@
 
 namespace cagecheck::test {
 
-/// `relative` under the repository's data/ directory (CAGECHECK_DATA_DIR).
+/// The path of `relative` under the repository's data/ directory (CAGECHECK_DATA_DIR).
+inline std::string data_path(const std::string& relative) {
+  return std::string(CAGECHECK_DATA_DIR) + "/" + relative;
+}
+
+/// The scene `relative` under data/.
 inline Scene data_scene(const std::string& relative) {
-  return load_scene_file(std::string(CAGECHECK_DATA_DIR) + "/" + relative);
+  return load_scene_file(data_path(relative));
 }
 
 }  // namespace cagecheck::test

@@ -19,10 +19,17 @@ int run_check(const std::string& path) {
     for (const SceneError& p : problems) std::cerr << "error: " << p.what() << "\n";
     return kExitInvalidInput;
   }
-  const Scene scene = load_scene_file(path);
-  std::cout << path << ": valid scene: object with " << scene.object.outer.size()
-            << " vertices and " << scene.object.holes.size() << " hole(s), " << scene.robots.size()
-            << " robot(s), " << scene.obstacles.size() << " obstacle(s), threshold "
+  const CurvedScene curved = load_curved_scene_file(path);
+  const Scene& scene = curved.scene;
+  std::cout << path << ": valid scene: object with ";
+  if (curved.object) {
+    std::cout << "a curved outline of " << curved.object->curves.size() << " closed curve(s)";
+  } else {
+    std::cout << scene.object.outer.size() << " vertices and " << scene.object.holes.size()
+              << " hole(s)";
+  }
+  std::cout << ", " << scene.robots.size() << " robot(s), " << scene.obstacles.size()
+            << " obstacle(s), threshold "
             << (scene.threshold ? to_string(*scene.threshold) : std::string("inf")) << "\n";
   return kExitOk;
 }

@@ -4,8 +4,11 @@
 // checks print "Value -5 not in range 0.000000 to 10000000.000000".
 #pragma once
 
+#include <cagecheck/geometry/rational.hpp>
+
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,5 +23,9 @@ CLI::Validator above(double lo, double hi);
 
 /// One of `names`.
 CLI::Validator one_of(const std::vector<std::string>& names);
+
+/// --flatten-tolerance, exactly from its text: `out` empty when `text` is; false with `problem`
+/// when it is not a positive number.
+bool flatten_tolerance(const std::string& text, std::optional<Rational>& out, std::string& problem);
 
 }  // namespace cagecheck::cli

@@ -2,9 +2,11 @@
 // sampled test with --mode sampled).
 #include "command.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 #include "verify_option_set.hpp"
 
+#include <cagecheck/closure/curved_verify.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/verify_report.hpp>
 #include <cagecheck/io/witness_file.hpp>
@@ -22,6 +24,7 @@ struct VerifyArgs {
   VerifyOptions options;
   std::string witness;
   std::string output;
+  std::string flatten_tolerance;
 };
 
 int run_verify(VerifyArgs args) {
@@ -29,9 +32,15 @@ int run_verify(VerifyArgs args) {
     std::cerr << "cagecheck verify: " << problem << "\n";
     return kExitUsage;
   }
+  std::optional<Rational> tolerance;
+  if (std::string problem; !flatten_tolerance(args.flatten_tolerance, tolerance, problem)) {
+    std::cerr << "cagecheck verify: " << problem << "\n";
+    return kExitUsage;
+  }
   check_output_files({args.witness, args.output}, {args.scene});
-  const Scene scene = load_scene_file(args.scene);
-  const VerifyReport report = verify(scene, args.options);
+  const CurvedScene curved = load_curved_scene_file(args.scene);
+  const Scene& scene = curved.scene;
+  const VerifyReport report = verify_curved(curved, args.options, tolerance);
   // A witness that cannot be written is an error, but the verdict is still reported.
   std::optional<OutputError> witness_failure;
   if (!args.witness.empty()) {
@@ -73,7 +82,12 @@ Command add_verify_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   add_verify_options(cmd, o, args->threshold);
   add_jobs_option(cmd, o.jobs);
-  cmd->add_option("--witness", args->witness, "Write the escape witness (exact) to this file");
+  cmd->add_option("--witness", args->witness,
+                  "Write the escape witness (exact) to this file (of the outer polygons, for a "
+                  "curved outline)");
+  cmd->add_option("--flatten-tolerance", args->flatten_tolerance,
+                  "Curved outlines: the inner and outer polygons' distance from the curves at "
+                  "most (exact number; default a thousandth of the object's size)");
   cmd->add_option("-o,--output", args->output, "Write the report to this file instead of stdout");
   return {cmd, [args] { return run_verify(*args); }};
 }

@@ -2,10 +2,12 @@
 // each (docs/architecture.md).
 #pragma once
 
+#include <cagecheck/closure/curved_verify.hpp>
 #include <cagecheck/closure/incremental_verifier.hpp>
 #include <cagecheck/closure/verify.hpp>
 #include <cagecheck/decentral/crosscheck.hpp>
 #include <cagecheck/decentral/decentralized.hpp>
+#include <cagecheck/geometry/curved_region.hpp>
 #include <cagecheck/geometry/disc_polygon.hpp>
 #include <cagecheck/geometry/number_text.hpp>
 #include <cagecheck/geometry/rational.hpp>
@@ -19,6 +21,7 @@
 #include <cagecheck/io/region_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/slice_report.hpp>
+#include <cagecheck/io/svg_path.hpp>
 #include <cagecheck/io/trajectory_file.hpp>
 #include <cagecheck/io/verify_report.hpp>
 #include <cagecheck/io/witness_file.hpp>
@@ -31,6 +34,7 @@
 #include <cagecheck/render/render_svg.hpp>
 #include <cagecheck/render/slice_drawing.hpp>
 #include <cagecheck/render/trajectory_page.hpp>
+#include <cagecheck/scene/curved_scene.hpp>
 #include <cagecheck/scene/generate.hpp>
 #include <cagecheck/scene/scene.hpp>
 #include <cagecheck/sim/interval_check.hpp>

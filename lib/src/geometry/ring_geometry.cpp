@@ -312,4 +312,15 @@ Point2 area_centroid(const PolygonWithHoles& polygon) {
   return Point2{cx / (3 * twice_area), cy / (3 * twice_area)};
 }
 
+BoundingBox bounding_box(const std::vector<Point2>& points) {
+  BoundingBox b{points.front().x, points.front().y, points.front().x, points.front().y};
+  for (const Point2& p : points) {
+    b.xmin = std::min(b.xmin, p.x);
+    b.xmax = std::max(b.xmax, p.x);
+    b.ymin = std::min(b.ymin, p.y);
+    b.ymax = std::max(b.ymax, p.y);
+  }
+  return b;
+}
+
 }  // namespace cagecheck::geom

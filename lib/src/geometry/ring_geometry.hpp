@@ -74,4 +74,13 @@ PolygonWithHoles body_frame(const PolygonWithHoles& object, const Point2& refere
 /// Area centroid of a polygon with holes (holes subtracted). Precondition: nonzero area.
 Point2 area_centroid(const PolygonWithHoles& polygon);
 
+/// The smallest axis-aligned box holding some points.
+struct BoundingBox {
+  Rational xmin, ymin, xmax, ymax;
+  Rational width() const { return xmax - xmin; }
+  Rational height() const { return ymax - ymin; }
+};
+/// The bounding box of `points` (not empty).
+BoundingBox bounding_box(const std::vector<Point2>& points);
+
 }  // namespace cagecheck::geom

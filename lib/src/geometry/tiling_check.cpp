@@ -11,23 +11,10 @@ namespace {
 
 using Key = std::pair<Rational, Rational>;
 
-struct Box {
-  Rational x_min, x_max, y_min, y_max;
-};
-
-Box box_of(const Ring& r) {
-  Box b{r[0].x, r[0].x, r[0].y, r[0].y};
-  for (const Point2& p : r) {
-    b.x_min = std::min(b.x_min, p.x);
-    b.x_max = std::max(b.x_max, p.x);
-    b.y_min = std::min(b.y_min, p.y);
-    b.y_max = std::max(b.y_max, p.y);
-  }
-  return b;
-}
+using Box = geom::BoundingBox;
 
 bool boxes_meet(const Box& a, const Box& b) {
-  return a.x_min <= b.x_max && b.x_min <= a.x_max && a.y_min <= b.y_max && b.y_min <= a.y_max;
+  return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
 }
 
 // Proper crossing: the open segments cross at one point interior to both.
@@ -62,7 +49,7 @@ std::string triangle_problem(const PolygonWithHoles& polygon, const std::set<Key
     const Point2 centroid{(t[0].x + t[1].x + t[2].x) / 3, (t[0].y + t[1].y + t[2].y) / 3};
     if (geom::side_of_polygon(centroid, polygon) != geom::Side::Inside)
       return which + " lies outside the polygon";
-    boxes.push_back(box_of(t));
+    boxes.push_back(geom::bounding_box(t));
   }
   return {};
 }
@@ -72,9 +59,9 @@ std::string overlap_problem(const std::vector<Ring>& triangles, const std::vecto
   std::vector<std::size_t> order(triangles.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
-            [&](std::size_t u, std::size_t v) { return boxes[u].x_min < boxes[v].x_min; });
+            [&](std::size_t u, std::size_t v) { return boxes[u].xmin < boxes[v].xmin; });
   for (std::size_t i = 0; i < order.size(); ++i) {
-    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].x_min <= boxes[order[i]].x_max;
+    for (std::size_t j = i + 1; j < order.size() && boxes[order[j]].xmin <= boxes[order[i]].xmax;
          ++j) {
       const std::size_t u = order[i];
       const std::size_t v = order[j];
@@ -103,22 +90,22 @@ std::string boundary_problem(const std::vector<Ring>& triangles, const std::vect
   for (std::size_t k = 0; k < triangles.size(); ++k) {
     const Ring& t = triangles[k];
     const Box& b = boxes[k];
-    auto v = std::lower_bound(vertices.begin(), vertices.end(), b.x_min,
+    auto v = std::lower_bound(vertices.begin(), vertices.end(), b.xmin,
                               [](const Point2& u, const Rational& x) { return u.x < x; });
-    for (; v != vertices.end() && v->x <= b.x_max; ++v) {
-      if (v->y < b.y_min || v->y > b.y_max) continue;
+    for (; v != vertices.end() && v->x <= b.xmax; ++v) {
+      if (v->y < b.ymin || v->y > b.ymax) continue;
       if (*v == t[0] || *v == t[1] || *v == t[2]) continue;
       if (geom::side_of_ring(*v, t) != geom::Side::Outside)
         return "triangle " + std::to_string(k) + " contains a polygon vertex";
     }
-    const Rational from = b.x_min - widest;
+    const Rational from = b.xmin - widest;
     auto e = std::lower_bound(
         edges.begin(), edges.end(), from,
         [](const Edge& u, const Rational& x) { return std::min(u.first.x, u.second.x) < x; });
-    for (; e != edges.end() && std::min(e->first.x, e->second.x) <= b.x_max; ++e) {
-      if (std::max(e->first.x, e->second.x) < b.x_min) continue;
-      if (std::max(e->first.y, e->second.y) < b.y_min) continue;
-      if (std::min(e->first.y, e->second.y) > b.y_max) continue;
+    for (; e != edges.end() && std::min(e->first.x, e->second.x) <= b.xmax; ++e) {
+      if (std::max(e->first.x, e->second.x) < b.xmin) continue;
+      if (std::max(e->first.y, e->second.y) < b.ymin) continue;
+      if (std::min(e->first.y, e->second.y) > b.ymax) continue;
       for (int i = 0; i < 3; ++i) {
         if (properly_cross(t[i], t[(i + 1) % 3], e->first, e->second))
           return "triangle " + std::to_string(k) + " crosses the polygon boundary";

@@ -2,6 +2,8 @@
 // every problem reported with file, line, column and the element's path.
 #include <cagecheck/io/nearest_name.hpp>
 #include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/io/svg_path.hpp>
+#include <cagecheck/scene/curved_scene.hpp>
 
 #include "geometry/ring_geometry.hpp"
 #include "io/file_kind.hpp"
@@ -73,8 +75,9 @@ struct RingText {
 
 class SceneReader {
  public:
-  explicit SceneReader(std::string file, std::vector<SceneError>* collected = nullptr)
-      : file_(std::move(file)), collected_(collected) {}
+  explicit SceneReader(std::string file, std::vector<SceneError>* collected = nullptr,
+                       CurvedScene* curved = nullptr)
+      : file_(std::move(file)), collected_(collected), curved_(curved) {}
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path,
                          const std::string& message) const {
@@ -139,6 +142,7 @@ class SceneReader {
  private:
   std::string file_;
   std::vector<SceneError>* collected_;  // every problem, when `check` asks for all of them
+  CurvedScene* curved_;                 // where curved outlines go; null: refused
   mutable bool object_read_ = true;
 
   void read_version(const YAML::Node& v) const {
@@ -289,14 +293,54 @@ class SceneReader {
     return geom::oriented(kept, ccw);
   }
 
+  // A curved outline: SVG path data, read exactly; a problem at its character in the file.
+  CurvedRegion curved_region(const YAML::Node& node, const std::string& path) const {
+    if (!curved_)
+      fail(node.Mark(), path,
+           "this command reads polygons ('vertices') only; curved outlines ('path') are read by "
+           "verify and check (load_curved_scene_file in the library)");
+    const std::string data = text(node, path);
+    auto parsed = parse_svg_path(data);
+    if (auto* p = std::get_if<SvgPathProblem>(&parsed)) {
+      // The scalar's mark is its first character, the quote of a quoted one ("!" tag); a place
+      // on the same line is exact only for data without line breaks before it.
+      YAML::Mark at = node.Mark();
+      const bool quoted = node.Tag() == "!";
+      if (data.find('\n') == std::string::npos)
+        at.column += static_cast<int>(p->offset) + (quoted ? 1 : 0);
+      fail(at, path, p->message + " (at character " + std::to_string(p->offset + 1) + ")");
+    }
+    return std::get<CurvedRegion>(parsed);
+  }
+
+  // The bounding box of a region's control points, counter-clockwise: it holds the region.
+  static Ring control_box(const CurvedRegion& region) {
+    std::vector<Point2> points;
+    for (const ClosedCurve& c : region.curves)
+      for (const CurveSegment& s : c.segments)
+        points.insert(points.end(), s.control.begin(), s.control.end());
+    const geom::BoundingBox b = geom::bounding_box(points);
+    return Ring{{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}};
+  }
+
   void read_object(const YAML::Node& node, Scene& scene) const {
     if (!node.IsMap())
       fail(node.Mark(), "object", "expected a mapping with 'vertices', found " + kind_of(node));
     const auto keys =
-        check_keys(node, "object", {"vertices", "holes", "reference", "center_of_mass"});
-    if (!keys.count("vertices")) fail(node.Mark(), "object", "missing required key 'vertices'");
-    const RingText outer_text = ring(node["vertices"], "object.vertices");
-    scene.object.outer = simple_ring(outer_text, true);
+        check_keys(node, "object", {"vertices", "path", "holes", "reference", "center_of_mass"});
+    if (keys.count("path")) {
+      if (keys.count("vertices"))
+        fail(node["path"].Mark(), "object.path", "give either 'vertices' or 'path', not both");
+      if (keys.count("holes"))
+        fail(node["holes"].Mark(), "object.holes",
+             "a curved object's holes are further subpaths of its 'path'");
+      const CurvedRegion region = curved_region(node["path"], "object.path");
+      curved_->object = region;
+      scene.object.outer = control_box(region);  // for the range checks; replaced once flattened
+    } else {
+      if (!keys.count("vertices")) fail(node.Mark(), "object", "missing required key 'vertices'");
+      scene.object.outer = simple_ring(ring(node["vertices"], "object.vertices"), true);
+    }
     if (keys.count("holes")) {
       const YAML::Node holes = node["holes"];
       if (!holes.IsSequence())
@@ -379,7 +423,16 @@ class SceneReader {
   void read_obstacle(const YAML::Node& o, std::size_t i, Scene& scene) const {
     const std::string path = "obstacles[" + std::to_string(i) + "]";
     if (!o.IsMap()) fail(o.Mark(), path, "expected {vertices: [[x, y], ...]}, found " + kind_of(o));
-    const auto keys = check_keys(o, path, {"vertices"});
+    const auto keys = check_keys(o, path, {"vertices", "path"});
+    if (keys.count("path")) {
+      if (keys.count("vertices"))
+        fail(o["path"].Mark(), path + ".path", "give either 'vertices' or 'path', not both");
+      const CurvedRegion region = curved_region(o["path"], path + ".path");
+      curved_->obstacles.resize(scene.obstacles.size());
+      curved_->obstacles.push_back(region);
+      scene.obstacles.push_back(Obstacle{control_box(region)});
+      return;
+    }
     if (!keys.count("vertices")) fail(o.Mark(), path, "missing required key 'vertices'");
     const RingText vertices = ring(o["vertices"], path + ".vertices");
     const Rational extent = detail::object_extent(scene);
@@ -457,11 +510,12 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
 }
 
 std::vector<SceneError> detail::reading_problems(const std::string& path, YAML::Node& root,
-                                                 Scene& scene) {
+                                                 CurvedScene& curved) {
   std::vector<SceneError> out;
   try {
     root = scene_document(detail::read_text_file(path, "scene"), path);
-    scene = SceneReader(path, &out).read(root);
+    curved.scene = SceneReader(path, &out, &curved).read(root);
+    curved.obstacles.resize(curved.scene.obstacles.size());
   } catch (const SceneError& e) {
     out.push_back(e);
   } catch (const YAML::Exception& e) {
@@ -473,6 +527,19 @@ std::vector<SceneError> detail::reading_problems(const std::string& path, YAML::
 
 Scene load_scene_file(const std::string& path) {
   return parse_scene(detail::read_text_file(path, "scene"), path);
+}
+
+CurvedScene detail::parse_curved_scene(const std::string& text, const std::string& source_name) {
+  const YAML::Node root = scene_document(text, source_name);
+  CurvedScene curved;
+  try {
+    curved.scene = SceneReader(source_name, nullptr, &curved).read(root);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source_name, e.mark.line + 1, e.mark.column + 1, "",
+                     "unreadable scene: " + e.msg);
+  }
+  curved.obstacles.resize(curved.scene.obstacles.size());
+  return curved;
 }
 
 }  // namespace cagecheck

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/curved_scene.hpp>
 #include <cagecheck/scene/scene.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -18,7 +19,14 @@ Scene scene_from_node(const YAML::Node& node, const std::string& source);
 
 /// Every problem the reader finds in the scene file `path`, going on past an element it cannot
 /// read (scene_file_problems, io/scene_problems.cpp, adds what verify would refuse): `root` and
-/// `scene` receive the document and the scene read when there is none.
-std::vector<SceneError> reading_problems(const std::string& path, YAML::Node& root, Scene& scene);
+/// `curved` receive the document and the scene read (curved outlines as parse_curved_scene
+/// leaves them) when there is none.
+std::vector<SceneError> reading_problems(const std::string& path, YAML::Node& root,
+                                         CurvedScene& curved);
+
+/// The scene of `text` with its curved outlines as read (curved_scene_file.cpp flattens them):
+/// each curved element's polygon in `scene` is the bounding box of its control points, and the
+/// reference point, unless given, that box's centre.
+CurvedScene parse_curved_scene(const std::string& text, const std::string& source_name);
 
 }  // namespace cagecheck::detail

@@ -33,12 +33,21 @@ SceneError problem_at(const std::string& file, const YAML::Node& root, const Ele
 
 std::vector<SceneError> scene_file_problems(const std::string& path) {
   YAML::Node root;
-  Scene scene;
-  std::vector<SceneError> out = detail::reading_problems(path, root, scene);
+  CurvedScene curved;
+  std::vector<SceneError> out = detail::reading_problems(path, root, curved);
   // What verify would refuse a scene for that reads well: only once nothing else is wrong (a
-  // robot that did not read is not where the file puts it).
-  if (out.empty()) {
-    for (const ElementProblem& p : invalid_scene_elements(scene))
+  // robot that did not read is not where the file puts it). Curved outlines: their polygons at
+  // the default tolerance must exist, and the inner ones' overlaps are the curves' too.
+  if (out.empty() && curved.has_curves()) {
+    const auto flat = flatten(curved, default_flatten_tolerance(curved));
+    if (const auto* p = std::get_if<FlattenProblem>(&flat)) {
+      out.push_back(problem_at(path, root, ElementProblem{p->element, p->message}));
+    } else {
+      for (const ElementProblem& p : invalid_scene_elements(std::get<FlattenedScene>(flat).inner))
+        out.push_back(problem_at(path, root, p));
+    }
+  } else if (out.empty()) {
+    for (const ElementProblem& p : invalid_scene_elements(curved.scene))
       out.push_back(problem_at(path, root, p));
   }
   std::stable_sort(out.begin(), out.end(), [](const SceneError& a, const SceneError& b) {

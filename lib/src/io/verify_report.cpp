@@ -67,6 +67,16 @@ std::string verify_report_json(const VerifyReport& r) {
     doc["finest_arc"] = u->finest_arc;
     doc["finest_epsilon"] = u->finest_epsilon;
   }
+  if (const auto& f = r.flattening) {
+    doc["flattening"] = {
+        {"tolerance", to_double(f->tolerance)},
+        {"carried_by", f->carried_by.empty() ? json(nullptr) : json(f->carried_by)},
+        {"inner", verdict_name(f->inner)},
+        {"outer", f->outer ? json(verdict_name(*f->outer)) : json(nullptr)},
+        {"pieces", f->pieces},
+        {"inner_vertices", f->inner_vertices},
+        {"outer_vertices", f->outer_vertices}};
+  }
   return doc.dump(2) + "\n";
 }
 
@@ -110,6 +120,18 @@ std::string verify_report_text(const VerifyReport& r) {
   if (const auto& u = r.unresolved) {
     s << "  finest arc     " << fixed(u->finest_arc * 180 / M_PI) << " deg (epsilon "
       << fixed(u->finest_epsilon) << ")\n";
+  }
+  if (const auto& f = r.flattening) {
+    s << "  flattening     curves within " << fixed(to_double(f->tolerance)) << ": ";
+    if (f->carried_by == "inner") {
+      s << "the inner polygons (" << f->inner_vertices << " object vertices) decided";
+    } else if (f->carried_by == "outer") {
+      s << "the outer polygons (" << f->outer_vertices << " object vertices) decided, the inner "
+        << "ones gave " << verdict_name(f->inner);
+    } else {
+      s << "neither the inner nor the outer polygons decided";
+    }
+    s << "\n";
   }
   s << "  arcs           " << r.arcs << (r.mode == VerifyMode::Sampled ? " sample slices" : "")
     << arcs_period_words(r.symmetry) << ", disc polygons of " << r.disc_vertices << " corners\n";

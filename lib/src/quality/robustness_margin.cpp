@@ -36,14 +36,8 @@ std::optional<std::size_t> touching_robot(const Scene& scene) {
 
 // The width and height of the bounding box of `ring`'s vertices.
 std::pair<Rational, Rational> extent(const Ring& ring) {
-  Rational xmin = ring[0].x, xmax = xmin, ymin = ring[0].y, ymax = ymin;
-  for (const Point2& p : ring) {
-    xmin = std::min(xmin, p.x);
-    xmax = std::max(xmax, p.x);
-    ymin = std::min(ymin, p.y);
-    ymax = std::max(ymax, p.y);
-  }
-  return {xmax - xmin, ymax - ymin};
+  const geom::BoundingBox b = geom::bounding_box(ring);
+  return {b.width(), b.height()};
 }
 
 // Half the smaller side of the obstacle's bounding box: eroded by more, nothing is left of it.

@@ -97,6 +97,20 @@ struct Unresolved {
 /// What `verify` found, with its evidence: each verdict carries its own part — `cage` for
 /// caged, immobilized and closed-at-samples, `witness` for escapes, `unresolved` for undecided,
 /// `penetrations` for invalid — and the others are empty.
+/// How a scene with curved outlines was decided (docs/theory.md, "Curved outlines"): through
+/// inner polygons (a cage of them is a cage of the curves) or outer ones (an escape of them is an
+/// escape), each within `tolerance` of the curves.
+struct FlatteningUse {
+  Rational tolerance;
+  /// "inner" or "outer": the polygons whose verdict the report gives; empty when neither
+  /// decided (the report is then undecided and says what each gave).
+  std::string carried_by;
+  Verdict inner = Verdict::Undecided;
+  std::optional<Verdict> outer;  ///< empty when the inner polygons decided alone
+  std::size_t pieces = 0;        ///< curve pieces over all curves
+  std::size_t inner_vertices = 0, outer_vertices = 0;  ///< of the object's polygons
+};
+
 struct VerifyReport {
   std::string scene_name;  ///< the scene's `name`, if it has one
   Verdict verdict = Verdict::Undecided;
@@ -121,6 +135,9 @@ struct VerifyReport {
 
   /// Certified mode, when an arc graph was built: the final arcs by angle (for pictures).
   std::vector<ArcSpan> arc_spans;
+
+  /// A scene with curved outlines: which polygons decided it (verify_curved).
+  std::optional<FlatteningUse> flattening;
 };
 
 /// Lower-case name of a verdict: "caged", "escapes", "invalid", "undecided", "immobilized",

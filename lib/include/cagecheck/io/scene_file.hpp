@@ -1,6 +1,7 @@
 // Reading scene files (YAML or JSON, format v1: docs/scene-format.md).
 #pragma once
 
+#include <cagecheck/scene/curved_scene.hpp>
 #include <cagecheck/scene/scene.hpp>
 
 #include <optional>
@@ -33,6 +34,14 @@ class SceneError : public std::runtime_error {
 /// Reads and validates a scene file. Throws SceneError on any problem, including an unreadable
 /// file. Numbers are read exactly from their text.
 Scene load_scene_file(const std::string& path);
+
+/// Reads a scene file whose object or obstacles may have curved outlines (`path:`, SVG path
+/// data; docs/scene-format.md). Each curved element's polygon in the result's `scene` is its
+/// outer polygon at the default flattening tolerance, and the reference point, unless the file
+/// gives it, the area centroid of the object's outer polygon there. Throws SceneError, also
+/// where a curve has no polygons (its curves cross, or a part is too thin). load_scene_file
+/// refuses curved outlines.
+CurvedScene load_curved_scene_file(const std::string& path);
 
 /// Every problem of the scene file `path` that load_scene_file or verify would refuse it for, in
 /// the file's order (line, then column): what `cagecheck check` reports. The reader goes on past

@@ -1,0 +1,207 @@
+// Inner and outer polygons of a region bounded by lines and Bezier curves (docs/theory.md,
+// "Curved outlines"): the chord polygon of the subdivided curves, without (inner) and with
+// (outer) the convex hulls of the pieces' control points, each curve piece lying in its hull.
+#include <cagecheck/geometry/curved_region.hpp>
+
+#include "geometry/cgal_kernel.hpp"
+#include "geometry/ring_geometry.hpp"
+
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/convex_hull_2.h>
+
+#include <iterator>
+
+namespace cagecheck {
+namespace {
+
+using detail::Kernel;
+using detail::KPoint;
+using Polygon = CGAL::Polygon_2<Kernel>;
+using PolygonSet = CGAL::Polygon_set_2<Kernel>;
+using KPolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
+
+Point2 midpoint(const Point2& a, const Point2& b) {
+  return Point2{(a.x + b.x) / 2, (a.y + b.y) / 2};
+}
+
+// The two halves of a Bezier segment at t = 1/2 (de Casteljau): exact, and together the same
+// curve.
+std::pair<CurveSegment, CurveSegment> halves(const CurveSegment& s) {
+  std::vector<Point2> level = s.control;
+  CurveSegment left, right;
+  left.control.push_back(level.front());
+  right.control.push_back(level.back());
+  while (level.size() > 1) {
+    std::vector<Point2> next;
+    for (std::size_t i = 0; i + 1 < level.size(); ++i)
+      next.push_back(midpoint(level[i], level[i + 1]));
+    level = std::move(next);
+    left.control.push_back(level.front());
+    right.control.push_back(level.back());
+  }
+  std::reverse(right.control.begin(), right.control.end());
+  return {left, right};
+}
+
+// Every control point within sqrt(limit) of the chord: the hull, which holds the piece, lies
+// within that distance of the chord.
+bool flat_enough(const CurveSegment& s, const Rational& squared_limit) {
+  for (std::size_t i = 1; i + 1 < s.control.size(); ++i) {
+    if (geom::squared_distance_to_segment(s.control[i], s.control.front(), s.control.back()) >
+        squared_limit)
+      return false;
+  }
+  return true;
+}
+
+// A curve's pieces, each flat enough, in order; false when there would be more than `room`.
+bool subdivide(const ClosedCurve& curve, const Rational& squared_limit, std::size_t room,
+               std::vector<CurveSegment>& out) {
+  for (const CurveSegment& s : curve.segments) {
+    std::vector<CurveSegment> stack{s};  // last out first: left halves before right ones
+    while (!stack.empty()) {
+      CurveSegment piece = std::move(stack.back());
+      stack.pop_back();
+      if (piece.control.size() <= 2 || flat_enough(piece, squared_limit)) {
+        if (out.size() >= room) return false;
+        out.push_back(std::move(piece));
+        continue;
+      }
+      auto [left, right] = halves(piece);
+      stack.push_back(std::move(right));
+      stack.push_back(std::move(left));
+    }
+  }
+  return true;
+}
+
+Polygon kernel_polygon(const Ring& ring) {
+  Polygon p;
+  for (const Point2& v : ring) p.push_back(detail::to_kernel(v));
+  return p;
+}
+
+// The convex hull of a piece's control points, when it has an interior (a straight piece, or a
+// flat Bezier curve lying on its chord, adds nothing to either polygon).
+std::optional<Polygon> hull_of(const CurveSegment& piece) {
+  if (piece.control.size() <= 2) return std::nullopt;
+  std::vector<KPoint> points, hull;
+  for (const Point2& p : piece.control) points.push_back(detail::to_kernel(p));
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  if (hull.size() < 3) return std::nullopt;
+  return Polygon(hull.begin(), hull.end());  // counter-clockwise
+}
+
+// The ring without vertices on the line of their neighbours.
+Ring without_collinear(Ring ring) {
+  bool changed = true;
+  while (changed && ring.size() > 3) {
+    changed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() > 3; ++i) {
+      const Point2& a = ring[(i + ring.size() - 1) % ring.size()];
+      const Point2& c = ring[(i + 1) % ring.size()];
+      if (geom::orientation(a, ring[i], c) == 0) {
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+      }
+    }
+  }
+  return ring;
+}
+
+Ring to_ring(const Polygon& p) {
+  Ring out;
+  for (auto v = p.vertices_begin(); v != p.vertices_end(); ++v) out.push_back(detail::to_point(*v));
+  return without_collinear(geom::without_repeated_vertices(out));
+}
+
+// The one polygon with holes of a set, as the scene reader would accept it (simple rings, holes
+// inside the outer ring and apart from it and from each other), or nothing.
+std::optional<PolygonWithHoles> single_polygon(const PolygonSet& set) {
+  if (set.number_of_polygons_with_holes() != 1) return std::nullopt;
+  std::vector<KPolygonWithHoles> parts;
+  set.polygons_with_holes(std::back_inserter(parts));
+  if (parts.front().is_unbounded()) return std::nullopt;
+  PolygonWithHoles out;
+  out.outer = geom::oriented(to_ring(parts.front().outer_boundary()), true);
+  if (geom::ring_defect(out.outer)) return std::nullopt;
+  for (auto h = parts.front().holes_begin(); h != parts.front().holes_end(); ++h) {
+    Ring hole = geom::oriented(to_ring(*h), false);
+    if (geom::ring_defect(hole) || geom::rings_touch(hole, out.outer)) return std::nullopt;
+    for (const Ring& other : out.holes)
+      if (geom::rings_touch(hole, other)) return std::nullopt;
+    out.holes.push_back(std::move(hole));
+  }
+  return out;
+}
+
+// One attempt at a given flatness: nothing when a chord ring is not simple or a polygon is not
+// one simple polygon with holes (finer pieces may mend either).
+std::optional<RegionBounds> bounds_at(const CurvedRegion& region, const Rational& squared_limit,
+                                      std::size_t max_pieces, bool& too_many) {
+  PolygonSet chords;  // even-odd over the chord rings
+  std::vector<Polygon> hulls;
+  std::size_t pieces = 0;
+  for (const ClosedCurve& curve : region.curves) {
+    std::vector<CurveSegment> parts;
+    if (!subdivide(curve, squared_limit, max_pieces - pieces, parts)) {
+      too_many = true;
+      return std::nullopt;
+    }
+    pieces += parts.size();
+    Ring ring;
+    for (const CurveSegment& p : parts) ring.push_back(p.control.front());
+    ring = geom::without_repeated_vertices(ring);
+    if (geom::ring_defect(ring)) return std::nullopt;
+    chords.symmetric_difference(kernel_polygon(geom::oriented(ring, true)));
+    for (const CurveSegment& p : parts)
+      if (auto h = hull_of(p)) hulls.push_back(std::move(*h));
+  }
+  PolygonSet covered;
+  if (!hulls.empty()) covered.join(hulls.begin(), hulls.end());
+  PolygonSet inner = chords, outer = chords;
+  inner.difference(covered);
+  outer.join(covered);
+  auto in = single_polygon(inner);
+  auto out = single_polygon(outer);
+  if (!in || !out) return std::nullopt;
+  return RegionBounds{std::move(*in), std::move(*out), pieces};
+}
+
+}  // namespace
+
+Point2 point_at(const CurveSegment& segment, const Rational& t) {
+  std::vector<Point2> level = segment.control;
+  const Rational s = 1 - t;
+  while (level.size() > 1) {
+    std::vector<Point2> next;
+    for (std::size_t i = 0; i + 1 < level.size(); ++i)
+      next.push_back(
+          Point2{s * level[i].x + t * level[i + 1].x, s * level[i].y + t * level[i + 1].y});
+    level = std::move(next);
+  }
+  return level.front();
+}
+
+std::variant<RegionBounds, RegionBoundsProblem> region_bounds(const CurvedRegion& region,
+                                                              const Rational& tolerance,
+                                                              std::size_t max_pieces) {
+  if (tolerance <= 0) return RegionBoundsProblem{"the flattening tolerance must be positive"};
+  if (region.curves.empty()) return RegionBoundsProblem{"the region has no boundary"};
+  // Control points within tolerance / 2 of the chord: the hull lies within tolerance / 2 of the
+  // chord, the chord within tolerance / 2 of the curve, so each polygon within the tolerance of
+  // it. Where a polygon is not one simple polygon, halve the limit (coarse chords of a thin part
+  // may cross or pinch) while the pieces allow.
+  Rational squared_limit = tolerance * tolerance / 4;
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    bool too_many = false;
+    if (auto b = bounds_at(region, squared_limit, max_pieces, too_many)) return *b;
+    if (too_many) break;
+    squared_limit /= 4;
+  }
+  return RegionBoundsProblem{
+      "no inner and outer polygon within the tolerance: the curves cross or touch, or a part "
+      "of the region is too thin for the pieces allowed"};
+}
+
+}  // namespace cagecheck
