@@ -30,6 +30,7 @@ if [ "$mode" = test ]; then
     pybind11-dev python3-dev python3-pytest python3-numpy  # the Python package and its tests (docs/python.md)
     python3-matplotlib                # the worked example of docs/python.md (its plot)
     python3-distributed               # studies on a Dask cluster (docs/cluster.md)
+    python3-fonttools fonts-dejavu-core  # the real shapes' scenes from a font (tools/bench/glyph_scenes.py)
   )
 fi
 if ((list_only)); then

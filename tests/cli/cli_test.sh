@@ -18,7 +18,7 @@ while IFS= read -r scene; do
   if { [ $code -eq 0 ] && grep -q '"verdict": "closed"' "$work/out.json"; } ||
      { [ $code -eq 1 ] && grep -q '"verdict": "open"' "$work/out.json"; }; then ok; else bad "decentral $scene: exit $code $(cat "$work/err.txt")"; fi
   rm -f "$work/out.json"
-done < <(find "$data" \( -path "$data/invalid" -o -path "$data/curved" \) -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
+done < <(find "$data" \( -path "$data/invalid" -o -path "$data/curved" -o -path "$data/benchmark" \) -prune -o \( -name '*.yaml' -o -name '*.json' \) -print | sort)
 
 # Every malformed scene: the expected message, exit code 2, no output file.
 for scene in "$data"/invalid/*.yaml "$data"/invalid/*.json; do

@@ -17,7 +17,7 @@ while IFS= read -r scene; do
     if "$cli" render "$scene" --theta "$theta" -o "$work/p.svg" 2> "$work/err.txt" && well_formed "$work/p.svg" &&
        grep -q 'class="legend"' "$work/p.svg"; then ok; else bad "render $scene --theta $theta: $(cat "$work/err.txt")"; fi
   done
-done < <(find "$data" \( -path "$data/invalid" -o -path "$data/curved" \) -prune -o \( -name '*.yaml' -o -name '*.json' \) ! -name '*.witness.json' -print | sort)
+done < <(find "$data" \( -path "$data/invalid" -o -path "$data/curved" -o -path "$data/benchmark" \) -prune -o \( -name '*.yaml' -o -name '*.json' \) ! -name '*.witness.json' -print | sort)
 
 for scene in "$data"/invalid/*.yaml "$data"/invalid/*.json; do
   "$cli" render "$scene" -o "$work/bad.svg" 2> "$work/err.txt"; code=$?

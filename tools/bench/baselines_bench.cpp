@@ -3,6 +3,7 @@
 // on the same scenes in one run. Prints Markdown tables for docs/benchmarks.md (through
 // tools/bench/run_benchmarks.sh). Not a test: nothing here fails on timing.
 #include "baseline_scenes.hpp"
+#include "bench_numbers.hpp"
 #include "grid_baseline.hpp"
 #include "pose_checker.hpp"
 #include "rrt_baseline.hpp"
@@ -23,25 +24,12 @@ namespace {
 using namespace cagecheck;
 using namespace cagecheck::bench;
 
-std::string fmt(double v, int digits = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
 // What found the escape verify reports, from its reason and arcs.
 std::string found_by(const VerifyReport& r) {
   if (r.reason.find("sampling planner") != std::string::npos) return "sampling planner";
   if (r.reason.find("slides straight out") != std::string::npos) return "straight slide";
   if (r.reason.find("turns in place") != std::string::npos) return "turn, then slide";
   return "arc graph (" + std::to_string(r.arcs) + " arcs)";
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 struct Grid {

@@ -41,6 +41,17 @@ trap 'rm -f "$tmp"' EXIT
     echo "(baselines_bench not built: OMPL missing; tools/setup.sh installs libompl-dev)"
   fi
   echo
+  if [ -x "$build_dir/tools/bench/shapes_bench" ]; then
+    echo "### Real shapes: glyphs of DejaVu Sans"
+    echo
+    echo "\`data/benchmark/glyphs/\` (tools/bench/glyph_scenes.py; data/benchmark/README.md): each"
+    echo "glyph's outline (curves, exact) in 3, 5 and 8 robots placed by a fixed rule, \`verify\` at its"
+    echo "defaults (flattening within a thousandth of the glyph's size), RRT-Connect (3 runs, 10 s"
+    echo "each) on the outer polygons: against each cage, and beside each escape."
+    echo
+    "$build_dir/tools/bench/shapes_bench" --data data
+  fi
+  echo
   mkdir -p docs/images
   "$build_dir/tools/bench/scaling_bench" --plots docs/images "$@"
   bash tools/bench/batch_bench.sh "$build_dir" "$@"

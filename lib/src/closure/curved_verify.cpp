@@ -2,7 +2,9 @@
 // outlines"): the inner scene's free space holds the curved scene's, the outer scene's lies in it.
 #include <cagecheck/closure/curved_verify.hpp>
 
+#include <cagecheck/closure/incremental_verifier.hpp>
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/witness/witness_validator.hpp>
 
 #include <chrono>
 #include <sstream>
@@ -51,7 +53,20 @@ VerifyReport verify_curved(const CurvedScene& scene, const VerifyOptions& option
   };
   // A cage of the inner polygons is one of the curves; so is their overlap at the pose.
   if (proves_closure(inner.verdict) || inner.verdict == Verdict::Invalid) return finish(inner);
-  VerifyOptions rest = options;
+  // An escape of the inner polygons that keeps clear of the outer ones too, as the independent
+  // validator decides exactly, is an escape of the curves: no second verify.
+  const std::optional<Rational> threshold =
+      options.threshold ? options.threshold->distance : scene.scene.threshold;
+  if (inner.verdict == Verdict::Escapes && inner.witness &&
+      validate_witness(f.outer, *inner.witness, threshold).valid) {
+    use.carried_by = "outer";
+    use.outer = Verdict::Escapes;
+    return finish(inner);
+  }
+  // From the inner verify's final arcs: the proofs do not depend on how the arcs came about
+  // (docs/theory.md, "Starting from earlier arcs"), and the two scenes differ only within the
+  // tolerance, so the outer one skips the coarse rounds the inner one has been through.
+  VerifyOptions rest = StartArcs::of(inner).applied_to(options);
   rest.time_limit = std::max(
       0.0, options.time_limit -
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
