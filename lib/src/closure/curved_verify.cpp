@@ -25,12 +25,14 @@ VerifyReport verify_curved(const CurvedScene& scene, const VerifyOptions& option
   if (!scene.has_curves()) return verify(scene.scene, options);
   const auto started = std::chrono::steady_clock::now();
   const Rational tol = tolerance.value_or(default_flatten_tolerance(scene));
+  const std::optional<Rational> threshold =
+      options.threshold ? options.threshold->distance : scene.scene.threshold;
   const auto flat = flatten(scene, tol);
   if (const auto* p = std::get_if<FlattenProblem>(&flat)) {
     VerifyReport report;
     report.scene_name = scene.scene.name;
     report.reference = scene.scene.reference;
-    report.threshold = options.threshold ? options.threshold->distance : scene.scene.threshold;
+    report.threshold = threshold;
     report.reason = p->element + ": " + p->message + " (at flattening tolerance " +
                     std::to_string(to_double(tol)) + ")";
     report.flattening = FlatteningUse{tol, "", Verdict::Undecided, std::nullopt, 0, 0, 0};
@@ -55,8 +57,6 @@ VerifyReport verify_curved(const CurvedScene& scene, const VerifyOptions& option
   if (proves_closure(inner.verdict) || inner.verdict == Verdict::Invalid) return finish(inner);
   // An escape of the inner polygons that keeps clear of the outer ones too, as the independent
   // validator decides exactly, is an escape of the curves: no second verify.
-  const std::optional<Rational> threshold =
-      options.threshold ? options.threshold->distance : scene.scene.threshold;
   if (inner.verdict == Verdict::Escapes && inner.witness &&
       validate_witness(f.outer, *inner.witness, threshold).valid) {
     use.carried_by = "outer";

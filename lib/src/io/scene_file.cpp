@@ -315,11 +315,7 @@ class SceneReader {
 
   // The bounding box of a region's control points, counter-clockwise: it holds the region.
   static Ring control_box(const CurvedRegion& region) {
-    std::vector<Point2> points;
-    for (const ClosedCurve& c : region.curves)
-      for (const CurveSegment& s : c.segments)
-        points.insert(points.end(), s.control.begin(), s.control.end());
-    const geom::BoundingBox b = geom::bounding_box(points);
+    const geom::BoundingBox b = geom::bounding_box(control_points(region));
     return Ring{{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}};
   }
 

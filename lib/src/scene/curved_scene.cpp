@@ -14,14 +14,8 @@ bool CurvedScene::has_curves() const {
 }
 
 Rational default_flatten_tolerance(const CurvedScene& scene) {
-  std::vector<Point2> points;
-  if (scene.object) {
-    for (const ClosedCurve& c : scene.object->curves)
-      for (const CurveSegment& s : c.segments)
-        points.insert(points.end(), s.control.begin(), s.control.end());
-  } else {
-    points = scene.scene.object.outer;
-  }
+  const std::vector<Point2> points =
+      scene.object ? control_points(*scene.object) : scene.scene.object.outer;
   if (points.empty()) return Rational(1, 1000);
   const geom::BoundingBox box = geom::bounding_box(points);
   const Rational size = std::max(box.width(), box.height());

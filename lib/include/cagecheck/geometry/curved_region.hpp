@@ -32,6 +32,16 @@ struct CurvedRegion {
   friend bool operator==(const CurvedRegion&, const CurvedRegion&) = default;
 };
 
+/// Every control point of the region's segments, in order (what bounds it: it lies in their
+/// convex hull).
+inline std::vector<Point2> control_points(const CurvedRegion& region) {
+  std::vector<Point2> out;
+  for (const ClosedCurve& c : region.curves)
+    for (const CurveSegment& s : c.segments)
+      out.insert(out.end(), s.control.begin(), s.control.end());
+  return out;
+}
+
 /// Polygons on both sides of a curved region R: `inner` lies in R, R lies in `outer`, and every
 /// point of either is within the tolerance of R's boundary or on the same side of it as in R
 /// (docs/theory.md, "Curved outlines"). Each polygon's outer ring is counter-clockwise and its
