@@ -32,6 +32,9 @@ add_library(cagecheck
   # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
   src/geometry/convex_pieces.cpp
   src/geometry/curved_region.cpp
+  src/geometry/curve_enclosure.cpp
+  src/geometry/elliptical_arc.cpp
+  src/geometry/rational_interval.cpp
   src/slice/cover_arrangement.cpp
   src/slice/cobstacle.cpp
   src/slice/hole_ring.cpp

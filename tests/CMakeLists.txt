@@ -11,6 +11,7 @@ add_executable(cagecheck_tests
   geometry/eroded_polygon_test.cpp
   geometry/rotation_core_test.cpp
   geometry/curved_region_test.cpp
+  geometry/elliptical_arc_test.cpp
   scene/generate_test.cpp
   scene/supported_range_test.cpp
   io/scene_file_test.cpp

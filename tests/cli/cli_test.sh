@@ -113,8 +113,11 @@ if [ $code -eq 2 ] && grep -q "disc-in-six-robots.yaml:[0-9]*:[0-9]*: object.pat
 "$cli" verify "$data/curved/disc-in-six-robots.yaml" --flatten-tolerance 0 > /dev/null 2> "$work/err.txt"; code=$?
 if [ $code -eq 64 ] && grep -q 'must be a positive number' "$work/err.txt"; then ok; else bad "verify --flatten-tolerance 0: exit $code"; fi
 printf 'object:\n  path: "M 0 0 L 2 0 Q 3 1 2 2 A 1 1 0 0 1 0 0 Z"\nrobots: []\n' > "$work/arc.yaml"
+"$cli" verify "$work/arc.yaml" > "$work/arc.txt" 2> "$work/err.txt"; code=$?
+if [ $code -eq 1 ] && grep -q "^verdict *escapes" "$work/arc.txt"; then ok; else bad "verify with an arc: exit $code $(cat "$work/err.txt")"; fi
+printf 'object:\n  path: "M 0 0 L 2 0 Q 3 1 2 2 A 1 1 0 2 1 0 0 Z"\nrobots: []\n' > "$work/arc.yaml"
 "$cli" verify "$work/arc.yaml" > /dev/null 2> "$work/err.txt"; code=$?
-if [ $code -eq 2 ] && grep -q "arc.yaml:2:32: object.path: elliptical arcs (A) are not supported yet" "$work/err.txt"; then ok; else bad "verify with an arc: exit $code $(cat "$work/err.txt")"; fi
+if [ $code -eq 2 ] && grep -q "arc.yaml:2:40: object.path: expected an arc flag (0 or 1), found '2'" "$work/err.txt"; then ok; else bad "verify with a bad arc flag: exit $code $(cat "$work/err.txt")"; fi
 
 # --version is the project's version in CMakeLists.txt.
 version=$(sed -n 's/^project(cagecheck VERSION \([0-9.]*\).*/\1/p' "$data/../CMakeLists.txt")

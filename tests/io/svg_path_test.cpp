@@ -68,9 +68,9 @@ TEST_CASE("path data that cannot be read says where and why", "[svg]") {
   const SvgPathProblem letter = refused("M 0 0 X 1 1");
   CHECK(letter.offset == 6);
   CHECK(letter.message.find("'X'") != std::string::npos);
-  const SvgPathProblem arc = refused("M 0 0 A 1 1 0 0 1 2 0 Z");
-  CHECK(arc.offset == 6);
-  CHECK(arc.message.find("elliptical arcs") != std::string::npos);
+  const SvgPathProblem arc = refused("M 0 0 A 1 1 0 0 x 2 0 Z");
+  CHECK(arc.offset == 16);
+  CHECK(arc.message.find("arc flag (0 or 1), found 'x'") != std::string::npos);
   CHECK(refused("M 0 0 L 1 0 Z 3").message.find("command letter") != std::string::npos);
   CHECK(refused("M 0 0").message.find("encloses nothing") != std::string::npos);
 }

@@ -1,9 +1,10 @@
-// Inner and outer polygons of a region bounded by lines and Bezier curves (docs/theory.md,
-// "Curved outlines"): the chord polygon of the subdivided curves, without (inner) and with
-// (outer) the convex hulls of the pieces' control points, each curve piece lying in its hull.
+// Inner and outer polygons of a region bounded by lines, Bezier curves and elliptical arcs
+// (docs/theory.md, "Curved outlines"): the chord polygon of the subdivided curves, without
+// (inner) and with (outer) the pieces' hulls, each curve piece lying in its hull.
 #include <cagecheck/geometry/curved_region.hpp>
 
 #include "geometry/cgal_kernel.hpp"
+#include "geometry/elliptical_arc.hpp"
 #include "geometry/ring_geometry.hpp"
 
 #include <CGAL/Polygon_set_2.h>
@@ -19,6 +20,7 @@ using detail::KPoint;
 using Polygon = CGAL::Polygon_2<Kernel>;
 using PolygonSet = CGAL::Polygon_set_2<Kernel>;
 using KPolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
+using detail::FlatPiece;
 
 Point2 midpoint(const Point2& a, const Point2& b) {
   return Point2{(a.x + b.x) / 2, (a.y + b.y) / 2};
@@ -54,25 +56,51 @@ bool flat_enough(const CurveSegment& s, const Rational& squared_limit) {
   return true;
 }
 
-// A curve's pieces, each flat enough, in order; false when there would be more than `room`.
-bool subdivide(const ClosedCurve& curve, const Rational& squared_limit, std::size_t room,
-               std::vector<CurveSegment>& out) {
-  for (const CurveSegment& s : curve.segments) {
-    std::vector<CurveSegment> stack{s};  // last out first: left halves before right ones
-    while (!stack.empty()) {
-      CurveSegment piece = std::move(stack.back());
-      stack.pop_back();
-      if (piece.control.size() <= 2 || flat_enough(piece, squared_limit)) {
-        if (out.size() >= room) return false;
-        out.push_back(std::move(piece));
-        continue;
-      }
-      auto [left, right] = halves(piece);
-      stack.push_back(std::move(right));
-      stack.push_back(std::move(left));
+// A Bezier curve's (or line's) pieces, each flat enough, in order; false when there would be
+// more than `room` in `out`.
+bool subdivide_bezier(const CurveSegment& s, const Rational& squared_limit, std::size_t room,
+                      std::vector<FlatPiece>& out) {
+  std::vector<CurveSegment> stack{s};  // last out first: left halves before right ones
+  while (!stack.empty()) {
+    CurveSegment piece = std::move(stack.back());
+    stack.pop_back();
+    if (piece.control.size() <= 2 || flat_enough(piece, squared_limit)) {
+      if (out.size() >= room) return false;
+      const Point2 start = piece.control.front();
+      out.push_back(FlatPiece{
+          start, piece.control.size() > 2 ? std::move(piece.control) : std::vector<Point2>{}});
+      continue;
     }
+    auto [left, right] = halves(piece);
+    stack.push_back(std::move(right));
+    stack.push_back(std::move(left));
   }
   return true;
+}
+
+// Why a curve could not be cut into pieces within the limit (empty: it was).
+struct CutProblem {
+  bool too_many = false;
+  std::string message;
+};
+
+// A curve's pieces, each within `limit` of its chord, in order.
+std::optional<CutProblem> subdivide(const ClosedCurve& curve, const Rational& limit,
+                                    std::size_t room, std::vector<FlatPiece>& out) {
+  const Rational squared_limit = limit * limit;
+  for (const CurveSegment& s : curve.segments) {
+    if (!s.arc) {
+      if (!subdivide_bezier(s, squared_limit, room, out)) return CutProblem{true, ""};
+      continue;
+    }
+    auto pieces = detail::arc_pieces(s.control.front(), s.control.back(), *s.arc, limit,
+                                     room - std::min(room, out.size()));
+    if (auto* p = std::get_if<detail::ArcPiecesProblem>(&pieces))
+      return p->too_many ? CutProblem{true, ""} : CutProblem{false, p->message};
+    auto& cut = std::get<std::vector<FlatPiece>>(pieces);
+    out.insert(out.end(), std::make_move_iterator(cut.begin()), std::make_move_iterator(cut.end()));
+  }
+  return std::nullopt;
 }
 
 Polygon kernel_polygon(const Ring& ring) {
@@ -81,12 +109,12 @@ Polygon kernel_polygon(const Ring& ring) {
   return p;
 }
 
-// The convex hull of a piece's control points, when it has an interior (a straight piece, or a
+// The convex hull of a piece's hull points, when it has an interior (a straight piece, or a
 // flat Bezier curve lying on its chord, adds nothing to either polygon).
-std::optional<Polygon> hull_of(const CurveSegment& piece) {
-  if (piece.control.size() <= 2) return std::nullopt;
+std::optional<Polygon> hull_of(const FlatPiece& piece) {
+  if (piece.hull.size() <= 2) return std::nullopt;
   std::vector<KPoint> points, hull;
-  for (const Point2& p : piece.control) points.push_back(detail::to_kernel(p));
+  for (const Point2& p : piece.hull) points.push_back(detail::to_kernel(p));
   CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
   if (hull.size() < 3) return std::nullopt;
   return Polygon(hull.begin(), hull.end());  // counter-clockwise
@@ -136,25 +164,26 @@ std::optional<PolygonWithHoles> single_polygon(const PolygonSet& set) {
 }
 
 // One attempt at a given flatness: nothing when a chord ring is not simple or a polygon is not
-// one simple polygon with holes (finer pieces may mend either).
-std::optional<RegionBounds> bounds_at(const CurvedRegion& region, const Rational& squared_limit,
-                                      std::size_t max_pieces, bool& too_many) {
+// one simple polygon with holes (finer pieces may mend either), or when the curves could not
+// be cut (`problem` says why).
+std::optional<RegionBounds> bounds_at(const CurvedRegion& region, const Rational& limit,
+                                      std::size_t max_pieces, CutProblem& problem) {
   PolygonSet chords;  // even-odd over the chord rings
   std::vector<Polygon> hulls;
   std::size_t pieces = 0;
   for (const ClosedCurve& curve : region.curves) {
-    std::vector<CurveSegment> parts;
-    if (!subdivide(curve, squared_limit, max_pieces - pieces, parts)) {
-      too_many = true;
+    std::vector<FlatPiece> parts;
+    if (auto p = subdivide(curve, limit, max_pieces - pieces, parts)) {
+      problem = *p;
       return std::nullopt;
     }
     pieces += parts.size();
     Ring ring;
-    for (const CurveSegment& p : parts) ring.push_back(p.control.front());
+    for (const FlatPiece& p : parts) ring.push_back(p.start);
     ring = geom::without_repeated_vertices(ring);
     if (geom::ring_defect(ring)) return std::nullopt;
     chords.symmetric_difference(kernel_polygon(geom::oriented(ring, true)));
-    for (const CurveSegment& p : parts)
+    for (const FlatPiece& p : parts)
       if (auto h = hull_of(p)) hulls.push_back(std::move(*h));
   }
   PolygonSet covered;
@@ -192,12 +221,13 @@ std::variant<RegionBounds, RegionBoundsProblem> region_bounds(const CurvedRegion
   // chord, the chord within tolerance / 2 of the curve, so each polygon within the tolerance of
   // it. Where a polygon is not one simple polygon, halve the limit (coarse chords of a thin part
   // may cross or pinch) while the pieces allow.
-  Rational squared_limit = tolerance * tolerance / 4;
+  Rational limit = tolerance / 2;
   for (int attempt = 0; attempt < 16; ++attempt) {
-    bool too_many = false;
-    if (auto b = bounds_at(region, squared_limit, max_pieces, too_many)) return *b;
-    if (too_many) break;
-    squared_limit /= 4;
+    CutProblem problem;
+    if (auto b = bounds_at(region, limit, max_pieces, problem)) return *b;
+    if (!problem.message.empty()) return RegionBoundsProblem{problem.message};
+    if (problem.too_many) break;
+    limit /= 2;
   }
   return RegionBoundsProblem{
       "no inner and outer polygon within the tolerance: the curves cross or touch, or a part "

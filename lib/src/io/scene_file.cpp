@@ -313,9 +313,9 @@ class SceneReader {
     return std::get<CurvedRegion>(parsed);
   }
 
-  // The bounding box of a region's control points, counter-clockwise: it holds the region.
+  // The bounding box of points enclosing a region, counter-clockwise: it holds the region.
   static Ring control_box(const CurvedRegion& region) {
-    const geom::BoundingBox b = geom::bounding_box(control_points(region));
+    const geom::BoundingBox b = geom::bounding_box(enclosing_points(region));
     return Ring{{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}};
   }
 

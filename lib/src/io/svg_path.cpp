@@ -1,5 +1,5 @@
 // SVG path data, read exactly (docs/scene-format.md, "Curved outlines"): the grammar of SVG 1.1's
-// path data, less the elliptical arc.
+// path data.
 #include <cagecheck/io/svg_path.hpp>
 
 #include <cctype>
@@ -23,12 +23,10 @@ class PathReader {
     while (true) {
       skip_separators();
       if (at_end()) break;
-      if (text_[pos_] == 'A' || text_[pos_] == 'a')
-        return problem("elliptical arcs (A) are not supported yet: draw them as Bezier curves");
       if (is_command(text_[pos_])) {
         command = text_[pos_++];
       } else if (command == 0 || command == 'Z' || command == 'z') {
-        return problem("expected a command letter (M, L, H, V, C, S, Q, T or Z), found '" +
+        return problem("expected a command letter (M, L, H, V, C, S, Q, T, A or Z), found '" +
                        std::string(1, text_[pos_]) + "'");
       } else if (command == 'M') {
         command = 'L';  // numbers after a moveto's first pair are lineto's
@@ -94,6 +92,39 @@ class PathReader {
     return *parsed.value;
   }
 
+  // An arc's flag: the digit 0 or 1, which needs no separator after it.
+  std::variant<bool, SvgPathProblem> flag() {
+    skip_separators();
+    if (!at_end() && (text_[pos_] == '0' || text_[pos_] == '1')) return text_[pos_++] == '1';
+    return at_end() ? problem("the path ends where an arc flag (0 or 1) was expected")
+                    : problem("expected an arc flag (0 or 1), found '" +
+                              std::string(1, text_[pos_]) + "'");
+  }
+
+  // An elliptical arc's arguments (rx ry rotation large-arc sweep x y) and the segment, by SVG
+  // 1.1's rules (F.6.2): no segment where the ends agree, a line where a radius is 0, radii
+  // taken as absolute values.
+  std::optional<SvgPathProblem> arc(bool relative) {
+    std::vector<Rational> v, end;
+    if (auto p = numbers(3, v)) return p;
+    auto large = flag();
+    if (auto* p = std::get_if<SvgPathProblem>(&large)) return *p;
+    auto sweep = flag();
+    if (auto* p = std::get_if<SvgPathProblem>(&sweep)) return *p;
+    if (auto p = numbers(2, end)) return p;
+    const Point2 from = point_, to = at(end[0], end[1], relative);
+    if (from == to) return std::nullopt;
+    if (v[0] == 0 || v[1] == 0) {
+      add({from, to});
+      return std::nullopt;
+    }
+    current_.segments.push_back(CurveSegment{
+        {from, to},
+        EllipticalArc{abs(v[0]), abs(v[1]), v[2], std::get<bool>(large), std::get<bool>(sweep)}});
+    point_ = to;
+    return std::nullopt;
+  }
+
   // `count` numbers into `out`, or the problem.
   std::optional<SvgPathProblem> numbers(std::size_t count, std::vector<Rational>& out) {
     out.clear();
@@ -142,6 +173,12 @@ class PathReader {
       cubic_reflect_.reset();
       quad_reflect_.reset();
       return std::nullopt;
+    }
+    if (kind == 'A') {
+      ensure_started();
+      cubic_reflect_.reset();
+      quad_reflect_.reset();
+      return arc(relative);
     }
     const std::size_t count = kind == 'H' || kind == 'V'   ? 1
                               : kind == 'C'                ? 6

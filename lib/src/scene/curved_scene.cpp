@@ -15,7 +15,7 @@ bool CurvedScene::has_curves() const {
 
 Rational default_flatten_tolerance(const CurvedScene& scene) {
   const std::vector<Point2> points =
-      scene.object ? control_points(*scene.object) : scene.scene.object.outer;
+      scene.object ? enclosing_points(*scene.object) : scene.scene.object.outer;
   if (points.empty()) return Rational(1, 1000);
   const geom::BoundingBox box = geom::bounding_box(points);
   const Rational size = std::max(box.width(), box.height());

@@ -5,16 +5,32 @@
 #include <cagecheck/geometry/polygon.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
 namespace cagecheck {
 
-/// One piece of a boundary: a straight segment (2 control points), a quadratic Bezier curve
-/// (3) or a cubic one (4), from its first control point to its last, all exact.
+/// An elliptical arc in SVG's endpoint form: radii, the x axis's rotation in degrees, and the
+/// flags that pick one of the four arcs through its ends (SVG 1.1, section F.6). Radii too short
+/// to reach from one end to the other are scaled up as SVG says. All exact; the arc's centre and
+/// axes are irrational in general (docs/theory.md, "Curved outlines").
+struct EllipticalArc {
+  Rational rx;  ///< > 0
+  Rational ry;  ///< > 0
+  Rational rotation_degrees;
+  bool large_arc = false;
+  bool sweep = false;  ///< true: from the x axis towards the y axis (counter-clockwise, y up)
+  friend bool operator==(const EllipticalArc&, const EllipticalArc&) = default;
+};
+
+/// One piece of a boundary, from its first control point to its last, all exact: a straight
+/// segment (2 control points), a quadratic Bezier curve (3), a cubic one (4), or, with `arc`
+/// set, an elliptical arc between its 2 control points.
 struct CurveSegment {
   std::vector<Point2> control;
+  std::optional<EllipticalArc> arc{};
   friend bool operator==(const CurveSegment&, const CurveSegment&) = default;
 };
 
@@ -32,15 +48,9 @@ struct CurvedRegion {
   friend bool operator==(const CurvedRegion&, const CurvedRegion&) = default;
 };
 
-/// Every control point of the region's segments, in order (what bounds it: it lies in their
-/// convex hull).
-inline std::vector<Point2> control_points(const CurvedRegion& region) {
-  std::vector<Point2> out;
-  for (const ClosedCurve& c : region.curves)
-    for (const CurveSegment& s : c.segments)
-      out.insert(out.end(), s.control.begin(), s.control.end());
-  return out;
-}
+/// Points whose convex hull holds the region, proven: every control point of its Bezier
+/// curves and lines, and for each arc the corners of a few boxes around it.
+std::vector<Point2> enclosing_points(const CurvedRegion& region);
 
 /// Polygons on both sides of a curved region R: `inner` lies in R, R lies in `outer`, and every
 /// point of either is within the tolerance of R's boundary or on the same side of it as in R
@@ -65,7 +75,7 @@ std::variant<RegionBounds, RegionBoundsProblem> region_bounds(const CurvedRegion
                                                               const Rational& tolerance,
                                                               std::size_t max_pieces = 200000);
 
-/// The point of a Bezier segment (or line) at parameter t in [0, 1], exactly.
+/// The point of a Bezier segment (or line, not an arc) at parameter t in [0, 1], exactly.
 Point2 point_at(const CurveSegment& segment, const Rational& t);
 
 }  // namespace cagecheck

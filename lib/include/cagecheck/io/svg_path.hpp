@@ -1,4 +1,4 @@
-// SVG path data (the `d` attribute: M, L, H, V, C, S, Q, T, Z, absolute and relative) read
+// SVG path data (the `d` attribute: M, L, H, V, C, S, Q, T, A, Z, absolute and relative) read
 // exactly into a curved region (docs/scene-format.md, "Curved outlines").
 #pragma once
 
@@ -18,7 +18,7 @@ struct SvgPathProblem {
 };
 
 /// Each subpath becomes one closed curve (an open one is closed by a straight segment, as SVG's
-/// fill closes it); numbers are read exactly (`0.1` is 1/10). Elliptical arcs (A) are refused.
+/// fill closes it); numbers are read exactly (`0.1` is 1/10), arcs kept in SVG's endpoint form.
 std::variant<CurvedRegion, SvgPathProblem> parse_svg_path(std::string_view text);
 
 }  // namespace cagecheck
