@@ -85,5 +85,5 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # The run-time libraries from what the binaries link (dpkg-shlibdeps); what the library's users
 # compile against besides.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libcgal-dev (>= 5.5), libgmp-dev, libmpfr-dev, libyaml-cpp-dev, pkg-config, python3, python3-numpy")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libcgal-dev (>= 5.5), libgmp-dev, libmpfr-dev, libyaml-cpp-dev, libpugixml-dev, libpng-dev, pkg-config, python3, python3-numpy")
 include(CPack)

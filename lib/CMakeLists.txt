@@ -4,6 +4,11 @@ add_library(cagecheck
   src/geometry/ring_geometry.cpp
   src/io/scene_file.cpp
   src/io/svg_path.cpp
+  src/io/svg_shapes.cpp
+  src/io/svg_transform.cpp
+  src/io/svg_drawing.cpp
+  src/io/imported_scene_file.cpp
+  src/io/mask_image.cpp
   src/io/curved_scene_file.cpp
   src/scene/curved_scene.cpp
   src/io/scene_problems.cpp
@@ -34,6 +39,7 @@ add_library(cagecheck
   src/geometry/curved_region.cpp
   src/geometry/curve_enclosure.cpp
   src/geometry/elliptical_arc.cpp
+  src/geometry/pixel_region.cpp
   src/geometry/rational_interval.cpp
   src/slice/cover_arrangement.cpp
   src/slice/cobstacle.cpp
@@ -135,11 +141,14 @@ target_compile_options(cagecheck PRIVATE -Wall -Wextra)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(cagecheck_gmp REQUIRED IMPORTED_TARGET GLOBAL gmpxx gmp)
 pkg_check_modules(cagecheck_mpfr REQUIRED IMPORTED_TARGET GLOBAL mpfr)
-# The public headers use gmpxx (Rational is mpq_class); CGAL, MPFR and yaml-cpp are needed only
+# SVG drawings and mask images for `cagecheck import` (docs/cli.md): pugixml and libpng.
+pkg_check_modules(cagecheck_import REQUIRED IMPORTED_TARGET GLOBAL pugixml libpng)
+# The public headers use gmpxx (Rational is mpq_class); CGAL, MPFR, pugixml, libpng and yaml-cpp
+# are needed only
 # to link the static library; nlohmann_json is header-only and compiled in.
 target_link_libraries(cagecheck
   PUBLIC PkgConfig::cagecheck_gmp
-  PRIVATE CGAL::CGAL PkgConfig::cagecheck_mpfr yaml-cpp
+  PRIVATE CGAL::CGAL PkgConfig::cagecheck_mpfr PkgConfig::cagecheck_import yaml-cpp
           $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # Position-independent always, not only when the Python module (a shared object that links the
 # static library) is built: the flags must not change when tools/test.sh installs pybind11 after

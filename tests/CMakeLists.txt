@@ -12,10 +12,12 @@ add_executable(cagecheck_tests
   geometry/rotation_core_test.cpp
   geometry/curved_region_test.cpp
   geometry/elliptical_arc_test.cpp
+  geometry/pixel_region_test.cpp
   scene/generate_test.cpp
   scene/supported_range_test.cpp
   io/scene_file_test.cpp
   io/svg_path_test.cpp
+  io/svg_drawing_test.cpp
   slice/free_slice_test.cpp
   slice/slice_area_test.cpp
   slice/window_clip_test.cpp

@@ -4,7 +4,7 @@ add_executable(cagecheck_cli cagecheck/main.cpp
   cagecheck/slice_command.cpp cagecheck/verify_command.cpp cagecheck/validate_command.cpp
   cagecheck/decentral_command.cpp cagecheck/generate_command.cpp cagecheck/crosscheck_command.cpp
   cagecheck/render_command.cpp cagecheck/report_command.cpp cagecheck/simulate_command.cpp
-  cagecheck/verify_trajectory_command.cpp cagecheck/check_command.cpp cagecheck/margin_command.cpp
+  cagecheck/verify_trajectory_command.cpp cagecheck/check_command.cpp cagecheck/import_command.cpp cagecheck/margin_command.cpp
   cagecheck/energy_command.cpp cagecheck/batch_command.cpp cagecheck/region_command.cpp
   cagecheck/enum_options.cpp cagecheck/gravity_option.cpp cagecheck/output_file.cpp cagecheck/search_options.cpp cagecheck/threshold_option.cpp cagecheck/usage_hint.cpp
   cagecheck/exit_codes.cpp cagecheck/batch.cpp cagecheck/progress_line.cpp

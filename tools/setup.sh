@@ -18,6 +18,7 @@ packages=(
   cmake make g++ ccache pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libjemalloc-dev
+  libpugixml-dev libpng-dev         # SVG drawings and mask images (cagecheck import)
 )
 if [ "$mode" = test ]; then
   packages+=(

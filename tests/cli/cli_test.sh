@@ -119,6 +119,27 @@ printf 'object:\n  path: "M 0 0 L 2 0 Q 3 1 2 2 A 1 1 0 2 1 0 0 Z"\nrobots: []\n
 "$cli" verify "$work/arc.yaml" > /dev/null 2> "$work/err.txt"; code=$?
 if [ $code -eq 2 ] && grep -q "arc.yaml:2:40: object.path: expected an arc flag (0 or 1), found '2'" "$work/err.txt"; then ok; else bad "verify with a bad arc flag: exit $code $(cat "$work/err.txt")"; fi
 
+# import: drawings and masks into scene files that verify reads (docs/cli.md, "import").
+drawings="$data/drawings"
+"$cli" import "$drawings/lens-among-robots.svg" --units mm -o "$work/lens.yaml" 2> "$work/err.txt"; code=$?
+if [ $code -eq 0 ] && grep -q 'reference: \[40, -40\]' "$work/lens.yaml" && [ "$(grep -c 'center:' "$work/lens.yaml")" -eq 6 ] &&
+   "$cli" verify "$work/lens.yaml" | grep -q '^verdict *caged'; then ok; else bad "import lens: exit $code $(cat "$work/err.txt")"; fi
+for icon in "$drawings"/bootstrap-*.svg; do
+  if "$cli" import "$icon" -o "$work/icon.yaml" 2> /dev/null && "$cli" check "$work/icon.yaml" > /dev/null; then ok; else bad "import $icon"; fi
+done
+"$cli" import "$drawings/ring-mask.png" --pixel-size 0.1 -o "$work/ring.yaml" 2> "$work/err.txt"; code=$?
+sed -i 's/^robots: \[\]/robots:\n  - {center: [3.05, -3.05], radius: 0.5}/' "$work/ring.yaml"
+if [ $code -eq 0 ] && grep -q '^flatten_tolerance: 0.2' "$work/ring.yaml" &&
+   "$cli" verify "$work/ring.yaml" | grep -q '^verdict *caged'; then ok; else bad "import mask: exit $code $(cat "$work/err.txt")"; fi
+"$cli" import "$drawings/ring-mask.png" -o "$work/no.yaml" 2> "$work/err.txt"; code=$?
+if [ $code -eq 64 ] && grep -q 'needs --pixel-size' "$work/err.txt" && [ ! -e "$work/no.yaml" ]; then ok; else bad "import mask without --pixel-size: exit $code"; fi
+printf '<svg xmlns="http://www.w3.org/2000/svg">\n  <path d="M 0 0 H 4 V 4 Z"/>\n  <text x="1">label</text>\n</svg>\n' > "$work/text.svg"
+"$cli" import "$work/text.svg" -o "$work/no.yaml" 2> "$work/err.txt"; code=$?
+if [ $code -eq 2 ] && grep -q 'text.svg:3:4: text: text is not read' "$work/err.txt" && [ ! -e "$work/no.yaml" ]; then ok; else bad "import with text: exit $code $(cat "$work/err.txt")"; fi
+printf '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 H 4 V 4 H 0 Z"/><path d="M 6 0 H 7 V 1 H 6 Z M 6.5 0.5 L 6.6 0.5 L 6.5 0.6 Z M 6.5 0.5 L 6.6 0.6 L 6.5 0.7 Z" fill-rule="evenodd"/></svg>\n' > "$work/cross.svg"
+"$cli" import "$work/cross.svg" -o "$work/no.yaml" 2> "$work/err.txt"; code=$?
+if [ $code -eq 2 ] && grep -q 'cross.svg: path (line 1), the scene.s obstacles\[0\]' "$work/err.txt" && [ ! -e "$work/no.yaml" ]; then ok; else bad "import with an obstacle of three subpaths: exit $code $(cat "$work/err.txt")"; fi
+
 # --version is the project's version in CMakeLists.txt.
 version=$(sed -n 's/^project(cagecheck VERSION \([0-9.]*\).*/\1/p' "$data/../CMakeLists.txt")
 if [ -n "$version" ] && [ "$("$cli" --version)" = "cagecheck $version" ]; then ok; else bad "--version: $("$cli" --version), CMakeLists.txt says $version"; fi

@@ -29,5 +29,6 @@ Command add_check_command(CLI::App& app);
 Command add_margin_command(CLI::App& app);
 Command add_energy_command(CLI::App& app);
 Command add_region_command(CLI::App& app);
+Command add_import_command(CLI::App& app);
 
 }  // namespace cagecheck::cli

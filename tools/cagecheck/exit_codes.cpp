@@ -45,6 +45,10 @@ std::string exit_codes_help(const std::string& command) {
         "  1  closure proven, then a later frame escapes", "  2  malformed or unreadable input",
         "  3  closure never proven, or a later frame undecided (or, with --continuous, a later "
         "interval not proven)"}},
+      {"import",
+       {"  0  the scene file written (or printed)",
+        "  2  an unreadable or malformed drawing or mask, a shape a scene cannot hold (the "
+        "element and why), or an unwritable output"}},
       {"check",
        {"  0  the scene is valid: verify will not refuse it",
         "  2  malformed or unreadable, outside the supported range, or the object overlapping a "

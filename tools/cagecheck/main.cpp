@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
       add_batch_command(app),     add_crosscheck_command(app),
       add_render_command(app),    add_report_command(app),
       add_simulate_command(app),  add_verify_trajectory_command(app),
-      add_check_command(app)};
+      add_check_command(app),     add_import_command(app)};
   // Every command's --help ends with its exit codes.
   for (const Command& c : commands) c.parser->footer(exit_codes_help(c.parser->get_name()));
   app.footer(

@@ -84,11 +84,51 @@ struct CutProblem {
   std::string message;
 };
 
+// A run of straight segments (its vertices, in order, the last one's end included) as pieces:
+// from each piece's start, as many segments as keep every vertex between within the limit of
+// the chord. A polyline lies in the convex hull of its vertices, so the run's pieces are pieces
+// as the Bezier curves' are (docs/theory.md, "Curved outlines": straight runs).
+bool merge_straight_run(const std::vector<Point2>& run, const Rational& squared_limit,
+                        std::size_t room, std::vector<FlatPiece>& out) {
+  constexpr std::size_t kLongestPiece = 64;  // segments in one piece: bounds the checks' work
+  std::size_t i = 0;
+  while (i + 1 < run.size()) {
+    std::size_t j = i + 1;  // the piece ends at run[j]
+    while (j + 1 < run.size() && j + 1 - i <= kLongestPiece) {
+      bool flat = true;
+      for (std::size_t k = i + 1; k <= j && flat; ++k)
+        flat = geom::squared_distance_to_segment(run[k], run[i], run[j + 1]) <= squared_limit;
+      if (!flat) break;
+      ++j;
+    }
+    if (out.size() >= room) return false;
+    std::vector<Point2> hull;
+    if (j > i + 1)
+      hull.assign(run.begin() + static_cast<std::ptrdiff_t>(i),
+                  run.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+    out.push_back(FlatPiece{run[i], std::move(hull)});
+    i = j;
+  }
+  return true;
+}
+
 // A curve's pieces, each within `limit` of its chord, in order.
 std::optional<CutProblem> subdivide(const ClosedCurve& curve, const Rational& limit,
                                     std::size_t room, std::vector<FlatPiece>& out) {
   const Rational squared_limit = limit * limit;
+  std::vector<Point2> run;  // the straight segments met since the last curve
+  const auto flush = [&]() {
+    const bool fits = run.size() < 2 || merge_straight_run(run, squared_limit, room, out);
+    run.clear();
+    return fits;
+  };
   for (const CurveSegment& s : curve.segments) {
+    if (s.control.size() == 2 && !s.arc) {
+      if (run.empty()) run.push_back(s.control.front());
+      run.push_back(s.control.back());
+      continue;
+    }
+    if (!flush()) return CutProblem{true, ""};
     if (!s.arc) {
       if (!subdivide_bezier(s, squared_limit, room, out)) return CutProblem{true, ""};
       continue;
@@ -100,6 +140,7 @@ std::optional<CutProblem> subdivide(const ClosedCurve& curve, const Rational& li
     auto& cut = std::get<std::vector<FlatPiece>>(pieces);
     out.insert(out.end(), std::make_move_iterator(cut.begin()), std::make_move_iterator(cut.end()));
   }
+  if (!flush()) return CutProblem{true, ""};
   return std::nullopt;
 }
 
@@ -170,6 +211,7 @@ std::optional<RegionBounds> bounds_at(const CurvedRegion& region, const Rational
                                       std::size_t max_pieces, CutProblem& problem) {
   PolygonSet chords;  // even-odd over the chord rings
   std::vector<Polygon> hulls;
+  std::vector<bool> counter_clockwise;
   std::size_t pieces = 0;
   for (const ClosedCurve& curve : region.curves) {
     std::vector<FlatPiece> parts;
@@ -182,6 +224,7 @@ std::optional<RegionBounds> bounds_at(const CurvedRegion& region, const Rational
     for (const FlatPiece& p : parts) ring.push_back(p.start);
     ring = geom::without_repeated_vertices(ring);
     if (geom::ring_defect(ring)) return std::nullopt;
+    counter_clockwise.push_back(geom::twice_signed_area(ring) > 0);
     chords.symmetric_difference(kernel_polygon(geom::oriented(ring, true)));
     for (const FlatPiece& p : parts)
       if (auto h = hull_of(p)) hulls.push_back(std::move(*h));
@@ -194,10 +237,57 @@ std::optional<RegionBounds> bounds_at(const CurvedRegion& region, const Rational
   auto in = single_polygon(inner);
   auto out = single_polygon(outer);
   if (!in || !out) return std::nullopt;
-  return RegionBounds{std::move(*in), std::move(*out), pieces};
+  return RegionBounds{std::move(*in), std::move(*out), pieces, std::move(counter_clockwise)};
 }
 
 }  // namespace
+
+std::optional<bool> nonzero_fill_is_even_odd(const CurvedRegion& region) {
+  if (region.curves.size() <= 1) return true;
+  const geom::BoundingBox box = geom::bounding_box(enclosing_points(region));
+  const Rational size = std::max(box.width(), box.height());
+  // Each curve alone: its polygons and its direction (that of its chord ring, which winds about
+  // the points of its inner polygon as the curve does: the lemma of docs/theory.md).
+  for (Rational tolerance = size / 100; tolerance >= size / 100000; tolerance /= 10) {
+    std::vector<RegionBounds> alone;
+    for (const ClosedCurve& c : region.curves) {
+      auto b = region_bounds(CurvedRegion{{c}}, tolerance);
+      if (!std::holds_alternative<RegionBounds>(b)) return std::nullopt;
+      alone.push_back(std::get<RegionBounds>(b));
+    }
+    // inside[j][i]: curve j lies in curve i (the curves do not cross, so one point says it).
+    const std::size_t n = region.curves.size();
+    std::vector<std::vector<bool>> inside(n, std::vector<bool>(n, false));
+    bool decided = true;
+    for (std::size_t j = 0; j < n && decided; ++j) {
+      const Point2 p = region.curves[j].segments.front().control.front();
+      for (std::size_t i = 0; i < n && decided; ++i) {
+        if (i == j) continue;
+        if (geom::side_of_polygon(p, alone[i].inner) == geom::Side::Inside) {
+          inside[j][i] = true;
+        } else if (geom::side_of_polygon(p, alone[i].outer) != geom::Side::Outside) {
+          decided = false;  // within the tolerance of curve i: finer polygons
+        }
+      }
+    }
+    if (!decided) continue;
+    // The curve a curve lies directly in is the one holding it that the most others hold.
+    for (std::size_t j = 0; j < n; ++j) {
+      std::optional<std::size_t> parent;
+      std::size_t depth = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!inside[j][i]) continue;
+        const auto d =
+            static_cast<std::size_t>(std::count(inside[i].begin(), inside[i].end(), true));
+        if (!parent || d > depth) parent = i, depth = d;
+      }
+      if (parent && alone[j].counter_clockwise[0] == alone[*parent].counter_clockwise[0])
+        return false;
+    }
+    return true;
+  }
+  return std::nullopt;
+}
 
 Point2 point_at(const CurveSegment& segment, const Rational& t) {
   std::vector<Point2> level = segment.control;

@@ -145,6 +145,29 @@ std::string to_string(const Rational& value) {
   return value.get_str();
 }
 
+std::string to_exact_text(const Rational& value) {
+  // A finite decimal exists exactly when the denominator is 2^a 5^b; then value * 10^max(a, b)
+  // is an integer.
+  mpz_class den = value.get_den();
+  std::size_t twos = 0, fives = 0;
+  while (mpz_divisible_ui_p(den.get_mpz_t(), 2)) den /= 2, ++twos;
+  while (mpz_divisible_ui_p(den.get_mpz_t(), 5)) den /= 5, ++fives;
+  if (den != 1) return value.get_str();
+  const std::size_t digits = std::max(twos, fives);
+  if (digits == 0) return value.get_str();
+  mpz_class scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, digits);
+  const mpz_class scaled = value.get_num() * (scale / value.get_den());
+  const std::string magnitude = mpz_class(abs(scaled)).get_str();
+  const std::size_t whole = magnitude.size() > digits ? magnitude.size() - digits : 0;
+  std::string text = scaled < 0 ? "-" : "";
+  text.append(whole == 0 ? std::string("0") : magnitude.substr(0, whole));
+  text.push_back('.');
+  text.append(digits - (magnitude.size() - whole), '0');
+  text.append(magnitude, whole, std::string::npos);
+  return text;
+}
+
 double to_double(const Rational& value) {
   return value.get_d();
 }

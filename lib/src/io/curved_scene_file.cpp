@@ -10,12 +10,16 @@
 namespace cagecheck {
 
 CurvedScene load_curved_scene_file(const std::string& path) {
-  CurvedScene curved = detail::parse_curved_scene(detail::read_text_file(path, "scene"), path);
+  return parse_curved_scene_text(detail::read_text_file(path, "scene"), path);
+}
+
+CurvedScene parse_curved_scene_text(const std::string& text, const std::string& source_name) {
+  CurvedScene curved = detail::parse_curved_scene(text, source_name);
   if (!curved.has_curves()) return curved;
   auto flat = flatten(curved, default_flatten_tolerance(curved));
   if (auto* p = std::get_if<FlattenProblem>(&flat)) {
-    const auto place = scene_element_place(path, p->element);
-    throw SceneError(path, place ? place->first : 0, place ? place->second : 0, p->element,
+    const auto place = detail::scene_element_place_in(text, p->element);
+    throw SceneError(source_name, place ? place->first : 0, place ? place->second : 0, p->element,
                      p->message);
   }
   const Scene& outer = std::get<FlattenedScene>(flat).outer;

@@ -117,7 +117,7 @@ class SceneReader {
     if (!root["object"]) refuse_other_kind(root);
     const auto keys = check_keys(root, "",
                                  {"version", "name", "description", "object", "robots", "obstacles",
-                                  "threshold", "expected_verdict"});
+                                  "threshold", "expected_verdict", "flatten_tolerance"});
     Scene scene;
     scene.source = file_;
     if (keys.count("version")) attempt([&] { read_version(root["version"]); });
@@ -136,6 +136,8 @@ class SceneReader {
     if (keys.count("robots")) attempt([&] { read_robots(root["robots"], scene); });
     if (keys.count("obstacles")) attempt([&] { read_obstacles(root["obstacles"], scene); });
     if (keys.count("threshold")) attempt([&] { read_threshold(root["threshold"], scene); });
+    if (keys.count("flatten_tolerance"))
+      attempt([&] { read_flatten_tolerance(root["flatten_tolerance"]); });
     return scene;
   }
 
@@ -180,6 +182,18 @@ class SceneReader {
     if (const auto problem = detail::magnitude_problem(*parsed.value))
       fail(t.Mark(), "threshold", *problem);
     scene.threshold = *parsed.value;
+  }
+
+  // The curves' default flattening tolerance (docs/scene-format.md, "Curved outlines"); a
+  // polygon-only command checks it and has no use for it.
+  void read_flatten_tolerance(const YAML::Node& t) const {
+    const Rational tolerance = number(t, "flatten_tolerance");
+    if (tolerance <= 0)
+      fail(t.Mark(), "flatten_tolerance",
+           "the flattening tolerance must be positive, found " + to_string(tolerance));
+    if (const auto problem = detail::magnitude_problem(tolerance))
+      fail(t.Mark(), "flatten_tolerance", *problem);
+    if (curved_) curved_->flatten_tolerance = tolerance;
   }
 
   std::set<std::string> check_keys(const YAML::Node& map, const std::string& path,

@@ -29,4 +29,8 @@ std::vector<SceneError> reading_problems(const std::string& path, YAML::Node& ro
 /// reference point, unless given, that box's centre.
 CurvedScene parse_curved_scene(const std::string& text, const std::string& source_name);
 
+/// scene_element_place for text in memory.
+std::optional<std::pair<int, int>> scene_element_place_in(const std::string& text,
+                                                          const std::string& element);
+
 }  // namespace cagecheck::detail

@@ -56,12 +56,29 @@ std::vector<SceneError> scene_file_problems(const std::string& path) {
   return out;
 }
 
+namespace {
+
+std::optional<std::pair<int, int>> place_in(const YAML::Node& root, const std::string& element) {
+  const YAML::Node node = element_node(root, element);
+  if (!node.IsDefined()) return std::nullopt;
+  return std::pair{node.Mark().line + 1, node.Mark().column + 1};
+}
+
+}  // namespace
+
 std::optional<std::pair<int, int>> scene_element_place(const std::string& path,
                                                        const std::string& element) {
   try {
-    const YAML::Node node = element_node(YAML::LoadFile(path), element);
-    if (!node.IsDefined()) return std::nullopt;
-    return std::pair{node.Mark().line + 1, node.Mark().column + 1};
+    return place_in(YAML::LoadFile(path), element);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<std::pair<int, int>> detail::scene_element_place_in(const std::string& text,
+                                                                  const std::string& element) {
+  try {
+    return place_in(YAML::Load(text), element);
   } catch (const std::exception&) {
     return std::nullopt;
   }

@@ -86,6 +86,13 @@ class PathReader {
         i = j;
       }
     }
+    // cagecheck's extension: a fraction `p/q` (exact numbers that have no finite decimal form,
+    // as `cagecheck import` writes them); SVG's own numbers never hold a '/'.
+    if (i + 1 < text_.size() && text_[i] == '/' &&
+        std::isdigit(static_cast<unsigned char>(text_[i + 1]))) {
+      ++i;
+      while (i < text_.size() && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+    }
     const ParsedNumber parsed = parse_exact_number(text_.substr(begin, i - begin));
     if (!parsed.value) return problem(parsed.problem);
     pos_ = i;
@@ -233,10 +240,58 @@ class PathReader {
   }
 };
 
+// Appends " x y" (exact).
+void append_point(std::string& out, const Point2& p) {
+  out.append(" ").append(to_exact_text(p.x)).append(" ").append(to_exact_text(p.y));
+}
+
+// Appends one segment's command from the current point (its first control point).
+void append_segment(std::string& out, const CurveSegment& s) {
+  const Point2& from = s.control.front();
+  const Point2& to = s.control.back();
+  if (s.arc) {
+    out.append(" A ").append(to_exact_text(s.arc->rx)).append(" ");
+    out.append(to_exact_text(s.arc->ry)).append(" ");
+    out.append(to_exact_text(s.arc->rotation_degrees));
+    out.append(s.arc->large_arc ? " 1" : " 0").append(s.arc->sweep ? " 1" : " 0");
+    append_point(out, to);
+    return;
+  }
+  if (s.control.size() == 2) {
+    if (from.y == to.y) {
+      out.append(" H ").append(to_exact_text(to.x));
+    } else if (from.x == to.x) {
+      out.append(" V ").append(to_exact_text(to.y));
+    } else {
+      out.append(" L");
+      append_point(out, to);
+    }
+    return;
+  }
+  out.append(s.control.size() == 3 ? " Q" : " C");
+  for (std::size_t i = 1; i < s.control.size(); ++i) append_point(out, s.control[i]);
+}
+
 }  // namespace
 
 std::variant<CurvedRegion, SvgPathProblem> parse_svg_path(std::string_view text) {
   return PathReader(text).read();
+}
+
+std::string svg_path_text(const CurvedRegion& region) {
+  std::string out;
+  for (const ClosedCurve& c : region.curves) {
+    if (c.segments.empty()) continue;
+    out.append(out.empty() ? "M" : " M");
+    append_point(out, c.segments.front().control.front());
+    // The closing segment is implied by Z when it is a straight line back to the start.
+    std::size_t n = c.segments.size();
+    const CurveSegment& last = c.segments.back();
+    if (n > 1 && last.control.size() == 2 && !last.arc) --n;
+    for (std::size_t i = 0; i < n; ++i) append_segment(out, c.segments[i]);
+    out.append(" Z");
+  }
+  return out;
 }
 
 }  // namespace cagecheck

@@ -14,6 +14,7 @@ bool CurvedScene::has_curves() const {
 }
 
 Rational default_flatten_tolerance(const CurvedScene& scene) {
+  if (scene.flatten_tolerance) return *scene.flatten_tolerance;
   const std::vector<Point2> points =
       scene.object ? enclosing_points(*scene.object) : scene.scene.object.outer;
   if (points.empty()) return Rational(1, 1000);

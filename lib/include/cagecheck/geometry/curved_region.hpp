@@ -60,6 +60,9 @@ struct RegionBounds {
   PolygonWithHoles inner;
   PolygonWithHoles outer;
   std::size_t pieces = 0;  ///< curve pieces after subdivision (lines counted once)
+  /// Per curve, whether its chord ring runs counter-clockwise; for a region of one curve, the
+  /// curve's own direction (docs/theory.md, "Curved outlines": fill rules).
+  std::vector<bool> counter_clockwise;
 };
 
 /// Why a region has no bounds: the curves cross, or a polygon falls apart or loses its
@@ -74,6 +77,11 @@ struct RegionBoundsProblem {
 std::variant<RegionBounds, RegionBoundsProblem> region_bounds(const CurvedRegion& region,
                                                               const Rational& tolerance,
                                                               std::size_t max_pieces = 200000);
+
+/// Whether SVG's nonzero fill rule fills the same points as even-odd (the rule regions use):
+/// true when every curve runs the other way from the curve it lies directly in. Empty when the
+/// curves' polygons at the tolerances tried cannot tell.
+std::optional<bool> nonzero_fill_is_even_odd(const CurvedRegion& region);
 
 /// The point of a Bezier segment (or line, not an arc) at parameter t in [0, 1], exactly.
 Point2 point_at(const CurveSegment& segment, const Rational& t);

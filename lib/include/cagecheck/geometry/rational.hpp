@@ -34,6 +34,10 @@ ParsedNumber parse_exact_number(std::string_view text);
 /// Exact text of a rational: `3`, `-1/3`.
 std::string to_string(const Rational& value);
 
+/// Exact text in decimal where the value has a finite decimal form (`0.125`, `-3`), else as a
+/// fraction (`1/3`); `parse_exact_number` reads either back to the same value.
+std::string to_exact_text(const Rational& value);
+
 /// Nearest double (for drawing, progress and timing only, never for a verdict).
 double to_double(const Rational& value);
 

@@ -43,6 +43,9 @@ Scene load_scene_file(const std::string& path);
 /// refuses curved outlines.
 CurvedScene load_curved_scene_file(const std::string& path);
 
+/// Same from text already in memory; `source_name` is used in messages.
+CurvedScene parse_curved_scene_text(const std::string& text, const std::string& source_name);
+
 /// Every problem of the scene file `path` that load_scene_file or verify would refuse it for, in
 /// the file's order (line, then column): what `cagecheck check` reports. The reader goes on past
 /// an element it cannot read (a robot, an obstacle, a key); a file that cannot be read or is not

@@ -21,4 +21,9 @@ struct SvgPathProblem {
 /// fill closes it); numbers are read exactly (`0.1` is 1/10), arcs kept in SVG's endpoint form.
 std::variant<CurvedRegion, SvgPathProblem> parse_svg_path(std::string_view text);
 
+/// Path data for a region, exact (absolute commands; `H` and `V` for axis-parallel lines; numbers
+/// in decimal where they have a finite decimal form, else as fractions `p/q`, which
+/// parse_svg_path reads and SVG does not): parse_svg_path gives the region back.
+std::string svg_path_text(const CurvedRegion& region);
+
 }  // namespace cagecheck

@@ -20,6 +20,7 @@ struct CurvedScene {
   Scene scene;
   std::optional<CurvedRegion> object;
   std::vector<std::optional<CurvedRegion>> obstacles;  ///< one per scene.obstacles entry
+  std::optional<Rational> flatten_tolerance;  ///< the file's `flatten_tolerance`, if it gives one
 
   bool has_curves() const;
 };
@@ -41,9 +42,9 @@ struct FlattenProblem {
   std::string message;
 };
 
-/// The default flattening tolerance: a thousandth of the object's size, the larger side of the
-/// bounding box of its control points (or vertices), which is within a factor sqrt(2) of its
-/// diameter.
+/// The default flattening tolerance: the scene's own `flatten_tolerance`, else a thousandth of
+/// the object's size, the larger side of the bounding box of points enclosing it (its control
+/// points or vertices), which is within a factor sqrt(2) of its diameter.
 Rational default_flatten_tolerance(const CurvedScene& scene);
 
 std::variant<FlattenedScene, FlattenProblem> flatten(const CurvedScene& scene,
