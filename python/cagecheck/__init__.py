@@ -84,12 +84,17 @@ def _jobs(jobs):
     return int(_range("jobs", jobs, 1, 256))
 
 
-def _scene(scene):
+def _scene_object(scene):
     if isinstance(scene, Scene):
-        return scene._scene
+        return scene
     if isinstance(scene, (str, os.PathLike)):
-        return Scene.from_file(scene)._scene
+        return Scene.from_file(scene)
     raise TypeError(f"scene: expected a Scene or a scene file's path, got {type(scene).__name__}")
+
+
+def _scene(scene, command):
+    """The polygonal scene for `command`, which takes polygons only."""
+    return _scene_object(scene)._polygons(command)
 
 
 def _text_or_file(value, what):
@@ -102,10 +107,17 @@ def _text_or_file(value, what):
     raise TypeError(f"{what}: expected text, a path or a VerifyResult, got {type(value).__name__}")
 
 
-def verify(scene, **options):
+def verify(scene, flatten_tolerance=None, **options):
     """Is the object caged? `scene`: a Scene or a scene file's path; options as verify_options.
-    Returns a VerifyResult."""
-    return VerifyResult(_core.verify(_scene(scene), verify_options(**options)))
+    A curved outline is decided through inner and outer polygons within `flatten_tolerance`
+    (default: the scene's, else a thousandth of the object's size). Returns a VerifyResult."""
+    s = _scene_object(scene)
+    if s._curved is not None:
+        tolerance = "" if flatten_tolerance is None else _number(flatten_tolerance, "flatten_tolerance")
+        if tolerance and (_core.exact_sign(tolerance) or 0) <= 0:
+            raise ValueError(f"flatten_tolerance: expected a positive number, found {flatten_tolerance!r}")
+        return VerifyResult(_core.verify_curved(s._curved, verify_options(**options), tolerance))
+    return VerifyResult(_core.verify(s._scene, verify_options(**options)))
 
 
 class IncrementalVerifier:
@@ -121,7 +133,8 @@ class IncrementalVerifier:
 
     def verify(self, scene, **options):
         """As cagecheck.verify, started from the last cage's arcs. Returns a VerifyResult."""
-        return VerifyResult(self._verifier.verify(_scene(scene), verify_options(**options)))
+        return VerifyResult(self._verifier.verify(_scene(scene, "IncrementalVerifier.verify"),
+                                                  verify_options(**options)))
 
     @property
     def verifies(self):
@@ -138,14 +151,14 @@ def decentral(scene, variant="sampled", dtheta=1.0):
     """The paper's decentralized neighbour-pair test (`cagecheck decentral --json`)."""
     if variant not in ("sampled", "min-width"):
         raise ValueError(f"variant must be 'sampled' or 'min-width', got {variant!r}")
-    return JsonResult(_core.decentral(_scene(scene), variant, float(_range("dtheta", dtheta, 0.01, 90.0))))
+    return JsonResult(_core.decentral(_scene(scene, "decentral"), variant, float(_range("dtheta", dtheta, 0.01, 90.0))))
 
 
 def slice(scene, theta=0.0, angle_tolerance=1e-9):
     """The exact slice at `theta` degrees (`cagecheck slice --json`); shown as `render` draws it."""
     theta = _range("theta", theta, -1e300, 1e300)  # finite: the slice is at theta mod 360
     angle_tolerance = _range("angle_tolerance", angle_tolerance, 1e-15, 0.1)
-    text, svg = _core.slice(_scene(scene), float(theta), float(angle_tolerance))
+    text, svg = _core.slice(_scene(scene, "slice"), float(theta), float(angle_tolerance))
     return JsonResult(text, svg)
 
 
@@ -159,7 +172,7 @@ def validate(scene, witness, threshold=None):
             raise ValueError("validate: the result has no witness")
     else:
         witness, source = _text_or_file(witness, "witness")
-    valid, problem = _core.validate(_scene(scene), witness, source, _threshold(threshold))
+    valid, problem = _core.validate(_scene_object(scene)._scene, witness, source, _threshold(threshold))
     return valid, problem
 
 
@@ -172,14 +185,14 @@ def _search_options(tolerance, time_limit, budget, jobs):
 
 def margin(scene, tolerance=0.05, time_limit=20.0, budget=600.0, jobs=1):
     """The robustness margin (`cagecheck margin --json`): a certified bracket."""
-    return JsonResult(_core.margin(_scene(scene),
+    return JsonResult(_core.margin(_scene(scene, "margin"),
                                    *_search_options(tolerance, time_limit, budget, jobs)))
 
 
 def energy(scene, gravity=(0, -1), tolerance=0.05, time_limit=20.0, budget=600.0, jobs=1):
     """The escape energy under `gravity` (`cagecheck energy --json`): a certified bracket."""
     gx, gy = (_range("gravity", g, -1e300, 1e300) for g in gravity)
-    return JsonResult(_core.energy(_scene(scene), _number(gx, "gravity"), _number(gy, "gravity"),
+    return JsonResult(_core.energy(_scene(scene, "energy"), _number(gx, "gravity"), _number(gy, "gravity"),
                                    *_search_options(tolerance, time_limit, budget, jobs)))
 
 
@@ -214,5 +227,5 @@ def region(scene, robot, **options):
     cells' side (default: 1% of the object's diameter), numbers exact as in a scene;
     `time_limit`, `max_arcs` per verify, `budget` for the whole region; `decentral`: also the
     paper's decentralized test on the same map (`--decentral`, its `variant` and `dtheta`)."""
-    text, svg = _core.region(_scene(scene), region_args(robot, **options))
+    text, svg = _core.region(_scene(scene, "region"), region_args(robot, **options))
     return RegionResult(text, svg)

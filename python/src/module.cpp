@@ -10,9 +10,11 @@
 #include <cagecheck/io/decentral_report.hpp>
 #include <cagecheck/io/energy_report.hpp>
 #include <cagecheck/io/margin_report.hpp>
+#include <cagecheck/io/mask_image.hpp>
 #include <cagecheck/io/region_report.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/slice_report.hpp>
+#include <cagecheck/io/svg_drawing.hpp>
 #include <cagecheck/io/verify_report.hpp>
 #include <cagecheck/io/witness_file.hpp>
 #include <cagecheck/render/region_picture.hpp>
@@ -324,6 +326,51 @@ void add_verify(py::module_& m) {
                              &IncrementalVerifier::started_from_earlier_arcs);
 }
 
+// Curved outlines (docs/python.md, "Curved outlines"): scenes with path data, drawings and masks
+// made into scene text as `cagecheck import` makes them, and verify through inner and outer
+// polygons.
+void add_curved(py::module_& m) {
+  py::class_<CurvedScene>(m, "CurvedScene")
+      .def_property_readonly("scene", [](const CurvedScene& c) { return c.scene; })
+      .def_property_readonly("has_curves", &CurvedScene::has_curves)
+      .def_property_readonly("curve_count", [](const CurvedScene& c) {
+        std::size_t n = c.object ? c.object->curves.size() : 0;
+        for (const auto& o : c.obstacles) n += o ? o->curves.size() : 0;
+        return n;
+      });
+  m.def("load_curved_scene_file", &load_curved_scene_file, py::arg("path"));
+  m.def("parse_curved_scene", &parse_curved_scene_text, py::arg("text"), py::arg("source"));
+  m.def("verify_curved",
+        [](const CurvedScene& curved, const VerifyArgs& args, const std::string& tolerance) {
+          const std::optional<Rational> tol =
+              tolerance.empty() ? std::nullopt : std::optional<Rational>(exact(tolerance));
+          return with_verify_options(args, [&](const VerifyOptions& o) {
+            return Verified{verify_curved(curved, o, tol), curved.scene};
+          });
+        });
+  m.def("svg_drawing_yaml", [](const std::string& text, const std::string& scale,
+                               const std::string& units, bool y_down, const std::string& source) {
+    auto r = read_svg_drawing(text, SvgImportOptions{exact(scale), units, y_down});
+    if (auto* p = std::get_if<SvgDrawingProblem>(&r))
+      throw SceneError(source, static_cast<int>(p->line), static_cast<int>(p->column), p->element,
+                       p->message);
+    return imported_scene_text(std::get<ImportedScene>(r), source);
+  });
+  // A mask as rows of 0/1 bytes, row 0 at the top.
+  m.def("mask_yaml", [](const std::vector<std::string>& rows, const std::string& pixel_size) {
+    PixelMask mask{rows.empty() ? 0 : rows[0].size(), rows.size(), {}};
+    for (const std::string& row : rows) {
+      if (row.size() != mask.width) throw py::value_error("mask: rows of different lengths");
+      for (const char c : row) mask.set.push_back(c != 0);
+    }
+    auto r = mask_scene(mask, exact(pixel_size));
+    if (auto* p = std::get_if<PixelRegionProblem>(&r))
+      throw py::value_error("mask: pixel (row " + std::to_string(p->row) + ", column " +
+                            std::to_string(p->column) + "): " + p->message);
+    return imported_scene_text(std::get<ImportedScene>(r), "a mask");
+  });
+}
+
 // A run over many scenes (python/cagecheck/dask.py): the line `cagecheck batch` (crosscheck)
 // writes for one scene.
 void add_run_lines(py::module_& m) {
@@ -448,4 +495,5 @@ PYBIND11_MODULE(_core, m) {
   add_verify(m);
   add_other_calls(m);
   add_run_lines(m);
+  add_curved(m);
 }

@@ -135,7 +135,7 @@ if [ $code -eq 0 ] && grep -q '^flatten_tolerance: 0.2' "$work/ring.yaml" &&
 if [ $code -eq 64 ] && grep -q 'needs --pixel-size' "$work/err.txt" && [ ! -e "$work/no.yaml" ]; then ok; else bad "import mask without --pixel-size: exit $code"; fi
 printf '<svg xmlns="http://www.w3.org/2000/svg">\n  <path d="M 0 0 H 4 V 4 Z"/>\n  <text x="1">label</text>\n</svg>\n' > "$work/text.svg"
 "$cli" import "$work/text.svg" -o "$work/no.yaml" 2> "$work/err.txt"; code=$?
-if [ $code -eq 2 ] && grep -q 'text.svg:3:4: text: text is not read' "$work/err.txt" && [ ! -e "$work/no.yaml" ]; then ok; else bad "import with text: exit $code $(cat "$work/err.txt")"; fi
+if [ $code -eq 2 ] && grep -q 'text.svg:3:3: text: text is not read' "$work/err.txt" && [ ! -e "$work/no.yaml" ]; then ok; else bad "import with text: exit $code $(cat "$work/err.txt")"; fi
 printf '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 H 4 V 4 H 0 Z"/><path d="M 6 0 H 7 V 1 H 6 Z M 6.5 0.5 L 6.6 0.5 L 6.5 0.6 Z M 6.5 0.5 L 6.6 0.6 L 6.5 0.7 Z" fill-rule="evenodd"/></svg>\n' > "$work/cross.svg"
 "$cli" import "$work/cross.svg" -o "$work/no.yaml" 2> "$work/err.txt"; code=$?
 if [ $code -eq 2 ] && grep -q 'cross.svg: path (line 1), the scene.s obstacles\[0\]' "$work/err.txt" && [ ! -e "$work/no.yaml" ]; then ok; else bad "import with an obstacle of three subpaths: exit $code $(cat "$work/err.txt")"; fi

@@ -75,7 +75,7 @@ TEST_CASE("transforms and units are exact", "[import]") {
 TEST_CASE("what a scene cannot hold is refused with the element's place", "[import]") {
   SvgDrawingProblem p = refused("<path d=\"M 0 0 H 1 V 1 Z\"/>\n  <text x=\"0\">hi</text>");
   CHECK(p.line == 3);
-  CHECK(p.column == 4);
+  CHECK(p.column == 3);
   CHECK(p.element == "text");
   CHECK(p.message.find("Object to Path") != std::string::npos);
   CHECK(refused("<path id=\"a\" fill=\"none\" d=\"M 0 0 H 1 V 1 Z\"/>").message.find("no fill") !=

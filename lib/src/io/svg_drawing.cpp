@@ -100,8 +100,15 @@ class DrawingReader {
   std::vector<std::pair<CurvedRegion, std::string>> shapes_;  // filled shapes, in document order
   std::optional<std::size_t> object_;                         // the shape with id "object"
 
+  // The element's place: its '<' (pugixml's offset is its name's).
+  Place place(const pugi::xml_node& n) const {
+    std::ptrdiff_t at = n.offset_debug();
+    if (at > 0 && text_[static_cast<std::size_t>(at - 1)] == '<') --at;
+    return place_of(text_, at);
+  }
+
   SvgDrawingProblem problem(const pugi::xml_node& n, std::string message) const {
-    const Place p = place_of(text_, n.offset_debug());
+    const Place p = place(n);
     return SvgDrawingProblem{p.line, p.column, element_name(n), std::move(message)};
   }
 
@@ -253,7 +260,7 @@ std::optional<SvgDrawingProblem> DrawingReader::add_shape(const pugi::xml_node& 
     if (object_) return problem(n, "a second element with id 'object'");
     object_ = shapes_.size();
   }
-  const Place p = place_of(text_, n.offset_debug());
+  const Place p = place(n);
   shapes_.emplace_back(std::move(shape),
                        element_name(n) + " (line " + std::to_string(p.line) + ")");
   return std::nullopt;
