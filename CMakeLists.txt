@@ -85,5 +85,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # The run-time libraries from what the binaries link (dpkg-shlibdeps); what the library's users
 # compile against besides.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# libpng16 loads zlib; named too, so that every library the binary loads has its package here
+# (tests/install/package_test.sh). dpkg-shlibdeps appends the rest.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "zlib1g")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libcgal-dev (>= 5.5), libgmp-dev, libmpfr-dev, libyaml-cpp-dev, libpugixml-dev, libpng-dev, pkg-config, python3, python3-numpy")
 include(CPack)

@@ -119,6 +119,9 @@ printf 'object:\n  path: "M 0 0 L 2 0 Q 3 1 2 2 A 1 1 0 2 1 0 0 Z"\nrobots: []\n
 "$cli" verify "$work/arc.yaml" > /dev/null 2> "$work/err.txt"; code=$?
 if [ $code -eq 2 ] && grep -q "arc.yaml:2:40: object.path: expected an arc flag (0 or 1), found '2'" "$work/err.txt"; then ok; else bad "verify with a bad arc flag: exit $code $(cat "$work/err.txt")"; fi
 
+"$cli" render "$data/curved/lens-in-six-robots.yaml" -o "$work/lens.svg" 2> "$work/err.txt"; code=$?
+if [ $code -eq 0 ] && grep -q 'curves drawn as their inner polygons, within 0.002' "$work/lens.svg"; then ok; else bad "render a curved scene: exit $code $(cat "$work/err.txt")"; fi
+
 # import: drawings and masks into scene files that verify reads (docs/cli.md, "import").
 drawings="$data/drawings"
 "$cli" import "$drawings/lens-among-robots.svg" --units mm -o "$work/lens.yaml" 2> "$work/err.txt"; code=$?

@@ -90,8 +90,9 @@ TEST_CASE("an object overlapping a robot at the pose through its inner polygons 
 }
 
 TEST_CASE("scene files with curved outlines: read by the curved reader only", "[curves][io]") {
-  CHECK_THROWS_WITH(load_scene_file(test::data_path("curved/disc-in-six-robots.yaml")),
-                    Catch::Contains("curved outlines ('path') are read by verify and check"));
+  CHECK_THROWS_WITH(
+      load_scene_file(test::data_path("curved/disc-in-six-robots.yaml")),
+      Catch::Contains("curved outlines ('path') are read by verify, check, validate and render"));
   const CurvedScene ring = curved("curved/ring-around-robot.yaml");
   REQUIRE(ring.object);
   CHECK(ring.object->curves.size() == 2);

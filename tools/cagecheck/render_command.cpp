@@ -25,6 +25,20 @@ struct RenderArgs {
   std::string output;
 };
 
+// What a scene with curved outlines is drawn as: its inner polygons at the default tolerance,
+// the scene a cage of the curves is proven on (docs/theory.md, "Curved outlines"), said under
+// the title.
+Scene drawn_scene(const CurvedScene& curved, PictureOptions& options) {
+  if (!curved.has_curves()) return curved.scene;
+  const Rational tolerance = default_flatten_tolerance(curved);
+  const auto flat = flatten(curved, tolerance);
+  // The reader flattened the scene at this tolerance already, so this does not fail.
+  const Scene& inner = std::get<FlattenedScene>(flat).inner;
+  options.caption.push_back("curves drawn as their inner polygons, within " +
+                            to_exact_text(tolerance) + ": what a cage is proven on");
+  return inner;
+}
+
 int run_render(const RenderArgs& args) {
   const ParsedNumber theta = parse_exact_number(args.theta);
   if (!theta.value) {
@@ -34,6 +48,7 @@ int run_render(const RenderArgs& args) {
   check_output_files({args.output}, {args.scene});
   warn_unless_extension(args.output, ".svg", "SVG");
   Scene scene;
+  PictureOptions options = args.options;
   if (args.frame >= 0) {
     const Trajectory t = load_trajectory_file(args.scene);
     if (static_cast<std::size_t>(args.frame) >= t.frames.size()) {
@@ -43,14 +58,14 @@ int run_render(const RenderArgs& args) {
     }
     scene = t.frames[static_cast<std::size_t>(args.frame)].scene;
   } else {
-    scene = load_scene_file(args.scene);
+    scene = drawn_scene(load_curved_scene_file(args.scene), options);
   }
   // The picture's rotation is exact (the slice drawn is the exact one at that rotation); the
   // requested angle is only an aim, as for `slice`.
   const double radians = std::remainder(to_double(*theta.value), 360.0) * M_PI / 180.0;
   const ExactRotation rotation =
       *theta.value == 0 ? identity_rotation() : rotation_near(radians, args.angle_tolerance);
-  write_file_atomically(args.output, render_svg(scene, rotation, args.options));
+  write_file_atomically(args.output, render_svg(scene, rotation, options));
   std::cerr << "wrote " << args.output << "\n";
   return kExitOk;
 }

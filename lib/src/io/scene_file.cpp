@@ -312,7 +312,7 @@ class SceneReader {
     if (!curved_)
       fail(node.Mark(), path,
            "this command reads polygons ('vertices') only; curved outlines ('path') are read by "
-           "verify and check (load_curved_scene_file in the library)");
+           "verify, check, validate and render (load_curved_scene_file in the library)");
     const std::string data = text(node, path);
     auto parsed = parse_svg_path(data);
     if (auto* p = std::get_if<SvgPathProblem>(&parsed)) {

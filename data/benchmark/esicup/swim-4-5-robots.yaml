@@ -1,0 +1,15 @@
+# Piece 4 of the ESICUP data set SWIM (garment pieces; see
+# data/benchmark/README.md for the source and licence),
+# among 5 robots placed by the rule of tools/bench/robot_placement.py.
+version: 1
+name: swim piece 4 in 5 robots
+expected_verdict: caged
+object:
+  vertices: [[0, 0], [33.96, -142.915], [77, -268], [89, -388], [-826, -439], [-824, -598], [39, -607], [169, -650], [209, -800], [251, -940], [371, -924], [354, -726], [348, -610], [350, -412], [360, -264], [382, -94], [488.691229, 232.112814], [352, 54], [217, 0]]
+  reference: [-2, -420]
+robots:
+  - {center: [524, -249], radius: 131}
+  - {center: [-2, 154], radius: 131}
+  - {center: [-468, -269], radius: 131}
+  - {center: [-252, -764], radius: 131}
+  - {center: [468, -1066], radius: 131}

@@ -1,0 +1,13 @@
+# Piece 8 of the ESICUP data set SWIM (garment pieces; see
+# data/benchmark/README.md for the source and licence),
+# among 3 robots placed by the rule of tools/bench/robot_placement.py.
+version: 1
+name: swim piece 8 in 3 robots
+expected_verdict: escapes
+object:
+  vertices: [[-135.873563, -80.448276], [-238.052817, -203.06338], [-240.878156, -366.933041], [-197.360681, -485.880805], [-114.328444, -625.617985], [-32.885135, -555.033784], [58.285714, -445], [118.142857, -305.333333], [108.699029, -151.084142], [7.1138, 13.387181]]
+  reference: [-63, -296]
+robots:
+  - {center: [185, -153], radius: 64}
+  - {center: [-307, -155], radius: 64}
+  - {center: [-63, -677], radius: 64}
