@@ -2,6 +2,7 @@
 // outlines"): which polygons carry each verdict, a witness valid for the outer polygons, and an
 // undecided answer, with its reason, where the tolerance is too coarse to tell.
 #include <cagecheck/closure/curved_verify.hpp>
+#include <cagecheck/closure/verify.hpp>
 #include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/io/svg_path.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
@@ -100,4 +101,26 @@ TEST_CASE("scene files with curved outlines: read by the curved reader only", "[
   CHECK(ring.scene.object.holes.size() == 1);
   CHECK(ring.scene.object.outer.size() > 16);
   CHECK(verify_curved(ring).verdict == Verdict::Caged);
+}
+
+TEST_CASE("a curved cage's lower bounds are motions of the outer polygons", "[curves][verify]") {
+  // At a coarse tolerance the inner polygons move visibly farther than the outer ones: a lower
+  // bound taken from the inner scene would exceed what the outer polygons (whose motions the
+  // curves can make) are proven to reach at most.
+  const CurvedScene s = curved("curved/disc-in-six-robots.yaml");
+  const Rational tolerance(1, 20);
+  VerifyOptions options;
+  options.bounds_tolerance = 0.05;
+  const VerifyReport r = verify_curved(s, options, tolerance);
+  REQUIRE(r.verdict == Verdict::Caged);
+  REQUIRE(r.cage);
+  const auto flat = std::get<FlattenedScene>(flatten(s, tolerance));
+  const VerifyReport inner = verify(flat.inner, options);
+  const VerifyReport outer = verify(flat.outer, options);
+  REQUIRE(inner.cage);
+  REQUIRE(outer.cage);
+  CHECK(inner.cage->max_displacement_lower > outer.cage->max_displacement_upper);
+  CHECK(r.cage->max_displacement_lower > 0);
+  CHECK(r.cage->max_displacement_lower <= outer.cage->max_displacement_upper);
+  CHECK(r.cage->max_displacement_upper >= inner.cage->max_displacement_lower);
 }

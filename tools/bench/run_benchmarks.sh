@@ -50,6 +50,14 @@ trap 'rm -f "$tmp"' EXIT
     echo "each) on the outer polygons: against each cage, and beside each escape."
     echo
     "$build_dir/tools/bench/shapes_bench" --data data
+    echo
+    echo "### Real shapes: garment pieces of the ESICUP sets SWIM and SHIRTS"
+    echo
+    echo "\`data/benchmark/esicup/\` (tools/bench/esicup_scenes.py; data/benchmark/README.md): 15"
+    echo "pieces (polygons, exact integers) in 3, 5 and 8 robots placed by the same rule, \`verify\` at"
+    echo "its defaults, RRT-Connect as above."
+    echo
+    "$build_dir/tools/bench/shapes_bench" --data data --dir benchmark/esicup
   fi
   echo
   mkdir -p docs/images

@@ -1,8 +1,9 @@
 // The benchmark of real shapes (issue 39, item 3; docs/benchmarks.md, "Real shapes"): every
-// curved scene of a folder (glyph outlines, tools/bench/glyph_scenes.py) verified at the
-// defaults, each cage attacked by RRT-Connect on the outer polygons (a path it finds there,
-// validated exactly, would be a real escape of the curves and a wrong `caged`), each escape's
-// time beside RRT-Connect's. Prints Markdown for docs/benchmarks.md; fails (exit 1) only on a
+// scene of a folder (glyph outlines, tools/bench/glyph_scenes.py; ESICUP pieces,
+// tools/bench/esicup_scenes.py) verified at the defaults, each cage attacked by RRT-Connect on
+// the outer polygons (a path it finds there, validated exactly, would be a real escape of the
+// curves and a wrong `caged`; a polygonal scene is its own outer polygons), each escape's time
+// beside RRT-Connect's. Prints Markdown for docs/benchmarks.md; fails (exit 1) only on a
 // wrong verdict or one that differs from the file's expected_verdict, never on timing.
 #include "bench_numbers.hpp"
 #include "pose_checker.hpp"

@@ -6,16 +6,64 @@
 #include <cagecheck/closure/verify.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
 
+#include "closure/bounds_tightening.hpp"
+
 #include <chrono>
 #include <sstream>
 
 namespace cagecheck {
 namespace {
 
+// A cage of the inner polygons bounds the curves' motion from above (their free space holds the
+// curves'), but its lower bounds are motions of the inner polygons, which the curves may not
+// make. The outer polygons' motions are the curves' own, so the lower bounds come from their
+// proof (docs/theory.md, "Curved outlines": bounds), started from the inner proof's arcs and not
+// tightened; without an outer cage the curves get no lower bound.
+void bound_curves_from_below(VerifyReport& inner, const Scene& outer_scene,
+                             const VerifyOptions& options, double seconds_left) {
+  if (!inner.cage) return;
+  CageBounds& c = *inner.cage;
+  VerifyOptions o = StartArcs::of(inner).applied_to(options);
+  // o.bounds_tolerance as asked
+  o.time_limit = std::max(0.001, seconds_left);
+  const VerifyReport outer = verify(outer_scene, o);
+  const bool bounded = proves_closure(outer.verdict) && outer.cage;
+  c.max_displacement_lower =
+      bounded ? std::min(outer.cage->max_displacement_lower, c.max_displacement_upper) : 0.0;
+  c.orientations_lower = bounded ? outer.cage->orientations_lower : std::nullopt;
+  if (!c.bounds_gap) return;
+  c.bounds_gap = std::max(detail::displacement_gap(c), detail::orientation_gap(c));
+  if (*c.bounds_gap > options.bounds_tolerance)
+    c.bounds_note = bounded ? "the curves' lower bounds are the outer polygons' proof, untightened"
+                            : "no lower bound for the curves: the outer polygons are " +
+                                  std::string(verdict_name(outer.verdict));
+}
+
 std::size_t vertices(const PolygonWithHoles& p) {
   std::size_t n = p.outer.size();
   for (const Ring& h : p.holes) n += h.size();
   return n;
+}
+
+// Neither scene decides: undecided, with both answers, and where the inner polygons escape and
+// the outer ones do not, the curves are within the tolerance of deciding.
+VerifyReport disagreement(const VerifyReport& inner, const VerifyReport& outer,
+                          const Rational& tol) {
+  std::ostringstream why;
+  why << "the inner polygons give " << verdict_name(inner.verdict);
+  if (!inner.reason.empty()) why << " (" << inner.reason << ")";
+  why << ", the outer ones " << verdict_name(outer.verdict);
+  if (!outer.reason.empty()) why << " (" << outer.reason << ")";
+  if (inner.verdict == Verdict::Escapes && outer.verdict != Verdict::Undecided)
+    why << ": the curves are within the flattening tolerance " << to_double(tol)
+        << " of deciding; try a finer --flatten-tolerance";
+  VerifyReport undecided = inner;
+  undecided.verdict = Verdict::Undecided;
+  undecided.reason = why.str();
+  undecided.witness.reset();
+  undecided.cage.reset();
+  undecided.penetrations.clear();
+  return undecided;
 }
 
 }  // namespace
@@ -54,7 +102,14 @@ VerifyReport verify_curved(const CurvedScene& scene, const VerifyOptions& option
     return r;
   };
   // A cage of the inner polygons is one of the curves; so is their overlap at the pose.
-  if (proves_closure(inner.verdict) || inner.verdict == Verdict::Invalid) return finish(inner);
+  if (proves_closure(inner.verdict)) {
+    bound_curves_from_below(
+        inner, f.outer, options,
+        options.time_limit -
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    return finish(inner);
+  }
+  if (inner.verdict == Verdict::Invalid) return finish(inner);
   // An escape of the inner polygons that keeps clear of the outer ones too, as the independent
   // validator decides exactly, is an escape of the curves: no second verify.
   if (inner.verdict == Verdict::Escapes && inner.witness &&
@@ -77,21 +132,7 @@ VerifyReport verify_curved(const CurvedScene& scene, const VerifyOptions& option
     return finish(outer);
   }
   use.carried_by.clear();
-  std::ostringstream why;
-  why << "the inner polygons give " << verdict_name(inner.verdict);
-  if (!inner.reason.empty()) why << " (" << inner.reason << ")";
-  why << ", the outer ones " << verdict_name(outer.verdict);
-  if (!outer.reason.empty()) why << " (" << outer.reason << ")";
-  if (inner.verdict == Verdict::Escapes && outer.verdict != Verdict::Undecided)
-    why << ": the curves are within the flattening tolerance " << to_double(tol)
-        << " of deciding; try a finer --flatten-tolerance";
-  VerifyReport undecided = inner;
-  undecided.verdict = Verdict::Undecided;
-  undecided.reason = why.str();
-  undecided.witness.reset();
-  undecided.cage.reset();
-  undecided.penetrations.clear();
-  return finish(undecided);
+  return finish(disagreement(inner, outer, tol));
 }
 
 }  // namespace cagecheck
