@@ -16,8 +16,12 @@ while IFS= read -r scene; do
   expected=$(grep -E '^ *"?expected_verdict"?:' "$scene" | head -n 1 | sed -E 's/.*: *"?([a-z]+)"?,?/\1/')
   [ -n "$expected" ] || continue
   want=$(for c in $codes; do [ "${c%%:*}" = "$expected" ] && echo "${c##*:}"; done)
-  # No time limit to speak of: the verdict must not depend on how fast the machine is.
-  "$cli" verify "$scene" --time-limit 3600 --json -o "$work/verify.json" --witness "$work/witness.json" 2> "$work/err.txt"
+  # No time limit to speak of: the verdict must not depend on how fast the machine is. The
+  # benchmark's scenes are checked for their verdicts alone: tools/bench/shapes_bench measures
+  # their bounds, which cost 10-50 times the proof on those outlines.
+  tighten=()
+  [[ $scene == "$data"/benchmark/* ]] && tighten=(--bounds-tolerance 1)
+  "$cli" verify "$scene" --time-limit 3600 "${tighten[@]}" --json -o "$work/verify.json" --witness "$work/witness.json" 2> "$work/err.txt"
   code=$?
   if [ "$code" = "$want" ] && grep -q "\"verdict\": \"$expected\"" "$work/verify.json"; then
     passed=$((passed + 1))

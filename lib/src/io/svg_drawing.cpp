@@ -126,7 +126,7 @@ class DrawingReader {
         if (auto* p = std::get_if<std::string>(&m)) return problem(n, "transform: " + *p);
         here = map.after(std::get<Affine>(m));
       }
-      if (kind == "g" || kind == "a" || kind == "switch") {
+      if (kind == "g" || kind == "a") {
         if (auto p = walk(n, here)) return p;
         continue;
       }
