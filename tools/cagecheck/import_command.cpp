@@ -47,10 +47,9 @@ std::variant<ImportedScene, int> imported(const ImportArgs& args) {
                    "scene units)\n";
       return kExitUsage;
     }
-    const ParsedNumber size = parse_exact_number(args.pixel_size);
-    if (!size.value || *size.value <= 0) {
-      std::cerr << "cagecheck import: --pixel-size must be a positive number, found '"
-                << args.pixel_size << "'\n";
+    std::optional<Rational> size;
+    if (std::string problem; !positive_exact("--pixel-size", args.pixel_size, size, problem)) {
+      std::cerr << "cagecheck import: " << problem << "\n";
       return kExitUsage;
     }
     auto mask = read_png_mask(
@@ -59,7 +58,7 @@ std::variant<ImportedScene, int> imported(const ImportArgs& args) {
       std::cerr << "error: " << *p << "\n";
       return kExitInvalidInput;
     }
-    auto scene = mask_scene(std::get<PixelMask>(mask), *size.value);
+    auto scene = mask_scene(std::get<PixelMask>(mask), *size);
     if (auto* p = std::get_if<PixelRegionProblem>(&scene)) {
       std::cerr << "error: " << in << ": pixel (column " << p->column << ", row " << p->row
                 << " from the top left): " << p->message << "\n";
@@ -75,13 +74,16 @@ std::variant<ImportedScene, int> imported(const ImportArgs& args) {
   std::ostringstream text;
   text << file.rdbuf();
   SvgImportOptions options;
-  const ParsedNumber scale = parse_exact_number(args.scale);
-  if (!scale.value || *scale.value <= 0) {
-    std::cerr << "cagecheck import: --scale must be a positive number, found '" << args.scale
-              << "'\n";
+  std::optional<Rational> scale;
+  std::string problem;
+  // Unlike the optional numbers, --scale has a value always ("" is no number).
+  if (positive_exact("--scale", args.scale, scale, problem) && !scale)
+    problem = "--scale must be a positive number, found ''";
+  if (!problem.empty()) {
+    std::cerr << "cagecheck import: " << problem << "\n";
     return kExitUsage;
   }
-  options.scale = *scale.value;
+  options.scale = *scale;
   options.units = args.units;
   options.y_down = args.y_down;
   auto scene = read_svg_drawing(text.str(), options);

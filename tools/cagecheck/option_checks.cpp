@@ -60,16 +60,21 @@ CLI::Validator one_of(const std::vector<std::string>& names) {
       "one of " + list);
 }
 
-bool flatten_tolerance(const std::string& text, std::optional<Rational>& out,
-                       std::string& problem) {
+bool positive_exact(const std::string& option, const std::string& text,
+                    std::optional<Rational>& out, std::string& problem) {
   if (text.empty()) return true;
   const ParsedNumber parsed = parse_exact_number(text);
   if (!parsed.value || *parsed.value <= 0) {
-    problem = "--flatten-tolerance must be a positive number, found '" + text + "'";
+    problem = option + " must be a positive number, found '" + text + "'";
     return false;
   }
   out = *parsed.value;
   return true;
+}
+
+bool flatten_tolerance(const std::string& text, std::optional<Rational>& out,
+                       std::string& problem) {
+  return positive_exact("--flatten-tolerance", text, out, problem);
 }
 
 }  // namespace cagecheck::cli

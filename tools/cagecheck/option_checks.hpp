@@ -24,6 +24,11 @@ CLI::Validator above(double lo, double hi);
 /// One of `names`.
 CLI::Validator one_of(const std::vector<std::string>& names);
 
+/// An option's positive exact number (`option` names it in the problem): `out` empty when `text`
+/// is; false with `problem` when it is not a positive number.
+bool positive_exact(const std::string& option, const std::string& text,
+                    std::optional<Rational>& out, std::string& problem);
+
 /// --flatten-tolerance, exactly from its text: `out` empty when `text` is; false with `problem`
 /// when it is not a positive number.
 bool flatten_tolerance(const std::string& text, std::optional<Rational>& out, std::string& problem);

@@ -3,6 +3,7 @@
 // scene cannot hold exactly: text, images, clones, shapes without fill, style sheets.
 #include <cagecheck/io/svg_drawing.hpp>
 
+#include "geometry/ring_geometry.hpp"
 #include "io/svg_shapes.hpp"
 #include "io/svg_transform.hpp"
 
@@ -268,13 +269,8 @@ std::optional<SvgDrawingProblem> DrawingReader::add_shape(const pugi::xml_node& 
 
 // The area of a region's enclosing box: which shape is the largest, when none is named.
 Rational box_area(const CurvedRegion& r) {
-  const std::vector<Point2> pts = enclosing_points(r);
-  Rational x0 = pts[0].x, x1 = x0, y0 = pts[0].y, y1 = y0;
-  for (const Point2& p : pts) {
-    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-  }
-  return (x1 - x0) * (y1 - y0);
+  const geom::BoundingBox b = geom::bounding_box(enclosing_points(r));
+  return b.width() * b.height();
 }
 
 std::variant<ImportedScene, SvgDrawingProblem> DrawingReader::finish(const pugi::xml_node& root) {
@@ -284,8 +280,11 @@ std::variant<ImportedScene, SvgDrawingProblem> DrawingReader::finish(const pugi:
     chosen = *object_;
     scene_.notes.push_back("the object is the element with id 'object'");
   } else {
-    for (std::size_t i = 1; i < shapes_.size(); ++i)
-      if (box_area(shapes_[i].first) > box_area(shapes_[chosen].first)) chosen = i;
+    Rational largest = box_area(shapes_[0].first);
+    for (std::size_t i = 1; i < shapes_.size(); ++i) {
+      const Rational area = box_area(shapes_[i].first);
+      if (area > largest) largest = area, chosen = i;
+    }
     scene_.notes.push_back("no element has id 'object': the object is the largest shape");
   }
   for (std::size_t i = 0; i < shapes_.size(); ++i) {
