@@ -3,7 +3,9 @@
 // kept from round to round, and the full turn in place that proves every orientation reachable.
 #include "closure/bounds_tightening.hpp"
 #include "closure/escape_shortcuts.hpp"
+#include "closure/proven_motions.hpp"
 
+#include <cagecheck/closure/incremental_verifier.hpp>
 #include <cagecheck/closure/verify.hpp>
 #include <cagecheck/io/verify_report.hpp>
 #include <cagecheck/scene/generate.hpp>
@@ -158,6 +160,51 @@ TEST_CASE("bounds: motions proven at one partition are kept at the next", "[veri
   CHECK(proven.orientations->max == M_PI);
 }
 
+TEST_CASE("bounds: the disc polygons' error a tolerance cannot see", "[verify][bounds]") {
+  // Displacement bounds 0.9 and 1 (10% apart) and a rotation-bounded range proven over 0.4 rad
+  // of the 0.5 allowed (20% apart), the body's radius 2: at a tolerance of 5% both pairs are too
+  // far apart, and the smaller length, 0.9 against 2 * 0.4, sets the floor 0.05 * 0.8 / 8.
+  CageBounds c;
+  c.max_displacement_lower = 0.9;
+  c.max_displacement_upper = 1.0;
+  c.full_turn = false;
+  c.orientation_min = -0.2;
+  c.orientation_max = 0.3;
+  c.orientations_lower = CageBounds::ReachedOrientations{false, -0.15, 0.25, false};
+  CHECK(disc_error_for_bounds(c, 0.05, 2.0) == Approx(0.05 * 0.8 / 8));
+  // At 15% the displacement is close enough: only the orientations count (the same length).
+  CHECK(disc_error_for_bounds(c, 0.15, 2.0) == Approx(0.15 * 0.8 / 8));
+  // A smaller body makes the orientations' length the smaller one no more: 0.9 against 4 * 0.4.
+  CHECK(disc_error_for_bounds(c, 0.05, 4.0) == Approx(0.05 * 0.9 / 8));
+  // Before any range is proven, the allowed one stands in (0.5 rad at radius 1).
+  c.orientations_lower.reset();
+  CHECK(disc_error_for_bounds(c, 0.05, 1.0) == Approx(0.05 * 0.5 / 8));
+  // Both pairs within the tolerance, or nothing proven of either: the proof's rule alone.
+  CHECK(disc_error_for_bounds(c, 1.0, 1.0) == 0);
+  CageBounds none;
+  none.max_displacement_upper = 1.0;
+  none.full_turn = true;
+  none.orientations_lower = CageBounds::ReachedOrientations{true, -M_PI, M_PI, true};
+  CHECK(disc_error_for_bounds(none, 0.05, 1.0) == 0);
+}
+
+TEST_CASE("bounds: a stalled gap first restores the proof's disc polygons, then stops",
+          "[verify][bounds]") {
+  TighteningProgress p;
+  using Next = TighteningProgress::Next;
+  CHECK(p.after(0.5, true) == Next::Split);
+  CHECK(p.after(0.2, true) == Next::Split);  // shrank by more than a tenth
+  CHECK(p.coarse_discs());
+  // The first stall: the disc polygons follow the proof's rule from now on, two more rounds.
+  CHECK(p.after(0.19, true) == Next::Split);
+  CHECK_FALSE(p.coarse_discs());
+  CHECK(p.after(0.185, true) == Next::Split);
+  // Stalled twice more: a round without the inner graph searches it first, then it stops.
+  CHECK(p.after(0.18, false) == Next::SearchInner);
+  CHECK(p.after(0.18, true) == Next::Stop);
+  CHECK_FALSE(p.coarse_discs());
+}
+
 namespace {
 
 std::optional<EscapeWitness> full_turn_of(const Scene& scene) {
@@ -202,4 +249,54 @@ TEST_CASE("bounds: a cage tightened with the turn in place and the start slice a
   const VerifyReport loose = tightened(ring, 1);
   CHECK(c.max_displacement_upper <= loose.cage.value().max_displacement_upper);
   CHECK(c.max_displacement_lower <= loose.cage.value().max_displacement_upper);
+}
+
+TEST_CASE("bounds: the motions proven at a cage's arcs, without a second proof",
+          "[verify][bounds]") {
+  // What the inner graph reaches at the final arcs of the bar's tightened cage, in its window:
+  // motions (no more than the cage allows, no more than the contact angle turns), and about as
+  // much as the tightening itself proved at those arcs.
+  const Scene bar = data_scene("examples/bar-rotation-bounded.yaml");
+  const VerifyReport r = tightened(bar, 0.05);
+  REQUIRE(r.verdict == Verdict::Caged);
+  const CageBounds& c = r.cage.value();
+  const VerifyOptions at = StartArcs::of(r).applied_to(VerifyOptions{});
+  const ProvenMotions m = proven_motions(bar, at, MotionSearch{true, c.window, c.full_turn});
+  REQUIRE(m.bounds);
+  CHECK(m.none_because.empty());
+  const CageBounds& b = *m.bounds;
+  CHECK(b.max_displacement_lower <= c.max_displacement_upper);
+  CHECK(b.max_displacement_lower >= 0.99 * c.max_displacement_lower);
+  REQUIRE(b.orientations_lower);
+  const double contact = std::acos(0.7 / 1.7) - std::atan2(1.5, 0.8);
+  CHECK_FALSE(b.orientations_lower->full_turn);
+  CHECK(b.orientations_lower->max <= contact);
+  CHECK(b.orientations_lower->min >= -contact);
+  CHECK(b.orientations_lower->max >= 0.99 * c.orientations_lower.value().max);
+  // The start slice alone: the bar's shift at theta = 0 (its largest), no orientation. In a box
+  // of half-width 0.05 the inner graph reaches at most 0.05 sqrt 2, less than the start slice
+  // (which is never clipped), and no farther turn than without the box.
+  const ProvenMotions start = proven_motions(bar, at, MotionSearch{false, c.window, false});
+  REQUIRE(start.bounds);
+  CHECK(start.bounds->max_displacement_lower == Approx(std::sqrt(0.02)).epsilon(1e-6));
+  CHECK(start.bounds->max_displacement_lower <= b.max_displacement_lower);
+  CHECK_FALSE(start.bounds->orientations_lower);
+  const ProvenMotions boxed = proven_motions(bar, at, MotionSearch{true, 0.05, false});
+  REQUIRE(boxed.bounds);
+  CHECK(boxed.bounds->max_displacement_lower == start.bounds->max_displacement_lower);
+  REQUIRE(boxed.bounds->orientations_lower);
+  CHECK(boxed.bounds->orientations_lower->max <= b.orientations_lower->max);
+  CHECK(boxed.bounds->orientations_lower->max > 0);
+  // An object that overlaps a robot at its pose makes no motion to speak of; one the touching
+  // robots immobilize makes none at all.
+  Scene overlapping = bar;
+  overlapping.robots.front().radius += Rational(1, 2);
+  const ProvenMotions none = proven_motions(overlapping, at, MotionSearch{});
+  CHECK_FALSE(none.bounds);
+  CHECK_THAT(none.none_because, Catch::Contains("overlaps robots[0] at its pose"));
+  const ProvenMotions held =
+      proven_motions(data_scene("examples/square-form-closure.yaml"), VerifyOptions{}, {});
+  REQUIRE(held.bounds);
+  CHECK(held.bounds->max_displacement_lower == 0);
+  CHECK(held.bounds->orientations_lower.value().max == 0);
 }

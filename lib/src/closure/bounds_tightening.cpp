@@ -100,6 +100,36 @@ double orientation_gap(const CageBounds& cage) {
   return std::max(0.0, (upper - lower) / upper);
 }
 
+TighteningProgress::Next TighteningProgress::after(double gap, bool inner_searched) {
+  stalled_ = gap > 0.9 * last_gap_ ? stalled_ + 1 : 0;
+  last_gap_ = gap;
+  if (stalled_ >= 1 && coarse_discs_) {
+    coarse_discs_ = false;
+    stalled_ = 0;
+  }
+  if (stalled_ >= 2 && !inner_searched) {
+    stalled_ = 1;
+    return Next::SearchInner;
+  }
+  return stalled_ >= 2 ? Next::Stop : Next::Split;
+}
+
+double disc_error_for_bounds(const CageBounds& cage, double tolerance, double rho) {
+  double scale = std::numeric_limits<double>::infinity();
+  if (displacement_gap(cage) > tolerance && cage.max_displacement_lower > 0)
+    scale = cage.max_displacement_lower;
+  if (orientation_gap(cage) > tolerance) {
+    // The range proven, or before any is, the range allowed.
+    const CageBounds::ReachedOrientations* r =
+        cage.orientations_lower ? &*cage.orientations_lower : nullptr;
+    const double width =
+        r ? (r->full_turn ? 2 * M_PI : r->max - r->min)
+          : (cage.full_turn ? 2 * M_PI : cage.orientation_max - cage.orientation_min);
+    if (width > 0) scale = std::min(scale, rho * width);
+  }
+  return std::isfinite(scale) ? tolerance * scale / 8 : 0;
+}
+
 std::set<std::size_t> arcs_to_tighten(const ArcSearch& outer, const LiftedReach& outer_lift,
                                       const LiftedReach& inner_lift, const ArcPartition& partition,
                                       ArcSlices& slices, const CageBounds& cage, double tolerance) {

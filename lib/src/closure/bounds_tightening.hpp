@@ -39,6 +39,31 @@ double displacement_gap(const CageBounds& cage);
 /// The relative gap of the orientation range's width (the outer graph's against the inner
 /// graph's; 0 for two full turns, 1 when nothing is known below).
 double orientation_gap(const CageBounds& cage);
+/// What a tightening round's gap says of the next (docs/theory.md, "Bounds of a cage"). Each
+/// split halves epsilon where it matters: a gap that shrinks by less than a tenth in two rounds
+/// in a row is held by something finer arcs do not change — unless the inner graph was left out
+/// of the round, which is searched once more first. Disc polygons coarser than the proof's rule
+/// (disc_error_for_bounds) may be what holds it: from the first stall on they follow that rule
+/// again, and get two rounds to show it.
+class TighteningProgress {
+ public:
+  enum class Next { Split, SearchInner, Stop };
+  /// After a round whose gap is `gap`, the inner graph searched in it or not.
+  Next after(double gap, bool inner_searched);
+  /// Whether the splits may keep disc polygons coarser than the proof's rule.
+  bool coarse_discs() const { return coarse_discs_; }
+
+ private:
+  double last_gap_ = 2;
+  int stalled_ = 0;
+  bool coarse_discs_ = true;
+};
+
+/// The disc polygons' error that the bounds' tolerance cannot see (docs/theory.md, "Bounds of a
+/// cage": tightening): an eighth of `tolerance` times the smallest length a gap above it
+/// measures — the displacement's lower bound, the orientation range's width (the proven one, or
+/// the allowed one before any is proven) at the body's radius `rho`; 0 when neither is known.
+double disc_error_for_bounds(const CageBounds& cage, double tolerance, double rho);
 
 /// The arcs to split to bring the bounds within `tolerance`: for the displacement, every arc where
 /// a component the outer search reached has its farthest vertex beyond lower / (1 - tolerance);

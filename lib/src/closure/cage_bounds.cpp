@@ -44,6 +44,12 @@ std::optional<Window> cage_window(ArcSlices& slices, const KPoint& p0, const Rat
   if (!c || summary.components[*c].unbounded) return std::nullopt;
   const double reach = std::sqrt(CGAL::to_double(summary.components[*c].farthest_squared));
   const double half = kWindowScale * reach + 0.25 * to_double(rho);
+  auto w = window_about(p0, half);
+  if (w) half_width = half;
+  return w;
+}
+
+std::optional<Window> window_about(const KPoint& p0, double half) {
   const double x = CGAL::to_double(p0.x()), y = CGAL::to_double(p0.y());
   if (!(half > 0 && half < 1e6 && std::fabs(x) < 1e6 && std::fabs(y) < 1e6)) return std::nullopt;
   constexpr double kGrid = 0x1p20;
@@ -53,8 +59,16 @@ std::optional<Window> cage_window(ArcSlices& slices, const KPoint& p0, const Rat
   // The box must hold the start strictly inside (rounding only widens it; checked exactly).
   if (!(w.lo.x() < p0.x() && p0.x() < w.hi.x() && w.lo.y() < p0.y() && p0.y() < w.hi.y()))
     return std::nullopt;
-  half_width = half;
   return w;
+}
+
+double start_slice_reach(ArcSlices& slices, const KPoint& p0) {
+  FT near = 0;
+  const ArcSlice& inner_start = slices.slice(0, ArcModel::Inner);
+  if (const auto c = inner_start.arrangement.component_at(p0))
+    near = slices.summary(0, ArcModel::Inner).components[*c].farthest_squared;
+  const double lower = to_double(sqrt_lower(to_rational(near)));
+  return lower > 0 ? std::nextafter(lower, 0.0) : lower;
 }
 
 // Caged: no outer component reached is unbounded or reaches the threshold. The arcs reached
@@ -85,14 +99,7 @@ VerifyReport cage_report(const ArcSearch& outer, const LiftedReach& lift,
   // The lower bound from the start slice's inner component alone (every point of it is reached
   // by translating at theta = 0): searching the whole inner graph would cost as much again as
   // the proof.
-  FT near = 0;
-  const ArcSlice& inner_start = slices.slice(0, ArcModel::Inner);
-  if (const auto c = inner_start.arrangement.component_at(p0))
-    near = slices.summary(0, ArcModel::Inner).components[*c].farthest_squared;
-  cage.max_displacement_lower = to_double(sqrt_lower(to_rational(near)));
-  if (cage.max_displacement_lower > 0) {
-    cage.max_displacement_lower = std::nextafter(cage.max_displacement_lower, 0.0);
-  }
+  cage.max_displacement_lower = start_slice_reach(slices, p0);
   // An isolated start at theta = 0 means the object cannot translate there; it may still turn
   // (a disc in a square hole spins), so it is not called immobilized: only the first-order
   // test in verify() proves that.

@@ -17,6 +17,14 @@ namespace cagecheck::detail {
 std::optional<Window> cage_window(ArcSlices& slices, const KPoint& start, const Rational& rho,
                                   double& half_width);
 
+/// The box of half-width `half` about `start`, its lines on the window's grid, rounded outwards;
+/// empty when the start is not strictly inside or the numbers are out of range.
+std::optional<Window> window_about(const KPoint& start, double half);
+
+/// How far the start slice's inner component reaches from `start` (every point of it is reached
+/// by translating at theta = 0), rounded down; 0 when no component holds the start.
+double start_slice_reach(ArcSlices& slices, const KPoint& start);
+
 /// `report` made the cage that the search `outer` (no escaping node) proves; `lift` is its
 /// lifted_reach, which bounds the orientations.
 VerifyReport cage_report(const ArcSearch& outer, const LiftedReach& lift,

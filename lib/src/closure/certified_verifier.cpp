@@ -122,6 +122,34 @@ class CertifiedVerifier {
     }
   }
 
+  // The motions the inner graph proves at the start arcs, without a cage proof (a proof of the
+  // same arcs for a smaller object bounds them from above): the start slice's inner component,
+  // with `search_inner` the whole inner graph from its start — in the box of half-width
+  // `window_half_width` about the start when it is positive (clipping only takes free space
+  // away: what the clipped graph reaches is reached) — and with `try_full_turn` a validated turn
+  // in place. Empty when a limit ended it.
+  std::optional<CageBounds> proven_motions(double window_half_width, bool search_inner,
+                                           bool try_full_turn) {
+    try {
+      partition_.cover_circle(options_.start_arcs, static_cast<std::size_t>(options_.max_arcs));
+      CageBounds cage;
+      cage.max_displacement_lower = start_slice_reach(slices_, p0_);
+      if (!search_inner) return cage;
+      ProvenMotion proven;
+      if (try_full_turn && !options_.ceiling && shortcuts_.full_turn()) proven.add_full_turn();
+      if (options_.cage_window && window_half_width > 0) {
+        window_ = window_about(p0_, window_half_width);
+        if (window_) slices_.set_window(window_);
+      }
+      LiftedReach lift;
+      add_inner_bounds(window_ ? ArcModel::InnerWindow : ArcModel::Inner, cage, lift);
+      proven.apply_to(cage);
+      return cage;
+    } catch (const TimeLimitReached&) {
+      return std::nullopt;
+    }
+  }
+
  private:
   // One round of the order of work (docs/theory.md, "Order"): the start slice's inner component
   // (an escape within it needs no other slice), the outer graph — windowed, then of whole slices
@@ -285,8 +313,10 @@ class CertifiedVerifier {
   }
 
   // Splits `arcs` (the motion, if any, happens there) and refines the disc polygons when their
-  // error would dominate epsilon. Returns the limit that stopped it, empty when it did not.
-  std::string refine(const std::set<std::size_t>& arcs) {
+  // error would dominate epsilon, or, when tightening bounds, `disc_error_floor` (what the
+  // bounds' tolerance can see), whichever is larger. Returns the limit that stopped it, empty
+  // when it did not.
+  std::string refine(const std::set<std::size_t>& arcs, double disc_error_floor = 0) {
     if (partition_.size() + arcs.size() > static_cast<std::size_t>(options_.max_arcs)) {
       return "arc limit of " + std::to_string(options_.max_arcs) + " reached";
     }
@@ -307,7 +337,8 @@ class CertifiedVerifier {
     // width / 4, as corners_for asks (along the sides of the rotation cores the polygons reach
     // the circle).
     const double epsilon = to_double(builder_.rho()) * 0.25 * narrowest_split;
-    while (slices_.max_radius() * (1 - std::cos(M_PI / slices_.disc_vertices())) > epsilon / 8 &&
+    const double disc_error = std::max(epsilon / 8, disc_error_floor);
+    while (slices_.max_radius() * (1 - std::cos(M_PI / slices_.disc_vertices())) > disc_error &&
            slices_.disc_vertices() * 2 <= options_.max_disc_vertices)
       graph_.forget(slices_.double_disc_vertices());
     return {};
@@ -316,7 +347,8 @@ class CertifiedVerifier {
   // Splits `arcs`, and their halves again, as often as halving epsilon there `gap / tolerance`
   // asks for (the bounds' excess over the truth shrinks with epsilon): one round instead of
   // several, each of which would search both graphs again. At least once, at most three times.
-  std::string refine_levels(const std::set<std::size_t>& arcs, double gap, double tolerance) {
+  std::string refine_levels(const std::set<std::size_t>& arcs, double gap, double tolerance,
+                            double disc_error_floor) {
     const int levels =
         tolerance > 0 ? std::clamp(static_cast<int>(std::floor(std::log2(gap / tolerance))), 1, 3)
                       : 1;
@@ -324,7 +356,8 @@ class CertifiedVerifier {
     for (std::size_t a : arcs) ranges.emplace_back(partition_.arc(a).lo, partition_.arc(a).hi);
     std::set<std::size_t> next = arcs;
     for (int level = 0; level < levels; ++level) {
-      if (std::string limit = refine(next); !limit.empty()) return level == 0 ? limit : "";
+      if (std::string limit = refine(next, disc_error_floor); !limit.empty())
+        return level == 0 ? limit : "";
       next.clear();
       for (std::size_t a : partition_.order()) {
         const Arc& arc = partition_.arc(a);
@@ -376,8 +409,7 @@ class CertifiedVerifier {
     ProvenMotion proven;
     std::optional<VerifyReport> best;
     std::string stop;
-    double last_gap = 2;
-    int stalled = 0;
+    TighteningProgress progress;
     bool inner_due = true;
     bool split_once = false;
     try {
@@ -418,21 +450,17 @@ class CertifiedVerifier {
         cage.bounds_gap = gap;
         best = round;  // a copy: `cage` is read below
         if (gap <= tolerance) return *best;
-        // Each split halves epsilon where it matters: a gap that shrinks by less than a tenth in
-        // two rounds in a row is held by something finer arcs do not change — unless the inner
-        // graph was left out, which is searched once more first.
-        stalled = gap > 0.9 * last_gap ? stalled + 1 : 0;
-        last_gap = gap;
-        if (stalled >= 2 && !searched) {
+        const TighteningProgress::Next next = progress.after(gap, searched);
+        if (next == TighteningProgress::Next::SearchInner) {
           inner_due = true;
-          stalled = 1;
           continue;
         }
-        if (stalled >= 2) {
+        if (next == TighteningProgress::Next::Stop) {
           stop = "finer arcs stopped tightening them";
           break;
         }
-        stop = split_for_bounds(outer, outer_lift, inner_lift, cage, tolerance);
+        stop = split_for_bounds(outer, outer_lift, inner_lift, cage, tolerance,
+                                progress.coarse_discs());
         if (!stop.empty()) break;
         split_once = true;
         ArcSearch again = search(outer.model, ArcGraph::Extent::Everything);
@@ -451,11 +479,14 @@ class CertifiedVerifier {
   // when it did not.
   std::string split_for_bounds(const ArcSearch& outer, const LiftedReach& outer_lift,
                                const LiftedReach& inner_lift, const CageBounds& cage,
-                               double tolerance) {
+                               double tolerance, bool coarse_discs) {
     const std::set<std::size_t> split =
         arcs_to_tighten(outer, outer_lift, inner_lift, partition_, slices_, cage, tolerance);
     if (split.empty()) return "no arc left to split would tighten them";
-    if (const std::string limit = refine_levels(split, *cage.bounds_gap, tolerance); !limit.empty())
+    const double floor =
+        coarse_discs ? disc_error_for_bounds(cage, tolerance, to_double(builder_.rho())) : 0;
+    if (const std::string limit = refine_levels(split, *cage.bounds_gap, tolerance, floor);
+        !limit.empty())
       return "the " + limit.substr(0, limit.find(" reached")) + " ended their tightening";
     return {};
   }
@@ -497,7 +528,11 @@ class CertifiedVerifier {
       }
       ends.erase(0);
       if (partition_.size() + ends.size() > static_cast<std::size_t>(options_.max_arcs)) break;
-      if (!refine(ends).empty()) break;
+      const VerifyReport now =
+          cage_report(outer, lift, partition_, slices_, p0_, window_half_width_, {});
+      const double floor =
+          disc_error_for_bounds(*now.cage, options_.bounds_tolerance, to_double(builder_.rho()));
+      if (!refine(ends, floor).empty()) break;
       // The arcs `outer` names are retired now: it cannot be kept if `again` were no proof.
       ArcSearch again = search(outer.model, ArcGraph::Extent::Everything);
       require_still_caged(again);
@@ -562,6 +597,14 @@ VerifyReport verify_certified(const Scene& scene, const VerifyOptions& options,
                               const std::optional<Rational>& threshold,
                               std::chrono::steady_clock::time_point started) {
   return CertifiedVerifier(scene, options, threshold, started).run();
+}
+
+std::optional<CageBounds> proven_motions_certified(const Scene& scene, const VerifyOptions& options,
+                                                   const std::optional<Rational>& threshold,
+                                                   std::chrono::steady_clock::time_point started,
+                                                   const MotionSearch& search) {
+  return CertifiedVerifier(scene, options, threshold, started)
+      .proven_motions(search.window_half_width, search.inner_graph, search.full_turn);
 }
 
 }  // namespace cagecheck::detail

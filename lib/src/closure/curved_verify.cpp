@@ -7,6 +7,7 @@
 #include <cagecheck/witness/witness_validator.hpp>
 
 #include "closure/bounds_tightening.hpp"
+#include "closure/proven_motions.hpp"
 
 #include <chrono>
 #include <sstream>
@@ -16,27 +17,29 @@ namespace {
 
 // A cage of the inner polygons bounds the curves' motion from above (their free space holds the
 // curves'), but its lower bounds are motions of the inner polygons, which the curves may not
-// make. The outer polygons' motions are the curves' own, so the lower bounds come from their
-// proof (docs/theory.md, "Curved outlines": bounds), started from the inner proof's arcs and not
-// tightened; without an outer cage the curves get no lower bound.
+// make. The outer polygons' motions are the curves' own, so the lower bounds are what the outer
+// polygons' inner graph reaches at the inner proof's final arcs, in its window (docs/theory.md,
+// "Curved outlines": bounds) — no second cage proof: the inner one bounds them from above. At a
+// tolerance of 1 (the proof's bounds, nothing after it) only their start slice.
 void bound_curves_from_below(VerifyReport& inner, const Scene& outer_scene,
                              const VerifyOptions& options, double seconds_left) {
   if (!inner.cage) return;
   CageBounds& c = *inner.cage;
   VerifyOptions o = StartArcs::of(inner).applied_to(options);
-  // o.bounds_tolerance as asked
   o.time_limit = std::max(0.001, seconds_left);
-  const VerifyReport outer = verify(outer_scene, o);
-  const bool bounded = proves_closure(outer.verdict) && outer.cage;
+  const detail::MotionSearch search{options.bounds_tolerance < 1, c.window, c.full_turn};
+  const detail::ProvenMotions outer = detail::proven_motions(outer_scene, o, search);
+  const bool bounded = outer.bounds.has_value();
   c.max_displacement_lower =
-      bounded ? std::min(outer.cage->max_displacement_lower, c.max_displacement_upper) : 0.0;
-  c.orientations_lower = bounded ? outer.cage->orientations_lower : std::nullopt;
+      bounded ? std::min(outer.bounds->max_displacement_lower, c.max_displacement_upper) : 0.0;
+  c.orientations_lower = bounded ? outer.bounds->orientations_lower : std::nullopt;
   if (!c.bounds_gap) return;
   c.bounds_gap = std::max(detail::displacement_gap(c), detail::orientation_gap(c));
   if (*c.bounds_gap > options.bounds_tolerance)
-    c.bounds_note = bounded ? "the curves' lower bounds are the outer polygons' proof, untightened"
-                            : "no lower bound for the curves: the outer polygons are " +
-                                  std::string(verdict_name(outer.verdict));
+    c.bounds_note =
+        bounded ? "the curves' lower bounds are the outer polygons' motions, "
+                  "reached at the inner polygons' arcs"
+                : "no lower bound for the curves: for the outer polygons " + outer.none_because;
 }
 
 std::size_t vertices(const PolygonWithHoles& p) {

@@ -5,6 +5,7 @@
 #include "closure/certified_verifier.hpp"
 #include "closure/energy_ceiling.hpp"
 #include "closure/immobility.hpp"
+#include "closure/proven_motions.hpp"
 #include "closure/sampled_verifier.hpp"
 #include "closure/scene_frame.hpp"
 #include "closure/turn_out_of_contact.hpp"
@@ -148,6 +149,37 @@ std::vector<Penetration> penetrations_at_pose(const Scene& scene) {
 }
 
 }  // namespace
+
+namespace detail {
+
+ProvenMotions proven_motions(const Scene& scene, const VerifyOptions& options,
+                             const MotionSearch& search) {
+  const auto started = std::chrono::steady_clock::now();
+  std::optional<Rational> threshold = scene.threshold;
+  if (options.threshold) threshold = options.threshold->distance;
+  if (const std::string problem = range_problem(scene); !problem.empty())
+    return {std::nullopt, "outside the supported range: " + problem};
+  if (const auto p = penetrations_at_pose(scene); !p.empty())
+    return {std::nullopt, "the object overlaps " + p.front().element + " at its pose"};
+  if (first_order_immobilized(scene)) {
+    // No motion at all: the start's orientation and place only.
+    CageBounds none;
+    none.orientations_lower = CageBounds::ReachedOrientations{false, 0.0, 0.0, false};
+    return {none, {}};
+  }
+  const SceneFrame frame(scene);
+  const Scene local = frame.local(scene);
+  MotionSearch s = search;
+  s.window_half_width = search.window_half_width / to_double(frame.unit());
+  std::optional<CageBounds> found = proven_motions_certified(
+      local, options, effective_threshold(local, threshold, frame), started, s);
+  if (!found)
+    return {std::nullopt, stop_requested(options) ? "stopped" : "the time limit ended the search"};
+  found->max_displacement_lower = frame.length_down(found->max_displacement_lower);
+  return {found, {}};
+}
+
+}  // namespace detail
 
 std::vector<ElementProblem> invalid_scene_elements(const Scene& scene) {
   if (const std::string problem = detail::range_problem(scene); !problem.empty()) {
