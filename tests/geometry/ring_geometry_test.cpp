@@ -137,6 +137,30 @@ TEST_CASE("a facing direction next to a corner adds nothing", "[disc]") {
   CHECK(disc_polygon(Rational(1), 16, DiscBound::Inscribed, {0.3, 0.3}).size() == 17);
 }
 
+TEST_CASE("disc polygons from kept directions are the same polygons, at every radius", "[disc]") {
+  // The slice builder keeps one DiscDirections per corner count and draws every radius and
+  // facing set from it: each must be exactly the polygon made from scratch.
+  const DiscDirections kept(32);
+  CHECK(kept.vertices == 32);
+  CHECK(kept.spread.size() == 32);
+  const std::vector<double> facing{0.1, 1.0, 2.5, -2.0};
+  for (const Rational& r : {Rational(1, 3), Rational(2), Rational(149, 7)}) {
+    for (DiscBound bound : {DiscBound::Inscribed, DiscBound::Circumscribed}) {
+      const Ring plain = disc_polygon(r, kept, bound);
+      const Ring faced = disc_polygon(r, kept, bound, facing);
+      const Ring fresh_plain = disc_polygon(r, 32, bound);
+      const Ring fresh_faced = disc_polygon(r, 32, bound, facing);
+      REQUIRE(plain.size() == fresh_plain.size());
+      REQUIRE(faced.size() == fresh_faced.size());
+      CHECK(faced.size() == 36);
+      for (std::size_t i = 0; i < plain.size(); ++i) CHECK(plain[i] == fresh_plain[i]);
+      for (std::size_t i = 0; i < faced.size(); ++i) CHECK(faced[i] == fresh_faced[i]);
+    }
+  }
+  CHECK_THROWS_AS(DiscDirections(3), std::invalid_argument);
+  CHECK_THROWS_AS(disc_polygon(Rational(0), kept, DiscBound::Inscribed), std::invalid_argument);
+}
+
 TEST_CASE("a segment's squared distance to a polygon's boundary, holes included", "[geometry]") {
   // A 4x4 square with a 2x2 hole, both centred at the origin.
   const Rational one(1), two(2);

@@ -55,20 +55,32 @@ double turn_of(const ExactRotation& u) {
 
 }  // namespace
 
+DiscDirections::DiscDirections(int corners) : vertices(corners) {
+  if (corners < 4) throw std::invalid_argument("disc_polygon: at least 4 vertices");
+  spread = spread_directions(corners);
+}
+
 Ring disc_polygon(const Rational& radius, int vertices, DiscBound bound) {
-  check_arguments(radius, vertices);
-  std::vector<Point2> directions;
-  for (const ExactRotation& u : spread_directions(vertices)) directions.push_back({u.cos, u.sin});
-  return polygon_on(radius, directions, bound);
+  return disc_polygon(radius, DiscDirections(vertices), bound);
 }
 
 Ring disc_polygon(const Rational& radius, int vertices, DiscBound bound,
                   const std::vector<double>& facing) {
-  check_arguments(radius, vertices);
+  return disc_polygon(radius, DiscDirections(vertices), bound, facing);
+}
+
+Ring disc_polygon(const Rational& radius, const DiscDirections& spread, DiscBound bound,
+                  const std::vector<double>& facing) {
+  check_arguments(radius, spread.vertices);
+  if (facing.empty()) {
+    std::vector<Point2> directions;
+    for (const ExactRotation& u : spread.spread) directions.push_back({u.cos, u.sin});
+    return polygon_on(radius, directions, bound);
+  }
   // Every direction by its angle in [0, 2 pi): the angles are known to far better than the
   // 1e-7 that separates the ones kept, so their order is the exact counter-clockwise order.
   std::vector<std::pair<double, ExactRotation>> all;
-  for (const ExactRotation& u : spread_directions(vertices)) all.emplace_back(turn_of(u), u);
+  for (const ExactRotation& u : spread.spread) all.emplace_back(turn_of(u), u);
   for (double a : facing) {
     if (!std::isfinite(a)) throw std::invalid_argument("disc_polygon: direction is not finite");
     const ExactRotation u = rotation_near(a, 1e-8);

@@ -172,8 +172,8 @@ void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
       // orientation of the arc (docs/theory.md, "Rotation cores").
       boundary = obstacle_shape_boundary(modelled, reflected_turning, deadline);
     } else if (!outer && model.epsilon > 0) {
-      const ConvexPiece grow =
-          to_kernel(disc_polygon(model.epsilon, dilation_vertices, DiscBound::Circumscribed));
+      const ConvexPiece grow = to_kernel(
+          disc_polygon(model.epsilon, directions(dilation_vertices), DiscBound::Circumscribed));
       std::vector<ConvexPiece> grown;
       for (const ConvexPiece& s : reflected) grown.push_back(convex_sum(s, grow));
       boundary = obstacle_shape_boundary(modelled, grown, deadline);
@@ -190,6 +190,12 @@ void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
     }
     append_shape(out, boundary, model);
   }
+}
+
+const DiscDirections& SliceBuilder::directions(int vertices) const {
+  auto it = disc_directions_.find(vertices);
+  if (it == disc_directions_.end()) it = disc_directions_.emplace(vertices, vertices).first;
+  return it->second;
 }
 
 const std::vector<Ring>& SliceBuilder::turning_body(const SliceModel& model) const {
@@ -223,7 +229,8 @@ SliceBuilder::RobotShape& SliceBuilder::robot_shape(const Rational& radius,
   if (cached != shapes_.end()) return cached->second;
   std::vector<ConvexPiece> sums;
   if (radius > 0) {
-    const ConvexPiece disc = to_kernel(disc_polygon(radius, model.disc_vertices, model.disc));
+    const ConvexPiece disc =
+        to_kernel(disc_polygon(radius, directions(model.disc_vertices), model.disc));
     for (const ConvexPiece& t : reflected_rotated(body_pieces(), identity_rotation()))
       sums.push_back(convex_sum(t, disc));
   }
@@ -232,8 +239,8 @@ SliceBuilder::RobotShape& SliceBuilder::robot_shape(const Rational& radius,
     // cores"): a disc polygon reaching the circle at each side's normal offsets the side by the
     // full radius, so its corners need only keep up with epsilon around the body's corners.
     for (const Ring& piece : turning_body(model)) {
-      const ConvexPiece disc = to_kernel(
-          disc_polygon(turning_radius, model.disc_vertices, model.disc, reflected_normals(piece)));
+      const ConvexPiece disc = to_kernel(disc_polygon(
+          turning_radius, directions(model.disc_vertices), model.disc, reflected_normals(piece)));
       sums.push_back(convex_sum(reflected_rotated({piece}, identity_rotation()).front(), disc));
     }
   }

@@ -111,6 +111,10 @@ class SliceBuilder {
     std::vector<BoundarySegment> exact;
     std::optional<RoundedShape> rounded;  // built on first rounded placement
   };
+  // Disc polygons' corner directions by corner count: the same for every radius, and dearer to
+  // make than the polygons (their angles are bounded in MPFR).
+  mutable std::map<int, DiscDirections> disc_directions_;
+  const DiscDirections& directions(int vertices) const;
   using ShapeKey = std::tuple<Rational, Rational, int, int, Rational, Rational>;
   mutable std::map<ShapeKey, RobotShape> shapes_;
   // The rotation cores (outer) or swept hulls (inner) of the body's convex pieces, by model and

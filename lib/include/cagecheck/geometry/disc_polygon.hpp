@@ -2,6 +2,9 @@
 #pragma once
 
 #include <cagecheck/geometry/polygon.hpp>
+#include <cagecheck/geometry/rotation.hpp>
+
+#include <vector>
 
 namespace cagecheck {
 
@@ -24,5 +27,19 @@ Ring disc_polygon(const Rational& radius, int vertices, DiscBound bound);
 /// between corners. A direction within 1e-7 rad of a corner already there adds nothing.
 Ring disc_polygon(const Rational& radius, int vertices, DiscBound bound,
                   const std::vector<double>& facing);
+
+/// The corner directions of disc_polygon's `vertices` corners: exact rotations near 2 pi k / m,
+/// the same for every radius. Making them (each angle bounded in MPFR) costs more than placing
+/// the polygon, so a caller that draws many polygons of one corner count keeps them.
+struct DiscDirections {
+  explicit DiscDirections(int vertices);
+  int vertices;
+  std::vector<ExactRotation> spread;
+};
+
+/// disc_polygon(radius, directions.vertices, bound, facing), from kept directions: the same
+/// polygon, exactly.
+Ring disc_polygon(const Rational& radius, const DiscDirections& directions, DiscBound bound,
+                  const std::vector<double>& facing = {});
 
 }  // namespace cagecheck
