@@ -47,11 +47,15 @@ Rational SliceBuilder::rounding_margin(const Robot& robot) const {
   // which are at most |c|_1 + r + rho: 2^-36 of the power of two above that leaves ample room
   // (rounded_shape.hpp checks each vertex against it). Per robot, so that a far robot does not
   // widen the margin of the near ones (which would shrink them out of the outer model), and
-  // in powers of two, so that robots of one radius and class share their shapes.
+  // in powers of sixteen, so that robots of one radius and class share their shapes: a robot
+  // shape is a union of the body's convex sums, the dearest step of a fine arc's slice, and
+  // robots a unit or two from the reference point fell into two classes (a margin up to sixteen
+  // times what the rounding needs, 2^-32 of the reach, takes nothing a proof could see).
   const double reach = 1 + to_double(rho_) + std::fabs(to_double(robot.center.x)) +
                        std::fabs(to_double(robot.center.y)) + to_double(robot.radius);
   int exponent = 0;
-  std::frexp(reach, &exponent);  // reach < 2^exponent
+  std::frexp(reach, &exponent);         // reach < 2^exponent
+  exponent = 4 * ((exponent + 3) / 4);  // up to a multiple of 4 (exponent >= 1: reach >= 1)
   Rational margin(1);
   if (exponent - 36 >= 0) {
     mpq_mul_2exp(margin.get_mpq_t(), margin.get_mpq_t(), static_cast<mp_bitcnt_t>(exponent - 36));
