@@ -141,6 +141,11 @@ VerifyReport certified_with_contact_turn(const Scene& local, const VerifyOptions
   return report;
 }
 
+// The threshold in force: the options', else the scene's (empty: infinity).
+std::optional<Rational> threshold_in_force(const Scene& scene, const VerifyOptions& options) {
+  return options.threshold ? options.threshold->distance : scene.threshold;
+}
+
 // What the object overlaps at its pose (exact).
 std::vector<Penetration> penetrations_at_pose(const Scene& scene) {
   const detail::SliceBuilder builder(scene);
@@ -155,8 +160,7 @@ namespace detail {
 ProvenMotions proven_motions(const Scene& scene, const VerifyOptions& options,
                              const MotionSearch& search) {
   const auto started = std::chrono::steady_clock::now();
-  std::optional<Rational> threshold = scene.threshold;
-  if (options.threshold) threshold = options.threshold->distance;
+  const std::optional<Rational> threshold = threshold_in_force(scene, options);
   if (const std::string problem = range_problem(scene); !problem.empty())
     return {std::nullopt, "outside the supported range: " + problem};
   if (const auto p = penetrations_at_pose(scene); !p.empty())
@@ -201,8 +205,7 @@ std::vector<std::string> invalid_scene_problems(const Scene& scene) {
 
 VerifyReport verify(const Scene& scene, const VerifyOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  std::optional<Rational> threshold = scene.threshold;
-  if (options.threshold) threshold = options.threshold->distance;
+  const std::optional<Rational> threshold = threshold_in_force(scene, options);
 
   VerifyReport report;
   report.mode = options.mode;

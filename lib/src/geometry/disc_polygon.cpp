@@ -31,8 +31,8 @@ Ring polygon_on(const Rational& radius, const std::vector<Point2>& directions, D
   return ring;
 }
 
-void check_arguments(const Rational& radius, int vertices) {
-  if (vertices < 4) throw std::invalid_argument("disc_polygon: at least 4 vertices");
+// (The corner count is DiscDirections' to check: every polygon is drawn from one.)
+void check_radius(const Rational& radius) {
   if (radius <= 0) throw std::invalid_argument("disc_polygon: radius must be positive");
 }
 
@@ -71,7 +71,7 @@ Ring disc_polygon(const Rational& radius, int vertices, DiscBound bound,
 
 Ring disc_polygon(const Rational& radius, const DiscDirections& spread, DiscBound bound,
                   const std::vector<double>& facing) {
-  check_arguments(radius, spread.vertices);
+  check_radius(radius);
   if (facing.empty()) {
     std::vector<Point2> directions;
     for (const ExactRotation& u : spread.spread) directions.push_back({u.cos, u.sin});
