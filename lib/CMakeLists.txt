@@ -33,6 +33,7 @@ add_library(cagecheck
   src/closure/immobility.cpp
   src/witness/witness_validator.cpp
   src/witness/contact_turn.cpp
+  src/witness/placed_boxes.cpp
   src/witness/witness_end.cpp
   # CGAL-heavy units, one job each so that two of them compile in parallel within memory.
   src/geometry/convex_pieces.cpp

@@ -4,6 +4,7 @@ include(Catch)
 add_executable(cagecheck_tests
   support/main_test.cpp
   geometry/rational_test.cpp
+  geometry/double_interval_test.cpp
   geometry/ring_geometry_test.cpp
   geometry/filtered_predicates_test.cpp
   geometry/convex_pieces_test.cpp
@@ -40,6 +41,7 @@ add_executable(cagecheck_tests
   closure/curved_verify_test.cpp
   witness/witness_validator_test.cpp
   witness/contact_turn_test.cpp
+  witness/placed_boxes_test.cpp
   witness/witness_end_test.cpp
   decentral/decentralized_test.cpp
   decentral/crosscheck_test.cpp

@@ -154,3 +154,44 @@ TEST_CASE("every turn out of an exact contact the rule accepts is clear at sampl
   CHECK(contacts > 300);
   CHECK(accepted > 50);
 }
+
+TEST_CASE("the rule's filters change none of its answers", "[contact-turn][filter]") {
+  // Bodies of a dozen random triangles, robots near them (a contact rounded to a thousandth) or
+  // far from them, random turns: the rule with its box cull and interval enclosures answers as
+  // the rationals alone do.
+  std::mt19937_64 random(40401);
+  std::uniform_int_distribution<int> coordinate(-40, 40);
+  std::uniform_int_distribution<int> far_coordinate(-160, 160);
+  std::uniform_real_distribution<double> angle(-1.5, 1.5);
+  int accepted = 0, refused = 0, beyond_reach = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Ring> body;
+    while (body.size() < 12) {
+      if (auto t = random_triangle(random, coordinate)) body.push_back(*t);
+    }
+    const Point2 centre{test::fraction(far_coordinate(random), 8),
+                        test::fraction(far_coordinate(random), 8)};
+    Rational d2 = detail::squared_distance_to_triangle(centre, body[0]);
+    for (const Ring& t : body) d2 = std::min(d2, detail::squared_distance_to_triangle(centre, t));
+    if (d2 == 0) continue;
+    const double d = std::sqrt(to_double(d2));
+    // Half the time a near contact, half the time a robot of half the distance.
+    const double r = trial % 2 == 0 ? std::floor(d * 1000) / 1000 : d / 2;
+    const Rational radius(static_cast<long>(std::floor(r * 1000)), 1000);
+    if (radius <= 0) continue;
+    const double phi = angle(random);
+    const ExactRotation turn = rotation_near(phi, 1e-9);
+    // The centre turns through a chord of 2 |c| sin(|phi| / 2): beyond that plus the radius, the
+    // nearest triangle is culled.
+    const double chord =
+        2 * std::hypot(to_double(centre.x), to_double(centre.y)) * std::sin(std::abs(phi) / 2);
+    if (d > to_double(radius) + chord + 1e-6) ++beyond_reach;
+    const bool filtered = turn_keeps_clear(body, centre, radius, turn);
+    INFO("trial " << trial << " phi " << phi);
+    CHECK(filtered == turn_keeps_clear(body, centre, radius, turn, false));
+    ++(filtered ? accepted : refused);
+  }
+  CHECK(accepted > 30);
+  CHECK(refused > 30);
+  CHECK(beyond_reach > 10);
+}

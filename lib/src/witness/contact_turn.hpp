@@ -18,8 +18,11 @@ namespace cagecheck::detail {
 /// from every triangle of `body`. With u = tan(t/2), rational at the end of the turn for an exact
 /// rotation, each condition is a polynomial in u of degree at most four, certified nonnegative on
 /// the turn by its Bernstein coefficients (all nonnegative). Sufficient, exact; false when it
-/// cannot certify.
+/// cannot certify. Filters that never change the answer decide first where they can: a triangle
+/// farther from the centre than the radius plus the chord the centre turns through is clear
+/// (certified boxes), and each coefficient is enclosed in interval arithmetic, the rationals
+/// deciding only an enclosure that straddles 0. `filtered` false: the rationals alone (tests).
 bool turn_keeps_clear(const std::vector<Ring>& body, const Point2& centre, const Rational& radius,
-                      const ExactRotation& turn);
+                      const ExactRotation& turn, bool filtered = true);
 
 }  // namespace cagecheck::detail

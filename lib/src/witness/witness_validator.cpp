@@ -10,6 +10,7 @@
 #include "geometry/tiling_check.hpp"
 #include "geometry/triangulate.hpp"
 #include "witness/contact_turn.hpp"
+#include "witness/placed_boxes.hpp"
 
 #include <mpfr.h>
 
@@ -25,6 +26,8 @@ using detail::apart;
 using detail::box_of;
 using detail::CertifiedBox;
 using detail::convex_interiors_overlap;
+using detail::EnclosedPoint;
+using detail::placed_boxes;
 using detail::squared_distance_to_triangle;
 using detail::upper;
 using geom::orientation;
@@ -173,6 +176,10 @@ struct WitnessValidator::Impl {
       problem_ = e.what();
     }
     if (!problem_.empty()) problem_ = "the object's triangulation is wrong: " + problem_;
+    for (const Ring& t : body_) {
+      body_enclosures_.emplace_back();
+      for (const Point2& v : t) body_enclosures_.back().push_back(EnclosedPoint::of(v));
+    }
     for (std::size_t j = 0; j < scene.obstacles.size() && problem_.empty(); ++j) {
       const PolygonWithHoles o{scene.obstacles[j].vertices, {}};
       try {
@@ -223,6 +230,7 @@ struct WitnessValidator::Impl {
   const Scene& scene_;
   std::optional<Rational> threshold_;
   std::vector<Ring> body_;
+  std::vector<std::vector<EnclosedPoint>> body_enclosures_;  // of body_'s corners
   std::vector<std::vector<Ring>> obstacles_;
   std::vector<std::vector<CertifiedBox>> obstacle_boxes_;  // of obstacles_, for the cull
   Rational rho_;
@@ -232,9 +240,14 @@ struct WitnessValidator::Impl {
 
   // What a pose costs to establish (the placed object, the enclosure of its angle) is worked out
   // once per pose: consecutive rotation legs of a turn share their poses.
+  // The object at a pose: certified boxes of its triangles, made in interval arithmetic from the
+  // body frame, and each triangle placed exactly only when a cull by its box leaves a test to
+  // decide (most are culled: a 300-triangle outline meets a robot with a few).
   struct PlacedObject {
-    std::vector<Ring> triangles;
+    ExactRotation rotation;
+    Point2 at;
     std::vector<CertifiedBox> boxes;
+    mutable std::vector<std::optional<Ring>> exact;  // a cache, filled by triangle()
   };
   struct AngleEnclosure {
     Big lo, hi;
@@ -247,10 +260,23 @@ struct WitnessValidator::Impl {
   };
 
   PlacedObject place(const ExactRotation& r, const Point2& at) const {
-    PlacedObject out;
-    out.triangles = detail::placed(body_, r, at);
-    for (const Ring& t : out.triangles) out.boxes.push_back(box_of(t));
+    PlacedObject out{r, at, placed_boxes(body_enclosures_, r, at), {}};
+    out.exact.resize(body_.size());
     return out;
+  }
+
+  // Triangle k of the object placed at its pose, exact.
+  const Ring& triangle(const PlacedObject& placed, std::size_t k) const {
+    std::optional<Ring>& slot = placed.exact[k];
+    if (!slot) {
+      Ring world;
+      for (const Point2& v : body_[k]) {
+        const Point2 q = placed.rotation.apply(v);
+        world.push_back(Point2{placed.at.x + q.x, placed.at.y + q.y});
+      }
+      slot = std::move(world);
+    }
+    return *slot;
   }
 
   const PlacedObject& placed_at(const WitnessPose& pose, std::size_t index, PoseMemo& memo) const {
@@ -287,7 +313,6 @@ struct WitnessValidator::Impl {
   // The object placed at `from` translates to `to`.
   std::string check_translation(const PlacedObject& placed, const Point2& from,
                                 const Point2& to) const {
-    const std::vector<Ring>& object = placed.triangles;
     const std::vector<CertifiedBox>& boxes = placed.boxes;
     const Point2 v{to.x - from.x, to.y - from.y};
     for (std::size_t i = 0; i < scene_.robots.size(); ++i) {
@@ -297,17 +322,18 @@ struct WitnessValidator::Impl {
       const Point2 back{robot.center.x - v.x, robot.center.y - v.y};
       const CertifiedBox path = box_of(back, robot.center);
       const double radius = upper(robot.radius);
-      for (std::size_t k = 0; k < object.size(); ++k) {
-        if (apart(boxes[k], path, radius) ||
-            detail::beyond_line(back, robot.center, object[k], radius))
-          continue;
-        if (segment_triangle_squared(back, robot.center, object[k]) < robot.radius * robot.radius) {
+      for (std::size_t k = 0; k < boxes.size(); ++k) {
+        if (apart(boxes[k], path, radius)) continue;
+        const Ring& t = triangle(placed, k);
+        if (detail::beyond_line(back, robot.center, t, radius)) continue;
+        if (segment_triangle_squared(back, robot.center, t) < robot.radius * robot.radius) {
           return "the translation brings the object into robots[" + std::to_string(i) + "]";
         }
       }
     }
     for (std::size_t j = 0; j < obstacles_.size(); ++j) {
-      for (const Ring& t : object) {
+      for (std::size_t m = 0; m < boxes.size(); ++m) {
+        const Ring& t = triangle(placed, m);
         std::vector<Point2> corners(t.begin(), t.end());
         for (const Point2& p : t) corners.push_back(Point2{p.x + v.x, p.y + v.y});
         const Ring swept = convex_hull(corners);
@@ -428,21 +454,20 @@ struct WitnessValidator::Impl {
     const Rational need = (robot.radius + eps) * (robot.radius + eps);
     const CertifiedBox centre = box_of(robot.center, robot.center);
     const double clearance = upper(robot.radius + eps);
-    for (std::size_t k = 0; k < placed.triangles.size(); ++k) {
+    for (std::size_t k = 0; k < placed.boxes.size(); ++k) {
       if (apart(placed.boxes[k], centre, clearance)) continue;
-      if (squared_distance_to_triangle(robot.center, placed.triangles[k]) < need) return false;
+      if (squared_distance_to_triangle(robot.center, triangle(placed, k)) < need) return false;
     }
     return true;
   }
 
   std::string obstacle_clearance(const PlacedObject& placed, const Rational& eps) const {
-    const std::vector<Ring>& object = placed.triangles;
     const double eps_up = upper(eps);
     for (std::size_t j = 0; j < obstacles_.size(); ++j) {
-      for (std::size_t k = 0; k < object.size(); ++k) {
+      for (std::size_t k = 0; k < placed.boxes.size(); ++k) {
         for (std::size_t m = 0; m < obstacles_[j].size(); ++m) {
           if (apart(placed.boxes[k], obstacle_boxes_[j][m], eps_up)) continue;
-          const Ring& t = object[k];
+          const Ring& t = triangle(placed, k);
           const Ring& o = obstacles_[j][m];
           if (detail::convex_apart(t, o, eps_up)) continue;  // proven in doubles: clear
           const bool clash =
