@@ -71,3 +71,20 @@ TEST_CASE("an arrangement build stops at any look at its deadline and frees what
   CHECK(finished.component_count() == whole.component_count());
   CHECK(finished.unbounded_component() == whole.unbounded_component());
 }
+
+TEST_CASE("the deadlines' clock is steady_clock's, read at most a few ticks behind it",
+          "[limits]") {
+  // The coarse clock must share steady_clock's epoch, or every deadline would pass at once or
+  // never: its readings lie between two precise ones, less a tick (milliseconds).
+  for (int k = 0; k < 100; ++k) {
+    const auto before = std::chrono::steady_clock::now();
+    const auto coarse = deadline_clock_now();
+    const auto after = std::chrono::steady_clock::now();
+    CHECK(coarse <= after);
+    CHECK(coarse >= before - std::chrono::milliseconds(50));
+  }
+  // A deadline a second away has not passed; one already gone has.
+  const auto now = std::chrono::steady_clock::now();
+  CHECK_FALSE(Deadline(now, 1.0).passed());
+  CHECK(Deadline(now - std::chrono::seconds(2), 1.0).passed());
+}

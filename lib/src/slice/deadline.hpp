@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <ctime>
 
 namespace cagecheck::detail {
 
@@ -12,6 +13,22 @@ struct TimeLimitReached {};
 
 /// Seconds to free one arrangement cell, before a verifier has measured it.
 inline constexpr double kFirstSecondsPerCell = 4e-7;
+
+/// Now, as the deadline checks read it: the coarse monotonic clock where there is one (Linux's
+/// CLOCK_MONOTONIC_COARSE, the clock steady_clock reads, as of the last timer tick: a few
+/// milliseconds behind at most), which costs a fraction of a precise reading. The checks run
+/// millions of times in a long verify (4% of a margin search's profile went to reading the
+/// clock). So a deadline is noticed up to a tick late: milliseconds on limits of seconds.
+inline std::chrono::steady_clock::time_point deadline_clock_now() {
+#if defined(CLOCK_MONOTONIC_COARSE)
+  timespec t{};
+  if (clock_gettime(CLOCK_MONOTONIC_COARSE, &t) == 0)
+    return std::chrono::steady_clock::time_point(
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::seconds(t.tv_sec) + std::chrono::nanoseconds(t.tv_nsec)));
+#endif
+  return std::chrono::steady_clock::now();
+}
 
 /// A point in time after which work stops, or none.
 class Deadline {
@@ -46,9 +63,8 @@ class Deadline {
     if (stop_ && stop_->load(std::memory_order_relaxed)) return true;
     if (counted_) return checks_left_ == 0 || --checks_left_ == 0;
     const double keep = reserve_ + pending_cells * seconds_per_cell_;
-    return std::chrono::steady_clock::now() +
-               std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                   std::chrono::duration<double>(keep)) >
+    return deadline_clock_now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(keep)) >
            at_;
   }
   /// Time to keep free before the deadline, and what freeing one arrangement cell costs.
