@@ -118,6 +118,10 @@ if [ $code -eq 1 ] && grep -q "^verdict *escapes" "$work/arc.txt"; then ok; else
 printf 'object:\n  path: "M 0 0 L 2 0 Q 3 1 2 2 A 1 1 0 2 1 0 0 Z"\nrobots: []\n' > "$work/arc.yaml"
 "$cli" verify "$work/arc.yaml" > /dev/null 2> "$work/err.txt"; code=$?
 if [ $code -eq 2 ] && grep -q "arc.yaml:2:40: object.path: expected an arc flag (0 or 1), found '2'" "$work/err.txt"; then ok; else bad "verify with a bad arc flag: exit $code $(cat "$work/err.txt")"; fi
+# A path whose points lie on one line (found by the fuzzer: an internal error before).
+printf 'object:\n  path: "M 0 0 L 0 1 L 0 -1 Z"\nrobots: []\n' > "$work/flat.yaml"
+"$cli" verify "$work/flat.yaml" > /dev/null 2> "$work/err.txt"; code=$?
+if [ $code -eq 2 ] && grep -q "flat.yaml:2:9: object.path: the path encloses no area: its points lie on one line" "$work/err.txt"; then ok; else bad "verify a path on one line: exit $code $(cat "$work/err.txt")"; fi
 
 "$cli" render "$data/curved/lens-in-six-robots.yaml" -o "$work/lens.svg" 2> "$work/err.txt"; code=$?
 if [ $code -eq 0 ] && grep -q 'curves drawn as their inner polygons, within 0.002' "$work/lens.svg"; then ok; else bad "render a curved scene: exit $code $(cat "$work/err.txt")"; fi

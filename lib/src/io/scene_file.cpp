@@ -347,6 +347,11 @@ class SceneReader {
       const CurvedRegion region = curved_region(node["path"], "object.path");
       curved_->object = region;
       scene.object.outer = control_box(region);  // for the range checks; replaced once flattened
+      // Points on one line enclose nothing (and the placeholder box would have no centroid).
+      if (scene.object.outer[0].x == scene.object.outer[2].x ||
+          scene.object.outer[0].y == scene.object.outer[2].y)
+        fail(node["path"].Mark(), "object.path",
+             "the path encloses no area: its points lie on one line");
     } else {
       if (!keys.count("vertices")) fail(node.Mark(), "object", "missing required key 'vertices'");
       scene.object.outer = simple_ring(ring(node["vertices"], "object.vertices"), true);
