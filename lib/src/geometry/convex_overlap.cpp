@@ -39,18 +39,20 @@ Rational squared_distance_to_triangle(const Point2& p, const Ring& triangle) {
   return best;
 }
 
+Ring placed(const Ring& body_triangle, const ExactRotation& rotation, const Point2& position) {
+  Ring world;
+  for (const Point2& v : body_triangle) {
+    const Point2 r = rotation.apply(v);
+    world.push_back(Point2{position.x + r.x, position.y + r.y});
+  }
+  return world;
+}
+
 std::vector<Ring> placed(const std::vector<Ring>& body_triangles, const ExactRotation& rotation,
                          const Point2& position) {
   std::vector<Ring> out;
   out.reserve(body_triangles.size());
-  for (const Ring& t : body_triangles) {
-    Ring world;
-    for (const Point2& v : t) {
-      const Point2 r = rotation.apply(v);
-      world.push_back(Point2{position.x + r.x, position.y + r.y});
-    }
-    out.push_back(std::move(world));
-  }
+  for (const Ring& t : body_triangles) out.push_back(placed(t, rotation, position));
   return out;
 }
 

@@ -16,6 +16,9 @@ bool convex_interiors_overlap(const Ring& a, const Ring& b);
 /// Squared distance from a point to a closed triangle (0 inside).
 Rational squared_distance_to_triangle(const Point2& p, const Ring& triangle);
 
+/// The world placement p + R (t) of one body-frame triangle (any ring).
+Ring placed(const Ring& body_triangle, const ExactRotation& rotation, const Point2& position);
+
 /// The world placement p + R (t) of body-frame triangles.
 std::vector<Ring> placed(const std::vector<Ring>& body_triangles, const ExactRotation& rotation,
                          const Point2& position);

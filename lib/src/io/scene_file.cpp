@@ -348,8 +348,7 @@ class SceneReader {
       curved_->object = region;
       scene.object.outer = control_box(region);  // for the range checks; replaced once flattened
       // Points on one line enclose nothing (and the placeholder box would have no centroid).
-      if (scene.object.outer[0].x == scene.object.outer[2].x ||
-          scene.object.outer[0].y == scene.object.outer[2].y)
+      if (geom::twice_signed_area(scene.object.outer) == 0)
         fail(node["path"].Mark(), "object.path",
              "the path encloses no area: its points lie on one line");
     } else {

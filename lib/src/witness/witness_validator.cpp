@@ -268,14 +268,7 @@ struct WitnessValidator::Impl {
   // Triangle k of the object placed at its pose, exact.
   const Ring& triangle(const PlacedObject& placed, std::size_t k) const {
     std::optional<Ring>& slot = placed.exact[k];
-    if (!slot) {
-      Ring world;
-      for (const Point2& v : body_[k]) {
-        const Point2 q = placed.rotation.apply(v);
-        world.push_back(Point2{placed.at.x + q.x, placed.at.y + q.y});
-      }
-      slot = std::move(world);
-    }
+    if (!slot) slot = detail::placed(body_[k], placed.rotation, placed.at);
     return *slot;
   }
 
