@@ -75,6 +75,7 @@ add_library(cagecheck
   src/decentral/decentralized.cpp
   src/decentral/decentral_preconditions.cpp
   src/closure/planned_witness.cpp
+  src/closure/retraced_escape.cpp
   src/closure/turn_plan.cpp
   src/closure/contact_release.cpp
   src/closure/turn_out_of_contact.cpp

@@ -38,6 +38,7 @@ add_executable(cagecheck_tests
   closure/verify_properties_test.cpp
   closure/bounds_test.cpp
   closure/start_arcs_test.cpp
+  closure/earlier_escape_test.cpp
   closure/curved_verify_test.cpp
   witness/witness_validator_test.cpp
   witness/contact_turn_test.cpp

@@ -123,10 +123,11 @@ def verify(scene, flatten_tolerance=None, **options):
 class IncrementalVerifier:
     """verify() for many scenes of one object (a sweep, a bisection, a trajectory): each call
     starts from the arcs of the last cage this verifier proved for the same object and reference
-    point, which a scene near it needs again (docs/theory.md, "Starting from earlier arcs"). The
-    verdicts' proofs are a fresh verify's; arc counts, witnesses and seconds may differ.
-    `verify(scene, **options)` takes verify's options; `verifies` and `started_from_earlier_arcs`
-    count the calls."""
+    point, which a scene near it needs again (docs/theory.md, "Starting from earlier arcs"), and
+    first tries the last escapes it found, followed again and validated for the new scene
+    (docs/theory.md, "Earlier escapes"). The verdicts' proofs are a fresh verify's; arc counts,
+    witnesses and seconds may differ. `verify(scene, **options)` takes verify's options;
+    `verifies`, `started_from_earlier_arcs` and `earlier_escapes_reused` count the calls."""
 
     def __init__(self):
         self._verifier = _core.IncrementalVerifier()
@@ -145,6 +146,11 @@ class IncrementalVerifier:
     def started_from_earlier_arcs(self):
         """How many of them started from an earlier cage's arcs."""
         return self._verifier.started_from_earlier_arcs
+
+    @property
+    def earlier_escapes_reused(self):
+        """How many of them an earlier escape answered, followed again (no slices)."""
+        return self._verifier.earlier_escapes_reused
 
 
 def decentral(scene, variant="sampled", dtheta=1.0):

@@ -323,7 +323,9 @@ void add_verify(py::module_& m) {
            })
       .def_property_readonly("verifies", &IncrementalVerifier::verifies)
       .def_property_readonly("started_from_earlier_arcs",
-                             &IncrementalVerifier::started_from_earlier_arcs);
+                             &IncrementalVerifier::started_from_earlier_arcs)
+      .def_property_readonly("earlier_escapes_reused",
+                             &IncrementalVerifier::earlier_escapes_reused);
 }
 
 // Curved outlines (docs/python.md, "Curved outlines"): scenes with path data, drawings and masks

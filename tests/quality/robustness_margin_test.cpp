@@ -289,20 +289,36 @@ TEST_CASE("an escape that starts touching a robot has clearance 0, without a sea
   CHECK(r.verifies == 1);
 }
 
+namespace {
+
+// A square of side 2 at the origin, robots at (+-7/5, -2) of radius 1/2 (their discs 1.8 apart)
+// and one far above.
+Scene slot_scene() {
+  return parse_scene(
+      "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\n"
+      "robots:\n  - {center: [\"7/5\", -2], radius: \"1/2\"}\n"
+      "  - {center: [\"-7/5\", -2], radius: \"1/2\"}\n  - {center: [0, 5], radius: \"1/2\"}\n",
+      "slot.yaml");
+}
+
+// The square sliding straight down by 10.
+EscapeWitness slide_down() {
+  EscapeWitness down;
+  down.poses.push_back(WitnessPose{Point2{Rational(0), Rational(0)}, identity_rotation(), 0.0});
+  down.poses.push_back(WitnessPose{Point2{Rational(0), Rational(-10)}, identity_rotation(), 0.0});
+  down.splits.push_back(std::numeric_limits<double>::quiet_NaN());
+  return down;
+}
+
+}  // namespace
+
 TEST_CASE("clearing moves push each robot an escape cuts into away from where it passes",
           "[margin]") {
   // A square of side 2 sliding straight down between robots at (+-7/5, -2) of radius 1/2 (their
   // discs 1.8 apart): it cuts 1/10 into each, from the side, so each moves straight outwards by
   // the whole share; the third robot, far above the path, stays.
-  const Scene s = parse_scene(
-      "object:\n  vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]\n"
-      "robots:\n  - {center: [\"7/5\", -2], radius: \"1/2\"}\n"
-      "  - {center: [\"-7/5\", -2], radius: \"1/2\"}\n  - {center: [0, 5], radius: \"1/2\"}\n",
-      "slot.yaml");
-  EscapeWitness down;
-  down.poses.push_back(WitnessPose{Point2{Rational(0), Rational(0)}, identity_rotation(), 0.0});
-  down.poses.push_back(WitnessPose{Point2{Rational(0), Rational(-10)}, identity_rotation(), 0.0});
-  down.splits.push_back(std::numeric_limits<double>::quiet_NaN());
+  const Scene s = slot_scene();
+  const EscapeWitness down = slide_down();
   const auto d = detail::clearing_moves(s, down);
   REQUIRE(d);
   REQUIRE(d->size() == 3);
@@ -317,6 +333,29 @@ TEST_CASE("clearing moves push each robot an escape cuts into away from where it
   CHECK(validate_witness(cleared, down, std::nullopt).valid);
   // Moved apart from the start, nothing to clear: none.
   CHECK_FALSE(detail::clearing_moves(cleared, down));
+}
+
+TEST_CASE("the moves off an escape push each robot just clear of the whole path", "[margin]") {
+  // The slot of the test above: the square sliding down cuts 1/10 into each lower robot from
+  // the side, so each is pushed straight outwards by 1/10 plus the target; the robot above
+  // stays. Moved so, the same slide passes both with the target to spare: valid as it is.
+  const Scene s = slot_scene();
+  const EscapeWitness down = slide_down();
+  const double target = 1e-3;
+  const auto m = detail::moves_off_escape(s, down, target);
+  REQUIRE(m);
+  const auto& [d, delta] = *m;
+  REQUIRE(d.size() == 3);
+  CHECK(to_double(delta) == Approx(0.1 + target).epsilon(1e-4));
+  for (const Point2& u : d) CHECK(u.x * u.x + u.y * u.y <= 1);  // each move at most delta
+  CHECK(to_double(d[0].x) == Approx(1).epsilon(1e-5));
+  CHECK(to_double(d[1].x) == Approx(-1).epsilon(1e-5));
+  CHECK(d[2].x == 0);
+  CHECK(d[2].y == 0);
+  const Scene cleared = detail::moved(s, d, delta);
+  CHECK(validate_witness(cleared, down, std::nullopt).valid);
+  // Nothing to clear: none.
+  CHECK_FALSE(detail::moves_off_escape(cleared, down, target / 2));
 }
 
 TEST_CASE("the bar's shrunk escape shows which robots to move: a bracket far narrower",

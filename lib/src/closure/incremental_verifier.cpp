@@ -3,7 +3,12 @@
 // the same proofs; only where the work begins changes).
 #include <cagecheck/closure/incremental_verifier.hpp>
 
+#include "closure/retraced_escape.hpp"
+
+#include <cagecheck/witness/witness_validator.hpp>
+
 #include <algorithm>
+#include <chrono>
 
 namespace cagecheck {
 
@@ -57,8 +62,81 @@ bool IncrementalVerifier::same_object(const std::optional<DecidedArcs>& arcs, co
          arcs->object.holes == scene.object.holes && arcs->reference == scene.reference;
 }
 
+// The threshold a verify of `scene` with `options` uses (verify.cpp: the options', else the
+// scene's).
+static std::optional<Rational> threshold_of(const Scene& scene, const VerifyOptions& options) {
+  return options.threshold ? options.threshold->distance : scene.threshold;
+}
+
+// A witness is checked by the same validator that passes every escape verify reports
+// (docs/theory.md, "Earlier escapes"); it knows nothing of a ceiling (energy's probes), so none is
+// reused under one. A scene that overlaps the object at its pose gets verify's own answer.
+std::optional<VerifyReport> IncrementalVerifier::reused_escape(const Scene& scene,
+                                                               const VerifyOptions& options) {
+  if (options.mode != VerifyMode::Certified || options.ceiling || escapes_.empty())
+    return std::nullopt;
+  const auto started = std::chrono::steady_clock::now();
+  const std::optional<Rational> threshold = threshold_of(scene, options);
+  std::optional<WitnessValidator> validator;
+  const detail::Deadline deadline(started, options.time_limit, options.stop);
+  for (auto e = escapes_.rbegin(); e != escapes_.rend(); ++e) {
+    if (e->object.outer != scene.object.outer || e->object.holes != scene.object.holes ||
+        e->reference != scene.reference || e->threshold != threshold)
+      continue;
+    if (!validator) {
+      if (!invalid_scene_elements(scene).empty()) return std::nullopt;
+      validator.emplace(scene, threshold);
+    }
+    std::optional<EscapeWitness> w = e->witness;
+    if (!validator->check(*w).valid) {
+      // Its steps sized by this scene's clearances: a turn near a robot that has grown needs
+      // shorter steps than the one it was found with.
+      try {
+        w = detail::retraced_escape(scene, e->witness, deadline);
+      } catch (const detail::TimeLimitReached&) {
+        return std::nullopt;
+      }
+      if (!w || !validator->check(*w).valid) continue;
+    }
+    VerifyReport r;
+    r.scene_name = scene.name;
+    r.verdict = Verdict::Escapes;
+    r.mode = VerifyMode::Certified;
+    r.reference = scene.reference;
+    r.threshold = threshold;
+    r.reason = "found without any slice: an earlier verify's escape, validated for this scene";
+    r.witness = std::move(w);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    // The newest (as followed in this scene): the next probe is likeliest to be let out by the
+    // same path.
+    escapes_.erase(std::next(e).base());
+    keep_escape(scene, options, *r.witness);
+    return r;
+  }
+  return std::nullopt;
+}
+
+void IncrementalVerifier::keep_escape(const Scene& scene, const VerifyOptions& options,
+                                      const EscapeWitness& w) {
+  escapes_.push_back(FoundEscape{scene.object, scene.reference, threshold_of(scene, options), w});
+  if (escapes_.size() > kKeptEscapes) escapes_.erase(escapes_.begin());
+}
+
+std::optional<VerifyReport> IncrementalVerifier::earlier_escape(const Scene& scene) {
+  std::optional<VerifyReport> reused = reused_escape(scene, options_);
+  if (reused) {
+    ++verifies_;
+    ++earlier_escapes_reused_;
+  }
+  return reused;
+}
+
 VerifyReport IncrementalVerifier::verify(const Scene& scene, const VerifyOptions& options) {
   ++verifies_;
+  if (std::optional<VerifyReport> reused = reused_escape(scene, options)) {
+    ++earlier_escapes_reused_;
+    return *reused;
+  }
   VerifyOptions o = options;
   if (o.mode == VerifyMode::Certified && same_object(last_cage_, scene)) {
     const StartArcs start = same_object(last_escape_, scene)
@@ -68,6 +146,9 @@ VerifyReport IncrementalVerifier::verify(const Scene& scene, const VerifyOptions
     ++started_from_earlier_arcs_;
   }
   const VerifyReport report = cagecheck::verify(scene, o);
+  if (report.verdict == Verdict::Escapes && report.witness && o.mode == VerifyMode::Certified &&
+      !o.ceiling)
+    keep_escape(scene, o, *report.witness);
   StartArcs arcs = StartArcs::of(report);
   if (arcs.arcs.empty()) return report;
   if (proves_closure(report.verdict))

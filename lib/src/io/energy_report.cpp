@@ -16,6 +16,7 @@ namespace {
 using nlohmann::json;
 
 using detail::earlier_arcs_words;
+using detail::earlier_escapes_words;
 using detail::exact_json;
 using detail::short_number;
 
@@ -63,6 +64,7 @@ std::string energy_report_json(const EnergyReport& r, const std::optional<Ration
              {"zero", r.zero}}},
            {"verifies", r.verifies},
            {"verifies_from_earlier_arcs", r.verifies_from_earlier_arcs},
+           {"verifies_from_earlier_escapes", r.verifies_from_earlier_escapes},
            {"seconds", r.seconds}};
   if (r.lower && r.upper && *r.upper > 0)
     doc["energy"]["relative_width"] = to_double((*r.upper - *r.lower) / *r.upper);
@@ -91,7 +93,8 @@ std::string energy_report_text(const EnergyReport& r, const std::optional<Ration
   }
   if (!r.note.empty()) s << "  note            " << r.note << "\n";
   s << "  verifies        " << r.verifies << " in " << short_number(r.seconds) << " s"
-    << earlier_arcs_words(r.verifies_from_earlier_arcs) << "\n";
+    << earlier_arcs_words(r.verifies_from_earlier_arcs)
+    << earlier_escapes_words(r.verifies_from_earlier_escapes) << "\n";
   return s.str();
 }
 

@@ -16,6 +16,7 @@ namespace {
 using nlohmann::json;
 
 using detail::earlier_arcs_words;
+using detail::earlier_escapes_words;
 using detail::exact_json;
 using detail::short_number;
 
@@ -77,6 +78,7 @@ std::string margin_report_json(const MarginReport& r, const Scene& scene) {
            {"obstacles", r.obstacles},
            {"verifies", r.verifies},
            {"verifies_from_earlier_arcs", r.verifies_from_earlier_arcs},
+           {"verifies_from_earlier_escapes", r.verifies_from_earlier_escapes},
            {"seconds", r.seconds}};
   if (r.critical) {
     doc["critical"] = {{"shrink", bound(r.critical->shrink)},
@@ -152,7 +154,8 @@ std::string margin_report_text(const MarginReport& r) {
   if (r.clearance) clearance_text(s, *r.clearance);
   if (!r.note.empty()) s << "  note            " << r.note << "\n";
   s << "  verifies        " << r.verifies << " in " << short_number(r.seconds) << " s"
-    << earlier_arcs_words(r.verifies_from_earlier_arcs) << "\n";
+    << earlier_arcs_words(r.verifies_from_earlier_arcs)
+    << earlier_escapes_words(r.verifies_from_earlier_escapes) << "\n";
   return s.str();
 }
 

@@ -30,4 +30,12 @@ inline std::string earlier_arcs_words(int verifies_from_earlier_arcs) {
          " of them started from an earlier cage's arcs";
 }
 
+/// And ", N answered by an earlier probe's escape, followed again" (IncrementalVerifier),
+/// nothing for none.
+inline std::string earlier_escapes_words(int verifies_from_earlier_escapes) {
+  if (verifies_from_earlier_escapes <= 0) return "";
+  return ", " + std::to_string(verifies_from_earlier_escapes) +
+         " answered by an earlier probe's escape, followed again";
+}
+
 }  // namespace cagecheck::detail

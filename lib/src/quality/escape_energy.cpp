@@ -105,6 +105,7 @@ class EnergySearch {
 
   EnergyReport finish() {
     report_.verifies_from_earlier_arcs = verifier_.started_from_earlier_arcs();
+    report_.verifies_from_earlier_escapes = verifier_.earlier_escapes_reused();
     if (threshold_moved_) {
       // The verdicts of `energy` and `verify` may differ on the same file: say why.
       report_.note += std::string(report_.note.empty() ? "" : "; ") +

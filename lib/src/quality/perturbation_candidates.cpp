@@ -176,6 +176,37 @@ std::optional<Directions> clearing_moves(const Scene& scene, const EscapeWitness
   return d;
 }
 
+std::optional<std::pair<Directions, Rational>> moves_off_escape(const Scene& scene,
+                                                                const EscapeWitness& witness,
+                                                                double target) {
+  const auto offsets = clearing_offsets(scene, witness, target);
+  if (!offsets) return std::nullopt;
+  double largest = 0;
+  for (const auto& [x, y] : *offsets) largest = std::max(largest, std::hypot(x, y));
+  if (!(largest > 0)) return std::nullopt;
+  // The size rounded up on a grid of 2^-24 (short exact numbers), each direction the offset
+  // over it on a grid of 2^-20, shortened to length at most 1 exactly.
+  constexpr double kGrid = 16777216;
+  Rational delta(mpz_class(std::to_string(static_cast<long long>(std::ceil(largest * kGrid)))),
+                 mpz_class(16777216));
+  delta.canonicalize();
+  const double size = to_double(delta);
+  Directions d;
+  for (const auto& [x, y] : *offsets) {
+    if (x == 0 && y == 0) {
+      d.push_back(Point2{Rational(0), Rational(0)});
+      continue;
+    }
+    constexpr double kDirectionGrid = 1048576;
+    Point2 u{Rational(std::round(x / size * kDirectionGrid) / kDirectionGrid),
+             Rational(std::round(y / size * kDirectionGrid) / kDirectionGrid)};
+    const Rational shrink(1048575, 1048576);
+    while (u.x * u.x + u.y * u.y > 1) u = Point2{u.x * shrink, u.y * shrink};
+    d.push_back(u);
+  }
+  return std::pair{std::move(d), std::move(delta)};
+}
+
 bool moves_clear_of_object(const Scene& scene, const Directions& d, const Rational& delta) {
   // The scene is valid, so each robot starts outside the object's interior; a swept disc that
   // reaches inside must cross the boundary, so nearness to the edges decides.

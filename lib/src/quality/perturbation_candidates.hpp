@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -36,6 +37,16 @@ std::vector<Directions> candidate_perturbations(const Scene& scene, bool first_r
 /// that near delta = the shrink the same escape passes the full-sized robots wherever it passed
 /// each robot on one side. Empty when the escape cuts into no robot.
 std::optional<Directions> clearing_moves(const Scene& scene, const EscapeWitness& witness);
+
+/// The moves after which the shrunk cage's escape (`witness`, found in `scene` with its radii
+/// reduced) passes every robot at full radius with `target` to spare (tightest_pose.hpp's
+/// clearing_offsets), as directions and their size: each robot moves by delta times its
+/// direction, the farthest by delta. Empty when some robot cannot be pushed clear, or none needs
+/// to be. The same escape, followed again, then lets the object out of the moved scene: a
+/// perturbation about as large as the shrink, the nearest the upper bound can come to the lower.
+std::optional<std::pair<Directions, Rational>> moves_off_escape(const Scene& scene,
+                                                                const EscapeWitness& witness,
+                                                                double target);
 
 /// Every robot can move straight from its place to its place moved by `delta` without passing
 /// through the object where the file puts it (exact: no point of the swept disc inside the

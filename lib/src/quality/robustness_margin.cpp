@@ -55,6 +55,10 @@ struct ShrinkBracket {
   Rational failure_at{0};
   std::optional<Rational> escaped_at;   ///< the smallest shrink proven escaping, if any was
   std::optional<EscapeWitness> escape;  ///< its escape
+  /// The escape at the smallest shrink whose verify found it through the arc graph or its
+  /// planners, where that is not `escape` (an earlier escape followed again is pushed away from
+  /// the robots: where it passes them says less about which way they must move).
+  std::optional<EscapeWitness> found_escape;
 };
 
 class MarginSearch {
@@ -149,6 +153,7 @@ class MarginSearch {
 
   MarginReport finish() {
     report_.verifies_from_earlier_arcs = verifier_.started_from_earlier_arcs();
+    report_.verifies_from_earlier_escapes = verifier_.earlier_escapes_reused();
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     return report_;
@@ -158,7 +163,8 @@ class MarginSearch {
   // not tried yet: then tried first).
   ShrinkBracket bisect(const Shrink& what, const Rational& lo, const Rational& hi,
                        const VerifyReport& proof) {
-    ShrinkBracket b{lo, hi, proof, std::nullopt, Rational(0), std::nullopt, std::nullopt};
+    ShrinkBracket b{lo,          hi,           proof,        std::nullopt,
+                    Rational(0), std::nullopt, std::nullopt, std::nullopt};
     double estimate = -1;  // of the critical shrink, from the last escape's clearance (-1: none)
     bool hinted = false;
     bool pinned = false;
@@ -178,7 +184,11 @@ class MarginSearch {
       pinned = pinned || pin;
       hinted = hinted || estimate >= 0;
       estimate = -1;
+      const int reused = verifier_.earlier_escapes_reused();
       VerifyReport r = check(shrunk_scene(scene_, mid, what));
+      if (r.verdict == Verdict::Escapes && r.witness &&
+          verifier_.earlier_escapes_reused() == reused)
+        b.found_escape = r.witness;
       if (proves_closure(r.verdict)) {
         b.lo = mid;
         b.proof = std::move(r);
@@ -260,10 +270,19 @@ class MarginSearch {
       // critical margin) the perturbations of that size are near critical too, and each of
       // their verifies would spend its whole time limit.
       const Rational from = std::max(b.escaped_at.value_or(b.hi), Rational(largest / 1024));
-      auto found = upper_bound(candidates(b, true), from, *report_.lower, largest_radius());
-      if (!found && !out_of_time()) {
-        report_.note.clear();
-        found = upper_bound(candidates(b, false), from, *report_.lower, largest_radius());
+      std::optional<Breaking> found = off_escape(b);
+      if (!found || !narrow(*report_.lower, found->delta)) {
+        auto searched = upper_bound(candidates(b, true), from, *report_.lower, largest_radius());
+        if (!searched && !out_of_time()) {
+          report_.note.clear();
+          searched = upper_bound(candidates(b, false), from, *report_.lower, largest_radius());
+        }
+        if (searched && (!found || searched->delta < found->delta)) {
+          found = std::move(searched);
+        } else if (found) {
+          report_.note.clear();  // "none found" speaks of the search, not of the bound held
+          note_from_upper_ = false;
+        }
       }
       if (found) {
         report_.upper = found->delta;
@@ -275,14 +294,40 @@ class MarginSearch {
     }
   }
 
+  // The robots at full size moved just out of the way of the escape at the smallest shrink
+  // proven escaping, by what it cuts into each (with an eighth of the tolerance to spare), and
+  // that escape followed again in the moved scene: a perturbation about as large as the shrink
+  // itself, proven escaping by the validator alone (no slices). Empty where the moves are not
+  // found, would take a robot through the object, or the escape does not pass them.
+  std::optional<Breaking> off_escape(const ShrinkBracket& b) {
+    if (!b.escape || !b.escaped_at || out_of_time()) return std::nullopt;
+    const double target = to_double(*b.escaped_at) * options_.tolerance / 8;
+    const auto moves = detail::moves_off_escape(scene_, *b.escape, target);
+    if (!moves || !detail::moves_clear_of_object(scene_, moves->first, moves->second))
+      return std::nullopt;
+    Scene s = detail::moved(scene_, moves->first, moves->second);
+    std::optional<VerifyReport> r = verifier_.earlier_escape(s);
+    if (!r || !r->witness) return std::nullopt;
+    ++report_.verifies;
+    s.expected_verdict = "escapes";
+    return Breaking{moves->second, std::move(s), std::move(*r->witness)};
+  }
+
   // The perturbations to try: first the moves that clear the way of the escape found at the
   // smallest shrink proven escaping (it passes the shrunk robots, so the robots it would cut
   // into at full size moved out of its way by about the shrink may let it, or one near it,
   // through: the bar held by six robots, 54% wide without them), then the generic ones.
   std::vector<detail::Directions> candidates(const ShrinkBracket& b, bool first_round) {
     std::vector<detail::Directions> out;
-    if (b.escape) {
-      if (auto d = detail::clearing_moves(scene_, *b.escape)) {
+    for (const auto* escape : {&b.found_escape, &b.escape}) {
+      if (!*escape || (escape == &b.escape && b.found_escape &&
+                       b.found_escape->poses.size() == b.escape->poses.size() &&
+                       std::equal(b.found_escape->poses.begin(), b.found_escape->poses.end(),
+                                  b.escape->poses.begin(), [](const auto& x, const auto& y) {
+                                    return x.position == y.position;
+                                  })))
+        continue;
+      if (auto d = detail::clearing_moves(scene_, **escape)) {
         out.push_back(*d);
         clearing_tried_ = true;
       }

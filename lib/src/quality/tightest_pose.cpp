@@ -41,18 +41,22 @@ std::pair<double, P> nearest_on_edges(P p, const Edges& edges) {
   return best;
 }
 
+// The object's rings about its reference point, at the file's pose: outer first, then holes.
+std::vector<std::vector<P>> body_rings(const Scene& scene) {
+  const auto ring = [&](const Ring& r) {
+    std::vector<P> out;
+    for (const Point2& p : r)
+      out.push_back({to_double(p.x - scene.reference.x), to_double(p.y - scene.reference.y)});
+    return out;
+  };
+  std::vector<std::vector<P>> out{ring(scene.object.outer)};
+  for (const Ring& h : scene.object.holes) out.push_back(ring(h));
+  return out;
+}
+
 class Gaps {
  public:
-  explicit Gaps(const Scene& scene) : scene_(scene) {
-    const auto ring = [&](const Ring& r) {
-      std::vector<P> out;
-      for (const Point2& p : r)
-        out.push_back({to_double(p.x - scene.reference.x), to_double(p.y - scene.reference.y)});
-      return out;
-    };
-    body_.push_back(ring(scene.object.outer));
-    for (const Ring& h : scene.object.holes) body_.push_back(ring(h));
-  }
+  explicit Gaps(const Scene& scene) : scene_(scene), body_(body_rings(scene)) {}
 
   // Each robot's gap to the object at the pose (reference at (x, y), turned by theta), with the
   // direction from the object's nearest point to the robot's centre.
@@ -101,6 +105,114 @@ std::vector<RobotApproach> closest_approaches(const Scene& scene, const EscapeWi
     }
   }
   return closest;
+}
+
+namespace {
+
+// The object at each pose along a witness, for the distance from a point to the swept object:
+// its poses and enough points on each leg that neighbours are at most `spacing` apart (every
+// point of the object moves at most that far between them), `spacing` in units of the object's
+// radius about its reference point.
+class SweptObject {
+ public:
+  SweptObject(const Scene& scene, const EscapeWitness& witness, double spacing_in_rho) {
+    body_ = body_rings(scene);
+    for (const P& p : body_.front()) rho_ = std::max(rho_, std::hypot(p.x, p.y));
+    const double spacing = spacing_in_rho * rho_;
+    const auto& poses = witness.poses;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const WitnessPose& a = poses[i];
+      const WitnessPose& b = i + 1 < poses.size() ? poses[i + 1] : a;
+      const double ax = to_double(a.position.x), ay = to_double(a.position.y);
+      const double bx = to_double(b.position.x), by = to_double(b.position.y);
+      const double length = std::hypot(bx - ax, by - ay) + rho_ * std::fabs(b.theta - a.theta);
+      const int n = i + 1 < poses.size()
+                        ? std::clamp(static_cast<int>(std::ceil(length / spacing)), 1, 100000)
+                        : 1;
+      for (int k = 0; k < n; ++k) {
+        const double t = static_cast<double>(k) / n;
+        samples_.push_back(
+            {ax + t * (bx - ax), ay + t * (by - ay), (1 - t) * a.theta + t * b.theta});
+      }
+    }
+  }
+
+  double rho() const { return rho_; }
+
+  // The signed distance from p to the object at the nearest of the samples within `near` of p
+  // (negative inside it), and the unit direction in which it grows fastest there.
+  std::pair<double, P> distance(P p, double near) const {
+    std::pair<double, P> best{std::numeric_limits<double>::infinity(), P{0, 0}};
+    for (const Sample& s : samples_) {
+      if (std::hypot(p.x - s.x, p.y - s.y) > near + rho_) continue;
+      // p in the body frame of this pose
+      const double c = std::cos(s.theta), sn = std::sin(s.theta);
+      const P q{c * (p.x - s.x) + sn * (p.y - s.y), -sn * (p.x - s.x) + c * (p.y - s.y)};
+      const auto [d, nearest] = nearest_on_edges(q, edges());
+      if (!(d < std::fabs(best.first))) continue;
+      const bool inside = inside_body(q);
+      P u{q.x - nearest.x, q.y - nearest.y};
+      const double len = std::hypot(u.x, u.y);
+      if (!(len > 0)) continue;
+      u = {u.x / len, u.y / len};
+      if (inside) u = {-u.x, -u.y};
+      best = {inside ? -d : d, P{c * u.x - sn * u.y, sn * u.x + c * u.y}};  // back to the world
+    }
+    return best;
+  }
+
+ private:
+  struct Sample {
+    double x, y, theta;
+  };
+  const Edges& edges() const {
+    if (edges_.empty()) edges_ = ring_edges(body_);
+    return edges_;
+  }
+  bool inside_body(P q) const {
+    bool in = false;
+    for (const auto& r : body_) {
+      for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+        if ((r[i].y > q.y) != (r[j].y > q.y) &&
+            q.x < (r[j].x - r[i].x) * (q.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
+          in = !in;
+      }
+    }
+    return in;
+  }
+
+  std::vector<std::vector<P>> body_;
+  mutable Edges edges_;
+  std::vector<Sample> samples_;
+  double rho_ = 0;
+};
+
+}  // namespace
+
+std::optional<std::vector<std::pair<double, double>>> clearing_offsets(const Scene& scene,
+                                                                       const EscapeWitness& witness,
+                                                                       double target) {
+  const SweptObject swept(scene, witness, 1.0 / 256);
+  std::vector<std::pair<double, double>> out;
+  for (const Robot& r : scene.robots) {
+    const double radius = to_double(r.radius);
+    const P centre{to_double(r.center.x), to_double(r.center.y)};
+    P c = centre;
+    bool clear = false;
+    for (int step = 0; step < 100 && !clear; ++step) {
+      const auto [d, u] = swept.distance(c, radius + target);
+      const double gap = d - radius;
+      if (gap >= target) {
+        clear = true;
+        break;
+      }
+      const double push = target - gap + 1e-12 * swept.rho();
+      c = {c.x + push * u.x, c.y + push * u.y};
+    }
+    if (!clear) return std::nullopt;
+    out.emplace_back(c.x - centre.x, c.y - centre.y);
+  }
+  return out;
 }
 
 CriticalOrientation tightest_pose(const Scene& scene, const EscapeWitness& witness) {

@@ -3,6 +3,8 @@
 
 #include <cagecheck/quality/robustness_margin.hpp>
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -18,6 +20,16 @@ struct RobotApproach {
 
 /// Each robot's closest approach along `witness` (its poses and 16 points on each leg).
 std::vector<RobotApproach> closest_approaches(const Scene& scene, const EscapeWitness& witness);
+
+/// Per robot of `scene`, an offset of its centre after which the object moving along `witness`
+/// (sampled every 1/256 of its radius about the reference point) keeps at least `target` from
+/// the robot: zero for a robot it already clears, else found by pushing the centre straight away
+/// from the nearest sampled pose's nearest point until it does. Empty when that does not end
+/// within 100 pushes (the path wraps around the robot). Floating point: margin's upper bound
+/// then verifies the moved scene exactly.
+std::optional<std::vector<std::pair<double, double>>> clearing_offsets(const Scene& scene,
+                                                                       const EscapeWitness& witness,
+                                                                       double target);
 
 /// The pose along `witness` (its poses and 16 points on each leg) where the object comes
 /// closest to a robot of `scene` (obstacles are left out: an object resting on

@@ -95,6 +95,9 @@ struct MarginReport {
   int verifies = 0;
   /// Of them, those started from an earlier probe's proven arcs (IncrementalVerifier).
   int verifies_from_earlier_arcs = 0;
+  /// Of them, those answered by an earlier probe's escape, followed again and validated for the
+  /// probe's scene (IncrementalVerifier: no slices at all).
+  int verifies_from_earlier_escapes = 0;
   double seconds = 0.0;
 };
 
