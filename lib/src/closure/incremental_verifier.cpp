@@ -87,17 +87,9 @@ std::optional<VerifyReport> IncrementalVerifier::reused_escape(const Scene& scen
       if (!invalid_scene_elements(scene).empty()) return std::nullopt;
       validator.emplace(scene, threshold);
     }
-    std::optional<EscapeWitness> w = e->witness;
-    if (!validator->check(*w).valid) {
-      // Its steps sized by this scene's clearances: a turn near a robot that has grown needs
-      // shorter steps than the one it was found with.
-      try {
-        w = detail::retraced_escape(scene, e->witness, deadline);
-      } catch (const detail::TimeLimitReached&) {
-        return std::nullopt;
-      }
-      if (!w || !validator->check(*w).valid) continue;
-    }
+    std::optional<EscapeWitness> w =
+        detail::followed_escape(scene, *validator, e->witness, deadline);
+    if (!w) continue;
     VerifyReport r;
     r.scene_name = scene.name;
     r.verdict = Verdict::Escapes;

@@ -18,7 +18,8 @@ constexpr std::size_t kMaxRetracedPoses = 5000;
 constexpr double kTarget = 1.0 / 200;
 // Sweeps of pushes, and clearance evaluations in all, before the path is given up.
 constexpr int kSweeps = 60;
-constexpr long kEvaluations = 400000;
+constexpr int kWindow = 6;
+constexpr long kEvaluations = 150000;
 
 // A pose of the path with its angle as a length: a = rho * theta, so that a step of the same
 // size in any coordinate moves no point of the object farther than about that step.
@@ -133,8 +134,16 @@ std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWit
   std::vector<PathPose> best = path;
   double least = -HUGE_VAL;
   double reach = rho / 64;
+  double window = -HUGE_VAL;  // the least clearance kWindow sweeps ago
   for (int s = 0; s < kSweeps && push.evaluations() < kEvaluations; ++s) {
     deadline.check();
+    // Given up when the last kWindow sweeps closed less than a tenth of what was missing: a
+    // path that has to change its way (turn the other way, pass a robot on its other side)
+    // does not come free by pushing, and a cage never does.
+    if (s % kWindow == 0) {
+      if (s > 0 && least - window < 0.1 * (target - window)) break;
+      window = least;
+    }
     std::vector<PathPose> before = path;
     const double now = push.sweep(path, target, reach);
     if (now > least) {
@@ -155,6 +164,20 @@ std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWit
   EscapePlanner clearances(std::move(model), rho, std::min(least, target) / 4);
   auto w = witness_from_plan(scene, clearances, planned, kMaxRetracedPoses, deadline);
   return w;
+}
+
+std::optional<EscapeWitness> followed_escape(const Scene& scene, const WitnessValidator& validator,
+                                             const EscapeWitness& earlier,
+                                             const Deadline& deadline) {
+  if (validator.check(earlier).valid) return earlier;
+  // Its steps sized by this scene's clearances: a turn near a robot that has grown needs shorter
+  // steps than the one it was found with.
+  try {
+    std::optional<EscapeWitness> w = retraced_escape(scene, earlier, deadline);
+    if (w && validator.check(*w).valid) return w;
+  } catch (const TimeLimitReached&) {
+  }
+  return std::nullopt;
 }
 
 }  // namespace cagecheck::detail

@@ -19,4 +19,11 @@ namespace cagecheck::detail {
 std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWitness& earlier,
                                              const Deadline& deadline);
 
+/// `earlier` as it is when `validator` (of `scene`) passes it, else retraced_escape's path for
+/// `scene` when the validator passes that: an escape of `scene`, decided by the validator alone
+/// (docs/theory.md, "Earlier escapes"). Empty when neither passes or the deadline ends the push.
+std::optional<EscapeWitness> followed_escape(const Scene& scene, const WitnessValidator& validator,
+                                             const EscapeWitness& earlier,
+                                             const Deadline& deadline);
+
 }  // namespace cagecheck::detail

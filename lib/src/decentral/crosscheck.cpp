@@ -2,6 +2,8 @@
 
 #include "geometry/ring_geometry.hpp"
 
+#include <cagecheck/closure/incremental_verifier.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <optional>
@@ -13,9 +15,12 @@ namespace {
 
 // One scene's record. With `decentral_must_say`, the decentralized test (cheap) runs first and,
 // when its answer differs, verify (expensive) is skipped and nothing is returned: the shrinking
-// below asks this of each candidate, most of which fail right there.
+// below asks this of each candidate, most of which fail right there. With `verifier`, verify runs
+// through it (the shrinking's candidates are one scene less a robot, a wall or a corner: a robot
+// or wall fewer keeps every escape of the scene before, which the verifier offers first).
 std::optional<CrosscheckRecord> record_of(const Scene& scene, const CrosscheckOptions& options,
-                                          std::optional<bool> decentral_must_say) {
+                                          std::optional<bool> decentral_must_say,
+                                          IncrementalVerifier* verifier = nullptr) {
   CrosscheckRecord r;
   r.name = scene.name.empty() ? scene.source : scene.name;
   const DecentralReport decentral = decentralized_test(scene, options.decentral);
@@ -23,7 +28,7 @@ std::optional<CrosscheckRecord> record_of(const Scene& scene, const CrosscheckOp
   r.decentral_preconditions_met = decentral.preconditions_met();
   r.decentral_seconds = decentral.seconds;
   if (decentral_must_say && r.decentral_closed != *decentral_must_say) return std::nullopt;
-  r.exact = verify(scene, options.verify);
+  r.exact = verifier ? verifier->verify(scene) : verify(scene, options.verify);
   return r;
 }
 
@@ -62,10 +67,11 @@ ShrunkDisagreement shrink_disagreement(const Scene& scene, const CrosscheckRecor
   if (wanted == Disagreement::None) return {scene, best_record};
   Scene best = scene;
   int checks = 0;
+  IncrementalVerifier verifier(options.verify);
   auto still = [&](const Scene& candidate) {
     ++checks;
     std::optional<CrosscheckRecord> r =
-        record_of(candidate, options, wanted == Disagreement::FalseClosure);
+        record_of(candidate, options, wanted == Disagreement::FalseClosure, &verifier);
     if (!r || kind_of(*r) != wanted) return false;
     best_record = std::move(*r);
     return true;
