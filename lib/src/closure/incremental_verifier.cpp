@@ -79,6 +79,8 @@ std::optional<VerifyReport> IncrementalVerifier::reused_escape(const Scene& scen
   const std::optional<Rational> threshold = threshold_of(scene, options);
   std::optional<WitnessValidator> validator;
   const detail::Deadline deadline(started, options.time_limit, options.stop);
+  bool newest = true;  // only the newest escape of this object is followed again (the others
+                       // as found): a push that fails costs a few milliseconds
   for (auto e = escapes_.rbegin(); e != escapes_.rend(); ++e) {
     if (e->object.outer != scene.object.outer || e->object.holes != scene.object.holes ||
         e->reference != scene.reference || e->threshold != threshold)
@@ -88,7 +90,9 @@ std::optional<VerifyReport> IncrementalVerifier::reused_escape(const Scene& scen
       validator.emplace(scene, threshold);
     }
     std::optional<EscapeWitness> w =
-        detail::followed_escape(scene, *validator, e->witness, deadline);
+        newest ? detail::followed_escape(scene, *validator, e->witness, deadline)
+               : (validator->check(e->witness).valid ? std::optional(e->witness) : std::nullopt);
+    newest = false;
     if (!w) continue;
     VerifyReport r;
     r.scene_name = scene.name;
