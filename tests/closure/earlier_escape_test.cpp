@@ -1,16 +1,20 @@
 // Earlier escapes (IncrementalVerifier; docs/theory.md, "Earlier escapes"): a witness found for
 // one scene answers another only where the independent validator passes it for that scene, so
-// every reused escape is checked here against the validator again, and the scenes it must not
-// answer — a cage, another threshold, a ceiling — are verified as before.
+// every reused escape is checked here against the validator again (and under a ceiling, every
+// pose against the ceiling), and the scenes it must not answer — a cage, another threshold, a
+// pose elsewhere — are verified as before.
 #include "closure/retraced_escape.hpp"
 
 #include <cagecheck/closure/incremental_verifier.hpp>
 #include <cagecheck/closure/verify.hpp>
+#include <cagecheck/io/scene_file.hpp>
 #include <cagecheck/quality/robustness_margin.hpp>
 #include <cagecheck/scene/generate.hpp>
 #include <cagecheck/witness/witness_validator.hpp>
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
 
 using namespace cagecheck;
 
@@ -75,15 +79,67 @@ TEST_CASE("an earlier escape answers only the same pose and threshold", "[earlie
   CHECK(verifier.earlier_escapes_reused() == before);
 }
 
-TEST_CASE("an earlier escape is not offered under a ceiling", "[earlier-escape]") {
+namespace {
+
+// A unit square resting in a U of walls two high (reference point at its base's middle): it gets
+// out only with its reference point lifted by 2, over a wall's top.
+Scene u_of_walls() {
+  Scene s = parse_scene(
+      "object:\n  vertices: [[-0.5, 0], [0.5, 0], [0.5, 1], [-0.5, 1]]\n  reference: [0, 0]\n"
+      "robots: []\nobstacles:\n"
+      "  - vertices: [[-3, -1], [3, -1], [3, 0], [-3, 0]]\n"
+      "  - vertices: [[-3, 0], [-2, 0], [-2, 2], [-3, 2]]\n"
+      "  - vertices: [[2, 0], [3, 0], [3, 2], [2, 2]]\n",
+      "u.yaml");
+  return s;
+}
+
+VerifyOptions under(const Rational& level) {
+  VerifyOptions o = limited();
+  o.ceiling = Ceiling{Point2{Rational(0), Rational(1)}, level};
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("under a ceiling an earlier escape is held under it, or refused", "[earlier-escape]") {
   IncrementalVerifier verifier(limited());
-  const Scene wide = hexagon_ring_scene(6, 1.2);
-  REQUIRE(verifier.verify(wide).verdict == Verdict::Escapes);
-  VerifyOptions ceiling = limited();
-  ceiling.ceiling = Ceiling{Point2{Rational(0), Rational(1)}, Rational(100)};
-  const VerifyReport r = verifier.verify(hexagon_ring_scene(6, 1.18), ceiling);
-  CHECK(verifier.earlier_escapes_reused() == 0);
-  CHECK(r.reason.find("earlier verify's escape") == std::string::npos);
+  const Scene u = u_of_walls();
+  // Under a ceiling at 3 the square gets over a wall (the escape found rises to 8/3); under one
+  // at 2.8 the same escape passes as it is; under one at 2.5 it would cut into the far wall held
+  // under it, and whatever answers must keep every pose at or below 2.5; under one at 1.5 the
+  // square is caged.
+  const VerifyReport high = verifier.verify(u, under(Rational(3)));
+  REQUIRE(high.verdict == Verdict::Escapes);
+  const VerifyReport lower = verifier.verify(u, under(Rational(14, 5)));
+  REQUIRE(lower.verdict == Verdict::Escapes);
+  REQUIRE(lower.witness);
+  CHECK(verifier.earlier_escapes_reused() == 1);
+  CHECK(validate_witness(u, *lower.witness, u.threshold).valid);
+  for (const WitnessPose& p : lower.witness->poses) CHECK(p.position.y <= Rational(14, 5));
+  const VerifyReport held = verifier.verify(u, under(Rational(5, 2)));
+  REQUIRE(held.verdict == Verdict::Escapes);
+  REQUIRE(held.witness);
+  CHECK(validate_witness(u, *held.witness, u.threshold).valid);
+  for (const WitnessPose& p : held.witness->poses) CHECK(p.position.y <= Rational(5, 2));
+  const int reused = verifier.earlier_escapes_reused();
+  const VerifyReport caged = verifier.verify(u, under(Rational(3, 2)));
+  CHECK(caged.verdict == Verdict::Caged);
+  CHECK(verifier.earlier_escapes_reused() == reused);
+}
+
+TEST_CASE("held under a ceiling, no pose of a witness is above it", "[earlier-escape]") {
+  EscapeWitness w;
+  w.poses.push_back(WitnessPose{Point2{Rational(0), Rational(0)}, identity_rotation(), 0.0});
+  w.poses.push_back(WitnessPose{Point2{Rational(1), Rational(3)}, identity_rotation(), 0.0});
+  w.poses.push_back(WitnessPose{Point2{Rational(4), Rational(1)}, identity_rotation(), 0.0});
+  w.splits = {std::nan(""), std::nan("")};
+  // Up along (1, 1): the level x + y <= 2 moves (1, 3) to (0, 2) and (4, 1) to (2.5, -0.5).
+  const EscapeWitness held =
+      detail::held_under(w, Ceiling{Point2{Rational(1), Rational(1)}, Rational(2)});
+  CHECK(held.poses[0].position == w.poses[0].position);
+  CHECK(held.poses[1].position == Point2{Rational(0), Rational(2)});
+  CHECK(held.poses[2].position == Point2{Rational(5, 2), Rational(-1, 2)});
 }
 
 TEST_CASE("an escape followed again keeps to the new scene's clearances", "[earlier-escape]") {

@@ -69,12 +69,12 @@ static std::optional<Rational> threshold_of(const Scene& scene, const VerifyOpti
 }
 
 // A witness is checked by the same validator that passes every escape verify reports
-// (docs/theory.md, "Earlier escapes"); it knows nothing of a ceiling (energy's probes), so none is
-// reused under one. A scene that overlaps the object at its pose gets verify's own answer.
+// (docs/theory.md, "Earlier escapes"); it knows nothing of a ceiling (energy's probes), so under
+// one it is held under it first. A scene that overlaps the object at its pose gets verify's own
+// answer.
 std::optional<VerifyReport> IncrementalVerifier::reused_escape(const Scene& scene,
                                                                const VerifyOptions& options) {
-  if (options.mode != VerifyMode::Certified || options.ceiling || escapes_.empty())
-    return std::nullopt;
+  if (options.mode != VerifyMode::Certified || escapes_.empty()) return std::nullopt;
   const auto started = std::chrono::steady_clock::now();
   const std::optional<Rational> threshold = threshold_of(scene, options);
   std::optional<WitnessValidator> validator;
@@ -90,8 +90,7 @@ std::optional<VerifyReport> IncrementalVerifier::reused_escape(const Scene& scen
       validator.emplace(scene, threshold);
     }
     std::optional<EscapeWitness> w =
-        newest ? detail::followed_escape(scene, *validator, e->witness, deadline)
-               : (validator->check(e->witness).valid ? std::optional(e->witness) : std::nullopt);
+        detail::followed_escape(scene, *validator, e->witness, newest, options.ceiling, deadline);
     newest = false;
     if (!w) continue;
     VerifyReport r;
@@ -142,8 +141,7 @@ VerifyReport IncrementalVerifier::verify(const Scene& scene, const VerifyOptions
     ++started_from_earlier_arcs_;
   }
   const VerifyReport report = cagecheck::verify(scene, o);
-  if (report.verdict == Verdict::Escapes && report.witness && o.mode == VerifyMode::Certified &&
-      !o.ceiling)
+  if (report.verdict == Verdict::Escapes && report.witness && o.mode == VerifyMode::Certified)
     keep_escape(scene, o, *report.witness);
   StartArcs arcs = StartArcs::of(report);
   if (arcs.arcs.empty()) return report;

@@ -114,8 +114,23 @@ class Push {
 
 }  // namespace
 
+// The ceiling about the start in doubles: a pose p (relative to the reference point) is below
+// it when up . p <= level. Poses above are moved straight down onto it.
+struct FloatCeiling {
+  double ux, uy, level;
+  void hold(std::vector<PathPose>& path) const {
+    const double u2 = ux * ux + uy * uy;
+    for (std::size_t k = 1; k < path.size(); ++k) {  // the start stays where it is
+      PathPose& p = path[k];
+      const double over = ux * p.x + uy * p.y - level;
+      if (over > 0) p = {p.x - over * ux / u2, p.y - over * uy / u2, p.a};
+    }
+  }
+};
+
 std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWitness& earlier,
-                                             const Deadline& deadline) {
+                                             const Deadline& deadline,
+                                             const std::optional<Ceiling>& ceiling) {
   if (earlier.poses.size() < 2) return std::nullopt;
   FloatModel model = float_model_of(scene);
   const double rho = model.rho;
@@ -124,6 +139,17 @@ std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWit
   for (const WitnessPose& p : earlier.poses)
     path.push_back({to_double(p.position.x - scene.reference.x),
                     to_double(p.position.y - scene.reference.y), rho * p.theta});
+  std::optional<FloatCeiling> below;
+  if (ceiling) {
+    const Point2& u = ceiling->up;
+    const Rational level = ceiling->level - (u.x * scene.reference.x + u.y * scene.reference.y);
+    // A hair under the ceiling: the exact poses are placed near the plan, and held under it
+    // exactly afterwards (followed_escape).
+    below =
+        FloatCeiling{to_double(u.x), to_double(u.y),
+                     to_double(level) - 1e-9 * rho * std::hypot(to_double(u.x), to_double(u.y))};
+    below->hold(path);
+  }
   Push push(model, rho);
   if (!(push.clearance(path.front()) > 0) || !(push.clearance(path.back()) > 0))
     return std::nullopt;
@@ -155,6 +181,7 @@ std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWit
     }
     if (least >= target) break;
     path = push.dense(path);
+    if (below) below->hold(path);
   }
   path = std::move(best);
   if (!(least > 0)) return std::nullopt;
@@ -166,15 +193,35 @@ std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWit
   return w;
 }
 
+EscapeWitness held_under(EscapeWitness witness, const Ceiling& ceiling) {
+  const Point2& up = ceiling.up;
+  const Rational up2 = up.x * up.x + up.y * up.y;
+  for (WitnessPose& pose : witness.poses) {
+    const Rational over = up.x * pose.position.x + up.y * pose.position.y - ceiling.level;
+    if (over > 0) {
+      pose.position =
+          Point2{pose.position.x - over * up.x / up2, pose.position.y - over * up.y / up2};
+    }
+  }
+  return witness;
+}
+
 std::optional<EscapeWitness> followed_escape(const Scene& scene, const WitnessValidator& validator,
-                                             const EscapeWitness& earlier,
+                                             const EscapeWitness& earlier, bool follow,
+                                             const std::optional<Ceiling>& ceiling,
                                              const Deadline& deadline) {
-  if (validator.check(earlier).valid) return earlier;
+  const auto passed = [&](EscapeWitness w) -> std::optional<EscapeWitness> {
+    if (ceiling) w = held_under(std::move(w), *ceiling);
+    if (validator.check(w).valid) return w;
+    return std::nullopt;
+  };
+  if (auto w = passed(earlier)) return w;
+  if (!follow) return std::nullopt;
   // Its steps sized by this scene's clearances: a turn near a robot that has grown needs shorter
   // steps than the one it was found with.
   try {
-    std::optional<EscapeWitness> w = retraced_escape(scene, earlier, deadline);
-    if (w && validator.check(*w).valid) return w;
+    if (std::optional<EscapeWitness> w = retraced_escape(scene, earlier, deadline, ceiling))
+      return passed(std::move(*w));
   } catch (const TimeLimitReached&) {
   }
   return std::nullopt;

@@ -43,12 +43,12 @@ class IncrementalVerifier {
   /// immobilized with an arc graph) — where an escape of that object was found through the arc
   /// graph too, the coarser of the two partitions at each orientation — with the coarser disc
   /// polygons of the two; a fresh start without a cage.
-  /// Before any of that, in certified mode without a ceiling, the escapes it found last for the
-  /// same object, pose and threshold (the newest first, and followed again with this scene's
-  /// clearances when it fails as found): the first that the independent validator passes for
-  /// this scene is the report, an escape like any other (docs/theory.md, "Earlier escapes"). A
-  /// probe with the robots a little smaller, moved a little off the escape's way, or an obstacle
-  /// gone is often let out by the same path.
+  /// Before any of that, in certified mode (under a ceiling, each held under it), the escapes it
+  /// found last for the same object, pose and threshold (the newest first, and followed again with
+  /// this scene's clearances when it fails as found): the first that the independent validator
+  /// passes for this scene is the report, an escape like any other (docs/theory.md, "Earlier
+  /// escapes"). A probe with the robots a little smaller, moved a little off the escape's way, or
+  /// an obstacle gone is often let out by the same path.
   VerifyReport verify(const Scene& scene);
   /// The same with other options for this call (a ceiling that changes from probe to probe).
   VerifyReport verify(const Scene& scene, const VerifyOptions& options);
