@@ -286,5 +286,14 @@ def test_incremental_verifier_starts_from_the_last_cage_and_proves_the_same():
     assert verdicts[0] == cagecheck.Verdict.CAGED
     assert verifier.verifies == 3
     assert verifier.started_from_earlier_arcs == 2
+    assert verifier.earlier_escapes_reused == 0  # three cages: no escape to reuse
+    # Smaller robots let it out; smaller still, the same escape (followed again) does, with no
+    # slices: the verifier's answer, passed by the witness validator.
+    for radius, reused in ((Fraction(30, 100), 0), (Fraction(25, 100), 1)):
+        smaller = cagecheck.Scene(object=hexagon,
+                                  robots=[(x, y, radius) for x, y in centres])
+        r = verifier.verify(smaller, bounds_tolerance=1, max_arcs=1024)
+        assert r.verdict == cagecheck.Verdict.ESCAPES
+        assert verifier.earlier_escapes_reused == reused
     with pytest.raises(ValueError):
         verifier.verify(scene, max_arcs=2)  # verify's own checks, with its words
