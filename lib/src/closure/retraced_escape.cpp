@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 namespace cagecheck::detail {
@@ -112,8 +111,6 @@ class Push {
   long evaluations_ = 0;
 };
 
-}  // namespace
-
 // The ceiling about the start in doubles: a pose p (relative to the reference point) is below
 // it when up . p <= level. Poses above are moved straight down onto it.
 struct FloatCeiling {
@@ -127,6 +124,8 @@ struct FloatCeiling {
     }
   }
 };
+
+}  // namespace
 
 std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWitness& earlier,
                                              const Deadline& deadline,
