@@ -18,7 +18,7 @@ constexpr double kTarget = 1.0 / 200;
 // Sweeps of pushes, and clearance evaluations in all, before the path is given up.
 constexpr int kSweeps = 60;
 constexpr int kWindow = 6;
-constexpr long kEvaluations = 150000;
+constexpr long kEvaluations = 40000;
 
 // A pose of the path with its angle as a length: a = rho * theta, so that a step of the same
 // size in any coordinate moves no point of the object farther than about that step.

@@ -4,7 +4,6 @@
 // placement is legal; split where neither proof holds, down to the resolution.
 #include <cagecheck/quality/caging_region.hpp>
 
-#include "closure/retraced_escape.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "geometry/rectangle_union.hpp"
 #include "geometry/ring_geometry.hpp"
@@ -113,14 +112,9 @@ Legality legality(const Scene& scene, const CellDiscs& d) {
   return Legality::Mixed;
 }
 
-// `witness`, as it is or followed again with `grown`'s clearances, is an escape of `grown` (the
-// validator's exact check in that scene decides; docs/theory.md, "Earlier escapes").
-bool clears(const Scene& grown, const EscapeWitness& witness, const VerifyOptions& options) {
-  const WitnessValidator validator(grown, grown.threshold);
-  const detail::Deadline deadline(std::chrono::steady_clock::now(), options.time_limit,
-                                  options.stop);
-  return detail::followed_escape(grown, validator, witness, true, std::nullopt, deadline)
-      .has_value();
+// `witness` is an escape of `grown` (the validator's exact check in that scene).
+bool clears(const Scene& grown, const EscapeWitness& witness) {
+  return validate_witness(grown, witness, grown.threshold).valid;
 }
 
 // The report's note when a limit (`reason`) left cells undecided: kBudgetNote for the budget.
@@ -152,8 +146,7 @@ RegionCellOutcome shrunk_then_grown(const Scene& scene, const RegionOptions& opt
   const VerifyReport shrunk =
       verify(with_robot_at(scene, options.robot, d.centre, d.inner), options.verify);
   if (proves_closure(shrunk.verdict)) return settled(RegionClass::Caged, 1);
-  if (shrunk.witness && clears(grown, *shrunk.witness, options.verify))
-    return settled(RegionClass::Escapes, 1);
+  if (shrunk.witness && clears(grown, *shrunk.witness)) return settled(RegionClass::Escapes, 1);
   const VerifyReport wide = verify(grown, options.verify);
   if (wide.verdict == Verdict::Escapes && wide.witness) return settled(RegionClass::Escapes, 2);
   return unproven(d, shrunk, wide);
@@ -216,7 +209,7 @@ RegionCellOutcome classify_region_cell(const Scene& scene, const RegionOptions& 
   // verify. Far from the object, most cells are settled so.
   const Scene grown = with_robot_at(scene, options.robot, d.centre, d.outer);
   for (const EscapeWitness& w : task.hints) {
-    if (clears(grown, w, options.verify)) return settled(RegionClass::Escapes);
+    if (clears(grown, w)) return settled(RegionClass::Escapes);
   }
   return shrunk_then_grown(scene, options, d, grown);
 }
