@@ -76,8 +76,7 @@ VerifyReport verify_curved(const CurvedScene& scene, const VerifyOptions& option
   if (!scene.has_curves()) return verify(scene.scene, options);
   const auto started = std::chrono::steady_clock::now();
   const Rational tol = tolerance.value_or(default_flatten_tolerance(scene));
-  const std::optional<Rational> threshold =
-      options.threshold ? options.threshold->distance : scene.scene.threshold;
+  const std::optional<Rational> threshold = threshold_in_force(scene.scene, options);
   const auto flat = flatten(scene, tol);
   if (const auto* p = std::get_if<FlattenProblem>(&flat)) {
     VerifyReport report;

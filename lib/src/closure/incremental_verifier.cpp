@@ -55,17 +55,17 @@ VerifyReport IncrementalVerifier::verify(const Scene& scene) {
   return verify(scene, options_);
 }
 
+// `scene`'s object is `object` at the file's pose, about `reference`.
+static bool same_object_at(const PolygonWithHoles& object, const Point2& reference,
+                           const Scene& scene) {
+  return object.outer == scene.object.outer && object.holes == scene.object.holes &&
+         reference == scene.reference;
+}
+
 // The arcs are the object's: its radius about the reference point sets every arc's epsilon, and
 // its symmetry the period they cover. Robots, obstacles, threshold and ceiling may differ.
 bool IncrementalVerifier::same_object(const std::optional<DecidedArcs>& arcs, const Scene& scene) {
-  return arcs && arcs->object.outer == scene.object.outer &&
-         arcs->object.holes == scene.object.holes && arcs->reference == scene.reference;
-}
-
-// The threshold a verify of `scene` with `options` uses (verify.cpp: the options', else the
-// scene's).
-static std::optional<Rational> threshold_of(const Scene& scene, const VerifyOptions& options) {
-  return options.threshold ? options.threshold->distance : scene.threshold;
+  return arcs && same_object_at(arcs->object, arcs->reference, scene);
 }
 
 // A witness is checked by the same validator that passes every escape verify reports
@@ -76,15 +76,13 @@ std::optional<VerifyReport> IncrementalVerifier::reused_escape(const Scene& scen
                                                                const VerifyOptions& options) {
   if (options.mode != VerifyMode::Certified || escapes_.empty()) return std::nullopt;
   const auto started = std::chrono::steady_clock::now();
-  const std::optional<Rational> threshold = threshold_of(scene, options);
+  const std::optional<Rational> threshold = threshold_in_force(scene, options);
   std::optional<WitnessValidator> validator;
   const detail::Deadline deadline(started, options.time_limit, options.stop);
   bool newest = true;  // only the newest escape of this object is followed again (the others
                        // as found): a push that fails costs a few milliseconds
   for (auto e = escapes_.rbegin(); e != escapes_.rend(); ++e) {
-    if (e->object.outer != scene.object.outer || e->object.holes != scene.object.holes ||
-        e->reference != scene.reference || e->threshold != threshold)
-      continue;
+    if (!same_object_at(e->object, e->reference, scene) || e->threshold != threshold) continue;
     if (!validator) {
       if (!invalid_scene_elements(scene).empty()) return std::nullopt;
       validator.emplace(scene, threshold);
@@ -113,7 +111,8 @@ std::optional<VerifyReport> IncrementalVerifier::reused_escape(const Scene& scen
 
 void IncrementalVerifier::keep_escape(const Scene& scene, const VerifyOptions& options,
                                       const EscapeWitness& w) {
-  escapes_.push_back(FoundEscape{scene.object, scene.reference, threshold_of(scene, options), w});
+  escapes_.push_back(
+      FoundEscape{scene.object, scene.reference, threshold_in_force(scene, options), w});
   if (escapes_.size() > kKeptEscapes) escapes_.erase(escapes_.begin());
 }
 

@@ -188,8 +188,7 @@ std::optional<EscapeWitness> retraced_escape(const Scene& scene, const EscapeWit
   for (const PathPose& p : path) planned.push_back({p.x, p.y, p.a / rho});
   // The margin only sets how near the plan the exact poses are placed (a hundredth of it).
   EscapePlanner clearances(std::move(model), rho, std::min(least, target) / 4);
-  auto w = witness_from_plan(scene, clearances, planned, kMaxRetracedPoses, deadline);
-  return w;
+  return witness_from_plan(scene, clearances, planned, kMaxRetracedPoses, deadline);
 }
 
 EscapeWitness held_under(EscapeWitness witness, const Ceiling& ceiling) {

@@ -141,11 +141,6 @@ VerifyReport certified_with_contact_turn(const Scene& local, const VerifyOptions
   return report;
 }
 
-// The threshold in force: the options', else the scene's (empty: infinity).
-std::optional<Rational> threshold_in_force(const Scene& scene, const VerifyOptions& options) {
-  return options.threshold ? options.threshold->distance : scene.threshold;
-}
-
 // What the object overlaps at its pose (exact).
 std::vector<Penetration> penetrations_at_pose(const Scene& scene) {
   const detail::SliceBuilder builder(scene);
@@ -201,6 +196,10 @@ std::vector<std::string> invalid_scene_problems(const Scene& scene) {
   for (const ElementProblem& p : invalid_scene_elements(scene))
     out.push_back(p.element.empty() ? p.message : p.element + ": " + p.message);
   return out;
+}
+
+std::optional<Rational> threshold_in_force(const Scene& scene, const VerifyOptions& options) {
+  return options.threshold ? options.threshold->distance : scene.threshold;
 }
 
 VerifyReport verify(const Scene& scene, const VerifyOptions& options) {

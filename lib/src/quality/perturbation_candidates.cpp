@@ -11,17 +11,21 @@
 namespace cagecheck::detail {
 namespace {
 
-// A rational vector of length at most 1 near the direction (x, y): doubles only choose it, its
-// length is checked exactly.
-Point2 unit_direction(double x, double y) {
-  const double n = std::hypot(x, y);
-  if (!(n > 0)) return Point2{Rational(1), Rational(0)};
+// The rational vector on a grid of 2^-20 nearest (x, y) (of length about 1 at most), shortened
+// until its length is at most 1 exactly: doubles only choose it.
+Point2 grid_direction(double x, double y) {
   constexpr double kGrid = 1048576;
-  Point2 u{Rational(std::round(x / n * kGrid) / kGrid),
-           Rational(std::round(y / n * kGrid) / kGrid)};
+  Point2 u{Rational(std::round(x * kGrid) / kGrid), Rational(std::round(y * kGrid) / kGrid)};
   const Rational shrink(1048575, 1048576);
   while (u.x * u.x + u.y * u.y > 1) u = Point2{u.x * shrink, u.y * shrink};
   return u;
+}
+
+// A rational vector of length at most 1 near the direction (x, y).
+Point2 unit_direction(double x, double y) {
+  const double n = std::hypot(x, y);
+  if (!(n > 0)) return Point2{Rational(1), Rational(0)};
+  return grid_direction(x / n, y / n);
 }
 
 Point2 outward(const Scene& scene, const Robot& r) {
@@ -185,7 +189,7 @@ std::optional<std::pair<Directions, Rational>> moves_off_escape(const Scene& sce
   for (const auto& [x, y] : *offsets) largest = std::max(largest, std::hypot(x, y));
   if (!(largest > 0)) return std::nullopt;
   // The size rounded up on a grid of 2^-24 (short exact numbers), each direction the offset
-  // over it on a grid of 2^-20, shortened to length at most 1 exactly.
+  // over it (grid_direction).
   constexpr double kGrid = 16777216;
   Rational delta(mpz_class(std::to_string(static_cast<long long>(std::ceil(largest * kGrid)))),
                  mpz_class(16777216));
@@ -193,16 +197,7 @@ std::optional<std::pair<Directions, Rational>> moves_off_escape(const Scene& sce
   const double size = to_double(delta);
   Directions d;
   for (const auto& [x, y] : *offsets) {
-    if (x == 0 && y == 0) {
-      d.push_back(Point2{Rational(0), Rational(0)});
-      continue;
-    }
-    constexpr double kDirectionGrid = 1048576;
-    Point2 u{Rational(std::round(x / size * kDirectionGrid) / kDirectionGrid),
-             Rational(std::round(y / size * kDirectionGrid) / kDirectionGrid)};
-    const Rational shrink(1048575, 1048576);
-    while (u.x * u.x + u.y * u.y > 1) u = Point2{u.x * shrink, u.y * shrink};
-    d.push_back(u);
+    d.push_back(grid_direction(x / size, y / size));
   }
   return std::pair{std::move(d), std::move(delta)};
 }

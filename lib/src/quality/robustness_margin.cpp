@@ -55,9 +55,10 @@ struct ShrinkBracket {
   Rational failure_at{0};
   std::optional<Rational> escaped_at;   ///< the smallest shrink proven escaping, if any was
   std::optional<EscapeWitness> escape;  ///< its escape
-  /// The escape at the smallest shrink whose verify found it through the arc graph or its
-  /// planners, where that is not `escape` (an earlier escape followed again is pushed away from
-  /// the robots: where it passes them says less about which way they must move).
+  /// `escape` is an earlier probe's escape followed again (IncrementalVerifier), pushed away from
+  /// the robots: where it passes them says less about which way they must move than
+  /// `found_escape`, the escape at the smallest shrink that verify found itself.
+  bool escape_followed = false;
   std::optional<EscapeWitness> found_escape;
 };
 
@@ -163,8 +164,8 @@ class MarginSearch {
   // not tried yet: then tried first).
   ShrinkBracket bisect(const Shrink& what, const Rational& lo, const Rational& hi,
                        const VerifyReport& proof) {
-    ShrinkBracket b{lo,          hi,           proof,        std::nullopt,
-                    Rational(0), std::nullopt, std::nullopt, std::nullopt};
+    ShrinkBracket b{lo,           hi,           proof, std::nullopt, Rational(0),
+                    std::nullopt, std::nullopt, false, std::nullopt};
     double estimate = -1;  // of the critical shrink, from the last escape's clearance (-1: none)
     bool hinted = false;
     bool pinned = false;
@@ -186,9 +187,8 @@ class MarginSearch {
       estimate = -1;
       const int reused = verifier_.earlier_escapes_reused();
       VerifyReport r = check(shrunk_scene(scene_, mid, what));
-      if (r.verdict == Verdict::Escapes && r.witness &&
-          verifier_.earlier_escapes_reused() == reused)
-        b.found_escape = r.witness;
+      const bool followed = verifier_.earlier_escapes_reused() > reused;
+      if (r.verdict == Verdict::Escapes && r.witness && !followed) b.found_escape = r.witness;
       if (proves_closure(r.verdict)) {
         b.lo = mid;
         b.proof = std::move(r);
@@ -197,6 +197,7 @@ class MarginSearch {
         if (r.verdict == Verdict::Escapes) {
           b.escaped_at = mid;
           b.escape = r.witness;
+          b.escape_followed = followed;
           if (r.witness) {
             const Scene failed = shrunk_scene(scene_, mid, what);
             if (!failed.robots.empty())
@@ -319,14 +320,9 @@ class MarginSearch {
   // through: the bar held by six robots, 54% wide without them), then the generic ones.
   std::vector<detail::Directions> candidates(const ShrinkBracket& b, bool first_round) {
     std::vector<detail::Directions> out;
-    for (const auto* escape : {&b.found_escape, &b.escape}) {
-      if (!*escape || (escape == &b.escape && b.found_escape &&
-                       b.found_escape->poses.size() == b.escape->poses.size() &&
-                       std::equal(b.found_escape->poses.begin(), b.found_escape->poses.end(),
-                                  b.escape->poses.begin(), [](const auto& x, const auto& y) {
-                                    return x.position == y.position;
-                                  })))
-        continue;
+    const std::optional<EscapeWitness> none;
+    for (const auto* escape : {b.escape_followed ? &b.found_escape : &none, &b.escape}) {
+      if (!*escape) continue;
       if (auto d = detail::clearing_moves(scene_, **escape)) {
         out.push_back(*d);
         clearing_tried_ = true;

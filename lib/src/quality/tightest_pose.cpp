@@ -2,6 +2,8 @@
 // clearing moves, floating point throughout.
 #include "quality/tightest_pose.hpp"
 
+#include "closure/float_model.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,9 +13,7 @@
 namespace cagecheck::detail {
 namespace {
 
-struct P {
-  double x, y;
-};
+using P = Vec2;
 
 // Every edge of a set of closed rings, as point pairs.
 using Edges = std::vector<std::pair<P, P>>;
@@ -169,15 +169,10 @@ class SweptObject {
     if (edges_.empty()) edges_ = ring_edges(body_);
     return edges_;
   }
+  // Inside the outer ring and no hole (the rings' crossings, even-odd).
   bool inside_body(P q) const {
     bool in = false;
-    for (const auto& r : body_) {
-      for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-        if ((r[i].y > q.y) != (r[j].y > q.y) &&
-            q.x < (r[j].x - r[i].x) * (q.y - r[i].y) / (r[j].y - r[i].y) + r[i].x)
-          in = !in;
-      }
-    }
+    for (const auto& r : body_) in = in != inside_ring(q, r);
     return in;
   }
 

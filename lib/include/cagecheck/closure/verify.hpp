@@ -28,4 +28,8 @@ std::vector<ElementProblem> invalid_scene_elements(const Scene& scene);
 /// errors (std::logic_error).
 VerifyReport verify(const Scene& scene, const VerifyOptions& options = {});
 
+/// The threshold verify uses for `scene` with `options`: the options' (VerifyOptions::threshold,
+/// where set), else the scene's; empty for infinity.
+std::optional<Rational> threshold_in_force(const Scene& scene, const VerifyOptions& options);
+
 }  // namespace cagecheck
