@@ -45,6 +45,7 @@ add_library(cagecheck
   src/slice/cover_arrangement.cpp
   src/slice/cobstacle.cpp
   src/slice/hole_ring.cpp
+  src/slice/holed_body.cpp
   src/slice/rounded_shape.cpp
   src/slice/slice_builder.cpp
   src/slice/window_clip.cpp

@@ -11,6 +11,7 @@ add_executable(cagecheck_tests
   geometry/triangulate_test.cpp
   geometry/eroded_polygon_test.cpp
   geometry/rotation_core_test.cpp
+  geometry/half_plane_polygon_test.cpp
   geometry/curved_region_test.cpp
   geometry/elliptical_arc_test.cpp
   geometry/pixel_region_test.cpp
@@ -27,6 +28,7 @@ add_executable(cagecheck_tests
   slice/hole_ring_test.cpp
   slice/slice_builder_test.cpp
   slice/cover_arrangement_test.cpp
+  slice/piece_union_test.cpp
   slice/deadline_test.cpp
   closure/verify_test.cpp
   closure/hull_links_test.cpp

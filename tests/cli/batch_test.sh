@@ -70,8 +70,21 @@ if [ $code -eq 0 ] && diff <(untimed "$work/cut.jsonl") <(untimed "$work/holed.j
 
 # Ctrl-C with one worker stops within a second too (it once waited for the running verify's time
 # limit), exits 130, and the summary counts what the file holds (issue 36, items 4 and 5). The
-# scene takes about 16 s: a plate swinging about a robot in its hole, with a threshold.
-sed 's/^version: 1/version: 1\nthreshold: 3/' "$data/regression/two-hole-plate-turns-short-of-a-turn.yaml" > "$work/slow.yaml"
+# scene takes far longer than the second allowed (50 s when measured): fig. 11's object with its
+# robots moved off their places by about 0.063, as margin's search moves them, a cage within a
+# thousandth of opening that needs thousands of arcs.
+cat > "$work/slow.yaml" <<'SLOW'
+version: 1
+name: "fig. 11 with its robots moved about 0.063 by margin's search"
+object:
+  vertices: [[0.995, 0.1], [0.503, 0.362], [0.411, 0.912], [-0.062, 0.617], [-0.584, 0.812], [-0.565, 0.255], [-0.995, -0.1], [-0.503, -0.362], [-0.411, -0.912], [0.062, -0.617], [0.584, -0.812], [0.565, -0.255]]
+  reference: [0, 0]
+robots:
+  - {center: [1.885, 0.238], radius: 0.6}
+  - {center: [-0.2080930312, 1.9408877552], radius: 0.6}
+  - {center: [-1.9282453342, -0.1918261451], radius: 0.6}
+  - {center: [0.2793323151, -1.9324843009], radius: 0.6}
+SLOW
 for jobs in 1 2; do
   start=$(date +%s%N)
   timeout --preserve-status -s INT 1 "$cli" batch "$data/examples/square-four-robots.yaml" "$work/slow.yaml" "$work/slow.yaml" \

@@ -22,6 +22,7 @@
 #include "slice/slice_builder.hpp"
 
 #include <cagecheck/io/scene_file.hpp>
+#include <cagecheck/scene/curved_scene.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -311,6 +312,25 @@ TEST_CASE("the models contain and lie in F(theta) with a robot in the object's h
         "regression/holed-seed77-787467-robot-in-hole.yaml"}) {
     INFO(name);
     CHECK(check_scene(cagecheck::test::data_scene(name), random, 8, 120, tally).empty());
+  }
+  CHECK(tally.outer_checked > 2000);
+  CHECK(tally.inner_checked > 500);
+}
+
+TEST_CASE("the models contain and lie in F(theta) on glyphs with convex holes", "[model][holes]") {
+  // Their robot shapes are the filled outline less the holes (slice/holed_body.hpp): the glyphs'
+  // inner and outer polygons, an 8 (two holes, two filled pieces) and a B (two holes, three).
+  std::mt19937_64 random(39);
+  Tally tally;
+  for (const char* name :
+       {"benchmark/glyphs/eight-5-robots.yaml", "benchmark/glyphs/B-3-robots.yaml"}) {
+    INFO(name);
+    const CurvedScene curved = load_curved_scene_file(cagecheck::test::data_path(name));
+    const auto flat = std::get<FlattenedScene>(flatten(curved, default_flatten_tolerance(curved)));
+    for (const Scene* scene : {&flat.inner, &flat.outer}) {
+      REQUIRE(holed_body(geom::body_frame(scene->object, scene->reference)).has_value());
+      CHECK(check_scene(*scene, random, 3, 100, tally).empty());
+    }
   }
   CHECK(tally.outer_checked > 2000);
   CHECK(tally.inner_checked > 500);

@@ -2,6 +2,8 @@
 
 #include "geometry/ring_geometry.hpp"
 
+#include <algorithm>
+
 namespace cagecheck::detail {
 namespace {
 
@@ -23,6 +25,37 @@ bool some_edge_separates(const Ring& a, const Ring& b) {
 }
 
 }  // namespace
+
+bool strictly_convex_ccw(const Ring& ring) {
+  if (ring.size() < 3) return false;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (geom::orientation(ring[i], ring[(i + 1) % ring.size()], ring[(i + 2) % ring.size()]) <= 0)
+      return false;
+  }
+  return true;
+}
+
+bool convex_strictly_inside(const Ring& inner, const Ring& outer) {
+  for (const Point2& p : inner) {
+    for (std::size_t i = 0; i < outer.size(); ++i) {
+      if (geom::orientation(outer[i], outer[(i + 1) % outer.size()], p) <= 0) return false;
+    }
+  }
+  return true;
+}
+
+bool convex_strictly_apart(const Ring& a, const Ring& b) {
+  const auto separates = [](const Ring& edges, const Ring& points) {
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const bool all_outside = std::all_of(points.begin(), points.end(), [&](const Point2& p) {
+        return geom::orientation(edges[i], edges[(i + 1) % edges.size()], p) < 0;
+      });
+      if (all_outside) return true;
+    }
+    return false;
+  };
+  return separates(a, b) || separates(b, a);
+}
 
 bool convex_interiors_overlap(const Ring& a, const Ring& b) {
   return !some_edge_separates(a, b) && !some_edge_separates(b, a);

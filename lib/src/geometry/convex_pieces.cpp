@@ -120,7 +120,34 @@ std::vector<Ring> merged_convex(const std::vector<Ring>& triangles) {
   return out;
 }
 
-ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b) {
+namespace {
+
+// The index of the lowest-leftmost point (smallest x, then smallest y).
+std::size_t lowest_leftmost(const ConvexPiece& p) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (CGAL::compare_xy(p[i], p[best]) == CGAL::SMALLER) best = i;
+  }
+  return best;
+}
+
+// Whether edge direction `u` comes before `v` counter-clockwise from just past straight down:
+// angles in (-pi/2, pi/2] first (x > 0, or x = 0 pointing up), then (pi/2, 3pi/2], and within a
+// half by the turn from one to the other. From a convex polygon's lowest-leftmost vertex its
+// edges go round in this order: the first points right (a vertex straight above or below would
+// be lower-left or put interior to its left), the last, into that vertex, at most straight down.
+bool comes_first(const KVector& u, const KVector& v) {
+  const auto half = [](const KVector& w) {
+    const CGAL::Sign x = CGAL::sign(w.x());
+    return x == CGAL::POSITIVE || (x == CGAL::ZERO && CGAL::sign(w.y()) == CGAL::POSITIVE) ? 0 : 1;
+  };
+  const int hu = half(u), hv = half(v);
+  if (hu != hv) return hu < hv;
+  return CGAL::orientation(u, v) == CGAL::LEFT_TURN;
+}
+
+// The hull of every pairwise sum: for a point or a segment, where edges have no turn to merge by.
+ConvexPiece hull_of_sums(const ConvexPiece& a, const ConvexPiece& b) {
   std::vector<KPoint> sums;
   sums.reserve(a.size() * b.size());
   for (const KPoint& p : a) {
@@ -129,6 +156,44 @@ ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b) {
   ConvexPiece hull;
   CGAL::convex_hull_2(sums.begin(), sums.end(), std::back_inserter(hull));
   return hull;  // counter-clockwise, extreme points only
+}
+
+}  // namespace
+
+// The edges of a and b merged by direction (the classic linear construction, a + b edges instead
+// of a hull of a * b points), from the sum of their lowest-leftmost vertices, which is the sum's
+// own; corners where the turn is not strictly left dropped, so that only extreme points remain,
+// in the order a hull of all pairwise sums gives them (tests/geometry/convex_pieces_test.cpp).
+ConvexPiece convex_sum(const ConvexPiece& a, const ConvexPiece& b) {
+  if (a.size() < 3 || b.size() < 3) return hull_of_sums(a, b);
+  const std::size_t na = a.size(), nb = b.size();
+  const std::size_t a0 = lowest_leftmost(a), b0 = lowest_leftmost(b);
+  const auto corner_a = [&](std::size_t i) -> const KPoint& { return a[(a0 + i) % na]; };
+  const auto corner_b = [&](std::size_t j) -> const KPoint& { return b[(b0 + j) % nb]; };
+  std::vector<KPoint> chain;
+  chain.reserve(na + nb);
+  std::size_t i = 0, j = 0;
+  while (i < na || j < nb) {
+    chain.push_back(corner_a(i) + (corner_b(j) - CGAL::ORIGIN));
+    if (i == na || j == nb) {  // one polygon's edges are all used: the other's follow
+      (i == na ? j : i) += 1;
+      continue;
+    }
+    const KVector ea = corner_a(i + 1) - corner_a(i);
+    const KVector eb = corner_b(j + 1) - corner_b(j);
+    const bool a_first = comes_first(ea, eb);
+    const bool b_first = !a_first && comes_first(eb, ea);
+    if (!b_first) ++i;  // both when the directions are the same: one edge of the sum
+    if (!a_first) ++j;
+  }
+  ConvexPiece out;
+  out.reserve(chain.size());
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    const KPoint& next = chain[(k + 1) % chain.size()];
+    if (k == 0 || CGAL::orientation(out.back(), chain[k], next) == CGAL::LEFT_TURN)
+      out.push_back(chain[k]);
+  }
+  return out;
 }
 
 }  // namespace cagecheck::detail

@@ -10,6 +10,9 @@
 namespace cagecheck::detail {
 namespace {
 
+// Bodies of up to this many corners are cut one constraint at a time (as they always were).
+constexpr std::size_t kCornersClippedInTurn = 16;
+
 // The inside of edge a -> b of a counter-clockwise ring as n . x <= h, n the outward normal.
 HalfPlane edge_half_plane(const Point2& a, const Point2& b) {
   const Rational nx = b.y - a.y;
@@ -38,6 +41,20 @@ std::optional<Ring> rotation_core(const Ring& body, const ExactRotation& spread)
   // edges turned the other way and by the moved-in middle lines: for each edge, the set that
   // satisfies n(phi) . x <= h for every |phi| <= alpha contains the three constraints' common
   // part (docs/theory.md, "Rotation cores", the middle-line argument).
+  // A body of many corners (a filled outline: docs/theory.md, "Objects with convex holes") has
+  // its constraints met at once, each corner where two of their lines meet: clipped one after
+  // another, each crossing of a crossing doubles the numbers' length. Where that finds no
+  // polygon with interior, the clipping below decides, as it does for every small body.
+  if (body.size() > kCornersClippedInTurn) {
+    std::vector<HalfPlane> planes;
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      const HalfPlane h = edge_half_plane(body[i], body[(i + 1) % body.size()]);
+      planes.push_back(turned(h, spread));
+      planes.push_back(turned(h, back));
+      if (h.c > 0) planes.push_back(HalfPlane{h.a, h.b, h.c * spread.cos});
+    }
+    if (std::optional<Ring> core = half_plane_polygon(std::move(planes))) return core;
+  }
   Ring core = turned(body, spread);
   for (std::size_t i = 0; i < body.size() && core.size() >= 3; ++i) {
     const HalfPlane h = edge_half_plane(body[i], body[(i + 1) % body.size()]);

@@ -21,6 +21,11 @@ std::vector<ConvexPiece> reflected_rotated(const std::vector<Ring>& body_triangl
 std::vector<BoundarySegment> union_of_pieces(const std::vector<ConvexPiece>& pieces,
                                              const Deadline& deadline = {});
 
+/// Boundary (slits included) of the union of open regions, each given by its labelled boundary
+/// (as union_of_pieces and CoverArrangement::union_boundary give them; a region with holes too).
+std::vector<BoundarySegment> union_of_regions(
+    const std::vector<std::vector<BoundarySegment>>& regions, const Deadline& deadline = {});
+
 /// Appends the convex sums t + b of every obstacle triangle t and body piece b (the pieces of
 /// O + (-R A)).
 void append_obstacle_sums(const std::vector<Ring>& obstacle_triangles,

@@ -41,6 +41,7 @@ class Deadline {
       : at_(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                           std::chrono::duration<double>(seconds))),
         set_(true),
+        immediate_(!(seconds > 0)),
         stop_(stop) {}
 
   /// A deadline that passes at its `checks`-th look, whatever the clock says: tests stop long
@@ -60,6 +61,9 @@ class Deadline {
   /// per cell of an arrangement under construction (`pending_cells` of them) as freeing takes.
   bool passed(double pending_cells = 0) const {
     if (!set_) return false;
+    // No time at all has passed at once: the coarse clock may read a tick before `started` (a
+    // precise reading), and a verify that fits in a tick would otherwise finish.
+    if (immediate_) return true;
     if (stop_ && stop_->load(std::memory_order_relaxed)) return true;
     if (counted_) return checks_left_ == 0 || --checks_left_ == 0;
     const double keep = reserve_ + pending_cells * seconds_per_cell_;
@@ -80,6 +84,7 @@ class Deadline {
  private:
   std::chrono::steady_clock::time_point at_{};
   bool set_ = false;
+  bool immediate_ = false;  // a limit of no time: passed at every look
   double reserve_ = 0;
   // Until a verifier has measured its own rate (set_reserve), this guess, on the safe side of
   // what freeing took here (2e-7 to 4e-7 s a cell): a run stopped inside its first slice must

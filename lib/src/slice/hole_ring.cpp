@@ -1,6 +1,7 @@
 #include "slice/hole_ring.hpp"
 
 #include "geometry/convex_clip.hpp"
+#include "geometry/convex_overlap.hpp"
 #include "geometry/eroded_polygon.hpp"
 #include "geometry/exact_bounds.hpp"
 #include "geometry/ring_geometry.hpp"
@@ -8,17 +9,6 @@
 
 namespace cagecheck::detail {
 namespace {
-
-bool convex_ccw(const Ring& ring) {
-  if (ring.size() < 3) return false;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2& a = ring[i];
-    const Point2& b = ring[(i + 1) % ring.size()];
-    const Point2& c = ring[(i + 2) % ring.size()];
-    if (geom::orientation(a, b, c) <= 0) return false;
-  }
-  return true;
-}
 
 // The convex ring with every edge line moved inward by `radius` times a lower bound of its
 // normal's length (at most the radius: what is left holds every centre whose disc of that radius
@@ -36,41 +26,12 @@ Ring eroded_at_most(const Ring& ring, const Rational& radius) {
   return out;
 }
 
-// Every corner of `inner` strictly inside the convex counter-clockwise ring `outer`.
-bool strictly_inside(const Ring& inner, const Ring& outer) {
-  for (const Point2& p : inner) {
-    for (std::size_t i = 0; i < outer.size(); ++i) {
-      if (geom::orientation(outer[i], outer[(i + 1) % outer.size()], p) <= 0) return false;
-    }
-  }
-  return true;
-}
-
-// Two convex counter-clockwise rings strictly apart: an edge of one has the other strictly on
-// its outer side.
-bool strictly_apart(const Ring& a, const Ring& b) {
-  const auto separates = [](const Ring& edges, const Ring& points) {
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-      bool all_outside = true;
-      for (const Point2& p : points) {
-        if (geom::orientation(edges[i], edges[(i + 1) % edges.size()], p) >= 0) {
-          all_outside = false;
-          break;
-        }
-      }
-      if (all_outside) return true;
-    }
-    return false;
-  };
-  return separates(a, b) || separates(b, a);
-}
-
 }  // namespace
 
 bool convex_with_convex_holes(const PolygonWithHoles& body) {
-  if (body.holes.empty() || !convex_ccw(geom::oriented(body.outer, true))) return false;
+  if (body.holes.empty() || !strictly_convex_ccw(geom::oriented(body.outer, true))) return false;
   for (const Ring& h : body.holes) {
-    if (!convex_ccw(geom::oriented(h, true))) return false;
+    if (!strictly_convex_ccw(geom::oriented(h, true))) return false;
   }
   return true;
 }
@@ -91,9 +52,9 @@ std::optional<HoleRing> hole_ring(const PolygonWithHoles& body, const Rational& 
     if (centres.empty()) continue;
     if (centres.size() < 3 || !(geom::twice_signed_area(centres) > 0)) return std::nullopt;
     const auto swept = swept_hull(centres, spread);
-    if (!swept || !strictly_inside(*swept, *core)) return std::nullopt;
+    if (!swept || !convex_strictly_inside(*swept, *core)) return std::nullopt;
     for (const Ring& other : ring.holes) {
-      if (!strictly_apart(*swept, other)) return std::nullopt;
+      if (!convex_strictly_apart(*swept, other)) return std::nullopt;
     }
     ring.holes.push_back(*swept);
   }

@@ -5,6 +5,7 @@
 #include "geometry/ring_geometry.hpp"
 #include "geometry/rotation_core.hpp"
 #include "slice/cobstacle.hpp"
+#include "slice/holed_body.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,28 +13,12 @@
 #include <map>
 
 namespace cagecheck::detail {
-namespace {
-
-// Angles of the outward edge normals of -piece (a convex counter-clockwise ring): an edge a -> b
-// of the piece, d = b - a, has outward normal (d.y, -d.x); reflected through the origin it turns
-// into the edge -a -> -b with normal (-d.y, d.x).
-std::vector<double> reflected_normals(const Ring& piece) {
-  std::vector<double> angles;
-  for (std::size_t i = 0; i < piece.size(); ++i) {
-    const Point2& a = piece[i];
-    const Point2& b = piece[(i + 1) % piece.size()];
-    angles.push_back(std::atan2(to_double(b.x - a.x), to_double(a.y - b.y)));
-  }
-  return angles;
-}
-
-}  // namespace
-
 SliceBuilder::SliceBuilder(const Scene& scene, std::optional<Ring> forbidden)
     : scene_(scene), forbidden_(std::move(forbidden)) {
   const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
   body_ = body;
   body_triangles_ = triangulate(body);
+  holed_ = holed_body(body);
   for (const Obstacle& o : scene.obstacles)
     obstacle_triangles_.push_back(triangulate({o.vertices, {}}));
   Rational max_squared = 0;
@@ -221,7 +206,9 @@ const std::vector<Ring>& SliceBuilder::turning_body(const SliceModel& model) con
 // The shape -A + P(radius) at theta = 0, united with -T + P(turning_radius) for a spread, T the
 // body's rotation cores (outer) or swept hulls (inner): each part is covered at every orientation
 // of the arc (outer), or holds everything covered at one (inner) (docs/theory.md, "Rotation
-// cores"), so their union does. A radius <= 0 leaves its part out.
+// cores"), so their union does. A radius <= 0 leaves its part out. A body with convex holes builds
+// each part from its filled outline and its holes where it can (holed_body.hpp; docs/theory.md,
+// "Objects with convex holes"), from its convex pieces otherwise.
 SliceBuilder::RobotShape& SliceBuilder::robot_shape(const Rational& radius,
                                                     const Rational& turning_radius,
                                                     const SliceModel& model,
@@ -231,25 +218,54 @@ SliceBuilder::RobotShape& SliceBuilder::robot_shape(const Rational& radius,
                      spread.cos, spread.sin};
   auto cached = shapes_.find(key);
   if (cached != shapes_.end()) return cached->second;
-  std::vector<ConvexPiece> sums;
-  if (radius > 0) {
-    const ConvexPiece disc =
-        to_kernel(disc_polygon(radius, directions(model.disc_vertices), model.disc));
-    for (const ConvexPiece& t : reflected_rotated(body_pieces(), identity_rotation()))
-      sums.push_back(convex_sum(t, disc));
-  }
+  std::vector<std::vector<BoundarySegment>> regions;
+  if (radius > 0) regions.push_back(body_sum(radius, model, deadline));
   if (model.spread && turning_radius > 0) {
-    // The cores' and hulls' sides facing a robot lose only their sag (docs/theory.md, "Rotation
-    // cores"): a disc polygon reaching the circle at each side's normal offsets the side by the
-    // full radius, so its corners need only keep up with epsilon around the body's corners.
-    for (const Ring& piece : turning_body(model)) {
-      const ConvexPiece disc = to_kernel(disc_polygon(
-          turning_radius, directions(model.disc_vertices), model.disc, reflected_normals(piece)));
-      sums.push_back(convex_sum(reflected_rotated({piece}, identity_rotation()).front(), disc));
+    std::vector<std::vector<BoundarySegment>> turning =
+        turning_sums(turning_radius, model, deadline);
+    for (auto& r : turning) regions.push_back(std::move(r));
+  }
+  return shapes_.emplace(key, RobotShape{union_of_regions(regions, deadline), std::nullopt})
+      .first->second;
+}
+
+// -A + P(radius): the filled outline less its holes, or the union of the convex pieces' sums.
+std::vector<BoundarySegment> SliceBuilder::body_sum(const Rational& radius, const SliceModel& model,
+                                                    const Deadline& deadline) const {
+  const RobotDisc disc{radius, directions(model.disc_vertices), model.disc};
+  if (holed_) {
+    if (auto sum = holed_sum(*holed_, disc, deadline)) return std::move(*sum);
+  }
+  const ConvexPiece p = to_kernel(disc_polygon(radius, disc.directions, disc.bound));
+  std::vector<ConvexPiece> sums;
+  for (const ConvexPiece& t : reflected_rotated(body_pieces(), identity_rotation()))
+    sums.push_back(convex_sum(t, p));
+  return union_of_pieces(sums, deadline);
+}
+
+// -T + P(turning_radius) for the model's spread, as regions to unite. The cores' and hulls' sides
+// facing a robot lose only their sag (docs/theory.md, "Rotation cores"): a disc polygon reaching
+// the circle at each side's normal offsets the side by the full radius, so its corners need only
+// keep up with epsilon around the body's corners.
+std::vector<std::vector<BoundarySegment>> SliceBuilder::turning_sums(
+    const Rational& turning_radius, const SliceModel& model, const Deadline& deadline) const {
+  const RobotDisc disc{turning_radius, directions(model.disc_vertices), model.disc};
+  if (holed_) {
+    if (model.disc == DiscBound::Inscribed) {
+      if (auto regions = holed_cores(*holed_, *model.spread, disc)) return std::move(*regions);
+    } else if (auto swept = holed_swept(*holed_, *model.spread, disc, deadline)) {
+      return {std::move(*swept)};
     }
   }
-  return shapes_.emplace(key, RobotShape{union_of_pieces(sums, deadline), std::nullopt})
-      .first->second;
+  std::vector<std::vector<BoundarySegment>> regions;
+  for (const Ring& piece : turning_body(model)) {
+    const ConvexPiece p = to_kernel(
+        disc_polygon(turning_radius, disc.directions, disc.bound, reflected_normals(piece)));
+    regions.emplace_back();
+    append_piece_boundary(convex_sum(reflected_rotated({piece}, identity_rotation()).front(), p),
+                          regions.back());
+  }
+  return regions;
 }
 
 // Robots: one shape per modelled radius, placed at each centre with rounded vertices where the

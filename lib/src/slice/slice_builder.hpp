@@ -4,6 +4,7 @@
 
 #include "slice/cover_arrangement.hpp"
 #include "slice/hole_ring.hpp"
+#include "slice/holed_body.hpp"
 #include "slice/rounded_shape.hpp"
 #include "slice/window_clip.hpp"
 
@@ -129,6 +130,14 @@ class SliceBuilder {
                         const ExactRotation& rotation, const SliceModel& model) const;
   RobotShape& robot_shape(const Rational& radius, const Rational& turning_radius,
                           const SliceModel& model, const Deadline& deadline) const;
+  // The two parts of a robot shape (robot_shape), built from holed_ where it serves.
+  std::vector<BoundarySegment> body_sum(const Rational& radius, const SliceModel& model,
+                                        const Deadline& deadline) const;
+  std::vector<std::vector<BoundarySegment>> turning_sums(const Rational& turning_radius,
+                                                         const SliceModel& model,
+                                                         const Deadline& deadline) const;
+  // The body as its filled outline and convex holes, when its holes are all convex.
+  std::optional<HoledBody> holed_;
 };
 
 }  // namespace cagecheck::detail
