@@ -42,7 +42,7 @@ struct VerifyOptions {
   /// the contacts (docs/theory.md, "Contact at the start"), and goes on to max_arcs when the turn
   /// proves nothing; 0: no pause, the turn is tried only once refinement has stopped.
   int contact_turn_arcs = 4096;
-  double time_limit = 60.0;     ///< seconds; then `undecided`
+  double time_limit = 60.0;     ///< seconds; then `undecided` (0 or less: at once)
   int disc_vertices = 32;       ///< corners of the first disc polygons
   int max_disc_vertices = 256;  ///< the disc polygons are refined up to this many corners
   /// certified mode: first try to slide the object straight out at its start orientation (a
