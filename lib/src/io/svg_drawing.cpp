@@ -149,15 +149,16 @@ class DrawingReader {
   std::variant<ImportedScene, SvgDrawingProblem> finish(const pugi::xml_node& root);
 };
 
-// A physical length's unit in millimetres (SVG's absolute units; px is 1/96 in).
+// A physical length's unit in millimetres (SVG's absolute units; px is 1/96 in): 25.4 / 1,
+// / 72, / 6 and / 96, in lowest terms (GMP's arithmetic is defined on canonical operands only).
 std::optional<Rational> millimetres_per(const std::string& unit) {
   if (unit == "mm") return Rational(1);
   if (unit == "cm") return Rational(10);
   if (unit == "m") return Rational(1000);
-  if (unit == "in") return Rational(254, 10);
-  if (unit == "pt") return Rational(254, 720);
-  if (unit == "pc") return Rational(254, 60);
-  if (unit == "px" || unit.empty()) return Rational(254, 960);
+  if (unit == "in") return Rational(127, 5);
+  if (unit == "pt") return Rational(127, 360);
+  if (unit == "pc") return Rational(127, 30);
+  if (unit == "px" || unit.empty()) return Rational(127, 480);
   return std::nullopt;
 }
 

@@ -62,7 +62,11 @@ constexpr int kChoose[5][5] = {
 bool nonnegative(const Poly<Rational>& p) {
   for (int k = 0; k < 5; ++k) {
     Rational b = 0;
-    for (int j = 0; j <= k; ++j) b += p[j] * Rational(kChoose[k][j], kChoose[4][j]);
+    for (int j = 0; j <= k; ++j) {
+      Rational weight(kChoose[k][j], kChoose[4][j]);
+      weight.canonicalize();  // 2/4, 3/6: GMP's arithmetic is defined on canonical operands only
+      b += p[j] * weight;
+    }
     if (b < 0) return false;
   }
   return true;
