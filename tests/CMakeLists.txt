@@ -29,6 +29,7 @@ add_executable(cagecheck_tests
   slice/slice_builder_test.cpp
   slice/cover_arrangement_test.cpp
   slice/piece_union_test.cpp
+  slice/swept_inside_test.cpp
   slice/deadline_test.cpp
   closure/verify_test.cpp
   closure/hull_links_test.cpp

@@ -4,6 +4,7 @@
 // convex holes").
 #include "geometry/convex_clip.hpp"
 #include "geometry/ring_geometry.hpp"
+#include "support/exact_rings.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -48,24 +49,7 @@ Ring by_clipping(const Ring& start, const std::vector<HalfPlane>& planes) {
   for (const HalfPlane& h : planes) {
     if (left.size() >= 3) left = clipped_convex(left, h);
   }
-  Ring corners;
-  for (std::size_t i = 0; i < left.size(); ++i) {
-    if (geom::orientation(left[(i + left.size() - 1) % left.size()], left[i],
-                          left[(i + 1) % left.size()]) > 0)
-      corners.push_back(left[i]);
-  }
-  return corners;
-}
-
-// The same cyclic sequence of exact points.
-bool same_ring(const Ring& a, const Ring& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t shift = 0; shift < b.size(); ++shift) {
-    bool all = true;
-    for (std::size_t k = 0; k < a.size() && all; ++k) all = a[k] == b[(k + shift) % b.size()];
-    if (all) return true;
-  }
-  return false;
+  return geom::left_turning_corners(left);
 }
 
 }  // namespace
@@ -94,7 +78,7 @@ TEST_CASE("half-planes met at once give what clipping gives", "[geometry][clip]"
     INFO("trial " << trial << ", " << n << " corners, moved in up to " << scale);
     if (met) {
       ++polygons;
-      REQUIRE(same_ring(*met, clipped));
+      REQUIRE(test::same_cyclic_ring(*met, clipped));
     } else {
       ++none;
       REQUIRE(clipped.size() < 3);  // no polygon with interior
@@ -120,5 +104,5 @@ TEST_CASE("half-planes that leave a segment, a point or an open strip give no po
   twice.insert(twice.begin(), again.rbegin(), again.rend());
   const std::optional<Ring> met = half_plane_polygon(twice);
   REQUIRE(met);
-  CHECK(same_ring(*met, square));
+  CHECK(test::same_cyclic_ring(*met, square));
 }

@@ -175,3 +175,17 @@ TEST_CASE("a segment's squared distance to a polygon's boundary, holes included"
   const Point2 a{Rational(3), Rational(-3)}, b{Rational(3), Rational(3)};
   CHECK(geom::squared_distance_to_boundary(a, b, p) == 1);
 }
+
+TEST_CASE("a clipped ring keeps only its strictly left-turning corners", "[geometry]") {
+  // A square with a corner in the middle of its bottom side and a spike folded back from its
+  // left side: the square's four corners remain, in order; a corner given twice turns nowhere
+  // (both copies go).
+  const Ring ring{{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 1}, {-1, 1}, {0, 1}};
+  const Ring corners = geom::left_turning_corners(ring);
+  REQUIRE(corners.size() == 4);
+  CHECK(corners[0] == Point2{0, 0});
+  CHECK(corners[1] == Point2{2, 0});
+  CHECK(corners[2] == Point2{2, 2});
+  CHECK(corners[3] == Point2{0, 2});
+  CHECK(geom::left_turning_corners({{0, 0}, {2, 0}, {2, 2}, {2, 2}, {0, 2}}).size() == 3);
+}

@@ -13,11 +13,20 @@ Vec to_vec(const Point2& p) {
 
 }  // namespace
 
-double distance_to_segment(Vec p, Vec a, Vec b) {
+namespace {
+
+double squared_distance_to_segment(Vec p, Vec a, Vec b) {
   const Vec d = b - a, q = p - a;
   const double len2 = dot(d, d);
   const double t = len2 > 0 ? std::clamp(dot(q, d) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(q.x - t * d.x, q.y - t * d.y);
+  const double x = q.x - t * d.x, y = q.y - t * d.y;
+  return x * x + y * y;
+}
+
+}  // namespace
+
+double distance_to_segment(Vec p, Vec a, Vec b) {
+  return std::sqrt(squared_distance_to_segment(p, a, b));
 }
 
 Vec closest_on_segment(Vec p, Vec a, Vec b) {
@@ -33,8 +42,9 @@ double segment_distance(Vec a, Vec b, Vec c, Vec d) {
   if (((abc > 0 && abd < 0) || (abc < 0 && abd > 0)) &&
       ((cda > 0 && cdb < 0) || (cda < 0 && cdb > 0)))
     return 0;
-  return std::min({distance_to_segment(a, c, d), distance_to_segment(b, c, d),
-                   distance_to_segment(c, a, b), distance_to_segment(d, a, b)});
+  return std::sqrt(
+      std::min({squared_distance_to_segment(a, c, d), squared_distance_to_segment(b, c, d),
+                squared_distance_to_segment(c, a, b), squared_distance_to_segment(d, a, b)}));
 }
 
 bool inside_ring(Vec p, const std::vector<Vec>& ring) {
@@ -56,12 +66,13 @@ bool FloatModel::inside_object(Vec p) const {
 
 double FloatModel::distance_to_object(Vec p) const {
   if (inside_object(p)) return -1;
+  // Squared distances, one root at the end (a root per edge was most of a full turn's plan).
   double best = HUGE_VAL;
   for (const auto& ring : rings) {
     for (std::size_t i = 0; i < ring.size(); ++i)
-      best = std::min(best, distance_to_segment(p, ring[i], ring[(i + 1) % ring.size()]));
+      best = std::min(best, squared_distance_to_segment(p, ring[i], ring[(i + 1) % ring.size()]));
   }
-  return best;
+  return std::sqrt(best);
 }
 
 // Robots and obstacles are turned back into the body frame instead of turning the object. A

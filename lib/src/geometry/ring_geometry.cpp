@@ -241,6 +241,16 @@ Ring without_repeated_vertices(const Ring& ring) {
   return out;
 }
 
+Ring left_turning_corners(const Ring& ring) {
+  Ring out;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2& before = ring[(i + ring.size() - 1) % ring.size()];
+    const Point2& after = ring[(i + 1) % ring.size()];
+    if (orientation(before, ring[i], after) > 0) out.push_back(ring[i]);
+  }
+  return out;
+}
+
 std::optional<RingDefect> ring_defect(const Ring& ring) {
   using Kind = RingDefect::Kind;
   const int n = static_cast<int>(ring.size());

@@ -51,6 +51,10 @@ struct RingDefect {
 /// Removes repeated consecutive vertices (including a last vertex equal to the first).
 Ring without_repeated_vertices(const Ring& ring);
 
+/// The corners at which the ring turns strictly left, in order: what clipping a convex
+/// counter-clockwise ring leaves once its collinear and repeated corners are dropped.
+Ring left_turning_corners(const Ring& ring);
+
 /// Checks that a ring (already without repeated consecutive vertices) is a simple polygon of
 /// nonzero area: at least 3 vertices, no edge touching a non-adjacent edge, no adjacent edges
 /// folding back over each other. Edge i joins vertex i to vertex i+1.

@@ -30,15 +30,47 @@ std::optional<HoledBody> holed_body(const PolygonWithHoles& body) {
 // (>= 0: P holds the origin). The half-planes meet in a polygon found at once where they have
 // one with interior; otherwise (nothing, a segment or a point left) Y is clipped by each in turn,
 // exactly, to tell which.
+namespace {
+
+// max over the corners q of the convex ring p of cross(d, q), at least 0. Along a convex ring a
+// linear function rises to its largest value and falls back, level only along a side at the top
+// or the bottom: a corner no lower than its two neighbours and higher than one of them is a
+// largest one (docs/theory.md, "Objects with convex holes"). Doubles pick the candidate, three
+// exact values confirm it; where they do not, every corner is tried, exactly.
+Rational reach_towards(const Rational& dx, const Rational& dy, const Ring& p,
+                       const std::vector<std::pair<double, double>>& near) {
+  const auto exact = [&](std::size_t k) { return Rational(dx * p[k].y - dy * p[k].x); };
+  const double fx = dx.get_d(), fy = dy.get_d();
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    if (fx * near[k].second - fy * near[k].first > fx * near[best].second - fy * near[best].first)
+      best = k;
+  }
+  if (p.size() >= 3) {
+    const Rational top = exact(best);
+    const Rational after = exact((best + 1) % p.size());
+    const Rational before = exact((best + p.size() - 1) % p.size());
+    if (after <= top && before <= top && (after < top || before < top))
+      return std::max(Rational(0), top);
+  }
+  Rational reach = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) reach = std::max(reach, exact(k));
+  return reach;
+}
+
+}  // namespace
+
 std::optional<Ring> swept_inside(const Ring& y, const Ring& p) {
+  std::vector<std::pair<double, double>> near;
+  near.reserve(p.size());
+  for (const Point2& q : p) near.emplace_back(q.x.get_d(), q.y.get_d());
   std::vector<HalfPlane> planes;
   planes.reserve(y.size());
   for (std::size_t i = 0; i < y.size(); ++i) {
     const Point2& a = y[i];
     const Point2& b = y[(i + 1) % y.size()];
     const Rational dx = b.x - a.x, dy = b.y - a.y;
-    Rational reach = 0;
-    for (const Point2& q : p) reach = std::max(reach, Rational(dx * q.y - dy * q.x));
+    const Rational reach = reach_towards(dx, dy, p, near);
     // cross(d, x - a) = dx (x.y - a.y) - dy (x.x - a.x) >= reach, as a x + b y <= c:
     planes.push_back(HalfPlane{dy, -dx, dy * a.x - dx * a.y - reach});
   }
@@ -47,12 +79,7 @@ std::optional<Ring> swept_inside(const Ring& y, const Ring& p) {
   for (std::size_t i = 0; i < planes.size() && left.size() >= 3; ++i)
     left = clipped_convex(left, planes[i]);
   // Clipping keeps corners on a line and may leave collinear ones: only strict turns count.
-  Ring corners;
-  for (std::size_t i = 0; i < left.size(); ++i) {
-    const Point2& before = left[(i + left.size() - 1) % left.size()];
-    const Point2& after = left[(i + 1) % left.size()];
-    if (geom::orientation(before, left[i], after) > 0) corners.push_back(left[i]);
-  }
+  const Ring corners = geom::left_turning_corners(left);
   if (corners.size() >= 3) return corners;
   if (left.empty()) return Ring{};
   return std::nullopt;  // a segment or a point
@@ -122,48 +149,63 @@ std::optional<std::vector<BoundarySegment>> holed_sum(const HoledBody& body, con
   return out;
 }
 
-std::optional<std::vector<std::vector<BoundarySegment>>> holed_cores(const HoledBody& body,
-                                                                     const ExactRotation& spread,
-                                                                     const RobotDisc& disc) {
-  std::vector<Ring> cores;
+std::optional<HoledTurning> holed_turning(const HoledBody& body, const ExactRotation& spread,
+                                          bool outer) {
+  HoledTurning out;
+  if (!outer) {
+    for (const Ring& piece : body.filled_pieces) {
+      const std::optional<Ring> hull = swept_hull(piece, spread);
+      if (!hull) return std::nullopt;  // not for a spread the arcs use (rotation_core.hpp)
+      out.pieces.push_back(*hull);
+    }
+    for (const Ring& h : body.holes) {
+      const std::optional<Ring> core = rotation_core(h, spread);
+      out.holes.push_back(core && core->size() >= 3 ? *core : Ring{});
+    }
+    return out;
+  }
   for (const Ring& piece : body.filled_pieces) {
     const std::optional<Ring> core = rotation_core(piece, spread);
-    cores.push_back(core && core->size() >= 3 ? *core : Ring{});
+    out.pieces.push_back(core && core->size() >= 3 ? *core : Ring{});
   }
   // Each hole's swept hull inside exactly one core, strictly, and strictly apart from the other
   // cores and hulls: then every piece's set below is a convex region with convex holes strictly
   // inside it, and a convex part of x - int(P_L) that meets core(L) only inside hulls lies in one.
-  std::vector<Ring> hulls;
-  std::vector<std::size_t> home;
   for (const Ring& h : body.holes) {
     const std::optional<Ring> hull = swept_hull(h, spread);
     if (!hull) return std::nullopt;
     std::optional<std::size_t> in;
-    for (std::size_t j = 0; j < cores.size(); ++j) {
-      if (cores[j].empty()) continue;
-      if (convex_strictly_inside(*hull, cores[j])) {
+    for (std::size_t j = 0; j < out.pieces.size(); ++j) {
+      if (out.pieces[j].empty()) continue;
+      if (convex_strictly_inside(*hull, out.pieces[j])) {
         if (in) return std::nullopt;
         in = j;
-      } else if (!convex_strictly_apart(*hull, cores[j])) {
+      } else if (!convex_strictly_apart(*hull, out.pieces[j])) {
         return std::nullopt;
       }
     }
     if (!in) return std::nullopt;
-    for (const Ring& other : hulls) {
+    for (const Ring& other : out.holes) {
       if (!convex_strictly_apart(*hull, other)) return std::nullopt;
     }
-    hulls.push_back(*hull);
-    home.push_back(*in);
+    out.holes.push_back(*hull);
+    out.home.push_back(*in);
   }
+  return out;
+}
+
+std::optional<std::vector<std::vector<BoundarySegment>>> holed_cores(const HoledTurning& outer,
+                                                                     const RobotDisc& disc) {
   std::vector<std::vector<BoundarySegment>> regions;
-  for (std::size_t j = 0; j < cores.size(); ++j) {
-    if (cores[j].empty()) continue;
-    const Ring p = disc_for(disc, &cores[j]);
+  for (std::size_t j = 0; j < outer.pieces.size(); ++j) {
+    const Ring& core = outer.pieces[j];
+    if (core.empty()) continue;
+    const Ring p = disc_for(disc, &core);
     std::vector<BoundarySegment> region =
-        piece_boundary(convex_sum(to_kernel(reflected(cores[j])), to_kernel(p)));
-    for (std::size_t k = 0; k < hulls.size(); ++k) {
-      if (home[k] != j) continue;
-      const std::optional<Ring> inside = swept_inside(reflected(hulls[k]), p);
+        piece_boundary(convex_sum(to_kernel(reflected(core)), to_kernel(p)));
+    for (std::size_t k = 0; k < outer.holes.size(); ++k) {
+      if (outer.home[k] != j) continue;
+      const std::optional<Ring> inside = swept_inside(reflected(outer.holes[k]), p);
       if (!inside) return std::nullopt;
       if (!inside->empty()) append_hole_boundary(*inside, region);
     }
@@ -172,22 +214,16 @@ std::optional<std::vector<std::vector<BoundarySegment>>> holed_cores(const Holed
   return regions;
 }
 
-std::optional<std::vector<BoundarySegment>> holed_swept(const HoledBody& body,
-                                                        const ExactRotation& spread,
-                                                        const RobotDisc& disc,
-                                                        const Deadline& deadline) {
+std::vector<BoundarySegment> holed_swept(const HoledTurning& inner, const RobotDisc& disc,
+                                         const Deadline& deadline) {
   std::vector<ConvexPiece> sums;
-  for (const Ring& piece : body.filled_pieces) {
-    const std::optional<Ring> hull = swept_hull(piece, spread);
-    if (!hull) return std::nullopt;  // not for a spread the arcs use (rotation_core.hpp)
-    sums.push_back(convex_sum(to_kernel(reflected(*hull)), to_kernel(disc_for(disc, &*hull))));
-  }
+  for (const Ring& hull : inner.pieces)
+    sums.push_back(convex_sum(to_kernel(reflected(hull)), to_kernel(disc_for(disc, &hull))));
   std::vector<BoundarySegment> out = union_of_pieces(sums, deadline);
   const Ring p = disc_for(disc, nullptr);
-  for (const Ring& h : body.holes) {
-    const std::optional<Ring> core = rotation_core(h, spread);
-    if (!core || core->size() < 3) continue;
-    const std::optional<Ring> inside = swept_inside(reflected(*core), p);
+  for (const Ring& core : inner.holes) {
+    if (core.empty()) continue;
+    const std::optional<Ring> inside = swept_inside(reflected(core), p);
     if (inside && !inside->empty()) append_hole_boundary(*inside, out);
   }
   return out;

@@ -53,25 +53,36 @@ struct RobotDisc {
 std::optional<std::vector<BoundarySegment>> holed_sum(const HoledBody& body, const RobotDisc& disc,
                                                       const Deadline& deadline);
 
-/// The outer model's turning part for a spread: per filled piece L, -core(L) + P_L (P_L facing
-/// the core's sides) less, for each hole H whose swept hull lies strictly inside core(L), the set
-/// {x : x - P_L inside -swept_hull(H)}: one region per piece, each covered at every orientation
-/// of the arc. Empty where a hole's swept hull is not strictly inside one core and strictly apart
-/// from the other cores and the other holes' hulls, or leaves only a segment or a point (then A's
-/// own pieces' cores serve).
-std::optional<std::vector<std::vector<BoundarySegment>>> holed_cores(const HoledBody& body,
-                                                                     const ExactRotation& spread,
+/// What the turning parts below take from a spread alone, shared by every radius and corner count
+/// of that spread: for the outer model the rotation cores of the filled pieces and the holes'
+/// swept hulls, with the core that holds each hull; for the inner model the swept hulls of the
+/// filled pieces and the holes' rotation cores. Made by holed_turning.
+struct HoledTurning {
+  std::vector<Ring> pieces;       ///< per filled piece; an empty ring where its core is empty
+  std::vector<Ring> holes;        ///< per hole; an empty ring where its core is empty (inner)
+  std::vector<std::size_t> home;  ///< outer: the piece whose core holds each hole's hull
+};
+
+/// The spread's sets (outer: `outer` true). Empty where the turning part cannot be built from
+/// the holed body: for the outer model where a hole's swept hull is not strictly inside one core
+/// and strictly apart from the other cores and the other holes' hulls; for either, a spread too
+/// wide for swept hulls (none the arcs use). Then A's own pieces serve.
+std::optional<HoledTurning> holed_turning(const HoledBody& body, const ExactRotation& spread,
+                                          bool outer);
+
+/// The outer model's turning part: per filled piece L, -core(L) + P_L (P_L facing the core's
+/// sides) less, for each hole H whose swept hull lies inside core(L), the set {x : x - P_L inside
+/// -swept_hull(H)}: one region per piece, each covered at every orientation of the arc. Empty
+/// where a hole's set leaves only a segment or a point (then A's own pieces' cores serve).
+std::optional<std::vector<std::vector<BoundarySegment>>> holed_cores(const HoledTurning& outer,
                                                                      const RobotDisc& disc);
 
-/// The inner model's turning part for a spread: the union of -swept_hull(L) + P_L over the
-/// filled pieces, less {x : x - P inside -core(H)} for each hole H with a core and a set with
-/// interior (a superset of every orientation's C-obstacle of the arc: the holes are only taken
-/// out where the robot is inside the hole at every one of them). Empty for a spread too wide for
-/// swept hulls (none the arcs use).
-std::optional<std::vector<BoundarySegment>> holed_swept(const HoledBody& body,
-                                                        const ExactRotation& spread,
-                                                        const RobotDisc& disc,
-                                                        const Deadline& deadline);
+/// The inner model's turning part: the union of -swept_hull(L) + P_L over the filled pieces,
+/// less {x : x - P inside -core(H)} for each hole H with a core and a set with interior (a
+/// superset of every orientation's C-obstacle of the arc: the holes are only taken out where the
+/// robot is inside the hole at every one of them).
+std::vector<BoundarySegment> holed_swept(const HoledTurning& inner, const RobotDisc& disc,
+                                         const Deadline& deadline);
 
 /// Angles of the outward edge normals of -piece (a convex counter-clockwise ring), where a disc
 /// polygon summed with it should reach the circle (docs/theory.md, "Disc polygons that face the

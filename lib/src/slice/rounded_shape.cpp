@@ -110,21 +110,32 @@ RoundedShape::RoundedShape(const std::vector<BoundarySegment>& exact, double mar
 std::optional<std::vector<BoundarySegment>> RoundedShape::placed(const ExactRotation& rotation,
                                                                  const Point2& center) const {
   if (!movable_) return std::nullopt;
-  const Interval c = to_interval(rotation.cos), s = to_interval(rotation.sin);
-  const IntervalPoint t = to_interval(center);
+  const Interval c0 = to_interval(rotation.cos), s0 = to_interval(rotation.sin);
+  const IntervalPoint t0 = to_interval(center);
+  // The vertices' new places as doubles, under one rounding-mode switch for the whole loop
+  // (the protected interval type switches for every operation: most of this function's time).
+  std::vector<double> at(2 * x_lo_.size());
+  {
+    using Fast = CGAL::Interval_nt<false>;  // valid only while rounding is set upward
+    const CGAL::Protect_FPU_rounding<true> upward;
+    const Fast c(c0.inf(), c0.sup()), s(s0.inf(), s0.sup());
+    const Fast tx(t0.x.inf(), t0.x.sup()), ty(t0.y.inf(), t0.y.sup());
+    const double allowed = 0.5 * margin_;
+    for (std::size_t i = 0; i < x_lo_.size(); ++i) {
+      const Fast x(x_lo_[i], x_hi_[i]), y(y_lo_[i], y_hi_[i]);
+      // Encloses the exact R v + t; any double inside is within the enclosure's width of it.
+      const Fast px = c * x - s * y + tx;
+      const Fast py = s * x + c * y + ty;
+      // Widths rounded upward: a width accepted here is at most the allowed one.
+      if (!(px.sup() - px.inf() <= allowed && py.sup() - py.inf() <= allowed)) return std::nullopt;
+      // Any double in the enclosure will do; the clamp keeps the (upward-rounded) middle in it.
+      at[2 * i] = std::clamp(px.inf() + 0.5 * (px.sup() - px.inf()), px.inf(), px.sup());
+      at[2 * i + 1] = std::clamp(py.inf() + 0.5 * (py.sup() - py.inf()), py.inf(), py.sup());
+    }
+  }
   std::vector<KPoint> moved;
   moved.reserve(x_lo_.size());
-  for (std::size_t i = 0; i < x_lo_.size(); ++i) {
-    const Interval x(x_lo_[i], x_hi_[i]), y(y_lo_[i], y_hi_[i]);
-    // Encloses the exact R v + t; any double inside is within the enclosure's width of it.
-    const Interval px = c * x - s * y + t.x;
-    const Interval py = s * x + c * y + t.y;
-    if (!(px.sup() - px.inf() <= 0.5 * margin_ && py.sup() - py.inf() <= 0.5 * margin_))
-      return std::nullopt;
-    const double mx = std::clamp(px.inf() + 0.5 * (px.sup() - px.inf()), px.inf(), px.sup());
-    const double my = std::clamp(py.inf() + 0.5 * (py.sup() - py.inf()), py.inf(), py.sup());
-    moved.emplace_back(mx, my);
-  }
+  for (std::size_t i = 0; i < x_lo_.size(); ++i) moved.emplace_back(at[2 * i], at[2 * i + 1]);
   std::vector<BoundarySegment> out;
   out.reserve(edges_.size());
   for (const Edge& e : edges_)

@@ -17,6 +17,7 @@ SliceBuilder::SliceBuilder(const Scene& scene, std::optional<Ring> forbidden)
     : scene_(scene), forbidden_(std::move(forbidden)) {
   const PolygonWithHoles body = geom::body_frame(scene.object, scene.reference);
   body_ = body;
+  convex_with_convex_holes_ = convex_with_convex_holes(body);
   body_triangles_ = triangulate(body);
   holed_ = holed_body(body);
   for (const Obstacle& o : scene.obstacles)
@@ -131,19 +132,17 @@ std::vector<BoundarySegment> SliceBuilder::segments(const ExactRotation& rotatio
 void SliceBuilder::append_obstacles(std::vector<BoundarySegment>& out,
                                     const ExactRotation& rotation, const SliceModel& model,
                                     const Deadline& deadline) const {
+  if (obstacle_triangles_.empty()) return;  // (and no rotation cores made for them)
   const bool outer = model.disc == DiscBound::Inscribed;
   const bool cored = outer && model.spread && !turning_body(model).empty();
   const bool swept = !outer && model.spread;
   const int dilation_vertices = std::max(8, model.disc_vertices / 2);
   // -R A, for the obstacles only (robot shapes are cached at theta = 0 and placed below), and
   // -R T for the body's rotation cores or swept hulls T: once for all obstacles.
-  const std::vector<ConvexPiece> reflected = obstacle_triangles_.empty()
-                                                 ? std::vector<ConvexPiece>{}
-                                                 : reflected_rotated(body_pieces(), rotation);
+  const std::vector<ConvexPiece> reflected = reflected_rotated(body_pieces(), rotation);
   const std::vector<ConvexPiece> reflected_turning =
-      (cored || swept) && !obstacle_triangles_.empty()
-          ? reflected_rotated(turning_body(model), rotation)
-          : std::vector<ConvexPiece>{};
+      cored || swept ? reflected_rotated(turning_body(model), rotation)
+                     : std::vector<ConvexPiece>{};
   for (const auto& triangles : obstacle_triangles_) {
     deadline.check();
     std::vector<Ring> modelled;
@@ -203,6 +202,17 @@ const std::vector<Ring>& SliceBuilder::turning_body(const SliceModel& model) con
   return it->second;
 }
 
+const HoledTurning* SliceBuilder::holed_turning_of(const SliceModel& model) const {
+  if (!holed_) return nullptr;
+  const ExactRotation& spread = model.spread.value();
+  const bool outer = model.disc == DiscBound::Inscribed;
+  const auto key = std::make_tuple(outer, spread.cos, spread.sin);
+  auto it = holed_turning_.find(key);
+  if (it == holed_turning_.end())
+    it = holed_turning_.emplace(key, holed_turning(*holed_, spread, outer)).first;
+  return it->second ? &*it->second : nullptr;
+}
+
 // The shape -A + P(radius) at theta = 0, united with -T + P(turning_radius) for a spread, T the
 // body's rotation cores (outer) or swept hulls (inner): each part is covered at every orientation
 // of the arc (outer), or holds everything covered at one (inner) (docs/theory.md, "Rotation
@@ -250,12 +260,9 @@ std::vector<BoundarySegment> SliceBuilder::body_sum(const Rational& radius, cons
 std::vector<std::vector<BoundarySegment>> SliceBuilder::turning_sums(
     const Rational& turning_radius, const SliceModel& model, const Deadline& deadline) const {
   const RobotDisc disc{turning_radius, directions(model.disc_vertices), model.disc};
-  if (holed_) {
-    if (model.disc == DiscBound::Inscribed) {
-      if (auto regions = holed_cores(*holed_, *model.spread, disc)) return std::move(*regions);
-    } else if (auto swept = holed_swept(*holed_, *model.spread, disc, deadline)) {
-      return {std::move(*swept)};
-    }
+  if (const HoledTurning* turning = holed_turning_of(model)) {
+    if (model.disc != DiscBound::Inscribed) return {holed_swept(*turning, disc, deadline)};
+    if (auto regions = holed_cores(*turning, disc)) return std::move(*regions);
   }
   std::vector<std::vector<BoundarySegment>> regions;
   for (const Ring& piece : turning_body(model)) {
@@ -337,7 +344,7 @@ void SliceBuilder::append_robots(std::vector<BoundarySegment>& out, const ExactR
 // would.
 void SliceBuilder::append_hole_ring(std::vector<BoundarySegment>& out, const Robot& robot,
                                     const ExactRotation& rotation, const SliceModel& model) const {
-  if (!convex_with_convex_holes(body_)) return;
+  if (!convex_with_convex_holes_) return;
   const Point2 at_start{robot.center.x - scene_.reference.x, robot.center.y - scene_.reference.y};
   if (std::none_of(body_.holes.begin(), body_.holes.end(), [&](const Ring& h) {
         return geom::side_of_ring(at_start, h) == geom::Side::Inside;

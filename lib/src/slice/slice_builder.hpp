@@ -125,6 +125,7 @@ class SliceBuilder {
   // The body in its frame (for the plate around a hole), and the rings built from it by radius
   // and spread (cos, sin): empty where hole_ring gives none.
   PolygonWithHoles body_;
+  bool convex_with_convex_holes_ = false;  // of body_: whether hole rings can serve at all
   mutable std::map<std::tuple<Rational, Rational, Rational>, std::optional<HoleRing>> hole_rings_;
   void append_hole_ring(std::vector<BoundarySegment>& out, const Robot& robot,
                         const ExactRotation& rotation, const SliceModel& model) const;
@@ -136,8 +137,12 @@ class SliceBuilder {
   std::vector<std::vector<BoundarySegment>> turning_sums(const Rational& turning_radius,
                                                          const SliceModel& model,
                                                          const Deadline& deadline) const;
-  // The body as its filled outline and convex holes, when its holes are all convex.
+  // The body as its filled outline and convex holes, when its holes are all convex, and what its
+  // turning parts take from each spread, by model and spread (cos, sin), like turning_.
   std::optional<HoledBody> holed_;
+  mutable std::map<std::tuple<bool, Rational, Rational>, std::optional<HoledTurning>>
+      holed_turning_;
+  const HoledTurning* holed_turning_of(const SliceModel& model) const;
 };
 
 }  // namespace cagecheck::detail

@@ -20,9 +20,17 @@ bool on_box_line(const KPoint& p, const Window& w) {
 // Half-open in y, so a ray through a vertex counts each crossing once.
 std::optional<int> cover_at(const KPoint& p, const std::vector<BoundarySegment>& segments) {
   int count = 0;
+  const auto py = p.approx().y();
   for (const BoundarySegment& s : segments) {
     const KPoint& a = s.source;
     const KPoint& b = s.target;
+    // Both ends certainly above or below p: the ray misses it (the enclosures need no lazy
+    // number, whose every coordinate read is a construction).
+    const auto ay = a.approx().y(), by = b.approx().y();
+    if ((ay.inf() > py.sup() && by.inf() > py.sup()) ||
+        (ay.sup() < py.inf() && by.sup() < py.inf())) {
+      continue;
+    }
     const bool up = a.y() <= p.y() && p.y() < b.y();
     const bool down = b.y() <= p.y() && p.y() < a.y();
     if (!up && !down) continue;
@@ -132,10 +140,13 @@ bool clip_segments(const std::vector<BoundarySegment>& segments, const Window& w
   const auto xlo = CGAL::to_interval(w.lo.x()), xhi = CGAL::to_interval(w.hi.x());
   const auto ylo = CGAL::to_interval(w.lo.y()), yhi = CGAL::to_interval(w.hi.y());
   for (const BoundarySegment& s : segments) {
-    const auto ax = CGAL::to_interval(s.source.x()), ay = CGAL::to_interval(s.source.y());
-    const auto bx = CGAL::to_interval(s.target.x()), by = CGAL::to_interval(s.target.y());
-    const double x_min = std::min(ax.first, bx.first), x_max = std::max(ax.second, bx.second);
-    const double y_min = std::min(ay.first, by.first), y_max = std::max(ay.second, by.second);
+    // The points' own enclosures (reading a lazy point's coordinate constructs a number).
+    const auto& pa = s.source.approx();
+    const auto& pb = s.target.approx();
+    const double x_min = std::min(pa.x().inf(), pb.x().inf());
+    const double x_max = std::max(pa.x().sup(), pb.x().sup());
+    const double y_min = std::min(pa.y().inf(), pb.y().inf());
+    const double y_max = std::max(pa.y().sup(), pb.y().sup());
     if (x_max < xlo.first || x_min > xhi.second || y_max < ylo.first || y_min > yhi.second)
       continue;
     if (x_min > xlo.second && x_max < xhi.first && y_min > ylo.second && y_max < yhi.first) {
