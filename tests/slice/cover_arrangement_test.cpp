@@ -106,3 +106,48 @@ TEST_CASE("triangles sharing corners and edges: every label is point-in-triangle
     }
   }
 }
+
+TEST_CASE("corners a hair across or short of another region's side: labels stay exact",
+          "[arrangement]") {
+  // The sweep skips pairs of segments that certainly do not meet, judged in intervals on the
+  // points' enclosures; pairs that cross or miss by less than the enclosures' width must still
+  // reach the exact test. T is the triangle (0,0), (4,0), (0,4); U has a corner at (2 + s, 2 + s)
+  // for s = -e (across T's long side: its sides cross it a hair from (2, 2)) or s = +e (short of
+  // it), e from 2^-20 (many doubles wide) to 2^-80 (below the doubles' resolution at 2).
+  const auto point = [](const FT& x, const FT& y) { return KPoint(x, y); };
+  const auto orient = [](const KPoint& a, const KPoint& b, const KPoint& c) {
+    return CGAL::orientation(a, b, c);
+  };
+  const auto in_closed = [&](const ConvexPiece& t, const KPoint& p) {
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (orient(t[k], t[(k + 1) % t.size()], p) == CGAL::RIGHT_TURN) return false;
+    }
+    return true;
+  };
+  for (int bits : {20, 40, 52, 60, 80}) {
+    for (int sign : {-1, 1}) {
+      const FT e = FT(sign) * FT(mpq_class(1) / (mpq_class(1) << bits));
+      const ConvexPiece t{at(0, 0), at(4, 0), at(0, 4)};
+      const ConvexPiece u{point(2 + e, 2 + e), at(6, 2), at(6, 6), at(2, 6)};
+      std::vector<BoundarySegment> segments;
+      append_piece_boundary(t, segments);
+      append_piece_boundary(u, segments);
+      const CoverArrangement g(segments);
+      // Points about the corner at steps of e / 4: in both, one, or neither.
+      for (int i = -8; i <= 8; ++i) {
+        for (int j = -8; j <= 8; ++j) {
+          const FT step = (e < 0 ? -e : e) / 4;
+          const KPoint p = point(2 + i * step, 2 + j * step);
+          INFO("e = " << sign << " * 2^-" << bits << ", point 2 + (" << i << ", " << j
+                      << ") e / 4");
+          const bool closed = in_closed(t, p) || in_closed(u, p);
+          CHECK(g.in_covered_closure(p) == closed);
+          if (!closed) CHECK(g.component_at(p).has_value());
+        }
+      }
+      // The free components: the outside, and for s = +e nothing else (the gap between T's side
+      // and U's corner joins the outside).
+      CHECK(g.component_count() == 1);
+    }
+  }
+}

@@ -63,11 +63,40 @@ class Traits : public DataTraits {
     template <typename OutputIterator>
     OutputIterator operator()(const X_monotone_curve_2& a, const X_monotone_curve_2& b,
                               OutputIterator out) const {
-      if (share_an_end_only(a, b)) return out;
+      if (share_an_end_only(a, b) || certainly_apart(a, b)) return out;
       return traits_.DataTraits::intersect_2_object()(a, b, out);
     }
 
    private:
+    // Two segments that certainly do not meet: their boxes apart, or one's ends strictly on one
+    // side of the other's line, in interval arithmetic on the points' own enclosures (each
+    // holds the exact point, so a certain sign is the exact one). CGAL's own test gets there
+    // too, but through a rounding-mode switch per predicate and box: most of a near-critical
+    // slice's sweep time went to asking it for neighbours that never meet.
+    static bool certainly_apart(const X_monotone_curve_2& a, const X_monotone_curve_2& b) {
+      const auto& a0 = a.left().approx();
+      const auto& a1 = a.right().approx();
+      const auto& b0 = b.left().approx();
+      const auto& b1 = b.right().approx();
+      // x-monotone, left to right: x ranges are the ends' own.
+      if (a1.x().sup() < b0.x().inf() || b1.x().sup() < a0.x().inf()) return true;
+      const double a_low = std::min(a0.y().inf(), a1.y().inf());
+      const double a_high = std::max(a0.y().sup(), a1.y().sup());
+      const double b_low = std::min(b0.y().inf(), b1.y().inf());
+      const double b_high = std::max(b0.y().sup(), b1.y().sup());
+      if (a_high < b_low || b_high < a_low) return true;
+      const CGAL::Protect_FPU_rounding<true> upward;
+      return strictly_one_side(a0, a1, b0, b1) || strictly_one_side(b0, b1, a0, a1);
+    }
+    // Whether p and q lie strictly on the same side of the line through s and t (under an
+    // upward rounding guard).
+    template <class P>
+    static bool strictly_one_side(const P& s, const P& t, const P& p, const P& q) {
+      const auto dx = t.x() - s.x(), dy = t.y() - s.y();
+      const auto side_p = dx * (p.y() - s.y()) - dy * (p.x() - s.x());
+      const auto side_q = dx * (q.y() - s.y()) - dy * (q.x() - s.x());
+      return (side_p.inf() > 0 && side_q.inf() > 0) || (side_p.sup() < 0 && side_q.sup() < 0);
+    }
     static bool same(const KPoint& p, const KPoint& q) { return CGAL::identical(p, q) || p == q; }
     static bool share_an_end_only(const X_monotone_curve_2& a, const X_monotone_curve_2& b) {
       if (same(a.left(), b.left()))
